@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(libhamilton VERSION 0.1.0 LANGUAGES C CXX)
+
+# libhamilton: multibody dynamics by direct solution of Hamilton's law,
+# constraints appended by Lagrange multipliers and enforced at step ends.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HAMILTON_WERROR "Treat compiler warnings as errors" OFF)
+option(HAMILTON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HAMILTON_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HAMILTON_BUILD_BENCHMARKS "Build the Google Benchmark targets" OFF)
+
+include(cmake/Dependencies.cmake)
+include(cmake/Warnings.cmake)
+
+add_subdirectory(libhamilton)
+add_subdirectory(bodies)
+add_subdirectory(joints)
+add_subdirectory(effects)
+add_subdirectory(libhamilton/schemes)
+add_subdirectory(libhamilton/model)
+add_subdirectory(apps)
+
+if(HAMILTON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HAMILTON_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,3 @@
+# The command line (multibody-sim) and, later, small examples of the
+# embedding API.
+add_subdirectory(multibody-sim)

@@ -1,0 +1,96 @@
+// multibody-sim: simulate a mechanism described in YAML by the direct
+// solution of Hamilton's law, or compare it with ODE/DAE baselines.
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "check_command.hpp"
+#include "exit_codes.hpp"
+#include "hamilton/logging.hpp"
+#include "run_command.hpp"
+#include "study_command.hpp"
+
+namespace {
+
+void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
+  if (with_scheme)
+    cmd->add_option("--scheme", o.scheme,
+                    "endpoint (default: Hamilton's law, constraints at step ends), midpoint "
+                    "(constraints at step midpoints, the paper's failing variant), implicit "
+                    "(minimal coordinates, particle on a surface), cvode (ODE baseline), ida "
+                    "(index-2 DAE baseline)");
+  cmd->add_option("--duration", o.duration, "simulated time in s (default: the model's)");
+  cmd->add_option("--energy-limit", o.energy_limit,
+                  "stop as diverged once |dE| exceeds this relative change (default 1 for "
+                  "conservative models, off otherwise; 0 turns it off)");
+  cmd->add_option("--cvode-method", o.cvode_method, "adams (default) or bdf");
+  cmd->add_option("--rtol", o.rtol, "relative tolerance of cvode/ida (default 1e-8)");
+  cmd->add_option("--atol", o.atol, "absolute tolerance of cvode/ida (default 1e-10)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "multibody-sim: multibody dynamics by the direct solution of Hamilton's law, with\n"
+      "constraints appended by Lagrange multipliers and enforced at the end of each step.\n"
+      "Units are SI throughout (m, kg, s, J). Exit codes: 0 success, 2 bad input, 3 simulation\n"
+      "failed (the summary says where), 4 output not writable, 1 internal error."};
+  app.require_subcommand(1);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+
+  msim::RunArgs run;
+  auto* run_cmd = app.add_subcommand(
+      "run", "simulate a model; prints a summary, optionally writes the trajectory as CSV");
+  run_cmd->add_option("MODEL", run.model, "model file (.yaml)")->required();
+  add_overrides(run_cmd, run.overrides, true);
+  run_cmd->add_option("--dt", run.overrides.dt,
+                      "time step in s (cvode/ida: output interval; default: the model's)");
+  run_cmd->add_option("--out", run.out,
+                      "CSV trajectory, one row per step: t, coordinates, rates, E (J), dE, "
+                      "constraint g and its rate");
+  run_cmd->add_option("--summary-json", run.summary_json,
+                      "JSON summary to FILE, or '-' for stdout");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "no summary text, no progress bar");
+
+  msim::StudyArgs study;
+  auto* study_cmd = app.add_subcommand(
+      "study", "run every applicable scheme over a list of step sizes: table (CSV) and plots");
+  study_cmd->add_option("MODEL", study.model, "model file (.yaml)")->required();
+  study_cmd->add_option("--schemes", study.schemes, "schemes to run (default: all that apply)")
+      ->delimiter(',');
+  study_cmd->add_option("--dts", study.dts,
+                        "step sizes in s, comma separated (default 0.05,0.02,0.01,0.005,"
+                        "0.002,0.001,0.0005,0.0002)")
+      ->delimiter(',');
+  study_cmd->add_option("--series-dt", study.time_series_dt,
+                        "step size of the energy-vs-time plot (default 0.001 s)");
+  study_cmd->add_option("--out-dir", study.out_dir, "output folder (default study-<model name>)");
+  study_cmd->add_option("--repeat", study.repeat,
+                        "timing repetitions per run; the median is reported (default 1)")
+      ->check(CLI::PositiveNumber);
+  study_cmd->add_flag("--quick", study.quick, "four step sizes only (0.01 to 0.001), for CI");
+  bool no_plots = false;
+  study_cmd->add_flag("--no-plots", no_plots, "write the tables only");
+  add_overrides(study_cmd, study.overrides, false);
+
+  std::string check_model;
+  auto* check_cmd = app.add_subcommand(
+      "check", "load a model and report its bodies, joints, coordinates and constraint rows");
+  check_cmd->add_option("MODEL", check_model, "model file (.yaml)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : msim::kBadInput;
+  }
+  hamilton::logger()->set_level(spdlog::level::from_str(log_level));
+  study.plots = !no_plots;
+
+  if (*run_cmd) return msim::guarded("run", [&] { return msim::run_command(run); });
+  if (*study_cmd) return msim::guarded("study", [&] { return msim::study_command(study); });
+  return msim::guarded("check", [&] { return msim::check_command(check_model); });
+}

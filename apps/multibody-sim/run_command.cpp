@@ -1,0 +1,56 @@
+#include "run_command.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "exit_codes.hpp"
+#include "hamilton/csv_writer.hpp"
+#include "model/load_model.hpp"
+#include "summary_json.hpp"
+
+namespace msim {
+
+namespace {
+
+// A progress bar on a terminal only; silent when stderr is piped.
+std::function<void(double)> progress_bar(bool enabled) {
+  if (!enabled || !isatty(fileno(stderr))) return {};
+  return [](double fraction) {
+    const int width = 40;
+    const int done = static_cast<int>(fraction * width);
+    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", done, "########################################",
+                 width - done, "", static_cast<int>(fraction * 100.0 + 0.5));
+    if (fraction >= 1.0) std::fputs("\r\033[K", stderr);
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  hamilton::Model model = hamilton::load_model(args.model);
+  const hamilton::SchemeSpec spec = scheme_spec(model, args.overrides);
+  hamilton::RunOptions options = run_options(model, args.overrides);
+  std::unique_ptr<hamilton::Scheme> scheme = hamilton::make_scheme(model.system, spec);
+  options.progress = progress_bar(!args.quiet);
+
+  std::unique_ptr<hamilton::CsvWriter> csv;
+  if (!args.out.empty()) csv = std::make_unique<hamilton::CsvWriter>(args.out);
+  const hamilton::RunSummary summary =
+      hamilton::simulate(model.system, *scheme, model.initial.state, options, csv.get());
+  csv.reset();  // flush and close before reporting
+
+  const nlohmann::json j = summary_json(model, args.model, scheme->description(), summary);
+  if (!args.summary_json.empty()) write_json(j, args.summary_json);
+  if (!args.quiet && args.summary_json != "-") std::fputs(summary_text(j).c_str(), stdout);
+  if (!summary.completed) {
+    std::fprintf(stderr, "multibody-sim run: %s: simulation failed: %s\n", args.model.c_str(),
+                 summary.failure->reason.c_str());
+    return kSimulationFailed;
+  }
+  return kSuccess;
+}
+
+}  // namespace msim

@@ -1,0 +1,20 @@
+#pragma once
+// multibody-sim run MODEL: one simulation, CSV trajectory and JSON summary.
+
+#include <string>
+
+#include "run_setup.hpp"
+
+namespace msim {
+
+struct RunArgs {
+  std::string model;
+  Overrides overrides;
+  std::string out;           // CSV path; empty: none
+  std::string summary_json;  // path or "-"; empty: none
+  bool quiet = false;        // no human summary, no progress
+};
+
+int run_command(const RunArgs& args);
+
+}  // namespace msim

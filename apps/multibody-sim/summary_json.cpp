@@ -1,0 +1,126 @@
+#include "summary_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "hamilton/errors.hpp"
+
+namespace msim {
+
+namespace {
+
+nlohmann::json stats(const hamilton::SeriesStats& s) {
+  return {{"rms", s.rms()}, {"max_abs", s.max_abs}, {"norm", s.norm()}, {"final", s.final}};
+}
+
+// JSON has no NaN or infinity: write them as null rather than invalid text.
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+void sanitize(nlohmann::json& j) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) j = nullptr;
+  if (j.is_structured())
+    for (auto& v : j) sanitize(v);
+}
+
+}  // namespace
+
+nlohmann::json summary_json(const hamilton::Model& model, const std::string& model_path,
+                            const std::string& scheme_description,
+                            const hamilton::RunSummary& s) {
+  nlohmann::json j;
+  j["model"] = model_path;
+  j["model_name"] = model.name;
+  j["scheme"] = s.scheme;
+  j["scheme_description"] = scheme_description;
+  j["dt"] = s.dt;
+  j["duration"] = s.duration;
+  j["steps"] = s.steps;
+  j["internal_steps"] = s.internal_steps;
+  j["completed"] = s.completed;
+  if (s.failure)
+    j["failure"] = {{"time", s.failure->time},
+                    {"step", s.failure->step},
+                    {"reason", s.failure->reason}};
+  else
+    j["failure"] = nullptr;
+  j["energy"] = stats(s.energy);
+  j["energy"]["scale"] = s.energy_scale;
+  j["energy"]["initial"] = s.initial_energy;
+  j["energy"]["growth_onset"] = {
+      {"threshold", hamilton::MetricsAccumulator::kEnergyGrowthThreshold},
+      {"time", s.energy_growth_time ? nlohmann::json(*s.energy_growth_time) : nlohmann::json()}};
+  j["energy_projected"] = stats(s.energy_projected);
+  j["constraint"] = {{"position_rms", s.position.rms()},
+                     {"position_max_abs", s.position.max_abs},
+                     {"velocity_rms", s.velocity.rms()},
+                     {"velocity_max_abs", s.velocity.max_abs}};
+  j["newton"] = {{"iterations_total", s.newton_iterations_total},
+                 {"iterations_max", s.newton_iterations_max},
+                 {"iterations_per_step",
+                  number(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0)}};
+  j["wall_seconds"] = s.wall_seconds;
+  j["step_seconds"] = s.step_seconds;
+  j["seconds_per_step"] = s.seconds_per_step();
+  j["initial_conditions"] = {{"position_moved", model.consistency.position_moved},
+                             {"velocity_moved", model.consistency.velocity_moved}};
+  j["units"] = {{"time", "s"},
+                {"energy", "relative to energy.scale (J)"},
+                {"position_constraint", "constraint units (m for surfaces)"},
+                {"velocity_constraint", "constraint units per s"}};
+  sanitize(j);
+  return j;
+}
+
+std::string summary_text(const nlohmann::json& j) {
+  auto num = [](const nlohmann::json& v, const char* fmt) {
+    if (v.is_null()) return std::string("n/a");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v.get<double>());
+    return std::string(buf);
+  };
+  std::ostringstream o;
+  o << "model       " << j["model"].get<std::string>() << "\n";
+  o << "scheme      " << j["scheme"].get<std::string>() << " ("
+    << j["scheme_description"].get<std::string>() << "), dt " << num(j["dt"], "%g") << " s, "
+    << num(j["duration"], "%g") << " s, " << j["steps"].get<long>() << " steps\n";
+  if (j["completed"].get<bool>())
+    o << "result      completed\n";
+  else
+    o << "result      FAILED: " << j["failure"]["reason"].get<std::string>() << "\n";
+  const auto& e = j["energy"];
+  o << "energy      max |dE| " << num(e["max_abs"], "%.3e") << ", rms " << num(e["rms"], "%.3e")
+    << " (relative to " << num(e["scale"], "%.6g") << " J); projected onto the velocity "
+    << "constraint: max " << num(j["energy_projected"]["max_abs"], "%.3e") << "\n";
+  if (!e["growth_onset"]["time"].is_null())
+    o << "            |dE| passed " << num(e["growth_onset"]["threshold"], "%g") << " at t = "
+      << num(e["growth_onset"]["time"], "%.4g") << " s\n";
+  const auto& c = j["constraint"];
+  o << "constraint  position max " << num(c["position_max_abs"], "%.3e") << ", velocity max "
+    << num(c["velocity_max_abs"], "%.3e") << "\n";
+  const auto& n = j["newton"];
+  o << "iterations  " << n["iterations_total"].get<long>() << " ("
+    << num(n["iterations_per_step"], "%.2f") << " per step, max "
+    << n["iterations_max"].get<int>() << ")\n";
+  o << "time        " << num(j["step_seconds"], "%.4g") << " s stepping ("
+    << num(nlohmann::json(j["seconds_per_step"].get<double>() * 1e6), "%.3g")
+    << " us/step), " << num(j["wall_seconds"], "%.4g") << " s wall\n";
+  return o.str();
+}
+
+void write_json(const nlohmann::json& j, const std::string& path) {
+  const std::string text = j.dump(2) + "\n";
+  if (path == "-") {
+    std::fwrite(text.data(), 1, text.size(), stdout);
+    std::fflush(stdout);
+    return;
+  }
+  std::ofstream f(path);
+  if (!f) throw hamilton::OutputError(path + ": cannot write the JSON summary");
+  f << text;
+  if (!f) throw hamilton::OutputError(path + ": write failed");
+}
+
+}  // namespace msim

@@ -1,0 +1,13 @@
+# Warnings and sanitizers applied to every libhamilton target.
+add_library(hamilton_build_flags INTERFACE)
+target_compile_options(hamilton_build_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+  -Wcast-align -Woverloaded-virtual -Wconversion -Wno-sign-conversion)
+if(HAMILTON_WERROR)
+  target_compile_options(hamilton_build_flags INTERFACE -Werror)
+endif()
+if(HAMILTON_SANITIZE)
+  target_compile_options(hamilton_build_flags INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(hamilton_build_flags INTERFACE -fsanitize=address,undefined)
+endif()

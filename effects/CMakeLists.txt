@@ -1,0 +1,9 @@
+# Effects: potentials (gravity, springs) and forces (dampers, loads). A model
+# gets an effect only when it declares it.
+add_library(hamilton_effects
+  gravity.cpp
+  viscous_drag.cpp
+)
+target_include_directories(hamilton_effects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+target_link_libraries(hamilton_effects PUBLIC hamilton_core PRIVATE hamilton_build_flags)

@@ -1,0 +1,37 @@
+#pragma once
+// A body point kept on a surface: one row g = F(x(xi)) = 0, x(xi) = B q.
+// With a quadric F the row is quadratic in q, so the end-point scheme keeps
+// energy exactly (THEORY.md section 3).
+
+#include <memory>
+
+#include "hamilton/constraint.hpp"
+#include "surface.hpp"
+
+namespace hamilton {
+
+class PointOnSurface final : public Constraint {
+ public:
+  PointOnSurface(std::string name, const Body& body, const Vector3& point_B,
+                 std::shared_ptr<const Surface> surface);
+
+  std::string_view type() const override { return "point_on_surface"; }
+  int rows() const override { return 1; }
+  std::string row_label(int) const override;
+  const Surface& surface() const { return *surface_; }
+  const Body& body() const { return *bodies().front(); }
+
+  void evaluate(const VectorView& q, double t, VectorOut g) const override;
+  void jacobian(const VectorView& q, double t, MatrixOut G) const override;
+  void hessian_contract(const VectorView& q, double t, const VectorView& mu,
+                        MatrixOut H) const override;
+  bool is_quadratic() const override { return surface_->is_quadratic(); }
+  void acceleration_bias(const VectorView& q, const VectorView& v, double t,
+                         VectorOut bias) const override;
+
+ private:
+  Matrix B_;  // 3 x local_size: x = B q
+  std::shared_ptr<const Surface> surface_;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,25 @@
+# The core: component interfaces, System, the step equations of Hamilton's
+# law, Newton, the Jacobian storage, the simulator and its metrics.
+add_library(hamilton_core
+  src/body.cpp
+  src/constraint.cpp
+  src/csv_writer.cpp
+  src/element.cpp
+  src/errors.cpp
+  src/hamilton_scheme.cpp
+  src/initial_conditions.cpp
+  src/jacobian_matrix.cpp
+  src/logging.cpp
+  src/metrics.cpp
+  src/newton.cpp
+  src/potential.cpp
+  src/scheme.cpp
+  src/simulator.cpp
+  src/system.cpp
+)
+target_include_directories(hamilton_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(hamilton_core
+  PUBLIC Eigen3::Eigen spdlog::spdlog
+  PRIVATE hamilton_build_flags)
+set_target_properties(hamilton_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,48 @@
+#pragma once
+// Holonomic constraint rows g(q, t) = 0: what every joint provides.
+//
+// Conventions (q is the element's local coordinate vector, G = dg/dq):
+// - jacobian():            G(q, t), rows() x local_size().
+// - hessian_contract():    sum_r mu_r d2g_r/dq2 (local_size() square).
+// - discrete_gradient():   Gd(q1, q2) with Gd (q2 - q1) = g(q2) - g(q1) exactly.
+//   For constraints at most quadratic in q, G at the midpoint is exact; that is
+//   the default. Non-quadratic constraints override both discrete-gradient
+//   functions.
+// - time_derivative():     dg/dt at fixed q (prescribed motion); zero by default.
+// - acceleration_bias():   the part of d2g/dt2 that does not involve the
+//   acceleration, v^T (d2g/dq2) v + 2 (dG/dt) v + d2g/dt2, so that
+//   G a = -acceleration_bias() along a motion that keeps g = 0.
+
+#include <string>
+
+#include "hamilton/element.hpp"
+
+namespace hamilton {
+
+class Constraint : public Element {
+ public:
+  using Element::Element;
+
+  virtual int rows() const = 0;
+  virtual std::string row_label(int r) const;
+
+  virtual void evaluate(const VectorView& q, double t, VectorOut g) const = 0;
+  virtual void jacobian(const VectorView& q, double t, MatrixOut G) const = 0;
+  virtual void hessian_contract(const VectorView& q, double t, const VectorView& mu,
+                                MatrixOut H) const = 0;
+
+  // True when g is at most quadratic in q, so that the midpoint gradient is a
+  // discrete gradient and the defaults below are exact.
+  virtual bool is_quadratic() const = 0;
+  virtual void discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
+                                 MatrixOut Gd) const;
+  // d/dq2 of Gd(q1, q2)^T mu.
+  virtual void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
+                                            const VectorView& mu, MatrixOut H) const;
+
+  virtual void time_derivative(const VectorView& q, double t, VectorOut g_t) const;
+  virtual void acceleration_bias(const VectorView& q, const VectorView& v, double t,
+                                 VectorOut bias) const;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,41 @@
+#pragma once
+// Exceptions are for invalid input and API misuse only; numerical outcomes
+// (a step that did not converge) are returned as a StepStatus.
+
+#include <stdexcept>
+#include <string>
+
+namespace hamilton {
+
+// Bad input a user can fix: the message names what to fix.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A model file could not be read or interpreted; what() is one line,
+// "FILE:LINE:COLUMN: FIELD: reason".
+class ModelFileError : public ModelError {
+ public:
+  ModelFileError(std::string file, int line, int column, std::string field, std::string reason);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  int column() const { return column_; }
+  const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string field_;
+  std::string reason_;
+};
+
+// An output file could not be written.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,65 @@
+#pragma once
+// The direct solution of Hamilton's law per step (THEORY.md section 2):
+//
+//   (D)  (2/h^2) M (dq - h v1) + dV(q1, q2) - Q(qm, vm, tm) + Gd(q1, q2)^T lm = 0
+//   (C)  g(q2, t2) = 0            endpoint (default)
+//        g(qm, tm) = 0            midpoint (the paper's strict derivation)
+//
+// with dq = q2 - q1, qm = q1 + dq/2, vm = dq/h, v2 = 2 dq/h - v1. Unknowns are
+// y = (dq, mu) with mu = (h^2/2) lm; scaling the multiplier that way makes the
+// Newton matrix [M + (h^2/2) K, Gd^T; G, 0] independent of h in size.
+// The endpoint variant conserves the discrete energy exactly (section 3).
+
+#include <memory>
+#include <vector>
+
+#include "hamilton/jacobian_matrix.hpp"
+#include "hamilton/newton.hpp"
+#include "hamilton/scheme.hpp"
+
+namespace hamilton {
+
+enum class ConstraintPlacement { EndPoint, MidPoint };
+
+struct HamiltonOptions {
+  ConstraintPlacement placement = ConstraintPlacement::EndPoint;
+  NewtonOptions newton;
+  int dense_limit = kDefaultDenseLimit;  // unknowns at or below: dense LU
+};
+
+class HamiltonScheme final : public Scheme {
+ public:
+  HamiltonScheme(const System& system, HamiltonOptions options);
+  ~HamiltonScheme() override;
+
+  std::string_view name() const override;
+  std::string description() const override;
+  void initialize(const State& s0) override;
+  StepReport advance(double h) override;
+  const State& state() const override { return state_; }
+  long internal_steps() const override { return steps_; }
+  Storage storage() const;
+
+  // The step equations from state s1 with step h at unknowns y = (dq, mu):
+  // residual R and, if J is given, the dense Jacobian dR/dy (for tests and
+  // diagnostics; not the hot path).
+  void step_equations(const State& s1, double h, const Vector& y, Vector& R, Matrix* J);
+
+ private:
+  class Problem;
+  const System& system_;
+  HamiltonOptions options_;
+  State state_;
+  Vector accel_;  // last step's (v2 - v1)/h, for the predictor
+  Vector y_;
+  std::unique_ptr<Problem> problem_;
+  std::unique_ptr<JacobianMatrix> J_;
+  NewtonSolver newton_;
+  long steps_ = 0;
+};
+
+// Accelerations and multipliers of the index-1 system
+// [M G^T; G 0] [a; lambda] = [f; -bias] at a consistent state.
+void index1_accelerations(const System& system, const State& s, Vector& a, Vector& lambda);
+
+}  // namespace hamilton

@@ -1,0 +1,50 @@
+#pragma once
+// Consistent initial conditions: a given state is made to satisfy the
+// position constraints g(q, t0) = 0 and the velocity constraints
+// G v + g_t = 0. Coordinates marked free are solved for (the bowl's z0 and
+// w0); when none is free, the state is projected, M-weighted and minimum
+// norm, and the report says how far it moved.
+
+#include <string>
+#include <vector>
+
+#include "hamilton/state.hpp"
+#include "hamilton/system.hpp"
+
+namespace hamilton {
+
+struct InitialState {
+  State state;
+  std::vector<bool> position_free;  // per coordinate; empty: none free
+  std::vector<bool> velocity_free;
+};
+
+enum class InconsistentPolicy { Project, Refuse };
+
+struct ConsistencyReport {
+  double position_residual_before = 0.0;  // max |g| as given
+  double velocity_residual_before = 0.0;  // max |G v + g_t| as given
+  double position_moved = 0.0;            // max |dq| over coordinates that were given
+  double velocity_moved = 0.0;            // max |dv| over rates that were given
+  int iterations = 0;
+  bool moved_given_values() const { return position_moved > 0.0 || velocity_moved > 0.0; }
+};
+
+// Throws ModelError when the constraints cannot be satisfied, or when the
+// given values would have to move and the policy is Refuse.
+ConsistencyReport make_consistent(const System& system, InitialState& init,
+                                  InconsistentPolicy policy, double tolerance = 1e-13);
+
+// Velocity projected onto the constraint tangent space, M-orthogonally:
+// v - M^-1 G^T (G M^-1 G^T)^+ (G v + g_t). Dense: diagnostics, not the step.
+class VelocityProjector {
+ public:
+  explicit VelocityProjector(const System& system);
+  Vector project(const State& s) const;
+
+ private:
+  const System& system_;
+  Matrix Minv_;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,74 @@
+#pragma once
+// The Newton matrix of a step, with its factorization.
+//
+// The sparsity pattern is fixed when the matrix is built (components declare
+// their blocks once), so every entry has a fixed "slot" in a flat value
+// array: components scatter into values()[slot] each iteration, and the same
+// code fills the dense and the sparse storage. Dense LU (partial pivoting)
+// serves small systems; sparse LU with the symbolic analysis done once serves
+// large ones.
+
+#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "hamilton/types.hpp"
+
+namespace hamilton {
+
+enum class Storage { Dense, Sparse };
+
+// Systems with at most this many unknowns use the dense path by default.
+inline constexpr int kDefaultDenseLimit = 60;
+
+enum class FactorStatus { Ok, Singular, NonFinite };
+
+class JacobianMatrix {
+ public:
+  // entries: the (row, column) pairs that may be non-zero; duplicates allowed.
+  JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries, Storage storage);
+  ~JacobianMatrix();
+  JacobianMatrix(const JacobianMatrix&) = delete;
+  JacobianMatrix& operator=(const JacobianMatrix&) = delete;
+
+  int size() const { return size_; }
+  Storage storage() const { return storage_; }
+  // Position of (row, col) in values(); the entry must be in the pattern.
+  int slot(int row, int col) const;
+  double* values() { return values_; }
+  void set_zero();
+
+  FactorStatus factorize();
+  // x = J^-1 b with the last factorization; x and b may not alias.
+  void solve(const VectorView& b, VectorOut x);
+  // Ratio of smallest to largest pivot magnitude of the last dense factorization (1 for sparse).
+  double pivot_ratio() const { return pivot_ratio_; }
+
+  Matrix to_dense() const;
+
+ private:
+  int size_;
+  Storage storage_;
+  double* values_ = nullptr;
+  Matrix dense_;
+  Eigen::PartialPivLU<Matrix> dense_lu_;
+  Eigen::SparseMatrix<double> sparse_;
+  std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>
+      sparse_lu_;
+  double pivot_ratio_ = 1.0;
+};
+
+// A block of slots for a component's dense local block, row-major.
+struct BlockSlots {
+  std::vector<int> slots;
+  int rows = 0;
+  int cols = 0;
+  // values[slots] += scale * block (block is rows x cols).
+  void add(double* values, const MatrixView& block, double scale) const;
+  void add_transposed(double* values, const MatrixView& block, double scale) const;
+};
+
+}  // namespace hamilton

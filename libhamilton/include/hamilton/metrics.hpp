@@ -1,0 +1,69 @@
+#pragma once
+// The metrics of THEORY.md section 6 (paper Eqs. 40-43), sampled at every
+// reported state: relative energy change dE_i = (E_i - E_0) / E_s, the
+// position constraint max_r |g_r(q_i)| and the velocity constraint
+// max_r |G v + g_t|, each as rms (conventional: sqrt(sum x_i^2 / N)), norm
+// (sqrt(sum x_i^2), the paper's ||.||), max |.| and final value.
+
+#include <limits>
+#include <optional>
+
+#include "hamilton/initial_conditions.hpp"
+#include "hamilton/state.hpp"
+#include "hamilton/system.hpp"
+
+namespace hamilton {
+
+struct SeriesStats {
+  long count = 0;
+  double sum_squares = 0.0;
+  double max_abs = 0.0;
+  double final = 0.0;
+  void add(double x);
+  double rms() const;
+  double norm() const;
+};
+
+// One sampled state's diagnostics.
+struct Sample {
+  double energy = 0.0;            // E = T + V, J
+  double energy_change = 0.0;     // dE, relative to the energy scale
+  double energy_projected_change = 0.0;
+  double position_error = 0.0;    // max |g|
+  double velocity_error = 0.0;    // max |G v + g_t|
+};
+
+class MetricsAccumulator {
+ public:
+  // energy_scale <= 0: use |E_0| (falls back to 1 J when E_0 = 0, with a warning).
+  MetricsAccumulator(const System& system, double energy_scale);
+  void start(const State& s0);
+  Sample observe(const State& s);
+
+  double energy_scale() const { return scale_; }
+  double initial_energy() const { return E0_; }
+  const SeriesStats& energy() const { return energy_; }
+  const SeriesStats& energy_projected() const { return energy_projected_; }
+  const SeriesStats& position() const { return position_; }
+  const SeriesStats& velocity() const { return velocity_; }
+  // Sample state r as g values (signed), for CSV output.
+  const Vector& last_constraints() const { return g_; }
+  const Vector& last_velocity_constraints() const { return gv_; }
+  // First time |dE| exceeded `threshold` (reported as energy growth onset).
+  std::optional<double> first_exceed_time() const { return first_exceed_; }
+  static constexpr double kEnergyGrowthThreshold = 1e-3;
+
+ private:
+  Sample measure(const State& s);
+  const System& system_;
+  VelocityProjector projector_;
+  double requested_scale_;
+  double scale_ = 1.0;
+  double E0_ = 0.0, E0p_ = 0.0;
+  SeriesStats energy_, energy_projected_, position_, velocity_;
+  Vector g_, gv_, g_t_;
+  Matrix G_;
+  std::optional<double> first_exceed_;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,59 @@
+#pragma once
+// Newton's method for the per-step algebraic equations.
+//
+// Convergence is judged per row, relative to the size of the terms that make
+// up the row before they cancel (the problem supplies them), and on the
+// increment. Once converged, one more "polish" step with the same
+// factorization takes the residual to round-off: a residual of systematic
+// sign left at a loose tolerance would accumulate in the energy
+// (THEORY.md section 3).
+
+#include <string>
+
+#include "hamilton/jacobian_matrix.hpp"
+#include "hamilton/types.hpp"
+
+namespace hamilton {
+
+enum class NewtonStatus { Converged, NotConverged, Diverged, Singular, NonFinite };
+const char* to_string(NewtonStatus s);
+
+struct NewtonOptions {
+  int max_iterations = 25;
+  double residual_tolerance = 1e-10;   // on |R_i| / (term size of row i)
+  double increment_tolerance = 1e-9;   // on |dy_i| / (|y_i| + increment floor)
+  bool polish = true;                  // one extra step after convergence
+  double divergence_factor = 1e8;      // residual growth over the best seen
+};
+
+struct NewtonResult {
+  NewtonStatus status = NewtonStatus::Converged;
+  int iterations = 0;          // linear solves
+  double residual = 0.0;       // final normalised residual
+  int worst_row = -1;          // row with the largest normalised residual
+};
+
+class NewtonProblem {
+ public:
+  virtual ~NewtonProblem() = default;
+  // R: residual at y; S: magnitude of the terms of each row (|R_i| <= S_i);
+  // with J, also the Jacobian dR/dy into J->values().
+  virtual void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) = 0;
+  // Absolute size below which an increment component counts as zero.
+  virtual void increment_floor(const Vector& y, Vector& floor) = 0;
+};
+
+class NewtonSolver {
+ public:
+  explicit NewtonSolver(int size);
+  NewtonResult solve(NewtonProblem& problem, JacobianMatrix& J, Vector& y,
+                     const NewtonOptions& options);
+
+  // Normalised residual max_i |R_i| / S_i with floors relative to max S.
+  static double normalised_residual(const Vector& R, const Vector& S, int* worst_row);
+
+ private:
+  Vector R_, S_, dy_, floor_;
+};
+
+}  // namespace hamilton

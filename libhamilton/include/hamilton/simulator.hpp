@@ -1,0 +1,63 @@
+#pragma once
+// Runs a scheme from a consistent initial state for a duration, feeding an
+// observer and accumulating the metrics. A failed step ends the run with a
+// reason naming the time, the step and the worst equation; nothing is
+// thrown for a numerical failure.
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "hamilton/metrics.hpp"
+#include "hamilton/scheme.hpp"
+
+namespace hamilton {
+
+struct Failure {
+  double time = 0.0;  // s, start of the step that failed
+  long step = 0;      // 1-based index of the step that failed
+  StepStatus status = StepStatus::Ok;
+  std::string reason;  // one line
+};
+
+struct RunSummary {
+  std::string scheme;
+  double dt = 0.0;
+  double duration = 0.0;
+  long steps = 0;           // completed steps (output intervals for SUNDIALS)
+  long internal_steps = 0;  // integrator steps
+  bool completed = false;
+  std::optional<Failure> failure;
+  double energy_scale = 0.0;
+  double initial_energy = 0.0;
+  SeriesStats energy, energy_projected, position, velocity;
+  std::optional<double> energy_growth_time;  // first |dE| > 1e-3
+  long newton_iterations_total = 0;
+  int newton_iterations_max = 0;
+  double wall_seconds = 0.0;   // whole run including diagnostics and output
+  double step_seconds = 0.0;   // time inside the scheme's advance() only
+  double seconds_per_step() const { return steps ? step_seconds / double(steps) : 0.0; }
+};
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_start(const System&, const State&) {}
+  virtual void on_step(const State& s, const Sample& sample, const MetricsAccumulator& m) = 0;
+};
+
+struct RunOptions {
+  double dt = 1e-3;
+  double duration = 1.0;
+  double energy_scale = 0.0;  // <= 0: |E_0|
+  // Stop with status Diverged once |dE| exceeds this (0: never). For a
+  // conservative system a change of the whole energy scale is divergence.
+  double energy_limit = 0.0;
+  // Called about every 1% of the run with the fraction done.
+  std::function<void(double)> progress;
+};
+
+RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
+                    const RunOptions& options, Observer* observer = nullptr);
+
+}  // namespace hamilton

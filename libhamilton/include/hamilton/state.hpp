@@ -1,0 +1,16 @@
+#pragma once
+// The state every scheme reports, in the system's full coordinates, so that
+// all schemes are measured by the same metrics.
+
+#include "hamilton/types.hpp"
+
+namespace hamilton {
+
+struct State {
+  double t = 0.0;
+  Vector q;       // generalized coordinates (m, or 1 for directors)
+  Vector v;       // their rates
+  Vector lambda;  // constraint multipliers of the last step (force / |dg/dq|)
+};
+
+}  // namespace hamilton

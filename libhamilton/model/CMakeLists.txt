@@ -1,0 +1,14 @@
+# Model files: the native YAML loader, the component registry that maps
+# each `type:` to its builder, and the format dispatch of load_model().
+add_library(hamilton_model
+  component_registry.cpp
+  load_model.cpp
+  yaml_loader.cpp
+  yaml_reader.cpp
+)
+target_include_directories(hamilton_model PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+target_link_libraries(hamilton_model
+  PUBLIC hamilton_core hamilton_bodies hamilton_joints hamilton_effects
+  PRIVATE yaml-cpp hamilton_build_flags)
+set_target_properties(hamilton_model PROPERTIES POSITION_INDEPENDENT_CODE ON)

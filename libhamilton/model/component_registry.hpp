@@ -1,0 +1,106 @@
+#pragma once
+// The `type:` of every body, joint, effect and surface in a model file, mapped
+// to the function that builds it from its YAML node. The loader only walks
+// the lists and calls these; supporting a new joint type means adding one
+// builder and one add_joint() line in component_registry.cpp, nothing else.
+//
+// Builders read their fields through YamlMap (so every field they do not
+// ask for is reported as unknown) and fail with the field's location. A
+// ModelError thrown by a component's constructor is turned into a
+// ModelFileError at the component's node.
+//
+// Includes yaml-cpp (through yaml_reader.hpp): see the note there.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "hamilton/system.hpp"
+#include "joints/surface.hpp"
+#include "yaml_reader.hpp"
+
+namespace hamilton {
+
+class ComponentRegistry;
+
+// A body with its initial values, in the body's own coordinates.
+struct BuiltBody {
+  std::unique_ptr<Body> body;
+  Vector position;  // coordinate_count() entries; 0 where free
+  Vector velocity;
+  // Where the file said `free` (solved from the constraints), per coordinate.
+  std::vector<std::optional<FieldLocation>> position_free;
+  std::vector<std::optional<FieldLocation>> velocity_free;
+};
+
+// An effect is conservative (a potential) or not (a generalized force).
+using BuiltEffect = std::variant<std::unique_ptr<Potential>, std::unique_ptr<Force>>;
+
+// The bodies built so far, by name.
+class BodyLookup {
+ public:
+  explicit BodyLookup(const System& system) : system_(system) {}
+  // The body named by the string at `name`; an unknown name is an error there
+  // that lists the known bodies.
+  const Body& get(const YamlField& name) const;
+  std::vector<const Body*> all() const;
+
+ private:
+  const System& system_;
+};
+
+// What every builder may use besides its own node.
+struct BuildContext {
+  const BodyLookup& bodies;
+  const ComponentRegistry& registry;
+};
+
+using BodyBuilder =
+    std::function<BuiltBody(YamlMap& node, const std::string& name, const BuildContext& ctx)>;
+using JointBuilder = std::function<std::unique_ptr<Constraint>(
+    YamlMap& node, const std::string& name, const BuildContext& ctx)>;
+using EffectBuilder =
+    std::function<BuiltEffect(YamlMap& node, const std::string& name, const BuildContext& ctx)>;
+using SurfaceBuilder =
+    std::function<std::shared_ptr<const Surface>(YamlMap& node, const BuildContext& ctx)>;
+
+class ComponentRegistry {
+ public:
+  // The types libhamilton ships: bodies particle; joints point_on_surface;
+  // effects gravity; surfaces paraboloid.
+  static ComponentRegistry builtin();
+
+  void add_body(std::string type, BodyBuilder builder);
+  void add_joint(std::string type, JointBuilder builder);
+  void add_effect(std::string type, EffectBuilder builder);
+  void add_surface(std::string type, SurfaceBuilder builder);
+
+  // Each reads `type:` from `node`, runs its builder and then rejects the
+  // keys the builder did not read.
+  BuiltBody build_body(YamlMap& node, const std::string& name, const BuildContext& ctx) const;
+  std::unique_ptr<Constraint> build_joint(YamlMap& node, const std::string& name,
+                                          const BuildContext& ctx) const;
+  BuiltEffect build_effect(YamlMap& node, const std::string& name, const BuildContext& ctx) const;
+  // `node` is a map with its own `type:` (e.g. a joint's `surface:`).
+  std::shared_ptr<const Surface> build_surface(const YamlField& node,
+                                               const BuildContext& ctx) const;
+
+ private:
+  template <class Builder>
+  struct Table {
+    const char* kind;  // "body", "joint", ... for messages
+    std::vector<std::pair<std::string, Builder>> entries;
+    void add(std::string type, Builder builder);
+    const Builder& find(const YamlField& type) const;
+  };
+  Table<BodyBuilder> bodies_{"body", {}};
+  Table<JointBuilder> joints_{"joint", {}};
+  Table<EffectBuilder> effects_{"effect", {}};
+  Table<SurfaceBuilder> surfaces_{"surface", {}};
+};
+
+}  // namespace hamilton

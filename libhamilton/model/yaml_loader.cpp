@@ -1,0 +1,266 @@
+#include "yaml_loader.hpp"
+
+#include <Eigen/LU>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+#include <type_traits>
+
+#include "component_registry.hpp"
+#include "hamilton/errors.hpp"
+#include "hamilton/logging.hpp"
+#include "yaml_reader.hpp"
+
+namespace hamilton {
+
+namespace {
+
+using FreeMarks = std::vector<std::optional<FieldLocation>>;
+
+// Names label output columns ("particle.x") and failure reports, and must be
+// unique across bodies, joints and effects (System::finalize).
+std::string component_name(const YamlField& field) {
+  std::string name = field.string();
+  for (const char c : name) {
+    if (std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == '.' || c == '"')
+      field.fail("'" + name +
+                 "' cannot be a name: names label output columns (NAME.x), so they may not "
+                 "contain spaces, ',', '.' or '\"'");
+  }
+  return name;
+}
+
+class NameTable {
+ public:
+  // `owner` is the component's path ("bodies[0]"); `where` is reported on a clash.
+  void claim(const std::string& name, const std::string& owner, const YamlField& where,
+             bool defaulted) {
+    for (const Use& u : uses_) {
+      if (u.name != name) continue;
+      std::ostringstream s;
+      s << "duplicate name '" << name << "' (already used by " << u.owner << " at line "
+        << u.line << ")";
+      if (defaulted) s << "; an effect without a name is named after its type, so give it a name";
+      where.fail(s.str());
+    }
+    uses_.push_back({name, owner, where.location().line});
+  }
+
+ private:
+  struct Use {
+    std::string name;
+    std::string owner;
+    int line;
+  };
+  std::vector<Use> uses_;
+};
+
+// The `simulation:` block. `policy_at` receives where initial_conditions was set.
+SimulationSettings read_simulation(const YamlField& field, std::optional<FieldLocation>& policy_at) {
+  SimulationSettings s;
+  YamlMap m = field.map();
+  if (auto f = m.optional("scheme"))
+    s.scheme = f->choice({"endpoint", "midpoint", "implicit", "cvode", "ida"});
+  const auto dt = m.optional("dt");
+  if (dt) s.dt = dt->positive_number();
+  const auto duration = m.optional("duration");
+  if (duration) s.duration = duration->positive_number();
+  if (s.dt > s.duration) {
+    std::ostringstream msg;
+    msg << "the step dt = " << s.dt << " s is longer than the duration " << s.duration << " s";
+    (dt ? *dt : *duration).fail(msg.str());
+  }
+  if (auto f = m.optional("energy_scale")) s.energy_scale = f->positive_number();
+  if (auto f = m.optional("initial_conditions")) {
+    s.initial_conditions = f->choice({"project", "refuse"}) == "refuse"
+                               ? InconsistentPolicy::Refuse
+                               : InconsistentPolicy::Project;
+    policy_at = f->location();
+  }
+  if (auto f = m.optional("newton")) {
+    YamlMap n = f->map();
+    if (auto g = n.optional("max_iterations")) s.newton.max_iterations = g->positive_integer();
+    if (auto g = n.optional("residual_tolerance"))
+      s.newton.residual_tolerance = g->positive_number();
+    if (auto g = n.optional("increment_tolerance"))
+      s.newton.increment_tolerance = g->positive_number();
+    if (auto g = n.optional("polish")) s.newton.polish = g->boolean();
+    if (auto g = n.optional("divergence_factor")) {
+      s.newton.divergence_factor = g->number();
+      if (!(s.newton.divergence_factor > 1.0)) g->fail("must be greater than 1, got " + g->describe());
+    }
+    n.finish();
+  }
+  if (auto f = m.optional("cvode_method")) s.cvode_method = f->choice({"adams", "bdf"});
+  if (auto f = m.optional("rtol")) s.rtol = f->positive_number();
+  if (auto f = m.optional("atol")) s.atol = f->positive_number();
+  m.finish();
+  return s;
+}
+
+// A `free` entry must be fixed by the constraints: its column of G has to be
+// independent of the other free columns. Otherwise make_consistent would
+// leave it at 0 without a word.
+void check_free_determined(const System& system, const State& s, const FreeMarks& free,
+                           const char* quantity) {
+  const int n = system.coordinate_count();
+  const int m = system.constraint_count();
+  Matrix G = Matrix::Zero(m, n);
+  if (m > 0) system.constraint_jacobian(s.q, s.t, G);
+  Matrix columns(m, 0);
+  Index rank = 0;
+  const auto names = system.coordinate_names();
+  for (int i = 0; i < n; ++i) {
+    const auto& mark = free[static_cast<std::size_t>(i)];
+    if (!mark) continue;
+    columns.conservativeResize(m, columns.cols() + 1);
+    columns.col(columns.cols() - 1) = G.col(i);
+    const Index r = m > 0 ? Eigen::FullPivLU<Matrix>(columns).rank() : 0;
+    if (r <= rank) {
+      std::string reason = "'free' ";
+      reason.append(quantity)
+          .append(" of ")
+          .append(names[static_cast<std::size_t>(i)])
+          .append(" is not determined by the constraints; give a number");
+      mark->fail(reason);
+    }
+    rank = r;
+  }
+}
+
+std::vector<bool> free_mask(const FreeMarks& marks) {
+  std::vector<bool> out(marks.size());
+  for (std::size_t i = 0; i < marks.size(); ++i) out[i] = marks[i].has_value();
+  return out;
+}
+
+template <class Fn>
+void located(const YamlField& where, Fn&& fn) {
+  try {
+    fn();
+  } catch (const ModelFileError&) {
+    throw;
+  } catch (const ModelError& e) {
+    where.fail(e.what());
+  }
+}
+
+Model build_model(const YamlField& root, const std::string& source,
+                  const ComponentRegistry& registry) {
+  if (root.is_null()) root.fail("the model is empty: expected a map with at least 'bodies'");
+  YamlMap top = root.map();
+  Model model;
+  model.source = source;
+  if (auto f = top.optional("name"))
+    model.name = f->string();
+  else
+    model.name = std::filesystem::path(source).stem().string();
+  if (auto f = top.optional("description")) model.description = f->string();
+
+  NameTable names;
+  const BodyLookup lookup(model.system);
+  const BuildContext ctx{lookup, registry};
+
+  // Bodies, with their initial values concatenated in System order.
+  std::vector<double> q0, v0;
+  FreeMarks q_free, v_free;
+  const YamlField bodies = top.required("bodies");
+  for (const YamlField& entry : bodies.list(1)) {
+    YamlMap node = entry.map();
+    const YamlField name_field = node.required("name");
+    const std::string name = component_name(name_field);
+    names.claim(name, entry.path(), name_field, false);
+    BuiltBody b = registry.build_body(node, name, ctx);
+    for (Index i = 0; i < b.position.size(); ++i) {
+      q0.push_back(b.position[i]);
+      v0.push_back(b.velocity[i]);
+    }
+    q_free.insert(q_free.end(), b.position_free.begin(), b.position_free.end());
+    v_free.insert(v_free.end(), b.velocity_free.begin(), b.velocity_free.end());
+    model.system.add_body(std::move(b.body));
+  }
+
+  const auto joints = top.optional("joints");
+  if (joints) {
+    for (const YamlField& entry : joints->list()) {
+      YamlMap node = entry.map();
+      const YamlField name_field = node.required("name");
+      const std::string name = component_name(name_field);
+      names.claim(name, entry.path(), name_field, false);
+      model.system.add_constraint(registry.build_joint(node, name, ctx));
+    }
+  }
+
+  if (auto effects = top.optional("effects")) {
+    for (const YamlField& entry : effects->list()) {
+      YamlMap node = entry.map();
+      const YamlField type_field = node.required("type");
+      const auto name_field = node.optional("name");
+      const std::string name = component_name(name_field ? *name_field : type_field);
+      names.claim(name, entry.path(), name_field ? *name_field : type_field, !name_field);
+      BuiltEffect effect = registry.build_effect(node, name, ctx);
+      std::visit(
+          [&](auto&& e) {
+            using T = std::decay_t<decltype(e)>;
+            if constexpr (std::is_same_v<T, std::unique_ptr<Potential>>)
+              model.system.add_potential(std::move(e));
+            else
+              model.system.add_force(std::move(e));
+          },
+          effect);
+    }
+  }
+
+  std::optional<FieldLocation> policy_at;
+  if (auto f = top.optional("simulation")) model.simulation = read_simulation(*f, policy_at);
+  top.finish();
+
+  located(root, [&] { model.system.finalize(); });
+
+  InitialState& init = model.initial;
+  init.state.t = 0.0;
+  init.state.q = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
+  init.state.v = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
+  init.position_free = free_mask(q_free);
+  init.velocity_free = free_mask(v_free);
+
+  // Unsatisfiable constraints are the joints' fault more often than the bodies'.
+  located(joints ? *joints : bodies, [&] {
+    model.consistency = make_consistent(model.system, init, InconsistentPolicy::Project);
+  });
+  check_free_determined(model.system, init.state, q_free, "position");
+  check_free_determined(model.system, init.state, v_free, "velocity");
+
+  const ConsistencyReport& r = model.consistency;
+  if (r.moved_given_values()) {
+    if (model.simulation.initial_conditions == InconsistentPolicy::Refuse) {
+      std::ostringstream msg;
+      msg << "the given initial conditions violate the constraints (they would move by "
+          << r.position_moved << " m in position and " << r.velocity_moved
+          << " m/s in velocity) and initial_conditions is 'refuse'";
+      policy_at->fail(msg.str());
+    }
+    logger()->warn(
+        "{}: initial conditions moved onto the constraints: positions by up to {:.3g} m, "
+        "velocities by up to {:.3g} m/s",
+        source, r.position_moved, r.velocity_moved);
+  }
+  return model;
+}
+
+}  // namespace
+
+Model load_yaml_model(const std::string& path) {
+  return load_yaml_model_from_string(read_model_file(path), path);
+}
+
+Model load_yaml_model_from_string(const std::string& text, const std::string& display_name) {
+  return load_yaml_model_from_string(text, display_name, ComponentRegistry::builtin());
+}
+
+Model load_yaml_model_from_string(const std::string& text, const std::string& display_name,
+                                  const ComponentRegistry& registry) {
+  return build_model(parse_yaml(text, display_name), display_name, registry);
+}
+
+}  // namespace hamilton

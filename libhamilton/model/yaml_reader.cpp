@@ -1,0 +1,321 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "hamilton/errors.hpp"
+
+namespace hamilton {
+
+namespace {
+
+std::string join_path(const std::string& parent, std::string_view key) {
+  std::string out = parent;
+  if (!out.empty()) out.append(".");
+  out.append(key);
+  return out;
+}
+
+std::string index_path(const std::string& parent, std::size_t i) {
+  std::string out = parent;
+  out.append("[").append(std::to_string(i)).append("]");
+  return out;
+}
+
+std::string single_quoted(std::string_view word) {
+  std::string out = "'";
+  out.append(word).append("'");
+  return out;
+}
+
+}  // namespace
+
+void FieldLocation::fail(const std::string& reason) const {
+  throw ModelFileError(file, line, column, field, reason);
+}
+
+// ---------------------------------------------------------------- YamlField
+
+YamlField::YamlField(const YAML::Node& node, std::string file)
+    : YamlField(node, std::make_shared<const std::string>(std::move(file)), "",
+                node.Mark().is_null() ? YAML::Mark() : node.Mark()) {}
+
+YamlField::YamlField(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
+                     YAML::Mark mark)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), mark_(mark) {}
+
+YamlField YamlField::child(const YAML::Node& node, std::string path,
+                           const YAML::Mark& fallback) const {
+  // yaml-cpp places an empty value at the start of the next token, often the
+  // next line: the key (or the parent) is where the user should look.
+  const bool use_fallback = node.Mark().is_null() || node.IsNull();
+  return YamlField(node, file_, std::move(path), use_fallback ? fallback : node.Mark());
+}
+
+FieldLocation YamlField::location() const {
+  return {*file_, mark_.line + 1, mark_.column + 1, path_};
+}
+
+void YamlField::fail(const std::string& reason) const { location().fail(reason); }
+
+bool YamlField::is_word(std::string_view word) const {
+  return node_.IsScalar() && !is_quoted() && node_.Scalar() == word;
+}
+
+std::string YamlField::describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsMap()) return "a map";
+  if (node_.IsSequence()) {
+    std::ostringstream s;
+    s << "a list of " << node_.size();
+    return s.str();
+  }
+  if (is_quoted()) {
+    std::string out = "the string \"";
+    out.append(node_.Scalar()).append("\"");
+    return out;
+  }
+  return single_quoted(node_.Scalar());
+}
+
+double YamlField::number() const {
+  double value = 0.0;
+  if (!node_.IsScalar() || is_quoted() || !YAML::convert<double>::decode(node_, value))
+    fail("expected a number, got " + describe());
+  if (!std::isfinite(value)) fail("must be a finite number, got " + describe());
+  return value;
+}
+
+double YamlField::positive_number() const {
+  const double value = number();
+  if (!(value > 0.0)) fail("must be positive, got " + describe());
+  return value;
+}
+
+int YamlField::positive_integer() const {
+  long long value = 0;
+  if (!node_.IsScalar() || is_quoted() || !YAML::convert<long long>::decode(node_, value)) {
+    double d = 0.0;
+    if (node_.IsScalar() && !is_quoted() && YAML::convert<double>::decode(node_, d))
+      fail("must be a whole number, got " + describe());
+    fail("expected a whole number, got " + describe());
+  }
+  if (value <= 0) fail("must be positive, got " + describe());
+  if (value > INT_MAX) fail("is too large, got " + describe());
+  return static_cast<int>(value);
+}
+
+bool YamlField::boolean() const {
+  bool value = false;
+  if (!node_.IsScalar() || is_quoted() || !YAML::convert<bool>::decode(node_, value))
+    fail("expected true or false, got " + describe());
+  return value;
+}
+
+std::string YamlField::string() const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe());
+  if (node_.Scalar().empty()) fail("must not be empty");
+  return node_.Scalar();
+}
+
+std::string YamlField::choice(const std::vector<std::string>& choices) const {
+  const std::string value = string();
+  if (std::find(choices.begin(), choices.end(), value) != choices.end()) return value;
+  std::string reason = single_quoted(value);
+  reason.append(" is not one of ").append(quoted_list(choices));
+  if (const auto hint = closest_match(value, choices))
+    reason.append("; did you mean ").append(single_quoted(*hint)).append("?");
+  fail(reason);
+}
+
+Vector3 YamlField::vector3() const {
+  if (!node_.IsSequence() || node_.size() != 3)
+    fail("expected a list of 3 numbers [x, y, z], got " + describe());
+  const std::vector<YamlField> entries = list();
+  return {entries[0].number(), entries[1].number(), entries[2].number()};
+}
+
+std::vector<YamlField> YamlField::list(std::size_t min_size) const {
+  std::vector<YamlField> out;
+  // An empty value is an empty list, so that "joints:" with every entry
+  // commented out still reads.
+  if (node_.IsNull() && min_size == 0) return out;
+  if (!node_.IsSequence()) fail("expected a list, got " + describe());
+  if (node_.size() < min_size) {
+    std::ostringstream s;
+    if (min_size == 1)
+      s << "must not be empty";
+    else
+      s << "must have at least " << min_size << " entries, got " << node_.size();
+    fail(s.str());
+  }
+  std::size_t i = 0;
+  for (const auto& element : node_) {
+    out.push_back(child(element, index_path(path_, i), mark_));
+    ++i;
+  }
+  return out;
+}
+
+YamlMap YamlField::map() const {
+  if (!node_.IsMap()) fail("expected a map (key: value entries), got " + describe());
+  return YamlMap(*this);
+}
+
+// ------------------------------------------------------------------ YamlMap
+
+YamlMap::YamlMap(YamlField self) : self_(std::move(self)) {
+  for (auto it = self_.node_.begin(); it != self_.node_.end(); ++it) {
+    const YAML::Node& key = it->first;
+    const YAML::Mark mark = key.Mark().is_null() ? self_.mark_ : key.Mark();
+    if (!key.IsScalar()) {
+      FieldLocation{self_.file(), mark.line + 1, mark.column + 1, self_.path()}.fail(
+          "keys must be plain names");
+    }
+    const std::string name = key.Scalar();
+    if (const Entry* first = find(name)) {
+      std::ostringstream s;
+      s << "duplicate key (first given at line " << first->key_node.Mark().line + 1 << ")";
+      FieldLocation{self_.file(), mark.line + 1, mark.column + 1, join_path(self_.path(), name)}
+          .fail(s.str());
+    }
+    entries_.push_back({name, key, it->second});
+  }
+}
+
+const YamlMap::Entry* YamlMap::find(std::string_view key) const {
+  for (const Entry& e : entries_)
+    if (e.key == key) return &e;
+  return nullptr;
+}
+
+YamlField YamlMap::value_of(const Entry& e) const {
+  const YAML::Mark key_mark = e.key_node.Mark().is_null() ? self_.mark_ : e.key_node.Mark();
+  return self_.child(e.value, join_path(self_.path(), e.key), key_mark);
+}
+
+bool YamlMap::has(std::string_view key) const { return find(key) != nullptr; }
+
+void YamlMap::remember(std::string_view key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.emplace_back(key);
+}
+
+YamlField YamlMap::required(std::string_view key) {
+  remember(key);
+  if (const Entry* e = find(key)) return value_of(*e);
+  // A key nobody has asked for yet that is close to this one is most likely
+  // its misspelling: point there instead of at the map.
+  std::vector<std::string> unclaimed;
+  for (const Entry& e : entries_)
+    if (std::find(known_.begin(), known_.end(), e.key) == known_.end()) unclaimed.push_back(e.key);
+  FieldLocation where = self_.location();
+  where.field = join_path(self_.path(), key);
+  std::string reason = "required field is missing";
+  if (const auto typo = closest_match(key, unclaimed)) {
+    const YAML::Mark mark = find(*typo)->key_node.Mark();
+    if (!mark.is_null()) {
+      where.line = mark.line + 1;
+      where.column = mark.column + 1;
+    }
+    reason.append(" (is ").append(single_quoted(*typo)).append(" a misspelling of it?)");
+  }
+  where.fail(reason);
+}
+
+std::optional<YamlField> YamlMap::optional(std::string_view key) {
+  remember(key);
+  if (const Entry* e = find(key)) return value_of(*e);
+  return std::nullopt;
+}
+
+void YamlMap::finish() const {
+  for (const Entry& e : entries_) {
+    if (std::find(known_.begin(), known_.end(), e.key) != known_.end()) continue;
+    const YAML::Mark mark = e.key_node.Mark().is_null() ? self_.mark_ : e.key_node.Mark();
+    std::string reason = "unknown key";
+    if (const auto hint = closest_match(e.key, known_))
+      reason.append("; did you mean ").append(single_quoted(*hint)).append("?");
+    else if (!known_.empty())
+      reason.append("; expected one of ").append(quoted_list(known_));
+    FieldLocation{self_.file(), mark.line + 1, mark.column + 1, join_path(self_.path(), e.key)}
+        .fail(reason);
+  }
+}
+
+// ------------------------------------------------------------ free functions
+
+YamlField parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YamlField(YAML::Load(text), file);
+  } catch (const YAML::Exception& e) {
+    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
+    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
+    throw ModelFileError(file, line, column, "", "YAML syntax error: " + e.msg);
+  }
+}
+
+std::string read_model_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ModelFileError(path, 0, 0, "", "cannot read model file (it is a directory)");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    const std::string why = err ? std::generic_category().message(err) : "cannot open";
+    throw ModelFileError(path, 0, 0, "", "cannot read model file (" + why + ")");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ModelFileError(path, 0, 0, "", "cannot read model file (read error)");
+  return text.str();
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[n][m];
+}
+
+std::optional<std::string> closest_match(std::string_view word,
+                                         const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_distance = 0;
+  for (const std::string& c : candidates) {
+    const std::size_t dist = edit_distance(word, c);
+    // At most two edits, and not so many that a short word could be anything.
+    if (dist == 0 || dist > 2 || 2 * dist > word.size() + 1) continue;
+    if (!best || dist < best_distance) {
+      best = c;
+      best_distance = dist;
+    }
+  }
+  return best;
+}
+
+std::string quoted_list(const std::vector<std::string>& words) {
+  std::string out;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    if (i > 0) out.append(", ");
+    out.append(single_quoted(words[i]));
+  }
+  return out;
+}
+
+}  // namespace hamilton

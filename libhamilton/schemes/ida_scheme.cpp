@@ -1,0 +1,331 @@
+#include "ida_scheme.hpp"
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <Eigen/LU>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "hamilton/errors.hpp"
+#include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/logging.hpp"
+
+namespace hamilton {
+
+namespace {
+
+using ConstMap = Eigen::Map<const Vector>;
+using Map = Eigen::Map<Vector>;
+
+// System's whole-system evaluations gather through temporaries on every
+// call; this keeps one set of local buffers per element instead, so that the
+// residual allocates nothing of its own.
+class SystemEvaluator {
+ public:
+  explicit SystemEvaluator(const System& system) : system_(system) {
+    for (const auto& p : system.potentials()) potentials_.emplace_back(p->local_size(), 0);
+    for (const auto& f : system.forces()) forces_.emplace_back(f->local_size(), 0);
+    for (const auto& c : system.constraints()) constraints_.emplace_back(c->local_size(), c->rows());
+  }
+
+  // f = -dV/dq + Q(q, v, t).
+  void applied_force(const VectorView& q, const VectorView& v, double t, VectorOut f) {
+    f.setZero();
+    for (std::size_t i = 0; i < potentials_.size(); ++i) {
+      const Potential& p = *system_.potentials()[i];
+      Local& b = potentials_[i];
+      gather(p, q, b.q);
+      p.gradient(b.q, b.out);
+      for (int k = 0; k < p.local_size(); ++k) f[p.dofs()[std::size_t(k)]] -= b.out[k];
+    }
+    for (std::size_t i = 0; i < forces_.size(); ++i) {
+      const Force& fo = *system_.forces()[i];
+      Local& b = forces_[i];
+      gather(fo, q, b.q);
+      gather(fo, v, b.v);
+      fo.evaluate(b.q, b.v, t, b.out);
+      for (int k = 0; k < fo.local_size(); ++k) f[fo.dofs()[std::size_t(k)]] += b.out[k];
+    }
+  }
+
+  void constraint_jacobian(const VectorView& q, double t, MatrixOut G) {
+    G.setZero();
+    for (std::size_t c = 0; c < constraints_.size(); ++c) {
+      const Constraint& con = *system_.constraints()[c];
+      Local& b = constraints_[c];
+      gather(con, q, b.q);
+      con.jacobian(b.q, t, b.jac);
+      const int r0 = system_.row_offset(c);
+      for (int k = 0; k < con.local_size(); ++k)
+        G.col(con.dofs()[std::size_t(k)]).segment(r0, con.rows()) += b.jac.col(k);
+    }
+  }
+
+  // dg/dt at fixed q (prescribed motion).
+  void constraint_time_derivative(const VectorView& q, double t, VectorOut g_t) {
+    for (std::size_t c = 0; c < constraints_.size(); ++c) {
+      const Constraint& con = *system_.constraints()[c];
+      Local& b = constraints_[c];
+      gather(con, q, b.q);
+      con.time_derivative(b.q, t, g_t.segment(system_.row_offset(c), con.rows()));
+    }
+  }
+
+ private:
+  struct Local {
+    Local(int size, int rows) : q(size), v(size), out(size), jac(rows, size) {}
+    Vector q, v, out;
+    Matrix jac;
+  };
+  const System& system_;
+  std::vector<Local> potentials_, forces_, constraints_;
+};
+
+// "1e-08" -> "1e-8": tolerances read as people write them.
+std::string format_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", x);
+  std::string s = buffer;
+  for (const char* zero_exponent : {"e-0", "e+0"}) {
+    const auto at = s.find(zero_exponent);
+    if (at != std::string::npos) s.erase(at + 2, 1);
+  }
+  return s;
+}
+
+}  // namespace
+
+// F(t, Y, Y') for Y = (q, v, lambda).
+class IdaScheme::Residual {
+ public:
+  explicit Residual(const System& system)
+      : evaluator_(system), mass_(system.mass_matrix()), n_(system.coordinate_count()),
+        m_(system.constraint_count()), f_(n_), g_t_(m_), G_(m_, n_) {}
+
+  int size() const { return 2 * n_ + m_; }
+  int coordinates() const { return n_; }
+
+  // 0 on success, 1 when the values are not finite (IDA retries a smaller step).
+  int evaluate(double t, const double* y, const double* yp, double* r) {
+    const ConstMap Y(y, size()), Yp(yp, size());
+    Map R(r, size());
+    const auto q = Y.head(n_), v = Y.segment(n_, n_), lambda = Y.tail(m_);
+    evaluator_.applied_force(q, v, t, f_);
+    evaluator_.constraint_jacobian(q, t, G_);
+    evaluator_.constraint_time_derivative(q, t, g_t_);
+    R.head(n_) = Yp.head(n_) - v;
+    auto momentum = R.segment(n_, n_);
+    momentum.noalias() = mass_ * Yp.segment(n_, n_);
+    momentum -= f_;
+    momentum.noalias() += G_.transpose() * lambda;
+    auto velocity_constraint = R.tail(m_);
+    velocity_constraint.noalias() = G_ * v;
+    velocity_constraint += g_t_;
+    return R.allFinite() ? 0 : 1;
+  }
+
+ private:
+  SystemEvaluator evaluator_;
+  Matrix mass_;
+  int n_, m_;
+  Vector f_, g_t_;
+  Matrix G_;
+};
+
+// Owns the SUNDIALS objects; they all hang off one context per scheme, so
+// schemes in different threads share nothing.
+class IdaScheme::Integrator {
+ public:
+  Integrator(Residual& residual, const IdaOptions& options)
+      : residual_(residual), options_(options) {
+    check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
+    const int size = residual.size();
+    y_ = N_VNew_Serial(size, context_);
+    yp_ = y_ ? N_VNew_Serial(size, context_) : nullptr;
+    id_ = yp_ ? N_VNew_Serial(size, context_) : nullptr;
+    matrix_ = id_ ? SUNDenseMatrix(size, size, context_) : nullptr;
+    linear_solver_ = matrix_ ? SUNLinSol_Dense(y_, matrix_, context_) : nullptr;
+    if (!linear_solver_) throw std::runtime_error("IDA: cannot allocate vectors and solver");
+    // q and v are differential, lambda algebraic.
+    Map id(N_VGetArrayPointer(id_), size);
+    id.setZero();
+    id.head(2 * residual.coordinates()).setOnes();
+  }
+
+  ~Integrator() {
+    IDAFree(&memory_);
+    if (linear_solver_) SUNLinSolFree(linear_solver_);
+    if (matrix_) SUNMatDestroy(matrix_);
+    for (N_Vector v : {id_, yp_, y_})
+      if (v) N_VDestroy(v);
+    SUNContext_Free(&context_);
+  }
+  Integrator(const Integrator&) = delete;
+  Integrator& operator=(const Integrator&) = delete;
+
+  // Y = (q, v, lambda), Y' = (v, a, 0) from the index-1 system.
+  void start(const State& s0, const Vector& a, const Vector& lambda) {
+    const int n = residual_.coordinates();
+    Map Y(N_VGetArrayPointer(y_), residual_.size()), Yp(N_VGetArrayPointer(yp_), residual_.size());
+    Y << s0.q, s0.v, lambda;
+    Yp.setZero();
+    Yp.head(n) = s0.v;
+    Yp.segment(n, n) = a;
+    if (memory_) {
+      check(IDAReInit(memory_, s0.t, y_, yp_), "IDAReInit");
+      return;
+    }
+    memory_ = IDACreate(context_);
+    if (!memory_) throw std::runtime_error("IDA: IDACreate failed");
+    check(IDAInit(memory_, &Integrator::residual, s0.t, y_, yp_), "IDAInit");
+    check(IDASetUserData(memory_, this), "IDASetUserData");
+    check(IDASetErrHandlerFn(memory_, &Integrator::on_message, this), "IDASetErrHandlerFn");
+    check(IDASStolerances(memory_, options_.rtol, options_.atol), "IDASStolerances");
+    check(IDASetMaxNumSteps(memory_, options_.max_steps), "IDASetMaxNumSteps");
+    check(IDASetId(memory_, id_), "IDASetId");
+    check(IDASetSuppressAlg(memory_, SUNTRUE), "IDASetSuppressAlg");
+    check(IDASetLinearSolver(memory_, linear_solver_, matrix_), "IDASetLinearSolver");
+  }
+
+  bool started() const { return memory_ != nullptr; }
+  const double* y() const { return N_VGetArrayPointer(y_); }
+
+  // IDASolve's flag; on a negative flag, failure() describes it.
+  int integrate_to(double tout, double& tret) {
+    solver_message_.clear();
+    callback_error_.clear();
+    return IDASolve(memory_, tout, &tret, y_, yp_, IDA_NORMAL);
+  }
+
+  std::string failure(int flag, double t) const {
+    char* name = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+    std::string reason = "IDA " + std::string(name ? name : "?") + " at t = " + format_number(t) +
+                         " s";
+    std::free(name);
+    if (!solver_message_.empty()) reason += ": " + solver_message_;
+    if (!callback_error_.empty()) reason += "; " + callback_error_;
+    return reason;
+  }
+
+  long steps() const { return counter(&IDAGetNumSteps); }
+  long nonlinear_iterations() const { return counter(&IDAGetNumNonlinSolvIters); }
+
+ private:
+  static int residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) {
+    auto* self = static_cast<Integrator*>(user_data);
+    try {
+      return self->residual_.evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
+                                      N_VGetArrayPointer(r));
+    } catch (const std::exception& e) {
+      self->callback_error_ = std::string("residual threw: ") + e.what();
+      return -1;
+    }
+  }
+
+  // Errors are kept for the StepReport; warnings go to the library log.
+  static void on_message(int code, const char* module, const char* function, char* message,
+                         void* user_data) {
+    auto* self = static_cast<Integrator*>(user_data);
+    if (code == IDA_WARNING)
+      logger()->warn("{} {}: {}", module, function, message);
+    else
+      self->solver_message_ = std::string(function) + ": " + message;
+  }
+
+  long counter(int (*get)(void*, long*)) const {
+    long value = 0;
+    if (memory_) get(memory_, &value);
+    return value;
+  }
+
+  static void check(int flag, const char* call) {
+    if (flag < 0) throw std::runtime_error(std::string("IDA: ") + call + " failed (flag " +
+                                           std::to_string(flag) + ")");
+  }
+
+  Residual& residual_;
+  IdaOptions options_;
+  SUNContext context_ = nullptr;
+  N_Vector y_ = nullptr, yp_ = nullptr, id_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver linear_solver_ = nullptr;
+  void* memory_ = nullptr;
+  std::string solver_message_;
+  std::string callback_error_;
+};
+
+IdaScheme::IdaScheme(const System& system, IdaOptions options)
+    : system_(system), options_(options) {
+  if (!system.finalized()) throw ModelError("IDA: the system must be finalized first");
+  if (!(options.rtol > 0.0) || !(options.atol >= 0.0) || options.max_steps <= 0)
+    throw ModelError("IDA: need rtol > 0, atol >= 0 and max_steps > 0 (got rtol " +
+                     format_number(options.rtol) + ", atol " + format_number(options.atol) +
+                     ", max_steps " + std::to_string(options.max_steps) + ")");
+  residual_ = std::make_unique<Residual>(system);
+  integrator_ = std::make_unique<Integrator>(*residual_, options_);
+}
+
+IdaScheme::~IdaScheme() = default;
+
+std::string IdaScheme::description() const {
+  return "IDA index-2 DAE (velocity constraint, algebraic variables out of the error test), rtol " +
+         format_number(options_.rtol) + ", atol " + format_number(options_.atol);
+}
+
+void IdaScheme::initialize(const State& s0) {
+  const int n = system_.coordinate_count();
+  const int m = system_.constraint_count();
+  if (s0.q.size() != n || s0.v.size() != n)
+    throw ModelError("IDA: the initial state has " + std::to_string(s0.q.size()) +
+                     " coordinates and " + std::to_string(s0.v.size()) + " rates; the system has " +
+                     std::to_string(n));
+  // IDA's Newton matrix contains [M G^T; G 0]: dependent rows make it singular.
+  Matrix K = Matrix::Zero(n + m, n + m);
+  K.topLeftCorner(n, n) = system_.mass_matrix();
+  Matrix G(m, n);
+  system_.constraint_jacobian(s0.q, s0.t, G);
+  K.topRightCorner(n, m) = G.transpose();
+  K.bottomLeftCorner(m, n) = G;
+  const Eigen::FullPivLU<Matrix> lu(K);
+  if (lu.rank() < n + m)
+    throw ModelError("IDA: the matrix [M G^T; G 0] is singular at t = " + format_number(s0.t) +
+                     " s (rank " + std::to_string(lu.rank()) + " of " + std::to_string(n + m) +
+                     "); the constraint rows must be independent");
+  Vector a, lambda;
+  index1_accelerations(system_, s0, a, lambda);
+  integrator_->start(s0, a, lambda);
+  state_.t = s0.t;
+  state_.q = s0.q;
+  state_.v = s0.v;
+  state_.lambda = lambda;
+}
+
+StepReport IdaScheme::advance(double h) {
+  if (!integrator_->started()) throw std::logic_error("IdaScheme::advance before initialize");
+  const long iterations_before = integrator_->nonlinear_iterations();
+  double t_reached = state_.t;
+  const int flag = integrator_->integrate_to(state_.t + h, t_reached);
+  StepReport report;
+  report.newton_iterations = int(integrator_->nonlinear_iterations() - iterations_before);
+  if (flag < 0) {
+    report.status = StepStatus::SolverError;
+    report.reason = integrator_->failure(flag, t_reached);
+    return report;
+  }
+  const int n = system_.coordinate_count();
+  const ConstMap Y(integrator_->y(), residual_->size());
+  state_.q = Y.head(n);
+  state_.v = Y.segment(n, n);
+  state_.lambda = Y.tail(system_.constraint_count());
+  state_.t = t_reached;
+  return report;
+}
+
+long IdaScheme::internal_steps() const { return integrator_->steps(); }
+
+}  // namespace hamilton

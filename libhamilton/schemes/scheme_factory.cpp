@@ -1,0 +1,55 @@
+#include "scheme_factory.hpp"
+
+#include "cvode_scheme.hpp"
+#include "hamilton/errors.hpp"
+#include "hamilton/hamilton_scheme.hpp"
+#include "ida_scheme.hpp"
+#include "implicit_scheme.hpp"
+
+namespace hamilton {
+
+const std::vector<std::string>& scheme_names() {
+  static const std::vector<std::string> names = {"endpoint", "midpoint", "implicit", "cvode",
+                                                 "ida"};
+  return names;
+}
+
+bool scheme_applies(const System& system, const std::string& name, std::string* why_not) {
+  if (name == "implicit") return ImplicitScheme::applies(system, why_not);
+  for (const auto& n : scheme_names())
+    if (n == name) return true;
+  if (why_not) *why_not = "unknown scheme '" + name + "'";
+  return false;
+}
+
+std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {
+  if (spec.name == "endpoint" || spec.name == "midpoint") {
+    HamiltonOptions o;
+    o.placement =
+        spec.name == "endpoint" ? ConstraintPlacement::EndPoint : ConstraintPlacement::MidPoint;
+    o.newton = spec.newton;
+    return std::make_unique<HamiltonScheme>(system, o);
+  }
+  if (spec.name == "implicit") return std::make_unique<ImplicitScheme>(system, spec.newton);
+  if (spec.name == "cvode") {
+    CvodeOptions o;
+    if (spec.cvode_method == "bdf")
+      o.method = CvodeOptions::Method::Bdf;
+    else if (spec.cvode_method != "adams")
+      throw ModelError("unknown CVODE method '" + spec.cvode_method + "' (adams or bdf)");
+    if (spec.rtol) o.rtol = *spec.rtol;
+    if (spec.atol) o.atol = *spec.atol;
+    return std::make_unique<CvodeScheme>(system, o);
+  }
+  if (spec.name == "ida") {
+    IdaOptions o;
+    if (spec.rtol) o.rtol = *spec.rtol;
+    if (spec.atol) o.atol = *spec.atol;
+    return std::make_unique<IdaScheme>(system, o);
+  }
+  std::string list;
+  for (const auto& n : scheme_names()) list += (list.empty() ? "" : ", ") + n;
+  throw ModelError("unknown scheme '" + spec.name + "' (one of: " + list + ")");
+}
+
+}  // namespace hamilton

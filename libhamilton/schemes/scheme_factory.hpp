@@ -1,0 +1,36 @@
+#pragma once
+// Creates a scheme by name for a System. Every scheme runs on the same
+// System and reports the same full-coordinate State, so all are measured by
+// the same metrics.
+//
+//   endpoint  Hamilton's law, constraints at step ends (default)
+//   midpoint  the same, constraints at step midpoints (the paper's failure)
+//   implicit  minimal coordinates, constraint substituted (surface particle)
+//   cvode     ODE baseline (SUNDIALS CVODE, Adams or BDF)
+//   ida       index-2 DAE baseline (SUNDIALS IDA)
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hamilton/newton.hpp"
+#include "hamilton/scheme.hpp"
+
+namespace hamilton {
+
+struct SchemeSpec {
+  std::string name = "endpoint";
+  NewtonOptions newton;
+  std::string cvode_method = "adams";  // adams | bdf
+  std::optional<double> rtol;          // SUNDIALS schemes; defaults in their headers
+  std::optional<double> atol;
+};
+
+const std::vector<std::string>& scheme_names();
+// False (with the reason) when the scheme cannot run this system.
+bool scheme_applies(const System& system, const std::string& name, std::string* why_not);
+// Throws ModelError for an unknown or inapplicable scheme.
+std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec);
+
+}  // namespace hamilton

@@ -1,0 +1,34 @@
+#include "hamilton/constraint.hpp"
+
+namespace hamilton {
+
+std::string Constraint::row_label(int r) const { return "row " + std::to_string(r); }
+
+void Constraint::discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
+                                   MatrixOut Gd) const {
+  // Exact for quadratic g: g(q2) - g(q1) = G((q1 + q2) / 2) (q2 - q1).
+  jacobian(0.5 * (q1 + q2), t, Gd);
+}
+
+void Constraint::discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
+                                              const VectorView& mu, MatrixOut H) const {
+  hessian_contract(0.5 * (q1 + q2), t, mu, H);
+  H *= 0.5;
+}
+
+void Constraint::time_derivative(const VectorView&, double, VectorOut g_t) const { g_t.setZero(); }
+
+void Constraint::acceleration_bias(const VectorView& q, const VectorView& v, double t,
+                                   VectorOut bias) const {
+  // Scleronomic default: bias_r = v^T H_r v, one Hessian per row.
+  Vector mu = Vector::Zero(rows());
+  Matrix H(local_size(), local_size());
+  for (int r = 0; r < rows(); ++r) {
+    mu.setZero();
+    mu[r] = 1.0;
+    hessian_contract(q, t, mu, H);
+    bias[r] = v.dot(H * v);
+  }
+}
+
+}  // namespace hamilton

@@ -1,0 +1,87 @@
+#include "hamilton/csv_writer.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include "hamilton/errors.hpp"
+
+namespace hamilton {
+
+namespace {
+void append_number(std::string& line, double x) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, ",%.17g", x);
+  line.append(buf, static_cast<std::size_t>(n));
+}
+}  // namespace
+
+CsvWriter::CsvWriter(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_)
+    throw OutputError(path + ": cannot write the CSV output (" + std::strerror(errno) + ")");
+  line_.reserve(4096);
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvWriter::on_start(const System& system, const State& s0) {
+  const int m = system.constraint_count();
+  per_row_ = m <= kMaxConstraintColumns;
+  std::string header = "t";
+  const auto names = system.coordinate_names();
+  for (const auto& n : names) header.append(",").append(n);
+  for (const auto& n : names) header.append(",").append(n).append("_dot");
+  header.append(",E,dE");
+  if (per_row_) {
+    for (int r = 0; r < m; ++r) {
+      const EquationOrigin o = system.constraint_origin(r);
+      header.append(",g:").append(o.component).append("[").append(std::to_string(r)).append("]");
+    }
+    for (int r = 0; r < m; ++r) {
+      const EquationOrigin o = system.constraint_origin(r);
+      header.append(",gdot:").append(o.component).append("[").append(std::to_string(r)).append("]");
+    }
+  } else {
+    header.append(",g_max_abs,gdot_max_abs");
+  }
+  header.push_back('\n');
+  std::fputs(header.c_str(), file_);
+  // The initial state is the first row, with zero changes by definition.
+  Sample s;
+  s.energy = system.energy(s0.q, s0.v);
+  Vector g(m), gv(m);
+  system.constraints(s0.q, s0.t, g);
+  Matrix G(m, system.coordinate_count());
+  system.constraint_jacobian(s0.q, s0.t, G);
+  gv = G * s0.v;
+  s.position_error = m ? g.cwiseAbs().maxCoeff() : 0.0;
+  s.velocity_error = m ? gv.cwiseAbs().maxCoeff() : 0.0;
+  write_row(s0, s, g, gv);
+}
+
+void CsvWriter::on_step(const State& s, const Sample& sample, const MetricsAccumulator& m) {
+  write_row(s, sample, m.last_constraints(), m.last_velocity_constraints());
+}
+
+void CsvWriter::write_row(const State& s, const Sample& sample, const Vector& g,
+                          const Vector& gv) {
+  line_.clear();
+  char buf[32];
+  line_.append(buf, static_cast<std::size_t>(std::snprintf(buf, sizeof buf, "%.17g", s.t)));
+  for (Index i = 0; i < s.q.size(); ++i) append_number(line_, s.q[i]);
+  for (Index i = 0; i < s.v.size(); ++i) append_number(line_, s.v[i]);
+  append_number(line_, sample.energy);
+  append_number(line_, sample.energy_change);
+  if (per_row_) {
+    for (Index r = 0; r < g.size(); ++r) append_number(line_, g[r]);
+    for (Index r = 0; r < gv.size(); ++r) append_number(line_, gv[r]);
+  } else {
+    append_number(line_, sample.position_error);
+    append_number(line_, sample.velocity_error);
+  }
+  line_.push_back('\n');
+  std::fwrite(line_.data(), 1, line_.size(), file_);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,367 @@
+#include "hamilton/hamilton_scheme.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "hamilton/errors.hpp"
+
+namespace hamilton {
+
+namespace {
+
+// Slots of a dense block whose rows are `rows` and columns `cols` (global indices).
+BlockSlots make_slots(const JacobianMatrix& J, const std::vector<int>& rows,
+                      const std::vector<int>& cols) {
+  BlockSlots b;
+  b.rows = static_cast<int>(rows.size());
+  b.cols = static_cast<int>(cols.size());
+  b.slots.reserve(rows.size() * cols.size());
+  for (int r : rows)
+    for (int c : cols) b.slots.push_back(J.slot(r, c));
+  return b;
+}
+
+void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
+                       const std::vector<int>& cols) {
+  for (int r : rows)
+    for (int c : cols) entries.emplace_back(r, c);
+}
+
+std::vector<int> range(int first, int count) {
+  std::vector<int> v(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = first + i;
+  return v;
+}
+
+}  // namespace
+
+// The step equations for given (t1, q1, v1, h), evaluated component by
+// component into preallocated buffers: nothing here allocates.
+class HamiltonScheme::Problem final : public NewtonProblem {
+ public:
+  Problem(const System& system, ConstraintPlacement placement)
+      : sys_(system), placement_(placement), n_(system.coordinate_count()),
+        m_(system.constraint_count()), q2_(n_), qm_(n_), vm_(n_) {
+    for (const auto& b : system.bodies())
+      mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
+  }
+
+  // Declares the pattern; called once before the matrix exists.
+  std::vector<std::pair<int, int>> pattern() const {
+    std::vector<std::pair<int, int>> e;
+    for (const auto& b : sys_.bodies()) {
+      auto idx = range(b->offset(), b->coordinate_count());
+      add_block_pattern(e, idx, idx);
+    }
+    for (const auto& p : sys_.potentials())
+      if (!p->has_zero_hessian()) add_block_pattern(e, p->dofs(), p->dofs());
+    for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
+    for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
+      const auto& con = *sys_.constraints()[c];
+      auto rows = range(n_ + sys_.row_offset(c), con.rows());
+      add_block_pattern(e, con.dofs(), rows);
+      add_block_pattern(e, rows, con.dofs());
+      add_block_pattern(e, con.dofs(), con.dofs());
+    }
+    return e;
+  }
+
+  void bind(const JacobianMatrix& J) {
+    bodies_.clear();
+    for (const auto& b : sys_.bodies()) {
+      auto idx = range(b->offset(), b->coordinate_count());
+      bodies_.push_back({b.get(), make_slots(J, idx, idx)});
+    }
+    potentials_.clear();
+    for (const auto& p : sys_.potentials()) {
+      const int k = p->local_size();
+      PotentialWork w{p.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), {}};
+      if (!p->has_zero_hessian()) w.slots = make_slots(J, p->dofs(), p->dofs());
+      potentials_.push_back(std::move(w));
+    }
+    forces_.clear();
+    for (const auto& f : sys_.forces()) {
+      const int k = f->local_size();
+      forces_.push_back({f.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), Matrix(k, k),
+                         make_slots(J, f->dofs(), f->dofs())});
+    }
+    constraints_.clear();
+    for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
+      const auto& con = *sys_.constraints()[c];
+      const int k = con.local_size();
+      const int r = con.rows();
+      auto rows = range(n_ + sys_.row_offset(c), r);
+      constraints_.push_back({&con, n_ + sys_.row_offset(c), Vector(k), Vector(k), Vector(k),
+                              Vector(r), Vector(r), Matrix(r, k), Matrix(r, k), Matrix(k, k),
+                              make_slots(J, con.dofs(), rows), make_slots(J, rows, con.dofs()),
+                              make_slots(J, con.dofs(), con.dofs())});
+    }
+  }
+
+  void set_step(double t1, double h, const Vector& q1, const Vector& v1) {
+    t1_ = t1;
+    h_ = h;
+    q1_ = &q1;
+    v1_ = &v1;
+  }
+
+  void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) override {
+    const Vector& q1 = *q1_;
+    const Vector& v1 = *v1_;
+    const double h = h_;
+    const double c = 0.5 * h * h;  // the rows are (h^2/2) times the force balance
+    const double tm = t1_ + 0.5 * h;
+    const double t2 = t1_ + h;
+    const auto dq = y.head(n_);
+    const auto mu = y.tail(m_);
+    q2_ = q1 + dq;
+    qm_ = q1 + 0.5 * dq;
+    vm_ = dq / h;
+    R.setZero();
+    S.setZero();
+    double* values = J ? J->values() : nullptr;
+
+    for (const auto& bw : bodies_) {
+      const Matrix& M = bw.body->mass_matrix();
+      const int o = bw.body->offset();
+      const int k = bw.body->coordinate_count();
+      for (int i = 0; i < k; ++i) {
+        double r = 0.0, s = 0.0;
+        for (int j = 0; j < k; ++j) {
+          const double step = dq[o + j] - h * v1[o + j];
+          r += M(i, j) * step;
+          s += std::abs(M(i, j)) * (std::abs(dq[o + j]) + h * std::abs(v1[o + j]));
+        }
+        R[o + i] += r;
+        S[o + i] += s;
+      }
+      if (values) bw.slots.add(values, M, 1.0);
+    }
+
+    for (auto& pw : potentials_) {
+      gather(*pw.p, q1, pw.q1);
+      gather(*pw.p, q2_, pw.q2);
+      pw.p->discrete_gradient(pw.q1, pw.q2, pw.dV);
+      scatter_add(pw.p->dofs(), pw.dV, c, R, S);
+      if (values && !pw.p->has_zero_hessian()) {
+        pw.p->discrete_gradient_derivative(pw.q1, pw.q2, pw.H);
+        pw.slots.add(values, pw.H, c);
+      }
+    }
+
+    for (auto& fw : forces_) {
+      gather(*fw.f, qm_, fw.qm);
+      gather(*fw.f, vm_, fw.vm);
+      fw.f->evaluate(fw.qm, fw.vm, tm, fw.Q);
+      scatter_add(fw.f->dofs(), fw.Q, -c, R, S);
+      if (values) {
+        fw.f->jacobians(fw.qm, fw.vm, tm, fw.dQ_dq, fw.dQ_dv);
+        // d Q(qm, vm)/d dq = dQ/dq / 2 + dQ/dv / h
+        fw.slots.add(values, fw.dQ_dq, -0.5 * c);
+        fw.slots.add(values, fw.dQ_dv, -c / h);
+      }
+    }
+
+    for (auto& cw : constraints_) {
+      const Constraint& con = *cw.c;
+      const int r = con.rows();
+      gather(con, q1, cw.q1);
+      gather(con, q2_, cw.q2);
+      cw.mu = mu.segment(cw.row - n_, r);
+      con.discrete_gradient(cw.q1, cw.q2, tm, cw.Gd);
+      const auto& dofs = con.dofs();
+      for (std::size_t k = 0; k < dofs.size(); ++k) {
+        double f = 0.0, s = 0.0;
+        for (int i = 0; i < r; ++i) {
+          f += cw.Gd(i, static_cast<Index>(k)) * cw.mu[i];
+          s += std::abs(cw.Gd(i, static_cast<Index>(k)) * cw.mu[i]);
+        }
+        R[dofs[k]] += f;
+        S[dofs[k]] += s;
+      }
+      // The constraint rows, at the step end or at the midpoint.
+      const bool end = placement_ == ConstraintPlacement::EndPoint;
+      const Vector& qc = end ? cw.q2 : cw.qm;
+      if (!end) cw.qm = 0.5 * (cw.q1 + cw.q2);
+      const double tc = end ? t2 : tm;
+      con.evaluate(qc, tc, cw.g);
+      con.jacobian(qc, tc, cw.G);
+      for (int i = 0; i < r; ++i) {
+        R[cw.row + i] = cw.g[i];
+        double s = std::abs(cw.g[i]);
+        for (Index k = 0; k < cw.G.cols(); ++k) s += std::abs(cw.G(i, k) * qc[k]);
+        S[cw.row + i] = s;
+      }
+      if (values) {
+        cw.GdT_slots.add_transposed(values, cw.Gd, 1.0);
+        cw.G_slots.add(values, cw.G, end ? 1.0 : 0.5);
+        con.discrete_gradient_derivative(cw.q1, cw.q2, tm, cw.mu, cw.H);
+        cw.H_slots.add(values, cw.H, 1.0);
+      }
+    }
+  }
+
+  void increment_floor(const Vector& y, Vector& floor) override {
+    // Increments are judged against the step itself, and against the
+    // round-off of positions: q2 = q1 + dq cannot resolve |dq| changes below
+    // eps |q1|, and mu (~ M dq) inherits that absolute noise.
+    const double q_scale = q1_->cwiseAbs().maxCoeff();
+    const double dq_scale = y.head(n_).cwiseAbs().maxCoeff();
+    const double tiny = std::numeric_limits<double>::min();
+    floor.head(n_).setConstant(1e-6 * dq_scale + 1e-5 * q_scale + tiny);
+    if (m_ > 0) {
+      const double mu_scale = y.tail(m_).cwiseAbs().maxCoeff();
+      floor.tail(m_).setConstant(1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny);
+    }
+  }
+
+  const Vector& q2() const { return q2_; }
+
+ private:
+  static void scatter_add(const std::vector<int>& dofs, const Vector& local, double scale,
+                          Vector& R, Vector& S) {
+    for (std::size_t k = 0; k < dofs.size(); ++k) {
+      const double x = scale * local[static_cast<Index>(k)];
+      R[dofs[k]] += x;
+      S[dofs[k]] += std::abs(x);
+    }
+  }
+
+  struct BodyWork {
+    const Body* body;
+    BlockSlots slots;
+  };
+  struct PotentialWork {
+    const Potential* p;
+    Vector q1, q2, dV;
+    Matrix H;
+    BlockSlots slots;
+  };
+  struct ForceWork {
+    const Force* f;
+    Vector qm, vm, Q;
+    Matrix dQ_dq, dQ_dv;
+    BlockSlots slots;
+  };
+  struct ConstraintWork {
+    const Constraint* c;
+    int row;  // first global row (in y)
+    Vector q1, q2, qm, mu, g;
+    Matrix Gd, G, H;
+    BlockSlots GdT_slots, G_slots, H_slots;
+  };
+
+  const System& sys_;
+  ConstraintPlacement placement_;
+  int n_, m_;
+  double mass_scale_ = 0.0;  // largest diagonal mass entry
+  double t1_ = 0.0, h_ = 0.0;
+  const Vector* q1_ = nullptr;
+  const Vector* v1_ = nullptr;
+  Vector q2_, qm_, vm_;
+  std::vector<BodyWork> bodies_;
+  std::vector<PotentialWork> potentials_;
+  std::vector<ForceWork> forces_;
+  std::vector<ConstraintWork> constraints_;
+};
+
+HamiltonScheme::HamiltonScheme(const System& system, HamiltonOptions options)
+    : system_(system), options_(options),
+      newton_(system.coordinate_count() + system.constraint_count()) {
+  if (!system.finalized()) throw std::logic_error("HamiltonScheme: System not finalized");
+  const int size = system.coordinate_count() + system.constraint_count();
+  problem_ = std::make_unique<Problem>(system, options_.placement);
+  J_ = std::make_unique<JacobianMatrix>(
+      size, problem_->pattern(), size <= options_.dense_limit ? Storage::Dense : Storage::Sparse);
+  problem_->bind(*J_);
+  y_ = Vector::Zero(size);
+}
+
+HamiltonScheme::~HamiltonScheme() = default;
+
+std::string_view HamiltonScheme::name() const {
+  return options_.placement == ConstraintPlacement::EndPoint ? "endpoint" : "midpoint";
+}
+
+std::string HamiltonScheme::description() const {
+  return std::string("Hamilton's law direct solution, constraints at step ") +
+         (options_.placement == ConstraintPlacement::EndPoint ? "ends" : "midpoints") + ", " +
+         (J_->storage() == Storage::Dense ? "dense" : "sparse") + " LU";
+}
+
+Storage HamiltonScheme::storage() const { return J_->storage(); }
+
+void HamiltonScheme::initialize(const State& s0) {
+  state_ = s0;
+  index1_accelerations(system_, state_, accel_, state_.lambda);
+  steps_ = 0;
+}
+
+StepReport HamiltonScheme::advance(double h) {
+  const int n = system_.coordinate_count();
+  const int m = system_.constraint_count();
+  // Predictor: a Taylor step with the last acceleration; the last multipliers.
+  y_.head(n) = h * state_.v + (0.5 * h * h) * accel_;
+  y_.tail(m) = (0.5 * h * h) * state_.lambda;
+  problem_->set_step(state_.t, h, state_.q, state_.v);
+  const NewtonResult nr = newton_.solve(*problem_, *J_, y_, options_.newton);
+  StepReport report;
+  report.newton_iterations = nr.iterations;
+  if (nr.status != NewtonStatus::Converged) {
+    switch (nr.status) {
+      case NewtonStatus::NotConverged: report.status = StepStatus::NotConverged; break;
+      case NewtonStatus::Diverged: report.status = StepStatus::Diverged; break;
+      case NewtonStatus::Singular: report.status = StepStatus::Singular; break;
+      default: report.status = StepStatus::NonFinite; break;
+    }
+    report.reason = to_string(nr.status);
+    report.worst_residual = nr.residual;
+    if (nr.worst_row >= 0)
+      report.worst = nr.worst_row < n ? system_.coordinate_origin(nr.worst_row)
+                                      : system_.constraint_origin(nr.worst_row - n);
+    return report;
+  }
+  const auto dq = y_.head(n);
+  for (Index i = 0; i < n; ++i) {
+    const double v2 = 2.0 * dq[i] / h - state_.v[i];
+    accel_[i] = (v2 - state_.v[i]) / h;
+    state_.v[i] = v2;
+  }
+  state_.q += dq;
+  state_.lambda = (2.0 / (h * h)) * y_.tail(m);
+  state_.t += h;
+  ++steps_;
+  return report;
+}
+
+void HamiltonScheme::step_equations(const State& s1, double h, const Vector& y, Vector& R,
+                                    Matrix* J) {
+  Vector S(y.size());
+  R.resize(y.size());
+  problem_->set_step(s1.t, h, s1.q, s1.v);
+  J_->set_zero();
+  problem_->evaluate(y, R, S, J ? J_.get() : nullptr);
+  if (J) *J = J_->to_dense();
+}
+
+void index1_accelerations(const System& system, const State& s, Vector& a, Vector& lambda) {
+  const int n = system.coordinate_count();
+  const int m = system.constraint_count();
+  Matrix K = Matrix::Zero(n + m, n + m);
+  Vector rhs(n + m);
+  K.topLeftCorner(n, n) = system.mass_matrix();
+  Matrix G(m, n);
+  system.constraint_jacobian(s.q, s.t, G);
+  K.topRightCorner(n, m) = G.transpose();
+  K.bottomLeftCorner(m, n) = G;
+  system.applied_force(s.q, s.v, s.t, rhs.head(n));
+  Vector bias(m);
+  system.acceleration_bias(s.q, s.v, s.t, bias);
+  rhs.tail(m) = -bias;
+  // Complete orthogonal decomposition: tolerates redundant rows (minimum-norm multipliers).
+  const Vector x = K.completeOrthogonalDecomposition().solve(rhs);
+  a = x.head(n);
+  lambda = x.tail(m);
+}
+
+}  // namespace hamilton

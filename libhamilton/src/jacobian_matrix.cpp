@@ -1,0 +1,92 @@
+#include "hamilton/jacobian_matrix.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hamilton {
+
+JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries,
+                               Storage storage)
+    : size_(size), storage_(storage) {
+  if (storage_ == Storage::Dense) {
+    dense_ = Matrix::Zero(size, size);
+    dense_lu_ = Eigen::PartialPivLU<Matrix>(size);
+    values_ = dense_.data();
+    return;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(entries.size() + static_cast<std::size_t>(size));
+  for (auto [r, c] : entries) triplets.emplace_back(r, c, 0.0);
+  // The diagonal is always in the pattern: the saddle-point zero block gets an
+  // explicit zero, which keeps the pattern independent of values.
+  for (int i = 0; i < size; ++i) triplets.emplace_back(i, i, 0.0);
+  sparse_.resize(size, size);
+  sparse_.setFromTriplets(triplets.begin(), triplets.end());
+  sparse_.makeCompressed();
+  values_ = sparse_.valuePtr();
+  sparse_lu_ = std::make_unique<
+      Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
+  sparse_lu_->analyzePattern(sparse_);
+}
+
+JacobianMatrix::~JacobianMatrix() = default;
+
+int JacobianMatrix::slot(int row, int col) const {
+  if (storage_ == Storage::Dense) return col * size_ + row;
+  const int* outer = sparse_.outerIndexPtr();
+  const int* inner = sparse_.innerIndexPtr();
+  const int* begin = inner + outer[col];
+  const int* end = inner + outer[col + 1];
+  const int* it = std::lower_bound(begin, end, row);
+  if (it == end || *it != row) throw std::logic_error("JacobianMatrix: entry not in pattern");
+  return static_cast<int>(it - inner);
+}
+
+void JacobianMatrix::set_zero() {
+  const Index count = storage_ == Storage::Dense ? dense_.size() : sparse_.nonZeros();
+  std::fill(values_, values_ + count, 0.0);
+}
+
+FactorStatus JacobianMatrix::factorize() {
+  if (storage_ == Storage::Dense) {
+    if (!dense_.allFinite()) return FactorStatus::NonFinite;
+    dense_lu_.compute(dense_);
+    const auto d = dense_lu_.matrixLU().diagonal().cwiseAbs();
+    const double max_pivot = d.maxCoeff();
+    pivot_ratio_ = max_pivot > 0.0 ? d.minCoeff() / max_pivot : 0.0;
+    // Below this the solution has no correct digits left.
+    return pivot_ratio_ < 1e-15 ? FactorStatus::Singular : FactorStatus::Ok;
+  }
+  const Eigen::Map<const Vector> v(sparse_.valuePtr(), sparse_.nonZeros());
+  if (!v.allFinite()) return FactorStatus::NonFinite;
+  sparse_lu_->factorize(sparse_);
+  return sparse_lu_->info() == Eigen::Success ? FactorStatus::Ok : FactorStatus::Singular;
+}
+
+void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
+  if (storage_ == Storage::Dense)
+    x.noalias() = dense_lu_.solve(b);
+  else
+    x = sparse_lu_->solve(b);
+}
+
+Matrix JacobianMatrix::to_dense() const {
+  if (storage_ == Storage::Dense) return dense_;
+  return Matrix(sparse_);
+}
+
+void BlockSlots::add(double* values, const MatrixView& block, double scale) const {
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      values[slots[static_cast<std::size_t>(i * cols + j)]] += scale * block(i, j);
+}
+
+void BlockSlots::add_transposed(double* values, const MatrixView& block, double scale) const {
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j)
+      values[slots[static_cast<std::size_t>(i * cols + j)]] += scale * block(j, i);
+}
+
+}  // namespace hamilton

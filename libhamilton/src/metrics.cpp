@@ -1,0 +1,69 @@
+#include "hamilton/metrics.hpp"
+
+#include <cmath>
+
+#include "hamilton/logging.hpp"
+
+namespace hamilton {
+
+void SeriesStats::add(double x) {
+  ++count;
+  sum_squares += x * x;
+  max_abs = std::max(max_abs, std::abs(x));
+  if (!std::isfinite(x)) max_abs = x;
+  final = x;
+}
+double SeriesStats::rms() const { return count ? std::sqrt(sum_squares / double(count)) : 0.0; }
+double SeriesStats::norm() const { return std::sqrt(sum_squares); }
+
+MetricsAccumulator::MetricsAccumulator(const System& system, double energy_scale)
+    : system_(system), projector_(system), requested_scale_(energy_scale),
+      g_(system.constraint_count()), gv_(system.constraint_count()),
+      g_t_(system.constraint_count()), G_(system.constraint_count(), system.coordinate_count()) {}
+
+void MetricsAccumulator::start(const State& s0) {
+  E0_ = system_.energy(s0.q, s0.v);
+  E0p_ = system_.energy(s0.q, projector_.project(s0));
+  scale_ = requested_scale_;
+  if (!(scale_ > 0.0)) {
+    scale_ = std::abs(E0_);
+    if (!(scale_ > 0.0)) {
+      logger()->warn("initial energy is zero: energy changes are reported in J (scale 1 J); "
+                     "state an energy_scale in the model");
+      scale_ = 1.0;
+    }
+  }
+  energy_ = energy_projected_ = position_ = velocity_ = {};
+  first_exceed_.reset();
+}
+
+Sample MetricsAccumulator::measure(const State& s) {
+  Sample out;
+  out.energy = system_.energy(s.q, s.v);
+  out.energy_change = (out.energy - E0_) / scale_;
+  out.energy_projected_change =
+      (system_.energy(s.q, projector_.project(s)) - E0p_) / scale_;
+  if (system_.constraint_count() > 0) {
+    system_.constraints(s.q, s.t, g_);
+    system_.constraint_jacobian(s.q, s.t, G_);
+    system_.constraint_time_derivative(s.q, s.t, g_t_);
+    gv_.noalias() = G_ * s.v;
+    gv_ += g_t_;
+    out.position_error = g_.cwiseAbs().maxCoeff();
+    out.velocity_error = gv_.cwiseAbs().maxCoeff();
+  }
+  return out;
+}
+
+Sample MetricsAccumulator::observe(const State& s) {
+  const Sample out = measure(s);
+  energy_.add(out.energy_change);
+  energy_projected_.add(out.energy_projected_change);
+  position_.add(out.position_error);
+  velocity_.add(out.velocity_error);
+  if (!first_exceed_ && !(std::abs(out.energy_change) <= kEnergyGrowthThreshold))
+    first_exceed_ = s.t;
+  return out;
+}
+
+}  // namespace hamilton

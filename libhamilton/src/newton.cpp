@@ -1,0 +1,94 @@
+#include "hamilton/newton.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace hamilton {
+
+const char* to_string(NewtonStatus s) {
+  switch (s) {
+    case NewtonStatus::Converged: return "converged";
+    case NewtonStatus::NotConverged: return "Newton did not converge within the iteration cap";
+    case NewtonStatus::Diverged: return "Newton diverged (residual growing)";
+    case NewtonStatus::Singular: return "singular Newton matrix";
+    case NewtonStatus::NonFinite: return "non-finite value in the step equations";
+  }
+  return "unknown";
+}
+
+NewtonSolver::NewtonSolver(int size) : R_(size), S_(size), dy_(size), floor_(size) {}
+
+double NewtonSolver::normalised_residual(const Vector& R, const Vector& S, int* worst_row) {
+  // A row whose terms are all tiny compared with the largest row is judged
+  // against a floor: its cancellation cannot beat the round-off of the others.
+  const double floor = 1e-8 * S.maxCoeff() + std::numeric_limits<double>::min();
+  double worst = 0.0;
+  int row = -1;
+  for (Index i = 0; i < R.size(); ++i) {
+    if (!std::isfinite(R[i])) {
+      if (worst_row) *worst_row = static_cast<int>(i);
+      return std::numeric_limits<double>::infinity();
+    }
+    const double r = std::abs(R[i]) / (S[i] + floor);
+    if (r > worst || row < 0) {
+      worst = r;
+      row = static_cast<int>(i);
+    }
+  }
+  if (worst_row) *worst_row = row;
+  return worst;
+}
+
+NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vector& y,
+                                 const NewtonOptions& options) {
+  NewtonResult result;
+  double best = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < options.max_iterations; ++it) {
+    J.set_zero();
+    problem.evaluate(y, R_, S_, &J);
+    const double res = normalised_residual(R_, S_, &result.worst_row);
+    result.residual = res;
+    if (!std::isfinite(res)) {
+      result.status = NewtonStatus::NonFinite;
+      return result;
+    }
+    if (res > options.divergence_factor * best && it >= 2) {
+      result.status = NewtonStatus::Diverged;
+      return result;
+    }
+    best = std::min(best, res);
+    const FactorStatus fs = J.factorize();
+    if (fs != FactorStatus::Ok) {
+      result.status = fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
+      return result;
+    }
+    J.solve(R_, dy_);
+    y -= dy_;
+    ++result.iterations;
+    if (!dy_.allFinite()) {
+      result.status = NewtonStatus::NonFinite;
+      return result;
+    }
+    problem.increment_floor(y, floor_);
+    double inc = 0.0;
+    for (Index i = 0; i < y.size(); ++i)
+      inc = std::max(inc, std::abs(dy_[i]) / (std::abs(y[i]) + floor_[i]));
+    // A residual at round-off cannot improve: the increment then is noise.
+    const bool at_roundoff = res <= 64 * std::numeric_limits<double>::epsilon();
+    if (res <= options.residual_tolerance && (inc <= options.increment_tolerance || at_roundoff)) {
+      if (options.polish) {
+        // Same factorization (a chord step): cheap, and takes the residual to round-off.
+        problem.evaluate(y, R_, S_, nullptr);
+        J.solve(R_, dy_);
+        y -= dy_;
+        ++result.iterations;
+      }
+      result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
+      return result;
+    }
+  }
+  result.status = NewtonStatus::NotConverged;
+  return result;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,17 @@
+#include "hamilton/scheme.hpp"
+
+namespace hamilton {
+
+const char* to_string(StepStatus s) {
+  switch (s) {
+    case StepStatus::Ok: return "ok";
+    case StepStatus::NotConverged: return "not converged";
+    case StepStatus::Diverged: return "diverged";
+    case StepStatus::Singular: return "singular matrix";
+    case StepStatus::NonFinite: return "non-finite values";
+    case StepStatus::SolverError: return "integrator error";
+  }
+  return "unknown";
+}
+
+}  // namespace hamilton

@@ -1,0 +1,86 @@
+#include "hamilton/simulator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace hamilton {
+
+namespace {
+
+std::string describe_failure(const StepReport& r, double t, long step) {
+  std::ostringstream s;
+  s << r.reason << " at t = " << t << " s (step " << step << ")";
+  if (!r.worst.component.empty())
+    s << "; largest residual in '" << r.worst.component << "' (" << r.worst.equation
+      << "), normalised " << r.worst_residual;
+  return s.str();
+}
+
+}  // namespace
+
+RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
+                    const RunOptions& options, Observer* observer) {
+  using clock = std::chrono::steady_clock;
+  const auto wall_start = clock::now();
+  RunSummary out;
+  out.scheme = std::string(scheme.name());
+  out.dt = options.dt;
+  out.duration = options.duration;
+
+  MetricsAccumulator metrics(system, options.energy_scale);
+  metrics.start(s0);
+  scheme.initialize(s0);
+  if (observer) observer->on_start(system, scheme.state());
+
+  const long n_steps = std::lround(options.duration / options.dt);
+  const long progress_every = std::max(1L, n_steps / 100);
+  clock::duration in_step{0};
+  for (long k = 1; k <= n_steps; ++k) {
+    const double t_before = scheme.state().t;
+    // The last step lands on the duration exactly.
+    const double h = (k == n_steps) ? options.duration - t_before : options.dt;
+    const auto t0 = clock::now();
+    const StepReport r = scheme.advance(h);
+    in_step += clock::now() - t0;
+    if (r.ok() && !(scheme.state().q.allFinite() && scheme.state().v.allFinite())) {
+      StepReport bad = r;
+      bad.status = StepStatus::NonFinite;
+      bad.reason = "non-finite state after the step";
+      out.failure = Failure{t_before, k, bad.status, describe_failure(bad, t_before, k)};
+      break;
+    }
+    if (!r.ok()) {
+      out.failure = Failure{t_before, k, r.status, describe_failure(r, t_before, k)};
+      out.newton_iterations_total += r.newton_iterations;
+      break;
+    }
+    out.newton_iterations_total += r.newton_iterations;
+    out.newton_iterations_max = std::max(out.newton_iterations_max, r.newton_iterations);
+    ++out.steps;
+    const Sample sample = metrics.observe(scheme.state());
+    if (observer) observer->on_step(scheme.state(), sample, metrics);
+    if (options.energy_limit > 0.0 && !(std::abs(sample.energy_change) <= options.energy_limit)) {
+      std::ostringstream s;
+      s << "energy diverged: |dE| = " << std::abs(sample.energy_change) << " exceeds the limit "
+        << options.energy_limit << " at t = " << scheme.state().t << " s (step " << k << ")";
+      out.failure = Failure{scheme.state().t, k, StepStatus::Diverged, s.str()};
+      break;
+    }
+    if (options.progress && k % progress_every == 0) options.progress(double(k) / double(n_steps));
+  }
+  out.completed = !out.failure.has_value();
+  out.internal_steps = scheme.internal_steps();
+  out.energy_scale = metrics.energy_scale();
+  out.initial_energy = metrics.initial_energy();
+  out.energy = metrics.energy();
+  out.energy_projected = metrics.energy_projected();
+  out.position = metrics.position();
+  out.velocity = metrics.velocity();
+  out.energy_growth_time = metrics.first_exceed_time();
+  out.step_seconds = std::chrono::duration<double>(in_step).count();
+  out.wall_seconds = std::chrono::duration<double>(clock::now() - wall_start).count();
+  return out;
+}
+
+}  // namespace hamilton

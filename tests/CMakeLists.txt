@@ -1,0 +1,13 @@
+include(GoogleTest)
+
+# One executable per area; every test links the whole library.
+function(hamilton_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hamilton_schemes GTest::gtest_main hamilton_build_flags)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hamilton_test(test_jacobians test_jacobians.cpp)
+hamilton_test(test_bowl_paper test_bowl_paper.cpp)
+include(CMakeLists_sundials.cmake)
