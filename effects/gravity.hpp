@@ -18,6 +18,9 @@ class Gravity final : public Potential {
   void gradient(const VectorView&, VectorOut dV) const override { dV = -force_; }
   void hessian(const VectorView&, MatrixOut H) const override { H.setZero(); }
   bool is_quadratic() const override { return true; }
+  void discrete_gradient(const VectorView&, const VectorView&, VectorOut dV) const override {
+    dV = -force_;
+  }
   bool has_zero_hessian() const override { return true; }
 
  private:

@@ -31,8 +31,8 @@ struct Model {
 
   std::string name;
   std::string description;
-  std::string source;  // the file path, or the label given to the string loader
-  System system;       // finalized
+  std::string source;             // the file path, or the label given to the string loader
+  System system;                  // finalized
   InitialState initial;           // consistent: satisfies g = 0 and G v + g_t = 0
   ConsistencyReport consistency;  // how far the given values had to move
   SimulationSettings simulation;

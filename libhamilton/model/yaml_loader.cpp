@@ -38,8 +38,8 @@ class NameTable {
     for (const Use& u : uses_) {
       if (u.name != name) continue;
       std::ostringstream s;
-      s << "duplicate name '" << name << "' (already used by " << u.owner << " at line "
-        << u.line << ")";
+      s << "duplicate name '" << name << "' (already used by " << u.owner << " at line " << u.line
+        << ")";
       if (defaulted) s << "; an effect without a name is named after its type, so give it a name";
       where.fail(s.str());
     }
@@ -56,7 +56,8 @@ class NameTable {
 };
 
 // The `simulation:` block. `policy_at` receives where initial_conditions was set.
-SimulationSettings read_simulation(const YamlField& field, std::optional<FieldLocation>& policy_at) {
+SimulationSettings read_simulation(const YamlField& field,
+                                   std::optional<FieldLocation>& policy_at) {
   SimulationSettings s;
   YamlMap m = field.map();
   if (auto f = m.optional("scheme"))
@@ -87,7 +88,8 @@ SimulationSettings read_simulation(const YamlField& field, std::optional<FieldLo
     if (auto g = n.optional("polish")) s.newton.polish = g->boolean();
     if (auto g = n.optional("divergence_factor")) {
       s.newton.divergence_factor = g->number();
-      if (!(s.newton.divergence_factor > 1.0)) g->fail("must be greater than 1, got " + g->describe());
+      if (!(s.newton.divergence_factor > 1.0))
+        g->fail("must be greater than 1, got " + g->describe());
     }
     n.finish();
   }
@@ -110,20 +112,29 @@ void check_free_determined(const System& system, const State& s, const FreeMarks
   Matrix columns(m, 0);
   Index rank = 0;
   const auto names = system.coordinate_names();
+  std::vector<std::string> earlier;  // free entries already accounted for
   for (int i = 0; i < n; ++i) {
     const auto& mark = free[static_cast<std::size_t>(i)];
     if (!mark) continue;
     columns.conservativeResize(m, columns.cols() + 1);
     columns.col(columns.cols() - 1) = G.col(i);
     const Index r = m > 0 ? Eigen::FullPivLU<Matrix>(columns).rank() : 0;
+    const std::string& name = names[static_cast<std::size_t>(i)];
     if (r <= rank) {
       std::string reason = "'free' ";
-      reason.append(quantity)
-          .append(" of ")
-          .append(names[static_cast<std::size_t>(i)])
-          .append(" is not determined by the constraints; give a number");
+      reason.append(quantity).append(" of ").append(name).append(
+          " is not determined by the constraints");
+      if (earlier.empty()) {
+        reason.append("; give a number");
+      } else {
+        reason.append(" together with the 'free' ");
+        for (std::size_t k = 0; k < earlier.size(); ++k)
+          reason.append(k > 0 ? ", " : "").append(earlier[k]);
+        reason.append("; give a number for one of them");
+      }
       mark->fail(reason);
     }
+    earlier.push_back(name);
     rank = r;
   }
 }

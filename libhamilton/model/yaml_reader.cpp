@@ -171,8 +171,9 @@ YamlMap YamlField::map() const {
 // ------------------------------------------------------------------ YamlMap
 
 YamlMap::YamlMap(YamlField self) : self_(std::move(self)) {
-  for (auto it = self_.node_.begin(); it != self_.node_.end(); ++it) {
-    const YAML::Node& key = it->first;
+  // Copies: yaml-cpp's map iterator yields a temporary pair of node handles.
+  for (const auto& pair : self_.node_) {
+    const YAML::Node key = pair.first;
     const YAML::Mark mark = key.Mark().is_null() ? self_.mark_ : key.Mark();
     if (!key.IsScalar()) {
       FieldLocation{self_.file(), mark.line + 1, mark.column + 1, self_.path()}.fail(
@@ -185,7 +186,7 @@ YamlMap::YamlMap(YamlField self) : self_(std::move(self)) {
       FieldLocation{self_.file(), mark.line + 1, mark.column + 1, join_path(self_.path(), name)}
           .fail(s.str());
     }
-    entries_.push_back({name, key, it->second});
+    entries_.push_back({name, key, pair.second});
   }
 }
 
@@ -252,7 +253,16 @@ void YamlMap::finish() const {
 
 YamlField parse_yaml(const std::string& text, const std::string& file) {
   try {
-    return YamlField(YAML::Load(text), file);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.empty()) return YamlField(YAML::Node(), file);
+    // A second document would otherwise be ignored without a word.
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      throw ModelFileError(file, mark.is_null() ? 0 : mark.line + 1,
+                           mark.is_null() ? 0 : mark.column + 1, "",
+                           "a model file holds one YAML document; remove the '---' separators");
+    }
+    return YamlField(documents.front(), file);
   } catch (const YAML::Exception& e) {
     const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
     const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
@@ -296,14 +306,21 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates) {
   std::optional<std::string> best;
-  std::size_t best_distance = 0;
+  std::size_t best_score = 0;
   for (const std::string& c : candidates) {
     const std::size_t dist = edit_distance(word, c);
-    // At most two edits, and not so many that a short word could be anything.
-    if (dist == 0 || dist > 2 || 2 * dist > word.size() + 1) continue;
-    if (!best || dist < best_distance) {
+    std::size_t score = 0;
+    // At most two edits, and not so many that a short word could be anything;
+    // or an abbreviation ("max_iter" for "max_iterations"), ranked after typos.
+    if (dist > 0 && dist <= 2 && 2 * dist <= word.size())
+      score = dist;
+    else if (word.size() >= 3 && c.size() > word.size() && c.compare(0, word.size(), word) == 0)
+      score = 3;
+    else
+      continue;
+    if (!best || score < best_score) {
       best = c;
-      best_distance = dist;
+      best_score = score;
     }
   }
   return best;

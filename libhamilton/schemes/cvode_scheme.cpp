@@ -32,7 +32,8 @@ class SystemEvaluator {
   explicit SystemEvaluator(const System& system) : system_(system) {
     for (const auto& p : system.potentials()) potentials_.emplace_back(p->local_size(), 0);
     for (const auto& f : system.forces()) forces_.emplace_back(f->local_size(), 0);
-    for (const auto& c : system.constraints()) constraints_.emplace_back(c->local_size(), c->rows());
+    for (const auto& c : system.constraints())
+      constraints_.emplace_back(c->local_size(), c->rows());
   }
 
   // f = -dV/dq + Q(q, v, t).
@@ -125,8 +126,7 @@ class CvodeScheme::Ode {
 class CvodeScheme::MinimalOde final : public CvodeScheme::Ode {
  public:
   MinimalOde(const System& system, const Surface& surface)
-      : surface_(surface), evaluator_(system), mass_(system.bodies().front()->mass()),
-        G_(1, 3) {}
+      : surface_(surface), evaluator_(system), mass_(system.bodies().front()->mass()), G_(1, 3) {}
 
   int size() const override { return 4; }
 
@@ -187,8 +187,13 @@ class CvodeScheme::MinimalOde final : public CvodeScheme::Ode {
 class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
  public:
   explicit Index1Ode(const System& system)
-      : evaluator_(system), n_(system.coordinate_count()), m_(system.constraint_count()),
-        K_(Matrix::Zero(n_ + m_, n_ + m_)), G_(m_, n_), rhs_(n_ + m_), solution_(n_ + m_),
+      : evaluator_(system),
+        n_(system.coordinate_count()),
+        m_(system.constraint_count()),
+        K_(Matrix::Zero(n_ + m_, n_ + m_)),
+        G_(m_, n_),
+        rhs_(n_ + m_),
+        solution_(n_ + m_),
         lu_(n_ + m_) {
     K_.topLeftCorner(n_, n_) = system.mass_matrix();
   }
@@ -223,11 +228,11 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
     solve(s0.t, s0.q, s0.v);
     const Eigen::FullPivLU<Matrix> full(K_);
     if (full.rank() < n_ + m_)
-      throw ModelError("CVODE index-1 form: the matrix [M G^T; G 0] is singular at t = " +
-                       format_number(s0.t) + " s (rank " + std::to_string(full.rank()) + " of " +
-                       std::to_string(n_ + m_) +
-                       "); the constraint rows must be independent and M positive definite "
-                       "on their null space");
+      throw ModelError(
+          "CVODE index-1 form: the matrix [M G^T; G 0] is singular at t = " + format_number(s0.t) +
+          " s (rank " + std::to_string(full.rank()) + " of " + std::to_string(n_ + m_) +
+          "); the constraint rows must be independent and M positive definite "
+          "on their null space");
   }
 
  private:
@@ -259,7 +264,8 @@ class CvodeScheme::Integrator {
     if (!y_) throw std::runtime_error("CVODE: cannot allocate the state vector");
     if (options.method == CvodeOptions::Method::Adams) {
       nonlinear_solver_ = SUNNonlinSol_FixedPoint(y_, 0, context_);
-      if (!nonlinear_solver_) throw std::runtime_error("CVODE: cannot create the fixed-point solver");
+      if (!nonlinear_solver_)
+        throw std::runtime_error("CVODE: cannot create the fixed-point solver");
     } else {
       matrix_ = SUNDenseMatrix(ode.size(), ode.size(), context_);
       linear_solver_ = matrix_ ? SUNLinSol_Dense(y_, matrix_, context_) : nullptr;
@@ -310,8 +316,8 @@ class CvodeScheme::Integrator {
 
   std::string failure(int flag, double t) const {
     char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-    std::string reason = "CVODE " + std::string(name ? name : "?") + " at t = " + format_number(t) +
-                         " s";
+    std::string reason =
+        "CVODE " + std::string(name ? name : "?") + " at t = " + format_number(t) + " s";
     std::free(name);
     if (!solver_message_.empty()) reason += ": " + solver_message_;
     if (!callback_error_.empty()) reason += "; " + callback_error_;
@@ -349,8 +355,9 @@ class CvodeScheme::Integrator {
   }
 
   static void check(int flag, const char* call) {
-    if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + call + " failed (flag " +
-                                           std::to_string(flag) + ")");
+    if (flag < 0)
+      throw std::runtime_error(std::string("CVODE: ") + call + " failed (flag " +
+                               std::to_string(flag) + ")");
   }
 
   Ode& ode_;
@@ -395,7 +402,8 @@ CvodeScheme::CvodeScheme(const System& system, CvodeOptions options)
                      ", max_steps " + std::to_string(options.max_steps) + ")");
   std::string why_not;
   const bool minimal = minimal_form_applies(system, &why_not);
-  if (options.form == CvodeOptions::Form::Minimal && !minimal) throw ModelError("CVODE: " + why_not);
+  if (options.form == CvodeOptions::Form::Minimal && !minimal)
+    throw ModelError("CVODE: " + why_not);
   if (options.form == CvodeOptions::Form::Auto)
     options_.form = minimal ? CvodeOptions::Form::Minimal : CvodeOptions::Form::Index1;
   if (options_.form == CvodeOptions::Form::Minimal)

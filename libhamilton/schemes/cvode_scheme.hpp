@@ -23,10 +23,12 @@
 // solver and a difference-quotient Jacobian.
 //
 // Defaults: rtol = 1e-8 and atol = 1e-10 (one absolute tolerance for every
-// component, m or m/s), at most 1e5 internal steps per output interval. At
-// these tolerances the bowl's energy error is about 1e-7 relative over 5 s,
-// between the paper's LSODE run and the Hamilton's-law step; the study sweeps
-// them (results depend strongly on tolerances: always state them).
+// component, m or m/s), at most 1e5 internal steps per output interval.
+// Why: on the bowl (coordinates and rates of order 1) they keep the energy
+// error below about 2e-7 relative over 5 s, under the paper's LSODE run, at
+// a few hundred internal steps; atol sits 100 times below rtol times that
+// scale, so the relative test governs except near zero crossings. Results
+// depend strongly on the tolerances: always state them, and sweep them.
 //
 // state().lambda: Index1, the multipliers of the index-1 system at the output
 // time; Minimal, the multiplier of the equivalent Cartesian system,

@@ -30,7 +30,8 @@ class SystemEvaluator {
   explicit SystemEvaluator(const System& system) : system_(system) {
     for (const auto& p : system.potentials()) potentials_.emplace_back(p->local_size(), 0);
     for (const auto& f : system.forces()) forces_.emplace_back(f->local_size(), 0);
-    for (const auto& c : system.constraints()) constraints_.emplace_back(c->local_size(), c->rows());
+    for (const auto& c : system.constraints())
+      constraints_.emplace_back(c->local_size(), c->rows());
   }
 
   // f = -dV/dq + Q(q, v, t).
@@ -104,8 +105,13 @@ std::string format_number(double x) {
 class IdaScheme::Residual {
  public:
   explicit Residual(const System& system)
-      : evaluator_(system), mass_(system.mass_matrix()), n_(system.coordinate_count()),
-        m_(system.constraint_count()), f_(n_), g_t_(m_), G_(m_, n_) {}
+      : evaluator_(system),
+        mass_(system.mass_matrix()),
+        n_(system.coordinate_count()),
+        m_(system.constraint_count()),
+        f_(n_),
+        g_t_(m_),
+        G_(m_, n_) {}
 
   int size() const { return 2 * n_ + m_; }
   int coordinates() const { return n_; }
@@ -204,8 +210,8 @@ class IdaScheme::Integrator {
 
   std::string failure(int flag, double t) const {
     char* name = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-    std::string reason = "IDA " + std::string(name ? name : "?") + " at t = " + format_number(t) +
-                         " s";
+    std::string reason =
+        "IDA " + std::string(name ? name : "?") + " at t = " + format_number(t) + " s";
     std::free(name);
     if (!solver_message_.empty()) reason += ": " + solver_message_;
     if (!callback_error_.empty()) reason += "; " + callback_error_;
@@ -244,8 +250,9 @@ class IdaScheme::Integrator {
   }
 
   static void check(int flag, const char* call) {
-    if (flag < 0) throw std::runtime_error(std::string("IDA: ") + call + " failed (flag " +
-                                           std::to_string(flag) + ")");
+    if (flag < 0)
+      throw std::runtime_error(std::string("IDA: ") + call + " failed (flag " +
+                               std::to_string(flag) + ")");
   }
 
   Residual& residual_;

@@ -14,7 +14,8 @@
 // Consistent initial values: q, v from the given (consistent) state, v' = a
 // and lambda from the index-1 system [M G^T; G 0] [a; lambda] = [f; -bias].
 // Dense direct linear solver, difference-quotient Jacobian; needs
-// independent constraint rows.
+// independent constraint rows. state().lambda is IDA's lambda at the output
+// time (interpolated, like q and v).
 //
 // Defaults are the CVODE baseline's, so that the two compare at equal
 // settings: rtol = 1e-8, atol = 1e-10 (on every component), at most 1e5

@@ -4,15 +4,31 @@ namespace hamilton {
 
 std::string Constraint::row_label(int r) const { return "row " + std::to_string(r); }
 
+namespace {
+// The midpoint of two local vectors, on the stack for up to two rigid bodies
+// (the hot path allocates nothing), on the heap beyond.
+using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 24, 1>;
+template <class F>
+void with_midpoint(const VectorView& q1, const VectorView& q2, F&& f) {
+  if (q1.size() <= 24) {
+    const SmallVector qm = 0.5 * (q1 + q2);
+    f(Eigen::Ref<const Vector>(Eigen::Map<const Vector>(qm.data(), qm.size())));
+  } else {
+    const Vector qm = 0.5 * (q1 + q2);
+    f(VectorView(qm));
+  }
+}
+}  // namespace
+
 void Constraint::discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
                                    MatrixOut Gd) const {
   // Exact for quadratic g: g(q2) - g(q1) = G((q1 + q2) / 2) (q2 - q1).
-  jacobian(0.5 * (q1 + q2), t, Gd);
+  with_midpoint(q1, q2, [&](const VectorView& qm) { jacobian(qm, t, Gd); });
 }
 
 void Constraint::discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
                                               const VectorView& mu, MatrixOut H) const {
-  hessian_contract(0.5 * (q1 + q2), t, mu, H);
+  with_midpoint(q1, q2, [&](const VectorView& qm) { hessian_contract(qm, t, mu, H); });
   H *= 0.5;
 }
 
