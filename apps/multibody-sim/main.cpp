@@ -59,7 +59,15 @@ int main(int argc, char** argv) {
   auto* study_cmd = app.add_subcommand(
       "study", "run every applicable scheme over a list of step sizes: table (CSV) and plots");
   study_cmd->add_option("MODEL", study.model, "model file (.yaml)")->required();
-  study_cmd->add_option("--schemes", study.schemes, "schemes to run (default: all that apply)")
+  study_cmd
+      ->add_option("--schemes", study.schemes,
+                   "schemes to run, comma separated: endpoint, midpoint, implicit, cvode "
+                   "(Adams), cvode-bdf, ida (default: all that apply)")
+      ->delimiter(',');
+  study_cmd
+      ->add_option("--rtols", study.rtols,
+                   "also sweep the CVODE/IDA relative tolerance over these values at the "
+                   "--series-dt output interval (atol = rtol/100)")
       ->delimiter(',');
   study_cmd->add_option("--dts", study.dts,
                         "step sizes in s, comma separated (default 0.05,0.02,0.01,0.005,"

@@ -15,7 +15,12 @@ namespace msim {
 
 struct StudyArgs {
   std::string model;
-  std::vector<std::string> schemes;  // empty: all that apply
+  // Scheme labels: endpoint, midpoint, implicit, cvode (Adams), cvode-bdf,
+  // ida; empty: all that apply.
+  std::vector<std::string> schemes;
+  // CVODE/IDA relative tolerances to sweep at the output interval
+  // time_series_dt (atol = rtol / 100); empty: no tolerance sweep.
+  std::vector<double> rtols;
   std::vector<double> dts;           // empty: the paper's list
   double time_series_dt = 1e-3;      // dt of the energy-vs-time plot
   std::string out_dir;               // empty: study-<model name>

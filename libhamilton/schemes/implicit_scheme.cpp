@@ -57,10 +57,12 @@ class ImplicitScheme::Problem final : public NewtonProblem {
     for (int k = 0; k < 2; ++k) kin[k] = 0.5 * pm.dot(Wk[k] * pm);
     const double h = h_;
     for (int i = 0; i < 2; ++i) {
+      // The terms before they cancel include x1, x2 (p1, p2) themselves:
+      // their difference carries the round-off of their size.
       R[i] = x2[i] - x1[i] - h * Wp[i];
-      S[i] = std::abs(x2[i] - x1[i]) + h * std::abs(Wp[i]);
+      S[i] = std::abs(x2[i]) + std::abs(x1[i]) + h * std::abs(Wp[i]);
       R[2 + i] = p2[i] - p1[i] + h * (kin[i] + dVr_[i]);
-      S[2 + i] = std::abs(p2[i] - p1[i]) + h * (std::abs(kin[i]) + std::abs(dVr_[i]));
+      S[2 + i] = std::abs(p2[i]) + std::abs(p1[i]) + h * (std::abs(kin[i]) + std::abs(dVr_[i]));
     }
     if (!J) return;
     // dxm/dx2 = dpm/dp2 = 1/2.
