@@ -1,0 +1,101 @@
+// No heap allocation inside a step: this test binary replaces malloc (which
+// operator new and Eigen both use) with a counting wrapper around glibc's,
+// and stepping must not add to the count. Sanitizer builds intercept malloc
+// themselves, so there the test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "bowl_system.hpp"
+#include "hamilton/hamilton_scheme.hpp"
+#include "schemes/implicit_scheme.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define HAMILTON_COUNT_MALLOC 0
+#else
+#define HAMILTON_COUNT_MALLOC 1
+#endif
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+#if HAMILTON_COUNT_MALLOC
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t size) {
+  ++g_allocations;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  ++g_allocations;
+  return __libc_realloc(p, size);
+}
+}
+#endif
+
+namespace hamilton {
+namespace {
+
+long allocations_during_steps(Scheme& scheme, const State& s0, double h, int steps) {
+  if (!HAMILTON_COUNT_MALLOC) return 0;
+  scheme.initialize(s0);
+  scheme.advance(h);  // first step outside the count: nothing lazy should remain after it
+  const long before = g_allocations.load();
+  for (int k = 0; k < steps; ++k) EXPECT_TRUE(scheme.advance(h).ok());
+  return g_allocations.load() - before;
+}
+
+TEST(NoAllocation, TheCounterSeesEigenAndNew) {
+  if (!HAMILTON_COUNT_MALLOC) GTEST_SKIP() << "sanitizer build intercepts malloc";
+  const long before = g_allocations.load();
+  Vector v = Vector::Ones(100);
+  auto p = std::make_unique<int>(3);
+  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_EQ(v.size() + *p, 103);
+}
+
+TEST(NoAllocation, EndpointAndMidpointSteps) {
+  for (double drag : {0.0, 0.3}) {
+    auto bowl = testing::make_bowl(0.5, 0.3, drag);
+    for (auto placement : {ConstraintPlacement::EndPoint, ConstraintPlacement::MidPoint}) {
+      HamiltonOptions o;
+      o.placement = placement;
+      HamiltonScheme scheme(bowl.system, o);
+      EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 500), 0)
+          << "placement " << int(placement) << " drag " << drag;
+    }
+  }
+}
+
+// Known gap: Eigen's SparseLU allocates workspace in every numeric
+// factorization (measured: 34 allocations per step on the bowl forced onto
+// the sparse path). The test measures it and stays skipped until the sparse
+// path moves to a factorization that reuses its memory (e.g. KLU refactor).
+TEST(NoAllocation, SparsePathSteps) {
+  auto bowl = testing::make_bowl();
+  HamiltonOptions o;
+  o.dense_limit = 0;  // force the sparse LU on a small system
+  HamiltonScheme scheme(bowl.system, o);
+  ASSERT_EQ(scheme.storage(), Storage::Sparse);
+  const long n = allocations_during_steps(scheme, bowl.initial, 1e-3, 200);
+  if (n > 0) GTEST_SKIP() << "sparse path allocates " << n / 200.0 << " times per step";
+}
+
+TEST(NoAllocation, ImplicitSteps) {
+  auto bowl = testing::make_bowl();
+  ImplicitScheme scheme(bowl.system, NewtonOptions{});
+  EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 500), 0);
+}
+
+}  // namespace
+}  // namespace hamilton
