@@ -88,7 +88,7 @@ TEST(NoAllocation, SparsePathSteps) {
   HamiltonScheme scheme(bowl.system, o);
   ASSERT_EQ(scheme.storage(), Storage::Sparse);
   const long n = allocations_during_steps(scheme, bowl.initial, 1e-3, 200);
-  if (n > 0) GTEST_SKIP() << "sparse path allocates " << n / 200.0 << " times per step";
+  if (n > 0) GTEST_SKIP() << "sparse path allocates " << double(n) / 200.0 << " times per step";
 }
 
 TEST(NoAllocation, ImplicitSteps) {
