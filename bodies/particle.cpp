@@ -20,7 +20,8 @@ std::string Particle::coordinate_name(int i) const {
 
 Matrix Particle::point_map(const Vector3& xi_B) const {
   if (xi_B.norm() != 0.0)
-    throw ModelError("body '" + name() + "' is a particle: a joint or effect can attach only at its "
+    throw ModelError("body '" + name() +
+                     "' is a particle: a joint or effect can attach only at its "
                      "position (point [0, 0, 0])");
   return Matrix::Identity(3, 3);
 }

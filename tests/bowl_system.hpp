@@ -24,8 +24,8 @@ struct Bowl {
 inline Bowl make_bowl(double a = 0.5, double b = 0.5, double drag = 0.0) {
   Bowl bowl;
   auto& p = bowl.system.emplace_body<Particle>("particle", 1.0);
-  bowl.system.add_constraint(std::make_unique<PointOnSurface>(
-      "bowl", p, Vector3::Zero(), std::make_shared<Paraboloid>(a, b)));
+  bowl.system.add_constraint(std::make_unique<PointOnSurface>("bowl", p, Vector3::Zero(),
+                                                              std::make_shared<Paraboloid>(a, b)));
   bowl.system.add_potential(std::make_unique<Gravity>("gravity", std::vector<const Body*>{&p},
                                                       Vector3(0, 0, -kPaperGravity)));
   if (drag > 0.0)

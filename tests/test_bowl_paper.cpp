@@ -27,7 +27,6 @@ RunSummary run(const System& system, Scheme& scheme, const State& s0, double dt,
   return simulate(system, scheme, s0, o, obs);
 }
 
-
 TEST(BowlPaper, InitialStateFromTheConstraint) {
   auto bowl = make_bowl();
   EXPECT_DOUBLE_EQ(bowl.initial.q[2], 0.5);  // z0 = a (x0^2 + y0^2)

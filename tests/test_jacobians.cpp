@@ -126,8 +126,7 @@ TEST(Jacobians, SurfaceParticleInverseMassDerivatives) {
   for (double b : {0.5, 0.3}) {
     SurfaceParticle sp(1.3, std::make_shared<Paraboloid>(0.5, b));
     const Eigen::Vector2d x = random_vector(rng, 2, 1.5);
-    EXPECT_LT((sp.inverse_mass(x) * sp.mass_matrix(x) - Eigen::Matrix2d::Identity()).norm(),
-              1e-14);
+    EXPECT_LT((sp.inverse_mass(x) * sp.mass_matrix(x) - Eigen::Matrix2d::Identity()).norm(), 1e-14);
     for (int k = 0; k < 2; ++k) {
       const double eps = 1e-6;
       Eigen::Vector2d xp = x, xm = x;

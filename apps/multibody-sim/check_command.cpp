@@ -32,9 +32,10 @@ int check_command(const std::string& model_path) {
               sys.coordinate_count() - sys.constraint_count());
   const auto& c = model.consistency;
   if (c.moved_given_values())
-    std::printf("initial conditions projected onto the constraints: positions moved %.3e m, "
-                "velocities %.3e m/s\n",
-                c.position_moved, c.velocity_moved);
+    std::printf(
+        "initial conditions projected onto the constraints: positions moved %.3e m, "
+        "velocities %.3e m/s\n",
+        c.position_moved, c.velocity_moved);
   else
     std::printf("initial conditions consistent (free coordinates solved from the constraints)\n");
   return kSuccess;

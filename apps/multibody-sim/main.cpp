@@ -1,8 +1,9 @@
 // multibody-sim: simulate a mechanism described in YAML by the direct
 // solution of Hamilton's law, or compare it with ODE/DAE baselines.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
 
 #include "check_command.hpp"
 #include "exit_codes.hpp"
@@ -69,15 +70,17 @@ int main(int argc, char** argv) {
                    "also sweep the CVODE/IDA relative tolerance over these values at the "
                    "--series-dt output interval (atol = rtol/100)")
       ->delimiter(',');
-  study_cmd->add_option("--dts", study.dts,
-                        "step sizes in s, comma separated (default 0.05,0.02,0.01,0.005,"
-                        "0.002,0.001,0.0005,0.0002)")
+  study_cmd
+      ->add_option("--dts", study.dts,
+                   "step sizes in s, comma separated (default 0.05,0.02,0.01,0.005,"
+                   "0.002,0.001,0.0005,0.0002)")
       ->delimiter(',');
   study_cmd->add_option("--series-dt", study.time_series_dt,
                         "step size of the energy-vs-time plot (default 0.001 s)");
   study_cmd->add_option("--out-dir", study.out_dir, "output folder (default study-<model name>)");
-  study_cmd->add_option("--repeat", study.repeat,
-                        "timing repetitions per run; the median is reported (default 1)")
+  study_cmd
+      ->add_option("--repeat", study.repeat,
+                   "timing repetitions per run; the median is reported (default 1)")
       ->check(CLI::PositiveNumber);
   study_cmd->add_flag("--quick", study.quick, "four step sizes only (0.01 to 0.001), for CI");
   bool no_plots = false;

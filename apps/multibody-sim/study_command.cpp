@@ -42,12 +42,9 @@ struct StudyScheme {
 };
 
 const std::vector<StudyScheme>& study_schemes() {
-  static const std::vector<StudyScheme> all = {{"endpoint", "endpoint", {}},
-                                               {"midpoint", "midpoint", {}},
-                                               {"implicit", "implicit", {}},
-                                               {"cvode", "cvode", "adams"},
-                                               {"cvode-bdf", "cvode", "bdf"},
-                                               {"ida", "ida", {}}};
+  static const std::vector<StudyScheme> all = {
+      {"endpoint", "endpoint", {}}, {"midpoint", "midpoint", {}},  {"implicit", "implicit", {}},
+      {"cvode", "cvode", "adams"},  {"cvode-bdf", "cvode", "bdf"}, {"ida", "ida", {}}};
   return all;
 }
 
@@ -86,16 +83,15 @@ void write_study_csv(const std::string& path, const std::string& model,
     f << model << ',' << r.scheme << ',' << fmt(r.dt, "%.6g") << ','
       << (r.rtol ? fmt(*r.rtol, "%.3g") : std::string()) << ',' << s.steps << ','
       << (s.completed ? "true" : "false") << ','
-      << (s.failure ? fmt(s.failure->time, "%.6g") : std::string()) << ','
-      << fmt(s.energy.rms()) << ',' << fmt(s.energy.max_abs) << ',' << fmt(s.energy.norm())
-      << ',' << fmt(s.energy_projected.rms()) << ',' << fmt(s.energy_projected.max_abs) << ','
-      << fmt(s.position.max_abs) << ',' << fmt(s.position.rms()) << ','
-      << fmt(s.velocity.max_abs) << ',' << fmt(s.velocity.rms()) << ','
+      << (s.failure ? fmt(s.failure->time, "%.6g") : std::string()) << ',' << fmt(s.energy.rms())
+      << ',' << fmt(s.energy.max_abs) << ',' << fmt(s.energy.norm()) << ','
+      << fmt(s.energy_projected.rms()) << ',' << fmt(s.energy_projected.max_abs) << ','
+      << fmt(s.position.max_abs) << ',' << fmt(s.position.rms()) << ',' << fmt(s.velocity.max_abs)
+      << ',' << fmt(s.velocity.rms()) << ','
       << fmt(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0, "%.3f") << ','
       << s.newton_iterations_max << ',' << s.internal_steps << ','
-      << fmt(r.median_step_seconds, "%.6g") << ',' << fmt(per_step * 1e6, "%.4g") << ','
-      << repeat << ','
-      << (s.energy_growth_time ? fmt(*s.energy_growth_time, "%.6g") : std::string()) << ','
+      << fmt(r.median_step_seconds, "%.6g") << ',' << fmt(per_step * 1e6, "%.4g") << ',' << repeat
+      << ',' << (s.energy_growth_time ? fmt(*s.energy_growth_time, "%.6g") : std::string()) << ','
       << fmt(s.energy.final) << '\n';
   }
 }
@@ -151,8 +147,8 @@ int study_command(const StudyArgs& args) {
   if (args.quick && args.dts.empty()) dts = {0.01, 0.005, 0.002, 0.001};
   std::vector<StudyScheme> schemes;
   for (const auto& candidate : study_schemes()) {
-    const bool asked = std::find(args.schemes.begin(), args.schemes.end(), candidate.label) !=
-                       args.schemes.end();
+    const bool asked =
+        std::find(args.schemes.begin(), args.schemes.end(), candidate.label) != args.schemes.end();
     if (!args.schemes.empty() && !asked) continue;
     std::string why;
     if (!hamilton::scheme_applies(model.system, candidate.name, &why)) {
@@ -167,9 +163,9 @@ int study_command(const StudyArgs& args) {
                      [&](const StudyScheme& s) { return s.label == label; }))
       throw hamilton::ModelError("--schemes: unknown scheme '" + label +
                                  "' (endpoint, midpoint, implicit, cvode, cvode-bdf, ida)");
-  const std::string dir =
-      args.out_dir.empty() ? "study-" + (model.name.empty() ? std::string("model") : model.name)
-                           : args.out_dir;
+  const std::string dir = args.out_dir.empty()
+                              ? "study-" + (model.name.empty() ? std::string("model") : model.name)
+                              : args.out_dir;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw hamilton::OutputError(dir + ": cannot create the output folder: " + ec.message());
@@ -207,10 +203,9 @@ int study_command(const StudyArgs& args) {
     }
     row.median_step_seconds = median(times);
     const auto& s = row.summary;
-    std::printf("%-9s %8g %8s %6ld %5s %10.3e %10.3e %10.3e %10.3e %7.2f %9.3g\n",
-                sc.label.c_str(), dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-", s.steps,
-                s.completed ? "yes" : "NO", s.energy.rms(), s.energy.max_abs, s.position.max_abs,
-                s.velocity.max_abs,
+    std::printf("%-9s %8g %8s %6ld %5s %10.3e %10.3e %10.3e %10.3e %7.2f %9.3g\n", sc.label.c_str(),
+                dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-", s.steps, s.completed ? "yes" : "NO",
+                s.energy.rms(), s.energy.max_abs, s.position.max_abs, s.velocity.max_abs,
                 s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0,
                 s.steps ? 1e6 * row.median_step_seconds / double(s.steps) : 0.0);
     if (!s.completed) std::printf("          failed: %s\n", s.failure->reason.c_str());
@@ -230,8 +225,10 @@ int study_command(const StudyArgs& args) {
     write_plot_scripts(dir, model.name.empty() ? args.model : model.name, schemes,
                        args.time_series_dt);
     if (!gnuplot_available()) {
-      hamilton::logger()->warn("gnuplot not found (apt-get install gnuplot-nox): plots skipped, "
-                               "scripts left in {}", dir);
+      hamilton::logger()->warn(
+          "gnuplot not found (apt-get install gnuplot-nox): plots skipped, "
+          "scripts left in {}",
+          dir);
     } else {
       for (const char* script : {"energy_rms_vs_dt.gp", "energy_vs_time.gp"}) {
         std::string error;

@@ -21,13 +21,13 @@ struct StudyArgs {
   // CVODE/IDA relative tolerances to sweep at the output interval
   // time_series_dt (atol = rtol / 100); empty: no tolerance sweep.
   std::vector<double> rtols;
-  std::vector<double> dts;           // empty: the paper's list
-  double time_series_dt = 1e-3;      // dt of the energy-vs-time plot
-  std::string out_dir;               // empty: study-<model name>
-  int repeat = 1;                    // timing: median over repeats
+  std::vector<double> dts;       // empty: the paper's list
+  double time_series_dt = 1e-3;  // dt of the energy-vs-time plot
+  std::string out_dir;           // empty: study-<model name>
+  int repeat = 1;                // timing: median over repeats
   bool plots = true;
-  bool quick = false;                // fewer step sizes, for CI
-  Overrides overrides;               // duration, tolerances
+  bool quick = false;   // fewer step sizes, for CI
+  Overrides overrides;  // duration, tolerances
 };
 
 int study_command(const StudyArgs& args);

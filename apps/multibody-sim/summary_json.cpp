@@ -28,8 +28,7 @@ void sanitize(nlohmann::json& j) {
 }  // namespace
 
 nlohmann::json summary_json(const hamilton::Model& model, const std::string& model_path,
-                            const std::string& scheme_description,
-                            const hamilton::RunSummary& s) {
+                            const std::string& scheme_description, const hamilton::RunSummary& s) {
   nlohmann::json j;
   j["model"] = model_path;
   j["model_name"] = model.name;
@@ -41,9 +40,8 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
   j["internal_steps"] = s.internal_steps;
   j["completed"] = s.completed;
   if (s.failure)
-    j["failure"] = {{"time", s.failure->time},
-                    {"step", s.failure->step},
-                    {"reason", s.failure->reason}};
+    j["failure"] = {
+        {"time", s.failure->time}, {"step", s.failure->step}, {"reason", s.failure->reason}};
   else
     j["failure"] = nullptr;
   j["energy"] = stats(s.energy);
@@ -95,18 +93,18 @@ std::string summary_text(const nlohmann::json& j) {
     << " (relative to " << num(e["scale"], "%.6g") << " J); projected onto the velocity "
     << "constraint: max " << num(j["energy_projected"]["max_abs"], "%.3e") << "\n";
   if (!e["growth_onset"]["time"].is_null())
-    o << "            |dE| passed " << num(e["growth_onset"]["threshold"], "%g") << " at t = "
-      << num(e["growth_onset"]["time"], "%.4g") << " s\n";
+    o << "            |dE| passed " << num(e["growth_onset"]["threshold"], "%g")
+      << " at t = " << num(e["growth_onset"]["time"], "%.4g") << " s\n";
   const auto& c = j["constraint"];
   o << "constraint  position max " << num(c["position_max_abs"], "%.3e") << ", velocity max "
     << num(c["velocity_max_abs"], "%.3e") << "\n";
   const auto& n = j["newton"];
   o << "iterations  " << n["iterations_total"].get<long>() << " ("
-    << num(n["iterations_per_step"], "%.2f") << " per step, max "
-    << n["iterations_max"].get<int>() << ")\n";
+    << num(n["iterations_per_step"], "%.2f") << " per step, max " << n["iterations_max"].get<int>()
+    << ")\n";
   o << "time        " << num(j["step_seconds"], "%.4g") << " s stepping ("
-    << num(nlohmann::json(j["seconds_per_step"].get<double>() * 1e6), "%.3g")
-    << " us/step), " << num(j["wall_seconds"], "%.4g") << " s wall\n";
+    << num(nlohmann::json(j["seconds_per_step"].get<double>() * 1e6), "%.3g") << " us/step), "
+    << num(j["wall_seconds"], "%.4g") << " s wall\n";
   return o.str();
 }
 

@@ -71,8 +71,8 @@ class ImplicitScheme::Problem final : public NewtonProblem {
     Mat2 Hxx;
     for (int k = 0; k < 2; ++k)
       for (int l = 0; l < 2; ++l)
-        Hxx(k, l) = 0.5 * pm.dot(particle_.inverse_mass_second_derivative(xm, k, l) * pm) +
-                    Hr_(k, l);
+        Hxx(k, l) =
+            0.5 * pm.dot(particle_.inverse_mass_second_derivative(xm, k, l) * pm) + Hr_(k, l);
     Eigen::Matrix4d Jz;
     Jz.topLeftCorner<2, 2>() = Mat2::Identity() - 0.5 * h * A;
     Jz.topRightCorner<2, 2>() = -0.5 * h * W;
@@ -154,8 +154,8 @@ void ImplicitScheme::update_full_state() {
   state_.v = particle_->velocity(x, u);
 }
 
-void ImplicitScheme::step_equations(const Eigen::Vector4d& z1, double h, const Vector& y,
-                                    Vector& R, Matrix* J) {
+void ImplicitScheme::step_equations(const Eigen::Vector4d& z1, double h, const Vector& y, Vector& R,
+                                    Matrix* J) {
   Vector S(4);
   R.resize(4);
   problem_->set_step(z1, h);
@@ -173,15 +173,14 @@ StepReport ImplicitScheme::advance(double h) {
   StepReport report;
   report.newton_iterations = nr.iterations;
   if (nr.status != NewtonStatus::Converged) {
-    report.status = nr.status == NewtonStatus::Singular   ? StepStatus::Singular
-                    : nr.status == NewtonStatus::Diverged ? StepStatus::Diverged
+    report.status = nr.status == NewtonStatus::Singular    ? StepStatus::Singular
+                    : nr.status == NewtonStatus::Diverged  ? StepStatus::Diverged
                     : nr.status == NewtonStatus::NonFinite ? StepStatus::NonFinite
                                                            : StepStatus::NotConverged;
     report.reason = to_string(nr.status);
     report.worst_residual = nr.residual;
     const char* eq[] = {"x kinematics", "y kinematics", "p_x balance", "p_y balance"};
-    if (nr.worst_row >= 0)
-      report.worst = {system_.bodies().front()->name(), eq[nr.worst_row]};
+    if (nr.worst_row >= 0) report.worst = {system_.bodies().front()->name(), eq[nr.worst_row]};
     return report;
   }
   z_ = y_;

@@ -39,8 +39,7 @@ class ImplicitScheme final : public Scheme {
 
   // Residual (and dense Jacobian) of the step from z1 = (x, y, p_x, p_y) at
   // y = (x2, p2): for tests.
-  void step_equations(const Eigen::Vector4d& z1, double h, const Vector& y, Vector& R,
-                      Matrix* J);
+  void step_equations(const Eigen::Vector4d& z1, double h, const Vector& y, Vector& R, Matrix* J);
 
  private:
   class Problem;

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+
 #include "hamilton/errors.hpp"
 
 namespace hamilton {
@@ -64,8 +65,7 @@ void CsvWriter::on_step(const State& s, const Sample& sample, const MetricsAccum
   write_row(s, sample, m.last_constraints(), m.last_velocity_constraints());
 }
 
-void CsvWriter::write_row(const State& s, const Sample& sample, const Vector& g,
-                          const Vector& gv) {
+void CsvWriter::write_row(const State& s, const Sample& sample, const Vector& g, const Vector& gv) {
   line_.clear();
   char buf[32];
   line_.append(buf, static_cast<std::size_t>(std::snprintf(buf, sizeof buf, "%.17g", s.t)));

@@ -5,8 +5,8 @@
 namespace hamilton {
 
 namespace {
-std::string format_location(const std::string& file, int line, int column,
-                            const std::string& field, const std::string& reason) {
+std::string format_location(const std::string& file, int line, int column, const std::string& field,
+                            const std::string& reason) {
   std::ostringstream s;
   s << file;
   if (line > 0) s << ':' << line;

@@ -40,8 +40,13 @@ std::vector<int> range(int first, int count) {
 class HamiltonScheme::Problem final : public NewtonProblem {
  public:
   Problem(const System& system, ConstraintPlacement placement)
-      : sys_(system), placement_(placement), n_(system.coordinate_count()),
-        m_(system.constraint_count()), q2_(n_), qm_(n_), vm_(n_) {
+      : sys_(system),
+        placement_(placement),
+        n_(system.coordinate_count()),
+        m_(system.constraint_count()),
+        q2_(n_),
+        qm_(n_),
+        vm_(n_) {
     for (const auto& b : system.bodies())
       mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
   }
@@ -266,7 +271,8 @@ class HamiltonScheme::Problem final : public NewtonProblem {
 };
 
 HamiltonScheme::HamiltonScheme(const System& system, HamiltonOptions options)
-    : system_(system), options_(options),
+    : system_(system),
+      options_(options),
       newton_(system.coordinate_count() + system.constraint_count()) {
   if (!system.finalized()) throw std::logic_error("HamiltonScheme: System not finalized");
   const int size = system.coordinate_count() + system.constraint_count();

@@ -1,8 +1,8 @@
 #include "hamilton/initial_conditions.hpp"
 
 #include <Eigen/Dense>
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "hamilton/errors.hpp"

@@ -26,8 +26,8 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
   sparse_.setFromTriplets(triplets.begin(), triplets.end());
   sparse_.makeCompressed();
   values_ = sparse_.valuePtr();
-  sparse_lu_ = std::make_unique<
-      Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
+  sparse_lu_ =
+      std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
   sparse_lu_->analyzePattern(sparse_);
 }
 

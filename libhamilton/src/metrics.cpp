@@ -17,9 +17,13 @@ double SeriesStats::rms() const { return count ? std::sqrt(sum_squares / double(
 double SeriesStats::norm() const { return std::sqrt(sum_squares); }
 
 MetricsAccumulator::MetricsAccumulator(const System& system, double energy_scale)
-    : system_(system), projector_(system), requested_scale_(energy_scale),
-      g_(system.constraint_count()), gv_(system.constraint_count()),
-      g_t_(system.constraint_count()), G_(system.constraint_count(), system.coordinate_count()) {}
+    : system_(system),
+      projector_(system),
+      requested_scale_(energy_scale),
+      g_(system.constraint_count()),
+      gv_(system.constraint_count()),
+      g_t_(system.constraint_count()),
+      G_(system.constraint_count(), system.coordinate_count()) {}
 
 void MetricsAccumulator::start(const State& s0) {
   E0_ = system_.energy(s0.q, s0.v);
@@ -28,8 +32,9 @@ void MetricsAccumulator::start(const State& s0) {
   if (!(scale_ > 0.0)) {
     scale_ = std::abs(E0_);
     if (!(scale_ > 0.0)) {
-      logger()->warn("initial energy is zero: energy changes are reported in J (scale 1 J); "
-                     "state an energy_scale in the model");
+      logger()->warn(
+          "initial energy is zero: energy changes are reported in J (scale 1 J); "
+          "state an energy_scale in the model");
       scale_ = 1.0;
     }
   }
@@ -41,8 +46,7 @@ Sample MetricsAccumulator::measure(const State& s) {
   Sample out;
   out.energy = system_.energy(s.q, s.v);
   out.energy_change = (out.energy - E0_) / scale_;
-  out.energy_projected_change =
-      (system_.energy(s.q, projector_.project(s)) - E0p_) / scale_;
+  out.energy_projected_change = (system_.energy(s.q, projector_.project(s)) - E0p_) / scale_;
   if (system_.constraint_count() > 0) {
     system_.constraints(s.q, s.t, g_);
     system_.constraint_jacobian(s.q, s.t, G_);

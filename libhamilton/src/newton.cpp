@@ -59,7 +59,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     best = std::min(best, res);
     const FactorStatus fs = J.factorize();
     if (fs != FactorStatus::Ok) {
-      result.status = fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
+      result.status =
+          fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
       return result;
     }
     J.solve(R_, dy_);

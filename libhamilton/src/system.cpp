@@ -36,7 +36,8 @@ void System::finalize() {
   std::set<std::string> names;
   auto unique_name = [&names](const std::string& kind, const std::string& name) {
     if (name.empty()) throw ModelError(kind + " with an empty name");
-    if (!names.insert(name).second) throw ModelError("duplicate name '" + name + "' (" + kind + ")");
+    if (!names.insert(name).second)
+      throw ModelError("duplicate name '" + name + "' (" + kind + ")");
   };
   n_ = 0;
   for (auto& b : bodies_) {

@@ -26,11 +26,11 @@ struct SeriesStats {
 
 // One sampled state's diagnostics.
 struct Sample {
-  double energy = 0.0;            // E = T + V, J
-  double energy_change = 0.0;     // dE, relative to the energy scale
+  double energy = 0.0;         // E = T + V, J
+  double energy_change = 0.0;  // dE, relative to the energy scale
   double energy_projected_change = 0.0;
-  double position_error = 0.0;    // max |g|
-  double velocity_error = 0.0;    // max |G v + g_t|
+  double position_error = 0.0;  // max |g|
+  double velocity_error = 0.0;  // max |G v + g_t|
 };
 
 class MetricsAccumulator {

@@ -20,17 +20,17 @@ const char* to_string(NewtonStatus s);
 
 struct NewtonOptions {
   int max_iterations = 25;
-  double residual_tolerance = 1e-10;   // on |R_i| / (term size of row i)
-  double increment_tolerance = 1e-9;   // on |dy_i| / (|y_i| + increment floor)
-  bool polish = true;                  // one extra step after convergence
-  double divergence_factor = 1e8;      // residual growth over the best seen
+  double residual_tolerance = 1e-10;  // on |R_i| / (term size of row i)
+  double increment_tolerance = 1e-9;  // on |dy_i| / (|y_i| + increment floor)
+  bool polish = true;                 // one extra step after convergence
+  double divergence_factor = 1e8;     // residual growth over the best seen
 };
 
 struct NewtonResult {
   NewtonStatus status = NewtonStatus::Converged;
-  int iterations = 0;          // linear solves
-  double residual = 0.0;       // final normalised residual
-  int worst_row = -1;          // row with the largest normalised residual
+  int iterations = 0;     // linear solves
+  double residual = 0.0;  // final normalised residual
+  int worst_row = -1;     // row with the largest normalised residual
 };
 
 class NewtonProblem {

@@ -18,8 +18,8 @@ const char* to_string(StepStatus s);
 struct StepReport {
   StepStatus status = StepStatus::Ok;
   int newton_iterations = 0;
-  std::string reason;          // empty when Ok; one line otherwise
-  EquationOrigin worst;        // equation with the largest residual, on failure
+  std::string reason;    // empty when Ok; one line otherwise
+  EquationOrigin worst;  // equation with the largest residual, on failure
   double worst_residual = 0.0;
   bool ok() const { return status == StepStatus::Ok; }
 };

@@ -34,8 +34,8 @@ struct RunSummary {
   std::optional<double> energy_growth_time;  // first |dE| > 1e-3
   long newton_iterations_total = 0;
   int newton_iterations_max = 0;
-  double wall_seconds = 0.0;   // whole run including diagnostics and output
-  double step_seconds = 0.0;   // time inside the scheme's advance() only
+  double wall_seconds = 0.0;  // whole run including diagnostics and output
+  double step_seconds = 0.0;  // time inside the scheme's advance() only
   double seconds_per_step() const { return steps ? step_seconds / double(steps) : 0.0; }
 };
 
