@@ -13,6 +13,7 @@ add_library(hamilton_core
   src/metrics.cpp
   src/newton.cpp
   src/potential.cpp
+  src/redundancy.cpp
   src/scheme.cpp
   src/simulator.cpp
   src/system.cpp

@@ -155,6 +155,7 @@ TEST(Jacobians, HamiltonStepJacobianMatchesFiniteDifferences) {
       HamiltonOptions o;
       o.placement = placement;
       HamiltonScheme scheme(bowl.system, o);
+      scheme.initialize(bowl.initial);
       State s1 = bowl.initial;
       s1.v += random_vector(rng, 3, 0.3);
       const double h = 0.01;

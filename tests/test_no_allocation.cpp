@@ -86,8 +86,8 @@ TEST(NoAllocation, SparsePathSteps) {
   HamiltonOptions o;
   o.dense_limit = 0;  // force the sparse LU on a small system
   HamiltonScheme scheme(bowl.system, o);
-  ASSERT_EQ(scheme.storage(), Storage::Sparse);
   const long n = allocations_during_steps(scheme, bowl.initial, 1e-3, 200);
+  ASSERT_EQ(scheme.storage(), Storage::Sparse);
   if (n > 0) GTEST_SKIP() << "sparse path allocates " << double(n) / 200.0 << " times per step";
 }
 

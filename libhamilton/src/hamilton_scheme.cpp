@@ -4,12 +4,14 @@
 #include <cmath>
 
 #include "hamilton/errors.hpp"
+#include "hamilton/logging.hpp"
 
 namespace hamilton {
 
 namespace {
 
-// Slots of a dense block whose rows are `rows` and columns `cols` (global indices).
+// Slots of a dense block whose rows are `rows` and columns `cols` (global
+// indices of y; -1 marks a dropped row or column).
 BlockSlots make_slots(const JacobianMatrix& J, const std::vector<int>& rows,
                       const std::vector<int>& cols) {
   BlockSlots b;
@@ -17,14 +19,15 @@ BlockSlots make_slots(const JacobianMatrix& J, const std::vector<int>& rows,
   b.cols = static_cast<int>(cols.size());
   b.slots.reserve(rows.size() * cols.size());
   for (int r : rows)
-    for (int c : cols) b.slots.push_back(J.slot(r, c));
+    for (int c : cols) b.slots.push_back(r < 0 || c < 0 ? -1 : J.slot(r, c));
   return b;
 }
 
 void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
                        const std::vector<int>& cols) {
   for (int r : rows)
-    for (int c : cols) entries.emplace_back(r, c);
+    for (int c : cols)
+      if (r >= 0 && c >= 0) entries.emplace_back(r, c);
 }
 
 std::vector<int> range(int first, int count) {
@@ -39,14 +42,20 @@ std::vector<int> range(int first, int count) {
 // component into preallocated buffers: nothing here allocates.
 class HamiltonScheme::Problem final : public NewtonProblem {
  public:
-  Problem(const System& system, ConstraintPlacement placement)
+  // active[r]: global constraint row r takes part (not a dropped redundant row).
+  Problem(const System& system, ConstraintPlacement placement, const std::vector<bool>& active)
       : sys_(system),
         placement_(placement),
         n_(system.coordinate_count()),
         m_(system.constraint_count()),
         q2_(n_),
         qm_(n_),
-        vm_(n_) {
+        vm_(n_),
+        y_row_(static_cast<std::size_t>(m_), -1) {
+    int next = n_;
+    for (int r = 0; r < m_; ++r)
+      if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
+    size_ = next;
     for (const auto& b : system.bodies())
       mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
   }
@@ -63,7 +72,7 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
       const auto& con = *sys_.constraints()[c];
-      auto rows = range(n_ + sys_.row_offset(c), con.rows());
+      auto rows = y_rows(sys_.row_offset(c), con.rows());
       add_block_pattern(e, con.dofs(), rows);
       add_block_pattern(e, rows, con.dofs());
       add_block_pattern(e, con.dofs(), con.dofs());
@@ -95,9 +104,9 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       const auto& con = *sys_.constraints()[c];
       const int k = con.local_size();
       const int r = con.rows();
-      auto rows = range(n_ + sys_.row_offset(c), r);
-      constraints_.push_back({&con, n_ + sys_.row_offset(c), Vector(k), Vector(k), Vector(k),
-                              Vector(r), Vector(r), Matrix(r, k), Matrix(r, k), Matrix(k, k),
+      auto rows = y_rows(sys_.row_offset(c), r);
+      constraints_.push_back({&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r),
+                              Matrix(r, k), Matrix(r, k), Matrix(k, k),
                               make_slots(J, con.dofs(), rows), make_slots(J, rows, con.dofs()),
                               make_slots(J, con.dofs(), con.dofs())});
     }
@@ -118,7 +127,6 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     const double tm = t1_ + 0.5 * h;
     const double t2 = t1_ + h;
     const auto dq = y.head(n_);
-    const auto mu = y.tail(m_);
     q2_ = q1 + dq;
     qm_ = q1 + 0.5 * dq;
     vm_ = dq / h;
@@ -172,7 +180,10 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       const int r = con.rows();
       gather(con, q1, cw.q1);
       gather(con, q2_, cw.q2);
-      cw.mu = mu.segment(cw.row - n_, r);
+      for (int i = 0; i < r; ++i) {
+        const int yr = cw.y_rows[static_cast<std::size_t>(i)];
+        cw.mu[i] = yr >= 0 ? y[yr] : 0.0;
+      }
       con.discrete_gradient(cw.q1, cw.q2, tm, cw.Gd);
       const auto& dofs = con.dofs();
       for (std::size_t k = 0; k < dofs.size(); ++k) {
@@ -192,10 +203,12 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       con.evaluate(qc, tc, cw.g);
       con.jacobian(qc, tc, cw.G);
       for (int i = 0; i < r; ++i) {
-        R[cw.row + i] = cw.g[i];
+        const int yr = cw.y_rows[static_cast<std::size_t>(i)];
+        if (yr < 0) continue;
+        R[yr] = cw.g[i];
         double s = std::abs(cw.g[i]);
         for (Index k = 0; k < cw.G.cols(); ++k) s += std::abs(cw.G(i, k) * qc[k]);
-        S[cw.row + i] = s;
+        S[yr] = s;
       }
       if (values) {
         cw.GdT_slots.add_transposed(values, cw.Gd, 1.0);
@@ -214,13 +227,16 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     const double dq_scale = y.head(n_).cwiseAbs().maxCoeff();
     const double tiny = std::numeric_limits<double>::min();
     floor.head(n_).setConstant(1e-6 * dq_scale + 1e-5 * q_scale + tiny);
-    if (m_ > 0) {
-      const double mu_scale = y.tail(m_).cwiseAbs().maxCoeff();
-      floor.tail(m_).setConstant(1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny);
+    const Index m = size_ - n_;  // multipliers of the rows kept
+    if (m > 0) {
+      const double mu_scale = y.tail(m).cwiseAbs().maxCoeff();
+      floor.tail(m).setConstant(1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny);
     }
   }
 
-  const Vector& q2() const { return q2_; }
+  int size() const { return size_; }
+  // Position in y of global constraint row r, or -1 when dropped.
+  int y_row(int r) const { return y_row_[static_cast<std::size_t>(r)]; }
 
  private:
   static void scatter_add(const std::vector<int>& dofs, const Vector& local, double scale,
@@ -248,9 +264,15 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     Matrix dQ_dq, dQ_dv;
     BlockSlots slots;
   };
+  std::vector<int> y_rows(int first_row, int count) const {
+    std::vector<int> v(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = y_row(first_row + i);
+    return v;
+  }
+
   struct ConstraintWork {
     const Constraint* c;
-    int row;  // first global row (in y)
+    std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     Vector q1, q2, qm, mu, g;
     Matrix Gd, G, H;
     BlockSlots GdT_slots, G_slots, H_slots;
@@ -268,19 +290,13 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   std::vector<PotentialWork> potentials_;
   std::vector<ForceWork> forces_;
   std::vector<ConstraintWork> constraints_;
+  std::vector<int> y_row_;
+  int size_ = 0;
 };
 
 HamiltonScheme::HamiltonScheme(const System& system, HamiltonOptions options)
-    : system_(system),
-      options_(options),
-      newton_(system.coordinate_count() + system.constraint_count()) {
+    : system_(system), options_(options) {
   if (!system.finalized()) throw std::logic_error("HamiltonScheme: System not finalized");
-  const int size = system.coordinate_count() + system.constraint_count();
-  problem_ = std::make_unique<Problem>(system, options_.placement);
-  J_ = std::make_unique<JacobianMatrix>(
-      size, problem_->pattern(), size <= options_.dense_limit ? Storage::Dense : Storage::Sparse);
-  problem_->bind(*J_);
-  y_ = Vector::Zero(size);
 }
 
 HamiltonScheme::~HamiltonScheme() = default;
@@ -290,25 +306,53 @@ std::string_view HamiltonScheme::name() const {
 }
 
 std::string HamiltonScheme::description() const {
-  return std::string("Hamilton's law direct solution, constraints at step ") +
-         (options_.placement == ConstraintPlacement::EndPoint ? "ends" : "midpoints") + ", " +
-         (J_->storage() == Storage::Dense ? "dense" : "sparse") + " LU";
+  std::string d = std::string("Hamilton's law direct solution, constraints at step ") +
+                  (options_.placement == ConstraintPlacement::EndPoint ? "ends" : "midpoints");
+  if (J_) d += J_->storage() == Storage::Dense ? ", dense LU" : ", sparse LU";
+  if (!redundancy_.dependent_rows.empty())
+    d += ", " + std::to_string(redundancy_.dependent_rows.size()) + " redundant rows dropped";
+  return d;
 }
 
-Storage HamiltonScheme::storage() const { return J_->storage(); }
+Storage HamiltonScheme::storage() const {
+  if (!J_) throw std::logic_error("HamiltonScheme::storage(): call initialize() first");
+  return J_->storage();
+}
 
 void HamiltonScheme::initialize(const State& s0) {
+  const int m = system_.constraint_count();
+  // Dependent rows are found at the initial state and dropped for the run
+  // (valid while the rank does not change); the pattern is built once here.
+  redundancy_ =
+      options_.drop_redundant_rows ? find_redundant_rows(system_, s0) : RedundancyReport{};
+  std::vector<bool> active(static_cast<std::size_t>(m), true);
+  for (int r : redundancy_.dependent_rows) active[static_cast<std::size_t>(r)] = false;
+  if (!redundancy_.dependent_rows.empty()) {
+    std::string rows;
+    for (const auto& o : redundancy_.dependent)
+      rows += (rows.empty() ? "" : "; ") + ("'" + o.component + "' (" + o.equation + ")");
+    logger()->info("{} redundant constraint row(s) dropped (rank {} of {}): {}",
+                   redundancy_.dependent_rows.size(), redundancy_.rank, m, rows);
+  }
+  problem_ = std::make_unique<Problem>(system_, options_.placement, active);
+  const int size = problem_->size();
+  J_ = std::make_unique<JacobianMatrix>(
+      size, problem_->pattern(), size <= options_.dense_limit ? Storage::Dense : Storage::Sparse);
+  problem_->bind(*J_);
+  y_ = Vector::Zero(size);
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
   steps_ = 0;
 }
 
 StepReport HamiltonScheme::advance(double h) {
+  if (!problem_) throw std::logic_error("HamiltonScheme::advance(): call initialize() first");
   const int n = system_.coordinate_count();
   const int m = system_.constraint_count();
   // Predictor: a Taylor step with the last acceleration; the last multipliers.
   y_.head(n) = h * state_.v + (0.5 * h * h) * accel_;
-  y_.tail(m) = (0.5 * h * h) * state_.lambda;
+  for (int r = 0; r < m; ++r)
+    if (const int yr = problem_->y_row(r); yr >= 0) y_[yr] = (0.5 * h * h) * state_.lambda[r];
   problem_->set_step(state_.t, h, state_.q, state_.v);
   const NewtonResult nr = newton_.solve(*problem_, *J_, y_, options_.newton);
   StepReport report;
@@ -324,7 +368,7 @@ StepReport HamiltonScheme::advance(double h) {
     report.worst_residual = nr.residual;
     if (nr.worst_row >= 0)
       report.worst = nr.worst_row < n ? system_.coordinate_origin(nr.worst_row)
-                                      : system_.constraint_origin(nr.worst_row - n);
+                                      : system_.constraint_origin(constraint_row(nr.worst_row));
     return report;
   }
   const auto dq = y_.head(n);
@@ -334,14 +378,29 @@ StepReport HamiltonScheme::advance(double h) {
     state_.v[i] = v2;
   }
   state_.q += dq;
-  state_.lambda = (2.0 / (h * h)) * y_.tail(m);
+  for (int r = 0; r < m; ++r) {
+    const int yr = problem_->y_row(r);
+    state_.lambda[r] = yr >= 0 ? (2.0 / (h * h)) * y_[yr] : 0.0;
+  }
   state_.t += h;
   ++steps_;
   return report;
 }
 
+int HamiltonScheme::constraint_row(int y_index) const {
+  for (int r = 0; r < system_.constraint_count(); ++r)
+    if (problem_->y_row(r) == y_index) return r;
+  return -1;
+}
+
+int HamiltonScheme::unknown_count() const {
+  if (!problem_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  return problem_->size();
+}
+
 void HamiltonScheme::step_equations(const State& s1, double h, const Vector& y, Vector& R,
                                     Matrix* J) {
+  if (!problem_) throw std::logic_error("HamiltonScheme::step_equations(): initialize() first");
   Vector S(y.size());
   R.resize(y.size());
   problem_->set_step(s1.t, h, s1.q, s1.v);

@@ -79,14 +79,18 @@ Matrix JacobianMatrix::to_dense() const {
 
 void BlockSlots::add(double* values, const MatrixView& block, double scale) const {
   for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j)
-      values[slots[static_cast<std::size_t>(i * cols + j)]] += scale * block(i, j);
+    for (int j = 0; j < cols; ++j) {
+      const int s = slots[static_cast<std::size_t>(i * cols + j)];
+      if (s >= 0) values[s] += scale * block(i, j);
+    }
 }
 
 void BlockSlots::add_transposed(double* values, const MatrixView& block, double scale) const {
   for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j)
-      values[slots[static_cast<std::size_t>(i * cols + j)]] += scale * block(j, i);
+    for (int j = 0; j < cols; ++j) {
+      const int s = slots[static_cast<std::size_t>(i * cols + j)];
+      if (s >= 0) values[s] += scale * block(j, i);
+    }
 }
 
 }  // namespace hamilton

@@ -41,6 +41,12 @@ double NewtonSolver::normalised_residual(const Vector& R, const Vector& S, int* 
 
 NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vector& y,
                                  const NewtonOptions& options) {
+  if (R_.size() != y.size()) {  // sized once per problem size, not per step
+    R_.resize(y.size());
+    S_.resize(y.size());
+    dy_.resize(y.size());
+    floor_.resize(y.size());
+  }
   NewtonResult result;
   double best = std::numeric_limits<double>::infinity();
   for (int it = 0; it < options.max_iterations; ++it) {

@@ -49,6 +49,7 @@ void System::finalize() {
   std::vector<std::unique_ptr<Constraint>> all;
   for (auto& b : bodies_)
     for (auto& c : b->internal_constraints()) all.push_back(std::move(c));
+  internal_count_ = all.size();
   for (auto& c : constraints_) all.push_back(std::move(c));
   constraints_ = std::move(all);
   m_ = 0;

@@ -9,12 +9,15 @@
 // y = (dq, mu) with mu = (h^2/2) lm; scaling the multiplier that way makes the
 // Newton matrix [M + (h^2/2) K, Gd^T; G, 0] independent of h in size.
 // The endpoint variant conserves the discrete energy exactly (section 3).
+// The Newton matrix and its pattern are built in initialize(), after the
+// redundant constraint rows at the initial state are found and left out.
 
 #include <memory>
 #include <vector>
 
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
+#include "hamilton/redundancy.hpp"
 #include "hamilton/scheme.hpp"
 
 namespace hamilton {
@@ -25,6 +28,8 @@ struct HamiltonOptions {
   ConstraintPlacement placement = ConstraintPlacement::EndPoint;
   NewtonOptions newton;
   int dense_limit = kDefaultDenseLimit;  // unknowns at or below: dense LU
+  // Find dependent constraint rows at initialize() and leave them out.
+  bool drop_redundant_rows = true;
 };
 
 class HamiltonScheme final : public Scheme {
@@ -40,6 +45,11 @@ class HamiltonScheme final : public Scheme {
   long internal_steps() const override { return steps_; }
   Storage storage() const;
 
+  // What initialize() found: the rows left out of the step equations.
+  const RedundancyReport& redundancy() const { return redundancy_; }
+  // Size of y = (dq, mu) after dropping redundant rows (after initialize()).
+  int unknown_count() const;
+
   // The step equations from state s1 with step h at unknowns y = (dq, mu):
   // residual R and, if J is given, the dense Jacobian dR/dy (for tests and
   // diagnostics; not the hot path).
@@ -53,8 +63,10 @@ class HamiltonScheme final : public Scheme {
   Vector accel_;  // last step's (v2 - v1)/h, for the predictor
   Vector y_;
   std::unique_ptr<Problem> problem_;
+  int constraint_row(int y_index) const;
   std::unique_ptr<JacobianMatrix> J_;
-  NewtonSolver newton_;
+  NewtonSolver newton_{0};
+  RedundancyReport redundancy_;
   long steps_ = 0;
 };
 

@@ -61,7 +61,8 @@ class JacobianMatrix {
   double pivot_ratio_ = 1.0;
 };
 
-// A block of slots for a component's dense local block, row-major.
+// A block of slots for a component's dense local block, row-major; a slot
+// of -1 is an entry the step does not use (a dropped redundant row).
 struct BlockSlots {
   std::vector<int> slots;
   int rows = 0;

@@ -51,6 +51,8 @@ class System {
   const std::vector<std::unique_ptr<Force>>& forces() const { return forces_; }
   // First global row of constraint c.
   int row_offset(std::size_t c) const { return row_offsets_[c]; }
+  // Bodies' own rows (directors) come first: constraints [0, internal_count()).
+  std::size_t internal_constraint_count() const { return internal_count_; }
 
   const Body* find_body(const std::string& name) const;
   const Constraint* find_constraint(const std::string& name) const;
@@ -87,6 +89,7 @@ class System {
   std::vector<std::unique_ptr<Potential>> potentials_;
   std::vector<std::unique_ptr<Force>> forces_;
   std::vector<int> row_offsets_;
+  std::size_t internal_count_ = 0;
 };
 
 // Copies element coordinates out of a global vector: local[k] = global[dofs[k]].

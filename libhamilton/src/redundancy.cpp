@@ -1,0 +1,78 @@
+#include "hamilton/redundancy.hpp"
+
+#include <map>
+#include <numeric>
+
+namespace hamilton {
+
+namespace {
+
+// Union-find over bodies plus the world: a joint whose two ends are already
+// connected closes a loop.
+bool has_loop(const System& system) {
+  std::map<const Body*, const Body*> parent;
+  auto find = [&](const Body* b) {
+    while (parent.count(b) && parent[b] != b) b = parent[b];
+    return b;
+  };
+  for (std::size_t c = system.internal_constraint_count(); c < system.constraints().size(); ++c) {
+    const auto& bodies = system.constraints()[c]->bodies();
+    const Body* a = bodies.size() > 0 ? bodies[0] : nullptr;
+    const Body* b = bodies.size() > 1 ? bodies[1] : nullptr;  // nullptr: the world
+    if (!parent.count(a)) parent[a] = a;
+    if (!parent.count(b)) parent[b] = b;
+    const Body* ra = find(a);
+    const Body* rb = find(b);
+    if (ra == rb) return true;
+    parent[ra] = rb;
+  }
+  return false;
+}
+
+}  // namespace
+
+RedundancyReport find_redundant_rows(const System& system, const State& s, double tolerance) {
+  RedundancyReport report;
+  const int n = system.coordinate_count();
+  const int m = system.constraint_count();
+  report.rank = m;
+  if (m == 0) {
+    report.checked = true;
+    return report;
+  }
+  if (!has_loop(system)) {
+    report.note = "tree structure: joint rows are independent";
+    return report;
+  }
+  if (double(n) * double(m) > kRedundancyCheckLimit) {
+    report.note = "closed loops, but too large for the dense rank check (n m = " +
+                  std::to_string(double(n) * double(m)) + ")";
+    return report;
+  }
+  report.checked = true;
+  Matrix G(m, n);
+  system.constraint_jacobian(s.q, s.t, G);
+  Matrix basis(n, m);  // orthonormal rows kept so far, as columns
+  int kept = 0;
+  for (int r = 0; r < m; ++r) {
+    Vector v = G.row(r).transpose();
+    const double norm0 = v.norm();
+    if (norm0 == 0.0) {
+      report.dependent_rows.push_back(r);
+      continue;
+    }
+    for (int pass = 0; pass < 2; ++pass)  // twice is enough (Kahan-Parlett)
+      if (kept > 0) v -= basis.leftCols(kept) * (basis.leftCols(kept).transpose() * v);
+    const double residual = v.norm();
+    if (residual <= tolerance * norm0) {
+      report.dependent_rows.push_back(r);
+      continue;
+    }
+    basis.col(kept++) = v / residual;
+  }
+  report.rank = kept;
+  for (int r : report.dependent_rows) report.dependent.push_back(system.constraint_origin(r));
+  return report;
+}
+
+}  // namespace hamilton
