@@ -14,3 +14,10 @@ include(CMakeLists_sundials.cmake)
 include(CMakeLists_loader.cmake)
 hamilton_test(test_no_allocation test_no_allocation.cpp)
 hamilton_test(test_redundancy test_redundancy.cpp)
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main
+  hamilton_build_flags)
+target_compile_definitions(test_cli PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibody-sim>"
+  MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+add_dependencies(test_cli multibody-sim)
+gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)

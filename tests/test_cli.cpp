@@ -1,0 +1,170 @@
+// multibody-sim as a user runs it: exit codes, one-line errors naming the
+// file, line and field, the JSON summary, a failed run's outputs, the study.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+struct Result {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+Result sim(const std::string& args) {
+  const std::string cmd = std::string(MULTIBODY_SIM) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string model(const char* name) { return std::string(MODELS_DIR) + "/" + name; }
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / ("msim_test_" + std::to_string(getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream f(p);
+  return nlohmann::json::parse(f);
+}
+
+TEST(Cli, RunBowlWritesSummaryAndCsv) {
+  const fs::path d = scratch();
+  const Result r = sim("run " + model("bowl.yaml") + " --out " + (d / "b.csv").string() +
+                       " --summary-json " + (d / "b.json").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("completed"));
+  const auto j = read_json(d / "b.json");
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_TRUE(j["failure"].is_null());
+  EXPECT_EQ(j["steps"].get<long>(), 5000);
+  EXPECT_LT(j["energy"]["max_abs"].get<double>(), 1e-12);
+  EXPECT_LT(j["constraint"]["position_max_abs"].get<double>(), 1e-13);
+  for (const char* key : {"rms", "max_abs", "norm", "final"}) {
+    EXPECT_TRUE(j["energy"].contains(key));
+    EXPECT_TRUE(j["energy_projected"].contains(key));
+  }
+  for (const char* key : {"iterations_total", "iterations_max"})
+    EXPECT_TRUE(j["newton"].contains(key));
+  EXPECT_GT(j["seconds_per_step"].get<double>(), 0.0);
+  std::ifstream csv(d / "b.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t,particle.x,particle.y,particle.z,particle.x_dot", 0), 0u) << header;
+  long rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 5001);  // the initial state and every step
+}
+
+TEST(Cli, SummaryToStdout) {
+  const Result r = sim("run " + model("bowl.yaml") + " --duration 0.1 --summary-json -");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["steps"].get<long>(), 100);
+}
+
+TEST(Cli, MidpointFailureIsReportedWithItsTime) {
+  const fs::path d = scratch();
+  const Result r = sim("run " + model("bowl.yaml") + " --scheme midpoint --out " +
+                       (d / "m.csv").string() + " --summary-json " + (d / "m.json").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("energy diverged"));
+  const auto j = read_json(d / "m.json");
+  EXPECT_FALSE(j["completed"].get<bool>());
+  const double t_fail = j["failure"]["time"].get<double>();
+  EXPECT_GT(t_fail, 1.0);
+  EXPECT_LT(t_fail, 5.0);
+  EXPECT_LT(j["energy"]["growth_onset"]["time"].get<double>(), t_fail);
+  // The CSV so far is whole: one row per completed step, none after the failure.
+  std::ifstream csv(d / "m.csv");
+  std::string line, last;
+  long rows = -1;
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, j["steps"].get<long>() + 1);
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 10);  // 11 columns: t, q, v, E, dE, g, gdot
+}
+
+TEST(Cli, BadModelGivesOneLineWithFileLineField) {
+  const fs::path d = scratch();
+  const fs::path bad = d / "bad.yaml";
+  std::ofstream(bad) << "bodies:\n  - name: p\n    type: particle\n    mass: -1\n"
+                        "    position: [0, 0, 0]\n";
+  const Result r = sim("run " + bad.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr(bad.string() + ":4:"));
+  EXPECT_THAT(r.out, HasSubstr("bodies[0].mass"));
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+}
+
+TEST(Cli, MissingFileUnknownSchemeAndBadOptions) {
+  Result r = sim("run /nonexistent/model.yaml");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("/nonexistent/model.yaml"));
+  r = sim("run " + model("bowl.yaml") + " --scheme euler");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("unknown scheme 'euler'"));
+  r = sim("run " + model("bowl.yaml") + " --dt -1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.out, HasSubstr("--dt"));
+  r = sim("run");
+  EXPECT_EQ(r.code, 2);
+}
+
+TEST(Cli, UnwritableOutput) {
+  const Result r = sim("run " + model("bowl.yaml") + " --out /nonexistent/dir/x.csv");
+  EXPECT_EQ(r.code, 4);
+  EXPECT_THAT(r.out, HasSubstr("/nonexistent/dir/x.csv"));
+}
+
+TEST(Cli, HelpExplains) {
+  const Result r = sim("run --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* word : {"--scheme", "--dt", "--out", "--summary-json", "endpoint", "midpoint"})
+    EXPECT_THAT(r.out, HasSubstr(word));
+}
+
+TEST(Cli, CheckReportsTheModel) {
+  const Result r = sim("check " + model("bowl.yaml"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("degrees of freedom 2"));
+  EXPECT_THAT(r.out, HasSubstr("point_on_surface"));
+}
+
+TEST(Cli, QuickStudyWritesTableAndPlots) {
+  const fs::path d = scratch() / "study";
+  const Result r = sim("study " + model("bowl.yaml") +
+                       " --quick --schemes endpoint,implicit,cvode " + "--out-dir " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(d / "study.csv"));
+  std::ifstream csv(d / "study.csv");
+  std::string line;
+  long rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 3 * 4);
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    EXPECT_GT(fs::file_size(d / "energy_rms_vs_dt.png"), 1000u);
+    EXPECT_GT(fs::file_size(d / "energy_vs_time.png"), 1000u);
+  }
+}
+
+}  // namespace
