@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "exit_codes.hpp"
+#include "hamilton/redundancy.hpp"
 #include "model/load_model.hpp"
 
 namespace msim {
@@ -27,9 +28,20 @@ int check_command(const std::string& model_path) {
     std::printf("  %-20s %s (potential)\n", p->name().c_str(), std::string(p->type()).c_str());
   for (const auto& f : sys.forces())
     std::printf("  %-20s %s (force)\n", f->name().c_str(), std::string(f->type()).c_str());
+  const hamilton::RedundancyReport red = hamilton::find_redundant_rows(sys, model.initial.state);
+  const int independent = sys.constraint_count() - static_cast<int>(red.dependent_rows.size());
   std::printf("coordinates  %d\nconstraints  %d rows\ndegrees of freedom %d\n",
-              sys.coordinate_count(), sys.constraint_count(),
-              sys.coordinate_count() - sys.constraint_count());
+              sys.coordinate_count(), sys.constraint_count(), sys.coordinate_count() - independent);
+  if (!red.checked)
+    std::printf("redundant constraints: none possible (%s)\n", red.note.c_str());
+  else if (red.dependent_rows.empty())
+    std::printf("redundant constraints: none (rank %d)\n", red.rank);
+  else {
+    std::printf("redundant constraints: %zu row(s), dropped by the endpoint/midpoint schemes:\n",
+                red.dependent_rows.size());
+    for (const auto& o : red.dependent)
+      std::printf("  %-20s %s\n", o.component.c_str(), o.equation.c_str());
+  }
   const auto& c = model.consistency;
   if (c.moved_given_values())
     std::printf(
