@@ -14,6 +14,8 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/system_evaluator.hpp"
+#include "sundials_support.hpp"
 
 namespace hamilton {
 
@@ -22,82 +24,7 @@ namespace {
 using ConstMap = Eigen::Map<const Vector>;
 using Map = Eigen::Map<Vector>;
 
-// System's whole-system evaluations gather through temporaries on every
-// call; this keeps one set of local buffers per element instead, so that the
-// residual allocates nothing of its own.
-class SystemEvaluator {
- public:
-  explicit SystemEvaluator(const System& system) : system_(system) {
-    for (const auto& p : system.potentials()) potentials_.emplace_back(p->local_size(), 0);
-    for (const auto& f : system.forces()) forces_.emplace_back(f->local_size(), 0);
-    for (const auto& c : system.constraints())
-      constraints_.emplace_back(c->local_size(), c->rows());
-  }
-
-  // f = -dV/dq + Q(q, v, t).
-  void applied_force(const VectorView& q, const VectorView& v, double t, VectorOut f) {
-    f.setZero();
-    for (std::size_t i = 0; i < potentials_.size(); ++i) {
-      const Potential& p = *system_.potentials()[i];
-      Local& b = potentials_[i];
-      gather(p, q, b.q);
-      p.gradient(b.q, b.out);
-      for (int k = 0; k < p.local_size(); ++k) f[p.dofs()[std::size_t(k)]] -= b.out[k];
-    }
-    for (std::size_t i = 0; i < forces_.size(); ++i) {
-      const Force& fo = *system_.forces()[i];
-      Local& b = forces_[i];
-      gather(fo, q, b.q);
-      gather(fo, v, b.v);
-      fo.evaluate(b.q, b.v, t, b.out);
-      for (int k = 0; k < fo.local_size(); ++k) f[fo.dofs()[std::size_t(k)]] += b.out[k];
-    }
-  }
-
-  void constraint_jacobian(const VectorView& q, double t, MatrixOut G) {
-    G.setZero();
-    for (std::size_t c = 0; c < constraints_.size(); ++c) {
-      const Constraint& con = *system_.constraints()[c];
-      Local& b = constraints_[c];
-      gather(con, q, b.q);
-      con.jacobian(b.q, t, b.jac);
-      const int r0 = system_.row_offset(c);
-      for (int k = 0; k < con.local_size(); ++k)
-        G.col(con.dofs()[std::size_t(k)]).segment(r0, con.rows()) += b.jac.col(k);
-    }
-  }
-
-  // dg/dt at fixed q (prescribed motion).
-  void constraint_time_derivative(const VectorView& q, double t, VectorOut g_t) {
-    for (std::size_t c = 0; c < constraints_.size(); ++c) {
-      const Constraint& con = *system_.constraints()[c];
-      Local& b = constraints_[c];
-      gather(con, q, b.q);
-      con.time_derivative(b.q, t, g_t.segment(system_.row_offset(c), con.rows()));
-    }
-  }
-
- private:
-  struct Local {
-    Local(int size, int rows) : q(size), v(size), out(size), jac(rows, size) {}
-    Vector q, v, out;
-    Matrix jac;
-  };
-  const System& system_;
-  std::vector<Local> potentials_, forces_, constraints_;
-};
-
 // "1e-08" -> "1e-8": tolerances read as people write them.
-std::string format_number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  std::string s = buffer;
-  for (const char* zero_exponent : {"e-0", "e+0"}) {
-    const auto at = s.find(zero_exponent);
-    if (at != std::string::npos) s.erase(at + 2, 1);
-  }
-  return s;
-}
 
 }  // namespace
 
