@@ -26,8 +26,6 @@ using ConstMap = Eigen::Map<const Vector>;
 using Map = Eigen::Map<Vector>;
 using Vec2 = Eigen::Vector2d;
 
-// "1e-08" -> "1e-8": tolerances read as people write them.
-
 const PointOnSurface* single_point_on_surface(const System& system) {
   if (system.constraints().size() != 1) return nullptr;
   return dynamic_cast<const PointOnSurface*>(system.constraints().front().get());

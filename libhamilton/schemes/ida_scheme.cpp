@@ -24,8 +24,6 @@ namespace {
 using ConstMap = Eigen::Map<const Vector>;
 using Map = Eigen::Map<Vector>;
 
-// "1e-08" -> "1e-8": tolerances read as people write them.
-
 }  // namespace
 
 // F(t, Y, Y') for Y = (q, v, lambda).
