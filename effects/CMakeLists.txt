@@ -1,7 +1,13 @@
 # Effects: potentials (gravity, springs) and forces (dampers, loads). A model
 # gets an effect only when it declares it.
 add_library(hamilton_effects
+  applied_force.cpp
+  applied_torque.cpp
+  damper.cpp
   gravity.cpp
+  point_pair.cpp
+  spring.cpp
+  time_function.cpp
   viscous_drag.cpp
 )
 target_include_directories(hamilton_effects PUBLIC

@@ -1,7 +1,16 @@
 #pragma once
 // A body point kept on a surface: one row g = F(x(xi)) = 0, x(xi) = B q.
-// With a quadric F the row is quadratic in q, so the end-point scheme keeps
-// energy exactly (THEORY.md section 3).
+// With a quadric F the row is quadratic in q, so the midpoint gradient is an
+// exact discrete gradient and the end-point scheme keeps energy exactly
+// (THEORY.md section 3). A non-quadratic F (the torus) uses the Gonzalez
+// discrete gradient of F taken in world space at the point,
+//
+//   Gd(q1, q2) = dF(x1, x2)^T B,  dF = grad F(xm) + r (x2 - x1)  (discrete_gradient.hpp),
+//
+// exact because Gd dq = dF . (x2 - x1) = F(x2) - F(x1). Taking it in x rather
+// than in q keeps the correction a force at the point, along its motion, and
+// independent of how the body's coordinates are scaled (directors vs
+// positions); for a particle the two coincide.
 
 #include <memory>
 
@@ -26,6 +35,10 @@ class PointOnSurface final : public Constraint {
   void hessian_contract(const VectorView& q, double t, const VectorView& mu,
                         MatrixOut H) const override;
   bool is_quadratic() const override { return surface_->is_quadratic(); }
+  void discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
+                         MatrixOut Gd) const override;
+  void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
+                                    const VectorView& mu, MatrixOut H) const override;
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
 

@@ -13,6 +13,8 @@ hamilton_test(test_bowl_paper test_bowl_paper.cpp)
 include(CMakeLists_sundials.cmake)
 include(CMakeLists_loader.cmake)
 hamilton_test(test_no_allocation test_no_allocation.cpp)
+hamilton_test(test_effects test_effects.cpp)
+target_link_libraries(test_effects PRIVATE hamilton_model GTest::gmock)
 hamilton_test(test_redundancy test_redundancy.cpp)
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main

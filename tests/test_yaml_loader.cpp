@@ -397,16 +397,17 @@ TEST(YamlLoaderErrors, NamesCannotHoldSeparators) {
 }
 
 TEST(YamlLoaderErrors, UnknownTypes) {
-  EXPECT_EQ(error_of(with_line(3, "    type: rigid")),
-            "bad.yaml:3:11: bodies[0].type: unknown body type 'rigid' (known body types: "
-            "'particle')");
-  EXPECT_EQ(error_of(with_line(9, "    type: point_on_surfce")),
-            "bad.yaml:9:11: joints[0].type: unknown joint type 'point_on_surfce'; did you mean "
-            "'point_on_surface'? (known joint types: 'point_on_surface')");
-  EXPECT_THAT(error_of(with_line(11, "    surface: {type: sphere, a: 0.5}")),
-              StartsWith("bad.yaml:11:21: joints[0].surface.type: unknown surface type 'sphere'"));
-  EXPECT_THAT(error_of(with_line(13, "  - type: spring")),
-              StartsWith("bad.yaml:13:11: effects[0].type: unknown effect type 'spring'"));
+  EXPECT_THAT(error_of(with_line(3, "    type: blob")),
+              StartsWith("bad.yaml:3:11: bodies[0].type: unknown body type 'blob' (known body "
+                         "types: 'particle'"));
+  EXPECT_THAT(error_of(with_line(9, "    type: point_on_surfce")),
+              StartsWith("bad.yaml:9:11: joints[0].type: unknown joint type 'point_on_surfce'; "
+                         "did you mean 'point_on_surface'? (known joint types: "));
+  EXPECT_THAT(
+      error_of(with_line(11, "    surface: {type: hyperboloid, a: 0.5}")),
+      StartsWith("bad.yaml:11:21: joints[0].surface.type: unknown surface type 'hyperboloid'"));
+  EXPECT_THAT(error_of(with_line(13, "  - type: magnet")),
+              StartsWith("bad.yaml:13:11: effects[0].type: unknown effect type 'magnet'"));
 }
 
 TEST(YamlLoaderErrors, EmptyOrWronglyShapedLists) {

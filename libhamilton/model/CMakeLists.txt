@@ -2,6 +2,7 @@
 # each `type:` to its builder, and the format dispatch of load_model().
 add_library(hamilton_model
   component_registry.cpp
+  effect_components.cpp
   load_model.cpp
   yaml_loader.cpp
   yaml_reader.cpp

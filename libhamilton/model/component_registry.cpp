@@ -5,6 +5,7 @@
 
 #include "bodies/particle.hpp"
 #include "effects/gravity.hpp"
+#include "effect_components.hpp"
 #include "hamilton/errors.hpp"
 #include "joints/point_on_surface.hpp"
 
@@ -212,6 +213,7 @@ ComponentRegistry ComponentRegistry::builtin() {
   r.add_joint("point_on_surface", build_point_on_surface);
   r.add_surface("paraboloid", build_paraboloid);
   r.add_effect("gravity", build_gravity);
+  register_effect_components(r);
   return r;
 }
 
