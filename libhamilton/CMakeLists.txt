@@ -10,6 +10,7 @@ add_library(hamilton_core
   src/hamilton_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp
+  src/klu_factorization.cpp
   src/logging.cpp
   src/metrics.cpp
   src/newton.cpp
@@ -23,5 +24,5 @@ target_include_directories(hamilton_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(hamilton_core
   PUBLIC Eigen3::Eigen spdlog::spdlog
-  PRIVATE hamilton_build_flags)
+  PRIVATE SuiteSparse::KLU hamilton_build_flags)
 set_target_properties(hamilton_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

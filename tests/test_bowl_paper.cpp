@@ -189,6 +189,22 @@ TEST(BowlPaper, EndpointTrajectoryIsSecondOrder) {
   EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.1);
 }
 
+// The sparse (KLU) and dense (partial pivoting LU) paths solve the same
+// equations: the same trajectory to round-off.
+TEST(BowlPaper, SparseAndDensePathsAgree) {
+  auto bowl = make_bowl(0.5, 0.3);
+  HamiltonOptions sparse;
+  sparse.dense_limit = 0;
+  HamiltonScheme a(bowl.system, HamiltonOptions{});
+  HamiltonScheme b(bowl.system, sparse);
+  const RunSummary sa = run(bowl.system, a, bowl.initial, 1e-3, 2.0);
+  const RunSummary sb = run(bowl.system, b, bowl.initial, 1e-3, 2.0);
+  ASSERT_TRUE(sa.completed && sb.completed);
+  EXPECT_EQ(b.storage(), Storage::Sparse);
+  EXPECT_LT((a.state().q - b.state().q).norm(), 1e-12);
+  EXPECT_LT(sb.energy.max_abs, 1e-12);
+}
+
 // The elliptic bowl (a != b), which the paper mentions, through the direct schemes.
 TEST(BowlPaper, EllipticBowlDirectSchemes) {
   auto bowl = make_bowl(0.5, 0.3);

@@ -77,18 +77,15 @@ TEST(NoAllocation, EndpointAndMidpointSteps) {
   }
 }
 
-// Known gap: Eigen's SparseLU allocates workspace in every numeric
-// factorization (measured: 34 allocations per step on the bowl forced onto
-// the sparse path). The test measures it and stays skipped until the sparse
-// path moves to a factorization that reuses its memory (e.g. KLU refactor).
+// The sparse path (KLU) refactorizes with the pivots of its first
+// factorization, in the memory of that factorization.
 TEST(NoAllocation, SparsePathSteps) {
   auto bowl = testing::make_bowl();
   HamiltonOptions o;
   o.dense_limit = 0;  // force the sparse LU on a small system
   HamiltonScheme scheme(bowl.system, o);
-  const long n = allocations_during_steps(scheme, bowl.initial, 1e-3, 200);
-  ASSERT_EQ(scheme.storage(), Storage::Sparse);
-  if (n > 0) GTEST_SKIP() << "sparse path allocates " << double(n) / 200.0 << " times per step";
+  EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 200), 0);
+  EXPECT_EQ(scheme.storage(), Storage::Sparse);
 }
 
 TEST(NoAllocation, ImplicitSteps) {

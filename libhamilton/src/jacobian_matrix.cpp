@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "klu_factorization.hpp"
+
 namespace hamilton {
 
 JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries,
@@ -27,8 +29,7 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
   sparse_.makeCompressed();
   values_ = sparse_.valuePtr();
   sparse_lu_ =
-      std::make_unique<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>();
-  sparse_lu_->analyzePattern(sparse_);
+      std::make_unique<KluFactorization>(size, sparse_.outerIndexPtr(), sparse_.innerIndexPtr());
 }
 
 JacobianMatrix::~JacobianMatrix() = default;
@@ -61,15 +62,14 @@ FactorStatus JacobianMatrix::factorize() {
   }
   const Eigen::Map<const Vector> v(sparse_.valuePtr(), sparse_.nonZeros());
   if (!v.allFinite()) return FactorStatus::NonFinite;
-  sparse_lu_->factorize(sparse_);
-  return sparse_lu_->info() == Eigen::Success ? FactorStatus::Ok : FactorStatus::Singular;
+  return sparse_lu_->factorize(sparse_.valuePtr());
 }
 
 void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
   if (storage_ == Storage::Dense)
     x.noalias() = dense_lu_.solve(b);
   else
-    x = sparse_lu_->solve(b);
+    sparse_lu_->solve(b, x);
 }
 
 Matrix JacobianMatrix::to_dense() const {

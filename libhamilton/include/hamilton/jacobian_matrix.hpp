@@ -5,12 +5,12 @@
 // their blocks once), so every entry has a fixed "slot" in a flat value
 // array: components scatter into values()[slot] each iteration, and the same
 // code fills the dense and the sparse storage. Dense LU (partial pivoting)
-// serves small systems; sparse LU with the symbolic analysis done once serves
+// serves small systems; sparse LU (SuiteSparse KLU) with the symbolic
+// analysis done once, and refactorization that reuses its memory, serves
 // large ones.
 
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -56,8 +56,7 @@ class JacobianMatrix {
   Matrix dense_;
   Eigen::PartialPivLU<Matrix> dense_lu_;
   Eigen::SparseMatrix<double> sparse_;
-  std::unique_ptr<Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>>
-      sparse_lu_;
+  std::unique_ptr<class KluFactorization> sparse_lu_;
   double pivot_ratio_ = 1.0;
 };
 
