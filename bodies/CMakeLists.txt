@@ -2,6 +2,7 @@
 # implementing hamilton::Body (libhamilton/include/hamilton/body.hpp).
 add_library(hamilton_bodies
   particle.cpp
+  rigid_body.cpp
   surface_particle.cpp
 )
 target_include_directories(hamilton_bodies PUBLIC

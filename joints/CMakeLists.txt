@@ -4,6 +4,19 @@
 add_library(hamilton_joints
   point_on_surface.cpp
   surface.cpp
+  rotation.cpp
+  frame.cpp
+  bilinear_constraint.cpp
+  frame_joint.cpp
+  spherical_joint.cpp
+  revolute_joint.cpp
+  in_plane_revolute_joint.cpp
+  universal_joint.cpp
+  prismatic_joint.cpp
+  cylindrical_joint.cpp
+  planar_joint.cpp
+  fixed_joint.cpp
+  distance_joint.cpp
 )
 target_include_directories(hamilton_joints PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

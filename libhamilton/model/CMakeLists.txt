@@ -4,6 +4,7 @@ add_library(hamilton_model
   component_registry.cpp
   effect_components.cpp
   load_model.cpp
+  rigid_components.cpp
   yaml_loader.cpp
   yaml_reader.cpp
 )

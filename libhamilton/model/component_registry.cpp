@@ -4,10 +4,11 @@
 #include <stdexcept>
 
 #include "bodies/particle.hpp"
-#include "effects/gravity.hpp"
 #include "effect_components.hpp"
+#include "effects/gravity.hpp"
 #include "hamilton/errors.hpp"
 #include "joints/point_on_surface.hpp"
+#include "rigid_components.hpp"
 
 namespace hamilton {
 
@@ -214,6 +215,7 @@ ComponentRegistry ComponentRegistry::builtin() {
   r.add_surface("paraboloid", build_paraboloid);
   r.add_effect("gravity", build_gravity);
   register_effect_components(r);
+  register_rigid_components(r);
   return r;
 }
 

@@ -70,8 +70,9 @@ using SurfaceBuilder =
 
 class ComponentRegistry {
  public:
-  // The types libhamilton ships: bodies particle; joints point_on_surface;
-  // effects gravity; surfaces paraboloid.
+  // The types libhamilton ships: bodies particle, rigid_body; joints
+  // point_on_surface and the frame joints (rigid_components.cpp); effects
+  // gravity and effect_components.cpp's; surfaces paraboloid and the quadrics.
   static ComponentRegistry builtin();
 
   void add_body(std::string type, BodyBuilder builder);

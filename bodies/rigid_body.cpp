@@ -1,0 +1,226 @@
+#include "rigid_body.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+
+#include "hamilton/constraint.hpp"
+#include "hamilton/errors.hpp"
+
+namespace hamilton {
+
+namespace {
+
+// Director block k of a body's coordinates: 0 is phi, 1..3 are d1..d3.
+template <class V>
+auto block(const V& q, int k) {
+  return q.template segment<3>(3 * k);
+}
+
+// The six orthonormality rows g_ij = d_i . d_j - delta_ij, i <= j, of one
+// body. Quadratic: G has rows (d_j^T at d_i, d_i^T at d_j), the Hessian of
+// row ij is the constant (I at (i, j) and (j, i)), so the midpoint gradient
+// is exact. The rows are invariant under rotations, which is why the scheme
+// conserves angular momentum (THEORY.md section 3).
+class DirectorConstraint final : public Constraint {
+ public:
+  DirectorConstraint(std::string name, const Body& body) : Constraint(std::move(name), {&body}) {}
+
+  std::string_view type() const override { return "directors"; }
+  int rows() const override { return 6; }
+  std::string row_label(int r) const override {
+    const auto [i, j] = kPairs[r];
+    std::ostringstream s;
+    s << "d" << i << ".d" << j << (i == j ? " - 1" : "");
+    return s.str();
+  }
+
+  void evaluate(const VectorView& q, double, VectorOut g) const override {
+    for (int r = 0; r < 6; ++r) {
+      const auto [i, j] = kPairs[r];
+      g[r] = block(q, i).dot(block(q, j)) - (i == j ? 1.0 : 0.0);
+    }
+  }
+
+  void jacobian(const VectorView& q, double, MatrixOut G) const override {
+    G.setZero();
+    for (int r = 0; r < 6; ++r) {
+      const auto [i, j] = kPairs[r];
+      G.block<1, 3>(r, 3 * i) += block(q, j).transpose();
+      G.block<1, 3>(r, 3 * j) += block(q, i).transpose();
+    }
+  }
+
+  void hessian_contract(const VectorView&, double, const VectorView& mu,
+                        MatrixOut H) const override {
+    H.setZero();
+    for (int r = 0; r < 6; ++r) {
+      const auto [i, j] = kPairs[r];
+      for (int a = 0; a < 3; ++a) {
+        H(3 * i + a, 3 * j + a) += mu[r];
+        H(3 * j + a, 3 * i + a) += mu[r];
+      }
+    }
+  }
+
+  bool is_quadratic() const override { return true; }
+
+  void acceleration_bias(const VectorView&, const VectorView& v, double,
+                         VectorOut bias) const override {
+    // v^T H_ij v = 2 dd_i . dd_j
+    for (int r = 0; r < 6; ++r) {
+      const auto [i, j] = kPairs[r];
+      bias[r] = 2.0 * block(v, i).dot(block(v, j));
+    }
+  }
+
+ private:
+  struct Pair {
+    int i, j;
+  };
+  static constexpr Pair kPairs[6] = {{1, 1}, {1, 2}, {1, 3}, {2, 2}, {2, 3}, {3, 3}};
+};
+
+std::string vector_text(const Vector3& v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+  return s.str();
+}
+
+}  // namespace
+
+RigidBody::RigidBody(std::string name, double mass, const Vector3& centre_of_mass_B,
+                     const Matrix3& inertia_B, InertiaReference about)
+    : Body(std::move(name)), mass_(mass), c_(centre_of_mass_B) {
+  auto refuse = [this](const std::string& why) {
+    std::ostringstream s;
+    s << "body '" << this->name() << "': " << why;
+    throw ModelError(s.str());
+  };
+  if (!(std::isfinite(mass) && mass > 0.0)) {
+    std::ostringstream s;
+    s << "mass must be positive and finite (got " << mass << " kg)";
+    refuse(s.str());
+  }
+  if (!c_.allFinite()) refuse("centre of mass must be finite (got " + vector_text(c_) + ")");
+  if (!inertia_B.allFinite()) refuse("inertia tensor entries must be finite");
+  const double scale = inertia_B.cwiseAbs().maxCoeff();
+  if ((inertia_B - inertia_B.transpose()).cwiseAbs().maxCoeff() > kInertiaTolerance * scale) {
+    std::ostringstream s;
+    s << "inertia tensor is not symmetric (J_xy = " << inertia_B(0, 1)
+      << " but J_yx = " << inertia_B(1, 0) << ", J_xz = " << inertia_B(0, 2)
+      << " but J_zx = " << inertia_B(2, 0) << ", J_yz = " << inertia_B(1, 2)
+      << " but J_zy = " << inertia_B(2, 1) << ")";
+    refuse(s.str());
+  }
+  J_ = 0.5 * (inertia_B + inertia_B.transpose());
+  const char* where = "about the centre of mass";
+  if (about == InertiaReference::BodyOrigin) {
+    // Parallel axes: J_o = J + m (|c|^2 I - c c^T).
+    J_ -= mass_ * (c_.squaredNorm() * Matrix3::Identity() - c_ * c_.transpose());
+    where =
+        "about the centre of mass (the given tensor about the body origin minus m (|c|^2 I - c "
+        "c^T))";
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix3> eig(J_);
+  const Vector3 Jp = eig.eigenvalues();  // ascending: J1 <= J2 <= J3
+  const double trace = Jp.sum();
+  const double tol = kInertiaTolerance * std::abs(trace);
+  std::ostringstream moments;
+  moments << "principal moments " << where << " are " << vector_text(Jp) << " kg m^2";
+  if (!(trace > 0.0))
+    refuse("inertia tensor is zero or negative (" + moments.str() +
+           "): a point mass has no directors to move; use type particle");
+  if (Jp[0] < -tol) refuse("inertia tensor is not positive semidefinite (" + moments.str() + ")");
+  if (Jp[0] + Jp[1] < Jp[2] - tol)
+    refuse("inertia violates the triangle inequality J1 + J2 >= J3 of its principal moments (" +
+           moments.str() + "), so no mass distribution has it");
+  if (Jp[0] <= tol)
+    refuse("inertia has a zero principal moment (" + moments.str() +
+           "): the body is a line of mass, its Euler tensor E = tr(J)/2 I - J has two zero "
+           "eigenvalues, so the mass matrix is singular and the spin about that axis is "
+           "undetermined; give the rod a small radius: SCENES.md uses r = 0.001 m, axial "
+           "inertia m r^2 / 2");
+  if (Jp[0] + Jp[1] - Jp[2] <= tol)
+    refuse("inertia is that of a lamina, J1 + J2 = J3 (" + moments.str() +
+           "): its Euler tensor has a zero eigenvalue (no mass off the plane), so the mass "
+           "matrix is singular; give the plate a small thickness");
+
+  E_ = 0.5 * J_.trace() * Matrix3::Identity() - J_;
+  mass_matrix_ = Matrix::Zero(12, 12);
+  mass_matrix_.topLeftCorner<3, 3>() = mass_ * Matrix3::Identity();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      mass_matrix_.block<3, 3>(3 + 3 * i, 3 + 3 * j) = E_(i, j) * Matrix3::Identity();
+}
+
+std::string RigidBody::coordinate_name(int i) const {
+  static const char* names[] = {"x",    "y",    "z",    "d1_x", "d1_y", "d1_z",
+                                "d2_x", "d2_y", "d2_z", "d3_x", "d3_y", "d3_z"};
+  return names[i];
+}
+
+Matrix RigidBody::point_map(const Vector3& xi_B) const {
+  const Vector3 r = xi_B - c_;  // from the centre of mass, body frame
+  Matrix B = Matrix::Zero(3, 12);
+  B.leftCols<3>().setIdentity();
+  for (int k = 0; k < 3; ++k) B.block<3, 3>(0, 3 + 3 * k) = r[k] * Matrix3::Identity();
+  return B;
+}
+
+Matrix RigidBody::direction_map(const Vector3& n_B) const {
+  Matrix D = Matrix::Zero(3, 12);
+  for (int k = 0; k < 3; ++k) D.block<3, 3>(0, 3 + 3 * k) = n_B[k] * Matrix3::Identity();
+  return D;
+}
+
+std::vector<std::unique_ptr<Constraint>> RigidBody::internal_constraints() const {
+  std::vector<std::unique_ptr<Constraint>> out;
+  out.push_back(std::make_unique<DirectorConstraint>(name() + ".directors", *this));
+  return out;
+}
+
+Vector RigidBody::coordinates(const Pose& X_WB) const {
+  Vector q(12);
+  q.head<3>() = X_WB.p_WBo + X_WB.R_WB * c_;
+  for (int k = 0; k < 3; ++k) q.segment<3>(3 + 3 * k) = X_WB.R_WB.col(k);
+  return q;
+}
+
+Vector RigidBody::rates(const Pose& X_WB, const Vector3& v_WBo, const Vector3& w_WB) const {
+  Vector v(12);
+  v.head<3>() = v_WBo + w_WB.cross(X_WB.R_WB * c_);
+  for (int k = 0; k < 3; ++k) v.segment<3>(3 + 3 * k) = w_WB.cross(X_WB.R_WB.col(k));
+  return v;
+}
+
+Matrix3 RigidBody::orientation(const VectorView& q) {
+  Matrix3 R;
+  for (int k = 0; k < 3; ++k) R.col(k) = block(q, k + 1);
+  return R;
+}
+
+Vector3 RigidBody::origin_position(const VectorView& q) const {
+  return block(q, 0) - orientation(q) * c_;
+}
+
+Vector3 RigidBody::origin_velocity(const VectorView& v) const {
+  return block(v, 0) - orientation(v) * c_;
+}
+
+Vector3 RigidBody::angular_velocity(const VectorView& q, const VectorView& v) {
+  Vector3 w = Vector3::Zero();
+  for (int k = 1; k <= 3; ++k) w += block(q, k).cross(block(v, k));
+  return 0.5 * w;
+}
+
+Vector3 RigidBody::angular_momentum(const VectorView& q, const VectorView& v) const {
+  Vector3 L = mass_ * Vector3(block(q, 0)).cross(Vector3(block(v, 0)));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      L += E_(i, j) * Vector3(block(q, i + 1)).cross(Vector3(block(v, j + 1)));
+  return L;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,47 @@
+#pragma once
+// A 3-vector that is an affine function of a joint's local coordinates,
+//   a(q) = L q + c,
+// with L 3 x local_size. Every point and axis of a joint frame is one (the
+// bodies' point maps are linear, THEORY.md section 4), so every joint row
+// built from dot products of them is at most quadratic in q.
+//
+// L has a fixed maximum of 24 columns (two rigid bodies): products with it
+// live on the stack, so the per-step evaluations allocate nothing.
+
+#include "hamilton/types.hpp"
+
+namespace hamilton {
+
+// Local coordinates of a joint between two rigid bodies (2 x 12).
+inline constexpr int kMaxJointLocal = 24;
+
+using JointMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJointLocal>;
+
+struct AffineMap {
+  JointMap L;  // 3 x local_size
+  Vector3 c = Vector3::Zero();
+
+  static AffineMap constant(const Vector3& value, Index local_size) {
+    return {JointMap::Zero(3, local_size), value};
+  }
+  Index local_size() const { return L.cols(); }
+  bool is_constant() const { return L.isZero(0.0); }
+
+  // a(q)
+  Vector3 value(const VectorView& q) const {
+    Vector3 out = c;
+    out.noalias() += L * q;
+    return out;
+  }
+  // da/dt = L v (c is constant)
+  Vector3 rate(const VectorView& v) const {
+    Vector3 out;
+    out.noalias() = L * v;
+    return out;
+  }
+
+  AffineMap operator-(const AffineMap& other) const { return {L - other.L, c - other.c}; }
+  AffineMap operator+(const AffineMap& other) const { return {L + other.L, c + other.c}; }
+};
+
+}  // namespace hamilton

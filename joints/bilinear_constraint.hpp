@@ -1,0 +1,57 @@
+#pragma once
+// Constraint rows that are dot products of affine maps of q,
+//
+//   g_r(q) = a_r(q) . b_r(q) - target_r,     a_r = La q + ca,  b_r = Lb q + cb,
+//
+// which is every joint of the standard library (THEORY.md section 4 table):
+// a spherical row is (p_B - p_A) . e with a constant e, a revolute axis row
+// z_A . x_B, a prismatic row (p_B - p_A) . x_A, a distance row r . r - L^2.
+// Such rows are at most quadratic, so the midpoint gradient is a discrete
+// gradient (is_quadratic() is true) and the Hessians are constant:
+//
+//   G_r = b^T La + a^T Lb,     d2g_r/dq2 = La^T Lb + Lb^T La,
+//   acceleration bias v^T (d2g_r/dq2) v = 2 (La v) . (Lb v).
+//
+// The constant Hessians are formed once, at construction. Nothing in the
+// per-step functions allocates (fixed-maximum Eigen types, kMaxJointLocal).
+
+#include <string>
+#include <vector>
+
+#include "affine_map.hpp"
+#include "hamilton/constraint.hpp"
+
+namespace hamilton {
+
+class BilinearConstraint : public Constraint {
+ public:
+  int rows() const override { return static_cast<int>(rows_.size()); }
+  std::string row_label(int r) const override { return rows_[static_cast<std::size_t>(r)].label; }
+
+  void evaluate(const VectorView& q, double t, VectorOut g) const override;
+  void jacobian(const VectorView& q, double t, MatrixOut G) const override;
+  void hessian_contract(const VectorView& q, double t, const VectorView& mu,
+                        MatrixOut H) const override;
+  bool is_quadratic() const override { return true; }
+  void acceleration_bias(const VectorView& q, const VectorView& v, double t,
+                         VectorOut bias) const override;
+
+ protected:
+  using Constraint::Constraint;
+  // Appends the row a . b - target; a and b map the joint's local coordinates.
+  void add_row(const AffineMap& a, const AffineMap& b, double target, std::string label);
+
+ private:
+  using LocalMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJointLocal, kMaxJointLocal>;
+  struct Row {
+    AffineMap a, b;
+    double target;
+    std::string label;
+    bool a_constant, b_constant;
+    LocalMatrix H;  // La^T Lb + Lb^T La; empty when a or b is constant (a linear row)
+  };
+  std::vector<Row> rows_;
+};
+
+}  // namespace hamilton

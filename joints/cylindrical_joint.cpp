@@ -1,0 +1,24 @@
+#include "cylindrical_joint.hpp"
+
+namespace hamilton {
+
+CylindricalJoint::CylindricalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
+                                   const Body* body_B, const FramePlacement& X_BM)
+    : FrameJoint(std::move(name), "cylindrical", body_A, X_AF, body_B, X_BM, true) {
+  add_axis_rows();
+  add_offset_row(0);
+  add_offset_row(1);
+}
+
+std::string CylindricalJoint::joint_coordinate_name(int i) const {
+  return i == 0 ? "displacement" : "angle";
+}
+
+void CylindricalJoint::joint_coordinates(const VectorView& q, const VectorView& v,
+                                         VectorOut position, VectorOut rate) const {
+  const FrameState A = state_A(q, v), B = state_B(q, v);
+  offset_along(A, B, 2, position[0], rate[0]);
+  angle_about_z(A, B, position[1], rate[1]);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,24 @@
+#pragma once
+// Fixed (weld) joint: the frames coincide. 6 rows,
+//   (p_B - p_A) . e_i = 0 (3, linear),
+//   x_A . y_B = 0,  y_A . z_B = 0,  z_A . x_B = 0  (3, bilinear: R_AB = I locally).
+// The frames must have the same orientation in the initial configuration.
+// No joint coordinates.
+
+#include "frame_joint.hpp"
+
+namespace hamilton {
+
+class FixedJoint final : public FrameJoint {
+ public:
+  FixedJoint(std::string name, const Body* body_A, const FramePlacement& X_AF, const Body* body_B,
+             const FramePlacement& X_BM);
+
+  std::string_view type() const override { return "fixed"; }
+  int joint_coordinate_count() const override { return 0; }
+  std::string joint_coordinate_name(int) const override { return {}; }
+  void joint_coordinates(const VectorView&, const VectorView&, VectorOut,
+                         VectorOut) const override {}
+};
+
+}  // namespace hamilton

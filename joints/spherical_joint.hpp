@@ -1,0 +1,24 @@
+#pragma once
+// Spherical (ball) joint: the frames' origins coincide, 3 linear rows
+//   (p_B - p_A) . e_i = 0,  e_i the world axes.
+// Works on particles too (a particle's frame is its position). Joint
+// coordinates, when both frames have axes: the rotation vector of R_AB
+// (B's frame in A's), expressed in A, "rx", "ry", "rz"; none otherwise.
+
+#include "frame_joint.hpp"
+
+namespace hamilton {
+
+class SphericalJoint final : public FrameJoint {
+ public:
+  SphericalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
+                 const Body* body_B, const FramePlacement& X_BM);
+
+  std::string_view type() const override { return "spherical"; }
+  int joint_coordinate_count() const override;
+  std::string joint_coordinate_name(int i) const override;
+  void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
+                         VectorOut rate) const override;
+};
+
+}  // namespace hamilton
