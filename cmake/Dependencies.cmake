@@ -33,6 +33,7 @@ target_include_directories(SuiteSparse::KLU INTERFACE ${KLU_INCLUDE_DIR})
 target_link_libraries(SuiteSparse::KLU INTERFACE ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY}
   ${BTF_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 hamilton_require(nlohmann_json nlohmann-json3-dev)
+hamilton_require(urdfdom liburdfdom-dev)
 if(HAMILTON_BUILD_TESTS)
   hamilton_require(GTest libgtest-dev)
 endif()

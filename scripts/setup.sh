@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
-  libeigen3-dev libyaml-cpp-dev libspdlog-dev libsundials-dev liburdfdom-dev
+  libeigen3-dev libyaml-cpp-dev libspdlog-dev libsundials-dev liburdfdom-dev libtinyxml-dev
   libcli11-dev nlohmann-json3-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox

@@ -25,3 +25,4 @@ target_compile_definitions(test_cli PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibo
   MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(test_cli multibody-sim)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+include(CMakeLists_urdf.cmake)

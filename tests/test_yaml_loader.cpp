@@ -220,10 +220,10 @@ TEST(YamlLoader, RefusedProjectionIsAnErrorAtThePolicy) {
 TEST(YamlLoader, LoadModelDispatchesOnTheExtension) {
   EXPECT_EQ(load_model(HAMILTON_MODELS_DIR "/bowl.yaml").system.coordinate_count(), 3);
   try {
-    load_model("robot.urdf");
-    FAIL() << "URDF accepted";
+    load_model("robot.urdf");  // dispatched to the URDF importer, which names the file
+    FAIL() << "missing URDF accepted";
   } catch (const ModelFileError& e) {
-    EXPECT_THAT(e.what(), StartsWith("robot.urdf: URDF import is not available yet"));
+    EXPECT_THAT(e.what(), StartsWith("robot.urdf: cannot read model file"));
   }
   try {
     load_model("notes.txt");

@@ -5,6 +5,7 @@ add_library(hamilton_model
   effect_components.cpp
   load_model.cpp
   rigid_components.cpp
+  urdf_loader.cpp
   yaml_loader.cpp
   yaml_reader.cpp
 )
@@ -14,3 +15,6 @@ target_link_libraries(hamilton_model
   PUBLIC hamilton_core hamilton_bodies hamilton_joints hamilton_effects
   PRIVATE yaml-cpp hamilton_build_flags)
 set_target_properties(hamilton_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# URDF import: urdfdom and its console_bridge and TinyXML, private to the loader.
+target_include_directories(hamilton_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(hamilton_model PRIVATE ${urdfdom_LIBRARIES} tinyxml)

@@ -1,7 +1,7 @@
 #pragma once
 // Loads a model file of any supported format, chosen by its extension:
-// .yaml and .yml are the native format; .urdf is reserved for the URDF
-// importer. Throws ModelFileError naming the file otherwise.
+// .yaml and .yml are the native format; .urdf goes to the URDF importer
+// (urdf_loader.hpp). Throws ModelFileError naming the file otherwise.
 
 #include <string>
 

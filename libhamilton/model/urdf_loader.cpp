@@ -1,0 +1,862 @@
+#include "urdf_loader.hpp"
+
+#include <console_bridge/console.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "bodies/rigid_body.hpp"
+#include "effects/gravity.hpp"
+#include "hamilton/errors.hpp"
+#include "hamilton/logging.hpp"
+#include "joints/fixed_joint.hpp"
+#include "joints/planar_joint.hpp"
+#include "joints/prismatic_joint.hpp"
+#include "joints/revolute_joint.hpp"
+#include "joints/rotation.hpp"
+#include "yaml_reader.hpp"  // read_model_file, closest_match, quoted_list
+
+namespace hamilton {
+
+namespace {
+
+// ------------------------------------------------------------- geometry
+
+// X_AB: frame B in frame A (columns of R are B's axes in A, p is B's origin).
+struct Transform {
+  Matrix3 R = Matrix3::Identity();
+  Vector3 p = Vector3::Zero();
+  Transform operator*(const Transform& b) const { return {R * b.R, p + R * b.p}; }
+};
+
+// urdfdom keeps the rpy of an <origin> only as the quaternion it made of it.
+Transform to_transform(const urdf::Pose& X) {
+  const urdf::Rotation& r = X.rotation;
+  const Eigen::Quaterniond quat(r.w, r.x, r.y, r.z);
+  return {quat.normalized().toRotationMatrix(), Vector3(X.position.x, X.position.y, X.position.z)};
+}
+
+Vector3 to_vector(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+std::string in_quotes(const std::string& name) {
+  std::string out = "'";
+  out.append(name).append("'");
+  return out;
+}
+
+// "'a', 'b' and 'c'" from names.
+std::string name_list(const std::vector<std::string>& names) { return quoted_list(names); }
+
+const char* type_name(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "unknown";
+  }
+}
+
+bool is_one_dof(int type) {
+  return type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS ||
+         type == urdf::Joint::PRISMATIC;
+}
+
+// ------------------------------------------------------ where things are
+
+struct Location {
+  int line = 0;  // 1-based; 0: unknown
+  int column = 0;
+};
+
+// The file, and where each <link> and <joint> element starts in it, so that
+// an error about a link or joint can point at it (urdfdom gives no lines).
+struct Source {
+  std::string file;
+  std::map<std::string, Location> links, joints;
+
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw ModelFileError(file, 0, 0, "", reason);
+  }
+  [[noreturn]] void fail_link(const std::string& name, const std::string& reason) const {
+    throw ModelFileError(file, at(links, name).line, at(links, name).column,
+                         "link " + in_quotes(name), reason);
+  }
+  [[noreturn]] void fail_joint(const std::string& name, const std::string& reason) const {
+    throw ModelFileError(file, at(joints, name).line, at(joints, name).column,
+                         "joint " + in_quotes(name), reason);
+  }
+  int line_of_link(const std::string& name) const { return at(links, name).line; }
+
+ private:
+  static Location at(const std::map<std::string, Location>& m, const std::string& name) {
+    const auto it = m.find(name);
+    return it == m.end() ? Location{} : it->second;
+  }
+};
+
+// -------------------------------------------- the XML, before urdfdom reads it
+
+struct XmlJoint {
+  std::string name, type, parent, child;
+  Location at;
+};
+
+struct XmlRobot {
+  std::vector<std::pair<std::string, Location>> links;  // in file order
+  std::vector<XmlJoint> joints;
+};
+
+std::string attribute(const TiXmlElement* e, const char* key) {
+  const char* v = e ? e->Attribute(key) : nullptr;
+  return v ? std::string(v) : std::string();
+}
+
+// TinyXML knows the line and column of a syntax error, which urdfdom drops.
+XmlRobot read_xml(const std::string& xml, const std::string& file) {
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  if (doc.Error()) {
+    std::string reason = "XML syntax error: ";
+    reason.append(doc.ErrorDesc());
+    throw ModelFileError(file, doc.ErrorRow(), doc.ErrorCol(), "", reason);
+  }
+  XmlRobot r;
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  if (!robot) return r;  // urdfdom says what is missing
+  // Only the robot's own children: <transmission> also holds <joint name=...>.
+  for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const Location at{e->Row(), e->Column()};
+    if (e->ValueStr() == "link") {
+      r.links.emplace_back(attribute(e, "name"), at);
+    } else if (e->ValueStr() == "joint") {
+      r.joints.push_back({attribute(e, "name"), attribute(e, "type"),
+                          attribute(e->FirstChildElement("parent"), "link"),
+                          attribute(e->FirstChildElement("child"), "link"), at});
+    }
+  }
+  return r;
+}
+
+Source index_source(const XmlRobot& r, const std::string& file) {
+  Source s{file, {}, {}};
+  for (const auto& [name, at] : r.links) s.links.emplace(name, at);
+  for (const XmlJoint& j : r.joints) s.joints.emplace(j.name, j.at);
+  return s;
+}
+
+// urdfdom would say "joint xml is not initialized correctly" after its own
+// message; this names the type, the joint and the line, with a suggestion.
+void check_joint_types(const XmlRobot& r, const Source& src) {
+  static const std::vector<std::string> kTypes = {"revolute", "continuous", "prismatic",
+                                                  "fixed",    "floating",   "planar"};
+  for (const XmlJoint& j : r.joints) {
+    if (j.name.empty()) continue;  // urdfdom reports it
+    if (std::find(kTypes.begin(), kTypes.end(), j.type) != kTypes.end()) continue;
+    std::string reason =
+        j.type.empty() ? std::string("has no type") : "unknown joint type " + in_quotes(j.type);
+    if (auto close = closest_match(j.type, kTypes))
+      reason.append("; did you mean ").append(in_quotes(*close)).append("?");
+    reason.append(" (URDF joint types are ").append(quoted_list(kTypes)).append(")");
+    src.fail_joint(j.name, reason);
+  }
+}
+
+// A URDF is one tree. urdfdom finds two roots, and no root at all, but not a
+// link with two parent joints (it keeps the last) nor a loop hanging off a
+// tree whose root it did find; walking such a "tree" would never end. When
+// names are duplicated or a joint names an unknown link, urdfdom's own
+// message is the right one, so this check stands aside.
+void check_tree(const XmlRobot& r, const Source& src) {
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < r.links.size(); ++i)
+    if (r.links[i].first.empty() || !index.emplace(r.links[i].first, i).second) return;
+  std::set<std::string> joint_names;
+  for (const XmlJoint& j : r.joints)
+    if (j.name.empty() || !joint_names.insert(j.name).second || !index.count(j.parent) ||
+        !index.count(j.child))
+      return;
+
+  const std::size_t n = r.links.size();
+  std::vector<const XmlJoint*> parent_joint(n, nullptr);
+  for (const XmlJoint& j : r.joints) {
+    const XmlJoint*& p = parent_joint[index.at(j.child)];
+    if (p) {
+      std::ostringstream s;
+      s << "link " << in_quotes(j.child) << " is already the child of joint " << in_quotes(p->name)
+        << " (line " << p->at.line
+        << "): a URDF is a tree, every link has one parent joint, so a closed loop cannot be "
+           "written in URDF";
+      src.fail_joint(j.name, s.str());
+    }
+    p = &j;
+  }
+  std::vector<std::size_t> roots;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!parent_joint[i]) roots.push_back(i);
+  if (roots.size() > 1) {
+    const auto& first = r.links[roots[0]];
+    const auto& second = r.links[roots[1]];
+    std::ostringstream s;
+    s << "a second root link (links without a parent joint: " << in_quotes(first.first)
+      << " at line " << first.second.line;
+    if (roots.size() > 2) s << " and " << roots.size() - 2 << " more";
+    s << "): a URDF is one tree; attach " << in_quotes(second.first)
+      << " to the robot with a joint (a fixed one if it does not move)";
+    src.fail_link(second.first, s.str());
+  }
+  // With one parent each, a link whose chain of parents does not end at the
+  // root lies on (or hangs off) a loop.
+  std::vector<char> reaches_root(n, 0);
+  for (std::size_t i : roots) reaches_root[i] = 1;
+  for (std::size_t start = 0; start < n; ++start) {
+    std::vector<std::size_t> path;
+    std::size_t k = start;
+    while (!reaches_root[k] && path.size() <= n) {
+      path.push_back(k);
+      k = index.at(parent_joint[k]->parent);
+    }
+    if (reaches_root[k]) {
+      for (std::size_t p : path) reaches_root[p] = 1;
+      continue;
+    }
+    // n + 1 steps without the root: k is on the loop; go round it once.
+    std::vector<std::string> loop_links, loop_joints;
+    std::size_t m = k;
+    const XmlJoint* first = parent_joint[k];
+    do {
+      loop_links.push_back(r.links[m].first);
+      loop_joints.push_back(parent_joint[m]->name);
+      if (parent_joint[m]->at.line < first->at.line) first = parent_joint[m];
+      m = index.at(parent_joint[m]->parent);
+    } while (m != k);
+    std::ostringstream s;
+    s << "joints " << name_list(loop_joints) << " form a closed loop through links "
+      << name_list(loop_links);
+    if (roots.empty()) s << ", so the robot has no root link";
+    s << ": a URDF is a tree, so a loop cannot be written in URDF";
+    src.fail_joint(first->name, s.str());
+  }
+}
+
+// ------------------------------------------------------------- urdfdom
+
+struct ConsoleMessage {
+  console_bridge::LogLevel level;
+  std::string text;
+};
+
+// urdfdom reports everything, errors included, through console_bridge, whose
+// output handler is process-wide. The loader swaps this handler in while it
+// parses and collects the messages, so that they reach the user as one
+// located line (errors) or through the "hamilton" logger (the rest), never
+// raw on the terminal. The handler outlives every parse because console_bridge
+// keeps pointing at it as the "previous" handler after the swap back; between
+// parses it forwards to the logger.
+class ConsoleRouter final : public console_bridge::OutputHandler {
+ public:
+  // console_bridge calls handlers under its own lock, one message at a time.
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (std::vector<ConsoleMessage>* sink = sink_.load()) {
+      sink->push_back({level, text});
+      return;
+    }
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      logger()->error("urdfdom: {}", text);
+    else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      logger()->warn("urdfdom: {}", text);
+    else
+      logger()->debug("urdfdom: {}", text);
+  }
+  std::atomic<std::vector<ConsoleMessage>*> sink_{nullptr};
+};
+
+struct Parsed {
+  urdf::ModelInterfaceSharedPtr model;  // null when urdfdom refused the file
+  std::vector<ConsoleMessage> messages;
+};
+
+Parsed parse_with_urdfdom(const std::string& xml) {
+  // The only process-wide state here, forced by console_bridge's design: the
+  // lock makes the handler swap of concurrent loads one at a time, and the
+  // router is never destroyed (console_bridge may still point at it).
+  static std::mutex lock;
+  static ConsoleRouter* const router = new ConsoleRouter();
+  const std::lock_guard<std::mutex> guard(lock);
+
+  Parsed out;
+  // Restores console_bridge however the parse ends.
+  struct Swap {
+    console_bridge::LogLevel level = console_bridge::getLogLevel();
+    explicit Swap(std::vector<ConsoleMessage>* sink) {
+      router->sink_ = sink;
+      // Warnings and errors are needed whatever level the host chose.
+      if (level > console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+        console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
+      console_bridge::useOutputHandler(router);
+    }
+    ~Swap() {
+      console_bridge::restorePreviousOutputHandler();
+      console_bridge::setLogLevel(level);
+      router->sink_ = nullptr;
+    }
+    Swap(const Swap&) = delete;
+    Swap& operator=(const Swap&) = delete;
+  } swap(&out.messages);
+  try {
+    out.model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    out.model.reset();
+    out.messages.push_back({console_bridge::CONSOLE_BRIDGE_LOG_ERROR, e.what()});
+  }
+  return out;
+}
+
+// One line: urdfdom's messages may hold newlines.
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// urdfdom also reports some errors (a number it cannot read) and goes on with
+// a default: any error is a failure here.
+urdf::ModelInterfaceSharedPtr parse(const std::string& xml, const Source& src) {
+  Parsed p = parse_with_urdfdom(xml);
+  std::vector<std::string> errors;
+  for (const ConsoleMessage& m : p.messages) {
+    const std::string text = one_line(m.text);
+    if (m.level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      errors.push_back(text);
+    else if (m.level == console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+      logger()->warn("{}: urdfdom: {}", src.file, text);
+    else
+      logger()->debug("{}: urdfdom: {}", src.file, text);
+  }
+  if (errors.empty() && p.model) return p.model;
+  std::string reason = "urdfdom cannot read the robot: ";
+  if (errors.empty()) reason.append("it gave no reason");
+  for (std::size_t i = 0; i < errors.size(); ++i) reason.append(i ? "; " : "").append(errors[i]);
+  src.fail(reason);
+}
+
+// ------------------------------------------------------------- the tree
+
+// A link's mass properties in its own frame.
+struct LinkMass {
+  double m = 0.0;               // kg; 0: massless (a frame)
+  Vector3 c = Vector3::Zero();  // centre of mass, link frame, m
+  Matrix3 J = Matrix3::Zero();  // about the centre of mass, link axes, kg m^2
+};
+
+// URDF gives the tensor in the inertial frame, whose origin is the centre of
+// mass and whose axes are rotated by the <origin rpy>: J_L = R J_I R^T.
+LinkMass link_mass(const urdf::Link& link, const Source& src) {
+  LinkMass out;
+  if (!link.inertial) return out;
+  const urdf::Inertial& in = *link.inertial;
+  if (!std::isfinite(in.mass) || in.mass < 0.0) {
+    std::ostringstream s;
+    s << "mass must be zero (a massless frame) or positive, got " << in.mass << " kg";
+    src.fail_link(link.name, s.str());
+  }
+  if (in.mass == 0.0) return out;  // a frame: whatever inertia it states carries no mass
+  Matrix3 J_I;
+  J_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  if (!J_I.allFinite()) src.fail_link(link.name, "inertia entries must be finite");
+  const Transform X_LI = to_transform(in.origin);
+  out.m = in.mass;
+  out.c = X_LI.p;
+  out.J = X_LI.R * J_I * X_LI.R.transpose();
+  return out;
+}
+
+// A body of the model: the links welded together (the world is group 0).
+struct Group {
+  const urdf::Link* root = nullptr;    // its frame is the body frame; nullptr: the world
+  const urdf::Joint* joint = nullptr;  // attaches it to its parent; nullptr: none in the file
+  std::vector<std::size_t> links;      // nodes
+  RigidBody* body = nullptr;
+};
+constexpr std::size_t kWorld = 0;
+
+struct Node {
+  const urdf::Link* link = nullptr;
+  std::size_t group = kWorld;
+  Transform X_GL;                   // the link frame in its group's body frame
+  Transform X_WL;                   // the link frame in the world at t = 0
+  Vector3 v_WLo = Vector3::Zero();  // velocity of the link frame origin, world
+  Vector3 w_WL = Vector3::Zero();   // angular velocity, world
+  LinkMass mass;
+};
+
+// A joint between two groups, frames in their body frames (world: in world).
+struct JointPlan {
+  std::string name;
+  const urdf::Joint* joint = nullptr;  // nullptr: the weld of a massive root
+  std::size_t parent = kWorld, child = kWorld;
+  Transform X_AF, X_BM;
+};
+
+struct Tree {
+  std::vector<Node> nodes;
+  std::vector<Group> groups;  // [0] is the world
+  std::vector<JointPlan> joints;
+  std::vector<std::string> merged;  // the fixed joints whose child joined its parent's body
+};
+
+// The unit joint axis, in the joint frame.
+Vector3 unit_axis(const urdf::Joint& j, const Source& src) {
+  const Vector3 a = to_vector(j.axis);
+  if (!a.allFinite() || !(a.norm() > 0.0)) {
+    std::ostringstream s;
+    s << "the axis of a " << type_name(j.type)
+      << " joint must be a nonzero vector, got <axis xyz=\"" << a.x() << " " << a.y() << " "
+      << a.z() << "\"/>";
+    src.fail_joint(j.name, s.str());
+  }
+  return a.normalized();
+}
+
+double option_for(const std::map<std::string, double>& values, const urdf::Joint& j) {
+  const auto it = values.find(j.name);
+  return it == values.end() ? 0.0 : it->second;
+}
+
+// Walks the tree from the root: decides which links share a body, places
+// every link at t = 0 from the joint positions (forward kinematics) and
+// carries the link velocities down from the joint rates.
+Tree build_tree(const urdf::ModelInterface& model, const Source& src, const UrdfOptions& options) {
+  Tree t;
+  t.groups.emplace_back();  // the world
+  const urdf::Link* root = model.getRoot().get();
+  Node first;
+  first.link = root;
+  first.mass = link_mass(*root, src);
+  if (first.mass.m > 0.0) {
+    // A root with mass is the robot's base: welded to the world where it is.
+    Group g;
+    g.root = root;
+    t.groups.push_back(g);
+    first.group = 1;
+    t.joints.push_back({"world_weld", nullptr, kWorld, 1, {}, {}});
+  }
+  t.nodes.push_back(first);
+  t.groups[first.group].links.push_back(0);
+
+  std::vector<std::size_t> stack = {0};
+  while (!stack.empty()) {
+    const std::size_t pi = stack.back();
+    stack.pop_back();
+    for (const urdf::JointSharedPtr& jp : t.nodes[pi].link->child_joints) {
+      const urdf::Joint& j = *jp;
+      const Node& parent = t.nodes[pi];
+      const urdf::Link* child_link = model.getLink(j.child_link_name).get();
+      Node c;
+      c.link = child_link;
+      c.mass = link_mass(*child_link, src);
+
+      // Forward kinematics: X_WC = X_WP X_PJ X_J(q); the child frame is the
+      // joint frame moved by the joint.
+      const Transform X_PJ = to_transform(j.parent_to_joint_origin_transform);
+      Transform motion;
+      Vector3 axis = Vector3::UnitZ();
+      if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS ||
+          j.type == urdf::Joint::PRISMATIC || j.type == urdf::Joint::PLANAR)
+        axis = unit_axis(j, src);
+      const double q = option_for(options.joint_positions, j);
+      const double qd = option_for(options.joint_velocities, j);
+      if (j.type == urdf::Joint::PRISMATIC)
+        motion.p = q * axis;
+      else if (is_one_dof(j.type))
+        motion.R = rotation_from_axis_angle(axis, q);
+      const Transform X_PC = X_PJ * motion;
+      c.X_WL = parent.X_WL * X_PC;
+      // Rigid transport from the parent's origin, plus the joint's own rate
+      // along its axis (in world, R_WC axis: the joint does not turn it).
+      const Vector3 axis_W = c.X_WL.R * axis;
+      c.w_WL = parent.w_WL;
+      c.v_WLo = parent.v_WLo + parent.w_WL.cross(c.X_WL.p - parent.X_WL.p);
+      if (j.type == urdf::Joint::PRISMATIC)
+        c.v_WLo += qd * axis_W;
+      else if (is_one_dof(j.type))
+        c.w_WL += qd * axis_W;
+
+      const bool fixed = j.type == urdf::Joint::FIXED;
+      const bool into_world = parent.group == kWorld;
+      // A massless link cannot be a body; a massive one welded to the world
+      // stays a body, held by a weld, so the model keeps all the file's mass.
+      const bool merge = fixed && (c.mass.m == 0.0 || (options.merge_fixed_joints && !into_world));
+      if (merge) {
+        c.group = parent.group;
+        c.X_GL = parent.X_GL * X_PC;
+        t.merged.push_back(j.name);
+      } else {
+        Group g;
+        g.root = child_link;
+        g.joint = &j;
+        c.group = t.groups.size();
+        t.groups.push_back(g);
+        // Frames at the joint origin whose z is the axis: the joint library
+        // writes its rows about z, and with the same axes on both sides the
+        // joint coordinate (angle, displacement) is the URDF joint position.
+        Transform axis_frame;
+        if (!fixed) axis_frame.R = frame_around_axis(axis);
+        if (j.type != urdf::Joint::FLOATING)
+          t.joints.push_back(
+              {j.name, &j, parent.group, c.group, parent.X_GL * X_PJ * axis_frame, axis_frame});
+      }
+      t.groups[c.group].links.push_back(t.nodes.size());
+      t.nodes.push_back(c);
+      stack.push_back(t.nodes.size() - 1);
+    }
+  }
+  return t;
+}
+
+// Options that name joints: each must be a one-degree-of-freedom joint.
+void check_joint_options(const urdf::ModelInterface& model, const UrdfOptions& options,
+                         const Source& src) {
+  std::vector<std::string> movable;
+  for (const auto& [name, joint] : model.joints_)
+    if (is_one_dof(joint->type)) movable.push_back(name);
+  auto check = [&](const std::map<std::string, double>& values, const char* field) {
+    for (const auto& [name, value] : values) {
+      std::ostringstream s;
+      const auto it = model.joints_.find(name);
+      if (it == model.joints_.end()) {
+        s << "no joint " << in_quotes(name) << " in the robot";
+        if (auto close = closest_match(name, movable))
+          s << "; did you mean " << in_quotes(*close) << "?";
+        s << " (joints that take a value: " << (movable.empty() ? "none" : quoted_list(movable))
+          << ")";
+      } else if (!is_one_dof(it->second->type)) {
+        s << "joint " << in_quotes(name) << " is " << type_name(it->second->type)
+          << ": only revolute, continuous and prismatic joints take a value";
+      } else if (!std::isfinite(value)) {
+        s << "the value for joint " << in_quotes(name) << " must be finite, got " << value;
+      } else {
+        continue;
+      }
+      throw ModelFileError(src.file, 0, 0, field, s.str());
+    }
+  };
+  check(options.joint_positions, "joint_positions");
+  check(options.joint_velocities, "joint_velocities");
+}
+
+// -------------------------------------------------------------- bodies
+
+// The relative precision of the digits URDF exporters write (5 significant
+// digits, "2.636E-05"): a triangle-inequality deficit below it is round-off
+// of a (near) flat body, not a wrong tensor.
+constexpr double kInertiaDigits = 1e-5;
+
+// A deficit J1 + J2 < J3 (or a lamina, J1 + J2 = J3) within the file's
+// digits is repaired by raising the two smaller principal moments until
+// J1 + J2 - J3 = kInertiaDigits tr J: the body gets the thickness the digits
+// could not show, and the mass matrix stays regular. Larger problems are
+// left for the RigidBody constructor to refuse, with its reason.
+Matrix3 repair_roundoff(const Matrix3& J, const std::string& link, const std::string& file) {
+  const Eigen::SelfAdjointEigenSolver<Matrix3> eig(J);
+  Vector3 Jp = eig.eigenvalues();  // ascending
+  const double trace = Jp.sum();
+  if (!(trace > 0.0)) return J;
+  const double tol = RigidBody::kInertiaTolerance * trace;
+  const double gap = Jp[0] + Jp[1] - Jp[2];
+  if (gap > tol || gap < -kInertiaDigits * trace || Jp[0] <= tol) return J;
+  const double raise = 0.5 * (kInertiaDigits * trace - gap);
+  logger()->warn(
+      "{}: link '{}': principal moments {:.8g}, {:.8g}, {:.8g} kg m^2 {} the triangle inequality "
+      "J1 + J2 >= J3 by {:.2g} tr J, within the round-off of the file's digits; raised the two "
+      "smaller ones by {:.3g} kg m^2 each (J1 + J2 - J3 = {:.0e} tr J)",
+      file, link, Jp[0], Jp[1], Jp[2], gap < 0.0 ? "violate" : "only just meet", -gap / trace,
+      raise, kInertiaDigits);
+  Jp[0] += raise;
+  Jp[1] += raise;
+  return eig.eigenvectors() * Jp.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+// The group's links combined in its body frame: masses add, the centre of
+// mass is the mass-weighted mean, and each link's tensor is turned into the
+// body axes and moved to the common centre of mass (parallel axes):
+//   J = sum_l R_l J_l R_l^T + m_l (|d_l|^2 I - d_l d_l^T),  d_l = c_l - c.
+LinkMass combine(const Tree& t, const Group& g) {
+  LinkMass out;
+  Vector3 moment = Vector3::Zero();
+  for (std::size_t i : g.links) {
+    const Node& n = t.nodes[i];
+    out.m += n.mass.m;
+    moment += n.mass.m * (n.X_GL.p + n.X_GL.R * n.mass.c);
+  }
+  if (!(out.m > 0.0)) return out;
+  out.c = moment / out.m;
+  for (std::size_t i : g.links) {
+    const Node& n = t.nodes[i];
+    if (n.mass.m == 0.0) continue;
+    const Vector3 d = n.X_GL.p + n.X_GL.R * n.mass.c - out.c;
+    out.J += n.X_GL.R * n.mass.J * n.X_GL.R.transpose() +
+             n.mass.m * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose());
+  }
+  return out;
+}
+
+std::vector<std::string> merged_links(const Tree& t, const Group& g) {
+  std::vector<std::string> out;
+  for (std::size_t i : g.links)
+    if (t.nodes[i].link != g.root) out.push_back(t.nodes[i].link->name);
+  return out;
+}
+
+std::unique_ptr<RigidBody> make_body(const Tree& t, const Group& g, const Source& src) {
+  const std::string& name = g.root->name;
+  const LinkMass mp = combine(t, g);
+  if (!(mp.m > 0.0)) {
+    std::ostringstream s;
+    s << "has no mass (no <inertial>, or mass 0) but is attached by the "
+      << type_name(g.joint->type) << " joint " << in_quotes(g.joint->name)
+      << ", so it would be a body of its own: give it mass and inertia, or attach it by a fixed "
+         "joint so that it becomes part of "
+      << in_quotes(g.joint->parent_link_name);
+    src.fail_link(name, s.str());
+  }
+  const Matrix3 J = repair_roundoff(mp.J, name, src.file);
+  try {
+    return std::make_unique<RigidBody>(name, mp.m, mp.c, J, InertiaReference::CentreOfMass);
+  } catch (const ModelError& e) {
+    std::string reason = e.what();
+    const std::vector<std::string> merged = merged_links(t, g);
+    if (!merged.empty())
+      reason.append(" (the body includes the links ")
+          .append(quoted_list(merged))
+          .append(", merged into it by fixed joints)");
+    src.fail_link(name, reason);
+  }
+}
+
+// -------------------------------------------------------------- notices
+
+// What the file says that the model does not do (yet), one line each.
+void report_unmodelled(const urdf::ModelInterface& model, const Source& src) {
+  std::vector<std::string> mimic, dynamics, limits;
+  for (const auto& [name, j] : model.joints_) {
+    if (j->mimic) {
+      std::ostringstream s;
+      s << in_quotes(name) << " (mimics " << in_quotes(j->mimic->joint_name) << ")";
+      mimic.push_back(s.str());
+    }
+    if (j->dynamics && (j->dynamics->damping != 0.0 || j->dynamics->friction != 0.0)) {
+      std::ostringstream s;
+      s << in_quotes(name) << " (damping " << j->dynamics->damping << ", friction "
+        << j->dynamics->friction << ")";
+      dynamics.push_back(s.str());
+    }
+    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
+  }
+  auto join = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) out.append(i ? ", " : "").append(items[i]);
+    return out;
+  };
+  if (!mimic.empty())
+    logger()->warn(
+        "{}: mimic joints are not coupled (coupler joints are not available yet), so these move "
+        "on their own: {}",
+        src.file, join(mimic));
+  if (!dynamics.empty())
+    logger()->warn(
+        "{}: joint damping and friction are not modelled yet (no joint dampers), ignored on: {}",
+        src.file, join(dynamics));
+  if (!limits.empty())
+    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
+                   join(limits));
+}
+
+// -------------------------------------------------------------- the model
+
+// Names are unique across bodies, joints and effects in a System, while URDF
+// keeps links and joints apart: a joint called like a link gets a suffix.
+std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
+                        const std::string& suffix, const Source& src, const char* what) {
+  std::string name = wanted;
+  while (taken.count(name)) name.append(suffix);
+  if (name != wanted)
+    logger()->info("{}: {} {} is called '{}' in the model: the name is taken", src.file, what,
+                   in_quotes(wanted), name);
+  taken.insert(name);
+  return name;
+}
+
+// Bodies and joints in the order the file writes them, not urdfdom's
+// (alphabetical) order, so that coordinates read like the file. Returns the
+// groups that become bodies, in that order.
+std::vector<std::size_t> order_like_the_file(Tree& t, const XmlRobot& xml) {
+  std::map<std::string, std::size_t> link_order, joint_order;
+  for (std::size_t i = 0; i < xml.links.size(); ++i) link_order.emplace(xml.links[i].first, i);
+  for (std::size_t i = 0; i < xml.joints.size(); ++i) joint_order.emplace(xml.joints[i].name, i);
+  std::vector<std::size_t> bodies;
+  for (std::size_t g = 1; g < t.groups.size(); ++g) bodies.push_back(g);
+  std::sort(bodies.begin(), bodies.end(), [&](std::size_t a, std::size_t b) {
+    return link_order[t.groups[a].root->name] < link_order[t.groups[b].root->name];
+  });
+  std::stable_sort(t.joints.begin(), t.joints.end(), [&](const JointPlan& a, const JointPlan& b) {
+    const std::size_t ia = a.joint ? joint_order[a.name] + 1 : 0;  // the weld first
+    const std::size_t ib = b.joint ? joint_order[b.name] + 1 : 0;
+    return ia < ib;
+  });
+  return bodies;
+}
+
+// Adds the bodies with their coordinates and rates at t = 0 (the body frame
+// is the group's root link frame).
+void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& src, Model& model,
+                std::set<std::string>& taken) {
+  std::vector<double> q0, v0;
+  for (std::size_t gi : order) {
+    Group& g = t.groups[gi];
+    std::unique_ptr<RigidBody> body = make_body(t, g, src);
+    taken.insert(body->name());
+    const Node& root = t.nodes[g.links.front()];
+    const Pose X_WB{root.X_WL.p, root.X_WL.R};
+    body->set_initial_pose(X_WB);
+    const Vector q = body->coordinates(X_WB);
+    const Vector v = body->rates(X_WB, root.v_WLo, root.w_WL);
+    q0.insert(q0.end(), q.data(), q.data() + q.size());
+    v0.insert(v0.end(), v.data(), v.data() + v.size());
+    g.body = body.get();
+    model.system.add_body(std::move(body));
+  }
+  State& s = model.initial.state;
+  s.t = 0.0;
+  s.q = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
+  s.v = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
+}
+
+void add_joints(const Tree& t, const Source& src, Model& model, std::set<std::string>& taken) {
+  for (const JointPlan& p : t.joints) {
+    const std::string name = unique_name(taken, p.name, "_joint", src, "joint");
+    const Body* A = t.groups[p.parent].body;  // nullptr: the world
+    const Body* B = t.groups[p.child].body;
+    const FramePlacement X_AF{p.X_AF.p, p.X_AF.R}, X_BM{p.X_BM.p, p.X_BM.R};
+    const int type = p.joint ? p.joint->type : urdf::Joint::FIXED;
+    try {
+      std::unique_ptr<Constraint> c;
+      if (type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS)
+        c = std::make_unique<RevoluteJoint>(name, A, X_AF, B, X_BM);
+      else if (type == urdf::Joint::PRISMATIC)
+        c = std::make_unique<PrismaticJoint>(name, A, X_AF, B, X_BM);
+      else if (type == urdf::Joint::PLANAR)
+        c = std::make_unique<PlanarJoint>(name, A, X_AF, B, X_BM);
+      else if (type == urdf::Joint::FIXED)
+        c = std::make_unique<FixedJoint>(name, A, X_AF, B, X_BM);
+      else
+        throw ModelError(std::string("joint type '") + type_name(type) + "' is not supported");
+      model.system.add_constraint(std::move(c));
+    } catch (const ModelError& e) {
+      if (!p.joint) src.fail_link(t.groups[p.child].root->name, e.what());
+      src.fail_joint(p.name, e.what());
+    }
+  }
+}
+
+// The potential-energy scale of a robot under gravity: its weight times its
+// reach from the root link. |E0| would depend on where the world origin is.
+double energy_scale(const Model& model, const Vector3& g, const Vector3& p_root) {
+  double reach = 0.0, weight = 0.0;
+  const Vector& q = model.initial.state.q;
+  for (const auto& b : model.system.bodies()) {
+    const Vector3 c =
+        b->point_map(b->centre_of_mass()) * q.segment(b->offset(), b->coordinate_count());
+    reach = std::max(reach, (c - p_root).norm());
+    weight += b->mass() * g.norm();
+  }
+  return weight * reach;
+}
+
+Model build(const std::string& xml, const std::string& file, const UrdfOptions& options) {
+  const XmlRobot xml_robot = read_xml(xml, file);
+  const Source src = index_source(xml_robot, file);
+  check_joint_types(xml_robot, src);
+  check_tree(xml_robot, src);
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, src);
+  const urdf::ModelInterface& robot = *urdf_model;
+  check_joint_options(robot, options, src);
+  if (!options.g.allFinite())
+    throw ModelFileError(file, 0, 0, "g", "the acceleration of gravity must be finite");
+
+  Tree t = build_tree(robot, src, options);
+  const std::vector<std::size_t> body_groups = order_like_the_file(t, xml_robot);
+  if (body_groups.empty())
+    src.fail("no link has mass, so there is nothing to simulate (massless links are frames)");
+
+  Model model;
+  model.source = file;
+  model.name =
+      robot.getName().empty() ? std::filesystem::path(file).stem().string() : robot.getName();
+  model.description = "imported from the URDF robot " + in_quotes(robot.getName());
+  std::set<std::string> taken;
+  add_bodies(t, body_groups, src, model, taken);
+  add_joints(t, src, model, taken);
+  if (options.gravity) {
+    std::vector<const Body*> all;
+    for (const auto& b : model.system.bodies()) all.push_back(b.get());
+    const std::string name = unique_name(taken, "gravity", "_effect", src, "effect");
+    model.system.add_potential(std::make_unique<Gravity>(name, all, options.g));
+  }
+  try {
+    model.system.finalize();
+  } catch (const ModelError& e) {
+    src.fail(e.what());
+  }
+
+  if (!t.merged.empty())
+    logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),
+                   options.merge_fixed_joints ? "" : " of massless links", quoted_list(t.merged));
+  report_unmodelled(robot, src);
+
+  // Forward kinematics put every frame pair together, so this only removes
+  // round-off; a larger move would be a mapping error worth seeing.
+  try {
+    model.consistency = make_consistent(model.system, model.initial, InconsistentPolicy::Project);
+  } catch (const ModelError& e) {
+    src.fail(e.what());
+  }
+  const ConsistencyReport& r = model.consistency;
+  if (r.position_moved > 1e-9 || r.velocity_moved > 1e-9)
+    logger()->warn(
+        "{}: initial conditions moved onto the constraints: positions by up to {:.3g} m, "
+        "velocities by up to {:.3g} m/s",
+        file, r.position_moved, r.velocity_moved);
+  if (options.gravity)
+    model.simulation.energy_scale = energy_scale(model, options.g, t.nodes.front().X_WL.p);
+  return model;
+}
+
+}  // namespace
+
+Model load_urdf_model(const std::string& path, const UrdfOptions& options) {
+  return load_urdf_model_from_string(read_model_file(path), path, options);
+}
+
+Model load_urdf_model_from_string(const std::string& xml, const std::string& display_name,
+                                  const UrdfOptions& options) {
+  return build(xml, display_name, options);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,56 @@
+#pragma once
+// URDF import (through urdfdom): a tree of links and joints becomes director
+// rigid bodies and frame joints, started in the configuration the joint
+// positions give.
+//
+// Mapping (the reasons are in urdf_loader.cpp):
+// - link -> RigidBody named after the link: mass, centre of mass at the
+//   <inertial> origin, the tensor rotated from the inertial frame into the
+//   link frame (the body frame is the link frame).
+// - revolute, continuous -> RevoluteJoint about the URDF axis; prismatic ->
+//   PrismaticJoint along it; planar -> PlanarJoint normal to it (the axis is
+//   given in the joint frame, which is the child link frame at the joint
+//   origin); floating -> no joint, a free body.
+// - fixed -> the child link is merged into its parent's body (combined mass,
+//   centre of mass and inertia) when merge_fixed_joints, otherwise a
+//   FixedJoint. Links without mass are always merged into their parent; a
+//   massless link on a moving joint is an error.
+// - the root link is welded to the world (FixedJoint); a root without mass
+//   (a "world" or "base" frame) IS the world, and its children attach to it.
+// - mimic, damping/friction and limits are not modelled yet: one log line
+//   per model says which joints carry them. Visual and collision geometry is
+//   ignored; meshes need not exist.
+//
+// Every problem is a ModelFileError "FILE:LINE:COLUMN: link 'x': reason"
+// (or "joint 'x'"), one line; urdfdom's own messages are passed through
+// with the file name and never reach the terminal by themselves.
+
+#include <map>
+#include <string>
+
+#include "hamilton/types.hpp"
+#include "model.hpp"
+
+namespace hamilton {
+
+struct UrdfOptions {
+  // URDF says nothing about gravity: on by default, on every body.
+  bool gravity = true;
+  Vector3 g = Vector3(0.0, 0.0, -9.81);  // m/s^2, world
+  bool merge_fixed_joints = true;
+  // Initial positions (rad or m) and rates (rad/s or m/s) of one-degree-of-
+  // freedom joints (revolute, continuous, prismatic) by URDF joint name;
+  // every other joint starts at 0, the URDF reference pose.
+  std::map<std::string, double> joint_positions;
+  std::map<std::string, double> joint_velocities;
+};
+
+// Model::simulation holds the defaults, except energy_scale: with gravity it
+// is sum_b m_b |g| L, L the largest distance of a body's centre of mass from
+// the root link's origin at the start (0, meaning |E0|, without gravity).
+Model load_urdf_model(const std::string& path, const UrdfOptions& options = {});
+// `display_name` stands for the file in messages and in Model::source.
+Model load_urdf_model_from_string(const std::string& xml, const std::string& display_name,
+                                  const UrdfOptions& options = {});
+
+}  // namespace hamilton
