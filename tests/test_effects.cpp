@@ -38,43 +38,15 @@
 #include "model/component_registry.hpp"
 #include "model/effect_components.hpp"
 #include "model/yaml_loader.hpp"
-
-// ------------------------------------------------------------ malloc counter
-// As in test_no_allocation.cpp: this binary counts every malloc, so that a
-// step can be shown to allocate nothing. Sanitizer builds intercept malloc
-// themselves; there the count is skipped.
-#if defined(__SANITIZE_ADDRESS__)
-#define HAMILTON_COUNT_MALLOC 0
-#else
-#define HAMILTON_COUNT_MALLOC 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if HAMILTON_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-}
-#endif
+#include "support/counting_malloc.hpp"
+#include "support/finite_differences.hpp"
 
 namespace hamilton {
 namespace {
+
+using testing::numeric_jacobian;
+using testing::random_vector;
+using testing::relative_error;
 
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
@@ -86,30 +58,6 @@ std::string numbered(const char* prefix, int i) {
   std::ostringstream s;
   s << prefix << i;
   return s.str();
-}
-
-// Central differences of f: R^n -> R^m at x, step eps.
-template <class F>
-Matrix numeric_jacobian(F f, const Vector& x, Index m, double eps = 1e-6) {
-  Matrix J(m, x.size());
-  for (Index j = 0; j < x.size(); ++j) {
-    Vector xp = x, xm = x;
-    xp[j] += eps;
-    xm[j] -= eps;
-    J.col(j) = (f(xp) - f(xm)) / (2 * eps);
-  }
-  return J;
-}
-
-double relative_error(const Matrix& a, const Matrix& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
-
-Vector random_vector(std::mt19937& rng, Index n, double scale = 1.0) {
-  std::uniform_real_distribution<double> d(-scale, scale);
-  Vector v(n);
-  for (Index i = 0; i < n; ++i) v[i] = d(rng);
-  return v;
 }
 
 Matrix3 random_rotation(std::mt19937& rng) {
@@ -1376,7 +1324,7 @@ TEST(EffectsStep, EnergyBalanceWithEveryEffect) {
 }
 
 TEST(EffectsNoAllocation, StepsWithEveryEffectAndTheTorus) {
-  if (!HAMILTON_COUNT_MALLOC) GTEST_SKIP() << "sanitizer build intercepts malloc";
+  if (!kCountingMalloc) GTEST_SKIP() << "sanitizer build intercepts malloc";
   const System sys = every_effect_system();
   const State s0 = every_effect_initial_state();
   HamiltonScheme scheme(sys, HamiltonOptions{});

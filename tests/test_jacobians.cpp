@@ -9,35 +9,16 @@
 #include "bodies/surface_particle.hpp"
 #include "bowl_system.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "support/finite_differences.hpp"
 
 namespace hamilton {
 namespace {
 
+using testing::numeric_jacobian;
+using testing::random_vector;
+using testing::relative_error;
+
 using testing::make_bowl;
-
-// Central differences of f: R^n -> R^m at x, step eps.
-template <class F>
-Matrix numeric_jacobian(F f, const Vector& x, int m, double eps = 1e-6) {
-  Matrix J(m, x.size());
-  for (Index j = 0; j < x.size(); ++j) {
-    Vector xp = x, xm = x;
-    xp[j] += eps;
-    xm[j] -= eps;
-    J.col(j) = (f(xp) - f(xm)) / (2 * eps);
-  }
-  return J;
-}
-
-double relative_error(const Matrix& a, const Matrix& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
-
-Vector random_vector(std::mt19937& rng, Index n, double scale = 1.0) {
-  std::uniform_real_distribution<double> d(-scale, scale);
-  Vector v(n);
-  for (Index i = 0; i < n; ++i) v[i] = d(rng);
-  return v;
-}
 
 TEST(Jacobians, PointOnParaboloidRowGradientAndHessian) {
   std::mt19937 rng(1);

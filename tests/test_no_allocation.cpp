@@ -12,42 +12,13 @@
 #include "bowl_system.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "schemes/implicit_scheme.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define HAMILTON_COUNT_MALLOC 0
-#else
-#define HAMILTON_COUNT_MALLOC 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if HAMILTON_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-}
-#endif
+#include "support/counting_malloc.hpp"
 
 namespace hamilton {
 namespace {
 
 long allocations_during_steps(Scheme& scheme, const State& s0, double h, int steps) {
-  if (!HAMILTON_COUNT_MALLOC) return 0;
+  if (!kCountingMalloc) return 0;
   scheme.initialize(s0);
   scheme.advance(h);  // first step outside the count: nothing lazy should remain after it
   const long before = g_allocations.load();
@@ -56,7 +27,7 @@ long allocations_during_steps(Scheme& scheme, const State& s0, double h, int ste
 }
 
 TEST(NoAllocation, TheCounterSeesEigenAndNew) {
-  if (!HAMILTON_COUNT_MALLOC) GTEST_SKIP() << "sanitizer build intercepts malloc";
+  if (!kCountingMalloc) GTEST_SKIP() << "sanitizer build intercepts malloc";
   const long before = g_allocations.load();
   Vector v = Vector::Ones(100);
   auto p = std::make_unique<int>(3);

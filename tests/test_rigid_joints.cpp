@@ -57,41 +57,15 @@
 #include "model/yaml_loader.hpp"
 #endif
 
-// No heap allocation in the per-step joint kernels: like test_no_allocation,
-// this binary counts malloc calls (which operator new and Eigen both use);
-// sanitizer builds intercept malloc themselves and skip that test.
-#if defined(__SANITIZE_ADDRESS__)
-#define HAMILTON_COUNT_MALLOC 0
-#else
-#define HAMILTON_COUNT_MALLOC 1
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-#if HAMILTON_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* malloc(std::size_t size) {
-  ++g_allocations;
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) {
-  ++g_allocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) {
-  ++g_allocations;
-  return __libc_realloc(p, size);
-}
-}
-#endif
+#include "support/counting_malloc.hpp"
+#include "support/finite_differences.hpp"
 
 namespace hamilton {
 namespace {
+
+using testing::numeric_jacobian;
+using testing::random_vector;
+using testing::relative_error;
 
 constexpr double kG = 9.81;           // SCENES.md
 constexpr double kRodRadius = 0.001;  // SCENES.md nominal rod radius
@@ -99,36 +73,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 // ------------------------------------------------------------------ helpers
 
-Vector random_vector(std::mt19937& rng, Index n, double scale = 1.0) {
-  std::uniform_real_distribution<double> d(-scale, scale);
-  Vector v(n);
-  for (Index i = 0; i < n; ++i) v[i] = d(rng);
-  return v;
-}
-
 Vector3 random3(std::mt19937& rng, double scale = 1.0) { return random_vector(rng, 3, scale); }
 
 Matrix3 random_rotation(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
   return q.normalized().toRotationMatrix();
-}
-
-// Central differences of f: R^n -> R^m at x.
-template <class F>
-Matrix numeric_jacobian(F f, const Vector& x, Index m, double eps = 1e-6) {
-  Matrix J(m, x.size());
-  for (Index j = 0; j < x.size(); ++j) {
-    Vector xp = x, xm = x;
-    xp[j] += eps;
-    xm[j] -= eps;
-    J.col(j) = (f(xp) - f(xm)) / (2 * eps);
-  }
-  return J;
-}
-
-double relative_error(const Matrix& a, const Matrix& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
 }
 
 Index rank_of(const Matrix& A) {
@@ -466,7 +416,7 @@ TEST(JointConformance, EveryJointTypeOnItsManifold) {
 }
 
 TEST(JointConformance, PerStepKernelsDoNotAllocate) {
-  if (!HAMILTON_COUNT_MALLOC) GTEST_SKIP() << "sanitizer build intercepts malloc";
+  if (!kCountingMalloc) GTEST_SKIP() << "sanitizer build intercepts malloc";
   std::mt19937 rng(13);
   for (const JointType& type : all_joint_types()) {
     SCOPED_TRACE(type.name);
@@ -935,8 +885,8 @@ void report(const char* scene, const RunResult& r) {
             << r.director_max << ", velocity constraint " << r.summary.velocity.max_abs
             << ", Newton " << r.iterations_per_step() << " solves/step (max "
             << r.summary.newton_iterations_max << "), " << r.us_per_step() << " us/step\n";
-  testing::Test::RecordProperty(std::string(scene) + "_us_per_step",
-                                std::to_string(r.us_per_step()));
+  ::testing::Test::RecordProperty(std::string(scene) + "_us_per_step",
+                                  std::to_string(r.us_per_step()));
 }
 
 Vector3 phi_of(const State& s, int body) { return s.q.segment<3>(12 * body); }
@@ -1107,7 +1057,7 @@ TEST(Physics, HeavyTopPrecessionAndVerticalAngularMomentum) {
 }
 
 TEST(Physics, StepsDoNotAllocateOnTheDensePath) {
-  if (!HAMILTON_COUNT_MALLOC) GTEST_SKIP() << "sanitizer build intercepts malloc";
+  if (!kCountingMalloc) GTEST_SKIP() << "sanitizer build intercepts malloc";
   for (const Scene* s :
        {new Scene(make_chain(2, 1.0, 1.0)), new Scene(make_fourbar(Matrix3::Identity(), false))}) {
     std::unique_ptr<const Scene> owned(s);
