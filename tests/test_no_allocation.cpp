@@ -17,13 +17,14 @@
 namespace hamilton {
 namespace {
 
+// The steps run in every build (sanitizers then check them); the count is
+// 0 where malloc cannot be counted.
 long allocations_during_steps(Scheme& scheme, const State& s0, double h, int steps) {
-  if (!kCountingMalloc) return 0;
   scheme.initialize(s0);
   scheme.advance(h);  // first step outside the count: nothing lazy should remain after it
   const long before = g_allocations.load();
   for (int k = 0; k < steps; ++k) EXPECT_TRUE(scheme.advance(h).ok());
-  return g_allocations.load() - before;
+  return kCountingMalloc ? g_allocations.load() - before : 0;
 }
 
 TEST(NoAllocation, TheCounterSeesEigenAndNew) {

@@ -1056,15 +1056,14 @@ TEST(Physics, HeavyTopPrecessionAndVerticalAngularMomentum) {
   EXPECT_LT(r.joint_max, 1e-12);
 }
 
-TEST(Physics, StepsDoNotAllocateOnTheDensePath) {
+TEST(Physics, StepsDoNotAllocate) {
   if (!kCountingMalloc) GTEST_SKIP() << "sanitizer build intercepts malloc";
   for (const Scene* s :
        {new Scene(make_chain(2, 1.0, 1.0)), new Scene(make_fourbar(Matrix3::Identity(), false))}) {
     std::unique_ptr<const Scene> owned(s);
     HamiltonScheme scheme(s->system, HamiltonOptions{});
     scheme.initialize(s->initial);
-    if (scheme.storage() != Storage::Dense) continue;  // the sparse LU allocates (known gap)
-    scheme.advance(1e-3);
+    scheme.advance(1e-3);  // the four-bar (71 unknowns) takes the sparse path
     const long before = g_allocations.load();
     for (int k = 0; k < 200; ++k) ASSERT_TRUE(scheme.advance(1e-3).ok());
     EXPECT_EQ(g_allocations.load() - before, 0);
