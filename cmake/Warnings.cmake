@@ -7,7 +7,10 @@ if(HAMILTON_WERROR)
   target_compile_options(hamilton_build_flags INTERFACE -Werror)
 endif()
 if(HAMILTON_SANITIZE)
+  # GCC's -Wmaybe-uninitialized gives false positives under the sanitizers'
+  # instrumentation (seen in std::regex at -O1); the Release build keeps it.
   target_compile_options(hamilton_build_flags INTERFACE
-    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+    -Wno-maybe-uninitialized)
   target_link_options(hamilton_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
