@@ -14,19 +14,6 @@ namespace hamilton {
 
 namespace {
 
-// Runs a builder; a ModelError from a component's own checks (which knows no
-// file) is reported at the component's node.
-template <class F>
-auto located(const YamlField& where, F&& build) -> decltype(build()) {
-  try {
-    return build();
-  } catch (const ModelFileError&) {
-    throw;
-  } catch (const ModelError& e) {
-    where.fail(e.what());
-  }
-}
-
 // An initial position or velocity [x, y, z]: each entry a number or `free`.
 void read_initial(const YamlField& field, Vector& values,
                   std::vector<std::optional<FieldLocation>>& free) {

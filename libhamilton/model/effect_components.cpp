@@ -19,19 +19,6 @@ namespace hamilton {
 
 namespace {
 
-// Runs `build`; a ModelError from a component's own checks (which knows no
-// file) is reported at `where`.
-template <class F>
-auto located(const YamlField& where, F&& build) -> decltype(build()) {
-  try {
-    return build();
-  } catch (const ModelFileError&) {
-    throw;
-  } catch (const ModelError& e) {
-    where.fail(e.what());
-  }
-}
-
 double non_negative(const YamlField& f, const char* unit) {
   const double x = f.number();
   if (x < 0.0) {

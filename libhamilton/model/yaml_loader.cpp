@@ -145,17 +145,6 @@ std::vector<bool> free_mask(const FreeMarks& marks) {
   return out;
 }
 
-template <class Fn>
-void located(const YamlField& where, Fn&& fn) {
-  try {
-    fn();
-  } catch (const ModelFileError&) {
-    throw;
-  } catch (const ModelError& e) {
-    where.fail(e.what());
-  }
-}
-
 Model build_model(const YamlField& root, const std::string& source,
                   const ComponentRegistry& registry) {
   if (root.is_null()) root.fail("the model is empty: expected a map with at least 'bodies'");

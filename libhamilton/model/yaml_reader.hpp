@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hamilton/errors.hpp"
 #include "hamilton/types.hpp"
 
 namespace hamilton {
@@ -123,5 +124,18 @@ std::optional<std::string> closest_match(std::string_view word,
                                          const std::vector<std::string>& candidates);
 // "'a', 'b' and 'c'", for "known types are ..." messages.
 std::string quoted_list(const std::vector<std::string>& words);
+
+// Runs a builder; a ModelError from a component's own checks (which knows no
+// file) is reported at `where`, the component's node.
+template <class F>
+auto located(const YamlField& where, F&& build) -> decltype(build()) {
+  try {
+    return build();
+  } catch (const ModelFileError&) {
+    throw;
+  } catch (const ModelError& e) {
+    where.fail(e.what());
+  }
+}
 
 }  // namespace hamilton
