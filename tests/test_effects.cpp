@@ -1296,15 +1296,7 @@ TEST(EffectsStep, JacobianMatchesFiniteDifferences) {
   Vector y(8);
   y.head(6) = h * s1.v + random_vector(rng, 6, 1e-3);
   y.tail(2) = random_vector(rng, 2, 0.3 * h * h);
-  Vector R;
-  Matrix J;
-  scheme.step_equations(s1, h, y, R, &J);
-  auto residual = [&](const Vector& x) {
-    Vector r;
-    scheme.step_equations(s1, h, x, r, nullptr);
-    return r;
-  };
-  EXPECT_LT(relative_error(J, numeric_jacobian(residual, y, 8, 1e-8)), 1e-7);
+  EXPECT_LT(testing::step_jacobian_error(scheme, s1, h, y, 1e-8), 1e-7);
 }
 
 // And the scheme's energy balance holds for all of them together.

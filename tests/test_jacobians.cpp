@@ -143,15 +143,7 @@ TEST(Jacobians, HamiltonStepJacobianMatchesFiniteDifferences) {
       Vector y(4);
       y.head(3) = h * s1.v + random_vector(rng, 3, 1e-3);
       y[3] = 0.3 * h * h;
-      Vector R;
-      Matrix J;
-      scheme.step_equations(s1, h, y, R, &J);
-      auto residual = [&](const Vector& x) {
-        Vector r;
-        scheme.step_equations(s1, h, x, r, nullptr);
-        return r;
-      };
-      EXPECT_LT(relative_error(J, numeric_jacobian(residual, y, 4, 1e-7)), 1e-7)
+      EXPECT_LT(testing::step_jacobian_error(scheme, s1, h, y, 1e-7), 1e-7)
           << "placement " << int(placement) << " drag " << drag;
     }
   }
@@ -173,15 +165,7 @@ TEST(Jacobians, ImplicitStepJacobianMatchesFiniteDifferences) {
     Eigen::Vector4d z1(1.0, 0.2, 0.1, 0.3);
     const double h = 0.02;
     Vector y = z1 + random_vector(rng, 4, 0.05);
-    Vector R;
-    Matrix J;
-    scheme.step_equations(z1, h, y, R, &J);
-    auto residual = [&](const Vector& x) {
-      Vector r;
-      scheme.step_equations(z1, h, x, r, nullptr);
-      return r;
-    };
-    EXPECT_LT(relative_error(J, numeric_jacobian(residual, y, 4, 1e-7)), 1e-8);
+    EXPECT_LT(testing::step_jacobian_error(scheme, z1, h, y, 1e-7), 1e-8);
   }
 }
 

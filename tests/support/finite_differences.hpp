@@ -34,4 +34,20 @@ inline Vector random_vector(std::mt19937& rng, Index n, double scale = 1.0) {
   return v;
 }
 
+// Relative error of a scheme's assembled step Jacobian at unknowns y against
+// central differences of its residual: scheme.step_equations(start, h, y, R, J*).
+template <class Scheme, class Start>
+double step_jacobian_error(Scheme& scheme, const Start& start, double h, const Vector& y,
+                           double eps) {
+  Vector R;
+  Matrix J;
+  scheme.step_equations(start, h, y, R, &J);
+  auto residual = [&](const Vector& x) {
+    Vector r;
+    scheme.step_equations(start, h, x, r, nullptr);
+    return r;
+  };
+  return relative_error(J, numeric_jacobian(residual, y, y.size(), eps));
+}
+
 }  // namespace hamilton::testing
