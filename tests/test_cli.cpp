@@ -160,7 +160,7 @@ TEST(Cli, QuickStudyWritesTableAndPlots) {
   std::string line;
   long rows = -1;
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 3 * 4);
+  EXPECT_EQ(rows, 4 + 4 + 3);  // endpoint, implicit: 4 step sizes; cvode: 3 tolerances
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     EXPECT_GT(fs::file_size(d / "energy_rms_vs_dt.png"), 1000u);
     EXPECT_GT(fs::file_size(d / "energy_vs_time.png"), 1000u);

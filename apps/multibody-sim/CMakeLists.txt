@@ -6,6 +6,12 @@ add_library(multibody_sim_commands
   check_command.cpp
   summary_json.cpp
   gnuplot.cpp
+  progress_bar.cpp
+  study_run.cpp
+  study_trajectory.cpp
+  study_reference.cpp
+  study_table.cpp
+  study_plots.cpp
 )
 target_include_directories(multibody_sim_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(multibody_sim_commands

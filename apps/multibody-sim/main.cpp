@@ -58,31 +58,55 @@ int main(int argc, char** argv) {
 
   msim::StudyArgs study;
   auto* study_cmd = app.add_subcommand(
-      "study", "run every applicable scheme over a list of step sizes: table (CSV) and plots");
-  study_cmd->add_option("MODEL", study.model, "model file (.yaml)")->required();
+      "study",
+      "what accuracy costs: every applicable scheme over step sizes (fixed-step schemes) or\n"
+      "tolerances (CVODE/IDA), each run measured against a reference solution (Richardson\n"
+      "extrapolation of the endpoint scheme) for trajectory, energy and constraint errors,\n"
+      "Newton iterations and stepping time; writes study.csv, study_summary.txt and PNG plots\n"
+      "(work-precision diagrams, errors vs dt with order lines; gnuplot)");
+  study_cmd->add_option("MODEL", study.model, "model file (.yaml or .urdf)")->required();
   study_cmd
       ->add_option("--schemes", study.schemes,
                    "schemes to run, comma separated: endpoint, midpoint, implicit, cvode "
-                   "(Adams), cvode-bdf, ida (default: all that apply)")
-      ->delimiter(',');
-  study_cmd
-      ->add_option("--rtols", study.rtols,
-                   "also sweep the CVODE/IDA relative tolerance over these values at the "
-                   "--series-dt output interval (atol = rtol/100)")
+                   "(Adams), cvode-bdf, ida (default: all that apply; a scheme that refuses "
+                   "the model is skipped with its reason)")
       ->delimiter(',');
   study_cmd
       ->add_option("--dts", study.dts,
                    "step sizes in s, comma separated (default 0.05,0.02,0.01,0.005,"
                    "0.002,0.001,0.0005,0.0002)")
       ->delimiter(',');
+  study_cmd
+      ->add_option("--dt-range", study.dt_range,
+                   "MAX,MIN: step sizes MAX, MAX/2, MAX/4, ... down to MIN (s), instead of --dts")
+      ->delimiter(',')
+      ->expected(2);
+  study_cmd
+      ->add_option("--rtols", study.rtols,
+                   "CVODE/IDA relative tolerances to sweep, atol = rtol/100 (default "
+                   "1e-4,1e-6,1e-8,1e-10)")
+      ->delimiter(',');
+  study_cmd->add_flag("--sundials-dts", study.sundials_dts,
+                      "also run CVODE/IDA over the step sizes as output intervals, at the "
+                      "model's tolerances (the paper's figures)");
+  study_cmd->add_option("--sample-dt", study.sample_dt,
+                        "interval of the common output times the trajectory error is measured "
+                        "at, and CVODE/IDA's output interval in the tolerance sweep (default: "
+                        "the smallest multiple of the largest dt that all step sizes divide)");
+  study_cmd->add_option("--reference-dt", study.reference_dt,
+                        "h of the reference: endpoint runs at h, h/2, h/4 (default: the smallest "
+                        "step size)");
   study_cmd->add_option("--series-dt", study.time_series_dt,
-                        "step size of the energy-vs-time plot (default 0.001 s)");
+                        "step size of the energy-vs-time plot (default: the step closest to "
+                        "0.001 s)");
   study_cmd->add_option("--out-dir", study.out_dir, "output folder (default study-<model name>)");
   study_cmd
       ->add_option("--repeat", study.repeat,
                    "timing repetitions per run; the median is reported (default 1)")
       ->check(CLI::PositiveNumber);
-  study_cmd->add_flag("--quick", study.quick, "four step sizes only (0.01 to 0.001), for CI");
+  study_cmd->add_flag("--quick", study.quick,
+                      "for CI: step sizes 0.01 to 0.00125 s (four halvings' worth), rtol 1e-4, "
+                      "1e-6, 1e-8");
   bool no_plots = false;
   study_cmd->add_flag("--no-plots", no_plots, "write the tables only");
   add_overrides(study_cmd, study.overrides, false);

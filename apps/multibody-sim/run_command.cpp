@@ -1,33 +1,15 @@
 #include "run_command.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <memory>
 
 #include "exit_codes.hpp"
 #include "hamilton/csv_writer.hpp"
 #include "model/load_model.hpp"
+#include "progress_bar.hpp"
 #include "summary_json.hpp"
 
 namespace msim {
-
-namespace {
-
-// A progress bar on a terminal only; silent when stderr is piped.
-std::function<void(double)> progress_bar(bool enabled) {
-  if (!enabled || !isatty(fileno(stderr))) return {};
-  return [](double fraction) {
-    const int width = 40;
-    const int done = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "\r[%.*s%*s] %3d%%", done, "########################################",
-                 width - done, "", static_cast<int>(fraction * 100.0 + 0.5));
-    if (fraction >= 1.0) std::fputs("\r\033[K", stderr);
-    std::fflush(stderr);
-  };
-}
-
-}  // namespace
 
 int run_command(const RunArgs& args) {
   hamilton::Model model = hamilton::load_model(args.model);

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <optional>
 
 #include "exit_codes.hpp"
@@ -13,6 +13,11 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "model/load_model.hpp"
+#include "progress_bar.hpp"
+#include "study_plots.hpp"
+#include "study_reference.hpp"
+#include "study_run.hpp"
+#include "study_table.hpp"
 
 namespace msim {
 
@@ -21,14 +26,16 @@ namespace {
 // Records |dE| against time for the energy-vs-time plot, thinned to ~4000 points.
 class EnergyTrace final : public hamilton::Observer {
  public:
-  explicit EnergyTrace(long expected_steps) : every_(std::max(1L, expected_steps / 4000)) {}
+  EnergyTrace(std::ofstream& out, std::string label, long expected_steps)
+      : out_(out), label_(std::move(label)), every_(std::max(1L, expected_steps / 4000)) {}
   void on_step(const hamilton::State& s, const hamilton::Sample& sample,
                const hamilton::MetricsAccumulator&) override {
-    if (++count_ % every_ == 0) points.emplace_back(s.t, sample.energy_change);
+    if (++count_ % every_ == 0) out_ << label_ << ',' << s.t << ',' << sample.energy_change << '\n';
   }
-  std::vector<std::pair<double, double>> points;
 
  private:
+  std::ofstream& out_;
+  std::string label_;
   long every_;
   long count_ = 0;
 };
@@ -48,90 +55,80 @@ const std::vector<StudyScheme>& study_schemes() {
   return all;
 }
 
-struct StudyRow {
-  std::string scheme;
-  double dt;
-  std::optional<double> rtol;  // set for the tolerance sweep
-  hamilton::RunSummary summary;
-  double median_step_seconds;
+// printf to stdout and to the summary kept for study_summary.txt.
+class Report {
+ public:
+  void line(const char* format, ...) __attribute__((format(printf, 2, 3))) {
+    char buf[1024];
+    va_list ap;
+    va_start(ap, format);
+    std::vsnprintf(buf, sizeof buf, format, ap);
+    va_end(ap);
+    std::printf("%s\n", buf);
+    std::fflush(stdout);
+    text_ += buf;
+    text_ += '\n';
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+bool divides(double step, double interval) {
+  const double k = interval / step;
+  return k >= 0.999999 && std::abs(k - std::round(k)) <= 1e-6 * std::max(1.0, k);
 }
 
-std::string fmt(double x, const char* f = "%.3e") {
-  if (!std::isfinite(x)) return "nan";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
-
-void write_study_csv(const std::string& path, const std::string& model,
-                     const std::vector<StudyRow>& rows, int repeat) {
-  std::ofstream f(path);
-  if (!f) throw hamilton::OutputError(path + ": cannot write the study table");
-  f << "model,scheme,dt,rtol,steps,completed,failure_time,energy_rms,energy_max_abs,energy_norm,"
-       "energy_projected_rms,energy_projected_max_abs,position_max_abs,position_rms,"
-       "velocity_max_abs,velocity_rms,newton_per_step,newton_max,internal_steps,"
-       "step_seconds_median,us_per_step,repeats,energy_growth_time,energy_final\n";
-  for (const auto& r : rows) {
-    const auto& s = r.summary;
-    const double per_step = s.steps ? r.median_step_seconds / double(s.steps) : 0.0;
-    f << model << ',' << r.scheme << ',' << fmt(r.dt, "%.6g") << ','
-      << (r.rtol ? fmt(*r.rtol, "%.3g") : std::string()) << ',' << s.steps << ','
-      << (s.completed ? "true" : "false") << ','
-      << (s.failure ? fmt(s.failure->time, "%.6g") : std::string()) << ',' << fmt(s.energy.rms())
-      << ',' << fmt(s.energy.max_abs) << ',' << fmt(s.energy.norm()) << ','
-      << fmt(s.energy_projected.rms()) << ',' << fmt(s.energy_projected.max_abs) << ','
-      << fmt(s.position.max_abs) << ',' << fmt(s.position.rms()) << ',' << fmt(s.velocity.max_abs)
-      << ',' << fmt(s.velocity.rms()) << ','
-      << fmt(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0, "%.3f") << ','
-      << s.newton_iterations_max << ',' << s.internal_steps << ','
-      << fmt(r.median_step_seconds, "%.6g") << ',' << fmt(per_step * 1e6, "%.4g") << ',' << repeat
-      << ',' << (s.energy_growth_time ? fmt(*s.energy_growth_time, "%.6g") : std::string()) << ','
-      << fmt(s.energy.final) << '\n';
+std::vector<double> step_sizes(const StudyArgs& args) {
+  std::vector<double> dts = args.dts;
+  if (dts.empty() && !args.dt_range.empty()) {
+    if (args.dt_range.size() != 2 || !(args.dt_range[0] >= args.dt_range[1]) ||
+        !(args.dt_range[1] > 0.0))
+      throw hamilton::ModelError("--dt-range: give MAX,MIN with MAX >= MIN > 0 (s)");
+    for (double h = args.dt_range[0]; h >= args.dt_range[1] * (1.0 - 1e-9); h /= 2.0)
+      dts.push_back(h);
   }
+  if (dts.empty())
+    dts = args.quick ? std::vector<double>{0.01, 0.005, 0.0025, 0.00125} : paper_step_sizes();
+  for (double h : dts)
+    if (!(std::isfinite(h) && h > 0.0))
+      throw hamilton::ModelError("--dts: step sizes must be positive numbers of seconds");
+  std::sort(dts.begin(), dts.end(), std::greater<>());
+  dts.erase(std::unique(dts.begin(), dts.end()), dts.end());
+  return dts;
 }
 
-std::string scheme_list(const std::vector<StudyScheme>& schemes) {
+std::vector<double> tolerances(const StudyArgs& args) {
+  std::vector<double> rtols = args.rtols;
+  if (rtols.empty())
+    rtols = args.quick ? std::vector<double>{1e-4, 1e-6, 1e-8}
+                       : std::vector<double>{1e-4, 1e-6, 1e-8, 1e-10};
+  for (double r : rtols)
+    if (!(std::isfinite(r) && r > 0.0 && r < 1.0))
+      throw hamilton::ModelError("--rtols: tolerances must lie in (0, 1)");
+  std::sort(rtols.begin(), rtols.end(), std::greater<>());
+  return rtols;
+}
+
+// The smallest multiple of the largest step that every step divides.
+double common_sample_interval(const std::vector<double>& dts) {
+  for (int k = 1; k <= 1000; ++k) {
+    const double t = k * dts.front();
+    if (std::all_of(dts.begin(), dts.end(), [&](double h) { return divides(h, t); })) return t;
+  }
+  throw hamilton::ModelError(
+      "--dts: the step sizes have no common multiple below 1000 times the "
+      "largest; give --sample-dt");
+}
+
+std::string join(const std::vector<double>& v) {
   std::string s;
-  for (const auto& n : schemes) s += (s.empty() ? "" : " ") + n.label;
+  for (double x : v) {
+    if (!s.empty()) s += ',';
+    s += fmt(x, "%g");
+  }
   return s;
-}
-
-void write_plot_scripts(const std::string& dir, const std::string& title,
-                        const std::vector<StudyScheme>& schemes, double series_dt) {
-  const std::string list = scheme_list(schemes);
-  {
-    std::ofstream g(dir + "/energy_rms_vs_dt.gp");
-    g << "# rms relative energy change against the step size, one line per scheme.\n"
-         "set terminal pngcairo size 900,650 noenhanced\n"
-         "set output 'energy_rms_vs_dt.png'\n"
-         "set datafile separator ','\n"
-         "set logscale xy\nset format y '%.0e'\nset grid\nset key outside right\n"
-         "set xlabel 'time step dt (s)'\nset ylabel 'rms energy change dE (relative)'\n"
-      << "set title '" << title << ": rms energy change vs dt'\n"
-      << "schemes = '" << list << "'\n"
-      << "plot for [s in schemes] 'study.csv' using (strcol(2) eq s && strcol(4) eq '' ? $3 : "
-         "NaN):8 "
-         "with linespoints pt 7 title s\n";
-  }
-  {
-    std::ofstream g(dir + "/energy_vs_time.gp");
-    g << "# |dE| against time at one step size, one line per scheme.\n"
-         "set terminal pngcairo size 900,650 noenhanced\n"
-         "set output 'energy_vs_time.png'\n"
-         "set datafile separator ','\n"
-         "set logscale y\nset format y '%.0e'\nset grid\nset key outside right\n"
-         "set xlabel 'time t (s)'\nset ylabel '|dE| (relative energy change)'\n"
-      << "set title '" << title << ": energy change vs time at dt = " << series_dt << " s'\n"
-      << "schemes = '" << list << "'\n"
-      << "plot for [s in schemes] 'energy_vs_time.csv' using 2:(strcol(1) eq s ? abs($3) : NaN) "
-         "with lines title s\n";
-  }
 }
 
 }  // namespace
@@ -143,8 +140,37 @@ const std::vector<double>& paper_step_sizes() {
 
 int study_command(const StudyArgs& args) {
   hamilton::Model model = hamilton::load_model(args.model);
-  std::vector<double> dts = args.dts.empty() ? paper_step_sizes() : args.dts;
-  if (args.quick && args.dts.empty()) dts = {0.01, 0.005, 0.002, 0.001};
+  const std::vector<double> dts = step_sizes(args);
+  const std::vector<double> rtols = tolerances(args);
+  const double duration = run_options(model, args.overrides).duration;
+  const double sample_dt = args.sample_dt.value_or(common_sample_interval(dts));
+  if (!(sample_dt > 0.0) || !divides(sample_dt, duration))
+    throw hamilton::ModelError("--sample-dt " + fmt(sample_dt, "%g") +
+                               " s must divide the duration " + fmt(duration, "%g") + " s");
+  for (double h : dts)
+    if (!divides(h, sample_dt))
+      throw hamilton::ModelError("--dts: " + fmt(h, "%g") +
+                                 " s does not divide the sample interval " + fmt(sample_dt, "%g") +
+                                 " s (--sample-dt)");
+  const double reference_dt = args.reference_dt.value_or(dts.back());
+  if (!(reference_dt > 0.0) || !divides(reference_dt / 4.0, sample_dt))
+    throw hamilton::ModelError("--reference-dt: " + fmt(reference_dt, "%g") +
+                               " s / 4 must divide the sample interval " + fmt(sample_dt, "%g") +
+                               " s");
+  const double series_dt = args.time_series_dt.value_or(
+      *std::min_element(dts.begin(), dts.end(), [](double a, double b) {
+        return std::abs(std::log(a / 1e-3)) < std::abs(std::log(b / 1e-3));
+      }));
+  const int repeat = std::max(1, args.repeat);
+
+  for (const auto& label : args.schemes)
+    if (std::none_of(study_schemes().begin(), study_schemes().end(),
+                     [&](const StudyScheme& s) { return s.label == label; }))
+      throw hamilton::ModelError("--schemes: unknown scheme '" + label +
+                                 "' (endpoint, midpoint, implicit, cvode, cvode-bdf, ida)");
+  Report report;
+  report.line("study of %s (%s): duration %g s, trajectory sampled every %g s", args.model.c_str(),
+              model.name.c_str(), duration, sample_dt);
   std::vector<StudyScheme> schemes;
   for (const auto& candidate : study_schemes()) {
     const bool asked =
@@ -153,16 +179,11 @@ int study_command(const StudyArgs& args) {
     std::string why;
     if (!hamilton::scheme_applies(model.system, candidate.name, &why)) {
       if (asked) throw hamilton::ModelError("--schemes: " + why);
-      hamilton::logger()->info("study: skipping {}: {}", candidate.label, why);
+      report.line("skipped %s: %s", candidate.label.c_str(), why.c_str());
       continue;
     }
     schemes.push_back(candidate);
   }
-  for (const auto& label : args.schemes)
-    if (std::none_of(study_schemes().begin(), study_schemes().end(),
-                     [&](const StudyScheme& s) { return s.label == label; }))
-      throw hamilton::ModelError("--schemes: unknown scheme '" + label +
-                                 "' (endpoint, midpoint, implicit, cvode, cvode-bdf, ida)");
   const std::string dir = args.out_dir.empty()
                               ? "study-" + (model.name.empty() ? std::string("model") : model.name)
                               : args.out_dir;
@@ -170,73 +191,137 @@ int study_command(const StudyArgs& args) {
   std::filesystem::create_directories(dir, ec);
   if (ec) throw hamilton::OutputError(dir + ": cannot create the output folder: " + ec.message());
 
-  std::vector<StudyRow> rows;
+  report.line("step sizes (s): %s; SUNDIALS rtol: %s (atol = rtol/100, output every %g s)",
+              join(dts).c_str(), join(rtols).c_str(), sample_dt);
+  report.line(
+      "timing: median of %d repetition(s) of the stepping loop (steady clock, inside "
+      "the scheme's steps only)",
+      repeat);
+
+  // The reference first: every run is judged against it.
+  const Reference ref = endpoint_reference(model, args.overrides, reference_dt, sample_dt, true);
+  report.line(
+      "reference: Richardson extrapolation (order 2) of the endpoint scheme from dt = "
+      "%g, %g s (checked against the one from %g, %g s)",
+      ref.dt / 2, ref.dt / 4, ref.dt, ref.dt / 2);
+  report.line(
+      "reference: observed order of the endpoint scheme %.2f; length scale L = %.4g m "
+      "(largest centre-of-mass displacement); estimated error %.2e L",
+      ref.observed_order, ref.length_scale, ref.error_estimate);
+  report.line(
+      "trajectory error: max over bodies of |x_com - x_com,ref| / L, at the final time "
+      "and max over the samples");
+
+  long total = 0;
+  for (const auto& sc : schemes)
+    total += sc.variable_step() ? long(rtols.size()) + (args.sundials_dts ? long(dts.size()) : 0)
+                                : long(dts.size());
   std::ofstream series(dir + "/energy_vs_time.csv");
   if (!series) throw hamilton::OutputError(dir + "/energy_vs_time.csv: cannot write");
   series << "scheme,t,dE\n";
-  std::printf("%-9s %8s %8s %6s %5s %10s %10s %10s %10s %7s %9s\n", "scheme", "dt[s]", "rtol",
-              "steps", "done", "rms dE", "max|dE|", "max|g|", "max|gdot|", "it/step", "us/step");
-  auto run_one = [&](const StudyScheme& sc, double dt, std::optional<double> rtol) {
-    Overrides o = args.overrides;
-    o.scheme = sc.name;
-    if (sc.cvode_method) o.cvode_method = sc.cvode_method;
-    if (rtol) {
-      o.rtol = *rtol;
-      o.atol = *rtol / 100.0;
-    }
-    o.dt = dt;
-    const hamilton::SchemeSpec spec = scheme_spec(model, o);
-    const hamilton::RunOptions options = run_options(model, o);
-    const bool trace = !rtol && std::abs(dt - args.time_series_dt) <= 1e-12 * dt;
-    StudyRow row{sc.label, dt, rtol, {}, 0.0};
-    std::vector<double> times;
-    for (int rep = 0; rep < std::max(1, args.repeat); ++rep) {
-      auto scheme = hamilton::make_scheme(model.system, spec);
-      EnergyTrace tracer(std::lround(options.duration / dt));
-      auto s = hamilton::simulate(model.system, *scheme, model.initial.state, options,
-                                  trace && rep == 0 ? &tracer : nullptr);
-      times.push_back(s.step_seconds);
-      if (rep == 0) {
-        row.summary = s;
-        for (auto [t, dE] : tracer.points) series << sc.label << ',' << t << ',' << dE << '\n';
-      }
-    }
-    row.median_step_seconds = median(times);
-    const auto& s = row.summary;
-    std::printf("%-9s %8g %8s %6ld %5s %10.3e %10.3e %10.3e %10.3e %7.2f %9.3g\n", sc.label.c_str(),
-                dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-", s.steps, s.completed ? "yes" : "NO",
-                s.energy.rms(), s.energy.max_abs, s.position.max_abs, s.velocity.max_abs,
-                s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0,
-                s.steps ? 1e6 * row.median_step_seconds / double(s.steps) : 0.0);
-    if (!s.completed) std::printf("          failed: %s\n", s.failure->reason.c_str());
-    std::fflush(stdout);
-    rows.push_back(std::move(row));
-  };
+  std::vector<std::string> traced;  // schemes in energy_vs_time.csv
+
+  std::printf("%7s %-9s %8s %7s %4s %9s %9s %9s %9s %9s %6s %9s\n", "run", "scheme", "dt[s]",
+              "rtol", "ok", "traj@T", "traj max", "max|dE|", "max|g|", "max|Gv|", "it/st",
+              "wall[s]");
+  std::vector<StudyRow> rows;
+  std::vector<std::string> drawn;
+  long index = 0;
   for (const auto& sc : schemes) {
-    for (double dt : dts) run_one(sc, dt, std::nullopt);
+    std::vector<std::pair<double, std::optional<double>>> sweep;
+    if (!sc.variable_step() || args.sundials_dts)
+      for (double h : dts) sweep.emplace_back(h, std::nullopt);
     if (sc.variable_step())
-      for (double rtol : args.rtols) run_one(sc, args.time_series_dt, rtol);
+      for (double r : rtols) sweep.emplace_back(sample_dt, r);
+    for (const auto& [dt, rtol] : sweep) {
+      ++index;
+      Overrides o = args.overrides;
+      o.scheme = sc.name;
+      o.dt = dt;
+      if (sc.cvode_method) o.cvode_method = sc.cvode_method;
+      if (rtol) {
+        o.rtol = *rtol;
+        o.atol = *rtol / 100.0;
+      }
+      hamilton::RunOptions options = run_options(model, o);
+      char label[96];
+      std::snprintf(label, sizeof label, "[%ld/%ld] %s dt %g%s ", index, total, sc.label.c_str(),
+                    dt, rtol ? (" rtol " + fmt(*rtol, "%g")).c_str() : "");
+      options.progress = progress_bar(true, label);
+      const bool trace = !rtol && std::abs(dt - series_dt) <= 1e-9 * dt;
+      EnergyTrace tracer(series, sc.label, std::lround(duration / dt));
+      StudyRun run;
+      try {
+        run = run_sampled(model, scheme_spec(model, o), options, sample_dt, repeat,
+                          trace ? &tracer : nullptr);
+      } catch (const hamilton::ModelError& e) {
+        report.line("skipped %s: it refuses this model: %s", sc.label.c_str(), e.what());
+        break;
+      }
+      if (trace) traced.push_back(sc.label);
+      StudyRow row{sc.label,
+                   rtol.has_value(),
+                   dt,
+                   rtol,
+                   run.summary,
+                   trajectory_error(run.trajectory, ref.trajectory, ref.length_scale),
+                   run.median_step_seconds};
+      const auto& s = row.summary;
+      std::printf("%3ld/%-3ld %-9s %8g %7s %4s %9.2e %9.2e %9.2e %9.2e %9.2e %6.2f %9.3g\n", index,
+                  total, sc.label.c_str(), dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-",
+                  s.completed ? "yes" : "NO", row.error.final, row.error.max, s.energy.max_abs,
+                  s.position.max_abs, s.velocity.max_abs,
+                  s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0,
+                  row.median_step_seconds);
+      if (!s.completed) std::printf("        failed: %s\n", s.failure->reason.c_str());
+      std::fflush(stdout);
+      rows.push_back(std::move(row));
+    }
+    if (std::any_of(rows.begin(), rows.end(), [&](auto& r) { return r.scheme == sc.label; }))
+      drawn.push_back(sc.label);
   }
   series.close();
-  write_study_csv(dir + "/study.csv", model.name, rows, std::max(1, args.repeat));
-  std::printf("table: %s/study.csv (timing: median of %d run(s), stepping only)\n", dir.c_str(),
-              std::max(1, args.repeat));
+
+  // Is the reference accurate enough to judge every run?
+  double smallest = INFINITY;
+  for (const auto& r : rows)
+    if (r.summary.completed && std::isfinite(r.error.max))
+      smallest = std::min(smallest, r.error.max);
+  if (std::isfinite(smallest))
+    report.line(
+        "reference check: smallest trajectory error judged %.2e, %.0f times the "
+        "reference's estimated error %.2e%s",
+        smallest, smallest / std::max(ref.error_estimate, 1e-300), ref.error_estimate,
+        smallest < 10.0 * ref.error_estimate
+            ? " (below 10x: those runs are at the reference's resolution; take a "
+              "smaller --reference-dt)"
+            : "");
+
+  write_study_csv(dir + "/study.csv", model.name, rows, repeat);
+  {
+    std::ofstream f(dir + "/study_summary.txt");
+    f << report.text();
+    if (!f) throw hamilton::OutputError(dir + "/study_summary.txt: cannot write");
+  }
+  std::printf("table: %s/study.csv, notes: %s/study_summary.txt\n", dir.c_str(), dir.c_str());
   if (args.plots) {
-    write_plot_scripts(dir, model.name.empty() ? args.model : model.name, schemes,
-                       args.time_series_dt);
+    const auto scripts = write_study_plots(dir, model.name.empty() ? args.model : model.name, rows,
+                                           drawn, series_dt, traced);
     if (!gnuplot_available()) {
       hamilton::logger()->warn(
-          "gnuplot not found (apt-get install gnuplot-nox): plots skipped, "
-          "scripts left in {}",
+          "gnuplot not found (apt-get install gnuplot-nox): plots skipped, scripts left in {}",
           dir);
     } else {
-      for (const char* script : {"energy_rms_vs_dt.gp", "energy_vs_time.gp"}) {
+      std::string list;
+      for (const auto& script : scripts) {
         std::string error;
         if (!run_gnuplot(dir + "/" + script, &error))
           throw hamilton::OutputError(dir + "/" + script + ": " + error);
+        list += ' ';
+        list += script.substr(0, script.size() - 3);
+        list += ".png";
       }
-      std::printf("plots: %s/energy_rms_vs_dt.png, %s/energy_vs_time.png\n", dir.c_str(),
-                  dir.c_str());
+      std::printf("plots in %s:%s\n", dir.c_str(), list.c_str());
     }
   }
   return kSuccess;

@@ -1,11 +1,14 @@
 #pragma once
-// multibody-sim study MODEL: every applicable scheme over a list of step
-// sizes, a table of the metrics and their cost, and plots:
-//   energy_rms_vs_dt.png    rms energy change vs dt per scheme (log-log, as
-//                           in the paper's Figs. 3a-13a)
-//   energy_vs_time.png      |dE| against time at one dt per scheme
-// Files: study.csv (one row per run), energy_vs_time.csv, *.gp scripts.
+// multibody-sim study MODEL: what accuracy costs. Every applicable scheme
+// runs over a sweep (step sizes for the fixed-step schemes, tolerances for
+// the SUNDIALS ones); each run is measured against a reference solution
+// (Richardson extrapolation of the endpoint scheme, study_reference.hpp) on
+// the trajectory all schemes share (study_trajectory.hpp), and for its
+// energy and constraint errors, Newton iterations and stepping time (median
+// of --repeat runs). Writes study.csv, study_summary.txt and the plots of
+// study_plots.hpp.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,15 +21,21 @@ struct StudyArgs {
   // Scheme labels: endpoint, midpoint, implicit, cvode (Adams), cvode-bdf,
   // ida; empty: all that apply.
   std::vector<std::string> schemes;
-  // CVODE/IDA relative tolerances to sweep at the output interval
-  // time_series_dt (atol = rtol / 100); empty: no tolerance sweep.
+  // CVODE/IDA relative tolerances to sweep (atol = rtol / 100) at the
+  // output interval sample_dt; empty: 1e-4, 1e-6, 1e-8, 1e-10.
   std::vector<double> rtols;
-  std::vector<double> dts;       // empty: the paper's list
-  double time_series_dt = 1e-3;  // dt of the energy-vs-time plot
-  std::string out_dir;           // empty: study-<model name>
-  int repeat = 1;                // timing: median over repeats
+  std::vector<double> dts;       // step sizes; empty: dt_range, else the paper's list
+  std::vector<double> dt_range;  // {max, min}: max, max/2, max/4, ... down to min
+  // Also run CVODE/IDA over the step sizes (as output intervals) at the
+  // model's tolerances, as in the paper's figures.
+  bool sundials_dts = false;
+  std::optional<double> sample_dt;       // common output times; default: least common multiple
+  std::optional<double> reference_dt;    // h of the reference; default: the smallest dt
+  std::optional<double> time_series_dt;  // dt of the energy-vs-time plot; default: closest to 1 ms
+  std::string out_dir;                   // empty: study-<model name>
+  int repeat = 1;                        // timing: median over repeats
   bool plots = true;
-  bool quick = false;   // fewer step sizes, for CI
+  bool quick = false;   // fewer step sizes and tolerances, for CI
   Overrides overrides;  // duration, tolerances
 };
 

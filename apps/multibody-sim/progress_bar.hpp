@@ -1,0 +1,13 @@
+#pragma once
+// A progress bar for long runs, drawn on stderr only when it is a terminal.
+
+#include <functional>
+#include <string>
+
+namespace msim {
+
+// Empty (no drawing) when disabled or when stderr is piped; `label` is
+// printed before the bar.
+std::function<void(double)> progress_bar(bool enabled, std::string label = {});
+
+}  // namespace msim

@@ -1,0 +1,158 @@
+// `multibody-sim study --quick` on the bowl: the files it promises exist,
+// and its numbers show what is known independently of the code:
+// - the endpoint and implicit schemes are second order: the trajectory error
+//   falls by 4 per halving of dt (the implicit energy error too);
+// - the endpoint scheme conserves energy to round-off and holds g = 0;
+// - CVODE on the paper's minimal-coordinate ODE is a different method, yet
+//   at rtol 1e-8 it agrees with the endpoint-based reference to ~1e-7;
+// - the midpoint variant diverges near t = 4.2 s for every dt (the paper).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using Row = std::map<std::string, std::string>;
+
+std::vector<Row> read_csv(const fs::path& p) {
+  std::ifstream f(p);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  auto split = [](const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream ss(s);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    if (!s.empty() && s.back() == ',') out.emplace_back();
+    return out;
+  };
+  if (std::getline(f, line)) header = split(line);
+  while (std::getline(f, line)) {
+    const auto cells = split(line);
+    Row r;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) r[header[i]] = cells[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+class StudyQuick : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("msim_study_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    const std::string cmd = std::string(MULTIBODY_SIM) + " study " + MODELS_DIR +
+                            "/bowl.yaml --quick --out-dir " + dir_.string() + " > " +
+                            (dir_.string() + ".log") + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    rows_ = read_csv(dir_ / "study.csv");
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(dir_);
+    fs::remove(dir_.string() + ".log");
+  }
+  // The rows of one scheme, in the order written (dt or rtol decreasing).
+  static std::vector<Row> of(const std::string& scheme) {
+    std::vector<Row> out;
+    for (const auto& r : rows_)
+      if (r.at("scheme") == scheme) out.push_back(r);
+    return out;
+  }
+  static double num(const Row& r, const std::string& column) { return std::stod(r.at(column)); }
+  static fs::path dir_;
+  static int code_;
+  static std::vector<Row> rows_;
+};
+
+fs::path StudyQuick::dir_;
+int StudyQuick::code_ = -1;
+std::vector<Row> StudyQuick::rows_;
+
+TEST_F(StudyQuick, WritesTableSummaryAndPlots) {
+  ASSERT_EQ(code_, 0) << "see " << dir_.string() << ".log";
+  // 4 step sizes for endpoint, midpoint, implicit; 3 tolerances for cvode, cvode-bdf, ida.
+  EXPECT_EQ(rows_.size(), 3u * 4u + 3u * 3u);
+  EXPECT_TRUE(fs::exists(dir_ / "study_summary.txt"));
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  for (const char* png : {"wp_trajectory.png", "wp_energy.png", "wp_constraint.png",
+                          "error_vs_dt.png", "energy_rms_vs_dt.png", "energy_vs_time.png"})
+    EXPECT_GT(fs::file_size(dir_ / png), 5000u) << png;
+}
+
+TEST_F(StudyQuick, EndpointIsSecondOrderWithExactEnergyAndConstraint) {
+  const auto rows = of("endpoint");
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    EXPECT_DOUBLE_EQ(num(rows[i], "dt"), 2.0 * num(rows[i + 1], "dt"));
+    const double ratio = num(rows[i], "traj_err_max") / num(rows[i + 1], "traj_err_max");
+    EXPECT_NEAR(ratio, 4.0, 0.3) << "dt " << rows[i].at("dt");
+    const double final_ratio = num(rows[i], "traj_err_final") / num(rows[i + 1], "traj_err_final");
+    EXPECT_NEAR(final_ratio, 4.0, 0.3) << "dt " << rows[i].at("dt");
+  }
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.at("completed"), "true");
+    EXPECT_LT(num(r, "energy_max_abs"), 1e-12);
+    EXPECT_LT(num(r, "position_max_abs"), 1e-13);
+    EXPECT_EQ(num(r, "repeats"), 1);
+  }
+}
+
+TEST_F(StudyQuick, ImplicitIsSecondOrderInTrajectoryAndEnergy) {
+  const auto rows = of("implicit");
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
+    EXPECT_NEAR(num(rows[i], "traj_err_max") / num(rows[i + 1], "traj_err_max"), 4.0, 0.3);
+    EXPECT_NEAR(num(rows[i], "energy_max_abs") / num(rows[i + 1], "energy_max_abs"), 4.0, 0.3);
+  }
+}
+
+TEST_F(StudyQuick, CvodeConvergesToTheSameReference) {
+  // Errors shrink with the tolerance, and the tightest CVODE run, an
+  // independent method and formulation, lands within 1e-6 of the reference.
+  const auto rows = of("cvode");
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i)
+    EXPECT_GT(num(rows[i], "traj_err_max"), 10.0 * num(rows[i + 1], "traj_err_max"));
+  EXPECT_LT(num(rows.back(), "traj_err_max"), 1e-6);
+  EXPECT_EQ(rows.back().at("rtol"), "1e-08");
+}
+
+TEST_F(StudyQuick, MidpointDivergesNearFourSecondsAtEveryStep) {
+  const auto rows = of("midpoint");
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.at("completed"), "false");
+    EXPECT_NEAR(num(r, "failure_time"), 4.2, 0.3);
+    EXPECT_EQ(r.at("traj_err_max"), "nan");
+  }
+}
+
+TEST_F(StudyQuick, ReferenceErrorIsFarBelowEveryErrorItJudges) {
+  std::ifstream f(dir_ / "study_summary.txt");
+  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto at = text.find("estimated error ");
+  ASSERT_NE(at, std::string::npos) << text;
+  const double estimate = std::stod(text.substr(at + 16));
+  EXPECT_GT(estimate, 0.0);
+  for (const auto& r : rows_)
+    if (r.at("completed") == "true") {
+      EXPECT_GT(num(r, "traj_err_max"), 1000.0 * estimate) << r.at("scheme") << " " << r.at("dt");
+    }
+  EXPECT_NE(text.find("observed order of the endpoint scheme 2.0"), std::string::npos) << text;
+}
+
+}  // namespace
