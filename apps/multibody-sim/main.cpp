@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
       ->add_option("--repeat", study.repeat,
                    "timing repetitions per run; the median is reported (default 1)")
       ->check(CLI::PositiveNumber);
+  study_cmd->add_option("--repeat-limit", study.repeat_limit,
+                        "runs whose stepping takes longer than this many seconds are timed once "
+                        "(default 5)");
   study_cmd->add_flag("--quick", study.quick,
                       "for CI: step sizes 0.01 to 0.00125 s (four halvings' worth), rtol 1e-4, "
                       "1e-6, 1e-8");

@@ -195,8 +195,8 @@ int study_command(const StudyArgs& args) {
               join(dts).c_str(), join(rtols).c_str(), sample_dt);
   report.line(
       "timing: median of %d repetition(s) of the stepping loop (steady clock, inside "
-      "the scheme's steps only)",
-      repeat);
+      "the scheme's steps only); runs stepping over %g s, and failed runs, timed once",
+      repeat, args.repeat_limit);
 
   // The reference first: every run is judged against it.
   const Reference ref = endpoint_reference(model, args.overrides, reference_dt, sample_dt, true);
@@ -253,7 +253,7 @@ int study_command(const StudyArgs& args) {
       StudyRun run;
       try {
         run = run_sampled(model, scheme_spec(model, o), options, sample_dt, repeat,
-                          trace ? &tracer : nullptr);
+                          trace ? &tracer : nullptr, args.repeat_limit);
       } catch (const hamilton::ModelError& e) {
         report.line("skipped %s: it refuses this model: %s", sc.label.c_str(), e.what());
         break;
@@ -265,7 +265,8 @@ int study_command(const StudyArgs& args) {
                    rtol,
                    run.summary,
                    trajectory_error(run.trajectory, ref.trajectory, ref.length_scale),
-                   run.median_step_seconds};
+                   run.median_step_seconds,
+                   run.repetitions};
       const auto& s = row.summary;
       std::printf("%3ld/%-3ld %-9s %8g %7s %4s %9.2e %9.2e %9.2e %9.2e %9.2e %6.2f %9.3g\n", index,
                   total, sc.label.c_str(), dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-",
@@ -289,7 +290,7 @@ int study_command(const StudyArgs& args) {
       smallest = std::min(smallest, r.error.max);
   if (std::isfinite(smallest))
     report.line(
-        "reference check: smallest trajectory error judged %.2e, %.0f times the "
+        "reference check: smallest trajectory error judged %.2e, %.3g times the "
         "reference's estimated error %.2e%s",
         smallest, smallest / std::max(ref.error_estimate, 1e-300), ref.error_estimate,
         smallest < 10.0 * ref.error_estimate
@@ -297,7 +298,7 @@ int study_command(const StudyArgs& args) {
               "smaller --reference-dt)"
             : "");
 
-  write_study_csv(dir + "/study.csv", model.name, rows, repeat);
+  write_study_csv(dir + "/study.csv", model.name, rows);
   {
     std::ofstream f(dir + "/study_summary.txt");
     f << report.text();

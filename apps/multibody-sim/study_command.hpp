@@ -34,6 +34,7 @@ struct StudyArgs {
   std::optional<double> time_series_dt;  // dt of the energy-vs-time plot; default: closest to 1 ms
   std::string out_dir;                   // empty: study-<model name>
   int repeat = 1;                        // timing: median over repeats
+  double repeat_limit = 5.0;             // s: runs stepping longer than this are timed once
   bool plots = true;
   bool quick = false;   // fewer step sizes and tolerances, for CI
   Overrides overrides;  // duration, tolerances

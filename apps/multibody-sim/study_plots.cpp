@@ -59,10 +59,29 @@ void write_blocks(const std::string& path, const std::vector<Block>& bs) {
   }
 }
 
-std::string titles(const std::vector<Block>& bs) {
+// The same colour for a scheme in every plot, whichever schemes ran.
+std::string colour(const std::string& scheme) {
+  static const std::vector<std::pair<std::string, std::string>> colours = {
+      {"endpoint", "#9400d3"}, {"midpoint", "#009e73"},  {"implicit", "#56b4e9"},
+      {"cvode", "#e69f00"},    {"cvode-bdf", "#0072b2"}, {"ida", "#d55e00"}};
+  for (const auto& [name, c] : colours)
+    if (name == scheme) return c;
+  return "#000000";
+}
+
+std::string words(const std::vector<std::string>& names, bool colours) {
   std::string s;
-  for (const auto& b : bs) s += (s.empty() ? "" : " ") + b.title;
+  for (const auto& n : names) {
+    if (!s.empty()) s += ' ';
+    s += colours ? colour(n) : n;
+  }
   return s;
+}
+
+std::vector<std::string> titles(const std::vector<Block>& bs) {
+  std::vector<std::string> t;
+  for (const auto& b : bs) t.push_back(b.title);
+  return t;
 }
 
 const char* kHeader =
@@ -73,9 +92,10 @@ const char* kHeader =
 // One panel: `column` of `data` against column x_column, one line per block.
 void panel(std::ofstream& g, const std::string& data, const std::vector<Block>& bs, int x_column,
            int column) {
-  g << "schemes = '" << titles(bs) << "'\n"
+  g << "schemes = '" << words(titles(bs), false) << "'\n"
+    << "colours = '" << words(titles(bs), true) << "'\n"
     << "plot for [i=1:words(schemes)] '" << data << "' index (i-1) using " << x_column << ':'
-    << column << " with linespoints pt 7 title word(schemes, i)";
+    << column << " with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)";
 }
 
 void work_precision(const std::string& dir, const std::string& name, const std::string& title,
@@ -172,11 +192,6 @@ std::vector<std::string> write_study_plots(const std::string& dir, const std::st
     scripts.insert(scripts.end(), {"error_vs_dt.gp", "energy_rms_vs_dt.gp"});
   }
   if (!traced.empty()) {
-    std::string list;
-    for (const auto& n : traced) {
-      if (!list.empty()) list += ' ';
-      list += n;
-    }
     std::ofstream g(dir + "/energy_vs_time.gp");
     g << "# |dE| against time at one step size, one line per scheme.\n"
          "set terminal pngcairo size 900,650 noenhanced\n"
@@ -185,9 +200,11 @@ std::vector<std::string> write_study_plots(const std::string& dir, const std::st
          "set logscale y\nset format y '%.0e'\nset grid\nset key outside right\n"
          "set xlabel 'time t (s)'\nset ylabel '|dE| (relative energy change)'\n"
       << "set title '" << title << ": energy change vs time at dt = " << series_dt << " s'\n"
-      << "schemes = '" << list << "'\n"
-      << "plot for [s in schemes] 'energy_vs_time.csv' using 2:(strcol(1) eq s ? "
-         "(abs($3) > 1e-17 ? abs($3) : 1e-17) : NaN) with lines title s\n";
+      << "schemes = '" << words(traced, false) << "'\n"
+      << "colours = '" << words(traced, true) << "'\n"
+      << "plot for [i=1:words(schemes)] 'energy_vs_time.csv' using 2:(strcol(1) eq "
+         "word(schemes, i) ? (abs($3) > 1e-17 ? abs($3) : 1e-17) : NaN) with lines lc rgb "
+         "word(colours, i) title word(schemes, i)\n";
     scripts.push_back("energy_vs_time.gp");
   }
   return scripts;

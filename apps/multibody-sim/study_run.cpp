@@ -13,7 +13,7 @@ double median(std::vector<double> v) {
 
 StudyRun run_sampled(const hamilton::Model& model, const hamilton::SchemeSpec& spec,
                      const hamilton::RunOptions& options, double sample_dt, int repeat,
-                     hamilton::Observer* observer) {
+                     hamilton::Observer* observer, double repeat_limit_seconds) {
   StudyRun out;
   std::vector<double> times;
   for (int rep = 0; rep < std::max(1, repeat); ++rep) {
@@ -29,8 +29,10 @@ StudyRun run_sampled(const hamilton::Model& model, const hamilton::SchemeSpec& s
       out.description = scheme->description();
       if (!out.summary.completed) break;  // a failure is not worth timing again
     }
+    if (times.front() > repeat_limit_seconds) break;
   }
   out.median_step_seconds = median(times);
+  out.repetitions = int(times.size());
   return out;
 }
 

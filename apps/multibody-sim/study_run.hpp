@@ -17,14 +17,17 @@ struct StudyRun {
   // Median over the repetitions of the time inside the scheme's steps
   // (process-internal steady clock; diagnostics and sampling excluded).
   double median_step_seconds = 0.0;
+  int repetitions = 0;  // runs timed
 };
 
 // Throws ModelError when the scheme refuses the model (e.g. dependent
 // constraint rows); a numerical failure is reported in summary instead.
-// `observer` sees the first repetition only.
+// `observer` sees the first repetition only. A run whose first repetition
+// stepped longer than `repeat_limit_seconds` is not repeated: its time is
+// far above the timer's noise, and repeating it would cost minutes.
 StudyRun run_sampled(const hamilton::Model& model, const hamilton::SchemeSpec& spec,
                      const hamilton::RunOptions& options, double sample_dt, int repeat,
-                     hamilton::Observer* observer = nullptr);
+                     hamilton::Observer* observer = nullptr, double repeat_limit_seconds = 1e300);
 
 double median(std::vector<double> v);
 

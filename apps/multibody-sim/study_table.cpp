@@ -16,7 +16,7 @@ std::string fmt(double x, const char* format) {
 }
 
 void write_study_csv(const std::string& path, const std::string& model,
-                     const std::vector<StudyRow>& rows, int repeat) {
+                     const std::vector<StudyRow>& rows) {
   std::ofstream f(path);
   if (!f) throw hamilton::OutputError(path + ": cannot write the study table");
   f << "model,scheme,dt,rtol,steps,completed,failure_time,traj_err_final,traj_err_max,"
@@ -37,8 +37,9 @@ void write_study_csv(const std::string& path, const std::string& model,
       << ',' << fmt(s.velocity.rms()) << ',' << s.newton_iterations_total << ','
       << fmt(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0, "%.3f") << ','
       << s.newton_iterations_max << ',' << s.internal_steps << ','
-      << fmt(r.median_step_seconds, "%.6g") << ',' << fmt(per_step * 1e6, "%.4g") << ',' << repeat
-      << ',' << (s.energy_growth_time ? fmt(*s.energy_growth_time, "%.6g") : std::string()) << ','
+      << fmt(r.median_step_seconds, "%.6g") << ',' << fmt(per_step * 1e6, "%.4g") << ','
+      << r.repetitions << ','
+      << (s.energy_growth_time ? fmt(*s.energy_growth_time, "%.6g") : std::string()) << ','
       << fmt(s.energy.norm()) << ',' << fmt(s.energy_projected.rms()) << '\n';
   }
   if (!f) throw hamilton::OutputError(path + ": write failed");

@@ -18,11 +18,12 @@ struct StudyRow {
   hamilton::RunSummary summary;
   TrajectoryError error;  // against the reference, relative to its length scale
   double median_step_seconds;
+  int repetitions;  // runs timed (fewer than --repeat for failed or long runs)
 };
 
 // Column order is documented in docs/cli.md (study).
 void write_study_csv(const std::string& path, const std::string& model,
-                     const std::vector<StudyRow>& rows, int repeat);
+                     const std::vector<StudyRow>& rows);
 
 // "%.3e" and the like; "nan" for a non-finite x.
 std::string fmt(double x, const char* format = "%.3e");

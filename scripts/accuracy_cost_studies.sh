@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Reproduces docs/accuracy-cost.md: the study of the five models, written to
+# docs/accuracy-cost/<model>/. Run from the repo root after building
+# (cmake --build build). Each study takes one to five minutes on a shared
+# 2-core machine; pass model names (bowl S2 S3 S4 ur5) to run only some.
+set -euo pipefail
+sim=${MULTIBODY_SIM:-build/apps/multibody-sim/multibody-sim}
+out=docs/accuracy-cost
+common=(--repeat 3 --repeat-limit 2)
+run() {
+  local name=$1
+  shift
+  echo "== $name: $*"
+  local t0=$SECONDS
+  "$sim" --log-level warn study "$@" --out-dir "$out/$name" "${common[@]}"
+  echo "== $name took $((SECONDS - t0)) s"
+}
+models=("$@")
+[ ${#models[@]} -eq 0 ] && models=(bowl S2 S4 ur5 S3)
+for m in "${models[@]}"; do
+  case $m in
+    bowl) run bowl models/bowl.yaml --dt-range 0.04,0.0003125 \
+            --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10,1e-11,1e-12 ;;
+    S2) run S2_double_pendulum models/S2_double_pendulum.yaml --duration 2 \
+          --dt-range 0.01,0.000625 --reference-dt 0.0003125 \
+          --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10,1e-11 ;;
+    S4) run S4_fourbar models/S4_fourbar.yaml --duration 2 --dt-range 0.01,0.000625 \
+          --reference-dt 0.0003125 --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10 ;;
+    ur5) run ur5 models/urdf/ur5_robot.urdf --duration 1 --dt-range 0.004,0.0005 \
+           --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9 ;;
+    S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.005,0.000625 \
+          --reference-dt 0.00015625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
+    *) echo "unknown model '$m' (bowl S2 S3 S4 ur5)" >&2; exit 2 ;;
+  esac
+done
