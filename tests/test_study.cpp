@@ -156,3 +156,39 @@ TEST_F(StudyQuick, ReferenceErrorIsFarBelowEveryErrorItJudges) {
 }
 
 }  // namespace
+
+namespace {
+
+// A scheme that refuses the model is skipped with its reason, not a failure:
+// the four-bar with a spatial revolute closing the loop has 3 dependent
+// rows, which CVODE's index-1 form cannot take.
+TEST(Study, SkipsASchemeThatRefusesTheModel) {
+  std::ifstream in(std::string(MODELS_DIR) + "/S4_fourbar.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("type: in_plane_revolute");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("type: in_plane_revolute").size(), "type: revolute");
+  const fs::path dir =
+      fs::temp_directory_path() / ("msim_study_refuse_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const fs::path model = dir / "fourbar_redundant.yaml";
+  std::ofstream(model) << text;
+  const std::string cmd = std::string(MULTIBODY_SIM) + " --log-level warn study " + model.string() +
+                          " --dts 0.01,0.005 --reference-dt 0.005 --duration 0.05 --schemes "
+                          "endpoint,cvode --no-plots --out-dir " +
+                          (dir / "out").string() + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << out;
+  EXPECT_NE(out.find("skipped cvode: it refuses this model: CVODE index-1 form"), std::string::npos)
+      << out;
+  const auto rows = read_csv(dir / "out" / "study.csv");
+  EXPECT_EQ(rows.size(), 2u);  // the two endpoint runs
+  for (const auto& r : rows) EXPECT_EQ(r.at("scheme"), "endpoint");
+  fs::remove_all(dir);
+}
+
+}  // namespace
