@@ -1,0 +1,13 @@
+# |dE| against time at one step size, one line per scheme.
+set terminal pngcairo size 900,650 noenhanced
+set output 'energy_vs_time.png'
+set datafile separator ','
+set logscale y
+set format y '%.0e'
+set grid
+set key outside right
+set xlabel 'time t (s)'
+set ylabel '|dE| (relative energy change)'
+set title 'ur5: energy change vs time at dt = 0.001 s'
+schemes = 'endpoint midpoint'
+plot for [s in schemes] 'energy_vs_time.csv' using 2:(strcol(1) eq s ? (abs($3) > 1e-17 ? abs($3) : 1e-17) : NaN) with lines title s
