@@ -49,21 +49,13 @@ std::vector<Row> read_csv(const fs::path& p) {
   return rows;
 }
 
+// Reads the output of the CTest fixture study_quick_bowl (one study run,
+// `multibody-sim study models/bowl.yaml --quick`, shared by these checks).
 class StudyQuick : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / ("msim_study_" + std::to_string(getpid()));
-    fs::remove_all(dir_);
-    const std::string cmd = std::string(MULTIBODY_SIM) + " study " + MODELS_DIR +
-                            "/bowl.yaml --quick --out-dir " + dir_.string() + " > " +
-                            (dir_.string() + ".log") + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    dir_ = STUDY_QUICK_DIR;
     rows_ = read_csv(dir_ / "study.csv");
-  }
-  static void TearDownTestSuite() {
-    fs::remove_all(dir_);
-    fs::remove(dir_.string() + ".log");
   }
   // The rows of one scheme, in the order written (dt or rtol decreasing).
   static std::vector<Row> of(const std::string& scheme) {
@@ -74,16 +66,14 @@ class StudyQuick : public ::testing::Test {
   }
   static double num(const Row& r, const std::string& column) { return std::stod(r.at(column)); }
   static fs::path dir_;
-  static int code_;
   static std::vector<Row> rows_;
 };
 
 fs::path StudyQuick::dir_;
-int StudyQuick::code_ = -1;
 std::vector<Row> StudyQuick::rows_;
 
 TEST_F(StudyQuick, WritesTableSummaryAndPlots) {
-  ASSERT_EQ(code_, 0) << "see " << dir_.string() << ".log";
+  ASSERT_TRUE(fs::exists(dir_ / "study.csv")) << dir_;
   // 4 step sizes for endpoint, midpoint, implicit; 3 tolerances for cvode, cvode-bdf, ida.
   EXPECT_EQ(rows_.size(), 3u * 4u + 3u * 3u);
   EXPECT_TRUE(fs::exists(dir_ / "study_summary.txt"));

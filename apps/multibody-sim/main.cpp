@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
                         "runs whose stepping takes longer than this many seconds are timed once "
                         "(default 5)");
   study_cmd->add_flag("--quick", study.quick,
-                      "for CI: step sizes 0.01 to 0.00125 s (four halvings' worth), rtol 1e-4, "
+                      "for CI: step sizes 0.01, 0.005, 0.0025, 0.00125 s; rtol 1e-4, "
                       "1e-6, 1e-8");
   bool no_plots = false;
   study_cmd->add_flag("--no-plots", no_plots, "write the tables only");
