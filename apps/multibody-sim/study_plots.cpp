@@ -146,11 +146,14 @@ void error_vs_dt(const std::string& dir, const std::string& title, const std::ve
 
 }  // namespace
 
-std::vector<std::string> write_study_plots(const std::string& dir, const std::string& title,
+std::vector<std::string> write_study_plots(const std::string& dir, const std::string& model_title,
                                            const std::vector<StudyRow>& rows,
                                            const std::vector<std::string>& scheme_order,
                                            double series_dt,
                                            const std::vector<std::string>& traced) {
+  // The title goes inside gnuplot's single quotes.
+  std::string title = model_title;
+  std::replace(title.begin(), title.end(), '\'', '"');
   std::vector<std::string> scripts;
   // Work-precision: each scheme's own sweep (dt for fixed-step, tolerance for SUNDIALS).
   std::vector<Block> wp;
