@@ -26,6 +26,7 @@ add_subdirectory(joints)
 add_subdirectory(effects)
 add_subdirectory(libhamilton/schemes)
 add_subdirectory(libhamilton/model)
+add_subdirectory(libhamilton/api)
 add_subdirectory(apps)
 
 if(HAMILTON_BUILD_TESTS)

@@ -18,6 +18,7 @@ add_library(hamilton_core
   src/redundancy.cpp
   src/scheme.cpp
   src/simulator.cpp
+  src/step_failure.cpp
   src/system.cpp
 )
 target_include_directories(hamilton_core PUBLIC

@@ -2,22 +2,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
+
+#include "hamilton/step_failure.hpp"
 
 namespace hamilton {
-
-namespace {
-
-std::string describe_failure(const StepReport& r, double t, long step) {
-  std::ostringstream s;
-  s << r.reason << " at t = " << t << " s (step " << step << ")";
-  if (!r.worst.component.empty())
-    s << "; largest residual in '" << r.worst.component << "' (" << r.worst.equation
-      << "), normalised " << r.worst_residual;
-  return s.str();
-}
-
-}  // namespace
 
 RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
                     const RunOptions& options, Observer* observer) {
@@ -41,15 +29,8 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
     // The last step lands on the duration exactly.
     const double h = (k == n_steps) ? options.duration - t_before : options.dt;
     const auto t0 = clock::now();
-    const StepReport r = scheme.advance(h);
+    const StepReport r = check_finite(scheme.advance(h), scheme.state());
     in_step += clock::now() - t0;
-    if (r.ok() && !(scheme.state().q.allFinite() && scheme.state().v.allFinite())) {
-      StepReport bad = r;
-      bad.status = StepStatus::NonFinite;
-      bad.reason = "non-finite state after the step";
-      out.failure = Failure{t_before, k, bad.status, describe_failure(bad, t_before, k)};
-      break;
-    }
     if (!r.ok()) {
       out.failure = Failure{t_before, k, r.status, describe_failure(r, t_before, k)};
       out.newton_iterations_total += r.newton_iterations;
@@ -61,10 +42,9 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
     const Sample sample = metrics.observe(scheme.state());
     if (observer) observer->on_step(scheme.state(), sample, metrics);
     if (options.energy_limit > 0.0 && !(std::abs(sample.energy_change) <= options.energy_limit)) {
-      std::ostringstream s;
-      s << "energy diverged: |dE| = " << std::abs(sample.energy_change) << " exceeds the limit "
-        << options.energy_limit << " at t = " << scheme.state().t << " s (step " << k << ")";
-      out.failure = Failure{scheme.state().t, k, StepStatus::Diverged, s.str()};
+      out.failure = Failure{scheme.state().t, k, StepStatus::Diverged,
+                            describe_energy_divergence(std::abs(sample.energy_change),
+                                                       options.energy_limit, scheme.state().t, k)};
       break;
     }
     if (options.progress && k % progress_every == 0) options.progress(double(k) / double(n_steps));

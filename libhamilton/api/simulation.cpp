@@ -1,0 +1,286 @@
+#include "hamilton/simulation.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "bodies/particle.hpp"
+#include "bodies/rigid_body.hpp"
+#include "hamilton/errors.hpp"
+#include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/step_failure.hpp"
+#include "joints/joint_coordinates.hpp"
+#include "model/load_model.hpp"
+
+namespace hamilton {
+
+struct Simulation::Impl {
+  Model model;
+  SimulationOptions options;
+  std::unique_ptr<Scheme> scheme;
+  std::unique_ptr<MetricsAccumulator> metrics;
+  Vector q_before;      // coordinates at the start of the last step (reactions)
+  double last_h = 0.0;  // s, 0 before the first step
+  long steps = 0;
+  double E0 = 0.0;
+  double scale = 1.0;
+
+  void restart(const State& s) {
+    scheme->initialize(s);
+    q_before = s.q;
+    last_h = 0.0;
+    steps = 0;
+    E0 = model.system.energy(s.q, s.v);
+    scale = options.energy_scale > 0.0 ? options.energy_scale : (E0 != 0.0 ? std::abs(E0) : 1.0);
+  }
+
+  void start(const SimulationOptions& o) {
+    if (!(std::isfinite(o.dt) && o.dt > 0.0))
+      throw ModelError("SimulationOptions::dt must be a positive number of seconds");
+    if (!(std::isfinite(o.energy_limit) && o.energy_limit >= 0.0))
+      throw ModelError("SimulationOptions::energy_limit must be >= 0 (0: no limit)");
+    options = o;
+    scheme = make_scheme(model.system, o.scheme);
+    restart(model.initial.state);
+  }
+
+  const Body& body(const std::string& name) const {
+    if (const Body* b = model.system.find_body(name)) return *b;
+    throw ModelError("no body named '" + name + "' in model '" + model.name + "'");
+  }
+  std::size_t constraint_index(const std::string& name) const {
+    const auto& cs = model.system.constraints();
+    for (std::size_t c = model.system.internal_constraint_count(); c < cs.size(); ++c)
+      if (cs[c]->name() == name) return c;
+    throw ModelError("no joint named '" + name + "' in model '" + model.name + "'");
+  }
+  void require_multipliers() const {
+    if (scheme->name() == "implicit")
+      throw ModelError(
+          "scheme 'implicit' eliminates the constraint and has no multipliers; use endpoint "
+          "(or cvode, ida) for reaction forces");
+  }
+};
+
+Simulation::Simulation(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Simulation::Simulation(System system, InitialState initial, SimulationOptions options,
+                       InconsistentPolicy policy)
+    : impl_(std::make_unique<Impl>()) {
+  if (!system.finalized()) system.finalize();
+  const int n = system.coordinate_count();
+  if (initial.state.q.size() != n || initial.state.v.size() != n) {
+    std::ostringstream s;
+    s << "initial state has " << initial.state.q.size() << " coordinates and "
+      << initial.state.v.size() << " rates; the system has " << n;
+    throw ModelError(s.str());
+  }
+  impl_->model.name = "in-code model";
+  impl_->model.source = "<code>";
+  impl_->model.system = std::move(system);
+  impl_->model.consistency = make_consistent(impl_->model.system, initial, policy);
+  impl_->model.initial = std::move(initial);
+  impl_->start(options);
+}
+
+Simulation::Simulation(Model model, std::optional<SimulationOptions> options)
+    : impl_(std::make_unique<Impl>()) {
+  const SimulationOptions o = options ? *options : options_of(model);
+  impl_->model = std::move(model);
+  impl_->start(o);
+}
+
+Simulation Simulation::load(const std::string& path, std::optional<SimulationOptions> options) {
+  return Simulation(load_model(path), std::move(options));
+}
+
+SimulationOptions Simulation::options_of(const Model& model) {
+  SimulationOptions o;
+  o.scheme.name = model.simulation.scheme;
+  o.scheme.newton = model.simulation.newton;
+  o.scheme.cvode_method = model.simulation.cvode_method;
+  o.scheme.rtol = model.simulation.rtol;
+  o.scheme.atol = model.simulation.atol;
+  o.dt = model.simulation.dt;
+  o.energy_scale = model.simulation.energy_scale;
+  return o;
+}
+
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+Simulation::~Simulation() = default;
+
+const Model& Simulation::model() const { return impl_->model; }
+const System& Simulation::system() const { return impl_->model.system; }
+const Scheme& Simulation::scheme() const { return *impl_->scheme; }
+const SimulationOptions& Simulation::options() const { return impl_->options; }
+
+StepResult Simulation::step() { return step(impl_->options.dt); }
+
+StepResult Simulation::step(double h) {
+  if (!(std::isfinite(h) && h > 0.0))
+    throw ModelError("Simulation::step(h): h must be a positive number of seconds");
+  Impl& m = *impl_;
+  const double t_before = m.scheme->state().t;
+  const long k = m.steps + 1;
+  m.q_before = m.scheme->state().q;
+  const StepReport r = check_finite(m.scheme->advance(h), m.scheme->state());
+  StepResult out;
+  out.newton_iterations = r.newton_iterations;
+  if (!r.ok()) {
+    out.status = r.status;
+    out.reason = describe_failure(r, t_before, k);
+    return out;
+  }
+  m.last_h = h;
+  m.steps = k;
+  if (m.options.energy_limit > 0.0) {
+    const double dE = std::abs(energy_change());
+    if (!(dE <= m.options.energy_limit)) {
+      out.status = StepStatus::Diverged;
+      out.reason = describe_energy_divergence(dE, m.options.energy_limit, time(), k);
+    }
+  }
+  return out;
+}
+
+RunResult Simulation::run(double t_end, Observer* observer) {
+  Impl& m = *impl_;
+  const double t0 = time();
+  if (!(std::isfinite(t_end) && t_end > t0)) {
+    std::ostringstream s;
+    s << "Simulation::run(t_end): t_end = " << t_end << " s must be after the current time " << t0
+      << " s";
+    throw ModelError(s.str());
+  }
+  const long n = std::max(1L, std::lround((t_end - t0) / m.options.dt));
+  if (observer) {
+    m.metrics = std::make_unique<MetricsAccumulator>(m.model.system, m.options.energy_scale);
+    m.metrics->start(state());
+    observer->on_start(m.model.system, state());
+  }
+  RunResult out;
+  for (long i = 1; i <= n; ++i) {
+    const double h = i == n ? t_end - time() : m.options.dt;
+    out.last = step(h);
+    if (!out.last.ok()) break;
+    ++out.steps;
+    if (observer) observer->on_step(state(), m.metrics->observe(state()), *m.metrics);
+  }
+  return out;
+}
+
+double Simulation::time() const { return impl_->scheme->state().t; }
+long Simulation::steps() const { return impl_->steps; }
+const State& Simulation::state() const { return impl_->scheme->state(); }
+
+ConsistencyReport Simulation::set_state(const State& s, InconsistentPolicy policy) {
+  const int n = system().coordinate_count();
+  if (s.q.size() != n || s.v.size() != n) {
+    std::ostringstream e;
+    e << "set_state: the state has " << s.q.size() << " coordinates and " << s.v.size()
+      << " rates; the system has " << n;
+    throw ModelError(e.str());
+  }
+  if (!std::isfinite(s.t) || !s.q.allFinite() || !s.v.allFinite())
+    throw ModelError("set_state: the state has a non-finite time, coordinate or rate");
+  InitialState init;
+  init.state.t = s.t;
+  init.state.q = s.q;
+  init.state.v = s.v;
+  const ConsistencyReport report = make_consistent(system(), init, policy);
+  impl_->restart(init.state);
+  return report;
+}
+
+double Simulation::energy() const { return system().energy(state().q, state().v); }
+double Simulation::initial_energy() const { return impl_->E0; }
+double Simulation::energy_change() const { return (energy() - impl_->E0) / impl_->scale; }
+
+Vector Simulation::position_residuals() const {
+  Vector g(system().constraint_count());
+  system().constraints(state().q, state().t, g);
+  return g;
+}
+
+Vector Simulation::velocity_residuals() const {
+  const int m = system().constraint_count();
+  Matrix G(m, system().coordinate_count());
+  Vector g_t(m);
+  system().constraint_jacobian(state().q, state().t, G);
+  system().constraint_time_derivative(state().q, state().t, g_t);
+  return G * state().v + g_t;
+}
+
+BodyState Simulation::body_state(const std::string& name) const {
+  const Body& b = impl_->body(name);
+  const auto q = state().q.segment(b.offset(), b.coordinate_count());
+  const auto v = state().v.segment(b.offset(), b.coordinate_count());
+  BodyState out;
+  if (const auto* rb = dynamic_cast<const RigidBody*>(&b)) {
+    out.position = rb->origin_position(q);
+    out.orientation = RigidBody::orientation(q);
+    out.velocity = rb->origin_velocity(v);
+    out.angular_velocity = RigidBody::angular_velocity(q, v);
+    return out;
+  }
+  const Matrix B = b.point_map(b.centre_of_mass());
+  out.position = B * q;
+  out.velocity = B * v;
+  return out;
+}
+
+void Simulation::set_body_state(State& s, const std::string& name, const BodyState& st) const {
+  const Body& b = impl_->body(name);
+  const int n = system().coordinate_count();
+  if (s.q.size() != n || s.v.size() != n)
+    throw ModelError("set_body_state: the state does not have the system's " + std::to_string(n) +
+                     " coordinates; start from Simulation::state()");
+  auto q = s.q.segment(b.offset(), b.coordinate_count());
+  auto v = s.v.segment(b.offset(), b.coordinate_count());
+  if (const auto* rb = dynamic_cast<const RigidBody*>(&b)) {
+    const Pose X{st.position, st.orientation};
+    q = rb->coordinates(X);
+    v = rb->rates(X, st.velocity, st.angular_velocity);
+    return;
+  }
+  if (dynamic_cast<const Particle*>(&b)) {
+    q = st.position;
+    v = st.velocity;
+    return;
+  }
+  throw ModelError("set_body_state: body '" + name + "' is a " + std::string(b.type()) +
+                   ", which has no world pose to set; edit State::q directly");
+}
+
+JointState Simulation::joint_state(const std::string& name) const {
+  const Constraint& c = *system().constraints()[impl_->constraint_index(name)];
+  const JointCoordinates* jc = joint_coordinates_of(c);
+  if (!jc || jc->joint_coordinate_count() == 0)
+    throw ModelError("joint '" + name + "' (" + std::string(c.type()) +
+                     ") has no joint coordinates");
+  const int k = c.local_size();
+  Vector q(k), v(k);
+  gather(c, state().q, q);
+  gather(c, state().v, v);
+  JointState out;
+  const int nj = jc->joint_coordinate_count();
+  out.position.resize(nj);
+  out.rate.resize(nj);
+  for (int i = 0; i < nj; ++i) out.names.push_back(jc->joint_coordinate_name(i));
+  jc->joint_coordinates(q, v, out.position, out.rate);
+  return out;
+}
+
+std::vector<JointReaction> Simulation::reactions() const {
+  impl_->require_multipliers();
+  return joint_reactions(system(), impl_->q_before, state().q, state().t, impl_->last_h,
+                         state().lambda);
+}
+
+JointReaction Simulation::reaction(const std::string& joint) const {
+  impl_->require_multipliers();
+  return joint_reaction(system(), impl_->constraint_index(joint), impl_->q_before, state().q,
+                        state().t, impl_->last_h, state().lambda);
+}
+
+}  // namespace hamilton

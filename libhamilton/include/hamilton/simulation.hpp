@@ -1,0 +1,156 @@
+#pragma once
+// The embedding API: one object that owns a model (built in code or loaded
+// from YAML/URDF) and a scheme, steps it under the host's control, and reads
+// and sets its state. docs/api.md is the guided tour.
+//
+// Numerical outcomes are values: step() and run() return a StepResult whose
+// reason is the text the command line prints for the same failure
+// (step_failure.hpp). Exceptions (ModelError) are for invalid input and
+// misuse only: an unknown body or joint name, a state of the wrong size, a
+// non-positive step, a scheme that cannot run the model.
+//
+// Threads: a Simulation touches no global mutable state; several may run in
+// parallel threads, each on its own Simulation (tests/test_api_threads.cpp).
+// One Simulation is not to be used from two threads at once.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hamilton/initial_conditions.hpp"
+#include "hamilton/reaction_forces.hpp"
+#include "hamilton/simulator.hpp"
+#include "model/model.hpp"
+#include "schemes/scheme_factory.hpp"
+
+namespace hamilton {
+
+/// How a Simulation steps.
+struct SimulationOptions {
+  SchemeSpec scheme;          ///< scheme name ("endpoint" default), Newton and SUNDIALS settings
+  double dt = 1e-3;           ///< s, the step of step() and run(); cvode/ida: output interval
+  double energy_scale = 0.0;  ///< J, for relative energy changes; <= 0: |E0|
+  double energy_limit = 0.0;  ///< stop with Diverged once |dE| / scale exceeds it; 0: never
+};
+
+/// The outcome of step() or of the last step of run(): Ok, or why not.
+struct StepResult {
+  StepStatus status = StepStatus::Ok;
+  std::string reason;         ///< empty when Ok; otherwise the CLI's one-line reason
+  int newton_iterations = 0;  ///< linear solves of the step (0 for SUNDIALS)
+  bool ok() const { return status == StepStatus::Ok; }
+};
+
+/// The outcome of run().
+struct RunResult {
+  StepResult last;  ///< the last step taken: Ok, or the failure that ended the run
+  long steps = 0;   ///< steps completed by this call
+  bool completed() const { return last.ok(); }
+};
+
+/// A body's pose and velocity in world coordinates. For a rigid body the
+/// position and velocity are of its body frame's origin; for a particle,
+/// of the particle (orientation identity, no angular velocity).
+struct BodyState {
+  Vector3 position = Vector3::Zero();          ///< m, world
+  Matrix3 orientation = Matrix3::Identity();   ///< columns: body axes in world
+  Vector3 velocity = Vector3::Zero();          ///< m/s, world
+  Vector3 angular_velocity = Vector3::Zero();  ///< rad/s, world
+};
+
+/// A joint's own coordinates (a revolute joint's angle, a prismatic joint's
+/// displacement, ...) and their rates.
+struct JointState {
+  std::vector<std::string> names;  ///< e.g. {"angle"}
+  Vector position;                 ///< rad or m
+  Vector rate;                     ///< rad/s or m/s
+};
+
+class Simulation {
+ public:
+  /// A model built in code: `system` (finalized here if it is not yet) from
+  /// `initial`, made consistent with the constraints by `policy` (free
+  /// coordinates solved for, the rest projected or refused). Throws ModelError.
+  Simulation(System system, InitialState initial, SimulationOptions options = {},
+             InconsistentPolicy policy = InconsistentPolicy::Refuse);
+  /// A loaded model (load_model(), load_yaml_model_from_string(), ...); the
+  /// options default to the model's `simulation:` block.
+  explicit Simulation(Model model, std::optional<SimulationOptions> options = std::nullopt);
+  /// Loads a YAML (.yaml, .yml) or URDF (.urdf) file; throws ModelFileError.
+  static Simulation load(const std::string& path,
+                         std::optional<SimulationOptions> options = std::nullopt);
+  /// The options a model's `simulation:` block asks for.
+  static SimulationOptions options_of(const Model& model);
+
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  ~Simulation();
+
+  /// The model (its System is finalized and immutable).
+  const Model& model() const;
+  /// The system being simulated.
+  const System& system() const;
+  /// The scheme, e.g. for its description().
+  const Scheme& scheme() const;
+  /// The options in use.
+  const SimulationOptions& options() const;
+
+  /// Advances by options().dt seconds.
+  StepResult step();
+  /// Advances by h seconds (h > 0; a Hamilton's-law step of any size).
+  StepResult step(double h);
+  /// Steps of options().dt until time() == t_end (s; the last step is
+  /// shortened to land on it), stopping at the first failed step. With an
+  /// observer: on_start() first, then on_step() after every step, with
+  /// metrics accumulated over this run (a CsvWriter writes a trajectory).
+  RunResult run(double t_end, Observer* observer = nullptr);
+
+  /// s, the time of the current state.
+  double time() const;
+  /// Steps completed since construction or the last set_state().
+  long steps() const;
+  /// The current state: t (s), q, v (system coordinates), lambda (multipliers).
+  const State& state() const;
+  /// Replaces the state (t, q, v; lambda is recomputed) after making it
+  /// consistent with the constraints by `policy`; restarts the scheme and
+  /// the energy reference. Throws ModelError for wrong sizes, non-finite
+  /// values, or (Refuse) a state off the constraints.
+  ConsistencyReport set_state(const State& s,
+                              InconsistentPolicy policy = InconsistentPolicy::Project);
+
+  /// J, the total energy T + V of the current state.
+  double energy() const;
+  /// J, the energy at construction or at the last set_state().
+  double initial_energy() const;
+  /// (E - E0) / energy scale: the relative energy change.
+  double energy_change() const;
+  /// g(q, t) per constraint row, in the rows' units (m for point rows).
+  Vector position_residuals() const;
+  /// G v + g_t per row (m/s for point rows).
+  Vector velocity_residuals() const;
+
+  /// Pose and velocity of body `name`; throws ModelError for an unknown name.
+  BodyState body_state(const std::string& name) const;
+  /// Writes body `name`'s pose and velocity into `s` (a state for set_state()).
+  /// Throws ModelError for an unknown name or a body type without a pose.
+  void set_body_state(State& s, const std::string& name, const BodyState& b) const;
+  /// Coordinates and rates of joint `name`; throws ModelError for an unknown
+  /// name or a joint without joint coordinates (point_on_surface).
+  JointState joint_state(const std::string& name) const;
+
+  /// The wrench every joint transmits (reaction_forces.hpp), from the last
+  /// step's multipliers; before the first step, from the index-1 multipliers
+  /// of the state. Throws ModelError for a scheme without multipliers
+  /// (implicit eliminates the constraint).
+  std::vector<JointReaction> reactions() const;
+  /// The wrench joint `name` transmits; throws ModelError for an unknown name.
+  JointReaction reaction(const std::string& joint) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  explicit Simulation(std::unique_ptr<Impl> impl);
+};
+
+}  // namespace hamilton

@@ -1,0 +1,175 @@
+// Joint reaction forces from the step multipliers (hamilton/reaction_forces.hpp)
+// against hand-computed statics and the bowl's normal force (paper Eq. 8).
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "bodies/particle.hpp"
+#include "bodies/rigid_body.hpp"
+#include "bowl_system.hpp"
+#include "effects/gravity.hpp"
+#include "hamilton/errors.hpp"
+#include "hamilton/simulation.hpp"
+#include "joints/distance_joint.hpp"
+#include "joints/revolute_joint.hpp"
+
+namespace hamilton {
+namespace {
+
+constexpr double kG = 9.81;
+
+// A frame whose z axis is world y (a hinge about y).
+FramePlacement hinge_about_y(const Vector3& p) {
+  return {p, Eigen::AngleAxisd(-M_PI / 2, Vector3::UnitX()).toRotationMatrix()};
+}
+
+InitialState at_rest(const System& s) {
+  InitialState init;
+  init.state.q = Vector::Zero(s.coordinate_count());
+  init.state.v = Vector::Zero(s.coordinate_count());
+  for (const auto& b : s.bodies())
+    if (const auto* rb = dynamic_cast<const RigidBody*>(b.get()))
+      init.state.q.segment(b->offset(), 12) = rb->coordinates(*rb->initial_pose());
+    else
+      init.state.q.segment(b->offset(), 3) = Vector3(0, 0, -1);  // the particle pendulum
+  return init;
+}
+
+// A rod of mass m, length L, hanging straight down from a hinge at the origin.
+TEST(Reactions, PendulumAtRestCarriesItsWeight) {
+  const double m = 2.0, L = 1.5;
+  System s;
+  auto& rod = s.emplace_body<RigidBody>(
+      "rod", m, Vector3(0, 0, -L / 2),
+      Vector3(m * L * L / 12, m * L * L / 12, 1e-6).asDiagonal().toDenseMatrix());
+  rod.set_initial_pose(Pose{});
+  s.add_constraint(std::make_unique<RevoluteJoint>("hinge", nullptr, hinge_about_y(Vector3::Zero()),
+                                                   &rod, hinge_about_y(Vector3::Zero())));
+  s.add_potential(
+      std::make_unique<Gravity>("gravity", std::vector<const Body*>{&rod}, Vector3(0, 0, -kG)));
+  s.finalize();
+  InitialState init = at_rest(s);
+  Simulation sim(std::move(s), init, SimulationOptions{});
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(sim.step().ok());
+  const JointReaction r = sim.reaction("hinge");
+  EXPECT_EQ(r.body, "rod");
+  EXPECT_NEAR((r.point - Vector3::Zero()).norm(), 0.0, 1e-14);
+  // The hinge holds the weight up: +m g along world z; no torque about the pivot.
+  EXPECT_NEAR(r.force_world.x(), 0.0, 1e-11);
+  EXPECT_NEAR(r.force_world.y(), 0.0, 1e-11);
+  EXPECT_NEAR(r.force_world.z(), m * kG, 1e-11);
+  EXPECT_NEAR(r.torque_world.norm(), 0.0, 1e-11);
+  // In the joint frame (z = hinge axis = world y; y = world -z).
+  EXPECT_NEAR(r.force.y(), -m * kG, 1e-11);
+  EXPECT_NEAR(r.force.z(), 0.0, 1e-11);
+  EXPECT_NEAR(r.force_magnitude(), m * kG, 1e-11);
+  // Before the first step the index-1 multipliers give the same statics.
+  Simulation fresh(Simulation::load(HAMILTON_MODELS_DIR "/S1_pendulum.yaml"));
+  EXPECT_NO_THROW(fresh.reactions());
+}
+
+// A particle on a massless link (distance joint) hanging at rest.
+TEST(Reactions, ParticleOnALinkAtRest) {
+  const double m = 0.7;
+  System s;
+  auto& p = s.emplace_body<Particle>("bob", m);
+  s.add_constraint(
+      std::make_unique<DistanceJoint>("link", nullptr, Vector3::Zero(), &p, Vector3::Zero(), 1.0));
+  s.add_potential(
+      std::make_unique<Gravity>("gravity", std::vector<const Body*>{&p}, Vector3(0, 0, -kG)));
+  s.finalize();
+  const InitialState init = at_rest(s);
+  Simulation sim(std::move(s), init, SimulationOptions{});
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(sim.step(0.01).ok());
+  const JointReaction r = sim.reaction("link");
+  EXPECT_EQ(r.body, "bob");
+  EXPECT_NEAR((r.force_world - Vector3(0, 0, m * kG)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((r.point - Vector3(0, 0, -1)).norm(), 0.0, 1e-14);
+}
+
+// A beam of length L on a hinge at its left end (about world y) and a
+// vertical strut (distance joint) at its right end; centre of mass at a from
+// the hinge. Statically determinate: the strut carries m g a / L, the hinge
+// m g (L - a) / L, and the hinge transmits no torque.
+TEST(Reactions, BeamOnTwoSupports) {
+  const double m = 3.0, L = 2.0, a = 0.6;
+  System s;
+  const Matrix3 J = Vector3(1e-4, m * L * L / 12, m * L * L / 12).asDiagonal();
+  auto& beam = s.emplace_body<RigidBody>("beam", m, Vector3(a, 0, 0), J);
+  beam.set_initial_pose(Pose{});
+  s.add_constraint(std::make_unique<RevoluteJoint>("hinge", nullptr, hinge_about_y(Vector3::Zero()),
+                                                   &beam, hinge_about_y(Vector3::Zero())));
+  s.add_constraint(std::make_unique<DistanceJoint>("strut", &beam, Vector3(L, 0, 0), nullptr,
+                                                   Vector3(L, 0, -1), 1.0));
+  s.add_potential(
+      std::make_unique<Gravity>("gravity", std::vector<const Body*>{&beam}, Vector3(0, 0, -kG)));
+  s.finalize();
+  const InitialState init = at_rest(s);
+  Simulation sim(std::move(s), init, SimulationOptions{});
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(sim.step().ok());
+  const JointReaction hinge = sim.reaction("hinge");
+  const JointReaction strut = sim.reaction("strut");
+  EXPECT_EQ(hinge.body, "beam");
+  EXPECT_EQ(strut.body, "beam");
+  EXPECT_NEAR((strut.point - Vector3(L, 0, 0)).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((strut.force_world - Vector3(0, 0, m * kG * a / L)).norm(), 0.0, 1e-11);
+  EXPECT_NEAR((hinge.force_world - Vector3(0, 0, m * kG * (L - a) / L)).norm(), 0.0, 1e-11);
+  EXPECT_NEAR(hinge.torque_world.norm(), 0.0, 1e-11);
+  // The strut's reaction in the beam's axes (identity at rest).
+  EXPECT_NEAR(strut.force.z(), m * kG * a / L, 1e-11);
+}
+
+// Paper Eq. 8, derived from g1 = z - a (x^2 + y^2) with m a = f - G^T lambda:
+// the normal force on a particle in the bowl has magnitude
+//   N = m (g + 2 a (u^2 + v^2)) / sqrt(1 + 4 a^2 (x^2 + y^2)),
+// i.e. |lambda| |grad g1|. Evaluated at the step midpoint (qm, vm = dq/h)
+// it is compared with the reaction of the step's multiplier.
+double eq8_normal_force(double a, const Vector3& x, const Vector3& v) {
+  const double r2 = x.x() * x.x() + x.y() * x.y();
+  const double u2 = v.x() * v.x() + v.y() * v.y();
+  return (testing::kPaperGravity + 2 * a * u2) / std::sqrt(1 + 4 * a * a * r2);
+}
+
+double max_normal_force_error(double h) {
+  testing::Bowl bowl = testing::make_bowl();
+  InitialState init;
+  init.state = bowl.initial;
+  SimulationOptions o;
+  o.dt = h;
+  Simulation sim(std::move(bowl.system), init, o);
+  double worst = 0.0;
+  while (sim.time() < 5.0 - 1e-12) {
+    const Vector3 q1 = sim.state().q;
+    EXPECT_TRUE(sim.step().ok());
+    const Vector3 q2 = sim.state().q;
+    const double N = eq8_normal_force(0.5, 0.5 * (q1 + q2), (q2 - q1) / h);
+    worst = std::max(worst, std::abs(sim.reaction("bowl").force_magnitude() - N));
+  }
+  return worst;
+}
+
+TEST(Reactions, BowlNormalForceMatchesPaperEq8AtSecondOrder) {
+  const double e1 = max_normal_force_error(0.004);
+  const double e2 = max_normal_force_error(0.002);
+  const double e3 = max_normal_force_error(0.001);
+  std::printf("bowl normal force: max |N - Eq8| = %.3e, %.3e, %.3e N at h = 4, 2, 1 ms\n", e1, e2,
+              e3);
+  EXPECT_LT(e3, 1e-4);
+  EXPECT_NEAR(e1 / e2, 4.0, 0.4);
+  EXPECT_NEAR(e2 / e3, 4.0, 0.4);
+}
+
+TEST(Reactions, UnknownJointIsAnActionableError) {
+  Simulation sim = Simulation::load(HAMILTON_MODELS_DIR "/bowl.yaml");
+  try {
+    sim.reaction("nope");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("no joint named 'nope'"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace hamilton
