@@ -28,6 +28,7 @@ add_subdirectory(libhamilton/schemes)
 add_subdirectory(libhamilton/model)
 add_subdirectory(libhamilton/api)
 add_subdirectory(apps)
+include(cmake/Install.cmake)
 
 if(HAMILTON_BUILD_TESTS)
   enable_testing()

@@ -16,22 +16,11 @@ hamilton_require(spdlog libspdlog-dev)
 hamilton_require(SUNDIALS libsundials-dev COMPONENTS cvode ida nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
 hamilton_require(CLI11 libcli11-dev)
 
-# SuiteSparse KLU (sparse LU of the Newton matrix); Debian ships no CMake
-# config for it, so it is found by header and library.
-find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse)
-find_library(KLU_LIBRARY klu)
-find_library(AMD_LIBRARY amd)
-find_library(COLAMD_LIBRARY colamd)
-find_library(BTF_LIBRARY btf)
-find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
-if(NOT KLU_INCLUDE_DIR OR NOT KLU_LIBRARY)
+include(${CMAKE_CURRENT_LIST_DIR}/SuiteSparseKLU.cmake)
+if(NOT TARGET SuiteSparse::KLU)
   message(FATAL_ERROR "libhamilton needs SuiteSparse KLU: install the Debian package "
     "'libsuitesparse-dev' (sudo apt-get install libsuitesparse-dev, or run scripts/setup.sh)")
 endif()
-add_library(SuiteSparse::KLU INTERFACE IMPORTED)
-target_include_directories(SuiteSparse::KLU INTERFACE ${KLU_INCLUDE_DIR})
-target_link_libraries(SuiteSparse::KLU INTERFACE ${KLU_LIBRARY} ${AMD_LIBRARY} ${COLAMD_LIBRARY}
-  ${BTF_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 hamilton_require(nlohmann_json nlohmann-json3-dev)
 hamilton_require(urdfdom liburdfdom-dev)
 if(HAMILTON_BUILD_TESTS)

@@ -65,9 +65,16 @@ TEST(Reactions, PendulumAtRestCarriesItsWeight) {
   EXPECT_NEAR(r.force.y(), -m * kG, 1e-11);
   EXPECT_NEAR(r.force.z(), 0.0, 1e-11);
   EXPECT_NEAR(r.force_magnitude(), m * kG, 1e-11);
-  // Before the first step the index-1 multipliers give the same statics.
-  Simulation fresh(Simulation::load(HAMILTON_MODELS_DIR "/S1_pendulum.yaml"));
-  EXPECT_NO_THROW(fresh.reactions());
+}
+
+// A uniform rod (m = 1 kg, L = 1 m, S1) released from rest horizontal: at
+// the release the hinge carries m g / 4 upwards (the centre of mass starts
+// with acceleration 3 g / 4), from the index-1 multipliers before a step.
+TEST(Reactions, RodReleasedHorizontalCarriesAQuarterOfItsWeight) {
+  Simulation sim = Simulation::load(HAMILTON_MODELS_DIR "/S1_pendulum.yaml");
+  const JointReaction r = sim.reaction("hinge1");
+  EXPECT_NEAR((r.force_world - Vector3(0, 0, 9.81 / 4)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(r.torque_world.norm(), 0.0, 1e-12);
 }
 
 // A particle on a massless link (distance joint) hanging at rest.

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--summary-json", run.summary_json,
                       "JSON summary to FILE, or '-' for stdout");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no summary text, no progress bar");
+  run_cmd->add_option("--reactions", run.reactions,
+                      "CSV of joint reaction forces, one row per step: t, then per joint "
+                      "Fx, Fy, Fz (N) and Tx, Ty, Tz (N m) in the joint frame");
 
   msim::StudyArgs study;
   auto* study_cmd = app.add_subcommand(

@@ -7,6 +7,8 @@
 
 #include "exit_codes.hpp"
 #include "hamilton/csv_writer.hpp"
+#include "hamilton/observer_chain.hpp"
+#include "hamilton/reaction_csv_writer.hpp"
 #include "model/load_model.hpp"
 #include "summary_json.hpp"
 
@@ -38,9 +40,17 @@ int run_command(const RunArgs& args) {
 
   std::unique_ptr<hamilton::CsvWriter> csv;
   if (!args.out.empty()) csv = std::make_unique<hamilton::CsvWriter>(args.out);
+  std::unique_ptr<hamilton::ReactionCsvWriter> reactions;
+  if (!args.reactions.empty())
+    reactions = std::make_unique<hamilton::ReactionCsvWriter>(args.reactions, *scheme);
+  hamilton::ObserverChain observers;
+  observers.add(csv.get());
+  observers.add(reactions.get());
   const hamilton::RunSummary summary =
-      hamilton::simulate(model.system, *scheme, model.initial.state, options, csv.get());
+      hamilton::simulate(model.system, *scheme, model.initial.state, options,
+                         observers.empty() ? nullptr : &observers);
   csv.reset();  // flush and close before reporting
+  reactions.reset();
 
   const nlohmann::json j = summary_json(model, args.model, scheme->description(), summary);
   if (!args.summary_json.empty()) write_json(j, args.summary_json);

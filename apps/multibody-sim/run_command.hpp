@@ -13,6 +13,7 @@ struct RunArgs {
   std::string out;           // CSV path; empty: none
   std::string summary_json;  // path or "-"; empty: none
   bool quiet = false;        // no human summary, no progress
+  std::string reactions;     // CSV of joint reaction forces; empty: none
 };
 
 int run_command(const RunArgs& args);

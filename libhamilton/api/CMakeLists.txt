@@ -2,6 +2,7 @@
 # one object, joint reaction forces, and the host's input loads.
 add_library(hamilton_api
   input_load.cpp
+  reaction_csv_writer.cpp
   reaction_forces.cpp
   simulation.cpp
 )
@@ -9,3 +10,4 @@ target_link_libraries(hamilton_api
   PUBLIC hamilton_core hamilton_model hamilton_schemes
   PRIVATE hamilton_build_flags)
 set_target_properties(hamilton_api PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(libhamilton::hamilton_api ALIAS hamilton_api)

@@ -1,5 +1,7 @@
 #include "hamilton/input_load.hpp"
 
+#include <Eigen/Geometry>
+
 #include "hamilton/errors.hpp"
 
 namespace hamilton {

@@ -26,7 +26,21 @@ Potential& System::add_potential(std::unique_ptr<Potential> p) {
   return *potentials_.back();
 }
 Force& System::add_force(std::unique_ptr<Force> f) {
-  require_open();
+  if (finalized_) {
+    // A force adds no coordinates or rows: numbered on its own (a loaded
+    // model gets the host's input loads this way, simulation.hpp).
+    for (const Body* b : f->bodies())
+      if (find_body(b->name()) != b)
+        throw ModelError("effect '" + f->name() + "' acts on body '" + b->name() +
+                         "', which is not in this system");
+    if (find_body(f->name()) || find_constraint(f->name()))
+      throw ModelError("duplicate name '" + f->name() + "' (effect)");
+    for (const auto& e : potentials_)
+      if (e->name() == f->name()) throw ModelError("duplicate name '" + f->name() + "' (effect)");
+    for (const auto& e : forces_)
+      if (e->name() == f->name()) throw ModelError("duplicate name '" + f->name() + "' (effect)");
+    f->assign_dofs();
+  }
   forces_.push_back(std::move(f));
   return *forces_.back();
 }

@@ -18,9 +18,11 @@
 #include <string>
 #include <vector>
 
+#include "hamilton/errors.hpp"
 #include "hamilton/initial_conditions.hpp"
 #include "hamilton/reaction_forces.hpp"
 #include "hamilton/simulator.hpp"
+#include "model/load_model.hpp"
 #include "model/model.hpp"
 #include "schemes/scheme_factory.hpp"
 

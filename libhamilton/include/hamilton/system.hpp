@@ -36,6 +36,9 @@ class System {
   Body& add_body(std::unique_ptr<Body> body);
   Constraint& add_constraint(std::unique_ptr<Constraint> constraint);
   Potential& add_potential(std::unique_ptr<Potential> potential);
+  // A force may also be added after finalize() (it adds no coordinates or
+  // rows), before any scheme is initialized on the system; throws
+  // ModelError for a duplicate name or a body of another system.
   Force& add_force(std::unique_ptr<Force> force);
 
   // Numbers coordinates and rows; checks names. Throws ModelError.

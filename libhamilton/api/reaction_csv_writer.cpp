@@ -1,0 +1,63 @@
+#include "hamilton/reaction_csv_writer.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include "hamilton/errors.hpp"
+#include "hamilton/reaction_forces.hpp"
+
+namespace hamilton {
+
+ReactionCsvWriter::ReactionCsvWriter(const std::string& path, const Scheme& scheme)
+    : path_(path), step_multipliers_(scheme.name() == "endpoint" || scheme.name() == "midpoint") {
+  if (scheme.name() == "implicit")
+    throw ModelError(
+        "reaction forces: scheme 'implicit' eliminates the constraint and has no "
+        "multipliers; use endpoint, cvode or ida");
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_)
+    throw OutputError("cannot write reaction forces to '" + path + "': " + std::strerror(errno));
+}
+
+ReactionCsvWriter::~ReactionCsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void ReactionCsvWriter::on_start(const System& system, const State& s0) {
+  system_ = &system;
+  if (system.constraints().size() == system.internal_constraint_count())
+    throw ModelError("reaction forces: the model has no joints");
+  std::string header = "t";
+  for (const auto& r : joint_reactions(system, s0.q, s0.q, s0.t, 0.0, s0.lambda)) {
+    std::fprintf(file_, "# %s on %s\n", r.joint.c_str(), r.body.c_str());
+    for (const char* c : {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"}) header += "," + r.joint + "." + c;
+  }
+  std::fprintf(file_, "%s\n", header.c_str());
+  write_row(s0, 0.0);
+  q_before_ = s0.q;
+  t_before_ = s0.t;
+}
+
+void ReactionCsvWriter::on_step(const State& s, const Sample&, const MetricsAccumulator&) {
+  write_row(s, step_multipliers_ ? s.t - t_before_ : 0.0);
+  q_before_ = s.q;
+  t_before_ = s.t;
+}
+
+void ReactionCsvWriter::write_row(const State& s, double h) {
+  const Vector& q1 = h > 0.0 ? q_before_ : s.q;
+  line_.clear();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", s.t);
+  line_ += buf;
+  for (const auto& r : joint_reactions(*system_, q1, s.q, s.t, h, s.lambda))
+    for (const Vector3* v : {&r.force, &r.torque})
+      for (int k = 0; k < 3; ++k) {
+        std::snprintf(buf, sizeof buf, ",%.12g", (*v)[k]);
+        line_ += buf;
+      }
+  line_ += '\n';
+  std::fputs(line_.c_str(), file_);
+}
+
+}  // namespace hamilton
