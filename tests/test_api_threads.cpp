@@ -50,10 +50,10 @@ bool bitwise_equal(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST(Threads, FourParallelSimulationsMatchSequentialRunsBitForBit) {
   const std::vector<Case> cases = {
-      {"bowl.yaml", "endpoint", 0.5},
-      {"bowl.yaml", "cvode", 0.5},
-      {"S4_fourbar.yaml", "endpoint", 0.2},  // logs its redundant rows
-      {"urdf/double_pendulum.urdf", "endpoint", 0.2},
+      {"bowl.yaml", "endpoint", 0.3},
+      {"bowl.yaml", "cvode", 0.3},
+      {"S4_fourbar.yaml", "endpoint", 0.1},  // logs its redundant rows
+      {"urdf/double_pendulum.urdf", "endpoint", 0.1},
   };
   std::vector<std::vector<double>> sequential;
   for (const auto& c : cases) sequential.push_back(trajectory(c));

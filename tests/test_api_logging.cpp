@@ -1,0 +1,36 @@
+// The library logs through one named spdlog logger, "hamilton", that a host
+// can redirect or silence (hamilton/logging.hpp).
+
+#include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <sstream>
+
+#include "hamilton/logging.hpp"
+#include "hamilton/simulation.hpp"
+
+namespace hamilton {
+namespace {
+
+TEST(Logging, HostRedirectsAndSilencesTheNamedLogger) {
+  ASSERT_EQ(spdlog::get("hamilton"), logger());
+  std::ostringstream captured;
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(captured);
+  auto old_sinks = logger()->sinks();
+  logger()->sinks() = {sink};
+  // The URDF loader says which URDF features it does not model.
+  load_model(HAMILTON_MODELS_DIR "/urdf/double_pendulum.urdf");
+  EXPECT_NE(captured.str().find("double_pendulum.urdf"), std::string::npos);
+
+  captured.str("");
+  const auto level = logger()->level();
+  logger()->set_level(spdlog::level::off);
+  load_model(HAMILTON_MODELS_DIR "/urdf/double_pendulum.urdf");
+  EXPECT_EQ(captured.str(), "");
+  logger()->set_level(level);
+  logger()->sinks() = old_sinks;
+}
+
+}  // namespace
+}  // namespace hamilton
