@@ -168,3 +168,55 @@ TEST(Cli, QuickStudyWritesTableAndPlots) {
 }
 
 }  // namespace
+
+// A step too large for Newton (S1 at dt = 0.5 s): without step reduction a
+// failure that names the step, time, reason and equation, with the CSV so
+// far whole and exit 3; with --step-reduction (or the model's
+// simulation.step_reduction) it completes and counts every halving.
+TEST(Cli, LargeStepFailsClearlyOrIsReduced) {
+  const fs::path d = scratch();
+  const std::string base = "run " + model("S1_pendulum.yaml") + " --dt 0.5 --duration 5";
+  const Result fail =
+      sim(base + " --out " + (d / "f.csv").string() + " --summary-json " + (d / "f.json").string());
+  EXPECT_EQ(fail.code, 3) << fail.out;
+  EXPECT_THAT(fail.out, HasSubstr("simulation failed: Newton did not converge"));
+  const auto j = read_json(d / "f.json");
+  EXPECT_FALSE(j["completed"].get<bool>());
+  EXPECT_EQ(j["failure"]["step"].get<long>(), j["steps"].get<long>() + 1);
+  EXPECT_DOUBLE_EQ(j["failure"]["time"].get<double>(), 0.5 * j["steps"].get<double>());
+  EXPECT_EQ(j["failure"]["status"].get<std::string>(), "not converged");
+  EXPECT_EQ(j["failure"]["worst"]["component"].get<std::string>(), "rod1");
+  EXPECT_THAT(j["failure"]["worst"]["equation"].get<std::string>(), HasSubstr("momentum balance"));
+  EXPECT_EQ(j["step_reduction"]["reductions"].get<long>(), 0);
+  std::ifstream csv(d / "f.csv");
+  std::string line;
+  long rows = -1;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, j["steps"].get<long>() + 1);  // the initial row and one per completed step
+
+  const Result ok = sim(base + " --step-reduction --summary-json " + (d / "r.json").string());
+  EXPECT_EQ(ok.code, 0) << ok.out;
+  EXPECT_THAT(ok.out, HasSubstr("step reduced to 0.25 s"));
+  const auto r = read_json(d / "r.json");
+  EXPECT_TRUE(r["completed"].get<bool>());
+  EXPECT_EQ(r["steps"].get<long>(), 10);
+  EXPECT_GT(r["step_reduction"]["reductions"].get<long>(), 0);
+  EXPECT_LT(r["step_reduction"]["smallest_step"].get<double>(), 0.5);
+  EXPECT_LT(r["energy"]["max_abs"].get<double>(), 1e-10);
+
+  // The same from the model file.
+  std::ifstream in(model("S1_pendulum.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("simulation:\n"), 12,
+               "simulation:\n  step_reduction: {max_halvings: 6, grow_after: 2}\n");
+  std::ofstream(d / "s1_reduced.yaml") << yaml;
+  const Result m =
+      sim("run " + (d / "s1_reduced.yaml").string() + " --dt 0.5 --duration 5 -q --summary-json -");
+  EXPECT_EQ(m.code, 0) << m.out;
+  EXPECT_THAT(m.out, HasSubstr("\"max_halvings\": 6"));
+}

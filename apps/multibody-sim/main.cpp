@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--summary-json", run.summary_json,
                       "JSON summary to FILE, or '-' for stdout");
   run_cmd->add_flag("-q,--quiet", run.quiet, "no summary text, no progress bar");
+  run_cmd->add_flag("--step-reduction", run.step_reduction,
+                    "halve a step whose Newton iteration fails and retry, growing back after "
+                    "successes (as simulation.step_reduction in the model)");
 
   msim::StudyArgs study;
   auto* study_cmd = app.add_subcommand(

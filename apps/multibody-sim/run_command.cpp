@@ -35,6 +35,7 @@ int run_command(const RunArgs& args) {
   hamilton::RunOptions options = run_options(model, args.overrides);
   std::unique_ptr<hamilton::Scheme> scheme = hamilton::make_scheme(model.system, spec);
   options.progress = progress_bar(!args.quiet);
+  if (args.step_reduction) options.step_reduction.enabled = true;
 
   std::unique_ptr<hamilton::CsvWriter> csv;
   if (!args.out.empty()) csv = std::make_unique<hamilton::CsvWriter>(args.out);
@@ -42,7 +43,8 @@ int run_command(const RunArgs& args) {
       hamilton::simulate(model.system, *scheme, model.initial.state, options, csv.get());
   csv.reset();  // flush and close before reporting
 
-  const nlohmann::json j = summary_json(model, args.model, scheme->description(), summary);
+  const nlohmann::json j =
+      summary_json(model, args.model, scheme->description(), summary, options.step_reduction);
   if (!args.summary_json.empty()) write_json(j, args.summary_json);
   if (!args.quiet && args.summary_json != "-") std::fputs(summary_text(j).c_str(), stdout);
   if (!summary.completed) {

@@ -10,9 +10,10 @@ namespace msim {
 struct RunArgs {
   std::string model;
   Overrides overrides;
-  std::string out;           // CSV path; empty: none
-  std::string summary_json;  // path or "-"; empty: none
-  bool quiet = false;        // no human summary, no progress
+  std::string out;              // CSV path; empty: none
+  std::string summary_json;     // path or "-"; empty: none
+  bool quiet = false;           // no human summary, no progress
+  bool step_reduction = false;  // halve and retry failed steps, whatever the model says
 };
 
 int run_command(const RunArgs& args);

@@ -28,6 +28,7 @@ hamilton::RunOptions run_options(const hamilton::Model& model, const Overrides& 
   // A conservative system whose energy changed by its whole scale has diverged.
   const bool conservative = model.system.forces().empty();
   r.energy_limit = o.energy_limit.value_or(conservative ? 1.0 : 0.0);
+  r.step_reduction = model.simulation.step_reduction;
   return r;
 }
 

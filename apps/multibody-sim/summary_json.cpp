@@ -28,7 +28,8 @@ void sanitize(nlohmann::json& j) {
 }  // namespace
 
 nlohmann::json summary_json(const hamilton::Model& model, const std::string& model_path,
-                            const std::string& scheme_description, const hamilton::RunSummary& s) {
+                            const std::string& scheme_description, const hamilton::RunSummary& s,
+                            const hamilton::StepReduction& reduction) {
   nlohmann::json j;
   j["model"] = model_path;
   j["model_name"] = model.name;
@@ -39,10 +40,19 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
   j["steps"] = s.steps;
   j["internal_steps"] = s.internal_steps;
   j["completed"] = s.completed;
-  if (s.failure)
-    j["failure"] = {
-        {"time", s.failure->time}, {"step", s.failure->step}, {"reason", s.failure->reason}};
-  else
+  if (s.failure) {
+    const auto& f = *s.failure;
+    j["failure"] = {{"time", f.time},
+                    {"step", f.step},
+                    {"status", hamilton::to_string(f.status)},
+                    {"reason", f.reason}};
+    // The equation with the largest residual, when the failure has one.
+    if (!f.component.empty())
+      j["failure"]["worst"] = {
+          {"component", f.component}, {"equation", f.equation}, {"residual", number(f.residual)}};
+    else
+      j["failure"]["worst"] = nullptr;
+  } else
     j["failure"] = nullptr;
   j["energy"] = stats(s.energy);
   j["energy"]["scale"] = s.energy_scale;
@@ -59,6 +69,11 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
                  {"iterations_max", s.newton_iterations_max},
                  {"iterations_per_step",
                   number(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0)}};
+  j["step_reduction"] = {{"enabled", reduction.enabled},
+                         {"max_halvings", reduction.max_halvings},
+                         {"reductions", s.step_reductions},
+                         {"reduced_steps", s.reduced_steps},
+                         {"smallest_step", s.smallest_step}};
   j["wall_seconds"] = s.wall_seconds;
   j["step_seconds"] = s.step_seconds;
   j["seconds_per_step"] = s.seconds_per_step();
@@ -98,6 +113,11 @@ std::string summary_text(const nlohmann::json& j) {
   const auto& c = j["constraint"];
   o << "constraint  position max " << num(c["position_max_abs"], "%.3e") << ", velocity max "
     << num(c["velocity_max_abs"], "%.3e") << "\n";
+  const auto& sr = j["step_reduction"];
+  if (sr["reductions"].get<long>() > 0)
+    o << "reductions  " << sr["reductions"].get<long>() << " step halvings, "
+      << sr["reduced_steps"].get<long>() << " reduced steps, smallest "
+      << num(sr["smallest_step"], "%g") << " s\n";
   const auto& n = j["newton"];
   o << "iterations  " << n["iterations_total"].get<long>() << " ("
     << num(n["iterations_per_step"], "%.2f") << " per step, max " << n["iterations_max"].get<int>()

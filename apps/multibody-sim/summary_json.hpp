@@ -11,7 +11,8 @@
 namespace msim {
 
 nlohmann::json summary_json(const hamilton::Model& model, const std::string& model_path,
-                            const std::string& scheme_description, const hamilton::RunSummary& s);
+                            const std::string& scheme_description, const hamilton::RunSummary& s,
+                            const hamilton::StepReduction& reduction = {});
 std::string summary_text(const nlohmann::json& summary);
 // Writes to `path`, or stdout for "-"; throws OutputError.
 void write_json(const nlohmann::json& j, const std::string& path);

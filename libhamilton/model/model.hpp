@@ -8,6 +8,7 @@
 
 #include "hamilton/initial_conditions.hpp"
 #include "hamilton/newton.hpp"
+#include "hamilton/simulator.hpp"
 #include "hamilton/system.hpp"
 
 namespace hamilton {
@@ -22,6 +23,7 @@ struct SimulationSettings {
   NewtonOptions newton;
   std::string cvode_method = "adams";  // adams | bdf
   std::optional<double> rtol, atol;    // cvode and ida; unset: the scheme's defaults
+  StepReduction step_reduction;        // halve and retry a failed step; off by default
 };
 
 struct Model {

@@ -96,6 +96,14 @@ SimulationSettings read_simulation(const YamlField& field,
   if (auto f = m.optional("cvode_method")) s.cvode_method = f->choice({"adams", "bdf"});
   if (auto f = m.optional("rtol")) s.rtol = f->positive_number();
   if (auto f = m.optional("atol")) s.atol = f->positive_number();
+  if (auto f = m.optional("step_reduction")) {
+    YamlMap r = f->map();
+    s.step_reduction.enabled = true;  // a step_reduction block turns it on unless it says not
+    if (auto g = r.optional("enabled")) s.step_reduction.enabled = g->boolean();
+    if (auto g = r.optional("max_halvings")) s.step_reduction.max_halvings = g->positive_integer();
+    if (auto g = r.optional("grow_after")) s.step_reduction.grow_after = g->positive_integer();
+    r.finish();
+  }
   m.finish();
   return s;
 }

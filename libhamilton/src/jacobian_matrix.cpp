@@ -9,12 +9,27 @@
 
 namespace hamilton {
 
+namespace {
+
+// The power of two nearest 1 / x (1 for x = 0): scaling by it is exact.
+double inverse_power_of_two(double x) {
+  if (!(x > 0.0)) return 1.0;
+  int e = 0;
+  std::frexp(x, &e);
+  return std::ldexp(1.0, -e);
+}
+
+}  // namespace
+
 JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries,
                                Storage storage)
     : size_(size), storage_(storage) {
   if (storage_ == Storage::Dense) {
     dense_ = Matrix::Zero(size, size);
     dense_lu_ = Eigen::PartialPivLU<Matrix>(size);
+    row_scale_ = Vector::Ones(size);
+    col_scale_ = Vector::Ones(size);
+    scaled_b_ = Vector::Zero(size);
     values_ = dense_.data();
     return;
   }
@@ -53,7 +68,18 @@ void JacobianMatrix::set_zero() {
 FactorStatus JacobianMatrix::factorize() {
   if (storage_ == Storage::Dense) {
     if (!dense_.allFinite()) return FactorStatus::NonFinite;
-    dense_lu_.compute(dense_);
+    // Rows first, then columns of the row-scaled matrix.
+    row_scale_.setZero();
+    for (Index j = 0; j < size_; ++j)
+      for (Index i = 0; i < size_; ++i)
+        row_scale_[i] = std::max(row_scale_[i], std::abs(dense_(i, j)));
+    for (Index i = 0; i < size_; ++i) row_scale_[i] = inverse_power_of_two(row_scale_[i]);
+    for (Index j = 0; j < size_; ++j) {
+      double m = 0.0;
+      for (Index i = 0; i < size_; ++i) m = std::max(m, std::abs(row_scale_[i] * dense_(i, j)));
+      col_scale_[j] = inverse_power_of_two(m);
+    }
+    dense_lu_.compute(row_scale_.asDiagonal() * dense_ * col_scale_.asDiagonal());
     const auto d = dense_lu_.matrixLU().diagonal().cwiseAbs();
     const double max_pivot = d.maxCoeff();
     pivot_ratio_ = max_pivot > 0.0 ? d.minCoeff() / max_pivot : 0.0;
@@ -66,10 +92,14 @@ FactorStatus JacobianMatrix::factorize() {
 }
 
 void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
-  if (storage_ == Storage::Dense)
-    x.noalias() = dense_lu_.solve(b);
-  else
+  if (storage_ == Storage::Dense) {
+    // J^-1 b = C (R J C)^-1 R b
+    scaled_b_ = row_scale_.cwiseProduct(b);
+    x.noalias() = dense_lu_.solve(scaled_b_);
+    x.array() *= col_scale_.array();
+  } else {
     sparse_lu_->solve(b, x);
+  }
 }
 
 Matrix JacobianMatrix::to_dense() const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "hamilton/logging.hpp"
+
 namespace hamilton {
 
 namespace {
@@ -17,6 +19,19 @@ std::string describe_failure(const StepReport& r, double t, long step) {
   return s.str();
 }
 
+Failure make_failure(const StepReport& r, double t, long step) {
+  Failure f{t, step, r.status, describe_failure(r, t, step), {}, {}, 0.0};
+  f.component = r.worst.component;
+  f.equation = r.worst.equation;
+  f.residual = r.worst_residual;
+  return f;
+}
+
+// A SUNDIALS failure comes from its own step control: halving the output
+// interval would not change it. Newton failures of a fixed step do depend
+// on the step size, and leave the scheme's state as it was.
+bool retryable(StepStatus s) { return s != StepStatus::SolverError && s != StepStatus::Ok; }
+
 }  // namespace
 
 RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
@@ -27,36 +42,66 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   out.scheme = std::string(scheme.name());
   out.dt = options.dt;
   out.duration = options.duration;
+  out.smallest_step = options.dt;
 
   MetricsAccumulator metrics(system, options.energy_scale);
   metrics.start(s0);
   scheme.initialize(s0);
   if (observer) observer->on_start(system, scheme.state());
 
+  const StepReduction& reduce = options.step_reduction;
   const long n_steps = std::lround(options.duration / options.dt);
   const long progress_every = std::max(1L, n_steps / 100);
   clock::duration in_step{0};
-  for (long k = 1; k <= n_steps; ++k) {
+  int level = 0;      // current step is dt / 2^level
+  int successes = 0;  // steps in a row at this level
+  for (long k = 1; k <= n_steps && !out.failure; ++k) {
     const double t_before = scheme.state().t;
     // The last step lands on the duration exactly.
-    const double h = (k == n_steps) ? options.duration - t_before : options.dt;
-    const auto t0 = clock::now();
-    const StepReport r = scheme.advance(h);
-    in_step += clock::now() - t0;
-    if (r.ok() && !(scheme.state().q.allFinite() && scheme.state().v.allFinite())) {
-      StepReport bad = r;
-      bad.status = StepStatus::NonFinite;
-      bad.reason = "non-finite state after the step";
-      out.failure = Failure{t_before, k, bad.status, describe_failure(bad, t_before, k)};
-      break;
-    }
-    if (!r.ok()) {
-      out.failure = Failure{t_before, k, r.status, describe_failure(r, t_before, k)};
+    double remaining = (k == n_steps) ? options.duration - t_before : options.dt;
+    // One output interval, in sub-steps while the step is reduced.
+    for (bool interval_done = false; !interval_done;) {
+      double h = level == 0 ? remaining : std::min(std::ldexp(options.dt, -level), remaining);
+      if (remaining - h <= 1e-9 * h) h = remaining;  // land on the interval's end
+      const double t_sub = scheme.state().t;
+      const auto t0 = clock::now();
+      const StepReport r = scheme.advance(h);
+      in_step += clock::now() - t0;
       out.newton_iterations_total += r.newton_iterations;
-      break;
+      if (r.ok() && !(scheme.state().q.allFinite() && scheme.state().v.allFinite())) {
+        StepReport bad = r;
+        bad.status = StepStatus::NonFinite;
+        bad.reason = "non-finite state after the step";
+        out.failure = make_failure(bad, t_sub, k);
+        break;
+      }
+      if (!r.ok()) {
+        if (reduce.enabled && retryable(r.status) && level < reduce.max_halvings) {
+          ++level;
+          successes = 0;
+          ++out.step_reductions;
+          out.smallest_step = std::min(out.smallest_step, std::ldexp(options.dt, -level));
+          logger()->info("step reduced to {:.6g} s (dt / 2^{}): {}", std::ldexp(options.dt, -level),
+                         level, describe_failure(r, t_sub, k));
+          continue;
+        }
+        out.failure = make_failure(r, t_sub, k);
+        if (reduce.enabled && retryable(r.status))
+          out.failure->reason += " (after " + std::to_string(level) + " step halvings)";
+        break;
+      }
+      out.newton_iterations_max = std::max(out.newton_iterations_max, r.newton_iterations);
+      interval_done = h == remaining;
+      remaining -= h;
+      if (level > 0) {
+        ++out.reduced_steps;
+        if (++successes >= reduce.grow_after) {
+          --level;  // grow back
+          successes = 0;
+        }
+      }
     }
-    out.newton_iterations_total += r.newton_iterations;
-    out.newton_iterations_max = std::max(out.newton_iterations_max, r.newton_iterations);
+    if (out.failure) break;
     ++out.steps;
     const Sample sample = metrics.observe(scheme.state());
     if (observer) observer->on_step(scheme.state(), sample, metrics);
@@ -64,7 +109,7 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
       std::ostringstream s;
       s << "energy diverged: |dE| = " << std::abs(sample.energy_change) << " exceeds the limit "
         << options.energy_limit << " at t = " << scheme.state().t << " s (step " << k << ")";
-      out.failure = Failure{scheme.state().t, k, StepStatus::Diverged, s.str()};
+      out.failure = Failure{scheme.state().t, k, StepStatus::Diverged, s.str(), {}, {}, 0.0};
       break;
     }
     if (options.progress && k % progress_every == 0) options.progress(double(k) / double(n_steps));

@@ -44,7 +44,8 @@ class JacobianMatrix {
   FactorStatus factorize();
   // x = J^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
-  // Ratio of smallest to largest pivot magnitude of the last dense factorization (1 for sparse).
+  // Ratio of smallest to largest pivot magnitude of the last dense
+  // factorization, of the equilibrated matrix (1 for sparse).
   double pivot_ratio() const { return pivot_ratio_; }
 
   Matrix to_dense() const;
@@ -55,6 +56,10 @@ class JacobianMatrix {
   double* values_ = nullptr;
   Matrix dense_;
   Eigen::PartialPivLU<Matrix> dense_lu_;
+  // Dense LU factorizes diag(row_scale_) J diag(col_scale_): powers of two
+  // that bring every row and column to magnitude about 1, so the pivot test
+  // does not depend on the model's units (mass 1e6 kg with lengths 1e3 m).
+  Vector row_scale_, col_scale_, scaled_b_;
   Eigen::SparseMatrix<double> sparse_;
   std::unique_ptr<class KluFactorization> sparse_lu_;
   double pivot_ratio_ = 1.0;

@@ -2,7 +2,10 @@
 // Runs a scheme from a consistent initial state for a duration, feeding an
 // observer and accumulating the metrics. A failed step ends the run with a
 // reason naming the time, the step and the worst equation; nothing is
-// thrown for a numerical failure.
+// thrown for a numerical failure. With step reduction enabled, a step whose
+// Newton iteration fails is retried at half the size (repeatedly), and the
+// size grows back by doubling once steps succeed; output and metrics stay on
+// the dt grid (docs/stability.md).
 
 #include <functional>
 #include <optional>
@@ -18,6 +21,17 @@ struct Failure {
   long step = 0;      // 1-based index of the step that failed
   StepStatus status = StepStatus::Ok;
   std::string reason;  // one line
+  // The equation with the largest normalised residual (empty when unknown,
+  // e.g. an energy-limit stop or a SUNDIALS failure).
+  std::string component, equation;
+  double residual = 0.0;  // its normalised residual
+};
+
+// Halve-and-retry on a failed step (off by default).
+struct StepReduction {
+  bool enabled = false;
+  int max_halvings = 10;  // smallest step: dt / 2^max_halvings
+  int grow_after = 4;     // successful steps at a reduced size before doubling it
 };
 
 struct RunSummary {
@@ -32,6 +46,9 @@ struct RunSummary {
   double initial_energy = 0.0;
   SeriesStats energy, energy_projected, position, velocity;
   std::optional<double> energy_growth_time;  // first |dE| > 1e-3
+  long step_reductions = 0;                  // halvings after a failed step (each logged)
+  long reduced_steps = 0;  // steps taken below dt (sub-steps of a reduced interval)
+  double smallest_step = 0.0;
   long newton_iterations_total = 0;
   int newton_iterations_max = 0;
   double wall_seconds = 0.0;  // whole run including diagnostics and output
@@ -53,6 +70,7 @@ struct RunOptions {
   // Stop with status Diverged once |dE| exceeds this (0: never). For a
   // conservative system a change of the whole energy scale is divergence.
   double energy_limit = 0.0;
+  StepReduction step_reduction;
   // Called about every 1% of the run with the fraction done.
   std::function<void(double)> progress;
 };

@@ -1,0 +1,22 @@
+# The hard cases of docs/stability.md. Short variants run in the suite:
+# test_hard_cases also under the sanitizers (at a twentieth of the length);
+# test_hard_cases_long (the falling chains) carries the label `long`, which
+# the sanitizer suite leaves out. -DHAMILTON_STABILITY_FULL=ON adds every
+# case at full length under the label `stability-full`:
+#   ctest --test-dir build -L stability-full
+hamilton_test(test_hard_cases test_hard_cases.cpp)
+
+add_executable(test_hard_cases_long test_hard_cases_long.cpp)
+target_link_libraries(test_hard_cases_long PRIVATE hamilton_model hamilton_schemes
+  GTest::gtest_main hamilton_build_flags)
+target_compile_definitions(test_hard_cases_long PRIVATE
+  HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+gtest_discover_tests(test_hard_cases_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600)
+
+option(HAMILTON_STABILITY_FULL "Add the full-length hard cases (label stability-full)" OFF)
+if(HAMILTON_STABILITY_FULL)
+  foreach(exe test_hard_cases test_hard_cases_long)
+    gtest_discover_tests(${exe} TEST_PREFIX "full." DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS stability-full ENVIRONMENT HAMILTON_STABILITY_FULL=1 TIMEOUT 7200)
+  endforeach()
+endif()
