@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--reactions", run.reactions,
                       "CSV of joint reaction forces, one row per step: t, then per joint "
                       "Fx, Fy, Fz (N) and Tx, Ty, Tz (N m) in the joint frame");
+  run_cmd->add_flag("--step-reduction", run.step_reduction,
+                    "halve a step whose Newton iteration fails and retry, growing back after "
+                    "successes (as simulation.step_reduction in the model)");
 
   msim::StudyArgs study;
   auto* study_cmd = app.add_subcommand(
