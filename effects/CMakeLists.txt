@@ -5,6 +5,8 @@ add_library(hamilton_effects
   applied_torque.cpp
   damper.cpp
   gravity.cpp
+  joint_damper.cpp
+  joint_spring.cpp
   point_pair.cpp
   spring.cpp
   time_function.cpp
@@ -12,4 +14,4 @@ add_library(hamilton_effects
 )
 target_include_directories(hamilton_effects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(hamilton_effects PUBLIC hamilton_core PRIVATE hamilton_build_flags)
+target_link_libraries(hamilton_effects PUBLIC hamilton_core hamilton_joints PRIVATE hamilton_build_flags)

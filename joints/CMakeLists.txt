@@ -15,6 +15,8 @@ add_library(hamilton_joints
   prismatic_joint.cpp
   cylindrical_joint.cpp
   planar_joint.cpp
+  scalar_joint_coordinate.cpp
+  joint_coupler.cpp
   fixed_joint.cpp
   distance_joint.cpp
 )

@@ -17,6 +17,10 @@ class CylindricalJoint final : public FrameJoint {
   std::string_view type() const override { return "cylindrical"; }
   int joint_coordinate_count() const override { return 2; }
   std::string joint_coordinate_name(int i) const override;
+  std::optional<JointCoordinateForm> coordinate_form(int i) const override {
+    if (i == 0) return JointCoordinateForm{JointCoordinateKind::Displacement, 2};
+    return JointCoordinateForm{JointCoordinateKind::Angle};
+  }
   void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                          VectorOut rate) const override;
 };

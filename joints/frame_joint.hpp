@@ -13,12 +13,14 @@
 // frames where they meet in the initial configuration. The local
 // coordinates are (q_A, q_B), without the world.
 
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "bilinear_constraint.hpp"
 #include "frame.hpp"
 #include "joint_coordinates.hpp"
+#include "scalar_joint_coordinate.hpp"
 
 namespace hamilton {
 
@@ -26,6 +28,10 @@ class FrameJoint : public BilinearConstraint, public JointCoordinates {
  public:
   const Frame& frame_A() const { return frame_A_; }
   const Frame& frame_B() const { return frame_B_; }
+  // How joint coordinate i is formed from the frames, when it is an angle
+  // about z_A or a displacement along an axis of A (ScalarJointCoordinate);
+  // none for the spherical and universal joints' angles.
+  virtual std::optional<JointCoordinateForm> coordinate_form(int) const { return std::nullopt; }
 
  protected:
   // `type` names the joint in messages. With `needs_axes`, a body without

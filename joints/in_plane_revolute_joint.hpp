@@ -27,6 +27,9 @@ class InPlaneRevolute final : public FrameJoint {
   std::string_view type() const override { return "in_plane_revolute"; }
   int joint_coordinate_count() const override { return 1; }
   std::string joint_coordinate_name(int) const override { return "angle"; }
+  std::optional<JointCoordinateForm> coordinate_form(int) const override {
+    return JointCoordinateForm{JointCoordinateKind::Angle};
+  }
   void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                          VectorOut rate) const override;
 };

@@ -18,6 +18,10 @@ class PlanarJoint final : public FrameJoint {
   std::string_view type() const override { return "planar"; }
   int joint_coordinate_count() const override { return 3; }
   std::string joint_coordinate_name(int i) const override;
+  std::optional<JointCoordinateForm> coordinate_form(int i) const override {
+    if (i < 2) return JointCoordinateForm{JointCoordinateKind::Displacement, i};
+    return JointCoordinateForm{JointCoordinateKind::Angle};
+  }
   void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                          VectorOut rate) const override;
 };

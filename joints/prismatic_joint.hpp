@@ -17,6 +17,9 @@ class PrismaticJoint final : public FrameJoint {
   std::string_view type() const override { return "prismatic"; }
   int joint_coordinate_count() const override { return 1; }
   std::string joint_coordinate_name(int) const override { return "displacement"; }
+  std::optional<JointCoordinateForm> coordinate_form(int) const override {
+    return JointCoordinateForm{JointCoordinateKind::Displacement, 2};
+  }
   void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                          VectorOut rate) const override;
 };

@@ -26,3 +26,4 @@ target_compile_definitions(test_cli PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibo
 add_dependencies(test_cli multibody-sim)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
 include(CMakeLists_urdf.cmake)
+hamilton_test(test_joint_elements test_joint_elements.cpp)

@@ -117,6 +117,22 @@ std::vector<const Body*> BodyLookup::all() const {
   return out;
 }
 
+const Constraint& BodyLookup::joint(const YamlField& name) const {
+  const std::string wanted = name.string();
+  std::vector<std::string> known;
+  for (const auto& c : system_.constraints()) {
+    if (c->name() == wanted) return *c;
+    known.push_back(c->name());
+  }
+  std::string reason = "unknown joint '";
+  reason.append(wanted).append("'");
+  if (const auto hint = closest_match(wanted, known))
+    reason.append("; did you mean '").append(*hint).append("'?");
+  reason.append(known.empty() ? std::string(" (no joints are listed before it)")
+                              : " (joints listed before it: " + quoted_list(known) + ")");
+  name.fail(reason);
+}
+
 // ------------------------------------------------------- ComponentRegistry
 
 template <class Builder>

@@ -48,6 +48,10 @@ class BodyLookup {
   // that lists the known bodies.
   const Body& get(const YamlField& name) const;
   std::vector<const Body*> all() const;
+  // The joint named by the string at `name`, among the joints built so far
+  // (those listed before the entry that asks; every joint for an effect); an
+  // unknown name is an error there that lists them.
+  const Constraint& joint(const YamlField& name) const;
 
  private:
   const System& system_;

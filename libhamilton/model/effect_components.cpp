@@ -9,11 +9,14 @@
 #include "effects/applied_force.hpp"
 #include "effects/applied_torque.hpp"
 #include "effects/damper.hpp"
+#include "effects/joint_damper.hpp"
+#include "effects/joint_spring.hpp"
 #include "effects/spring.hpp"
 #include "effects/time_function.hpp"
 #include "effects/viscous_drag.hpp"
 #include "hamilton/errors.hpp"
 #include "joints/surface.hpp"
+#include "rigid_components.hpp"
 
 namespace hamilton {
 
@@ -218,6 +221,38 @@ BuiltEffect build_viscous_drag(YamlMap& node, const std::string& name, const Bui
   return std::unique_ptr<Force>(std::make_unique<ViscousDrag>(name, body, point, c));
 }
 
+// `joint: NAME` and, for a joint with several coordinates, `coordinate: NAME`.
+struct JointTarget {
+  const Constraint& joint;
+  int coordinate;
+  YamlField where;
+};
+
+JointTarget read_joint_target(YamlMap& node, const BuildContext& ctx) {
+  const YamlField field = node.required("joint");
+  const Constraint& joint = ctx.bodies.joint(field);
+  const int i = read_joint_coordinate(node, "coordinate", joint, field);
+  return {joint, i, field};
+}
+
+BuiltEffect build_joint_spring(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  const JointTarget target = read_joint_target(node, ctx);
+  const double k = non_negative(node.required("stiffness"), "N m/rad or N/m");
+  auto rest = node.optional("rest_position");
+  const double theta0 = rest ? rest->number() : 0.0;  // rad or m
+  return std::unique_ptr<Potential>(located(target.where, [&] {
+    return std::make_unique<JointSpring>(name, target.joint, k, theta0, target.coordinate);
+  }));
+}
+
+BuiltEffect build_joint_damper(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  const JointTarget target = read_joint_target(node, ctx);
+  const double c = non_negative(node.required("damping"), "N m s/rad or N s/m");
+  return std::unique_ptr<Force>(located(target.where, [&] {
+    return std::make_unique<JointDamper>(name, target.joint, c, target.coordinate);
+  }));
+}
+
 // --------------------------------------------------------------- surfaces
 
 Vector3 vector_or(YamlMap& node, const char* key, const Vector3& fallback) {
@@ -283,6 +318,8 @@ void register_effect_components(ComponentRegistry& r) {
   r.add_effect("force", build_force);
   r.add_effect("torque", build_torque);
   r.add_effect("viscous_drag", build_viscous_drag);
+  r.add_effect("joint_spring", build_joint_spring);
+  r.add_effect("joint_damper", build_joint_damper);
   r.add_surface("ellipsoid", build_ellipsoid);
   r.add_surface("sphere", build_sphere);
   r.add_surface("plane", build_plane);

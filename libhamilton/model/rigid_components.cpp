@@ -1,6 +1,7 @@
 #include "rigid_components.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -11,7 +12,9 @@
 #include "joints/cylindrical_joint.hpp"
 #include "joints/distance_joint.hpp"
 #include "joints/fixed_joint.hpp"
+#include "joints/frame_joint.hpp"
 #include "joints/in_plane_revolute_joint.hpp"
+#include "joints/joint_coupler.hpp"
 #include "joints/planar_joint.hpp"
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
@@ -315,7 +318,56 @@ std::unique_ptr<Constraint> build_distance(YamlMap& node, const std::string& nam
   return std::make_unique<DistanceJoint>(name, s.A, point_A, s.B, point_B, length);
 }
 
+// `follower` and `leader`: joints listed before this one; `ratio` (default 1)
+// and `offset` (default 0, in the follower's unit).
+std::unique_ptr<Constraint> build_coupler(YamlMap& node, const std::string& name,
+                                          const BuildContext& ctx) {
+  const YamlField follower_field = node.required("follower");
+  const Constraint& follower = ctx.bodies.joint(follower_field);
+  const int fi = read_joint_coordinate(node, "follower_coordinate", follower, follower_field);
+  const YamlField leader_field = node.required("leader");
+  const Constraint& leader = ctx.bodies.joint(leader_field);
+  const int li = read_joint_coordinate(node, "leader_coordinate", leader, leader_field);
+  auto ratio_field = node.optional("ratio");
+  const double ratio = ratio_field ? ratio_field->number() : 1.0;
+  auto offset_field = node.optional("offset");
+  const double offset = offset_field ? offset_field->number() : 0.0;  // rad or m
+  return std::make_unique<JointCoupler>(name, follower, leader, ratio, offset, fi, li);
+}
+
 }  // namespace
+
+int read_joint_coordinate(YamlMap& node, const char* key, const Constraint& joint,
+                          const YamlField& joint_field) {
+  const JointCoordinates* jc = joint_coordinates_of(joint);
+  const auto* fj = dynamic_cast<const FrameJoint*>(&joint);
+  std::vector<std::string> names, usable;
+  std::vector<int> usable_index;
+  for (int i = 0; jc && i < jc->joint_coordinate_count(); ++i) {
+    names.push_back(jc->joint_coordinate_name(i));
+    if (fj && fj->coordinate_form(i)) {
+      usable.push_back(names.back());
+      usable_index.push_back(i);
+    }
+  }
+  const std::string what = "joint '" + joint.name() + "' (" + std::string(joint.type()) + ")";
+  if (usable.empty())
+    joint_field.fail(what +
+                     " has no angle or displacement coordinate to act on; use a revolute, "
+                     "prismatic, cylindrical, planar or in_plane_revolute joint");
+  if (auto chosen = node.optional(key)) {
+    const std::string name = chosen->choice(usable);
+    return usable_index[static_cast<std::size_t>(std::find(usable.begin(), usable.end(), name) -
+                                                 usable.begin())];
+  }
+  if (usable.size() > 1) {
+    std::string list;
+    for (const std::string& n : usable) list += (list.empty() ? "'" : ", '") + n + "'";
+    joint_field.fail(what + " has " + std::to_string(usable.size()) + " coordinates (" + list +
+                     "); say which with '" + key + "'");
+  }
+  return usable_index[0];
+}
 
 void register_rigid_components(ComponentRegistry& r) {
   r.add_body("rigid_body", build_rigid_body);
@@ -328,6 +380,7 @@ void register_rigid_components(ComponentRegistry& r) {
   r.add_joint("planar", build_frame_joint<PlanarJoint>);
   r.add_joint("fixed", build_frame_joint<FixedJoint>);
   r.add_joint("distance", build_distance);
+  r.add_joint("coupler", build_coupler);
 }
 
 }  // namespace hamilton

@@ -1,0 +1,36 @@
+#pragma once
+// A linear damper on a joint coordinate (viscous joint friction): a
+// generalized force -c dtheta/dt along the coordinate,
+//
+//   Q(q, v) = -c (grad theta . v) grad theta,
+//
+// c >= 0 in N m s/rad (angle) or N s/m (displacement). The end-point scheme
+// evaluates it at (qm, vm) with dq = h vm, so its discrete work over a step
+// is dq . Q = -c h (grad theta(qm) . vm)^2 <= 0, and the energy balance
+// E2 - E1 = dq . Q holds to round-off: the damper only removes energy, and
+// exactly what it works.
+
+#include "hamilton/force.hpp"
+#include "joints/scalar_joint_coordinate.hpp"
+
+namespace hamilton {
+
+class JointDamper final : public Force {
+ public:
+  // Throws ModelError naming this effect for a joint without such a
+  // coordinate, or damping that is not finite and >= 0.
+  JointDamper(std::string name, const Constraint& joint, double damping, int coordinate = 0);
+
+  std::string_view type() const override { return "joint_damper"; }
+  double damping() const { return c_; }
+
+  void evaluate(const VectorView& q, const VectorView& v, double t, VectorOut Q) const override;
+  void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
+                 MatrixOut dQ_dv) const override;
+
+ private:
+  ScalarJointCoordinate theta_;
+  double c_;
+};
+
+}  // namespace hamilton

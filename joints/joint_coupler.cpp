@@ -1,0 +1,165 @@
+#include "joint_coupler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "hamilton/body.hpp"
+#include "hamilton/errors.hpp"
+#include "joint_coordinates.hpp"
+
+namespace hamilton {
+
+namespace {
+
+std::vector<const Body*> distinct_bodies(const Constraint& a, const Constraint& b) {
+  std::vector<const Body*> out = a.bodies();
+  for (const Body* body : b.bodies())
+    if (std::find(out.begin(), out.end(), body) == out.end()) out.push_back(body);
+  return out;
+}
+
+std::string coordinate_label(const Constraint& joint, int index) {
+  const JointCoordinates* jc = joint_coordinates_of(joint);
+  return joint.name() + "." + (jc ? jc->joint_coordinate_name(index) : std::to_string(index));
+}
+
+// Where the local coordinates of `joint` sit among those of `all` bodies.
+std::vector<Index> local_index(const Constraint& joint, const std::vector<const Body*>& all) {
+  std::vector<Index> out;
+  for (const Body* body : joint.bodies()) {
+    Index start = 0;
+    for (const Body* b : all) {
+      if (b == body) break;
+      start += b->coordinate_count();
+    }
+    for (int k = 0; k < body->coordinate_count(); ++k) out.push_back(start + k);
+  }
+  return out;
+}
+
+ScalarJointCoordinate coordinate_of(const std::string& coupler, const Constraint& joint,
+                                    int index) {
+  try {
+    return ScalarJointCoordinate(joint, index);
+  } catch (const ModelError& e) {
+    throw ModelError("joint '" + coupler + "' (coupler): " + e.what());
+  }
+}
+
+// Into (-pi, pi]: the follower is an angle, so g is defined modulo 2 pi.
+double wrapped(double x) { return std::remainder(x, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+JointCoupler::JointCoupler(std::string name, const Constraint& follower, const Constraint& leader,
+                           double ratio, double offset, int follower_coordinate,
+                           int leader_coordinate)
+    : Constraint(std::move(name), distinct_bodies(follower, leader)),
+      follower_{coordinate_of(this->name(), follower, follower_coordinate),
+                local_index(follower, bodies()), coordinate_label(follower, follower_coordinate)},
+      leader_{coordinate_of(this->name(), leader, leader_coordinate), local_index(leader, bodies()),
+              coordinate_label(leader, leader_coordinate)},
+      ratio_(ratio),
+      offset_(offset) {
+  const std::string prefix = "joint '" + this->name() + "' (coupler): ";
+  if (&follower == &leader && follower_coordinate == leader_coordinate)
+    throw ModelError(prefix + "the follower and the leader are the same coordinate '" +
+                     follower_.label + "'");
+  if (!std::isfinite(ratio)) throw ModelError(prefix + "the ratio must be finite");
+  if (!std::isfinite(offset)) throw ModelError(prefix + "the offset must be finite");
+}
+
+std::string JointCoupler::row_label(int) const {
+  std::ostringstream s;
+  s << follower_.label << " - " << ratio_ << " " << leader_.label << " - " << offset_;
+  return s.str();
+}
+
+JointCoupler::Local JointCoupler::gather(const Side& s, const VectorView& q) const {
+  Local out(static_cast<Index>(s.index.size()));
+  for (std::size_t k = 0; k < s.index.size(); ++k) out[static_cast<Index>(k)] = q[s.index[k]];
+  return out;
+}
+
+void JointCoupler::scatter_add(const Side& s, const Local& part, double scale, VectorOut out) {
+  for (std::size_t k = 0; k < s.index.size(); ++k)
+    out[s.index[k]] += scale * part[static_cast<Index>(k)];
+}
+
+void JointCoupler::scatter_add(const Side& s, const LocalMatrix& part, double scale,
+                               MatrixOut out) {
+  for (std::size_t j = 0; j < s.index.size(); ++j)
+    for (std::size_t i = 0; i < s.index.size(); ++i)
+      out(s.index[i], s.index[j]) += scale * part(static_cast<Index>(i), static_cast<Index>(j));
+}
+
+void JointCoupler::evaluate(const VectorView& q, double, VectorOut g) const {
+  const double r = follower_.coordinate.value(gather(follower_, q)) -
+                   ratio_ * leader_.coordinate.value(gather(leader_, q)) - offset_;
+  g[0] = follower_.coordinate.is_angle() ? wrapped(r) : r;
+}
+
+void JointCoupler::jacobian(const VectorView& q, double, MatrixOut G) const {
+  G.setZero();
+  for (const Side* s : {&follower_, &leader_}) {
+    Local grad(static_cast<Index>(s->index.size()));
+    s->coordinate.gradient(gather(*s, q), grad);
+    for (std::size_t k = 0; k < s->index.size(); ++k)
+      G(0, s->index[k]) += (s == &follower_ ? 1.0 : -ratio_) * grad[static_cast<Index>(k)];
+  }
+}
+
+void JointCoupler::hessian_contract(const VectorView& q, double, const VectorView& mu,
+                                    MatrixOut H) const {
+  H.setZero();
+  for (const Side* s : {&follower_, &leader_}) {
+    const Index n = static_cast<Index>(s->index.size());
+    LocalMatrix part = LocalMatrix::Zero(n, n);
+    s->coordinate.add_hessian(gather(*s, q), 1.0, part);
+    scatter_add(*s, part, (s == &follower_ ? 1.0 : -ratio_) * mu[0], H);
+  }
+}
+
+bool JointCoupler::is_quadratic() const {
+  return !follower_.coordinate.is_angle() && !leader_.coordinate.is_angle();
+}
+
+void JointCoupler::discrete_gradient(const VectorView& q1, const VectorView& q2, double,
+                                     MatrixOut Gd) const {
+  Gd.setZero();
+  for (const Side* s : {&follower_, &leader_}) {
+    Local part(static_cast<Index>(s->index.size()));
+    s->coordinate.discrete_gradient(gather(*s, q1), gather(*s, q2), part);
+    for (std::size_t k = 0; k < s->index.size(); ++k)
+      Gd(0, s->index[k]) += (s == &follower_ ? 1.0 : -ratio_) * part[static_cast<Index>(k)];
+  }
+}
+
+void JointCoupler::discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double,
+                                                const VectorView& mu, MatrixOut H) const {
+  H.setZero();
+  for (const Side* s : {&follower_, &leader_}) {
+    const Index n = static_cast<Index>(s->index.size());
+    LocalMatrix part = LocalMatrix::Zero(n, n);
+    s->coordinate.add_discrete_gradient_derivative(gather(*s, q1), gather(*s, q2), 1.0, part);
+    scatter_add(*s, part, (s == &follower_ ? 1.0 : -ratio_) * mu[0], H);
+  }
+}
+
+void JointCoupler::acceleration_bias(const VectorView& q, const VectorView& v, double,
+                                     VectorOut bias) const {
+  // v^T (d2g/dq2) v, side by side (each side's Hessian acts on its own coordinates).
+  double b = 0.0;
+  for (const Side* s : {&follower_, &leader_}) {
+    const Index n = static_cast<Index>(s->index.size());
+    LocalMatrix part = LocalMatrix::Zero(n, n);
+    s->coordinate.add_hessian(gather(*s, q), 1.0, part);
+    const Local vs = gather(*s, v);
+    b += (s == &follower_ ? 1.0 : -ratio_) * vs.dot(part * vs);
+  }
+  bias[0] = b;
+}
+
+}  // namespace hamilton

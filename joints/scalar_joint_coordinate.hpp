@@ -1,0 +1,97 @@
+#pragma once
+// One scalar joint coordinate as a function of the joint's local
+// coordinates, with everything an element acting on it needs: its gradient,
+// Hessian and a discrete gradient. Joint springs, joint dampers, couplers
+// (mimic) and prescribed motion are written on it.
+//
+// Two forms, both built from the frames' affine points and axes (frame.hpp):
+//
+//   displacement along axis k of frame F:  d = (p_M - p_F) . e_k(F)
+//     bilinear in q, so the midpoint gradient is an exact discrete gradient;
+//   angle of x_M about z_F:  theta = atan2(s, c),  s = x_M . y_F,  c = x_M . x_F
+//     s and c are bilinear (the quadratic invariants of the relative
+//     rotation), theta is not. Its discrete gradient is built on them:
+//
+//       Gd(q1, q2) = J_pi(qm)^T g_pi,   pi = (c, s),
+//
+//     where J_pi(qm) is the midpoint Jacobian of the invariants (exact:
+//     J_pi(qm) dq = pi2 - pi1) and g_pi is the Gonzalez discrete gradient of
+//     atan2 in the (c, s) plane (hamilton/discrete_gradient.hpp) for the
+//     step's increment dtheta = atan2(c1 s2 - s1 c2, c1 c2 + s1 s2), the
+//     angle from pi1 to pi2 the short way. So Gd . dq = dtheta exactly, for
+//     any step and across theta = +-pi. Written on invariants of the relative
+//     rotation, it is unchanged by a rotation of the whole system (momentum
+//     conservation is kept).
+//
+// Angles are reported in (-pi, pi]; increment() is the unwrapped change over
+// a step, which is what the discrete gradient reproduces.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "affine_map.hpp"
+#include "hamilton/constraint.hpp"
+
+namespace hamilton {
+
+class Frame;
+
+enum class JointCoordinateKind { Angle, Displacement };
+
+// How a frame joint's coordinate i is formed (FrameJoint::coordinate_form).
+struct JointCoordinateForm {
+  JointCoordinateKind kind;
+  int axis = 2;  // for a displacement: along e_axis(F)
+};
+
+class ScalarJointCoordinate {
+ public:
+  using LocalVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJointLocal, 1>;
+  using LocalMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJointLocal, kMaxJointLocal>;
+
+  // Coordinate `index` of `joint` (joint_coordinate_name(index) names it).
+  // Throws ModelError naming the joint when it has no such coordinate of
+  // these two forms (revolute, in-plane revolute, prismatic, cylindrical and
+  // planar joints have them; spherical and universal joints do not).
+  ScalarJointCoordinate(const Constraint& joint, int index);
+  // The same, on two frames directly (both in one joint's local coordinates).
+  ScalarJointCoordinate(const Frame& F, const Frame& M, JointCoordinateForm form);
+
+  JointCoordinateKind kind() const { return kind_; }
+  bool is_angle() const { return kind_ == JointCoordinateKind::Angle; }
+  Index local_size() const { return size_; }
+
+  // theta(q) in (-pi, pi] (rad), or d(q) (m).
+  double value(const VectorView& q) const;
+  // theta(q2) - theta(q1) the short way (in (-pi, pi]), or d(q2) - d(q1).
+  double increment(const VectorView& q1, const VectorView& q2) const;
+  // d theta/dq (local_size entries); the rate is gradient . v.
+  void gradient(const VectorView& q, VectorOut out) const;
+  double rate(const VectorView& q, const VectorView& v) const;
+  // H += scale d2theta/dq2.
+  void add_hessian(const VectorView& q, double scale, MatrixOut H) const;
+  // Gd(q1, q2) with Gd . (q2 - q1) = increment(q1, q2) exactly.
+  void discrete_gradient(const VectorView& q1, const VectorView& q2, VectorOut out) const;
+  // H += scale dGd/dq2.
+  void add_discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double scale,
+                                        MatrixOut H) const;
+
+ private:
+  // a . b with a, b affine in q: value, gradient b^T La + a^T Lb, constant Hessian.
+  struct Bilinear {
+    AffineMap a, b;
+    LocalMatrix H;
+    double value(const VectorView& q) const { return a.value(q).dot(b.value(q)); }
+    LocalVector gradient(const VectorView& q) const;
+  };
+  static Bilinear bilinear(const AffineMap& a, const AffineMap& b);
+
+  JointCoordinateKind kind_;
+  Index size_;
+  Bilinear c_;  // x_M . x_F (angle) or the displacement itself
+  Bilinear s_;  // x_M . y_F (angle only)
+};
+
+}  // namespace hamilton
