@@ -8,6 +8,7 @@ add_library(hamilton_effects
   joint_damper.cpp
   joint_spring.cpp
   point_pair.cpp
+  prescribed_motion.cpp
   spring.cpp
   time_function.cpp
   viscous_drag.cpp

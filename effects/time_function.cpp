@@ -88,6 +88,39 @@ double TimeFunction::operator()(double t) const {
   return std::visit(Evaluate{t}, f_);
 }
 
+double TimeFunction::derivative(double t) const {
+  struct Slope {
+    double t;
+    double operator()(const Constant&) const { return 0.0; }
+    double operator()(const Sine& s) const {
+      const double w = 2.0 * std::numbers::pi * s.frequency;
+      return s.amplitude * w * std::cos(w * t + s.phase);
+    }
+    double operator()(const Ramp& r) const {
+      if (t < r.start) return 0.0;
+      if (r.saturation && std::abs(r.slope * (t - r.start)) >= std::abs(*r.saturation)) return 0.0;
+      return r.slope;
+    }
+    double operator()(const Table& tab) const {
+      const auto& x = tab.times;
+      const auto& y = tab.values;
+      if (t < x.front() || t >= x.back()) return 0.0;
+      // x[i - 1] <= t < x[i]
+      const auto i = static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), t) - x.begin());
+      return (y[i] - y[i - 1]) / (x[i] - x[i - 1]);
+    }
+  };
+  return std::visit(Slope{t}, f_);
+}
+
+double TimeFunction::second_derivative(double t) const {
+  if (const auto* s = std::get_if<Sine>(&f_)) {
+    const double w = 2.0 * std::numbers::pi * s->frequency;
+    return -s->amplitude * w * w * std::sin(w * t + s->phase);
+  }
+  return 0.0;
+}
+
 Vector3 value_at(const TimeFunction3& f, double t) { return {f[0](t), f[1](t), f[2](t)}; }
 
 }  // namespace hamilton

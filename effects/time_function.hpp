@@ -56,6 +56,12 @@ class TimeFunction {
   TimeFunction(Table t);
 
   double operator()(double t) const;
+  // df/dt and d2f/dt2 (prescribed motion needs them for consistent rates and
+  // accelerations). Ramps and tables are piecewise linear: their derivative
+  // is the slope of the piece (right-continuous at a kink), the second
+  // derivative 0.
+  double derivative(double t) const;
+  double second_derivative(double t) const;
 
  private:
   std::variant<Constant, Sine, Ramp, Table> f_;

@@ -22,6 +22,7 @@
 #include "effects/gravity.hpp"
 #include "effects/joint_damper.hpp"
 #include "effects/joint_spring.hpp"
+#include "effects/prescribed_motion.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/initial_conditions.hpp"
@@ -697,6 +698,107 @@ TEST(JointPhysics, MimicGripperConservesEnergy) {
       r.energy.max_abs, b.joint_max, b.director_max);
 }
 
+// ================================================================ prescribed motion
+
+TEST(TimeFunctionDerivatives, MatchDifferenceQuotients) {
+  const std::vector<TimeFunction> fs = {
+      TimeFunction(TimeFunction::Constant{2.0}),
+      TimeFunction(TimeFunction::Sine{0.7, 1.3, 0.4, 0.1}),
+      TimeFunction(TimeFunction::Ramp{2.0, 0.5, 3.0}),
+      TimeFunction(TimeFunction::Table{{0.0, 1.0, 2.5}, {0.0, 2.0, -1.0}})};
+  const double e = 1e-5;
+  for (std::size_t k = 0; k < fs.size(); ++k)
+    for (double t : {0.2, 0.8, 1.7, 2.2, 3.1}) {  // away from kinks
+      const TimeFunction& f = fs[k];
+      EXPECT_NEAR(f.derivative(t), (f(t + e) - f(t - e)) / (2 * e), 1e-8) << k << " " << t;
+      EXPECT_NEAR(f.second_derivative(t), (f.derivative(t + e) - f.derivative(t - e)) / (2 * e),
+                  1e-5)
+          << k << " " << t;
+    }
+}
+
+TEST(PrescribedMotion, RowDerivativesTimeDerivativeAndDiscreteGradient) {
+  std::mt19937 rng(29);
+  for (const Kind& kind : kinds()) {
+    Case c = make_case(kind, 0, rng);
+    const PrescribedMotion drive("drive", *c.joint,
+                                 TimeFunction(TimeFunction::Sine{0.8, 0.9, 0.3, 0.2}));
+    const Vector q1 = random_q(c, rng);
+    const double t = 0.37;
+    auto g = [&](const Vector& x) {
+      Vector out(1);
+      drive.evaluate(x, t, out);
+      return out;
+    };
+    Matrix G(1, c.n);
+    drive.jacobian(q1, t, G);
+    EXPECT_LT(relative_error(G, numeric_jacobian(g, q1, 1)), 1e-8) << kind.name;
+    // dg/dt at fixed q.
+    Vector gt(1), gp(1), gm(1);
+    drive.time_derivative(q1, t, gt);
+    drive.evaluate(q1, t + 1e-6, gp);
+    drive.evaluate(q1, t - 1e-6, gm);
+    EXPECT_NEAR(gt[0], (gp[0] - gm[0]) / 2e-6, 1e-7) << kind.name;
+    // Along q(t) = q1 + v (t - t0), d2g/dt2 = bias (with zero acceleration).
+    const Vector v = random_vector(rng, c.n);
+    Vector bias(1);
+    drive.acceleration_bias(q1, v, t, bias);
+    auto along = [&](double dt) {
+      Vector out(1);
+      drive.evaluate(q1 + dt * v, t + dt, out);
+      return out[0];
+    };
+    const double e = 1e-4;
+    EXPECT_NEAR(bias[0], (along(e) - 2 * along(0) + along(-e)) / (e * e), 1e-5) << kind.name;
+    const Vector q2 = q1 + random_vector(rng, c.n, 0.1);
+    Matrix Gd(1, c.n);
+    drive.discrete_gradient(q1, q2, t, Gd);
+    const double inc = ScalarJointCoordinate(*c.joint, 0).increment(q1, q2);
+    EXPECT_NEAR((Gd * (q2 - q1)).value(), inc, 1e-14 * (1 + std::abs(inc))) << kind.name;
+  }
+}
+
+// S1's rod with its hinge driven through theta(t) = 0.4 + 0.6 sin(2 pi 0.7 t)
+// (a joint to the world, hence a rheonomic row): the angle follows f at every
+// step end to round-off, and the energy changes by exactly the actuator's
+// work -lm (f(t2) - f(t1)).
+TEST(PrescribedMotion, DrivenPendulumTracksAndItsEnergyChangesByTheActuatorWork) {
+  Scene s;
+  RigidBody& rod = add_rod(s.system, "rod", 1.0, 1.0);
+  const TimeFunction f(TimeFunction::Sine{0.6, 0.7, 0.0, 0.4});
+  const double w0 = 0.6 * 2 * kPi * 0.7;
+  const Matrix3 R = rotation_from_axis_angle(Vector3::UnitY(), -0.4);
+  append(s, rod, Pose{Vector3::Zero(), R}, Vector3::Zero(), Vector3(0, -w0, 0));
+  auto& hinge = s.system.add_constraint(std::make_unique<RevoluteJoint>(
+      "hinge", nullptr, hinge_at(Vector3::Zero()), &rod, hinge_at(Vector3::Zero())));
+  s.system.add_constraint(std::make_unique<PrescribedMotion>("motor", hinge, f));
+  s.system.add_potential(
+      std::make_unique<Gravity>("gravity", std::vector<const Body*>{&rod}, Vector3(0, 0, -kG)));
+  finish(s);
+  const int row = s.system.row_offset(s.system.constraints().size() - 1);
+  const ScalarJointCoordinate theta(hinge, 0);
+  Balance b;
+  double worst_track = 0.0, worst_balance = 0.0, total = 0.0;
+  State last = s.initial;
+  b.each = [&](const State& st) {
+    worst_track = std::max(worst_track, std::abs(theta.value(st.q) - f(st.t)));
+    const double dE = s.system.energy(st.q, st.v) - s.system.energy(last.q, last.v);
+    const double work = -st.lambda[row] * (f(st.t) - f(last.t));
+    worst_balance = std::max(worst_balance, std::abs(dE - work));
+    total += std::abs(work);
+    last = st;
+  };
+  const RunSummary r = run(s, 1e-3, 5000, b);
+  ASSERT_TRUE(r.completed) << (r.failure ? r.failure->reason : "");
+  EXPECT_LT(worst_track, 1e-13);
+  EXPECT_LT(worst_balance, 1e-12 * kG);
+  EXPECT_GT(total, 1.0);  // the motor did work
+  std::printf(
+      "[ measured ] driven pendulum, 5000 steps: |theta - f| %.2e rad, worst |dE - W_motor| "
+      "%.2e J (motor moved %.2f J in all)\n",
+      worst_track, worst_balance, total);
+}
+
 // ================================================================ YAML
 
 const char* kYaml = R"(
@@ -741,6 +843,31 @@ TEST(JointYaml, CouplerSpringAndDamperBuildAndRun) {
   const Vector& v = model.initial.state.v;
   EXPECT_NEAR(RigidBody::angular_velocity(q.head(12), v.head(12))[2], -0.4, 1e-9);
   EXPECT_NEAR(RigidBody::angular_velocity(q.segment(12, 12), v.segment(12, 12))[2], 0.8, 1e-9);
+}
+
+// A prescribed hinge angle from a model file: the initial rate is projected
+// to f'(0) and the angle follows f.
+TEST(JointYaml, PrescribedMotion) {
+  const Model model = load_yaml_model_from_string(R"(
+bodies:
+  - {name: a, type: rigid_body, mass: 1, inertia: {ixx: 0.2, iyy: 0.2, izz: 0.3}, position: [0, 0, 0]}
+joints:
+  - {name: ha, type: revolute, bodies: [world, a], anchor: [0, 0, 0], axis: [0, 0, 1]}
+  - name: motor
+    type: prescribed_motion
+    joint: ha
+    position: {function: sine, amplitude: 0.5, frequency: 1, offset: 0}
+)",
+                                                  "motor.yaml");
+  const State& s0 = model.initial.state;
+  EXPECT_NEAR(RigidBody::angular_velocity(s0.q, s0.v)[2], 0.5 * 2 * kPi, 1e-9);
+  HamiltonScheme scheme(model.system, HamiltonOptions{});
+  scheme.initialize(s0);
+  for (int k = 0; k < 300; ++k) ASSERT_TRUE(scheme.advance(1e-3).ok());
+  const RevoluteJoint& ha = static_cast<const RevoluteJoint&>(*model.system.find_constraint("ha"));
+  const double t = scheme.state().t;
+  EXPECT_NEAR(ScalarJointCoordinate(ha, 0).value(scheme.state().q), 0.5 * std::sin(2 * kPi * t),
+              1e-13);
 }
 
 std::string error_of(const std::string& text) {

@@ -11,6 +11,7 @@
 #include "effects/damper.hpp"
 #include "effects/joint_damper.hpp"
 #include "effects/joint_spring.hpp"
+#include "effects/prescribed_motion.hpp"
 #include "effects/spring.hpp"
 #include "effects/time_function.hpp"
 #include "effects/viscous_drag.hpp"
@@ -253,6 +254,21 @@ BuiltEffect build_joint_damper(YamlMap& node, const std::string& name, const Bui
   }));
 }
 
+// A joint (listed in `joints:` before it) whose coordinate follows
+// `position`: a number or a scalar function map (as one component of a load).
+std::unique_ptr<Constraint> build_prescribed_motion(YamlMap& node, const std::string& name,
+                                                    const BuildContext& ctx) {
+  const JointTarget target = read_joint_target(node, ctx);
+  const YamlField position = node.required("position");  // rad or m
+  TimeFunction f = located(position, [&]() -> TimeFunction {
+    return position.is_map() ? read_function_map(position, false)[0]
+                             : TimeFunction(TimeFunction::Constant{position.number()});
+  });
+  return located(target.where, [&] {
+    return std::make_unique<PrescribedMotion>(name, target.joint, std::move(f), target.coordinate);
+  });
+}
+
 // --------------------------------------------------------------- surfaces
 
 Vector3 vector_or(YamlMap& node, const char* key, const Vector3& fallback) {
@@ -320,6 +336,7 @@ void register_effect_components(ComponentRegistry& r) {
   r.add_effect("viscous_drag", build_viscous_drag);
   r.add_effect("joint_spring", build_joint_spring);
   r.add_effect("joint_damper", build_joint_damper);
+  r.add_joint("prescribed_motion", build_prescribed_motion);
   r.add_surface("ellipsoid", build_ellipsoid);
   r.add_surface("sphere", build_sphere);
   r.add_surface("plane", build_plane);
