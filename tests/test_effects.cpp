@@ -34,6 +34,7 @@
 #include "hamilton/initial_conditions.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/point_on_surface.hpp"
+#include "joints/polynomial_surface.hpp"
 #include "joints/surface.hpp"
 #include "model/component_registry.hpp"
 #include "model/effect_components.hpp"
@@ -538,6 +539,16 @@ TEST(PointPair, RefusesDegenerateEnds) {
 
 // ================================================================= surfaces
 
+// x^4 + y^4 + z^4 + 0.3 x y z + 0.2 x^2 - 1 = 0 about `centre`: a quartic
+// with mixed and odd terms (every derivative path of the monomials is used).
+std::shared_ptr<const Surface> superellipsoid(const Vector3& centre) {
+  using T = PolynomialSurface::Term;
+  return std::make_shared<PolynomialSurface>(
+      std::vector<T>{T{1.0, {4, 0, 0}}, T{1.0, {0, 4, 0}}, T{1.0, {0, 0, 4}}, T{0.3, {1, 1, 1}},
+                     T{0.2, {2, 0, 0}}, T{-1.0, {0, 0, 0}}},
+      centre, 1.0);
+}
+
 struct NamedSurface {
   std::string label;
   std::shared_ptr<const Surface> surface;
@@ -553,6 +564,7 @@ std::vector<NamedSurface> all_surfaces() {
       {"cylinder", std::make_shared<Quadric>(
                        Quadric::cylinder(Vector3(0.1, 0.0, 0.2), Vector3(1, 2, 0.5), 0.7))},
       {"torus", std::make_shared<Torus>(Vector3(0.1, 0.2, -0.1), Vector3(0.3, 0.1, 1.0), 1.0, 0.4)},
+      {"polynomial", superellipsoid(Vector3(0.1, 0.0, -0.2))},
   };
 }
 
@@ -593,7 +605,17 @@ TEST(AllSurfaces, KnownPointsAndShapes) {
   EXPECT_NEAR(t.value(Vector3(0, 1, 0.4)), 0.0, 1e-15);
   EXPECT_NEAR(t.value(Vector3(1.401, 0, 0)), 0.001 * 1.4, 1e-5);
   for (const NamedSurface& ns : all_surfaces())
-    EXPECT_EQ(ns.surface->is_quadratic(), ns.label != "torus") << ns.label;
+    EXPECT_EQ(ns.surface->is_quadratic(), ns.label != "torus" && ns.label != "polynomial")
+        << ns.label;
+  // A polynomial of degree 2 is a quadric: the unit sphere x^2 + y^2 + z^2 - 1.
+  using T = PolynomialSurface::Term;
+  const PolynomialSurface ball(
+      {T{1, {2, 0, 0}}, T{1, {0, 2, 0}}, T{1, {0, 0, 2}}, T{-1, {0, 0, 0}}}, Vector3::Zero(), 1.0);
+  EXPECT_TRUE(ball.is_quadratic());
+  EXPECT_NEAR(ball.value(Vector3(0.6, 0.0, 0.8)), 0.0, 1e-15);
+  EXPECT_THROW(PolynomialSurface({T{1, {0, 0, 0}}}, Vector3::Zero(), 1.0), ModelError);
+  EXPECT_THROW(PolynomialSurface({T{1, {-1, 0, 0}}}, Vector3::Zero(), 1.0), ModelError);
+  EXPECT_THROW(PolynomialSurface({}, Vector3::Zero(), 1.0), ModelError);
   EXPECT_THROW(Quadric::sphere(Vector3::Zero(), 0.0), ModelError);
   EXPECT_THROW(Quadric::plane(Vector3::Zero(), Vector3::Zero()), ModelError);
   EXPECT_THROW(Torus(Vector3::Zero(), Vector3::UnitZ(), 1.0, 1.0), ModelError);
@@ -906,6 +928,17 @@ TEST(SurfacePhysics, ParticleOnEverySurfaceKeepsEnergyAndConstraint) {
   }
   scenes.push_back({"torus", std::make_shared<Torus>(Vector3::Zero(), Vector3::UnitZ(), 1.0, 0.4),
                     Vector3(1.4, 0, 0), Vector3(0, 1.0, 0.5)});
+  {
+    // Inside the quartic superellipsoid, below its equator: x0 on the surface
+    // along a direction u, v0 made tangent.
+    auto s = superellipsoid(Vector3::Zero());
+    const Vector3 u = Vector3(0.5, 0.2, -0.8).normalized();
+    double t = 1.0;  // F(t u) = 0 by Newton
+    for (int k = 0; k < 50; ++k) t -= s->value(t * u) / s->gradient(t * u).dot(u);
+    const Vector3 x0 = t * u, n = s->gradient(x0).normalized();
+    const Vector3 v = Vector3(0.2, 0.9, 0.1);
+    scenes.push_back({"polynomial", s, x0, v - v.dot(n) * n});
+  }
 
   for (const SurfaceScene& sc : scenes) {
     System sys;
@@ -1139,6 +1172,10 @@ TEST(EffectsYaml, SurfacesBuildAndKeepTheParticleOnThem) {
        "[0.0, 0.3, free]"},
       {"{type: torus, centre: [0, 0, 0.5], major_radius: 1.0, minor_radius: 0.4}",
        "[1.3, 0.0, free]", "[0, 1.0, free]"},
+      {"{type: polynomial, centre: [0, 0, 1], terms: [{coefficient: 1, powers: [4, 0, 0]}, "
+       "{coefficient: 1, powers: [0, 4, 0]}, {coefficient: 1, powers: [0, 0, 4]}, "
+       "{coefficient: -1, powers: [0, 0, 0]}]}",
+       "[0.6, 0.0, free]", "[0, 0.5, free]"},
   };
   for (const Entry& e : entries) {
     std::ostringstream text;
@@ -1154,7 +1191,9 @@ TEST(EffectsYaml, SurfacesBuildAndKeepTheParticleOnThem) {
     // not vanish: so the closed surfaces are centred above it.
     const Model m = load_yaml_model_from_string(text.str(), "surface.yaml", effect_registry());
     const auto& joint = dynamic_cast<const PointOnSurface&>(*m.system.constraints()[0]);
-    EXPECT_EQ(joint.is_quadratic(), e.surface.find("torus") == std::string::npos) << e.surface;
+    EXPECT_EQ(joint.is_quadratic(), e.surface.find("torus") == std::string::npos &&
+                                        e.surface.find("polynomial") == std::string::npos)
+        << e.surface;
     const RunSummary r = run(m.system, m.initial.state, 1e-3, 2000, 10.0);
     ASSERT_TRUE(r.completed) << e.surface;
     EXPECT_LT(r.energy.max_abs, 1e-12) << e.surface;

@@ -1,6 +1,7 @@
 #include "effect_components.hpp"
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "effects/time_function.hpp"
 #include "effects/viscous_drag.hpp"
 #include "hamilton/errors.hpp"
+#include "joints/polynomial_surface.hpp"
 #include "joints/surface.hpp"
 #include "rigid_components.hpp"
 
@@ -326,6 +328,38 @@ std::shared_ptr<const Surface> build_torus(YamlMap& node, const BuildContext&) {
   return std::make_shared<Torus>(centre, u, R, r);
 }
 
+// `terms: [{coefficient: c, powers: [i, j, k]}, ...]` about `centre`.
+std::shared_ptr<const Surface> build_polynomial(YamlMap& node, const BuildContext&) {
+  const Vector3 centre = vector_or(node, "centre", Vector3::Zero());  // m
+  const YamlField terms_field = node.required("terms");
+  std::vector<PolynomialSurface::Term> terms;
+  for (const YamlField& entry : terms_field.list(1)) {
+    YamlMap t = entry.map();
+    PolynomialSurface::Term term;
+    term.coefficient = t.required("coefficient").number();
+    const YamlField powers = t.required("powers");
+    const std::vector<YamlField> p = powers.list(3);
+    if (p.size() != 3) powers.fail("expected 3 powers [i, j, k] of x, y, z");
+    for (std::size_t d = 0; d < 3; ++d) {
+      const double v = p[d].number();
+      if (v != std::floor(v) || v < 0 || v > PolynomialSurface::kMaxPower) {
+        std::ostringstream s;
+        s << "a power must be an integer in [0, " << PolynomialSurface::kMaxPower << "], got "
+          << p[d].describe();
+        p[d].fail(s.str());
+      }
+      term.powers[d] = static_cast<int>(v);
+    }
+    t.finish();
+    terms.push_back(term);
+  }
+  auto length_field = node.optional("length");
+  const double length = length_field ? length_field->positive_number() : 1.0;  // m
+  return located(terms_field, [&] {
+    return std::make_shared<PolynomialSurface>(std::move(terms), centre, length);
+  });
+}
+
 }  // namespace
 
 void register_effect_components(ComponentRegistry& r) {
@@ -342,6 +376,7 @@ void register_effect_components(ComponentRegistry& r) {
   r.add_surface("plane", build_plane);
   r.add_surface("cylinder", build_cylinder);
   r.add_surface("torus", build_torus);
+  r.add_surface("polynomial", build_polynomial);
 }
 
 }  // namespace hamilton
