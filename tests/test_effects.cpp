@@ -1067,6 +1067,42 @@ TEST(EffectsYaml, SpringAndDamperBuildAndRun) {
   EXPECT_LE(rec.max_increase, 0.0);
 }
 
+// One entry, two components: `damping` on a spring adds a damper between the
+// same points, named NAME.damping; the motion is the separate entries' one.
+TEST(EffectsYaml, SpringWithDampingIsASpringAndADamper) {
+  const Model m = load(
+      "  - {name: s, type: spring, bodies: [a, b], stiffness: 50, rest_length: 1.0, damping: "
+      "0.6}\n");
+  ASSERT_EQ(m.system.potentials().size(), 1u);
+  ASSERT_EQ(m.system.forces().size(), 1u);
+  EXPECT_EQ(m.system.forces()[0]->name(), "s.damping");
+  EXPECT_EQ(dynamic_cast<const LinearDamper&>(*m.system.forces()[0]).damping(), 0.6);
+  StepRecorder rec(m.system);
+  const double E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
+  const RunSummary r = run(m.system, m.initial.state, 1e-3, 2000, E0, &rec);
+  ASSERT_TRUE(r.completed);
+  EXPECT_LT(rec.worst_balance / E0, 1e-12);
+  EXPECT_LE(rec.max_increase, 0.0);
+  EXPECT_LT(rec.total_work, -1e-3 * E0);
+}
+
+// Without rest_length, a spring between rigid bodies (or the world) rests at
+// its initial length, which the file's poses give.
+TEST(EffectsYaml, SpringRestLengthDefaultsToTheInitialLength) {
+  const Model m = load_yaml_model_from_string(
+      "bodies:\n"
+      "  - {name: r, type: rigid_body, mass: 1, inertia: {ixx: 0.1, iyy: 0.1, izz: 0.1},\n"
+      "     position: [1, 2, 0], orientation: {rpy: [0, 0, 1.5707963267948966]}}\n"
+      "effects:\n"
+      "  - {type: spring, bodies: [world, r], point_A: [0, 0, 3], point_B: [0.5, 0, 0], "
+      "stiffness: 10}\n",
+      "rest.yaml", effect_registry());
+  const auto& spring = dynamic_cast<const LinearSpring&>(*m.system.potentials()[0]);
+  // point_B in world: (1, 2, 0) + Rz(90 deg) (0.5, 0, 0) = (1, 2.5, 0).
+  EXPECT_NEAR(spring.rest_length(), std::sqrt(1.0 + 6.25 + 9.0), 1e-15);
+  EXPECT_NEAR(m.system.potential_energy(m.initial.state.q), 0.0, 1e-28);
+}
+
 TEST(EffectsYaml, SpringToTheWorld) {
   const Model m = load(
       "  - type: spring\n"
@@ -1240,9 +1276,9 @@ TEST(EffectsYaml, TableWithNonIncreasingTimes) {
 }
 
 TEST(EffectsYaml, OtherBadInputs) {
-  EXPECT_THAT(
-      error_of("  - {type: spring, bodies: [a, b], stiffness: 1, rest_length: 1, damping: 1}\n"),
-      HasSubstr("effects[0].damping: a spring cannot carry damping yet"));
+  EXPECT_THAT(error_of("  - {type: spring, bodies: [a, b], stiffness: 1}\n"),
+              HasSubstr("effects[0].bodies: give 'rest_length': the initial length is known "
+                        "only for rigid bodies and the world, and body 'a' is a particle"));
   EXPECT_THAT(error_of("  - {type: spring, bodies: [a, a], stiffness: 1, rest_length: 1}\n"),
               HasSubstr("effects[0].bodies: both ends are on body 'a'"));
   EXPECT_THAT(

@@ -202,6 +202,25 @@ BuiltEffect ComponentRegistry::build_effect(YamlMap& node, const std::string& na
   return out;
 }
 
+void ComponentRegistry::add_effect_group(std::string type, EffectGroupBuilder builder) {
+  effect_groups_.add(std::move(type), std::move(builder));
+}
+
+std::vector<BuiltEffect> ComponentRegistry::build_effects(YamlMap& node, const std::string& name,
+                                                          const BuildContext& ctx) const {
+  const YamlField type = node.required("type");
+  const std::string wanted = type.string();
+  for (const auto& e : effect_groups_.entries)
+    if (e.first == wanted) {
+      auto out = located(node.field(), [&] { return e.second(node, name, ctx); });
+      node.finish();
+      return out;
+    }
+  std::vector<BuiltEffect> out;
+  out.push_back(build_effect(node, name, ctx));
+  return out;
+}
+
 std::shared_ptr<const Surface> ComponentRegistry::build_surface(const YamlField& node,
                                                                 const BuildContext& ctx) const {
   YamlMap map = node.map();

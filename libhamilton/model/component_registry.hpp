@@ -69,6 +69,10 @@ using JointBuilder = std::function<std::unique_ptr<Constraint>(
     YamlMap& node, const std::string& name, const BuildContext& ctx)>;
 using EffectBuilder =
     std::function<BuiltEffect(YamlMap& node, const std::string& name, const BuildContext& ctx)>;
+// An effect entry that builds several components (a spring with `damping`
+// is a spring and a damper).
+using EffectGroupBuilder = std::function<std::vector<BuiltEffect>(
+    YamlMap& node, const std::string& name, const BuildContext& ctx)>;
 using SurfaceBuilder =
     std::function<std::shared_ptr<const Surface>(YamlMap& node, const BuildContext& ctx)>;
 
@@ -83,6 +87,9 @@ class ComponentRegistry {
   void add_joint(std::string type, JointBuilder builder);
   void add_effect(std::string type, EffectBuilder builder);
   void add_surface(std::string type, SurfaceBuilder builder);
+  // A group builder for `type` takes precedence over its single builder in
+  // build_effects(); register both so build_effect() still knows the type.
+  void add_effect_group(std::string type, EffectGroupBuilder builder);
 
   // Each reads `type:` from `node`, runs its builder and then rejects the
   // keys the builder did not read.
@@ -90,6 +97,10 @@ class ComponentRegistry {
   std::unique_ptr<Constraint> build_joint(YamlMap& node, const std::string& name,
                                           const BuildContext& ctx) const;
   BuiltEffect build_effect(YamlMap& node, const std::string& name, const BuildContext& ctx) const;
+  // Every component one effect entry declares: its group builder's, or its
+  // single builder's one.
+  std::vector<BuiltEffect> build_effects(YamlMap& node, const std::string& name,
+                                         const BuildContext& ctx) const;
   // `node` is a map with its own `type:` (e.g. a joint's `surface:`).
   std::shared_ptr<const Surface> build_surface(const YamlField& node,
                                                const BuildContext& ctx) const;
@@ -106,6 +117,7 @@ class ComponentRegistry {
   Table<JointBuilder> joints_{"joint", {}};
   Table<EffectBuilder> effects_{"effect", {}};
   Table<SurfaceBuilder> surfaces_{"surface", {}};
+  Table<EffectGroupBuilder> effect_groups_{"effect", {}};
 };
 
 }  // namespace hamilton

@@ -3,8 +3,10 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "component_registry.hpp"
 #include "effects/applied_force.hpp"
@@ -153,7 +155,13 @@ TimeFunction3 read_load(const YamlField& field) {
 
 // `bodies: [A, B]`, either of which may be `world`, with `point_A` and
 // `point_B` in the body frame of each (or in world coordinates for `world`).
-PointPair read_ends(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+// `bodies` and the points (read once for a spring and its damper).
+struct Ends {
+  std::array<Attachment, 2> at;
+  YamlField where;
+};
+
+Ends read_attachments(YamlMap& node, const BuildContext& ctx) {
   const YamlField bodies = node.required("bodies");
   const std::vector<YamlField> entries = bodies.list(2);
   if (entries.size() != 2)
@@ -176,22 +184,55 @@ PointPair read_ends(YamlMap& node, const std::string& name, const BuildContext& 
   if (ends[0].body && ends[0].body == ends[1].body)
     bodies.fail("both ends are on body '" + ends[0].body->name() +
                 "'; the two ends must be on different bodies (or one in the world)");
-  return located(bodies, [&] { return PointPair(name, ends[0], ends[1]); });
+  return {ends, bodies};
+}
+
+PointPair read_ends(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  const Ends e = read_attachments(node, ctx);
+  return located(e.where, [&] { return PointPair(name, e.at[0], e.at[1]); });
 }
 
 // ---------------------------------------------------------------- effects
 
-BuiltEffect build_spring(YamlMap& node, const std::string& name, const BuildContext& ctx) {
-  PointPair ends = read_ends(node, name, ctx);
+// The spring's rest length: `rest_length`, or the initial distance of its
+// ends when the file's poses give it (rigid bodies and the world).
+double rest_length(YamlMap& node, const std::array<Attachment, 2>& at, const YamlField& where) {
+  if (auto f = node.optional("rest_length")) return non_negative(*f, "m");
+  std::optional<Vector3> x[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    x[i] = initial_world_point(at[i].body, at[i].point);
+    if (!x[i])
+      where.fail(
+          "give 'rest_length': the initial length is known only for rigid bodies and the "
+          "world, and body '" +
+          at[i].body->name() + "' is a " + std::string(at[i].body->type()));
+  }
+  return (*x[0] - *x[1]).norm();
+}
+
+std::vector<BuiltEffect> build_spring_group(YamlMap& node, const std::string& name,
+                                            const BuildContext& ctx) {
+  const Ends e = read_attachments(node, ctx);
+  PointPair ends = located(e.where, [&] { return PointPair(name, e.at[0], e.at[1]); });
   const double k = non_negative(node.required("stiffness"), "N/m");
-  // The default rest length, the initial length, needs the consistent initial
-  // state, which builders do not see yet: required until the loader offers it.
-  const double L0 = non_negative(node.required("rest_length"), "m");
-  if (auto d = node.optional("damping"))
-    d->fail(
-        "a spring cannot carry damping yet (one effect entry builds one component); add a "
-        "'damper' effect with the same bodies and points");
-  return std::unique_ptr<Potential>(std::make_unique<LinearSpring>(name, std::move(ends), k, L0));
+  const double L0 = rest_length(node, e.at, e.where);
+  std::vector<BuiltEffect> out;
+  if (auto d = node.optional("damping")) {
+    const double c = non_negative(*d, "N s/m");
+    const std::string damper = name + ".damping";
+    out.push_back(std::unique_ptr<Force>(
+        std::make_unique<LinearDamper>(damper, PointPair(damper, e.at[0], e.at[1]), c)));
+  }
+  out.insert(out.begin(), std::unique_ptr<Potential>(
+                              std::make_unique<LinearSpring>(name, std::move(ends), k, L0)));
+  return out;
+}
+
+BuiltEffect build_spring(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  std::vector<BuiltEffect> group = build_spring_group(node, name, ctx);
+  if (group.size() > 1)
+    node.field().fail("a spring with damping builds two components; load it with build_effects()");
+  return std::move(group.front());
 }
 
 BuiltEffect build_damper(YamlMap& node, const std::string& name, const BuildContext& ctx) {
@@ -364,6 +405,7 @@ std::shared_ptr<const Surface> build_polynomial(YamlMap& node, const BuildContex
 
 void register_effect_components(ComponentRegistry& r) {
   r.add_effect("spring", build_spring);
+  r.add_effect_group("spring", build_spring_group);
   r.add_effect("damper", build_damper);
   r.add_effect("force", build_force);
   r.add_effect("torque", build_torque);

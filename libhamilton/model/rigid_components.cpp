@@ -300,14 +300,13 @@ std::unique_ptr<Constraint> build_distance(YamlMap& node, const std::string& nam
   } else {
     // The initial distance, from the poses the file gave.
     auto world_point = [&](const Body* b, const Vector3& p) {
-      if (!b) return p;
-      const auto* rigid = dynamic_cast<const RigidBody*>(b);
-      if (!rigid || !rigid->initial_pose())
+      const std::optional<Vector3> x = initial_world_point(b, p);
+      if (!x)
         s.where.fail(
             "give 'length': the initial distance is known only for rigid bodies and "
             "the world, and body '" +
             b->name() + "' is a " + std::string(b->type()));
-      return Vector3(rigid->initial_pose()->p_WBo + rigid->initial_pose()->R_WB * p);
+      return *x;
     };
     length = (world_point(s.B, point_B) - world_point(s.A, point_A)).norm();
     if (!(length > 0.0))
@@ -336,6 +335,13 @@ std::unique_ptr<Constraint> build_coupler(YamlMap& node, const std::string& name
 }
 
 }  // namespace
+
+std::optional<Vector3> initial_world_point(const Body* b, const Vector3& p) {
+  if (!b) return p;
+  const auto* rigid = dynamic_cast<const RigidBody*>(b);
+  if (!rigid || !rigid->initial_pose()) return std::nullopt;
+  return Vector3(rigid->initial_pose()->p_WBo + rigid->initial_pose()->R_WB * p);
+}
 
 int read_joint_coordinate(YamlMap& node, const char* key, const Constraint& joint,
                           const YamlField& joint_field) {

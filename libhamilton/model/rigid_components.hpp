@@ -9,8 +9,13 @@
 // Each reads its fields through YamlMap, so unknown keys, wrong types and
 // bad values are reported as FILE:LINE:COLUMN: FIELD: reason.
 
+#include <optional>
+
+#include "hamilton/types.hpp"
+
 namespace hamilton {
 
+class Body;
 class ComponentRegistry;
 class Constraint;
 class YamlField;
@@ -20,6 +25,11 @@ class YamlMap;
 // field `key` of `node` names it (joint_coordinate_name); without it, the
 // joint's only coordinate. `joint_field` is where the joint was named, for
 // errors (a joint without coordinates, or with several and no `key`).
+// Where body point p (body frame; world coordinates for the world, b ==
+// nullptr) was at t = 0 according to the model file: known for the world and
+// for rigid bodies (their initial pose), not for other bodies.
+std::optional<Vector3> initial_world_point(const Body* b, const Vector3& p);
+
 int read_joint_coordinate(YamlMap& node, const char* key, const Constraint& joint,
                           const YamlField& joint_field);
 

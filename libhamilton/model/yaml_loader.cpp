@@ -198,16 +198,16 @@ Model build_model(const YamlField& root, const std::string& source,
       const auto name_field = node.optional("name");
       const std::string name = component_name(name_field ? *name_field : type_field);
       names.claim(name, entry.path(), name_field ? *name_field : type_field, !name_field);
-      BuiltEffect effect = registry.build_effect(node, name, ctx);
-      std::visit(
-          [&](auto&& e) {
-            using T = std::decay_t<decltype(e)>;
-            if constexpr (std::is_same_v<T, std::unique_ptr<Potential>>)
-              model.system.add_potential(std::move(e));
-            else
-              model.system.add_force(std::move(e));
-          },
-          effect);
+      for (BuiltEffect& effect : registry.build_effects(node, name, ctx))
+        std::visit(
+            [&](auto&& e) {
+              using T = std::decay_t<decltype(e)>;
+              if constexpr (std::is_same_v<T, std::unique_ptr<Potential>>)
+                model.system.add_potential(std::move(e));
+              else
+                model.system.add_force(std::move(e));
+            },
+            effect);
     }
   }
 
