@@ -7,11 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
+#include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/simulator.hpp"
 #include "model/yaml_loader.hpp"
+#include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
 
 namespace hamilton {
@@ -72,6 +76,38 @@ TEST(MechanismModels, SpringMassDamperChainLosesExactlyTheDamperWork) {
   EXPECT_LT(r.balance.worst_balance / r.summary.energy_scale, 1e-12);
   EXPECT_LT(r.balance.total_work, -0.1 * r.summary.energy_scale);  // it did damp
   report("spring-mass-damper chain", r);
+}
+
+// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
+// drops them; the ODE and DAE baselines cannot, and refuse with the rows named.
+TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
+  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/S4_fourbar.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string closing = "type: in_plane_revolute";
+  ASSERT_NE(yaml.find(closing), std::string::npos);
+  yaml.replace(yaml.find(closing), closing.size(), "type: revolute");
+  const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
+  for (const char* name : {"cvode", "ida"}) {
+    SchemeSpec spec;
+    spec.name = name;
+    auto scheme = make_scheme(m.system, spec);
+    try {
+      scheme->initialize(m.initial.state);
+      ADD_FAILURE() << name << " accepted dependent rows";
+    } catch (const ModelError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("rank 71 of 74"), std::string::npos) << what;
+      EXPECT_NE(what.find("dependent rows: 'C' (revolute position, world y), 'C' (revolute axis, "
+                          "z_A . x_B), 'C' (revolute axis, z_A . y_B)"),
+                std::string::npos)
+          << what;
+    }
+  }
+  auto endpoint = make_scheme(m.system, SchemeSpec{});
+  endpoint->initialize(m.initial.state);
+  EXPECT_TRUE(endpoint->advance(1e-3).ok());
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/redundancy.hpp"
 #include "hamilton/system_evaluator.hpp"
 #include "joints/point_on_surface.hpp"
 #include "sundials_support.hpp"
@@ -111,7 +112,8 @@ class CvodeScheme::MinimalOde final : public CvodeScheme::Ode {
 class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
  public:
   explicit Index1Ode(const System& system)
-      : evaluator_(system),
+      : system_(system),
+        evaluator_(system),
         n_(system.coordinate_count()),
         m_(system.constraint_count()),
         K_(Matrix::Zero(n_ + m_, n_ + m_)),
@@ -156,7 +158,8 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
           "CVODE index-1 form: the matrix [M G^T; G 0] is singular at t = " + format_number(s0.t) +
           " s (rank " + std::to_string(full.rank()) + " of " + std::to_string(n_ + m_) +
           "); the constraint rows must be independent and M positive definite "
-          "on their null space");
+          "on their null space" +
+          dependent_rows_advice(system_, s0));
   }
 
  private:
@@ -171,6 +174,7 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
     solution_ = lu_.solve(rhs_);
   }
 
+  const System& system_;
   SystemEvaluator evaluator_;
   int n_, m_;
   Matrix K_, G_;

@@ -14,6 +14,7 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/redundancy.hpp"
 #include "hamilton/system_evaluator.hpp"
 #include "sundials_support.hpp"
 
@@ -227,7 +228,8 @@ void IdaScheme::initialize(const State& s0) {
   if (lu.rank() < n + m)
     throw ModelError("IDA: the matrix [M G^T; G 0] is singular at t = " + format_number(s0.t) +
                      " s (rank " + std::to_string(lu.rank()) + " of " + std::to_string(n + m) +
-                     "); the constraint rows must be independent");
+                     "); the constraint rows must be independent" +
+                     dependent_rows_advice(system_, s0));
   Vector a, lambda;
   index1_accelerations(system_, s0, a, lambda);
   integrator_->start(s0, a, lambda);

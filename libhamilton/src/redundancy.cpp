@@ -75,4 +75,18 @@ RedundancyReport find_redundant_rows(const System& system, const State& s, doubl
   return report;
 }
 
+std::string dependent_rows_advice(const System& system, const State& s) {
+  const RedundancyReport r = find_redundant_rows(system, s);
+  if (r.dependent.empty()) return "";
+  std::string out = "; dependent rows: ";
+  for (std::size_t k = 0; k < r.dependent.size(); ++k) {
+    if (k > 0) out += ", ";
+    out += "'" + r.dependent[k].component + "' (" + r.dependent[k].equation + ")";
+  }
+  out +=
+      "; the endpoint and midpoint schemes drop them, or close a planar loop with an "
+      "in_plane_revolute joint";
+  return out;
+}
+
 }  // namespace hamilton

@@ -32,4 +32,9 @@ inline constexpr double kRedundancyCheckLimit = 2.5e7;
 
 RedundancyReport find_redundant_rows(const System& system, const State& s, double tolerance = 1e-9);
 
+// For a scheme that cannot run with dependent rows (the ODE/DAE baselines):
+// "; dependent rows: joint 'C' (axis, z_A . x_B), ...; <what to do>", or ""
+// when none are found.
+std::string dependent_rows_advice(const System& system, const State& s);
+
 }  // namespace hamilton
