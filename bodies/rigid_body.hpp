@@ -69,7 +69,7 @@ class RigidBody final : public Body {
   Matrix point_map(const Vector3& xi_B) const override;
   bool has_extent() const override { return true; }
   // e(n) = D(n) q = sum_k n_k d_k: D = [0, n_1 I, n_2 I, n_3 I], 3 x 12.
-  Matrix direction_map(const Vector3& n_B) const;
+  Matrix direction_map(const Vector3& n_B) const override;
   // One constraint "<name>.directors" with 6 rows d_i . d_j - delta_ij
   // (i <= j: 11, 12, 13, 22, 23, 33), quadratic, exact Hessians.
   std::vector<std::unique_ptr<Constraint>> internal_constraints() const override;

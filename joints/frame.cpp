@@ -2,7 +2,6 @@
 
 #include <sstream>
 
-#include "bodies/rigid_body.hpp"
 #include "hamilton/errors.hpp"
 #include "rotation.hpp"
 
@@ -34,15 +33,8 @@ Frame::Frame(const Body* body, const FramePlacement& X_BF, Index offset, Index l
   }
   origin_.L.middleCols(offset, n) = body->point_map(X_BF.p_BF);
   if (!has_axes_) return;
-  const auto* rigid = dynamic_cast<const RigidBody*>(body);
-  for (int k = 0; k < 3; ++k) {
-    const Vector3 n_B = X_BF.R_BF.col(k);
-    // A rigid body's direction map is exact; any other body with an affine
-    // point map gives it as a difference of two points.
-    axes_[k].L.middleCols(offset, n) =
-        rigid ? rigid->direction_map(n_B)
-              : Matrix(body->point_map(X_BF.p_BF + n_B) - body->point_map(X_BF.p_BF));
-  }
+  for (int k = 0; k < 3; ++k)
+    axes_[k].L.middleCols(offset, n) = body->direction_map(X_BF.R_BF.col(k));
 }
 
 std::string Frame::describe() const {

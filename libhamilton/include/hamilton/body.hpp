@@ -41,6 +41,12 @@ class Body {
 
   // x(xi) = point_map(xi) * q_body: 3 x coordinate_count.
   virtual Matrix point_map(const Vector3& xi_B) const = 0;
+  // e(n) = direction_map(n) * q_body: a body-fixed direction n in world, 3 x
+  // coordinate_count. For a linear point map it is the difference of two
+  // point maps (exact); bodies may give it directly.
+  virtual Matrix direction_map(const Vector3& n_B) const {
+    return point_map(n_B) - point_map(Vector3::Zero());
+  }
   // True when the body can carry points other than its reference point.
   virtual bool has_extent() const { return false; }
 
