@@ -4,6 +4,7 @@
 add_library(hamilton_joints
   point_on_surface.cpp
   surface.cpp
+  polynomial_surface.cpp
   rotation.cpp
   frame.cpp
   bilinear_constraint.cpp
@@ -15,6 +16,8 @@ add_library(hamilton_joints
   prismatic_joint.cpp
   cylindrical_joint.cpp
   planar_joint.cpp
+  scalar_joint_coordinate.cpp
+  joint_coupler.cpp
   fixed_joint.cpp
   distance_joint.cpp
 )

@@ -117,6 +117,22 @@ std::vector<const Body*> BodyLookup::all() const {
   return out;
 }
 
+const Constraint& BodyLookup::joint(const YamlField& name) const {
+  const std::string wanted = name.string();
+  std::vector<std::string> known;
+  for (const auto& c : system_.constraints()) {
+    if (c->name() == wanted) return *c;
+    known.push_back(c->name());
+  }
+  std::string reason = "unknown joint '";
+  reason.append(wanted).append("'");
+  if (const auto hint = closest_match(wanted, known))
+    reason.append("; did you mean '").append(*hint).append("'?");
+  reason.append(known.empty() ? std::string(" (no joints are listed before it)")
+                              : " (joints listed before it: " + quoted_list(known) + ")");
+  name.fail(reason);
+}
+
 // ------------------------------------------------------- ComponentRegistry
 
 template <class Builder>
@@ -183,6 +199,25 @@ BuiltEffect ComponentRegistry::build_effect(YamlMap& node, const std::string& na
   const EffectBuilder& builder = effects_.find(node.required("type"));
   auto out = located(node.field(), [&] { return builder(node, name, ctx); });
   node.finish();
+  return out;
+}
+
+void ComponentRegistry::add_effect_group(std::string type, EffectGroupBuilder builder) {
+  effect_groups_.add(std::move(type), std::move(builder));
+}
+
+std::vector<BuiltEffect> ComponentRegistry::build_effects(YamlMap& node, const std::string& name,
+                                                          const BuildContext& ctx) const {
+  const YamlField type = node.required("type");
+  const std::string wanted = type.string();
+  for (const auto& e : effect_groups_.entries)
+    if (e.first == wanted) {
+      auto out = located(node.field(), [&] { return e.second(node, name, ctx); });
+      node.finish();
+      return out;
+    }
+  std::vector<BuiltEffect> out;
+  out.push_back(build_effect(node, name, ctx));
   return out;
 }
 

@@ -1,19 +1,27 @@
 #include "effect_components.hpp"
 
 #include <array>
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "component_registry.hpp"
 #include "effects/applied_force.hpp"
 #include "effects/applied_torque.hpp"
 #include "effects/damper.hpp"
+#include "effects/joint_damper.hpp"
+#include "effects/joint_spring.hpp"
+#include "effects/prescribed_motion.hpp"
 #include "effects/spring.hpp"
 #include "effects/time_function.hpp"
 #include "effects/viscous_drag.hpp"
 #include "hamilton/errors.hpp"
+#include "joints/polynomial_surface.hpp"
 #include "joints/surface.hpp"
+#include "rigid_components.hpp"
 
 namespace hamilton {
 
@@ -147,7 +155,13 @@ TimeFunction3 read_load(const YamlField& field) {
 
 // `bodies: [A, B]`, either of which may be `world`, with `point_A` and
 // `point_B` in the body frame of each (or in world coordinates for `world`).
-PointPair read_ends(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+// `bodies` and the points (read once for a spring and its damper).
+struct Ends {
+  std::array<Attachment, 2> at;
+  YamlField where;
+};
+
+Ends read_attachments(YamlMap& node, const BuildContext& ctx) {
   const YamlField bodies = node.required("bodies");
   const std::vector<YamlField> entries = bodies.list(2);
   if (entries.size() != 2)
@@ -170,22 +184,55 @@ PointPair read_ends(YamlMap& node, const std::string& name, const BuildContext& 
   if (ends[0].body && ends[0].body == ends[1].body)
     bodies.fail("both ends are on body '" + ends[0].body->name() +
                 "'; the two ends must be on different bodies (or one in the world)");
-  return located(bodies, [&] { return PointPair(name, ends[0], ends[1]); });
+  return {ends, bodies};
+}
+
+PointPair read_ends(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  const Ends e = read_attachments(node, ctx);
+  return located(e.where, [&] { return PointPair(name, e.at[0], e.at[1]); });
 }
 
 // ---------------------------------------------------------------- effects
 
-BuiltEffect build_spring(YamlMap& node, const std::string& name, const BuildContext& ctx) {
-  PointPair ends = read_ends(node, name, ctx);
+// The spring's rest length: `rest_length`, or the initial distance of its
+// ends when the file's poses give it (rigid bodies and the world).
+double rest_length(YamlMap& node, const std::array<Attachment, 2>& at, const YamlField& where) {
+  if (auto f = node.optional("rest_length")) return non_negative(*f, "m");
+  std::optional<Vector3> x[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    x[i] = initial_world_point(at[i].body, at[i].point);
+    if (!x[i])
+      where.fail(
+          "give 'rest_length': the initial length is known only for rigid bodies and the "
+          "world, and body '" +
+          at[i].body->name() + "' is a " + std::string(at[i].body->type()));
+  }
+  return (*x[0] - *x[1]).norm();
+}
+
+std::vector<BuiltEffect> build_spring_group(YamlMap& node, const std::string& name,
+                                            const BuildContext& ctx) {
+  const Ends e = read_attachments(node, ctx);
+  PointPair ends = located(e.where, [&] { return PointPair(name, e.at[0], e.at[1]); });
   const double k = non_negative(node.required("stiffness"), "N/m");
-  // The default rest length, the initial length, needs the consistent initial
-  // state, which builders do not see yet: required until the loader offers it.
-  const double L0 = non_negative(node.required("rest_length"), "m");
-  if (auto d = node.optional("damping"))
-    d->fail(
-        "a spring cannot carry damping yet (one effect entry builds one component); add a "
-        "'damper' effect with the same bodies and points");
-  return std::unique_ptr<Potential>(std::make_unique<LinearSpring>(name, std::move(ends), k, L0));
+  const double L0 = rest_length(node, e.at, e.where);
+  std::vector<BuiltEffect> out;
+  if (auto d = node.optional("damping")) {
+    const double c = non_negative(*d, "N s/m");
+    const std::string damper = name + ".damping";
+    out.push_back(std::unique_ptr<Force>(
+        std::make_unique<LinearDamper>(damper, PointPair(damper, e.at[0], e.at[1]), c)));
+  }
+  out.insert(out.begin(), std::unique_ptr<Potential>(
+                              std::make_unique<LinearSpring>(name, std::move(ends), k, L0)));
+  return out;
+}
+
+BuiltEffect build_spring(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  std::vector<BuiltEffect> group = build_spring_group(node, name, ctx);
+  if (group.size() > 1)
+    node.field().fail("a spring with damping builds two components; load it with build_effects()");
+  return std::move(group.front());
 }
 
 BuiltEffect build_damper(YamlMap& node, const std::string& name, const BuildContext& ctx) {
@@ -216,6 +263,53 @@ BuiltEffect build_viscous_drag(YamlMap& node, const std::string& name, const Bui
   const Vector3 point = body_point(node, "point", body);  // body frame, m
   const double c = non_negative(node.required("coefficient"), "N s/m");
   return std::unique_ptr<Force>(std::make_unique<ViscousDrag>(name, body, point, c));
+}
+
+// `joint: NAME` and, for a joint with several coordinates, `coordinate: NAME`.
+struct JointTarget {
+  const Constraint& joint;
+  int coordinate;
+  YamlField where;
+};
+
+JointTarget read_joint_target(YamlMap& node, const BuildContext& ctx) {
+  const YamlField field = node.required("joint");
+  const Constraint& joint = ctx.bodies.joint(field);
+  const int i = read_joint_coordinate(node, "coordinate", joint, field);
+  return {joint, i, field};
+}
+
+BuiltEffect build_joint_spring(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  const JointTarget target = read_joint_target(node, ctx);
+  const double k = non_negative(node.required("stiffness"), "N m/rad or N/m");
+  auto rest = node.optional("rest_position");
+  const double theta0 = rest ? rest->number() : 0.0;  // rad or m
+  return std::unique_ptr<Potential>(located(target.where, [&] {
+    return std::make_unique<JointSpring>(name, target.joint, k, theta0, target.coordinate);
+  }));
+}
+
+BuiltEffect build_joint_damper(YamlMap& node, const std::string& name, const BuildContext& ctx) {
+  const JointTarget target = read_joint_target(node, ctx);
+  const double c = non_negative(node.required("damping"), "N m s/rad or N s/m");
+  return std::unique_ptr<Force>(located(target.where, [&] {
+    return std::make_unique<JointDamper>(name, target.joint, c, target.coordinate);
+  }));
+}
+
+// A joint (listed in `joints:` before it) whose coordinate follows
+// `position`: a number or a scalar function map (as one component of a load).
+std::unique_ptr<Constraint> build_prescribed_motion(YamlMap& node, const std::string& name,
+                                                    const BuildContext& ctx) {
+  const JointTarget target = read_joint_target(node, ctx);
+  const YamlField position = node.required("position");  // rad or m
+  TimeFunction f = located(position, [&]() -> TimeFunction {
+    return position.is_map() ? read_function_map(position, false)[0]
+                             : TimeFunction(TimeFunction::Constant{position.number()});
+  });
+  return located(target.where, [&] {
+    return std::make_unique<PrescribedMotion>(name, target.joint, std::move(f), target.coordinate);
+  });
 }
 
 // --------------------------------------------------------------- surfaces
@@ -275,19 +369,56 @@ std::shared_ptr<const Surface> build_torus(YamlMap& node, const BuildContext&) {
   return std::make_shared<Torus>(centre, u, R, r);
 }
 
+// `terms: [{coefficient: c, powers: [i, j, k]}, ...]` about `centre`.
+std::shared_ptr<const Surface> build_polynomial(YamlMap& node, const BuildContext&) {
+  const Vector3 centre = vector_or(node, "centre", Vector3::Zero());  // m
+  const YamlField terms_field = node.required("terms");
+  std::vector<PolynomialSurface::Term> terms;
+  for (const YamlField& entry : terms_field.list(1)) {
+    YamlMap t = entry.map();
+    PolynomialSurface::Term term;
+    term.coefficient = t.required("coefficient").number();
+    const YamlField powers = t.required("powers");
+    const std::vector<YamlField> p = powers.list(3);
+    if (p.size() != 3) powers.fail("expected 3 powers [i, j, k] of x, y, z");
+    for (std::size_t d = 0; d < 3; ++d) {
+      const double v = p[d].number();
+      if (v != std::floor(v) || v < 0 || v > PolynomialSurface::kMaxPower) {
+        std::ostringstream s;
+        s << "a power must be an integer in [0, " << PolynomialSurface::kMaxPower << "], got "
+          << p[d].describe();
+        p[d].fail(s.str());
+      }
+      term.powers[d] = static_cast<int>(v);
+    }
+    t.finish();
+    terms.push_back(term);
+  }
+  auto length_field = node.optional("length");
+  const double length = length_field ? length_field->positive_number() : 1.0;  // m
+  return located(terms_field, [&] {
+    return std::make_shared<PolynomialSurface>(std::move(terms), centre, length);
+  });
+}
+
 }  // namespace
 
 void register_effect_components(ComponentRegistry& r) {
   r.add_effect("spring", build_spring);
+  r.add_effect_group("spring", build_spring_group);
   r.add_effect("damper", build_damper);
   r.add_effect("force", build_force);
   r.add_effect("torque", build_torque);
   r.add_effect("viscous_drag", build_viscous_drag);
+  r.add_effect("joint_spring", build_joint_spring);
+  r.add_effect("joint_damper", build_joint_damper);
+  r.add_joint("prescribed_motion", build_prescribed_motion);
   r.add_surface("ellipsoid", build_ellipsoid);
   r.add_surface("sphere", build_sphere);
   r.add_surface("plane", build_plane);
   r.add_surface("cylinder", build_cylinder);
   r.add_surface("torus", build_torus);
+  r.add_surface("polynomial", build_polynomial);
 }
 
 }  // namespace hamilton
