@@ -6,6 +6,7 @@ add_library(hamilton_model
   load_model.cpp
   rigid_components.cpp
   urdf_loader.cpp
+  yaml_include.cpp
   yaml_loader.cpp
   yaml_reader.cpp
 )

@@ -101,6 +101,7 @@ BuiltEffect build_gravity(YamlMap& node, const std::string& name, const BuildCon
 const Body& BodyLookup::get(const YamlField& name) const {
   const std::string wanted = name.string();
   if (const Body* b = system_.find_body(wanted)) return *b;
+  if (const auto it = missing_.find(wanted); it != missing_.end()) name.fail(it->second);
   std::vector<std::string> known;
   for (const auto& b : system_.bodies()) known.push_back(b->name());
   std::string reason = "unknown body '";

@@ -12,6 +12,7 @@
 // Includes yaml-cpp (through yaml_reader.hpp): see the note there.
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -48,9 +49,15 @@ class BodyLookup {
   // that lists the known bodies.
   const Body& get(const YamlField& name) const;
   std::vector<const Body*> all() const;
+  // Names that are not bodies, with the reason given when one is asked for
+  // (links an included URDF merged into another body).
+  void explain_missing(std::map<std::string, std::string> reasons) {
+    missing_ = std::move(reasons);
+  }
 
  private:
   const System& system_;
+  std::map<std::string, std::string> missing_;
 };
 
 // What every builder may use besides its own node.

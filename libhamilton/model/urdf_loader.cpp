@@ -532,7 +532,7 @@ Tree build_tree(const urdf::ModelInterface& model, const Source& src, const Urdf
 
 // Options that name joints: each must be a one-degree-of-freedom joint.
 void check_joint_options(const urdf::ModelInterface& model, const UrdfOptions& options,
-                         const Source& src) {
+                         const Source& src, const UrdfOptionError& option_error) {
   std::vector<std::string> movable;
   for (const auto& [name, joint] : model.joints_)
     if (is_one_dof(joint->type)) movable.push_back(name);
@@ -554,6 +554,7 @@ void check_joint_options(const urdf::ModelInterface& model, const UrdfOptions& o
       } else {
         continue;
       }
+      if (option_error) option_error(field, name, s.str());
       throw ModelFileError(src.file, 0, 0, field, s.str());
     }
   };
@@ -725,8 +726,8 @@ std::vector<std::size_t> order_like_the_file(Tree& t, const XmlRobot& xml) {
 
 // Adds the bodies with their coordinates and rates at t = 0 (the body frame
 // is the group's root link frame).
-void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& src, Model& model,
-                std::set<std::string>& taken) {
+void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& src, System& system,
+                Vector& q_out, Vector& v_out, std::set<std::string>& taken) {
   std::vector<double> q0, v0;
   for (std::size_t gi : order) {
     Group& g = t.groups[gi];
@@ -740,15 +741,13 @@ void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& sr
     q0.insert(q0.end(), q.data(), q.data() + q.size());
     v0.insert(v0.end(), v.data(), v.data() + v.size());
     g.body = body.get();
-    model.system.add_body(std::move(body));
+    system.add_body(std::move(body));
   }
-  State& s = model.initial.state;
-  s.t = 0.0;
-  s.q = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
-  s.v = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
+  q_out = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
+  v_out = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
 }
 
-void add_joints(const Tree& t, const Source& src, Model& model, std::set<std::string>& taken) {
+void add_joints(const Tree& t, const Source& src, System& system, std::set<std::string>& taken) {
   for (const JointPlan& p : t.joints) {
     const std::string name = unique_name(taken, p.name, "_joint", src, "joint");
     const Body* A = t.groups[p.parent].body;  // nullptr: the world
@@ -767,7 +766,7 @@ void add_joints(const Tree& t, const Source& src, Model& model, std::set<std::st
         c = std::make_unique<FixedJoint>(name, A, X_AF, B, X_BM);
       else
         throw ModelError(std::string("joint type '") + type_name(type) + "' is not supported");
-      model.system.add_constraint(std::move(c));
+      system.add_constraint(std::move(c));
     } catch (const ModelError& e) {
       if (!p.joint) src.fail_link(t.groups[p.child].root->name, e.what());
       src.fail_joint(p.name, e.what());
@@ -775,67 +774,27 @@ void add_joints(const Tree& t, const Source& src, Model& model, std::set<std::st
   }
 }
 
-// The potential-energy scale of a robot under gravity: its weight times its
-// reach from the root link. |E0| would depend on where the world origin is.
-double energy_scale(const Model& model, const Vector3& g, const Vector3& p_root) {
-  double reach = 0.0, weight = 0.0;
-  const Vector& q = model.initial.state.q;
-  for (const auto& b : model.system.bodies()) {
-    const Vector3 c =
-        b->point_map(b->centre_of_mass()) * q.segment(b->offset(), b->coordinate_count());
-    reach = std::max(reach, (c - p_root).norm());
-    weight += b->mass() * g.norm();
-  }
-  return weight * reach;
-}
-
 Model build(const std::string& xml, const std::string& file, const UrdfOptions& options) {
-  const XmlRobot xml_robot = read_xml(xml, file);
-  const Source src = index_source(xml_robot, file);
-  check_joint_types(xml_robot, src);
-  check_tree(xml_robot, src);
-  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, src);
-  const urdf::ModelInterface& robot = *urdf_model;
-  check_joint_options(robot, options, src);
-  if (!options.g.allFinite())
-    throw ModelFileError(file, 0, 0, "g", "the acceleration of gravity must be finite");
-
-  Tree t = build_tree(robot, src, options);
-  const std::vector<std::size_t> body_groups = order_like_the_file(t, xml_robot);
-  if (body_groups.empty())
-    src.fail("no link has mass, so there is nothing to simulate (massless links are frames)");
-
   Model model;
   model.source = file;
-  model.name =
-      robot.getName().empty() ? std::filesystem::path(file).stem().string() : robot.getName();
-  model.description = "imported from the URDF robot " + in_quotes(robot.getName());
-  std::set<std::string> taken;
-  add_bodies(t, body_groups, src, model, taken);
-  add_joints(t, src, model, taken);
-  if (options.gravity) {
-    std::vector<const Body*> all;
-    for (const auto& b : model.system.bodies()) all.push_back(b.get());
-    const std::string name = unique_name(taken, "gravity", "_effect", src, "effect");
-    model.system.add_potential(std::make_unique<Gravity>(name, all, options.g));
-  }
+  const UrdfRobot robot = add_urdf_robot(model.system, xml, file, options);
+  model.name = robot.name.empty() ? std::filesystem::path(file).stem().string() : robot.name;
+  model.description = "imported from the URDF robot " + in_quotes(robot.name);
+  model.initial.state.t = 0.0;
+  model.initial.state.q = robot.q0;
+  model.initial.state.v = robot.v0;
   try {
     model.system.finalize();
   } catch (const ModelError& e) {
-    src.fail(e.what());
+    throw ModelFileError(file, 0, 0, "", e.what());
   }
-
-  if (!t.merged.empty())
-    logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),
-                   options.merge_fixed_joints ? "" : " of massless links", quoted_list(t.merged));
-  report_unmodelled(robot, src);
 
   // Forward kinematics put every frame pair together, so this only removes
   // round-off; a larger move would be a mapping error worth seeing.
   try {
     model.consistency = make_consistent(model.system, model.initial, InconsistentPolicy::Project);
   } catch (const ModelError& e) {
-    src.fail(e.what());
+    throw ModelFileError(file, 0, 0, "", e.what());
   }
   const ConsistencyReport& r = model.consistency;
   if (r.position_moved > 1e-9 || r.velocity_moved > 1e-9)
@@ -844,11 +803,71 @@ Model build(const std::string& xml, const std::string& file, const UrdfOptions& 
         "velocities by up to {:.3g} m/s",
         file, r.position_moved, r.velocity_moved);
   if (options.gravity)
-    model.simulation.energy_scale = energy_scale(model, options.g, t.nodes.front().X_WL.p);
+    model.simulation.energy_scale =
+        gravity_energy_scale(model.system, model.initial.state, options.g, robot.root_origin);
   return model;
 }
 
 }  // namespace
+
+UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::string& file,
+                         const UrdfOptions& options, const UrdfOptionError& option_error) {
+  const XmlRobot xml_robot = read_xml(xml, file);
+  const Source src = index_source(xml_robot, file);
+  check_joint_types(xml_robot, src);
+  check_tree(xml_robot, src);
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, src);
+  const urdf::ModelInterface& robot = *urdf_model;
+  check_joint_options(robot, options, src, option_error);
+  if (!options.g.allFinite())
+    throw ModelFileError(file, 0, 0, "g", "the acceleration of gravity must be finite");
+
+  Tree t = build_tree(robot, src, options);
+  const std::vector<std::size_t> body_groups = order_like_the_file(t, xml_robot);
+  if (body_groups.empty())
+    src.fail("no link has mass, so there is nothing to simulate (massless links are frames)");
+
+  UrdfRobot out;
+  out.name = robot.getName();
+  std::set<std::string> taken;
+  for (const auto& b : system.bodies()) taken.insert(b->name());
+  for (const auto& c : system.constraints()) taken.insert(c->name());
+  const std::set<std::string> before = taken;
+  add_bodies(t, body_groups, src, system, out.q0, out.v0, taken);
+  add_joints(t, src, system, taken);
+  if (options.gravity) {
+    std::vector<const Body*> all;
+    for (const auto& b : system.bodies()) all.push_back(b.get());
+    const std::string name = unique_name(taken, "gravity", "_effect", src, "effect");
+    system.add_potential(std::make_unique<Gravity>(name, all, options.g));
+  }
+  for (const std::string& name : taken)
+    if (!before.count(name)) out.names.push_back(name);
+  for (const Node& n : t.nodes)
+    if (n.group != kWorld && t.groups[n.group].root != n.link)
+      out.merged_links.emplace(n.link->name, t.groups[n.group].root->name);
+    else if (n.group == kWorld)
+      out.merged_links.emplace(n.link->name, "world");
+  out.root_origin = t.nodes.front().X_WL.p;
+
+  if (!t.merged.empty())
+    logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),
+                   options.merge_fixed_joints ? "" : " of massless links", quoted_list(t.merged));
+  report_unmodelled(robot, src);
+  return out;
+}
+
+double gravity_energy_scale(const System& system, const State& s, const Vector3& g,
+                            const Vector3& origin) {
+  double reach = 0.0, weight = 0.0;
+  for (const auto& b : system.bodies()) {
+    const Vector3 c =
+        b->point_map(b->centre_of_mass()) * s.q.segment(b->offset(), b->coordinate_count());
+    reach = std::max(reach, (c - origin).norm());
+    weight += b->mass() * g.norm();
+  }
+  return weight * reach;
+}
 
 Model load_urdf_model(const std::string& path, const UrdfOptions& options) {
   return load_urdf_model_from_string(read_model_file(path), path, options);

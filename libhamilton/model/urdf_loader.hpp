@@ -25,8 +25,10 @@
 // (or "joint 'x'"), one line; urdfdom's own messages are passed through
 // with the file name and never reach the terminal by themselves.
 
+#include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "hamilton/types.hpp"
 #include "model.hpp"
@@ -52,5 +54,35 @@ Model load_urdf_model(const std::string& path, const UrdfOptions& options = {});
 // `display_name` stands for the file in messages and in Model::source.
 Model load_urdf_model_from_string(const std::string& xml, const std::string& display_name,
                                   const UrdfOptions& options = {});
+
+// ---- The pieces of a URDF import, for models that add to a robot (the
+// YAML `include:`, yaml_loader.cpp).
+
+// A robot added to a System that is still being built.
+struct UrdfRobot {
+  std::string name;  // the <robot name>
+  Vector q0, v0;     // initial coordinates and rates of the robot's bodies, in order
+  Vector3 root_origin = Vector3::Zero();  // the root link's origin, world: the reach's reference
+  // Links that are not bodies of their own -> the body that carries them
+  // ("world" for the massless root and what is welded to it).
+  std::map<std::string, std::string> merged_links;
+  std::vector<std::string> names;  // the body, joint and effect names the robot took
+};
+
+// Reports a bad entry of UrdfOptions::joint_positions or joint_velocities
+// ("joint_positions", joint, reason) where it was written; it must throw.
+using UrdfOptionError = std::function<void(const std::string& option, const std::string& joint,
+                                           const std::string& reason)>;
+
+// Adds the robot's bodies, joints and (with options.gravity) gravity to
+// `system`, which is not finalized, after what it already holds.
+UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::string& file,
+                         const UrdfOptions& options, const UrdfOptionError& option_error = {});
+
+// sum_b m_b |g| L, L the largest distance of a body's centre of mass from
+// `origin` in state `s`: the potential-energy scale of a robot under gravity
+// (|E0| would depend on where the world origin is). `system` is finalized.
+double gravity_energy_scale(const System& system, const State& s, const Vector3& g,
+                            const Vector3& origin);
 
 }  // namespace hamilton

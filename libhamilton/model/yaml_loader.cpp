@@ -9,6 +9,7 @@
 #include "component_registry.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "yaml_include.hpp"
 #include "yaml_reader.hpp"
 
 namespace hamilton {
@@ -38,12 +39,17 @@ class NameTable {
     for (const Use& u : uses_) {
       if (u.name != name) continue;
       std::ostringstream s;
-      s << "duplicate name '" << name << "' (already used by " << u.owner << " at line " << u.line
-        << ")";
+      s << "duplicate name '" << name << "' (already used by " << u.owner;
+      if (u.line > 0) s << " at line " << u.line;
+      s << ")";
       if (defaulted) s << "; an effect without a name is named after its type, so give it a name";
       where.fail(s.str());
     }
     uses_.push_back({name, owner, where.location().line});
+  }
+  // A name taken by something outside this file (an included robot's link).
+  void reserve(const std::string& name, const std::string& owner) {
+    uses_.push_back({name, owner, 0});
   }
 
  private:
@@ -158,14 +164,31 @@ Model build_model(const YamlField& root, const std::string& source,
   if (auto f = top.optional("description")) model.description = f->string();
 
   NameTable names;
-  const BodyLookup lookup(model.system);
+  BodyLookup lookup(model.system);
   const BuildContext ctx{lookup, registry};
 
-  // Bodies, with their initial values concatenated in System order.
+  // Bodies, with their initial values concatenated in System order: an
+  // included robot's first.
   std::vector<double> q0, v0;
   FreeMarks q_free, v_free;
-  const YamlField bodies = top.required("bodies");
-  for (const YamlField& entry : bodies.list(1)) {
+  std::optional<IncludedRobot> included;
+  const auto include = top.optional("include");
+  if (include) {
+    included = include_urdf(*include, source, model.system);
+    const UrdfRobot& robot = included->robot;
+    for (const std::string& n : robot.names)
+      names.reserve(n, "the included robot " + included->file);
+    lookup.explain_missing(merged_link_notes(*included));
+    q0.assign(robot.q0.data(), robot.q0.data() + robot.q0.size());
+    v0.assign(robot.v0.data(), robot.v0.data() + robot.v0.size());
+    q_free.resize(q0.size());
+    v_free.resize(v0.size());
+  }
+  // With an include, the file's own bodies are additions and may be none.
+  const auto bodies_field = include ? top.optional("bodies") : top.required("bodies");
+  const YamlField bodies = bodies_field ? *bodies_field : *include;
+  for (const YamlField& entry :
+       bodies_field ? bodies.list(include ? 0 : 1) : std::vector<YamlField>{}) {
     YamlMap node = entry.map();
     const YamlField name_field = node.required("name");
     const std::string name = component_name(name_field);
@@ -230,6 +253,10 @@ Model build_model(const YamlField& root, const std::string& source,
   });
   check_free_determined(model.system, init.state, q_free, "position");
   check_free_determined(model.system, init.state, v_free, "velocity");
+
+  if (included && included->options.gravity && model.simulation.energy_scale <= 0.0)
+    model.simulation.energy_scale = gravity_energy_scale(
+        model.system, init.state, included->options.g, included->robot.root_origin);
 
   const ConsistencyReport& r = model.consistency;
   if (r.moved_given_values()) {

@@ -235,6 +235,15 @@ std::optional<YamlField> YamlMap::optional(std::string_view key) {
   return std::nullopt;
 }
 
+std::vector<std::pair<std::string, YamlField>> YamlMap::all() {
+  std::vector<std::pair<std::string, YamlField>> out;
+  for (const Entry& e : entries_) {
+    remember(e.key);
+    out.emplace_back(e.key, value_of(e));
+  }
+  return out;
+}
+
 void YamlMap::finish() const {
   for (const Entry& e : entries_) {
     if (std::find(known_.begin(), known_.end(), e.key) != known_.end()) continue;

@@ -94,6 +94,9 @@ class YamlMap {
   std::optional<YamlField> optional(std::string_view key);
   // Errors for the first key nobody asked about.
   void finish() const;
+  // Every entry, in file order, each key counted as known: for maps whose
+  // keys are names from elsewhere (joint names in `joint_positions:`).
+  std::vector<std::pair<std::string, YamlField>> all();
 
  private:
   struct Entry {
