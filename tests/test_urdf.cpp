@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <regex>
@@ -38,6 +39,7 @@
 #include "joints/rotation.hpp"
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
+#include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 
 namespace hamilton {
@@ -903,6 +905,289 @@ TEST(UrdfErrors, ZeroAxisNamesTheJoint) {
        R"(<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/></joint>)"}));
   std::cout << "[ message ] " << msg << "\n";
   EXPECT_THAT(msg, StartsWith("bad.urdf:4:1: joint 'j1': the axis of a continuous joint"));
+}
+
+// ------------------------------------------- YAML models that include a URDF
+
+std::string models_file(const std::string& name) { return std::string(URDF_DIR) + "/../" + name; }
+
+struct Trajectory {
+  RunSummary summary;
+  std::vector<Vector> q;
+};
+
+Trajectory run_model(const Model& m, double T) {
+  Recorder rec;
+  Trajectory t;
+  t.summary = run_endpoint(m.system, m.initial.state, 1e-3, T, m.simulation.energy_scale, &rec);
+  t.q = std::move(rec.q);
+  return t;
+}
+
+double max_difference(const std::vector<Vector>& a, const std::vector<Vector>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    d = std::max(d, (a[i] - b[i]).cwiseAbs().maxCoeff());
+  return d;
+}
+
+// The four-bar's tree from a URDF, its loop closed by a YAML joint: the
+// closed loop holds to round-off, and the motion is the one of the model
+// written wholly in YAML (models/S4_fourbar.yaml: same bodies, frames and
+// start, in the same order).
+TEST(UrdfInclude, FourBarClosedInYamlKeepsItsLoopAndMatchesTheYamlFourBar) {
+  const Model m = load_model(models_file("S4_fourbar_urdf.yaml"));
+  EXPECT_EQ(m.system.bodies().size(), 3u);
+  EXPECT_EQ(m.system.constraint_count(), 35);  // 3 x 6 directors, 3 x 5 hinges, 2 closure
+  EXPECT_LT(m.consistency.position_moved, 1e-12);
+  EXPECT_LT(m.consistency.velocity_moved, 1e-12);
+  const double T = std::max(2.0 * kTimeFactor, 0.5);
+  const Trajectory a = run_model(m, T);
+  ASSERT_TRUE(a.summary.completed);
+  std::cout << "[ measured ] S4 four-bar, URDF tree + YAML loop closure, " << T
+            << " s at dt = 1e-3: max |g| = " << a.summary.position.max_abs
+            << ", max |dE| / E_s = " << a.summary.energy.max_abs << "\n";
+  EXPECT_LT(a.summary.position.max_abs, 1e-12);
+  EXPECT_LT(a.summary.energy.max_abs, 1e-10);
+
+  const Model yaml = load_model(models_file("S4_fourbar.yaml"));
+  ASSERT_EQ(yaml.system.coordinate_count(), m.system.coordinate_count());
+  const Trajectory b = run_model(yaml, T);
+  const double diff = max_difference(a.q, b.q);
+  std::cout << "[ measured ] the same against models/S4_fourbar.yaml: max |q_urdf - q_yaml| = "
+            << diff << "\n";
+  EXPECT_LT(diff, 1e-12);
+}
+
+TEST(UrdfInclude, Ur5WithAdditionsKeepsItsWristOnTheTable) {
+  const Model m = load_model(models_file("ur5_with_additions.yaml"));
+  EXPECT_EQ(m.system.bodies().size(), 7u);
+  EXPECT_EQ(m.system.constraint_count(), 79);   // 78 of the robot + the table's one row
+  EXPECT_EQ(m.system.potentials().size(), 2u);  // gravity and the tether
+  const Trajectory t = run_model(m, std::max(1.0 * kTimeFactor, 0.2));
+  ASSERT_TRUE(t.summary.completed);
+  EXPECT_LT(t.summary.position.max_abs, 1e-12);
+  EXPECT_LT(t.summary.energy.max_abs, 1e-10);
+  // The wrist's origin (its centre of mass: the merged links are massless)
+  // stays at the table's height while it moves across it.
+  const Body& wrist = *m.system.find_body("wrist_3_link");
+  const double z0 = 0.23787626676802609;
+  double height = 0.0, travel = 0.0;
+  for (const Vector& q : t.q) {
+    height = std::max(height, std::abs(q[wrist.offset() + 2] - z0));
+    travel = std::max(
+        travel, (q.segment(wrist.offset(), 2) - t.q.front().segment(wrist.offset(), 2)).norm());
+  }
+  EXPECT_LT(height, 1e-12);
+  EXPECT_GT(travel, 0.01);
+}
+
+TEST(UrdfInclude, GravityOffLeavesTheRobotAtRest) {
+  const std::string yaml =
+      "include:\n  urdf: urdf/ur5_robot.urdf\n  gravity: false\n"
+      "simulation: {duration: 0.1}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  EXPECT_TRUE(m.system.potentials().empty());
+  const Trajectory t = run_model(m, 0.1);
+  ASSERT_TRUE(t.summary.completed);
+  EXPECT_LT(max_difference({t.q.back()}, {t.q.front()}), 1e-14);
+}
+
+TEST(UrdfInclude, JointValuesComeFromTheYaml) {
+  const std::string yaml =
+      "include:\n  urdf: urdf/double_pendulum.urdf\n"
+      "  joint_positions: {joint1: 0.6, joint2: -0.4}\n"
+      "  joint_velocities: {joint1: 0.5}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  const CodeModel code = double_pendulum_in_code(0.6, -0.4, 0.5, 0.0);
+  EXPECT_LT((m.initial.state.q - code.initial.q).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((m.initial.state.v - code.initial.v).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// Loads a YAML model that includes `urdf`, both written to a scratch
+// directory; the message, one line, with the directory shown as "DIR".
+std::string include_error_of(const std::string& yaml, const std::string& urdf = "") {
+  const TempDir dir;
+  const std::string path = dir.write("model.yaml", yaml);
+  if (!urdf.empty()) dir.write("robot.urdf", urdf);
+  std::string message = "(loaded)";
+  try {
+    load_model(path);
+  } catch (const ModelFileError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  for (std::size_t at; (at = message.find(folder)) != std::string::npos;)
+    message.replace(at, folder.size(), "DIR");
+  std::cout << "[ message ] " << message << "\n";
+  return message;
+}
+
+const std::string kTwoLinkInclude = "include:\n  urdf: robot.urdf\n";
+
+TEST(UrdfIncludeErrors, AreInTheYamlOrInTheUrdfWhereTheyAre) {
+  const std::string arm = kTwoLinks;
+  // The include's own fields.
+  EXPECT_THAT(include_error_of("include:\n  urdf: nothere.urdf\n"),
+              StartsWith("DIR/model.yaml:2:9: include.urdf: no URDF file 'DIR/nothere.urdf'"));
+  EXPECT_THAT(include_error_of(kTwoLinkInclude + "  gravty: false\n", arm),
+              StartsWith("DIR/model.yaml:3:3: include.gravty: unknown key; did you mean "
+                         "'gravity'?"));
+  EXPECT_THAT(include_error_of(kTwoLinkInclude + "  joint_positions: {shoulde: 1}\n", arm),
+              AllOf(StartsWith("DIR/model.yaml:3:30: include.joint_positions.shoulde: no joint "
+                               "'shoulde' in the robot; did you mean 'shoulder'?")));
+  EXPECT_THAT(include_error_of(kTwoLinkInclude + "  joint_velocities: {shoulder: .nan}\n", arm),
+              StartsWith("DIR/model.yaml:3:32: include.joint_velocities.shoulder:"));
+  // The URDF's errors at the URDF's lines.
+  EXPECT_THAT(include_error_of(kTwoLinkInclude, "<robot name=\"r\">\n<link name=\"a\"\n"),
+              StartsWith("DIR/robot.urdf:2:"));
+  // Additions that name the robot's links.
+  EXPECT_THAT(
+      include_error_of(
+          kTwoLinkInclude + "joints:\n  - {name: j, type: spherical, bodies: [world, uper]}\n",
+          arm),
+      StartsWith("DIR/model.yaml:4:48: joints[0].bodies[1]: unknown body 'uper'; did you mean "
+                 "'upper'?"));
+  EXPECT_THAT(
+      include_error_of(kTwoLinkInclude +
+                           "bodies:\n  - {name: upper, type: particle, mass: 1, position: "
+                           "[0, 0, 0]}\n",
+                       arm),
+      StartsWith("DIR/model.yaml:4:12: bodies[0].name: duplicate name 'upper' (already used by "
+                 "the included robot DIR/robot.urdf)"));
+  // A link that a fixed joint merged into its parent is not a body.
+  EXPECT_THAT(
+      include_error_of("include:\n  urdf: " + urdf_file("ur5_robot.urdf") +
+                       "\neffects:\n  - {type: spring, bodies: [world, ee_link], stiffness: 1, "
+                       "rest_length: 0}\n"),
+      AllOf(StartsWith("DIR/model.yaml:4:36: effects[0].bodies[1]: link 'ee_link' of "),
+            HasSubstr("merged it into body 'wrist_3_link'")));
+}
+
+// ---------------------------------------- one model, in URDF and in YAML
+
+// A spatial chain hanging from the world: three links with off-diagonal
+// inertia tensors in rotated inertial frames, joints whose frames are turned
+// by an rpy (j1, j3) or by a tilted axis (j2), a prismatic joint among them.
+// The YAML twin is written from the same numbers by this test's own
+// kinematics: world poses composed from the joint origins, tensors turned
+// into the link axes.
+struct ChainLink {
+  std::string name;
+  double mass;
+  Vector3 com, com_rpy;
+  double ixx, ixy, ixz, iyy, iyz, izz;
+};
+struct ChainJoint {
+  std::string name, type, parent, child;
+  Vector3 xyz, rpy, axis;
+};
+
+const std::vector<ChainLink> kChainLinks = {
+    {"l1", 1.2, {0.2, 0.01, -0.02}, {0.1, 0.2, -0.3}, 0.02, 0.003, -0.002, 0.03, 0.001, 0.025},
+    {"l2", 0.8, {0.15, -0.02, 0.03}, {-0.2, 0.1, 0.4}, 0.01, -0.001, 0.0015, 0.012, -0.002, 0.008},
+    {"l3", 0.5, {0.05, 0.04, 0.1}, {0.3, -0.1, 0.2}, 0.004, 0.0005, -0.0003, 0.005, 0.0004, 0.003}};
+const std::vector<ChainJoint> kChainJoints = {
+    {"j1", "continuous", "world", "l1", {0.1, -0.05, 0.2}, {0.3, -0.2, 0.5}, {0, 0, 1}},
+    {"j2", "continuous", "l1", "l2", {0.4, 0.1, -0.05}, {0, 0, 0}, {0.2, 0.9, -0.3}},
+    {"j3", "prismatic", "l2", "l3", {0.35, -0.1, 0.08}, {-0.4, 0.25, 0.1}, {0, 0, 1}}};
+
+// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
+Matrix3 urdf_rpy(const Vector3& a) {
+  return (Eigen::AngleAxisd(a[2], Vector3::UnitZ()) * Eigen::AngleAxisd(a[1], Vector3::UnitY()) *
+          Eigen::AngleAxisd(a[0], Vector3::UnitX()))
+      .toRotationMatrix();
+}
+
+std::string numbers(const Eigen::Ref<const Vector>& v, const char* sep = " ") {
+  std::ostringstream s;
+  s.precision(17);
+  for (Index i = 0; i < v.size(); ++i) s << (i ? sep : "") << v[i];
+  return s.str();
+}
+
+std::string chain_urdf() {
+  std::ostringstream s;
+  s << "<robot name=\"chain\">\n  <link name=\"world\"/>\n";
+  for (const ChainLink& l : kChainLinks)
+    s << "  <link name=\"" << l.name << "\"><inertial><origin xyz=\"" << numbers(l.com)
+      << "\" rpy=\"" << numbers(l.com_rpy) << "\"/><mass value=\"" << l.mass
+      << "\"/><inertia ixx=\"" << l.ixx << "\" ixy=\"" << l.ixy << "\" ixz=\"" << l.ixz
+      << "\" iyy=\"" << l.iyy << "\" iyz=\"" << l.iyz << "\" izz=\"" << l.izz
+      << "\"/></inertial></link>\n";
+  for (const ChainJoint& j : kChainJoints)
+    s << "  <joint name=\"" << j.name << "\" type=\"" << j.type << "\"><parent link=\"" << j.parent
+      << "\"/><child link=\"" << j.child << "\"/><origin xyz=\"" << numbers(j.xyz) << "\" rpy=\""
+      << numbers(j.rpy) << "\"/><axis xyz=\"" << numbers(j.axis)
+      << "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  s << "</robot>\n";
+  return s.str();
+}
+
+std::string matrix_yaml(const Matrix3& M) {
+  std::ostringstream s;
+  s << "[";
+  for (Index i = 0; i < 3; ++i)
+    s << (i ? ", " : "") << "[" << numbers(M.row(i).transpose(), ", ") << "]";
+  return s.str() + "]";
+}
+
+std::string chain_yaml() {
+  std::ostringstream s;
+  s << "bodies:\n";
+  std::map<std::string, std::pair<Matrix3, Vector3>> pose = {
+      {"world", {Matrix3::Identity(), Vector3::Zero()}}};
+  for (std::size_t i = 0; i < kChainLinks.size(); ++i) {
+    const ChainLink& l = kChainLinks[i];
+    const ChainJoint& j = kChainJoints[i];  // the joint above link i
+    const auto& [R_P, p_P] = pose.at(j.parent);
+    const Matrix3 R = R_P * urdf_rpy(j.rpy);  // joint positions 0: the child frame is the joint's
+    const Vector3 p = p_P + R_P * j.xyz;
+    pose[l.name] = {R, p};
+    Matrix3 J_I;
+    J_I << l.ixx, l.ixy, l.ixz, l.ixy, l.iyy, l.iyz, l.ixz, l.iyz, l.izz;
+    const Matrix3 R_LI = urdf_rpy(l.com_rpy);
+    s << "  - name: " << l.name << "\n    type: rigid_body\n    mass: " << l.mass
+      << "\n    centre_of_mass: [" << numbers(l.com, ", ")
+      << "]\n    inertia: " << matrix_yaml(R_LI * J_I * R_LI.transpose()) << "\n    position: ["
+      << numbers(p, ", ") << "]\n    orientation: {matrix: " << matrix_yaml(R) << "}\n";
+  }
+  s << "joints:\n";
+  for (const ChainJoint& j : kChainJoints) {
+    s << "  - name: " << j.name << "\n    type: " << (j.type == "continuous" ? "revolute" : j.type)
+      << "\n    bodies: [" << j.parent << ", " << j.child << "]\n";
+    // The joint frame: the origin's rpy, or a frame around a tilted axis.
+    if (j.axis == Vector3::UnitZ())
+      s << "    frame_A: {position: [" << numbers(j.xyz, ", ")
+        << "], orientation: {matrix: " << matrix_yaml(urdf_rpy(j.rpy)) << "}}\n";
+    else
+      s << "    frame_A: {position: [" << numbers(j.xyz, ", ") << "], axis: ["
+        << numbers(j.axis, ", ") << "]}\n    frame_B: {axis: [" << numbers(j.axis, ", ") << "]}\n";
+  }
+  s << "effects:\n  - type: gravity\n    acceleration: [0, 0, -9.81]\n";
+  return s.str();
+}
+
+TEST(UrdfAndYaml, TheSameChainGivesTheSameTrajectory) {
+  for (const ChainJoint& j : kChainJoints)  // each joint frame is turned one way only
+    ASSERT_TRUE(j.rpy.isZero() || j.axis == Vector3::UnitZ());
+  const Model urdf = load_urdf_model_from_string(chain_urdf(), "chain.urdf");
+  const Model yaml = load_yaml_model_from_string(chain_yaml(), "chain.yaml");
+  ASSERT_EQ(urdf.system.coordinate_count(), yaml.system.coordinate_count());
+  ASSERT_EQ(urdf.system.constraint_count(), yaml.system.constraint_count());
+  EXPECT_LT((urdf.initial.state.q - yaml.initial.state.q).cwiseAbs().maxCoeff(), 1e-15);
+  const double T = 1.0;
+  const Trajectory a = run_model(urdf, T), b = run_model(yaml, T);
+  ASSERT_TRUE(a.summary.completed && b.summary.completed);
+  double swing = 0.0;
+  for (const Vector& q : a.q) swing = std::max(swing, (q - a.q.front()).cwiseAbs().maxCoeff());
+  const double diff = max_difference(a.q, b.q);
+  std::cout << "[ measured ] 3-link spatial chain, URDF vs YAML over " << T
+            << " s at dt = 1e-3: max |q_urdf - q_yaml| = " << diff << " (motion " << swing << ")\n";
+  EXPECT_LT(diff, 1e-12);
+  EXPECT_GT(swing, 0.1);
 }
 
 }  // namespace
