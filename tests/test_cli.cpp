@@ -167,4 +167,41 @@ TEST(Cli, QuickStudyWritesTableAndPlots) {
   }
 }
 
+TEST(Cli, CheckReportsAUrdfWithYamlAdditions) {
+  const Result r = sim("check " + model("S4_fourbar_urdf.yaml"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  // Three hinged rods, 12 coordinates each; 3 x 6 director rows, 3 x 5
+  // hinge rows and the 2 of the in-plane loop closure: 36 - 35 = 1.
+  for (const char* line :
+       {"bodies       3", "coordinates  36", "constraints  35 rows", "degrees of freedom 1",
+        "redundant constraints: none (rank 35)", "gravity      on",
+        "C                    "
+        "in_plane_revolute  2 row(s)",
+        "initial conditions consistent as given", "first step   endpoint, dt 0.001 s: done"})
+    EXPECT_THAT(r.out, HasSubstr(line));
+}
+
+TEST(Cli, CheckFailsOnAModelWhoseFirstStepFails) {
+  const fs::path f = scratch() / "one_iteration.yaml";
+  std::ofstream(f) << "bodies:\n  - {name: p, type: particle, mass: 1, position: [1, 0, free], "
+                      "velocity: [0, 1, free]}\n"
+                      "joints:\n  - {name: bowl, type: point_on_surface, body: p, surface: "
+                      "{type: paraboloid, a: 0.5}}\n"
+                      "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n"
+                      "simulation: {newton: {max_iterations: 1, polish: false}}\n";
+  const Result r = sim("check " + f.string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("first step   endpoint, dt 0.001 s: FAILED"));
+  EXPECT_THAT(r.out, HasSubstr("gravity      on"));
+}
+
+TEST(Cli, CheckRefusesASchemeThatDoesNotApply) {
+  const fs::path f = scratch() / "implicit_pendulum.yaml";
+  std::ofstream(f) << "include:\n  urdf: " << model("urdf/double_pendulum.urdf")
+                   << "\nsimulation: {scheme: implicit}\n";
+  const Result r = sim("check " + f.string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("implicit"));
+}
+
 }  // namespace

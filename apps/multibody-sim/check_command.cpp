@@ -1,12 +1,58 @@
 #include "check_command.hpp"
 
 #include <cstdio>
+#include <memory>
+#include <string>
 
 #include "exit_codes.hpp"
+#include "hamilton/errors.hpp"
 #include "hamilton/redundancy.hpp"
+#include "hamilton/simulator.hpp"
 #include "model/load_model.hpp"
+#include "run_setup.hpp"
+#include "schemes/scheme_factory.hpp"
 
 namespace msim {
+
+namespace {
+
+// The largest |g(q0)| (m) and |G v0 + g_t| (m/s) at the model's initial state.
+struct Residuals {
+  double position = 0.0, velocity = 0.0;
+};
+
+Residuals initial_residuals(const hamilton::System& sys, const hamilton::State& s) {
+  Residuals r;
+  const int m = sys.constraint_count();
+  if (m == 0) return r;
+  hamilton::Vector g(m), g_t(m);
+  hamilton::Matrix G(m, sys.coordinate_count());
+  sys.constraints(s.q, s.t, g);
+  sys.constraint_jacobian(s.q, s.t, G);
+  sys.constraint_time_derivative(s.q, s.t, g_t);
+  r.position = g.cwiseAbs().maxCoeff();
+  r.velocity = (G * s.v + g_t).cwiseAbs().maxCoeff();
+  return r;
+}
+
+// The model's scheme, built and taken through its first step: a model that
+// cannot be simulated is found here, not by `run`.
+bool first_step_works(const hamilton::Model& model) {
+  const hamilton::SchemeSpec spec = scheme_spec(model, {});
+  const std::unique_ptr<hamilton::Scheme> scheme = hamilton::make_scheme(model.system, spec);
+  hamilton::RunOptions o = run_options(model, {});
+  o.duration = o.dt;
+  const hamilton::RunSummary r = hamilton::simulate(model.system, *scheme, model.initial.state, o);
+  if (r.completed && !r.failure) {
+    std::printf("first step   %s, dt %g s: done\n", spec.name.c_str(), o.dt);
+    return true;
+  }
+  std::printf("first step   %s, dt %g s: FAILED: %s\n", spec.name.c_str(), o.dt,
+              r.failure ? r.failure->reason.c_str() : "no reason given");
+  return false;
+}
+
+}  // namespace
 
 int check_command(const std::string& model_path) {
   const hamilton::Model model = hamilton::load_model(model_path);
@@ -24,10 +70,13 @@ int check_command(const std::string& model_path) {
                 j.rows());
   }
   std::printf("effects      %zu\n", sys.potentials().size() + sys.forces().size());
+  bool gravity = false;
+  for (const auto& p : sys.potentials()) gravity = gravity || p->type() == "gravity";
   for (const auto& p : sys.potentials())
     std::printf("  %-20s %s (potential)\n", p->name().c_str(), std::string(p->type()).c_str());
   for (const auto& f : sys.forces())
     std::printf("  %-20s %s (force)\n", f->name().c_str(), std::string(f->type()).c_str());
+  std::printf("gravity      %s\n", gravity ? "on" : "off (no gravity effect)");
   const hamilton::RedundancyReport red = hamilton::find_redundant_rows(sys, model.initial.state);
   const int independent = sys.constraint_count() - static_cast<int>(red.dependent_rows.size());
   std::printf("coordinates  %d\nconstraints  %d rows\ndegrees of freedom %d\n",
@@ -43,13 +92,17 @@ int check_command(const std::string& model_path) {
       std::printf("  %-20s %s\n", o.component.c_str(), o.equation.c_str());
   }
   const auto& c = model.consistency;
+  const Residuals res = initial_residuals(sys, model.initial.state);
   if (c.moved_given_values())
     std::printf(
         "initial conditions projected onto the constraints: positions moved %.3e m, "
         "velocities %.3e m/s\n",
         c.position_moved, c.velocity_moved);
   else
-    std::printf("initial conditions consistent (free coordinates solved from the constraints)\n");
+    std::printf(
+        "initial conditions consistent as given (free entries solved from the constraints)\n");
+  std::printf("  at t = 0: max |g| = %.3e, max |G v + g_t| = %.3e\n", res.position, res.velocity);
+  if (!first_step_works(model)) return kSimulationFailed;
   return kSuccess;
 }
 
