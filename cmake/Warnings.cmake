@@ -14,3 +14,10 @@ if(HAMILTON_SANITIZE)
     -Wno-maybe-uninitialized)
   target_link_options(hamilton_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
+if(HAMILTON_BUILD_FUZZERS)
+  # libFuzzer's coverage counters and AddressSanitizer in every libhamilton
+  # target; only the fuzz targets link libFuzzer's main (fuzz/CMakeLists.txt).
+  target_compile_options(hamilton_build_flags INTERFACE
+    -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  target_link_options(hamilton_build_flags INTERFACE -fsanitize=address)
+endif()

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# Builds only the libFuzzer targets of the model loaders (clang,
+# -fsanitize=fuzzer,address) and runs each for a bounded time.
+#
+#   scripts/ci/fuzz.sh [SECONDS_PER_TARGET]     (default 60)
+#
+# Run from the repository root after scripts/setup.sh. Seeds: the models in
+# models/ and the regression inputs in fuzz/regressions/ (every crash the
+# fuzzers found, kept so that it stays fixed). Each target first replays its
+# regressions, then fuzzes. A crash, a leak, an input taking more than 10 s
+# or an exception other than a ModelError fails the run; the input is left
+# in build-fuzz/artifacts/.
+set -euo pipefail
+
+seconds="${1:-60}"
+root="$(pwd)"
+build="${root}/build-fuzz"
+[ -f "${root}/fuzz/CMakeLists.txt" ] || { echo "fuzz.sh: run from the repository root" >&2; exit 2; }
+
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+cmake -S "${root}" -B "${build}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
+  -DHAMILTON_BUILD_FUZZERS=ON -DHAMILTON_BUILD_TESTS=OFF -DHAMILTON_WERROR=ON >/dev/null
+cmake --build "${build}" -j2 --target fuzz_yaml_loader fuzz_urdf_loader
+
+mkdir -p "${build}/artifacts"
+run() {
+  local target="$1" kind="$2"
+  shift 2
+  local corpus="${build}/corpus/${kind}"
+  rm -rf "${corpus}"
+  mkdir -p "${corpus}"
+  cp "$@" "${corpus}/"
+  echo "fuzz.sh: ${target}: regressions" >&2
+  "${build}/fuzz/${target}" -runs=0 "${root}/fuzz/regressions/${kind}"
+  echo "fuzz.sh: ${target}: ${seconds} s" >&2
+  "${build}/fuzz/${target}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="${build}/artifacts/${target}-" \
+    "${corpus}" "${root}/fuzz/regressions/${kind}"
+}
+start=$(date +%s)
+# The long chains (S3_chain_N50, N200) only repeat S3_chain_N10's structure,
+# and assembling their initial state takes seconds under AddressSanitizer.
+seeds=()
+for f in "${root}"/models/*.yaml; do
+  case "$(basename "$f")" in S3_chain_N50.yaml | S3_chain_N200.yaml) ;; *) seeds+=("$f") ;; esac
+done
+run fuzz_yaml_loader yaml "${seeds[@]}"
+run fuzz_urdf_loader urdf "${root}"/models/urdf/*.urdf
+echo "fuzz.sh: both targets ran clean for ${seconds} s each ($(($(date +%s) - start)) s of fuzzing)" >&2
