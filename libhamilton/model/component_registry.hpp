@@ -54,6 +54,10 @@ class BodyLookup {
   void explain_missing(std::map<std::string, std::string> reasons) {
     missing_ = std::move(reasons);
   }
+  // The joint named by the string at `name`, among the joints built so far
+  // (those listed before the entry that asks; every joint for an effect); an
+  // unknown name is an error there that lists them.
+  const Constraint& joint(const YamlField& name) const;
 
  private:
   const System& system_;
