@@ -28,6 +28,7 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
+#include "effects/joint_damper.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/initial_conditions.hpp"
@@ -159,13 +160,15 @@ class UrdfRobots : public ::testing::TestWithParam<RobotCase> {};
 // 'tool0' are massless frames merged into base_link and wrist_3_link (7
 // bodies; world_joint + 6 revolute). Panda: panda_link0 welded; link8
 // (massless), panda_hand and panda_hand_tcp merged into panda_link7 (10
-// bodies: link0..7 and two fingers; weld + 7 revolute + 2 prismatic).
-// Rows: 6 director rows per body, 6 per fixed, 5 per revolute or prismatic.
+// bodies: link0..7 and two fingers; weld + 7 revolute + 2 prismatic, and
+// the coupler of panda_finger_joint2's <mimic>).
+// Rows: 6 director rows per body, 6 per fixed, 5 per revolute or prismatic,
+// 1 per coupler.
 INSTANTIATE_TEST_SUITE_P(
     Files, UrdfRobots,
     ::testing::Values(RobotCase{"double_pendulum.urdf", 3, 3, 36, 3 * 6 + 6 + 2 * 5, 0},
                       RobotCase{"ur5_robot.urdf", 7, 7, 84, 7 * 6 + 6 + 6 * 5, 3},
-                      RobotCase{"panda.urdf", 10, 10, 120, 10 * 6 + 6 + 9 * 5, 3}),
+                      RobotCase{"panda.urdf", 10, 11, 120, 10 * 6 + 6 + 9 * 5 + 1, 3}),
     [](const auto& p) {
       std::string n = p.param.file;
       return n.substr(0, n.find('.'));
@@ -198,24 +201,6 @@ TEST_P(UrdfRobots, LoadWithTheFilesMassIntoTheExpectedBodiesAndJoints) {
     EXPECT_THAT(log.text(), Not(HasSubstr("merged")));
   EXPECT_THAT(log.text(), HasSubstr("joint limits are not enforced"));
   EXPECT_THAT(log.text(), Not(HasSubstr("urdfdom:")));  // nothing of urdfdom's own
-}
-
-TEST(Urdf, NoticesNameMimicAndDampedJoints) {
-  LogCapture log;
-  load_urdf_model(urdf_file("panda.urdf"));
-  const std::string text = log.text();
-  EXPECT_THAT(text, HasSubstr("'panda_finger_joint2' (mimics 'panda_finger_joint1')"));
-  EXPECT_THAT(text, HasSubstr("coupler joints are not available yet"));
-  EXPECT_THAT(text, HasSubstr("damping and friction are not modelled yet"));
-  EXPECT_THAT(text, HasSubstr("'panda_joint1' (damping 0.003"));
-  EXPECT_THAT(
-      text,
-      HasSubstr(
-          "the file gives them for 'panda_finger_joint1', 'panda_finger_joint2', 'panda_joint1'"));
-  // The UR5's zero damping and friction change nothing: no notice.
-  LogCapture ur5_log;
-  load_urdf_model(urdf_file("ur5_robot.urdf"));
-  EXPECT_THAT(ur5_log.text(), Not(HasSubstr("damping")));
 }
 
 TEST(Urdf, MergeOffKeepsMassiveFixedLinksAsWeldedBodies) {
@@ -648,6 +633,7 @@ TEST(Urdf, DoublePendulumMatchesTheOneBuiltInCode) {
   UrdfOptions o;
   o.joint_positions = {{"joint1", q1}, {"joint2", q2}};
   o.joint_velocities = {{"joint1", qd1}};
+  o.joint_damping = false;  // the twin has none
   const Model urdf = load_urdf_model(urdf_file("double_pendulum.urdf"), o);
   const CodeModel code = double_pendulum_in_code(q1, q2, qd1, qd2);
   ASSERT_EQ(urdf.system.coordinate_count(), code.system.coordinate_count());
@@ -684,6 +670,7 @@ struct ArmRun {
 // horizontally), both at rest.
 UrdfOptions arm_options(const std::string& file) {
   UrdfOptions o;
+  o.joint_damping = false;  // gravity only
   if (file == "panda.urdf")
     o.joint_positions = {{"panda_joint2", -0.785},
                          {"panda_joint4", -2.356},
@@ -1188,6 +1175,72 @@ TEST(UrdfAndYaml, TheSameChainGivesTheSameTrajectory) {
             << " s at dt = 1e-3: max |q_urdf - q_yaml| = " << diff << " (motion " << swing << ")\n";
   EXPECT_LT(diff, 1e-12);
   EXPECT_GT(swing, 0.1);
+}
+
+// ------------------------------------------------ mimic, damping, friction
+
+// The Panda's file: panda_finger_joint2 mimics panda_finger_joint1 (ratio
+// 1, offset 0); <dynamics damping> 0.003 on the seven arm joints and 0.3 on
+// the two finger joints.
+TEST(Urdf, MimicIsACouplerAndDampingAJointDamper) {
+  const Model m = load_urdf_model(urdf_file("panda.urdf"));
+  int couplers = 0;
+  for (const auto& c : m.system.constraints())
+    if (c->type() == "coupler") {
+      ++couplers;
+      EXPECT_EQ(c->name(), "panda_finger_joint2_mimic");
+      EXPECT_EQ(c->rows(), 1);
+    }
+  EXPECT_EQ(couplers, 1);
+  std::map<std::string, double> damping;
+  for (const auto& f : m.system.forces())
+    if (const auto* d = dynamic_cast<const JointDamper*>(f.get()))
+      damping[d->name()] = d->damping();
+  ASSERT_EQ(damping.size(), 9u);
+  for (int i = 1; i <= 7; ++i)
+    EXPECT_EQ(damping["panda_joint" + std::to_string(i) + "_damping"], 0.003);
+  EXPECT_EQ(damping["panda_finger_joint1_damping"], 0.3);
+  EXPECT_EQ(damping["panda_finger_joint2_damping"], 0.3);
+  // The follower starts where its leader puts it.
+  UrdfOptions o;
+  o.joint_positions = {{"panda_finger_joint1", 0.02}};
+  o.joint_velocities = {{"panda_finger_joint1", 0.01}};
+  const Model open = load_urdf_model(urdf_file("panda.urdf"), o);
+  EXPECT_FALSE(open.consistency.moved_given_values());
+  const auto [q2, qd2] = joint_value(open.system, open.initial.state, "panda_finger_joint2");
+  EXPECT_NEAR(q2, 0.02, 1e-15);
+  EXPECT_NEAR(qd2, 0.01, 1e-15);
+}
+
+TEST(Urdf, DampingOffAndFrictionAreNoticedOnce) {
+  LogCapture log;
+  UrdfOptions o;
+  o.joint_damping = false;
+  const Model m = load_urdf_model(urdf_file("panda.urdf"), o);
+  EXPECT_TRUE(m.system.forces().empty());
+  EXPECT_THAT(log.text(), HasSubstr("joint damping switched off on: 'panda_finger_joint1' (0.3)"));
+  const std::string friction = robot(
+      {kLinkA, kLinkB,
+       R"(<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><dynamics damping="0.1" friction="0.5"/></joint>)"});
+  LogCapture log2;
+  const Model f = load_urdf_model_from_string(friction, "friction.urdf");
+  EXPECT_EQ(f.system.forces().size(), 1u);  // the damper; friction is not modelled
+  EXPECT_THAT(log2.text(), HasSubstr("joint friction (<dynamics friction>, a Coulomb force) is "
+                                     "not modelled, ignored on: 'j1' (0.5)"));
+  // The UR5's zero damping and friction change nothing: no notice.
+  LogCapture ur5_log;
+  const Model ur5 = load_urdf_model(urdf_file("ur5_robot.urdf"));
+  EXPECT_TRUE(ur5.system.forces().empty());
+  EXPECT_THAT(ur5_log.text(), Not(HasSubstr("damping")));
+  EXPECT_THAT(ur5_log.text(), Not(HasSubstr("friction")));
+}
+
+TEST(UrdfErrors, MimicOfAnUnknownJointNamesTheFollower) {
+  const std::string msg = error_of(robot(
+      {kLinkA, kLinkB,
+       R"(<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><mimic joint="nope"/></joint>)"}));
+  std::cout << "[ message ] " << msg << "\n";
+  EXPECT_THAT(msg, StartsWith("bad.urdf:4:1: joint 'j1': mimics 'nope', which is not a joint"));
 }
 
 }  // namespace

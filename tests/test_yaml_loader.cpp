@@ -18,6 +18,7 @@
 #include "hamilton/logging.hpp"
 #include "joints/point_on_surface.hpp"
 #include "model/load_model.hpp"
+#include "model/urdf_loader.hpp"
 #include "model/yaml_loader.hpp"
 
 namespace hamilton {
@@ -277,6 +278,37 @@ TEST(YamlLoaderErrors, SyntaxErrorHasTheParserPosition) {
 TEST(YamlLoaderErrors, OnlyOneDocumentPerFile) {
   EXPECT_THAT(error_of(with_appended("---\nbodies: []\n")),
               AllOf(StartsWith("bad.yaml:16:1: "), HasSubstr("one YAML document")));
+}
+
+// yaml-cpp's LoadAll never returns on a ',' outside any collection (found by
+// fuzz/fuzz_yaml_loader): the loader must answer at once, with a location.
+TEST(YamlLoaderErrors, AStrayCommaAtTheTopIsAnErrorNotAHang) {
+  EXPECT_THAT(error_of(",\n"), AllOf(StartsWith("bad.yaml:1:1: "), HasSubstr("stray ','")));
+  EXPECT_THAT(error_of("name: x\n,bodies:\n  - name: a\n"), StartsWith("bad.yaml:2:1: "));
+}
+
+// Every input the fuzzers found a crash, hang or leak with (fuzz/regressions)
+// must now load or be refused with a ModelError.
+TEST(FuzzRegressions, EveryFoundInputIsLoadedOrRefused) {
+  const std::filesystem::path root = std::filesystem::path(HAMILTON_MODELS_DIR) / ".." / "fuzz";
+  int inputs = 0;
+  for (const char* kind : {"yaml", "urdf"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(root / "regressions" / kind)) {
+      std::ifstream in(entry.path(), std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      ++inputs;
+      try {
+        if (std::string(kind) == "yaml")
+          load_yaml_model_from_string(text.str(), HAMILTON_MODELS_DIR "/fuzz.yaml");
+        else
+          load_urdf_model_from_string(text.str(), "fuzz.urdf");
+      } catch (const ModelError&) {
+        // refused: what bad input must get
+      }
+    }
+  }
+  EXPECT_GT(inputs, 0);
 }
 
 TEST(YamlLoaderErrors, EmptyDocumentOrNotAMap) {

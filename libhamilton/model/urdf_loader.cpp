@@ -20,9 +20,11 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
+#include "effects/joint_damper.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "joints/fixed_joint.hpp"
+#include "joints/joint_coupler.hpp"
 #include "joints/planar_joint.hpp"
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
@@ -651,46 +653,6 @@ std::unique_ptr<RigidBody> make_body(const Tree& t, const Group& g, const Source
   }
 }
 
-// -------------------------------------------------------------- notices
-
-// What the file says that the model does not do (yet), one line each.
-void report_unmodelled(const urdf::ModelInterface& model, const Source& src) {
-  std::vector<std::string> mimic, dynamics, limits;
-  for (const auto& [name, j] : model.joints_) {
-    if (j->mimic) {
-      std::ostringstream s;
-      s << in_quotes(name) << " (mimics " << in_quotes(j->mimic->joint_name) << ")";
-      mimic.push_back(s.str());
-    }
-    if (j->dynamics && (j->dynamics->damping != 0.0 || j->dynamics->friction != 0.0)) {
-      std::ostringstream s;
-      s << in_quotes(name) << " (damping " << j->dynamics->damping << ", friction "
-        << j->dynamics->friction << ")";
-      dynamics.push_back(s.str());
-    }
-    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
-  }
-  auto join = [](const std::vector<std::string>& items) {
-    std::string out;
-    for (std::size_t i = 0; i < items.size(); ++i) out.append(i ? ", " : "").append(items[i]);
-    return out;
-  };
-  if (!mimic.empty())
-    logger()->warn(
-        "{}: mimic joints are not coupled (coupler joints are not available yet), so these move "
-        "on their own: {}",
-        src.file, join(mimic));
-  if (!dynamics.empty())
-    logger()->warn(
-        "{}: joint damping and friction are not modelled yet (no joint dampers), ignored on: {}",
-        src.file, join(dynamics));
-  if (!limits.empty())
-    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
-                   join(limits));
-}
-
-// -------------------------------------------------------------- the model
-
 // Names are unique across bodies, joints and effects in a System, while URDF
 // keeps links and joints apart: a joint called like a link gets a suffix.
 std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
@@ -703,6 +665,118 @@ std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
   taken.insert(name);
   return name;
 }
+
+// -------------------------------------------------------------- notices
+
+// What the file says that the model does not do, one line each: friction
+// and limits, and damping that has no joint damper (switched off, or on a
+// joint that has no single coordinate).
+void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
+                       const UrdfOptions& options) {
+  std::vector<std::string> friction, undamped, limits;
+  for (const auto& [name, j] : model.joints_) {
+    if (j->dynamics && j->dynamics->friction != 0.0) {
+      std::ostringstream s;
+      s << in_quotes(name) << " (" << j->dynamics->friction << ")";
+      friction.push_back(s.str());
+    }
+    if (j->dynamics && j->dynamics->damping != 0.0 &&
+        (!options.joint_damping || !is_one_dof(j->type))) {
+      std::ostringstream s;
+      s << in_quotes(name) << " (" << j->dynamics->damping << ")";
+      undamped.push_back(s.str());
+    }
+    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
+  }
+  auto join = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) out.append(i ? ", " : "").append(items[i]);
+    return out;
+  };
+  if (!friction.empty())
+    logger()->warn(
+        "{}: joint friction (<dynamics friction>, a Coulomb force) is not modelled, ignored on: "
+        "{}; <dynamics damping> (viscous) is modelled as joint dampers",
+        src.file, join(friction));
+  if (!undamped.empty())
+    logger()->info("{}: joint damping {} on: {}", src.file,
+                   options.joint_damping ? "not modelled (the joint has no single coordinate)"
+                                         : "switched off",
+                   join(undamped));
+  if (!limits.empty())
+    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
+                   join(limits));
+}
+
+// A mimic joint without a value of its own starts where its leader puts it,
+// q = multiplier q_leader + offset (rate: multiplier qd_leader), so that the
+// coupler holds from the start. Chains of mimics are followed.
+UrdfOptions with_mimic_values(const urdf::ModelInterface& model, UrdfOptions o) {
+  const UrdfOptions given = o;
+  for (std::size_t pass = 0; pass < model.joints_.size(); ++pass) {
+    bool changed = false;
+    for (const auto& [name, j] : model.joints_) {
+      if (!j->mimic || given.joint_positions.count(name)) continue;
+      const urdf::JointMimic& m = *j->mimic;
+      const auto value = [&](const std::map<std::string, double>& values) {
+        const auto it = values.find(m.joint_name);
+        return it == values.end() ? 0.0 : it->second;
+      };
+      const double q = m.multiplier * value(o.joint_positions) + m.offset;
+      const double qd = given.joint_velocities.count(name)
+                            ? given.joint_velocities.at(name)
+                            : m.multiplier * value(o.joint_velocities);
+      if (o.joint_positions[name] != q || o.joint_velocities[name] != qd) changed = true;
+      o.joint_positions[name] = q;
+      o.joint_velocities[name] = qd;
+    }
+    if (!changed) break;
+  }
+  return o;
+}
+
+// <mimic> becomes a coupler joint (one row: follower = multiplier leader +
+// offset) and <dynamics damping> a joint damper (with options.joint_damping),
+// on the joints the model built. In the file's order.
+void add_joint_elements(const urdf::ModelInterface& model, const XmlRobot& xml, const Source& src,
+                        const std::map<std::string, const Constraint*>& built,
+                        const UrdfOptions& options, System& system, std::set<std::string>& taken) {
+  for (const XmlJoint& x : xml.joints) {
+    const auto it = model.joints_.find(x.name);
+    if (it == model.joints_.end()) continue;
+    const urdf::Joint& j = *it->second;
+    const auto self = built.find(j.name);
+    try {
+      if (j.mimic) {
+        const auto leader = built.find(j.mimic->joint_name);
+        if (!is_one_dof(j.type) || self == built.end())
+          throw ModelError(std::string("a ") + type_name(j.type) +
+                           " joint cannot mimic another: only revolute, continuous and prismatic "
+                           "joints can");
+        if (leader == built.end()) {
+          const auto l = model.joints_.find(j.mimic->joint_name);
+          throw ModelError("mimics " + in_quotes(j.mimic->joint_name) + ", which " +
+                           (l == model.joints_.end()
+                                ? std::string("is not a joint of the robot")
+                                : std::string("is a ") + type_name(l->second->type) +
+                                      " joint without a single coordinate to follow"));
+        }
+        const std::string name = unique_name(taken, j.name + "_mimic", "_", src, "coupler");
+        system.add_constraint(std::make_unique<JointCoupler>(name, *self->second, *leader->second,
+                                                             j.mimic->multiplier, j.mimic->offset));
+      }
+      if (options.joint_damping && j.dynamics && j.dynamics->damping != 0.0 && is_one_dof(j.type) &&
+          self != built.end()) {
+        const std::string name = unique_name(taken, j.name + "_damping", "_", src, "damper");
+        system.add_force(std::make_unique<JointDamper>(name, *self->second, j.dynamics->damping));
+      }
+    } catch (const ModelError& e) {
+      src.fail_joint(j.name, e.what());
+    }
+  }
+}
+
+// -------------------------------------------------------------- the model
 
 // Bodies and joints in the order the file writes them, not urdfdom's
 // (alphabetical) order, so that coordinates read like the file. Returns the
@@ -747,7 +821,10 @@ void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& sr
   v_out = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
 }
 
-void add_joints(const Tree& t, const Source& src, System& system, std::set<std::string>& taken) {
+// Returns the joints built, by URDF joint name.
+std::map<std::string, const Constraint*> add_joints(const Tree& t, const Source& src,
+                                                    System& system, std::set<std::string>& taken) {
+  std::map<std::string, const Constraint*> built;
   for (const JointPlan& p : t.joints) {
     const std::string name = unique_name(taken, p.name, "_joint", src, "joint");
     const Body* A = t.groups[p.parent].body;  // nullptr: the world
@@ -766,12 +843,14 @@ void add_joints(const Tree& t, const Source& src, System& system, std::set<std::
         c = std::make_unique<FixedJoint>(name, A, X_AF, B, X_BM);
       else
         throw ModelError(std::string("joint type '") + type_name(type) + "' is not supported");
-      system.add_constraint(std::move(c));
+      const Constraint& added = system.add_constraint(std::move(c));
+      if (p.joint) built.emplace(p.joint->name, &added);
     } catch (const ModelError& e) {
       if (!p.joint) src.fail_link(t.groups[p.child].root->name, e.what());
       src.fail_joint(p.name, e.what());
     }
   }
+  return built;
 }
 
 Model build(const std::string& xml, const std::string& file, const UrdfOptions& options) {
@@ -822,7 +901,7 @@ UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::stri
   if (!options.g.allFinite())
     throw ModelFileError(file, 0, 0, "g", "the acceleration of gravity must be finite");
 
-  Tree t = build_tree(robot, src, options);
+  Tree t = build_tree(robot, src, with_mimic_values(robot, options));
   const std::vector<std::size_t> body_groups = order_like_the_file(t, xml_robot);
   if (body_groups.empty())
     src.fail("no link has mass, so there is nothing to simulate (massless links are frames)");
@@ -834,7 +913,8 @@ UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::stri
   for (const auto& c : system.constraints()) taken.insert(c->name());
   const std::set<std::string> before = taken;
   add_bodies(t, body_groups, src, system, out.q0, out.v0, taken);
-  add_joints(t, src, system, taken);
+  const std::map<std::string, const Constraint*> built = add_joints(t, src, system, taken);
+  add_joint_elements(robot, xml_robot, src, built, options, system, taken);
   if (options.gravity) {
     std::vector<const Body*> all;
     for (const auto& b : system.bodies()) all.push_back(b.get());
@@ -853,7 +933,7 @@ UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::stri
   if (!t.merged.empty())
     logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),
                    options.merge_fixed_joints ? "" : " of massless links", quoted_list(t.merged));
-  report_unmodelled(robot, src);
+  report_unmodelled(robot, src, options);
   return out;
 }
 

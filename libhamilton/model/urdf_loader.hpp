@@ -17,9 +17,11 @@
 //   massless link on a moving joint is an error.
 // - the root link is welded to the world (FixedJoint); a root without mass
 //   (a "world" or "base" frame) IS the world, and its children attach to it.
-// - mimic, damping/friction and limits are not modelled yet: one log line
-//   per model says which joints carry them. Visual and collision geometry is
-//   ignored; meshes need not exist.
+// - mimic -> JointCoupler (follower = multiplier leader + offset, the
+//   follower started there unless given); <dynamics damping> -> JointDamper
+//   (options.joint_damping). Friction (Coulomb) and limits are not modelled:
+//   one log line per model says which joints carry them. Visual and
+//   collision geometry is ignored; meshes need not exist.
 //
 // Every problem is a ModelFileError "FILE:LINE:COLUMN: link 'x': reason"
 // (or "joint 'x'"), one line; urdfdom's own messages are passed through
@@ -40,6 +42,9 @@ struct UrdfOptions {
   bool gravity = true;
   Vector3 g = Vector3(0.0, 0.0, -9.81);  // m/s^2, world
   bool merge_fixed_joints = true;
+  // <dynamics damping> as joint dampers; false: the file's damping is ignored
+  // (said once, as a notice).
+  bool joint_damping = true;
   // Initial positions (rad or m) and rates (rad/s or m/s) of one-degree-of-
   // freedom joints (revolute, continuous, prismatic) by URDF joint name;
   // every other joint starts at 0, the URDF reference pose.

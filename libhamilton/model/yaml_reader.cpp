@@ -1,5 +1,7 @@
 #include "yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <climits>
@@ -260,22 +262,77 @@ void YamlMap::finish() const {
 
 // ------------------------------------------------------------ free functions
 
+namespace {
+
+// Where each document of a stream starts and whether it holds a node.
+// yaml-cpp 0.7's LoadAll never ends on a stray ',' outside any collection
+// (it yields empty documents without consuming it, forever, found by
+// fuzz/fuzz_yaml_loader), so the documents are counted through the event
+// parser first, stopping at the second one.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  struct Document {
+    YAML::Mark start;       // of the document, or of its first node once there is one
+    bool has_node = false;  // other than the null of an empty document
+  };
+  std::vector<Document> documents;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { documents.push_back({mark, false}); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (documents.empty() || documents.back().has_node) return;
+    documents.back() = {mark, true};
+  }
+};
+
+[[noreturn]] void fail_at(const std::string& file, const YAML::Mark& mark,
+                          const std::string& reason) {
+  throw ModelFileError(file, mark.is_null() ? 0 : mark.line + 1,
+                       mark.is_null() ? 0 : mark.column + 1, "", reason);
+}
+
+}  // namespace
+
 YamlField parse_yaml(const std::string& text, const std::string& file) {
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.empty()) return YamlField(YAML::Node(), file);
-    // A second document would otherwise be ignored without a word.
-    if (documents.size() > 1) {
-      const YAML::Mark mark = documents[1].Mark();
-      throw ModelFileError(file, mark.is_null() ? 0 : mark.line + 1,
-                           mark.is_null() ? 0 : mark.column + 1, "",
-                           "a model file holds one YAML document; remove the '---' separators");
+    {
+      std::istringstream in(text);
+      YAML::Parser parser(in);
+      DocumentCounter counter;
+      while (counter.documents.size() < 2 && parser.HandleNextDocument(counter)) {
+      }
+      if (counter.documents.size() > 1) {
+        // A second document would otherwise be ignored without a word.
+        const auto& second = counter.documents[1];
+        if (!second.has_node)
+          fail_at(file, second.start,
+                  "a model file holds one YAML document, and a second, empty one starts here "
+                  "(a '---' separator, or a stray ',' outside any map or list)");
+        fail_at(file, second.start,
+                "a model file holds one YAML document; remove the '---' separators");
+      }
     }
-    return YamlField(documents.front(), file);
+    return YamlField(YAML::Load(text), file);
   } catch (const YAML::Exception& e) {
-    const int line = e.mark.is_null() ? 0 : e.mark.line + 1;
-    const int column = e.mark.is_null() ? 0 : e.mark.column + 1;
-    throw ModelFileError(file, line, column, "", "YAML syntax error: " + e.msg);
+    fail_at(file, e.mark, "YAML syntax error: " + e.msg);
   }
 }
 
