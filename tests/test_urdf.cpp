@@ -1243,5 +1243,69 @@ TEST(UrdfErrors, MimicOfAnUnknownJointNamesTheFollower) {
   EXPECT_THAT(msg, StartsWith("bad.urdf:4:1: joint 'j1': mimics 'nope', which is not a joint"));
 }
 
+// ------------------------------- the Panda's dampers, one YAML line on or off
+
+class EnergyRecorder final : public Observer {
+ public:
+  void on_step(const State&, const Sample& s, const MetricsAccumulator&) override {
+    energy.push_back(s.energy);
+  }
+  std::vector<double> energy;  // J, after each step
+};
+
+struct DampedRun {
+  RunSummary summary;
+  double E0 = 0.0;
+  std::vector<double> energy;
+};
+
+// The Panda in its "ready" pose, released at rest under gravity, from a YAML
+// model that includes panda.urdf and says `joint_damping: true|false`.
+DampedRun run_panda_with_dampers(bool on, double T) {
+  const std::string yaml = std::string("include:\n  urdf: urdf/panda.urdf\n  joint_damping: ") +
+                           (on ? "true" : "false") +
+                           "\n  joint_positions: {panda_joint2: -0.785, panda_joint4: -2.356, "
+                           "panda_joint6: 1.571, panda_joint7: 0.785}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("panda_dampers.yaml"));
+  EXPECT_EQ(m.system.forces().size(), on ? 9u : 0u);
+  EnergyRecorder rec;
+  DampedRun r;
+  r.summary = run_endpoint(m.system, m.initial.state, 1e-3, T, m.simulation.energy_scale, &rec);
+  r.E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
+  r.energy = std::move(rec.energy);
+  return r;
+}
+
+void expect_dampers_dissipate_and_off_conserves(double T) {
+  const DampedRun on = run_panda_with_dampers(true, T);
+  const DampedRun off = run_panda_with_dampers(false, T);
+  ASSERT_TRUE(on.summary.completed && off.summary.completed);
+  const double scale = on.summary.energy_scale;
+  double largest_rise = -1e300, E = on.E0;
+  for (const double e : on.energy) {
+    largest_rise = std::max(largest_rise, e - E);
+    E = e;
+  }
+  const double lost = on.E0 - on.energy.back();
+  std::cout << "[ measured ] Panda from URDF, " << T << " s at dt = 1e-3: dampers on: energy "
+            << "lost " << lost << " J (" << lost / scale << " E_s), largest one-step change "
+            << largest_rise << " J; dampers off: max |dE| / E_s = " << off.summary.energy.max_abs
+            << ", max |g| on/off = " << on.summary.position.max_abs << " / "
+            << off.summary.position.max_abs << "\n";
+  // On: every step loses energy (the discrete damper work is -h c qd^2 <= 0).
+  EXPECT_LT(largest_rise, 0.0);
+  EXPECT_GT(lost, 1e-6 * scale);
+  // Off: the same arm conserves it.
+  EXPECT_LT(off.summary.energy.max_abs, 1e-10);
+  EXPECT_LT(on.summary.position.max_abs, 1e-12);
+  EXPECT_LT(off.summary.position.max_abs, 1e-12);
+}
+
+TEST(UrdfArms, PandaDampersOnDissipateOffConserve) {
+  expect_dampers_dissipate_and_off_conserves(std::max(0.25 * kTimeFactor, 0.1));
+}
+// CTest label `long`.
+TEST(UrdfLong, PandaDampersTenSeconds) { expect_dampers_dissipate_and_off_conserves(10.0); }
+
 }  // namespace
 }  // namespace hamilton
