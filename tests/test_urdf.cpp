@@ -1259,13 +1259,15 @@ struct DampedRun {
   std::vector<double> energy;
 };
 
-// The Panda in its "ready" pose, released at rest under gravity, from a YAML
-// model that includes panda.urdf and says `joint_damping: true|false`.
+// models/panda_dampers.yaml (the Panda in its "ready" pose, released at rest
+// under gravity, its file's dampers on), with its one line
+// `joint_damping: true` as it is or turned to false.
 DampedRun run_panda_with_dampers(bool on, double T) {
-  const std::string yaml = std::string("include:\n  urdf: urdf/panda.urdf\n  joint_damping: ") +
-                           (on ? "true" : "false") +
-                           "\n  joint_positions: {panda_joint2: -0.785, panda_joint4: -2.356, "
-                           "panda_joint6: 1.571, panda_joint7: 0.785}\n";
+  std::string yaml = read_text(models_file("panda_dampers.yaml"));
+  const std::string line = "joint_damping: true";
+  const std::size_t at = yaml.find(line);
+  EXPECT_NE(at, std::string::npos);
+  if (!on) yaml.replace(at, line.size(), "joint_damping: false");
   const Model m = load_yaml_model_from_string(yaml, models_file("panda_dampers.yaml"));
   EXPECT_EQ(m.system.forces().size(), on ? 9u : 0u);
   EnergyRecorder rec;
