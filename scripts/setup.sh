@@ -9,6 +9,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  clang libclang-rt-14-dev
 )
 
 missing=()
