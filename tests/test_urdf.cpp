@@ -992,6 +992,33 @@ TEST(UrdfInclude, JointValuesComeFromTheYaml) {
   EXPECT_LT((m.initial.state.v - code.initial.v).cwiseAbs().maxCoeff(), 1e-15);
 }
 
+// The URDF's joint names are joints of the model: YAML elements on joint
+// coordinates (a joint spring, a coupler) can name them.
+TEST(UrdfInclude, YamlElementsNameTheUrdfsJoints) {
+  const std::string yaml =
+      "include:\n  urdf: urdf/double_pendulum.urdf\n  joint_damping: false\n"
+      "  joint_positions: {joint1: 0.3, joint2: 0.6}\n"
+      "joints:\n  - {name: gear, type: coupler, follower: joint2, leader: joint1, ratio: 2.0, "
+      "offset: 0.0}\n"
+      "effects:\n  - {name: twist, type: joint_spring, joint: joint1, stiffness: 0.5, "
+      "rest_position: 0.0}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  EXPECT_EQ(m.system.potentials().size(), 2u);       // gravity and the spring
+  EXPECT_FALSE(m.consistency.moved_given_values());  // 0.6 = 2 x 0.3: on the coupler
+  const Trajectory t = run_model(m, 0.2);
+  ASSERT_TRUE(t.summary.completed);
+  EXPECT_LT(t.summary.energy.max_abs, 1e-10);
+  EXPECT_LT(t.summary.position.max_abs, 1e-12);
+  // The coupler holds: joint2 = 2 joint1 along the way.
+  State end;
+  end.q = t.q.back();
+  end.v = Vector::Zero(end.q.size());
+  const double q1 = joint_value(m.system, end, "joint1").first;
+  const double q2 = joint_value(m.system, end, "joint2").first;
+  EXPECT_NEAR(q2, 2.0 * q1, 1e-12);
+  EXPECT_GT(std::abs(q1 - 0.3), 1e-3);  // it moved
+}
+
 // Loads a YAML model that includes `urdf`, both written to a scratch
 // directory; the message, one line, with the directory shown as "DIR".
 std::string include_error_of(const std::string& yaml, const std::string& urdf = "") {
