@@ -115,6 +115,17 @@ void check_free_determined(const System& system, const State& s, const FreeMarks
   const int m = system.constraint_count();
   Matrix G = Matrix::Zero(m, n);
   if (m > 0) system.constraint_jacobian(s.q, s.t, G);
+  // All free columns at once first: independent (the usual case) means
+  // done, in one factorization; only otherwise are they added one by one to
+  // name the first dependent entry (a rank per entry is O(k^4) for k free
+  // entries, seconds for a few hundred).
+  Matrix all(m, 0);
+  for (int i = 0; i < n; ++i)
+    if (free[static_cast<std::size_t>(i)]) {
+      all.conservativeResize(m, all.cols() + 1);
+      all.col(all.cols() - 1) = G.col(i);
+    }
+  if (all.cols() == 0 || (m > 0 && Eigen::FullPivLU<Matrix>(all).rank() == all.cols())) return;
   Matrix columns(m, 0);
   Index rank = 0;
   const auto names = system.coordinate_names();
