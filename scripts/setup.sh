@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   doxygen
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <regex>
@@ -27,6 +28,7 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
+#include "effects/joint_damper.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/initial_conditions.hpp"
@@ -38,6 +40,7 @@
 #include "joints/rotation.hpp"
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
+#include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 
 namespace hamilton {
@@ -157,13 +160,15 @@ class UrdfRobots : public ::testing::TestWithParam<RobotCase> {};
 // 'tool0' are massless frames merged into base_link and wrist_3_link (7
 // bodies; world_joint + 6 revolute). Panda: panda_link0 welded; link8
 // (massless), panda_hand and panda_hand_tcp merged into panda_link7 (10
-// bodies: link0..7 and two fingers; weld + 7 revolute + 2 prismatic).
-// Rows: 6 director rows per body, 6 per fixed, 5 per revolute or prismatic.
+// bodies: link0..7 and two fingers; weld + 7 revolute + 2 prismatic, and
+// the coupler of panda_finger_joint2's <mimic>).
+// Rows: 6 director rows per body, 6 per fixed, 5 per revolute or prismatic,
+// 1 per coupler.
 INSTANTIATE_TEST_SUITE_P(
     Files, UrdfRobots,
     ::testing::Values(RobotCase{"double_pendulum.urdf", 3, 3, 36, 3 * 6 + 6 + 2 * 5, 0},
                       RobotCase{"ur5_robot.urdf", 7, 7, 84, 7 * 6 + 6 + 6 * 5, 3},
-                      RobotCase{"panda.urdf", 10, 10, 120, 10 * 6 + 6 + 9 * 5, 3}),
+                      RobotCase{"panda.urdf", 10, 11, 120, 10 * 6 + 6 + 9 * 5 + 1, 3}),
     [](const auto& p) {
       std::string n = p.param.file;
       return n.substr(0, n.find('.'));
@@ -196,24 +201,6 @@ TEST_P(UrdfRobots, LoadWithTheFilesMassIntoTheExpectedBodiesAndJoints) {
     EXPECT_THAT(log.text(), Not(HasSubstr("merged")));
   EXPECT_THAT(log.text(), HasSubstr("joint limits are not enforced"));
   EXPECT_THAT(log.text(), Not(HasSubstr("urdfdom:")));  // nothing of urdfdom's own
-}
-
-TEST(Urdf, NoticesNameMimicAndDampedJoints) {
-  LogCapture log;
-  load_urdf_model(urdf_file("panda.urdf"));
-  const std::string text = log.text();
-  EXPECT_THAT(text, HasSubstr("'panda_finger_joint2' (mimics 'panda_finger_joint1')"));
-  EXPECT_THAT(text, HasSubstr("coupler joints are not available yet"));
-  EXPECT_THAT(text, HasSubstr("damping and friction are not modelled yet"));
-  EXPECT_THAT(text, HasSubstr("'panda_joint1' (damping 0.003"));
-  EXPECT_THAT(
-      text,
-      HasSubstr(
-          "the file gives them for 'panda_finger_joint1', 'panda_finger_joint2', 'panda_joint1'"));
-  // The UR5's zero damping and friction change nothing: no notice.
-  LogCapture ur5_log;
-  load_urdf_model(urdf_file("ur5_robot.urdf"));
-  EXPECT_THAT(ur5_log.text(), Not(HasSubstr("damping")));
 }
 
 TEST(Urdf, MergeOffKeepsMassiveFixedLinksAsWeldedBodies) {
@@ -646,6 +633,7 @@ TEST(Urdf, DoublePendulumMatchesTheOneBuiltInCode) {
   UrdfOptions o;
   o.joint_positions = {{"joint1", q1}, {"joint2", q2}};
   o.joint_velocities = {{"joint1", qd1}};
+  o.joint_damping = false;  // the twin has none
   const Model urdf = load_urdf_model(urdf_file("double_pendulum.urdf"), o);
   const CodeModel code = double_pendulum_in_code(q1, q2, qd1, qd2);
   ASSERT_EQ(urdf.system.coordinate_count(), code.system.coordinate_count());
@@ -682,6 +670,7 @@ struct ArmRun {
 // horizontally), both at rest.
 UrdfOptions arm_options(const std::string& file) {
   UrdfOptions o;
+  o.joint_damping = false;  // gravity only
   if (file == "panda.urdf")
     o.joint_positions = {{"panda_joint2", -0.785},
                          {"panda_joint4", -2.356},
@@ -904,6 +893,448 @@ TEST(UrdfErrors, ZeroAxisNamesTheJoint) {
   std::cout << "[ message ] " << msg << "\n";
   EXPECT_THAT(msg, StartsWith("bad.urdf:4:1: joint 'j1': the axis of a continuous joint"));
 }
+
+// ------------------------------------------- YAML models that include a URDF
+
+std::string models_file(const std::string& name) { return std::string(URDF_DIR) + "/../" + name; }
+
+struct Trajectory {
+  RunSummary summary;
+  std::vector<Vector> q;
+};
+
+Trajectory run_model(const Model& m, double T) {
+  Recorder rec;
+  Trajectory t;
+  t.summary = run_endpoint(m.system, m.initial.state, 1e-3, T, m.simulation.energy_scale, &rec);
+  t.q = std::move(rec.q);
+  return t;
+}
+
+double max_difference(const std::vector<Vector>& a, const std::vector<Vector>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    d = std::max(d, (a[i] - b[i]).cwiseAbs().maxCoeff());
+  return d;
+}
+
+// The four-bar's tree from a URDF, its loop closed by a YAML joint: the
+// closed loop holds to round-off, and the motion is the one of the model
+// written wholly in YAML (models/S4_fourbar.yaml: same bodies, frames and
+// start, in the same order).
+TEST(UrdfInclude, FourBarClosedInYamlKeepsItsLoopAndMatchesTheYamlFourBar) {
+  const Model m = load_model(models_file("S4_fourbar_urdf.yaml"));
+  EXPECT_EQ(m.system.bodies().size(), 3u);
+  EXPECT_EQ(m.system.constraint_count(), 35);  // 3 x 6 directors, 3 x 5 hinges, 2 closure
+  EXPECT_LT(m.consistency.position_moved, 1e-12);
+  EXPECT_LT(m.consistency.velocity_moved, 1e-12);
+  const double T = std::max(2.0 * kTimeFactor, 0.5);
+  const Trajectory a = run_model(m, T);
+  ASSERT_TRUE(a.summary.completed);
+  std::cout << "[ measured ] S4 four-bar, URDF tree + YAML loop closure, " << T
+            << " s at dt = 1e-3: max |g| = " << a.summary.position.max_abs
+            << ", max |dE| / E_s = " << a.summary.energy.max_abs << "\n";
+  EXPECT_LT(a.summary.position.max_abs, 1e-12);
+  EXPECT_LT(a.summary.energy.max_abs, 1e-10);
+
+  const Model yaml = load_model(models_file("S4_fourbar.yaml"));
+  ASSERT_EQ(yaml.system.coordinate_count(), m.system.coordinate_count());
+  const Trajectory b = run_model(yaml, T);
+  const double diff = max_difference(a.q, b.q);
+  std::cout << "[ measured ] the same against models/S4_fourbar.yaml: max |q_urdf - q_yaml| = "
+            << diff << "\n";
+  EXPECT_LT(diff, 1e-12);
+}
+
+TEST(UrdfInclude, Ur5WithAdditionsKeepsItsWristOnTheTable) {
+  const Model m = load_model(models_file("ur5_with_additions.yaml"));
+  EXPECT_EQ(m.system.bodies().size(), 7u);
+  EXPECT_EQ(m.system.constraint_count(), 79);   // 78 of the robot + the table's one row
+  EXPECT_EQ(m.system.potentials().size(), 2u);  // gravity and the tether
+  const Trajectory t = run_model(m, std::max(1.0 * kTimeFactor, 0.2));
+  ASSERT_TRUE(t.summary.completed);
+  EXPECT_LT(t.summary.position.max_abs, 1e-12);
+  EXPECT_LT(t.summary.energy.max_abs, 1e-10);
+  // The wrist's origin (its centre of mass: the merged links are massless)
+  // stays at the table's height while it moves across it.
+  const Body& wrist = *m.system.find_body("wrist_3_link");
+  const double z0 = 0.23787626676802609;
+  double height = 0.0, travel = 0.0;
+  for (const Vector& q : t.q) {
+    height = std::max(height, std::abs(q[wrist.offset() + 2] - z0));
+    travel = std::max(
+        travel, (q.segment(wrist.offset(), 2) - t.q.front().segment(wrist.offset(), 2)).norm());
+  }
+  EXPECT_LT(height, 1e-12);
+  EXPECT_GT(travel, 0.01);
+}
+
+TEST(UrdfInclude, GravityOffLeavesTheRobotAtRest) {
+  const std::string yaml =
+      "include:\n  urdf: urdf/ur5_robot.urdf\n  gravity: false\n"
+      "simulation: {duration: 0.1}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  EXPECT_TRUE(m.system.potentials().empty());
+  const Trajectory t = run_model(m, 0.1);
+  ASSERT_TRUE(t.summary.completed);
+  EXPECT_LT(max_difference({t.q.back()}, {t.q.front()}), 1e-14);
+}
+
+TEST(UrdfInclude, JointValuesComeFromTheYaml) {
+  const std::string yaml =
+      "include:\n  urdf: urdf/double_pendulum.urdf\n"
+      "  joint_positions: {joint1: 0.6, joint2: -0.4}\n"
+      "  joint_velocities: {joint1: 0.5}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  const CodeModel code = double_pendulum_in_code(0.6, -0.4, 0.5, 0.0);
+  EXPECT_LT((m.initial.state.q - code.initial.q).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((m.initial.state.v - code.initial.v).cwiseAbs().maxCoeff(), 1e-15);
+}
+
+// The URDF's joint names are joints of the model: YAML elements on joint
+// coordinates (a joint spring, a coupler) can name them.
+TEST(UrdfInclude, YamlElementsNameTheUrdfsJoints) {
+  const std::string yaml =
+      "include:\n  urdf: urdf/double_pendulum.urdf\n  joint_damping: false\n"
+      "  joint_positions: {joint1: 0.3, joint2: 0.6}\n"
+      "joints:\n  - {name: gear, type: coupler, follower: joint2, leader: joint1, ratio: 2.0, "
+      "offset: 0.0}\n"
+      "effects:\n  - {name: twist, type: joint_spring, joint: joint1, stiffness: 0.5, "
+      "rest_position: 0.0}\n";
+  const Model m = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  EXPECT_EQ(m.system.potentials().size(), 2u);       // gravity and the spring
+  EXPECT_FALSE(m.consistency.moved_given_values());  // 0.6 = 2 x 0.3: on the coupler
+  const Trajectory t = run_model(m, 0.2);
+  ASSERT_TRUE(t.summary.completed);
+  EXPECT_LT(t.summary.energy.max_abs, 1e-10);
+  EXPECT_LT(t.summary.position.max_abs, 1e-12);
+  // The coupler holds: joint2 = 2 joint1 along the way.
+  State end;
+  end.q = t.q.back();
+  end.v = Vector::Zero(end.q.size());
+  const double q1 = joint_value(m.system, end, "joint1").first;
+  const double q2 = joint_value(m.system, end, "joint2").first;
+  EXPECT_NEAR(q2, 2.0 * q1, 1e-12);
+  EXPECT_GT(std::abs(q1 - 0.3), 1e-3);  // it moved
+}
+
+// Loads a YAML model that includes `urdf`, both written to a scratch
+// directory; the message, one line, with the directory shown as "DIR".
+std::string include_error_of(const std::string& yaml, const std::string& urdf = "") {
+  const TempDir dir;
+  const std::string path = dir.write("model.yaml", yaml);
+  if (!urdf.empty()) dir.write("robot.urdf", urdf);
+  std::string message = "(loaded)";
+  try {
+    load_model(path);
+  } catch (const ModelFileError& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  for (std::size_t at; (at = message.find(folder)) != std::string::npos;)
+    message.replace(at, folder.size(), "DIR");
+  std::cout << "[ message ] " << message << "\n";
+  return message;
+}
+
+const std::string kTwoLinkInclude = "include:\n  urdf: robot.urdf\n";
+
+TEST(UrdfIncludeErrors, AreInTheYamlOrInTheUrdfWhereTheyAre) {
+  const std::string arm = kTwoLinks;
+  // The include's own fields.
+  EXPECT_THAT(include_error_of("include:\n  urdf: nothere.urdf\n"),
+              StartsWith("DIR/model.yaml:2:9: include.urdf: no URDF file 'DIR/nothere.urdf'"));
+  EXPECT_THAT(include_error_of(kTwoLinkInclude + "  gravty: false\n", arm),
+              StartsWith("DIR/model.yaml:3:3: include.gravty: unknown key; did you mean "
+                         "'gravity'?"));
+  EXPECT_THAT(include_error_of(kTwoLinkInclude + "  joint_positions: {shoulde: 1}\n", arm),
+              AllOf(StartsWith("DIR/model.yaml:3:30: include.joint_positions.shoulde: no joint "
+                               "'shoulde' in the robot; did you mean 'shoulder'?")));
+  EXPECT_THAT(include_error_of(kTwoLinkInclude + "  joint_velocities: {shoulder: .nan}\n", arm),
+              StartsWith("DIR/model.yaml:3:32: include.joint_velocities.shoulder:"));
+  // The URDF's errors at the URDF's lines.
+  EXPECT_THAT(include_error_of(kTwoLinkInclude, "<robot name=\"r\">\n<link name=\"a\"\n"),
+              StartsWith("DIR/robot.urdf:2:"));
+  // Additions that name the robot's links.
+  EXPECT_THAT(
+      include_error_of(
+          kTwoLinkInclude + "joints:\n  - {name: j, type: spherical, bodies: [world, uper]}\n",
+          arm),
+      StartsWith("DIR/model.yaml:4:48: joints[0].bodies[1]: unknown body 'uper'; did you mean "
+                 "'upper'?"));
+  EXPECT_THAT(
+      include_error_of(kTwoLinkInclude +
+                           "bodies:\n  - {name: upper, type: particle, mass: 1, position: "
+                           "[0, 0, 0]}\n",
+                       arm),
+      StartsWith("DIR/model.yaml:4:12: bodies[0].name: duplicate name 'upper' (already used by "
+                 "the included robot DIR/robot.urdf)"));
+  // A link that a fixed joint merged into its parent is not a body.
+  EXPECT_THAT(
+      include_error_of("include:\n  urdf: " + urdf_file("ur5_robot.urdf") +
+                       "\neffects:\n  - {type: spring, bodies: [world, ee_link], stiffness: 1, "
+                       "rest_length: 0}\n"),
+      AllOf(StartsWith("DIR/model.yaml:4:36: effects[0].bodies[1]: link 'ee_link' of "),
+            HasSubstr("merged it into body 'wrist_3_link'")));
+}
+
+// ---------------------------------------- one model, in URDF and in YAML
+
+// A spatial chain hanging from the world: three links with off-diagonal
+// inertia tensors in rotated inertial frames, joints whose frames are turned
+// by an rpy (j1, j3) or by a tilted axis (j2), a prismatic joint among them.
+// The YAML twin is written from the same numbers by this test's own
+// kinematics: world poses composed from the joint origins, tensors turned
+// into the link axes.
+struct ChainLink {
+  std::string name;
+  double mass;
+  Vector3 com, com_rpy;
+  double ixx, ixy, ixz, iyy, iyz, izz;
+};
+struct ChainJoint {
+  std::string name, type, parent, child;
+  Vector3 xyz, rpy, axis;
+};
+
+const std::vector<ChainLink> kChainLinks = {
+    {"l1", 1.2, {0.2, 0.01, -0.02}, {0.1, 0.2, -0.3}, 0.02, 0.003, -0.002, 0.03, 0.001, 0.025},
+    {"l2", 0.8, {0.15, -0.02, 0.03}, {-0.2, 0.1, 0.4}, 0.01, -0.001, 0.0015, 0.012, -0.002, 0.008},
+    {"l3", 0.5, {0.05, 0.04, 0.1}, {0.3, -0.1, 0.2}, 0.004, 0.0005, -0.0003, 0.005, 0.0004, 0.003}};
+const std::vector<ChainJoint> kChainJoints = {
+    {"j1", "continuous", "world", "l1", {0.1, -0.05, 0.2}, {0.3, -0.2, 0.5}, {0, 0, 1}},
+    {"j2", "continuous", "l1", "l2", {0.4, 0.1, -0.05}, {0, 0, 0}, {0.2, 0.9, -0.3}},
+    {"j3", "prismatic", "l2", "l3", {0.35, -0.1, 0.08}, {-0.4, 0.25, 0.1}, {0, 0, 1}}};
+
+// URDF's fixed-axis roll-pitch-yaw: R = Rz(yaw) Ry(pitch) Rx(roll).
+Matrix3 urdf_rpy(const Vector3& a) {
+  return (Eigen::AngleAxisd(a[2], Vector3::UnitZ()) * Eigen::AngleAxisd(a[1], Vector3::UnitY()) *
+          Eigen::AngleAxisd(a[0], Vector3::UnitX()))
+      .toRotationMatrix();
+}
+
+std::string numbers(const Eigen::Ref<const Vector>& v, const char* sep = " ") {
+  std::ostringstream s;
+  s.precision(17);
+  for (Index i = 0; i < v.size(); ++i) s << (i ? sep : "") << v[i];
+  return s.str();
+}
+
+std::string chain_urdf() {
+  std::ostringstream s;
+  s << "<robot name=\"chain\">\n  <link name=\"world\"/>\n";
+  for (const ChainLink& l : kChainLinks)
+    s << "  <link name=\"" << l.name << "\"><inertial><origin xyz=\"" << numbers(l.com)
+      << "\" rpy=\"" << numbers(l.com_rpy) << "\"/><mass value=\"" << l.mass
+      << "\"/><inertia ixx=\"" << l.ixx << "\" ixy=\"" << l.ixy << "\" ixz=\"" << l.ixz
+      << "\" iyy=\"" << l.iyy << "\" iyz=\"" << l.iyz << "\" izz=\"" << l.izz
+      << "\"/></inertial></link>\n";
+  for (const ChainJoint& j : kChainJoints)
+    s << "  <joint name=\"" << j.name << "\" type=\"" << j.type << "\"><parent link=\"" << j.parent
+      << "\"/><child link=\"" << j.child << "\"/><origin xyz=\"" << numbers(j.xyz) << "\" rpy=\""
+      << numbers(j.rpy) << "\"/><axis xyz=\"" << numbers(j.axis)
+      << "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  s << "</robot>\n";
+  return s.str();
+}
+
+std::string matrix_yaml(const Matrix3& M) {
+  std::ostringstream s;
+  s << "[";
+  for (Index i = 0; i < 3; ++i)
+    s << (i ? ", " : "") << "[" << numbers(M.row(i).transpose(), ", ") << "]";
+  return s.str() + "]";
+}
+
+std::string chain_yaml() {
+  std::ostringstream s;
+  s << "bodies:\n";
+  std::map<std::string, std::pair<Matrix3, Vector3>> pose = {
+      {"world", {Matrix3::Identity(), Vector3::Zero()}}};
+  for (std::size_t i = 0; i < kChainLinks.size(); ++i) {
+    const ChainLink& l = kChainLinks[i];
+    const ChainJoint& j = kChainJoints[i];  // the joint above link i
+    const auto& [R_P, p_P] = pose.at(j.parent);
+    const Matrix3 R = R_P * urdf_rpy(j.rpy);  // joint positions 0: the child frame is the joint's
+    const Vector3 p = p_P + R_P * j.xyz;
+    pose[l.name] = {R, p};
+    Matrix3 J_I;
+    J_I << l.ixx, l.ixy, l.ixz, l.ixy, l.iyy, l.iyz, l.ixz, l.iyz, l.izz;
+    const Matrix3 R_LI = urdf_rpy(l.com_rpy);
+    s << "  - name: " << l.name << "\n    type: rigid_body\n    mass: " << l.mass
+      << "\n    centre_of_mass: [" << numbers(l.com, ", ")
+      << "]\n    inertia: " << matrix_yaml(R_LI * J_I * R_LI.transpose()) << "\n    position: ["
+      << numbers(p, ", ") << "]\n    orientation: {matrix: " << matrix_yaml(R) << "}\n";
+  }
+  s << "joints:\n";
+  for (const ChainJoint& j : kChainJoints) {
+    s << "  - name: " << j.name << "\n    type: " << (j.type == "continuous" ? "revolute" : j.type)
+      << "\n    bodies: [" << j.parent << ", " << j.child << "]\n";
+    // The joint frame: the origin's rpy, or a frame around a tilted axis.
+    if (j.axis == Vector3::UnitZ())
+      s << "    frame_A: {position: [" << numbers(j.xyz, ", ")
+        << "], orientation: {matrix: " << matrix_yaml(urdf_rpy(j.rpy)) << "}}\n";
+    else
+      s << "    frame_A: {position: [" << numbers(j.xyz, ", ") << "], axis: ["
+        << numbers(j.axis, ", ") << "]}\n    frame_B: {axis: [" << numbers(j.axis, ", ") << "]}\n";
+  }
+  s << "effects:\n  - type: gravity\n    acceleration: [0, 0, -9.81]\n";
+  return s.str();
+}
+
+TEST(UrdfAndYaml, TheSameChainGivesTheSameTrajectory) {
+  for (const ChainJoint& j : kChainJoints)  // each joint frame is turned one way only
+    ASSERT_TRUE(j.rpy.isZero() || j.axis == Vector3::UnitZ());
+  const Model urdf = load_urdf_model_from_string(chain_urdf(), "chain.urdf");
+  const Model yaml = load_yaml_model_from_string(chain_yaml(), "chain.yaml");
+  ASSERT_EQ(urdf.system.coordinate_count(), yaml.system.coordinate_count());
+  ASSERT_EQ(urdf.system.constraint_count(), yaml.system.constraint_count());
+  EXPECT_LT((urdf.initial.state.q - yaml.initial.state.q).cwiseAbs().maxCoeff(), 1e-15);
+  const double T = 1.0;
+  const Trajectory a = run_model(urdf, T), b = run_model(yaml, T);
+  ASSERT_TRUE(a.summary.completed && b.summary.completed);
+  double swing = 0.0;
+  for (const Vector& q : a.q) swing = std::max(swing, (q - a.q.front()).cwiseAbs().maxCoeff());
+  const double diff = max_difference(a.q, b.q);
+  std::cout << "[ measured ] 3-link spatial chain, URDF vs YAML over " << T
+            << " s at dt = 1e-3: max |q_urdf - q_yaml| = " << diff << " (motion " << swing << ")\n";
+  EXPECT_LT(diff, 1e-12);
+  EXPECT_GT(swing, 0.1);
+}
+
+// ------------------------------------------------ mimic, damping, friction
+
+// The Panda's file: panda_finger_joint2 mimics panda_finger_joint1 (ratio
+// 1, offset 0); <dynamics damping> 0.003 on the seven arm joints and 0.3 on
+// the two finger joints.
+TEST(Urdf, MimicIsACouplerAndDampingAJointDamper) {
+  const Model m = load_urdf_model(urdf_file("panda.urdf"));
+  int couplers = 0;
+  for (const auto& c : m.system.constraints())
+    if (c->type() == "coupler") {
+      ++couplers;
+      EXPECT_EQ(c->name(), "panda_finger_joint2_mimic");
+      EXPECT_EQ(c->rows(), 1);
+    }
+  EXPECT_EQ(couplers, 1);
+  std::map<std::string, double> damping;
+  for (const auto& f : m.system.forces())
+    if (const auto* d = dynamic_cast<const JointDamper*>(f.get()))
+      damping[d->name()] = d->damping();
+  ASSERT_EQ(damping.size(), 9u);
+  for (int i = 1; i <= 7; ++i)
+    EXPECT_EQ(damping["panda_joint" + std::to_string(i) + "_damping"], 0.003);
+  EXPECT_EQ(damping["panda_finger_joint1_damping"], 0.3);
+  EXPECT_EQ(damping["panda_finger_joint2_damping"], 0.3);
+  // The follower starts where its leader puts it.
+  UrdfOptions o;
+  o.joint_positions = {{"panda_finger_joint1", 0.02}};
+  o.joint_velocities = {{"panda_finger_joint1", 0.01}};
+  const Model open = load_urdf_model(urdf_file("panda.urdf"), o);
+  EXPECT_FALSE(open.consistency.moved_given_values());
+  const auto [q2, qd2] = joint_value(open.system, open.initial.state, "panda_finger_joint2");
+  EXPECT_NEAR(q2, 0.02, 1e-15);
+  EXPECT_NEAR(qd2, 0.01, 1e-15);
+}
+
+TEST(Urdf, DampingOffAndFrictionAreNoticedOnce) {
+  LogCapture log;
+  UrdfOptions o;
+  o.joint_damping = false;
+  const Model m = load_urdf_model(urdf_file("panda.urdf"), o);
+  EXPECT_TRUE(m.system.forces().empty());
+  EXPECT_THAT(log.text(), HasSubstr("joint damping switched off on: 'panda_finger_joint1' (0.3)"));
+  const std::string friction = robot(
+      {kLinkA, kLinkB,
+       R"(<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><dynamics damping="0.1" friction="0.5"/></joint>)"});
+  LogCapture log2;
+  const Model f = load_urdf_model_from_string(friction, "friction.urdf");
+  EXPECT_EQ(f.system.forces().size(), 1u);  // the damper; friction is not modelled
+  EXPECT_THAT(log2.text(), HasSubstr("joint friction (<dynamics friction>, a Coulomb force) is "
+                                     "not modelled, ignored on: 'j1' (0.5)"));
+  // The UR5's zero damping and friction change nothing: no notice.
+  LogCapture ur5_log;
+  const Model ur5 = load_urdf_model(urdf_file("ur5_robot.urdf"));
+  EXPECT_TRUE(ur5.system.forces().empty());
+  EXPECT_THAT(ur5_log.text(), Not(HasSubstr("damping")));
+  EXPECT_THAT(ur5_log.text(), Not(HasSubstr("friction")));
+}
+
+TEST(UrdfErrors, MimicOfAnUnknownJointNamesTheFollower) {
+  const std::string msg = error_of(robot(
+      {kLinkA, kLinkB,
+       R"(<joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><mimic joint="nope"/></joint>)"}));
+  std::cout << "[ message ] " << msg << "\n";
+  EXPECT_THAT(msg, StartsWith("bad.urdf:4:1: joint 'j1': mimics 'nope', which is not a joint"));
+}
+
+// ------------------------------- the Panda's dampers, one YAML line on or off
+
+class EnergyRecorder final : public Observer {
+ public:
+  void on_step(const State&, const Sample& s, const MetricsAccumulator&) override {
+    energy.push_back(s.energy);
+  }
+  std::vector<double> energy;  // J, after each step
+};
+
+struct DampedRun {
+  RunSummary summary;
+  double E0 = 0.0;
+  std::vector<double> energy;
+};
+
+// models/panda_dampers.yaml (the Panda in its "ready" pose, released at rest
+// under gravity, its file's dampers on), with its one line
+// `joint_damping: true` as it is or turned to false.
+DampedRun run_panda_with_dampers(bool on, double T) {
+  std::string yaml = read_text(models_file("panda_dampers.yaml"));
+  const std::string line = "joint_damping: true";
+  const std::size_t at = yaml.find(line);
+  EXPECT_NE(at, std::string::npos);
+  if (!on) yaml.replace(at, line.size(), "joint_damping: false");
+  const Model m = load_yaml_model_from_string(yaml, models_file("panda_dampers.yaml"));
+  EXPECT_EQ(m.system.forces().size(), on ? 9u : 0u);
+  EnergyRecorder rec;
+  DampedRun r;
+  r.summary = run_endpoint(m.system, m.initial.state, 1e-3, T, m.simulation.energy_scale, &rec);
+  r.E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
+  r.energy = std::move(rec.energy);
+  return r;
+}
+
+void expect_dampers_dissipate_and_off_conserves(double T) {
+  const DampedRun on = run_panda_with_dampers(true, T);
+  const DampedRun off = run_panda_with_dampers(false, T);
+  ASSERT_TRUE(on.summary.completed && off.summary.completed);
+  const double scale = on.summary.energy_scale;
+  double largest_rise = -1e300, E = on.E0;
+  for (const double e : on.energy) {
+    largest_rise = std::max(largest_rise, e - E);
+    E = e;
+  }
+  const double lost = on.E0 - on.energy.back();
+  std::cout << "[ measured ] Panda from URDF, " << T << " s at dt = 1e-3: dampers on: energy "
+            << "lost " << lost << " J (" << lost / scale << " E_s), largest one-step change "
+            << largest_rise << " J; dampers off: max |dE| / E_s = " << off.summary.energy.max_abs
+            << ", max |g| on/off = " << on.summary.position.max_abs << " / "
+            << off.summary.position.max_abs << "\n";
+  // On: every step loses energy (the discrete damper work is -h c qd^2 <= 0).
+  EXPECT_LT(largest_rise, 0.0);
+  EXPECT_GT(lost, 1e-6 * scale);
+  // Off: the same arm conserves it.
+  EXPECT_LT(off.summary.energy.max_abs, 1e-10);
+  EXPECT_LT(on.summary.position.max_abs, 1e-12);
+  EXPECT_LT(off.summary.position.max_abs, 1e-12);
+}
+
+TEST(UrdfArms, PandaDampersOnDissipateOffConserve) {
+  expect_dampers_dissipate_and_off_conserves(std::max(0.25 * kTimeFactor, 0.1));
+}
+// CTest label `long`.
+TEST(UrdfLong, PandaDampersTenSeconds) { expect_dampers_dissipate_and_off_conserves(10.0); }
 
 }  // namespace
 }  // namespace hamilton

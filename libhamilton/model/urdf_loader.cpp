@@ -20,9 +20,11 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
+#include "effects/joint_damper.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "joints/fixed_joint.hpp"
+#include "joints/joint_coupler.hpp"
 #include "joints/planar_joint.hpp"
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
@@ -532,7 +534,7 @@ Tree build_tree(const urdf::ModelInterface& model, const Source& src, const Urdf
 
 // Options that name joints: each must be a one-degree-of-freedom joint.
 void check_joint_options(const urdf::ModelInterface& model, const UrdfOptions& options,
-                         const Source& src) {
+                         const Source& src, const UrdfOptionError& option_error) {
   std::vector<std::string> movable;
   for (const auto& [name, joint] : model.joints_)
     if (is_one_dof(joint->type)) movable.push_back(name);
@@ -554,6 +556,7 @@ void check_joint_options(const urdf::ModelInterface& model, const UrdfOptions& o
       } else {
         continue;
       }
+      if (option_error) option_error(field, name, s.str());
       throw ModelFileError(src.file, 0, 0, field, s.str());
     }
   };
@@ -650,46 +653,6 @@ std::unique_ptr<RigidBody> make_body(const Tree& t, const Group& g, const Source
   }
 }
 
-// -------------------------------------------------------------- notices
-
-// What the file says that the model does not do (yet), one line each.
-void report_unmodelled(const urdf::ModelInterface& model, const Source& src) {
-  std::vector<std::string> mimic, dynamics, limits;
-  for (const auto& [name, j] : model.joints_) {
-    if (j->mimic) {
-      std::ostringstream s;
-      s << in_quotes(name) << " (mimics " << in_quotes(j->mimic->joint_name) << ")";
-      mimic.push_back(s.str());
-    }
-    if (j->dynamics && (j->dynamics->damping != 0.0 || j->dynamics->friction != 0.0)) {
-      std::ostringstream s;
-      s << in_quotes(name) << " (damping " << j->dynamics->damping << ", friction "
-        << j->dynamics->friction << ")";
-      dynamics.push_back(s.str());
-    }
-    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
-  }
-  auto join = [](const std::vector<std::string>& items) {
-    std::string out;
-    for (std::size_t i = 0; i < items.size(); ++i) out.append(i ? ", " : "").append(items[i]);
-    return out;
-  };
-  if (!mimic.empty())
-    logger()->warn(
-        "{}: mimic joints are not coupled (coupler joints are not available yet), so these move "
-        "on their own: {}",
-        src.file, join(mimic));
-  if (!dynamics.empty())
-    logger()->warn(
-        "{}: joint damping and friction are not modelled yet (no joint dampers), ignored on: {}",
-        src.file, join(dynamics));
-  if (!limits.empty())
-    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
-                   join(limits));
-}
-
-// -------------------------------------------------------------- the model
-
 // Names are unique across bodies, joints and effects in a System, while URDF
 // keeps links and joints apart: a joint called like a link gets a suffix.
 std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
@@ -702,6 +665,118 @@ std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
   taken.insert(name);
   return name;
 }
+
+// -------------------------------------------------------------- notices
+
+// What the file says that the model does not do, one line each: friction
+// and limits, and damping that has no joint damper (switched off, or on a
+// joint that has no single coordinate).
+void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
+                       const UrdfOptions& options) {
+  std::vector<std::string> friction, undamped, limits;
+  for (const auto& [name, j] : model.joints_) {
+    if (j->dynamics && j->dynamics->friction != 0.0) {
+      std::ostringstream s;
+      s << in_quotes(name) << " (" << j->dynamics->friction << ")";
+      friction.push_back(s.str());
+    }
+    if (j->dynamics && j->dynamics->damping != 0.0 &&
+        (!options.joint_damping || !is_one_dof(j->type))) {
+      std::ostringstream s;
+      s << in_quotes(name) << " (" << j->dynamics->damping << ")";
+      undamped.push_back(s.str());
+    }
+    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
+  }
+  auto join = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) out.append(i ? ", " : "").append(items[i]);
+    return out;
+  };
+  if (!friction.empty())
+    logger()->warn(
+        "{}: joint friction (<dynamics friction>, a Coulomb force) is not modelled, ignored on: "
+        "{}; <dynamics damping> (viscous) is modelled as joint dampers",
+        src.file, join(friction));
+  if (!undamped.empty())
+    logger()->info("{}: joint damping {} on: {}", src.file,
+                   options.joint_damping ? "not modelled (the joint has no single coordinate)"
+                                         : "switched off",
+                   join(undamped));
+  if (!limits.empty())
+    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
+                   join(limits));
+}
+
+// A mimic joint without a value of its own starts where its leader puts it,
+// q = multiplier q_leader + offset (rate: multiplier qd_leader), so that the
+// coupler holds from the start. Chains of mimics are followed.
+UrdfOptions with_mimic_values(const urdf::ModelInterface& model, UrdfOptions o) {
+  const UrdfOptions given = o;
+  for (std::size_t pass = 0; pass < model.joints_.size(); ++pass) {
+    bool changed = false;
+    for (const auto& [name, j] : model.joints_) {
+      if (!j->mimic || given.joint_positions.count(name)) continue;
+      const urdf::JointMimic& m = *j->mimic;
+      const auto value = [&](const std::map<std::string, double>& values) {
+        const auto it = values.find(m.joint_name);
+        return it == values.end() ? 0.0 : it->second;
+      };
+      const double q = m.multiplier * value(o.joint_positions) + m.offset;
+      const double qd = given.joint_velocities.count(name)
+                            ? given.joint_velocities.at(name)
+                            : m.multiplier * value(o.joint_velocities);
+      if (o.joint_positions[name] != q || o.joint_velocities[name] != qd) changed = true;
+      o.joint_positions[name] = q;
+      o.joint_velocities[name] = qd;
+    }
+    if (!changed) break;
+  }
+  return o;
+}
+
+// <mimic> becomes a coupler joint (one row: follower = multiplier leader +
+// offset) and <dynamics damping> a joint damper (with options.joint_damping),
+// on the joints the model built. In the file's order.
+void add_joint_elements(const urdf::ModelInterface& model, const XmlRobot& xml, const Source& src,
+                        const std::map<std::string, const Constraint*>& built,
+                        const UrdfOptions& options, System& system, std::set<std::string>& taken) {
+  for (const XmlJoint& x : xml.joints) {
+    const auto it = model.joints_.find(x.name);
+    if (it == model.joints_.end()) continue;
+    const urdf::Joint& j = *it->second;
+    const auto self = built.find(j.name);
+    try {
+      if (j.mimic) {
+        const auto leader = built.find(j.mimic->joint_name);
+        if (!is_one_dof(j.type) || self == built.end())
+          throw ModelError(std::string("a ") + type_name(j.type) +
+                           " joint cannot mimic another: only revolute, continuous and prismatic "
+                           "joints can");
+        if (leader == built.end()) {
+          const auto l = model.joints_.find(j.mimic->joint_name);
+          throw ModelError("mimics " + in_quotes(j.mimic->joint_name) + ", which " +
+                           (l == model.joints_.end()
+                                ? std::string("is not a joint of the robot")
+                                : std::string("is a ") + type_name(l->second->type) +
+                                      " joint without a single coordinate to follow"));
+        }
+        const std::string name = unique_name(taken, j.name + "_mimic", "_", src, "coupler");
+        system.add_constraint(std::make_unique<JointCoupler>(name, *self->second, *leader->second,
+                                                             j.mimic->multiplier, j.mimic->offset));
+      }
+      if (options.joint_damping && j.dynamics && j.dynamics->damping != 0.0 && is_one_dof(j.type) &&
+          self != built.end()) {
+        const std::string name = unique_name(taken, j.name + "_damping", "_", src, "damper");
+        system.add_force(std::make_unique<JointDamper>(name, *self->second, j.dynamics->damping));
+      }
+    } catch (const ModelError& e) {
+      src.fail_joint(j.name, e.what());
+    }
+  }
+}
+
+// -------------------------------------------------------------- the model
 
 // Bodies and joints in the order the file writes them, not urdfdom's
 // (alphabetical) order, so that coordinates read like the file. Returns the
@@ -725,8 +800,8 @@ std::vector<std::size_t> order_like_the_file(Tree& t, const XmlRobot& xml) {
 
 // Adds the bodies with their coordinates and rates at t = 0 (the body frame
 // is the group's root link frame).
-void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& src, Model& model,
-                std::set<std::string>& taken) {
+void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& src, System& system,
+                Vector& q_out, Vector& v_out, std::set<std::string>& taken) {
   std::vector<double> q0, v0;
   for (std::size_t gi : order) {
     Group& g = t.groups[gi];
@@ -740,15 +815,16 @@ void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& sr
     q0.insert(q0.end(), q.data(), q.data() + q.size());
     v0.insert(v0.end(), v.data(), v.data() + v.size());
     g.body = body.get();
-    model.system.add_body(std::move(body));
+    system.add_body(std::move(body));
   }
-  State& s = model.initial.state;
-  s.t = 0.0;
-  s.q = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
-  s.v = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
+  q_out = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
+  v_out = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
 }
 
-void add_joints(const Tree& t, const Source& src, Model& model, std::set<std::string>& taken) {
+// Returns the joints built, by URDF joint name.
+std::map<std::string, const Constraint*> add_joints(const Tree& t, const Source& src,
+                                                    System& system, std::set<std::string>& taken) {
+  std::map<std::string, const Constraint*> built;
   for (const JointPlan& p : t.joints) {
     const std::string name = unique_name(taken, p.name, "_joint", src, "joint");
     const Body* A = t.groups[p.parent].body;  // nullptr: the world
@@ -767,75 +843,37 @@ void add_joints(const Tree& t, const Source& src, Model& model, std::set<std::st
         c = std::make_unique<FixedJoint>(name, A, X_AF, B, X_BM);
       else
         throw ModelError(std::string("joint type '") + type_name(type) + "' is not supported");
-      model.system.add_constraint(std::move(c));
+      const Constraint& added = system.add_constraint(std::move(c));
+      if (p.joint) built.emplace(p.joint->name, &added);
     } catch (const ModelError& e) {
       if (!p.joint) src.fail_link(t.groups[p.child].root->name, e.what());
       src.fail_joint(p.name, e.what());
     }
   }
-}
-
-// The potential-energy scale of a robot under gravity: its weight times its
-// reach from the root link. |E0| would depend on where the world origin is.
-double energy_scale(const Model& model, const Vector3& g, const Vector3& p_root) {
-  double reach = 0.0, weight = 0.0;
-  const Vector& q = model.initial.state.q;
-  for (const auto& b : model.system.bodies()) {
-    const Vector3 c =
-        b->point_map(b->centre_of_mass()) * q.segment(b->offset(), b->coordinate_count());
-    reach = std::max(reach, (c - p_root).norm());
-    weight += b->mass() * g.norm();
-  }
-  return weight * reach;
+  return built;
 }
 
 Model build(const std::string& xml, const std::string& file, const UrdfOptions& options) {
-  const XmlRobot xml_robot = read_xml(xml, file);
-  const Source src = index_source(xml_robot, file);
-  check_joint_types(xml_robot, src);
-  check_tree(xml_robot, src);
-  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, src);
-  const urdf::ModelInterface& robot = *urdf_model;
-  check_joint_options(robot, options, src);
-  if (!options.g.allFinite())
-    throw ModelFileError(file, 0, 0, "g", "the acceleration of gravity must be finite");
-
-  Tree t = build_tree(robot, src, options);
-  const std::vector<std::size_t> body_groups = order_like_the_file(t, xml_robot);
-  if (body_groups.empty())
-    src.fail("no link has mass, so there is nothing to simulate (massless links are frames)");
-
   Model model;
   model.source = file;
-  model.name =
-      robot.getName().empty() ? std::filesystem::path(file).stem().string() : robot.getName();
-  model.description = "imported from the URDF robot " + in_quotes(robot.getName());
-  std::set<std::string> taken;
-  add_bodies(t, body_groups, src, model, taken);
-  add_joints(t, src, model, taken);
-  if (options.gravity) {
-    std::vector<const Body*> all;
-    for (const auto& b : model.system.bodies()) all.push_back(b.get());
-    const std::string name = unique_name(taken, "gravity", "_effect", src, "effect");
-    model.system.add_potential(std::make_unique<Gravity>(name, all, options.g));
-  }
+  const UrdfRobot robot = add_urdf_robot(model.system, xml, file, options);
+  model.name = robot.name.empty() ? std::filesystem::path(file).stem().string() : robot.name;
+  model.description = "imported from the URDF robot " + in_quotes(robot.name);
+  model.initial.state.t = 0.0;
+  model.initial.state.q = robot.q0;
+  model.initial.state.v = robot.v0;
   try {
     model.system.finalize();
   } catch (const ModelError& e) {
-    src.fail(e.what());
+    throw ModelFileError(file, 0, 0, "", e.what());
   }
-
-  if (!t.merged.empty())
-    logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),
-                   options.merge_fixed_joints ? "" : " of massless links", quoted_list(t.merged));
-  report_unmodelled(robot, src);
 
   // Forward kinematics put every frame pair together, so this only removes
   // round-off; a larger move would be a mapping error worth seeing.
   try {
     model.consistency = make_consistent(model.system, model.initial, InconsistentPolicy::Project);
   } catch (const ModelError& e) {
-    src.fail(e.what());
+    throw ModelFileError(file, 0, 0, "", e.what());
   }
   const ConsistencyReport& r = model.consistency;
   if (r.position_moved > 1e-9 || r.velocity_moved > 1e-9)
@@ -844,11 +882,72 @@ Model build(const std::string& xml, const std::string& file, const UrdfOptions& 
         "velocities by up to {:.3g} m/s",
         file, r.position_moved, r.velocity_moved);
   if (options.gravity)
-    model.simulation.energy_scale = energy_scale(model, options.g, t.nodes.front().X_WL.p);
+    model.simulation.energy_scale =
+        gravity_energy_scale(model.system, model.initial.state, options.g, robot.root_origin);
   return model;
 }
 
 }  // namespace
+
+UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::string& file,
+                         const UrdfOptions& options, const UrdfOptionError& option_error) {
+  const XmlRobot xml_robot = read_xml(xml, file);
+  const Source src = index_source(xml_robot, file);
+  check_joint_types(xml_robot, src);
+  check_tree(xml_robot, src);
+  const urdf::ModelInterfaceSharedPtr urdf_model = parse(xml, src);
+  const urdf::ModelInterface& robot = *urdf_model;
+  check_joint_options(robot, options, src, option_error);
+  if (!options.g.allFinite())
+    throw ModelFileError(file, 0, 0, "g", "the acceleration of gravity must be finite");
+
+  Tree t = build_tree(robot, src, with_mimic_values(robot, options));
+  const std::vector<std::size_t> body_groups = order_like_the_file(t, xml_robot);
+  if (body_groups.empty())
+    src.fail("no link has mass, so there is nothing to simulate (massless links are frames)");
+
+  UrdfRobot out;
+  out.name = robot.getName();
+  std::set<std::string> taken;
+  for (const auto& b : system.bodies()) taken.insert(b->name());
+  for (const auto& c : system.constraints()) taken.insert(c->name());
+  const std::set<std::string> before = taken;
+  add_bodies(t, body_groups, src, system, out.q0, out.v0, taken);
+  const std::map<std::string, const Constraint*> built = add_joints(t, src, system, taken);
+  add_joint_elements(robot, xml_robot, src, built, options, system, taken);
+  if (options.gravity) {
+    std::vector<const Body*> all;
+    for (const auto& b : system.bodies()) all.push_back(b.get());
+    const std::string name = unique_name(taken, "gravity", "_effect", src, "effect");
+    system.add_potential(std::make_unique<Gravity>(name, all, options.g));
+  }
+  for (const std::string& name : taken)
+    if (!before.count(name)) out.names.push_back(name);
+  for (const Node& n : t.nodes)
+    if (n.group != kWorld && t.groups[n.group].root != n.link)
+      out.merged_links.emplace(n.link->name, t.groups[n.group].root->name);
+    else if (n.group == kWorld)
+      out.merged_links.emplace(n.link->name, "world");
+  out.root_origin = t.nodes.front().X_WL.p;
+
+  if (!t.merged.empty())
+    logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),
+                   options.merge_fixed_joints ? "" : " of massless links", quoted_list(t.merged));
+  report_unmodelled(robot, src, options);
+  return out;
+}
+
+double gravity_energy_scale(const System& system, const State& s, const Vector3& g,
+                            const Vector3& origin) {
+  double reach = 0.0, weight = 0.0;
+  for (const auto& b : system.bodies()) {
+    const Vector3 c =
+        b->point_map(b->centre_of_mass()) * s.q.segment(b->offset(), b->coordinate_count());
+    reach = std::max(reach, (c - origin).norm());
+    weight += b->mass() * g.norm();
+  }
+  return weight * reach;
+}
 
 Model load_urdf_model(const std::string& path, const UrdfOptions& options) {
   return load_urdf_model_from_string(read_model_file(path), path, options);
