@@ -16,6 +16,7 @@ add_library(hamilton_core
   src/newton.cpp
   src/potential.cpp
   src/redundancy.cpp
+  src/saddle_point_system.cpp
   src/scheme.cpp
   src/simulator.cpp
   src/system.cpp

@@ -1,6 +1,7 @@
 #include "yaml_loader.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <sstream>
@@ -105,6 +106,8 @@ SimulationSettings read_simulation(const YamlField& field,
 // leave it at 0 without a word.
 void check_free_determined(const System& system, const State& s, const FreeMarks& free,
                            const char* quantity) {
+  if (std::none_of(free.begin(), free.end(), [](const auto& mark) { return mark.has_value(); }))
+    return;  // nothing to check, and no dense G for a large model
   const int n = system.coordinate_count();
   const int m = system.constraint_count();
   Matrix G = Matrix::Zero(m, n);

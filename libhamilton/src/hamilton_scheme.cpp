@@ -5,38 +5,9 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "saddle_point_system.hpp"
 
 namespace hamilton {
-
-namespace {
-
-// Slots of a dense block whose rows are `rows` and columns `cols` (global
-// indices of y; -1 marks a dropped row or column).
-BlockSlots make_slots(const JacobianMatrix& J, const std::vector<int>& rows,
-                      const std::vector<int>& cols) {
-  BlockSlots b;
-  b.rows = static_cast<int>(rows.size());
-  b.cols = static_cast<int>(cols.size());
-  b.slots.reserve(rows.size() * cols.size());
-  for (int r : rows)
-    for (int c : cols) b.slots.push_back(r < 0 || c < 0 ? -1 : J.slot(r, c));
-  return b;
-}
-
-void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
-                       const std::vector<int>& cols) {
-  for (int r : rows)
-    for (int c : cols)
-      if (r >= 0 && c >= 0) entries.emplace_back(r, c);
-}
-
-std::vector<int> range(int first, int count) {
-  std::vector<int> v(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = first + i;
-  return v;
-}
-
-}  // namespace
 
 // The step equations for given (t1, q1, v1, h), evaluated component by
 // component into preallocated buffers: nothing here allocates.
@@ -64,7 +35,7 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   std::vector<std::pair<int, int>> pattern() const {
     std::vector<std::pair<int, int>> e;
     for (const auto& b : sys_.bodies()) {
-      auto idx = range(b->offset(), b->coordinate_count());
+      auto idx = index_range(b->offset(), b->coordinate_count());
       add_block_pattern(e, idx, idx);
     }
     for (const auto& p : sys_.potentials())
@@ -83,21 +54,21 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   void bind(const JacobianMatrix& J) {
     bodies_.clear();
     for (const auto& b : sys_.bodies()) {
-      auto idx = range(b->offset(), b->coordinate_count());
-      bodies_.push_back({b.get(), make_slots(J, idx, idx)});
+      auto idx = index_range(b->offset(), b->coordinate_count());
+      bodies_.push_back({b.get(), make_block_slots(J, idx, idx)});
     }
     potentials_.clear();
     for (const auto& p : sys_.potentials()) {
       const int k = p->local_size();
       PotentialWork w{p.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), {}};
-      if (!p->has_zero_hessian()) w.slots = make_slots(J, p->dofs(), p->dofs());
+      if (!p->has_zero_hessian()) w.slots = make_block_slots(J, p->dofs(), p->dofs());
       potentials_.push_back(std::move(w));
     }
     forces_.clear();
     for (const auto& f : sys_.forces()) {
       const int k = f->local_size();
       forces_.push_back({f.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), Matrix(k, k),
-                         make_slots(J, f->dofs(), f->dofs())});
+                         make_block_slots(J, f->dofs(), f->dofs())});
     }
     constraints_.clear();
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
@@ -105,10 +76,10 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       const int k = con.local_size();
       const int r = con.rows();
       auto rows = y_rows(sys_.row_offset(c), r);
-      constraints_.push_back({&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r),
-                              Matrix(r, k), Matrix(r, k), Matrix(k, k),
-                              make_slots(J, con.dofs(), rows), make_slots(J, rows, con.dofs()),
-                              make_slots(J, con.dofs(), con.dofs())});
+      constraints_.push_back(
+          {&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r), Matrix(r, k),
+           Matrix(r, k), Matrix(k, k), make_block_slots(J, con.dofs(), rows),
+           make_block_slots(J, rows, con.dofs()), make_block_slots(J, con.dofs(), con.dofs())});
     }
   }
 
@@ -412,21 +383,26 @@ void HamiltonScheme::step_equations(const State& s1, double h, const Vector& y, 
 void index1_accelerations(const System& system, const State& s, Vector& a, Vector& lambda) {
   const int n = system.coordinate_count();
   const int m = system.constraint_count();
-  Matrix K = Matrix::Zero(n + m, n + m);
-  Vector rhs(n + m);
-  K.topLeftCorner(n, n) = system.mass_matrix();
-  Matrix G(m, n);
-  system.constraint_jacobian(s.q, s.t, G);
-  K.topRightCorner(n, m) = G.transpose();
-  K.bottomLeftCorner(m, n) = G;
-  system.applied_force(s.q, s.v, s.t, rhs.head(n));
-  Vector bias(m);
+  a.resize(n);
+  lambda.resize(m);
+  Vector f(n), bias(m);
+  system.applied_force(s.q, s.v, s.t, f);
   system.acceleration_bias(s.q, s.v, s.t, bias);
-  rhs.tail(m) = -bias;
-  // Complete orthogonal decomposition: tolerates redundant rows (minimum-norm multipliers).
-  const Vector x = K.completeOrthogonalDecomposition().solve(rhs);
-  a = x.head(n);
-  lambda = x.tail(m);
+  // Redundant loop rows are left out (their multipliers zero): the matrix stays regular.
+  std::vector<bool> active(static_cast<std::size_t>(m), true);
+  for (int r : find_redundant_rows(system, s).dependent_rows)
+    active[static_cast<std::size_t>(r)] = false;
+  SaddlePointSystem kkt(system, active);
+  kkt.set_configuration(s.q, s.t);
+  if (kkt.factorize() != FactorStatus::Ok) {
+    // Only a starting guess for the step's Newton: rest is a safe one.
+    logger()->warn("the index-1 system is singular at t = {} s: starting from zero acceleration",
+                   s.t);
+    a.setZero();
+    lambda.setZero();
+    return;
+  }
+  kkt.solve(f, -bias, a, lambda);
 }
 
 }  // namespace hamilton

@@ -93,4 +93,28 @@ void BlockSlots::add_transposed(double* values, const MatrixView& block, double 
     }
 }
 
+void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
+                       const std::vector<int>& cols) {
+  for (int r : rows)
+    for (int c : cols)
+      if (r >= 0 && c >= 0) entries.emplace_back(r, c);
+}
+
+BlockSlots make_block_slots(const JacobianMatrix& J, const std::vector<int>& rows,
+                            const std::vector<int>& cols) {
+  BlockSlots b;
+  b.rows = static_cast<int>(rows.size());
+  b.cols = static_cast<int>(cols.size());
+  b.slots.reserve(rows.size() * cols.size());
+  for (int r : rows)
+    for (int c : cols) b.slots.push_back(r < 0 || c < 0 ? -1 : J.slot(r, c));
+  return b;
+}
+
+std::vector<int> index_range(int first, int count) {
+  std::vector<int> v(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = first + i;
+  return v;
+}
+
 }  // namespace hamilton

@@ -21,9 +21,7 @@ MetricsAccumulator::MetricsAccumulator(const System& system, double energy_scale
       projector_(system),
       requested_scale_(energy_scale),
       g_(system.constraint_count()),
-      gv_(system.constraint_count()),
-      g_t_(system.constraint_count()),
-      G_(system.constraint_count(), system.coordinate_count()) {}
+      gv_(system.constraint_count()) {}
 
 void MetricsAccumulator::start(const State& s0) {
   E0_ = system_.energy(s0.q, s0.v);
@@ -49,10 +47,7 @@ Sample MetricsAccumulator::measure(const State& s) {
   out.energy_projected_change = (system_.energy(s.q, projector_.project(s)) - E0p_) / scale_;
   if (system_.constraint_count() > 0) {
     system_.constraints(s.q, s.t, g_);
-    system_.constraint_jacobian(s.q, s.t, G_);
-    system_.constraint_time_derivative(s.q, s.t, g_t_);
-    gv_.noalias() = G_ * s.v;
-    gv_ += g_t_;
+    gv_ = projector_.velocity_residual();  // G v + g_t, computed by project() above
     out.position_error = g_.cwiseAbs().maxCoeff();
     out.velocity_error = gv_.cwiseAbs().maxCoeff();
   }

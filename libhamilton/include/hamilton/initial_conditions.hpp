@@ -5,6 +5,7 @@
 // w0); when none is free, the state is projected, M-weighted and minimum
 // norm, and the report says how far it moved.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,20 +32,30 @@ struct ConsistencyReport {
 };
 
 // Throws ModelError when the constraints cannot be satisfied, or when the
-// given values would have to move and the policy is Refuse.
+// given values would have to move and the policy is Refuse. The projections
+// solve sparse saddle-point systems [M G^T; G 0] (O(n) for a chain).
 ConsistencyReport make_consistent(const System& system, InitialState& init,
                                   InconsistentPolicy policy, double tolerance = 1e-13);
 
+class SaddlePointSystem;
+
 // Velocity projected onto the constraint tangent space, M-orthogonally:
-// v - M^-1 G^T (G M^-1 G^T)^+ (G v + g_t). Dense: diagnostics, not the step.
+// v - M^-1 G^T (G M^-1 G^T)^-1 (G v + g_t), by a sparse saddle-point solve
+// (O(n) for a chain); redundant loop rows, found at the first state, are
+// left out. Diagnostics, not the step.
 class VelocityProjector {
  public:
   explicit VelocityProjector(const System& system);
-  Vector project(const State& s) const;
+  ~VelocityProjector();
+  // The projected velocity (NaN where the constraints lost rank), valid until the next call.
+  const Vector& project(const State& s);
+  // G v + g_t at the state of the last project() call.
+  const Vector& velocity_residual() const { return residual_; }
 
  private:
   const System& system_;
-  Matrix Minv_;
+  std::unique_ptr<SaddlePointSystem> kkt_;
+  Vector projected_, residual_, g_t_, y_, dv_, zero_;
 };
 
 }  // namespace hamilton

@@ -71,4 +71,14 @@ struct BlockSlots {
   void add_transposed(double* values, const MatrixView& block, double scale) const;
 };
 
+// The pattern of a dense block: (r, c) for every row in `rows` and column in
+// `cols` (global indices; -1 marks a dropped row or column, left out).
+void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
+                       const std::vector<int>& cols);
+// The slots of that block in J (slot -1 where the row or column is -1).
+BlockSlots make_block_slots(const JacobianMatrix& J, const std::vector<int>& rows,
+                            const std::vector<int>& cols);
+// first, first + 1, ..., first + count - 1.
+std::vector<int> index_range(int first, int count);
+
 }  // namespace hamilton

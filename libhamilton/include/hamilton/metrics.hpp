@@ -61,8 +61,7 @@ class MetricsAccumulator {
   double scale_ = 1.0;
   double E0_ = 0.0, E0p_ = 0.0;
   SeriesStats energy_, energy_projected_, position_, velocity_;
-  Vector g_, gv_, g_t_;
-  Matrix G_;
+  Vector g_, gv_;
   std::optional<double> first_exceed_;
 };
 

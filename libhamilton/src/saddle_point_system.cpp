@@ -1,0 +1,128 @@
+#include "saddle_point_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hamilton {
+
+SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<bool>& active_rows,
+                                     int dense_limit)
+    : system_(system),
+      n_(system.coordinate_count()),
+      m_(system.constraint_count()),
+      y_row_(static_cast<std::size_t>(m_), -1) {
+  int next = n_;
+  for (int r = 0; r < m_; ++r)
+    if (active_rows.empty() || active_rows[static_cast<std::size_t>(r)])
+      y_row_[static_cast<std::size_t>(r)] = next++;
+  const int size = next;
+  auto y_rows = [&](int first, int count) {
+    std::vector<int> out(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i)
+      out[static_cast<std::size_t>(i)] = y_row_[static_cast<std::size_t>(first + i)];
+    return out;
+  };
+
+  std::vector<std::pair<int, int>> pattern;
+  for (const auto& b : system.bodies()) {
+    const auto cols = index_range(b->offset(), b->coordinate_count());
+    add_block_pattern(pattern, cols, cols);
+  }
+  for (std::size_t c = 0; c < system.constraints().size(); ++c) {
+    const Constraint& con = *system.constraints()[c];
+    const auto rows = y_rows(system.row_offset(c), con.rows());
+    add_block_pattern(pattern, rows, con.dofs());
+    add_block_pattern(pattern, con.dofs(), rows);
+  }
+  J_ = std::make_unique<JacobianMatrix>(size, pattern,
+                                        size <= dense_limit ? Storage::Dense : Storage::Sparse);
+
+  for (const auto& b : system.bodies()) {
+    const auto cols = index_range(b->offset(), b->coordinate_count());
+    body_slots_.push_back(make_block_slots(*J_, cols, cols));
+  }
+  for (std::size_t c = 0; c < system.constraints().size(); ++c) {
+    const Constraint& con = *system.constraints()[c];
+    const int first = system.row_offset(c);
+    const auto rows = y_rows(first, con.rows());
+    constraints_.push_back(
+        {&con, first, Vector(con.local_size()), Matrix(con.rows(), con.local_size()),
+         make_block_slots(*J_, rows, con.dofs()), make_block_slots(*J_, con.dofs(), rows)});
+  }
+  rhs_.resize(size);
+  solution_.resize(size);
+}
+
+SaddlePointSystem::~SaddlePointSystem() = default;
+
+void SaddlePointSystem::set_configuration(const VectorView& q, double t) {
+  for (auto& cb : constraints_) {
+    gather(*cb.c, q, cb.q);
+    cb.c->jacobian(cb.q, t, cb.G);
+  }
+}
+
+FactorStatus SaddlePointSystem::factorize() {
+  J_->set_zero();
+  double* values = J_->values();
+  for (std::size_t b = 0; b < body_slots_.size(); ++b)
+    body_slots_[b].add(values, system_.bodies()[b]->mass_matrix(), 1.0);
+  for (auto& cb : constraints_) {
+    cb.G_slots.add(values, cb.G, 1.0);
+    cb.GT_slots.add_transposed(values, cb.G, 1.0);
+  }
+  return J_->factorize();
+}
+
+void SaddlePointSystem::solve(const VectorView& f, const VectorView& b, VectorOut x, VectorOut y) {
+  rhs_.head(n_) = f;
+  for (int r = 0; r < m_; ++r)
+    if (const int yr = y_row_[static_cast<std::size_t>(r)]; yr >= 0) rhs_[yr] = b[r];
+  J_->solve(rhs_, solution_);
+  x = solution_.head(n_);
+  for (int r = 0; r < m_; ++r) {
+    const int yr = y_row_[static_cast<std::size_t>(r)];
+    y[r] = yr >= 0 ? solution_[yr] : 0.0;
+  }
+}
+
+void SaddlePointSystem::jacobian_times(const VectorView& v, VectorOut out) const {
+  for (const auto& cb : constraints_) {
+    const auto& dofs = cb.c->dofs();
+    for (int i = 0; i < cb.c->rows(); ++i) {
+      double s = 0.0;
+      for (std::size_t k = 0; k < dofs.size(); ++k)
+        s += cb.G(i, static_cast<Index>(k)) * v[dofs[k]];
+      out[cb.first_row + i] = s;
+    }
+  }
+}
+
+void SaddlePointSystem::jacobian_columns(const std::vector<int>& cols, MatrixOut out) const {
+  out.setZero();
+  std::vector<int> column_of(static_cast<std::size_t>(n_), -1);
+  for (std::size_t j = 0; j < cols.size(); ++j)
+    column_of[static_cast<std::size_t>(cols[j])] = static_cast<int>(j);
+  for (const auto& cb : constraints_) {
+    const auto& dofs = cb.c->dofs();
+    for (std::size_t k = 0; k < dofs.size(); ++k)
+      if (const int j = column_of[static_cast<std::size_t>(dofs[k])]; j >= 0)
+        out.col(j).segment(cb.first_row, cb.c->rows()) += cb.G.col(static_cast<Index>(k));
+  }
+}
+
+double SaddlePointSystem::term_scale(const VectorView& q) const {
+  double scale = 0.0;
+  for (const auto& cb : constraints_) {
+    const auto& dofs = cb.c->dofs();
+    for (int i = 0; i < cb.c->rows(); ++i) {
+      double s = 0.0;
+      for (std::size_t k = 0; k < dofs.size(); ++k)
+        s += std::abs(cb.G(i, static_cast<Index>(k)) * q[dofs[k]]);
+      scale = std::max(scale, s);
+    }
+  }
+  return scale;
+}
+
+}  // namespace hamilton
