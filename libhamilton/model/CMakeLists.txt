@@ -1,6 +1,7 @@
 # Model files: the native YAML loader, the component registry that maps
 # each `type:` to its builder, and the format dispatch of load_model().
 add_library(hamilton_model
+  chain_model.cpp
   component_registry.cpp
   effect_components.cpp
   load_model.cpp

@@ -1,0 +1,17 @@
+#pragma once
+// The N-link chain of SCENES.md S3 built in code, for any N: N uniform rods
+// (m = 0.1 kg, L = 0.1 m, axial inertia m r^2 / 2 with r = 0.001 m,
+// transverse m L^2 / 12) hinged end to end, rod 1 hinged to the world at the
+// origin, all hinge axes along -y, released straight along +x at rest under
+// g = 9.81 m/s^2; dt 0.001 s, T = 5 s, energy scale N m g L. It is the model
+// scripts/make_chain.py writes as models/S3_chain_N<N>.yaml (same bodies,
+// joints, names and settings), without a file: benchmarks and tests use it
+// for sizes no file is kept for (N = 10000 loads in a fraction of a second).
+
+#include "model.hpp"
+
+namespace hamilton {
+
+Model make_chain_model(int links);
+
+}  // namespace hamilton
