@@ -1,16 +1,147 @@
-// Per-step cost of the schemes on models loaded from models/.
-// Reported: time per step (the benchmark's iteration is one step) and
-// Newton iterations per step as a counter.
+// Per-step cost of the schemes on the models of models/ and on generated
+// N-link chains (model/chain_model.hpp). One benchmark iteration is one
+// step; a run restarts from the initial state at the model's duration.
+// Counters: Newton iterations per step and, for the endpoint scheme,
+// factorizations per step; the chain's breakdown (assembly, factorization,
+// solve in us per step) comes from Newton's own timers (NewtonOptions::profile,
+// off everywhere else so that the clock reads do not cost the other numbers).
+// docs/performance.md reads these out; scripts/bench.sh runs them.
 
 #include <benchmark/benchmark.h>
 
+#include <climits>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "hamilton/hamilton_scheme.hpp"
+#include "model/chain_model.hpp"
 #include "model/load_model.hpp"
 #include "schemes/scheme_factory.hpp"
 
 namespace {
 
-void step_model(benchmark::State& st, const char* file, const char* scheme_name) {
-  const hamilton::Model model = hamilton::load_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+using hamilton::HamiltonOptions;
+using hamilton::HamiltonScheme;
+using hamilton::Model;
+
+// Models are loaded once per process: the 10000-link chain takes seconds to set up.
+const Model& model_named(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<Model>> cache;
+  auto& slot = cache[name];
+  if (!slot) {
+    if (name.rfind("chain", 0) == 0)
+      slot = std::make_unique<Model>(hamilton::make_chain_model(std::stoi(name.substr(5))));
+    else
+      slot = std::make_unique<Model>(
+          hamilton::load_model(std::string(HAMILTON_MODELS_DIR) + "/" + name));
+  }
+  return *slot;
+}
+
+// Steps the endpoint scheme with the given options; counts per step.
+void step_endpoint(benchmark::State& st, const Model& model, HamiltonOptions options) {
+  HamiltonScheme scheme(model.system, options);
+  scheme.initialize(model.initial.state);
+  const double h = model.simulation.dt;
+  const double t_end = model.simulation.duration;
+  long iterations = 0, steps = 0;
+  hamilton::NewtonProfile work;  // summed over restarts
+  auto add = [&work](const hamilton::NewtonProfile& p) {
+    work.factorizations += p.factorizations;
+    work.jacobian_evaluations += p.jacobian_evaluations;
+    work.assembly_seconds += p.assembly_seconds;
+    work.factorization_seconds += p.factorization_seconds;
+    work.solve_seconds += p.solve_seconds;
+  };
+  for (auto _ : st) {
+    if (scheme.state().t + h > t_end) {
+      add(scheme.newton_profile());
+      scheme.initialize(model.initial.state);
+    }
+    const hamilton::StepReport r = scheme.advance(h);
+    if (!r.ok()) {
+      st.SkipWithError(r.reason.c_str());
+      break;
+    }
+    iterations += r.newton_iterations;
+    ++steps;
+  }
+  add(scheme.newton_profile());
+  const double n = steps ? double(steps) : 1.0;
+  st.counters["newton_per_step"] = double(iterations) / n;
+  st.counters["factorizations_per_step"] = double(work.factorizations) / n;
+  st.counters["unknowns"] = scheme.unknown_count();
+  st.counters["dense"] = scheme.storage() == hamilton::Storage::Dense ? 1 : 0;
+  if (options.newton.profile) {
+    st.counters["assembly_us"] = 1e6 * work.assembly_seconds / n;
+    st.counters["factorization_us"] = 1e6 * work.factorization_seconds / n;
+    st.counters["solve_us"] = 1e6 * work.solve_seconds / n;
+  }
+}
+
+HamiltonOptions endpoint_options(bool reuse_jacobian) {
+  HamiltonOptions o;
+  o.newton.reuse_jacobian = reuse_jacobian;
+  return o;
+}
+
+// --- the per-step goals of issue 5: the endpoint scheme on every scene ----
+
+const char* const kModels[] = {"bowl.yaml",       "S1_pendulum.yaml",    "S2_double_pendulum.yaml",
+                               "S4_fourbar.yaml", "urdf/ur5_robot.urdf", "urdf/panda.urdf"};
+
+// range(0): the model; range(1): 1 = modified Newton (reuse_jacobian).
+void BM_Endpoint(benchmark::State& st) {
+  const char* file = kModels[st.range(0)];
+  st.SetLabel(std::string(file) + (st.range(1) ? " reuse" : " fresh"));
+  step_endpoint(st, model_named(file), endpoint_options(st.range(1) != 0));
+}
+BENCHMARK(BM_Endpoint)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0, 1}});
+
+// range(0): N links; range(1): modified Newton.
+void BM_Chain(benchmark::State& st) {
+  const int links = static_cast<int>(st.range(0));
+  st.SetLabel(st.range(1) ? "reuse" : "fresh");
+  step_endpoint(st, model_named("chain" + std::to_string(links)),
+                endpoint_options(st.range(1) != 0));
+}
+BENCHMARK(BM_Chain)
+    ->ArgsProduct({{1, 10, 100, 200, 1000, 10000}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+
+// Where a chain's step goes: assembly, factorization, solves (Newton's timers).
+void BM_ChainBreakdown(benchmark::State& st) {
+  HamiltonOptions o = endpoint_options(st.range(1) != 0);
+  o.newton.profile = true;
+  st.SetLabel(st.range(1) ? "reuse" : "fresh");
+  step_endpoint(st, model_named("chain" + std::to_string(st.range(0))), o);
+}
+BENCHMARK(BM_ChainBreakdown)->ArgsProduct({{10, 200, 1000}, {0, 1}})->Unit(benchmark::kMicrosecond);
+
+// Dense LU against KLU on the same chain: where to switch (kDefaultDenseLimit).
+// range(0): N links (23 N unknowns); range(1): 1 = dense.
+void BM_ChainStorage(benchmark::State& st) {
+  HamiltonOptions o;
+  o.dense_limit = st.range(1) ? INT_MAX : 0;
+  st.SetLabel(st.range(1) ? "dense" : "sparse");
+  step_endpoint(st, model_named("chain" + std::to_string(st.range(0))), o);
+}
+BENCHMARK(BM_ChainStorage)->ArgsProduct({{1, 2, 3, 4, 6, 8}, {0, 1}});
+
+// The same for the scenes (bowl 4, S1 23, S2 46, S4 71 unknowns).
+void BM_ModelStorage(benchmark::State& st) {
+  HamiltonOptions o;
+  o.dense_limit = st.range(1) ? INT_MAX : 0;
+  st.SetLabel(std::string(kModels[st.range(0)]) + (st.range(1) ? " dense" : " sparse"));
+  step_endpoint(st, model_named(kModels[st.range(0)]), o);
+}
+BENCHMARK(BM_ModelStorage)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+
+// --- the bowl under every scheme (issue 2) --------------------------------
+
+void step_scheme(benchmark::State& st, const char* file, const char* scheme_name) {
+  const Model& model = model_named(file);
   hamilton::SchemeSpec spec;
   spec.name = scheme_name;
   auto scheme = hamilton::make_scheme(model.system, spec);
@@ -19,8 +150,7 @@ void step_model(benchmark::State& st, const char* file, const char* scheme_name)
   long iterations = 0, steps = 0;
   const double t_end = model.simulation.duration;
   for (auto _ : st) {
-    // Stay within the model's run (the midpoint scheme diverges later);
-    // restarting costs one initialisation per run, amortised over its steps.
+    // Stay within the model's run (the midpoint scheme diverges later).
     if (scheme->state().t + h > t_end) scheme->initialize(model.initial.state);
     const hamilton::StepReport r = scheme->advance(h);
     if (!r.ok()) {
@@ -33,17 +163,17 @@ void step_model(benchmark::State& st, const char* file, const char* scheme_name)
   st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
 }
 
-void BM_BowlEndpoint(benchmark::State& st) { step_model(st, "bowl.yaml", "endpoint"); }
-void BM_BowlMidpoint(benchmark::State& st) { step_model(st, "bowl.yaml", "midpoint"); }
-void BM_BowlImplicit(benchmark::State& st) { step_model(st, "bowl.yaml", "implicit"); }
-void BM_BowlCvodeAdams(benchmark::State& st) { step_model(st, "bowl.yaml", "cvode"); }
-void BM_BowlIda(benchmark::State& st) { step_model(st, "bowl.yaml", "ida"); }
-
-}  // namespace
-
+void BM_BowlEndpoint(benchmark::State& st) { step_scheme(st, "bowl.yaml", "endpoint"); }
+void BM_BowlMidpoint(benchmark::State& st) { step_scheme(st, "bowl.yaml", "midpoint"); }
+void BM_BowlImplicit(benchmark::State& st) { step_scheme(st, "bowl.yaml", "implicit"); }
+void BM_BowlCvodeAdams(benchmark::State& st) { step_scheme(st, "bowl.yaml", "cvode"); }
+void BM_BowlIda(benchmark::State& st) { step_scheme(st, "bowl.yaml", "ida"); }
 BENCHMARK(BM_BowlEndpoint);
 BENCHMARK(BM_BowlMidpoint);
 BENCHMARK(BM_BowlImplicit);
 BENCHMARK(BM_BowlCvodeAdams);
 BENCHMARK(BM_BowlIda);
+
+}  // namespace
+
 BENCHMARK_MAIN();

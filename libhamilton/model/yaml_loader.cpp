@@ -87,6 +87,7 @@ SimulationSettings read_simulation(const YamlField& field,
     if (auto g = n.optional("increment_tolerance"))
       s.newton.increment_tolerance = g->positive_number();
     if (auto g = n.optional("polish")) s.newton.polish = g->boolean();
+    if (auto g = n.optional("reuse_jacobian")) s.newton.reuse_jacobian = g->boolean();
     if (auto g = n.optional("divergence_factor")) {
       s.newton.divergence_factor = g->number();
       if (!(s.newton.divergence_factor > 1.0))

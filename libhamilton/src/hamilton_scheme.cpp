@@ -310,6 +310,7 @@ void HamiltonScheme::initialize(const State& s0) {
   J_ = std::make_unique<JacobianMatrix>(
       size, problem_->pattern(), size <= options_.dense_limit ? Storage::Dense : Storage::Sparse);
   problem_->bind(*J_);
+  newton_.reset_profile();
   y_ = Vector::Zero(size);
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);

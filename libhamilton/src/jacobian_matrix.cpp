@@ -51,6 +51,12 @@ void JacobianMatrix::set_zero() {
 }
 
 FactorStatus JacobianMatrix::factorize() {
+  const FactorStatus status = factorize_values();
+  factorized_ = status == FactorStatus::Ok;
+  return status;
+}
+
+FactorStatus JacobianMatrix::factorize_values() {
   if (storage_ == Storage::Dense) {
     if (!dense_.allFinite()) return FactorStatus::NonFinite;
     dense_lu_.compute(dense_);

@@ -1,5 +1,6 @@
 #include "hamilton/newton.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -39,6 +40,53 @@ double NewtonSolver::normalised_residual(const Vector& R, const Vector& S, int* 
   return worst;
 }
 
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Adds the time since `start` to `total` when timing is on.
+struct ScopedTimer {
+  ScopedTimer(bool on, double& total) : on_(on), total_(total) {
+    if (on_) start_ = Clock::now();
+  }
+  ~ScopedTimer() {
+    if (on_) total_ += std::chrono::duration<double>(Clock::now() - start_).count();
+  }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+  bool on_;
+  double& total_;
+  Clock::time_point start_{};
+};
+
+}  // namespace
+
+void NewtonSolver::evaluate(NewtonProblem& problem, JacobianMatrix* J, const Vector& y,
+                            bool timed) {
+  if (!J) {
+    ++profile_.residual_evaluations;
+    problem.evaluate(y, R_, S_, nullptr);
+    return;
+  }
+  ScopedTimer t(timed, profile_.assembly_seconds);
+  ++profile_.jacobian_evaluations;
+  J->set_zero();
+  problem.evaluate(y, R_, S_, J);
+}
+
+FactorStatus NewtonSolver::factorize(JacobianMatrix& J, bool timed) {
+  ScopedTimer t(timed, profile_.factorization_seconds);
+  ++profile_.factorizations;
+  const FactorStatus fs = J.factorize();
+  return fs;
+}
+
+void NewtonSolver::linear_solve(JacobianMatrix& J, bool timed) {
+  ScopedTimer t(timed, profile_.solve_seconds);
+  ++profile_.solves;
+  J.solve(R_, dy_);
+}
+
 NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vector& y,
                                  const NewtonOptions& options) {
   if (R_.size() != y.size()) {  // sized once per problem size, not per step
@@ -47,12 +95,20 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     dy_.resize(y.size());
     floor_.resize(y.size());
   }
+  const bool timed = options.profile;
   NewtonResult result;
   double best = std::numeric_limits<double>::infinity();
+  double previous = best;
   for (int it = 0; it < options.max_iterations; ++it) {
-    J.set_zero();
-    problem.evaluate(y, R_, S_, &J);
-    const double res = normalised_residual(R_, S_, &result.worst_row);
+    // Modified Newton keeps the old factorization while it still converges fast.
+    bool fresh = !options.reuse_jacobian || !J.factorized();
+    evaluate(problem, fresh ? &J : nullptr, y, timed);
+    double res = normalised_residual(R_, S_, &result.worst_row);
+    if (!fresh && it > 0 && !(res <= options.reuse_rate * previous)) {
+      fresh = true;  // converging too slowly (or not at all) on the old matrix
+      evaluate(problem, &J, y, timed);
+      res = normalised_residual(R_, S_, &result.worst_row);
+    }
     result.residual = res;
     if (!std::isfinite(res)) {
       result.status = NewtonStatus::NonFinite;
@@ -63,13 +119,16 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
       return result;
     }
     best = std::min(best, res);
-    const FactorStatus fs = J.factorize();
-    if (fs != FactorStatus::Ok) {
-      result.status =
-          fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
-      return result;
+    previous = res;
+    if (fresh) {
+      const FactorStatus fs = factorize(J, timed);
+      if (fs != FactorStatus::Ok) {
+        result.status =
+            fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
+        return result;
+      }
     }
-    J.solve(R_, dy_);
+    linear_solve(J, timed);
     y -= dy_;
     ++result.iterations;
     if (!dy_.allFinite()) {
@@ -85,8 +144,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     if (res <= options.residual_tolerance && (inc <= options.increment_tolerance || at_roundoff)) {
       if (options.polish) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.
-        problem.evaluate(y, R_, S_, nullptr);
-        J.solve(R_, dy_);
+        evaluate(problem, nullptr, y, timed);
+        linear_solve(J, timed);
         y -= dy_;
         ++result.iterations;
       }

@@ -49,6 +49,8 @@ class HamiltonScheme final : public Scheme {
   const RedundancyReport& redundancy() const { return redundancy_; }
   // Size of y = (dq, mu) after dropping redundant rows (after initialize()).
   int unknown_count() const;
+  // Newton's work since initialize() (timed with options.newton.profile).
+  const NewtonProfile& newton_profile() const { return newton_.profile(); }
 
   // The step equations from state s1 with step h at unknowns y = (dq, mu):
   // residual R and, if J is given, the dense Jacobian dR/dy (for tests and

@@ -44,12 +44,15 @@ class JacobianMatrix {
   FactorStatus factorize();
   // x = J^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
+  // A successful factorization is held (solve() may be called).
+  bool factorized() const { return factorized_; }
   // Ratio of smallest to largest pivot magnitude of the last dense factorization (1 for sparse).
   double pivot_ratio() const { return pivot_ratio_; }
 
   Matrix to_dense() const;
 
  private:
+  FactorStatus factorize_values();
   int size_;
   Storage storage_;
   double* values_ = nullptr;
@@ -58,6 +61,7 @@ class JacobianMatrix {
   Eigen::SparseMatrix<double> sparse_;
   std::unique_ptr<class KluFactorization> sparse_lu_;
   double pivot_ratio_ = 1.0;
+  bool factorized_ = false;
 };
 
 // A block of slots for a component's dense local block, row-major; a slot

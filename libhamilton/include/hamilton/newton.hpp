@@ -24,6 +24,26 @@ struct NewtonOptions {
   double increment_tolerance = 1e-9;  // on |dy_i| / (|y_i| + increment floor)
   bool polish = true;                 // one extra step after convergence
   double divergence_factor = 1e8;     // residual growth over the best seen
+  // Modified Newton: keep the last factorization, across iterations and
+  // steps, while each iteration still shrinks the residual by at least
+  // `reuse_rate`; refactorize at the current iterate when it does not. The
+  // convergence test is unchanged, so the residual still reaches tolerance.
+  bool reuse_jacobian = false;
+  double reuse_rate = 0.1;
+  // Time assembly, factorization and solves (NewtonProfile); off: counts only.
+  bool profile = false;
+};
+
+// Work done by a NewtonSolver since it was made (or reset): counts always,
+// seconds only with NewtonOptions::profile.
+struct NewtonProfile {
+  long residual_evaluations = 0;  // residual only
+  long jacobian_evaluations = 0;  // residual and Jacobian (assembly)
+  long factorizations = 0;
+  long solves = 0;
+  double assembly_seconds = 0.0;  // evaluations with the Jacobian, zeroing included
+  double factorization_seconds = 0.0;
+  double solve_seconds = 0.0;
 };
 
 struct NewtonResult {
@@ -52,8 +72,15 @@ class NewtonSolver {
   // Normalised residual max_i |R_i| / S_i with floors relative to max S.
   static double normalised_residual(const Vector& R, const Vector& S, int* worst_row);
 
+  const NewtonProfile& profile() const { return profile_; }
+  void reset_profile() { profile_ = {}; }
+
  private:
+  void evaluate(NewtonProblem& problem, JacobianMatrix* J, const Vector& y, bool timed);
+  FactorStatus factorize(JacobianMatrix& J, bool timed);
+  void linear_solve(JacobianMatrix& J, bool timed);
   Vector R_, S_, dy_, floor_;
+  NewtonProfile profile_;
 };
 
 }  // namespace hamilton
