@@ -18,6 +18,7 @@ add_library(hamilton_core
   src/redundancy.cpp
   src/saddle_point_system.cpp
   src/scheme.cpp
+  src/structural_pattern.cpp
   src/simulator.cpp
   src/system.cpp
 )

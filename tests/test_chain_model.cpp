@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "model/chain_model.hpp"
@@ -35,6 +37,36 @@ TEST(ChainModel, TenLinksStepLikeTheSceneFile) {
   EXPECT_LT(worst, 1e-13);
   // The motion is not trivial: the free end has fallen.
   EXPECT_LT(a.state().q[12 * 9 + 2], -0.05);
+}
+
+// Modified Newton reuses factorizations but keeps the convergence test: the
+// double pendulum's energy and constraints stay exact, and the trajectory is
+// the full-Newton one to within the Newton tolerance.
+TEST(ModifiedNewton, KeepsEnergyAndConstraintsExact) {
+  const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/S2_double_pendulum.yaml");
+  HamiltonOptions reuse;
+  reuse.newton.reuse_jacobian = true;
+  HamiltonScheme a(m.system, reuse), b(m.system, {});
+  a.initialize(m.initial.state);
+  b.initialize(m.initial.state);
+  const double E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
+  const double Es = m.simulation.energy_scale;
+  Vector g(m.system.constraint_count());
+  double dE = 0.0, worst_g = 0.0, apart = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_TRUE(a.advance(m.simulation.dt).ok());
+    ASSERT_TRUE(b.advance(m.simulation.dt).ok());
+    dE = std::max(dE, std::abs(m.system.energy(a.state().q, a.state().v) - E0) / Es);
+    m.system.constraints(a.state().q, a.state().t, g);
+    worst_g = std::max(worst_g, g.cwiseAbs().maxCoeff());
+    apart = std::max(apart, (a.state().q - b.state().q).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(dE, 1e-11);
+  EXPECT_LT(worst_g, 1e-12);
+  EXPECT_LT(apart, 1e-8);  // 2 s of a chaotic system, both at the same tolerance
+  // It did reuse: far fewer factorizations than Newton iterations.
+  EXPECT_LT(a.newton_profile().factorizations, a.newton_profile().solves / 3);
+  EXPECT_GT(b.newton_profile().factorizations, b.newton_profile().solves / 2);
 }
 
 TEST(ChainModel, RefusesAnEmptyChain) { EXPECT_THROW(make_chain_model(0), ModelError); }

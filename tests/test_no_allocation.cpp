@@ -60,6 +60,21 @@ TEST(NoAllocation, SparsePathSteps) {
   EXPECT_EQ(scheme.storage(), Storage::Sparse);
 }
 
+// Modified Newton (reused factorizations, with refactorization when it
+// slows), dense and sparse, and Newton's optional timers.
+TEST(NoAllocation, ModifiedNewtonSteps) {
+  auto bowl = testing::make_bowl();
+  for (int dense_limit : {kDefaultDenseLimit, 0}) {
+    HamiltonOptions o;
+    o.dense_limit = dense_limit;
+    o.newton.reuse_jacobian = true;
+    o.newton.profile = true;
+    HamiltonScheme scheme(bowl.system, o);
+    EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 500), 0) << dense_limit;
+    EXPECT_LT(scheme.newton_profile().factorizations, scheme.newton_profile().solves / 2);
+  }
+}
+
 TEST(NoAllocation, ImplicitSteps) {
   auto bowl = testing::make_bowl();
   ImplicitScheme scheme(bowl.system, NewtonOptions{});

@@ -6,6 +6,7 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "saddle_point_system.hpp"
+#include "structural_pattern.hpp"
 
 namespace hamilton {
 
@@ -27,35 +28,42 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     for (int r = 0; r < m_; ++r)
       if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
     size_ = next;
-    for (const auto& b : system.bodies())
+    for (const auto& b : system.bodies()) {
       mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
+      mass_masks_.push_back(nonzero_mask(b->mass_matrix()));
+    }
+    for (const auto& c : system.constraints())
+      constraint_patterns_.push_back(constraint_pattern(*c));
   }
 
   // Declares the pattern; called once before the matrix exists.
   std::vector<std::pair<int, int>> pattern() const {
     std::vector<std::pair<int, int>> e;
-    for (const auto& b : sys_.bodies()) {
-      auto idx = index_range(b->offset(), b->coordinate_count());
-      add_block_pattern(e, idx, idx);
+    for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
+      const auto& b = *sys_.bodies()[i];
+      auto idx = index_range(b.offset(), b.coordinate_count());
+      add_block_pattern(e, idx, idx, mass_masks_[i]);
     }
     for (const auto& p : sys_.potentials())
       if (!p->has_zero_hessian()) add_block_pattern(e, p->dofs(), p->dofs());
     for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
       const auto& con = *sys_.constraints()[c];
+      const ConstraintPattern& cp = constraint_patterns_[c];
       auto rows = y_rows(sys_.row_offset(c), con.rows());
-      add_block_pattern(e, con.dofs(), rows);
-      add_block_pattern(e, rows, con.dofs());
-      add_block_pattern(e, con.dofs(), con.dofs());
+      add_block_pattern(e, con.dofs(), rows, transposed_mask(cp.G, con.rows(), con.local_size()));
+      add_block_pattern(e, rows, con.dofs(), cp.G);
+      add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
     }
     return e;
   }
 
   void bind(const JacobianMatrix& J) {
     bodies_.clear();
-    for (const auto& b : sys_.bodies()) {
+    for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
+      const Body* b = sys_.bodies()[i].get();
       auto idx = index_range(b->offset(), b->coordinate_count());
-      bodies_.push_back({b.get(), make_block_slots(J, idx, idx)});
+      bodies_.push_back({b, make_block_slots(J, idx, idx, mass_masks_[i])});
     }
     potentials_.clear();
     for (const auto& p : sys_.potentials()) {
@@ -76,10 +84,12 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       const int k = con.local_size();
       const int r = con.rows();
       auto rows = y_rows(sys_.row_offset(c), r);
-      constraints_.push_back(
-          {&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r), Matrix(r, k),
-           Matrix(r, k), Matrix(k, k), make_block_slots(J, con.dofs(), rows),
-           make_block_slots(J, rows, con.dofs()), make_block_slots(J, con.dofs(), con.dofs())});
+      const ConstraintPattern& cp = constraint_patterns_[c];
+      constraints_.push_back({&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r),
+                              Matrix(r, k), Matrix(r, k), Matrix(k, k),
+                              make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
+                              make_block_slots(J, rows, con.dofs(), cp.G),
+                              make_block_slots(J, con.dofs(), con.dofs(), cp.H)});
     }
   }
 
@@ -263,6 +273,9 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   std::vector<ConstraintWork> constraints_;
   std::vector<int> y_row_;
   int size_ = 0;
+  // Structural zeros of the blocks, left out of the matrix.
+  std::vector<BlockMask> mass_masks_;
+  std::vector<ConstraintPattern> constraint_patterns_;
 };
 
 HamiltonScheme::HamiltonScheme(const System& system, HamiltonOptions options)

@@ -84,36 +84,40 @@ Matrix JacobianMatrix::to_dense() const {
 }
 
 void BlockSlots::add(double* values, const MatrixView& block, double scale) const {
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) {
-      const int s = slots[static_cast<std::size_t>(i * cols + j)];
-      if (s >= 0) values[s] += scale * block(i, j);
-    }
+  for (const Entry& e : entries) values[e.slot] += scale * block(e.i, e.j);
 }
 
 void BlockSlots::add_transposed(double* values, const MatrixView& block, double scale) const {
-  for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) {
-      const int s = slots[static_cast<std::size_t>(i * cols + j)];
-      if (s >= 0) values[s] += scale * block(j, i);
+  for (const Entry& e : entries) values[e.slot] += scale * block(e.j, e.i);
+}
+
+namespace {
+
+// Calls f(i, j, r, c) for every allowed entry of the block.
+template <class F>
+void for_each_entry(const std::vector<int>& rows, const std::vector<int>& cols,
+                    const BlockMask& mask, F&& f) {
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = 0; j < cols.size(); ++j) {
+      if (rows[i] < 0 || cols[j] < 0) continue;
+      if (!mask.empty() && !mask[i * cols.size() + j]) continue;
+      f(static_cast<int>(i), static_cast<int>(j), rows[i], cols[j]);
     }
 }
 
+}  // namespace
+
 void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
-                       const std::vector<int>& cols) {
-  for (int r : rows)
-    for (int c : cols)
-      if (r >= 0 && c >= 0) entries.emplace_back(r, c);
+                       const std::vector<int>& cols, const BlockMask& mask) {
+  for_each_entry(rows, cols, mask, [&](int, int, int r, int c) { entries.emplace_back(r, c); });
 }
 
 BlockSlots make_block_slots(const JacobianMatrix& J, const std::vector<int>& rows,
-                            const std::vector<int>& cols) {
+                            const std::vector<int>& cols, const BlockMask& mask) {
   BlockSlots b;
-  b.rows = static_cast<int>(rows.size());
-  b.cols = static_cast<int>(cols.size());
-  b.slots.reserve(rows.size() * cols.size());
-  for (int r : rows)
-    for (int c : cols) b.slots.push_back(r < 0 || c < 0 ? -1 : J.slot(r, c));
+  for_each_entry(rows, cols, mask, [&](int i, int j, int r, int c) {
+    b.entries.push_back({i, j, J.slot(r, c)});
+  });
   return b;
 }
 

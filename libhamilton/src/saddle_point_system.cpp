@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "structural_pattern.hpp"
+
 namespace hamilton {
 
 SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<bool>& active_rows,
@@ -23,23 +25,30 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     return out;
   };
 
+  // Only the blocks' structural non-zeros (structural_pattern.hpp).
+  std::vector<BlockMask> mass_masks, G_masks;
+  for (const auto& b : system.bodies()) mass_masks.push_back(nonzero_mask(b->mass_matrix()));
+  for (const auto& c : system.constraints()) G_masks.push_back(constraint_pattern(*c).G);
   std::vector<std::pair<int, int>> pattern;
-  for (const auto& b : system.bodies()) {
-    const auto cols = index_range(b->offset(), b->coordinate_count());
-    add_block_pattern(pattern, cols, cols);
+  for (std::size_t i = 0; i < system.bodies().size(); ++i) {
+    const Body& b = *system.bodies()[i];
+    const auto cols = index_range(b.offset(), b.coordinate_count());
+    add_block_pattern(pattern, cols, cols, mass_masks[i]);
   }
   for (std::size_t c = 0; c < system.constraints().size(); ++c) {
     const Constraint& con = *system.constraints()[c];
     const auto rows = y_rows(system.row_offset(c), con.rows());
-    add_block_pattern(pattern, rows, con.dofs());
-    add_block_pattern(pattern, con.dofs(), rows);
+    add_block_pattern(pattern, rows, con.dofs(), G_masks[c]);
+    add_block_pattern(pattern, con.dofs(), rows,
+                      transposed_mask(G_masks[c], con.rows(), con.local_size()));
   }
   J_ = std::make_unique<JacobianMatrix>(size, pattern,
                                         size <= dense_limit ? Storage::Dense : Storage::Sparse);
 
-  for (const auto& b : system.bodies()) {
-    const auto cols = index_range(b->offset(), b->coordinate_count());
-    body_slots_.push_back(make_block_slots(*J_, cols, cols));
+  for (std::size_t i = 0; i < system.bodies().size(); ++i) {
+    const Body& b = *system.bodies()[i];
+    const auto cols = index_range(b.offset(), b.coordinate_count());
+    body_slots_.push_back(make_block_slots(*J_, cols, cols, mass_masks[i]));
   }
   for (std::size_t c = 0; c < system.constraints().size(); ++c) {
     const Constraint& con = *system.constraints()[c];
@@ -47,7 +56,9 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     const auto rows = y_rows(first, con.rows());
     constraints_.push_back(
         {&con, first, Vector(con.local_size()), Matrix(con.rows(), con.local_size()),
-         make_block_slots(*J_, rows, con.dofs()), make_block_slots(*J_, con.dofs(), rows)});
+         make_block_slots(*J_, rows, con.dofs(), G_masks[c]),
+         make_block_slots(*J_, con.dofs(), rows,
+                          transposed_mask(G_masks[c], con.rows(), con.local_size()))});
   }
   rhs_.resize(size);
   solution_.resize(size);

@@ -64,24 +64,32 @@ class JacobianMatrix {
   bool factorized_ = false;
 };
 
-// A block of slots for a component's dense local block, row-major; a slot
-// of -1 is an entry the step does not use (a dropped redundant row).
+// Where a component's dense local block goes in the matrix: the block
+// entries (i, j) the matrix holds, each with its slot. Entries not listed are
+// never added: those of a dropped redundant row, and structural zeros
+// (structural_pattern.hpp).
 struct BlockSlots {
-  std::vector<int> slots;
-  int rows = 0;
-  int cols = 0;
-  // values[slots] += scale * block (block is rows x cols).
+  struct Entry {
+    int i, j, slot;
+  };
+  std::vector<Entry> entries;
+  // values[slot] += scale * block(i, j) for each entry.
   void add(double* values, const MatrixView& block, double scale) const;
+  // values[slot] += scale * block(j, i): the transposed block.
   void add_transposed(double* values, const MatrixView& block, double scale) const;
 };
 
-// The pattern of a dense block: (r, c) for every row in `rows` and column in
-// `cols` (global indices; -1 marks a dropped row or column, left out).
+// A mask marks, row-major over rows x cols, the entries that may be non-zero;
+// an empty mask marks all.
+using BlockMask = std::vector<bool>;
+
+// The pattern of a block: (r, c) for every row in `rows` and column in `cols`
+// (global indices; -1 marks a dropped row or column, left out) the mask allows.
 void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
-                       const std::vector<int>& cols);
-// The slots of that block in J (slot -1 where the row or column is -1).
+                       const std::vector<int>& cols, const BlockMask& mask = {});
+// The slots of that block in J.
 BlockSlots make_block_slots(const JacobianMatrix& J, const std::vector<int>& rows,
-                            const std::vector<int>& cols);
+                            const std::vector<int>& cols, const BlockMask& mask = {});
 // first, first + 1, ..., first + count - 1.
 std::vector<int> index_range(int first, int count);
 
