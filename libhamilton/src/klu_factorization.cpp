@@ -12,6 +12,11 @@ constexpr double kRefactorRcond = 1e-12;
 KluFactorization::KluFactorization(int size, const int* col_starts, const int* row_indices)
     : size_(size), col_starts_(col_starts), row_indices_(row_indices) {
   klu_defaults(&common_);
+  // COLAMD, not AMD: AMD orders A + A^T assuming diagonal pivots, which the
+  // saddle point's zero block cannot give; the off-diagonal pivots then made
+  // the fill of a chain superlinear (291 MB at N = 1000, against 12 MB at
+  // N = 100). A column ordering bounds the fill whatever the row pivots.
+  common_.ordering = 1;
   symbolic_ =
       klu_analyze(size, const_cast<int*>(col_starts), const_cast<int*>(row_indices), &common_);
   if (!symbolic_) throw std::runtime_error("KLU: symbolic analysis failed");

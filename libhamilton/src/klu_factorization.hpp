@@ -2,7 +2,7 @@
 // Sparse LU of the Newton matrix by SuiteSparse KLU (internal header: KLU
 // stays out of libhamilton's public headers).
 //
-// The pattern never changes, so the symbolic analysis (BTF + AMD ordering)
+// The pattern never changes, so the symbolic analysis (BTF + COLAMD ordering)
 // is done once; the first numeric factorization chooses the pivots and
 // allocates; later ones refactorize with the same pivot sequence, which
 // allocates nothing. When the pivots have gone bad for the new values (the
