@@ -16,7 +16,9 @@ add_library(hamilton_core
   src/newton.cpp
   src/potential.cpp
   src/redundancy.cpp
+  src/saddle_point_system.cpp
   src/scheme.cpp
+  src/structural_pattern.cpp
   src/simulator.cpp
   src/step_failure.cpp
   src/system.cpp

@@ -1,6 +1,7 @@
 #include "yaml_loader.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <sstream>
@@ -92,6 +93,7 @@ SimulationSettings read_simulation(const YamlField& field,
     if (auto g = n.optional("increment_tolerance"))
       s.newton.increment_tolerance = g->positive_number();
     if (auto g = n.optional("polish")) s.newton.polish = g->boolean();
+    if (auto g = n.optional("reuse_jacobian")) s.newton.reuse_jacobian = g->boolean();
     if (auto g = n.optional("divergence_factor")) {
       s.newton.divergence_factor = g->number();
       if (!(s.newton.divergence_factor > 1.0))
@@ -119,6 +121,8 @@ SimulationSettings read_simulation(const YamlField& field,
 // leave it at 0 without a word.
 void check_free_determined(const System& system, const State& s, const FreeMarks& free,
                            const char* quantity) {
+  if (std::none_of(free.begin(), free.end(), [](const auto& mark) { return mark.has_value(); }))
+    return;  // nothing to check, and no dense G for a large model
   const int n = system.coordinate_count();
   const int m = system.constraint_count();
   Matrix G = Matrix::Zero(m, n);

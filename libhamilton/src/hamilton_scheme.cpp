@@ -5,38 +5,10 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "saddle_point_system.hpp"
+#include "structural_pattern.hpp"
 
 namespace hamilton {
-
-namespace {
-
-// Slots of a dense block whose rows are `rows` and columns `cols` (global
-// indices of y; -1 marks a dropped row or column).
-BlockSlots make_slots(const JacobianMatrix& J, const std::vector<int>& rows,
-                      const std::vector<int>& cols) {
-  BlockSlots b;
-  b.rows = static_cast<int>(rows.size());
-  b.cols = static_cast<int>(cols.size());
-  b.slots.reserve(rows.size() * cols.size());
-  for (int r : rows)
-    for (int c : cols) b.slots.push_back(r < 0 || c < 0 ? -1 : J.slot(r, c));
-  return b;
-}
-
-void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
-                       const std::vector<int>& cols) {
-  for (int r : rows)
-    for (int c : cols)
-      if (r >= 0 && c >= 0) entries.emplace_back(r, c);
-}
-
-std::vector<int> range(int first, int count) {
-  std::vector<int> v(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = first + i;
-  return v;
-}
-
-}  // namespace
 
 // The step equations for given (t1, q1, v1, h), evaluated component by
 // component into preallocated buffers: nothing here allocates.
@@ -56,48 +28,55 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     for (int r = 0; r < m_; ++r)
       if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
     size_ = next;
-    for (const auto& b : system.bodies())
+    for (const auto& b : system.bodies()) {
       mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
+      mass_masks_.push_back(nonzero_mask(b->mass_matrix()));
+    }
+    for (const auto& c : system.constraints())
+      constraint_patterns_.push_back(constraint_pattern(*c));
   }
 
   // Declares the pattern; called once before the matrix exists.
   std::vector<std::pair<int, int>> pattern() const {
     std::vector<std::pair<int, int>> e;
-    for (const auto& b : sys_.bodies()) {
-      auto idx = range(b->offset(), b->coordinate_count());
-      add_block_pattern(e, idx, idx);
+    for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
+      const auto& b = *sys_.bodies()[i];
+      auto idx = index_range(b.offset(), b.coordinate_count());
+      add_block_pattern(e, idx, idx, mass_masks_[i]);
     }
     for (const auto& p : sys_.potentials())
       if (!p->has_zero_hessian()) add_block_pattern(e, p->dofs(), p->dofs());
     for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
       const auto& con = *sys_.constraints()[c];
+      const ConstraintPattern& cp = constraint_patterns_[c];
       auto rows = y_rows(sys_.row_offset(c), con.rows());
-      add_block_pattern(e, con.dofs(), rows);
-      add_block_pattern(e, rows, con.dofs());
-      add_block_pattern(e, con.dofs(), con.dofs());
+      add_block_pattern(e, con.dofs(), rows, transposed_mask(cp.G, con.rows(), con.local_size()));
+      add_block_pattern(e, rows, con.dofs(), cp.G);
+      add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
     }
     return e;
   }
 
   void bind(const JacobianMatrix& J) {
     bodies_.clear();
-    for (const auto& b : sys_.bodies()) {
-      auto idx = range(b->offset(), b->coordinate_count());
-      bodies_.push_back({b.get(), make_slots(J, idx, idx)});
+    for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
+      const Body* b = sys_.bodies()[i].get();
+      auto idx = index_range(b->offset(), b->coordinate_count());
+      bodies_.push_back({b, make_block_slots(J, idx, idx, mass_masks_[i])});
     }
     potentials_.clear();
     for (const auto& p : sys_.potentials()) {
       const int k = p->local_size();
       PotentialWork w{p.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), {}};
-      if (!p->has_zero_hessian()) w.slots = make_slots(J, p->dofs(), p->dofs());
+      if (!p->has_zero_hessian()) w.slots = make_block_slots(J, p->dofs(), p->dofs());
       potentials_.push_back(std::move(w));
     }
     forces_.clear();
     for (const auto& f : sys_.forces()) {
       const int k = f->local_size();
       forces_.push_back({f.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), Matrix(k, k),
-                         make_slots(J, f->dofs(), f->dofs())});
+                         make_block_slots(J, f->dofs(), f->dofs())});
     }
     constraints_.clear();
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
@@ -105,10 +84,12 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       const int k = con.local_size();
       const int r = con.rows();
       auto rows = y_rows(sys_.row_offset(c), r);
+      const ConstraintPattern& cp = constraint_patterns_[c];
       constraints_.push_back({&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r),
                               Matrix(r, k), Matrix(r, k), Matrix(k, k),
-                              make_slots(J, con.dofs(), rows), make_slots(J, rows, con.dofs()),
-                              make_slots(J, con.dofs(), con.dofs())});
+                              make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
+                              make_block_slots(J, rows, con.dofs(), cp.G),
+                              make_block_slots(J, con.dofs(), con.dofs(), cp.H)});
     }
   }
 
@@ -292,6 +273,9 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   std::vector<ConstraintWork> constraints_;
   std::vector<int> y_row_;
   int size_ = 0;
+  // Structural zeros of the blocks, left out of the matrix.
+  std::vector<BlockMask> mass_masks_;
+  std::vector<ConstraintPattern> constraint_patterns_;
 };
 
 HamiltonScheme::HamiltonScheme(const System& system, HamiltonOptions options)
@@ -339,6 +323,7 @@ void HamiltonScheme::initialize(const State& s0) {
   J_ = std::make_unique<JacobianMatrix>(
       size, problem_->pattern(), size <= options_.dense_limit ? Storage::Dense : Storage::Sparse);
   problem_->bind(*J_);
+  newton_.reset_profile();
   y_ = Vector::Zero(size);
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
@@ -412,21 +397,26 @@ void HamiltonScheme::step_equations(const State& s1, double h, const Vector& y, 
 void index1_accelerations(const System& system, const State& s, Vector& a, Vector& lambda) {
   const int n = system.coordinate_count();
   const int m = system.constraint_count();
-  Matrix K = Matrix::Zero(n + m, n + m);
-  Vector rhs(n + m);
-  K.topLeftCorner(n, n) = system.mass_matrix();
-  Matrix G(m, n);
-  system.constraint_jacobian(s.q, s.t, G);
-  K.topRightCorner(n, m) = G.transpose();
-  K.bottomLeftCorner(m, n) = G;
-  system.applied_force(s.q, s.v, s.t, rhs.head(n));
-  Vector bias(m);
+  a.resize(n);
+  lambda.resize(m);
+  Vector f(n), bias(m);
+  system.applied_force(s.q, s.v, s.t, f);
   system.acceleration_bias(s.q, s.v, s.t, bias);
-  rhs.tail(m) = -bias;
-  // Complete orthogonal decomposition: tolerates redundant rows (minimum-norm multipliers).
-  const Vector x = K.completeOrthogonalDecomposition().solve(rhs);
-  a = x.head(n);
-  lambda = x.tail(m);
+  // Redundant loop rows are left out (their multipliers zero): the matrix stays regular.
+  std::vector<bool> active(static_cast<std::size_t>(m), true);
+  for (int r : find_redundant_rows(system, s).dependent_rows)
+    active[static_cast<std::size_t>(r)] = false;
+  SaddlePointSystem kkt(system, active);
+  kkt.set_configuration(s.q, s.t);
+  if (kkt.factorize() != FactorStatus::Ok) {
+    // Only a starting guess for the step's Newton: rest is a safe one.
+    logger()->warn("the index-1 system is singular at t = {} s: starting from zero acceleration",
+                   s.t);
+    a.setZero();
+    lambda.setZero();
+    return;
+  }
+  kkt.solve(f, -bias, a, lambda);
 }
 
 }  // namespace hamilton
