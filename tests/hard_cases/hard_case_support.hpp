@@ -33,11 +33,13 @@ inline bool full_length() {
   return v && std::string(v) == "1";
 }
 
-// The simulated time of a case: full, the CI length, or a twentieth of the
-// CI length under the sanitizers (about 80 times slower).
-inline double run_length(double ci, double full) {
+// The simulated time of a case: full, the CI length, or under the
+// sanitizers (about 80 times slower) `sanitized`, by default a twentieth of
+// the CI length.
+inline double run_length(double ci, double full, double sanitized = 0.0) {
   if (full_length()) return full;
-  return kSanitized ? ci / 20.0 : ci;
+  if (!kSanitized) return ci;
+  return sanitized > 0.0 ? sanitized : ci / 20.0;
 }
 
 inline std::string model_path(const std::string& relative) {
