@@ -1336,5 +1336,18 @@ TEST(UrdfArms, PandaDampersOnDissipateOffConserve) {
 // CTest label `long`.
 TEST(UrdfLong, PandaDampersTenSeconds) { expect_dampers_dissipate_and_off_conserves(10.0); }
 
+// A joint naming a link the robot does not have, beside a self-loop that
+// urdfdom would link before refusing the file (and leak: found by
+// fuzz/fuzz_urdf_loader), is refused before urdfdom, at the joint.
+TEST(UrdfErrors, UnknownLinkOfAJointIsNamedAtTheJoint) {
+  const std::string msg =
+      error_of(robot({kLinkA, kLinkB, joint("j1", "continuous", "a", "b"),
+                      joint("j2", "continuous", "b", "bee"), joint("j3", "continuous", "b", "b")}));
+  std::cout << "[ message ] " << msg << "\n";
+  EXPECT_EQ(msg,
+            "bad.urdf:5:1: joint 'j2': its child link 'bee' is not a link of the robot; did "
+            "you mean 'b'?");
+}
+
 }  // namespace
 }  // namespace hamilton

@@ -182,17 +182,30 @@ void check_joint_types(const XmlRobot& r, const Source& src) {
 // A URDF is one tree. urdfdom finds two roots, and no root at all, but not a
 // link with two parent joints (it keeps the last) nor a loop hanging off a
 // tree whose root it did find; walking such a "tree" would never end. When
-// names are duplicated or a joint names an unknown link, urdfdom's own
-// message is the right one, so this check stands aside.
+// names are duplicated, urdfdom's own message is the right one, so this
+// check stands aside; a joint naming an unknown link is refused here.
 void check_tree(const XmlRobot& r, const Source& src) {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < r.links.size(); ++i)
     if (r.links[i].first.empty() || !index.emplace(r.links[i].first, i).second) return;
   std::set<std::string> joint_names;
   for (const XmlJoint& j : r.joints)
-    if (j.name.empty() || !joint_names.insert(j.name).second || !index.count(j.parent) ||
-        !index.count(j.child))
-      return;
+    if (j.name.empty() || !joint_names.insert(j.name).second) return;
+  // urdfdom would say so too, but only after linking the rest of the tree,
+  // and a loop among that rest then leaks (found by fuzz/fuzz_urdf_loader).
+  std::vector<std::string> link_names;
+  for (const auto& l : r.links) link_names.push_back(l.first);
+  for (const XmlJoint& j : r.joints)
+    for (const auto& [role, link] :
+         {std::pair{"parent", &j.parent}, std::pair{"child", &j.child}}) {
+      if (index.count(*link)) continue;
+      std::string reason = link->empty() ? std::string("has no ") + role + " link"
+                                         : std::string("its ") + role + " link " +
+                                               in_quotes(*link) + " is not a link of the robot";
+      if (auto close = closest_match(*link, link_names))
+        reason.append("; did you mean ").append(in_quotes(*close)).append("?");
+      src.fail_joint(j.name, reason);
+    }
 
   const std::size_t n = r.links.size();
   std::vector<const XmlJoint*> parent_joint(n, nullptr);
