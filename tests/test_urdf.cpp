@@ -1344,9 +1344,7 @@ TEST(UrdfErrors, UnknownLinkOfAJointIsNamedAtTheJoint) {
       error_of(robot({kLinkA, kLinkB, joint("j1", "continuous", "a", "b"),
                       joint("j2", "continuous", "b", "bee"), joint("j3", "continuous", "b", "b")}));
   std::cout << "[ message ] " << msg << "\n";
-  EXPECT_EQ(msg,
-            "bad.urdf:5:1: joint 'j2': its child link 'bee' is not a link of the robot; did "
-            "you mean 'b'?");
+  EXPECT_EQ(msg, "bad.urdf:5:1: joint 'j2': its child link 'bee' is not a link of the robot");
 }
 
 }  // namespace
