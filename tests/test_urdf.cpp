@@ -1347,5 +1347,13 @@ TEST(UrdfErrors, UnknownLinkOfAJointIsNamedAtTheJoint) {
   EXPECT_EQ(msg, "bad.urdf:5:1: joint 'j2': its child link 'bee' is not a link of the robot");
 }
 
+// TinyXML reads past the end of a truncated UTF-8 sequence (found by
+// fuzz/fuzz_urdf_loader): such a file is refused first, where the byte is.
+TEST(UrdfErrors, InvalidUtf8IsRefusedWhereItIs) {
+  const std::string msg = error_of("<robot name=\"r\">\n<link name=\"a\xF0");
+  std::cout << "[ message ] " << msg << "\n";
+  EXPECT_EQ(msg, "bad.urdf:2:14: not valid UTF-8 (byte 0xf0): a URDF is UTF-8 text");
+}
+
 }  // namespace
 }  // namespace hamilton

@@ -129,8 +129,39 @@ std::string attribute(const TiXmlElement* e, const char* key) {
   return v ? std::string(v) : std::string();
 }
 
+// TinyXML 2.6 steps over a UTF-8 sequence by the length its lead byte
+// announces, so a truncated sequence at the end makes it read past the
+// string (found by fuzz/fuzz_urdf_loader): only valid UTF-8 is passed on.
+void check_utf8(const std::string& xml, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto c = static_cast<unsigned char>(xml[i]);
+    const std::size_t length = c < 0x80           ? 1
+                               : (c >> 5) == 0x6  ? 2
+                               : (c >> 4) == 0xE  ? 3
+                               : (c >> 3) == 0x1E ? 4
+                                                  : 0;
+    bool valid = length > 0 && i + length <= xml.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
+    if (!valid) {
+      std::ostringstream s;
+      s << "not valid UTF-8 (byte 0x" << std::hex << int(c) << "): a URDF is UTF-8 text";
+      throw ModelFileError(file, line, column, "", s.str());
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
 // TinyXML knows the line and column of a syntax error, which urdfdom drops.
 XmlRobot read_xml(const std::string& xml, const std::string& file) {
+  check_utf8(xml, file);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
