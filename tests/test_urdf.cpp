@@ -1336,5 +1336,24 @@ TEST(UrdfArms, PandaDampersOnDissipateOffConserve) {
 // CTest label `long`.
 TEST(UrdfLong, PandaDampersTenSeconds) { expect_dampers_dissipate_and_off_conserves(10.0); }
 
+// A joint naming a link the robot does not have, beside a self-loop that
+// urdfdom would link before refusing the file (and leak: found by
+// fuzz/fuzz_urdf_loader), is refused before urdfdom, at the joint.
+TEST(UrdfErrors, UnknownLinkOfAJointIsNamedAtTheJoint) {
+  const std::string msg =
+      error_of(robot({kLinkA, kLinkB, joint("j1", "continuous", "a", "b"),
+                      joint("j2", "continuous", "b", "bee"), joint("j3", "continuous", "b", "b")}));
+  std::cout << "[ message ] " << msg << "\n";
+  EXPECT_EQ(msg, "bad.urdf:5:1: joint 'j2': its child link 'bee' is not a link of the robot");
+}
+
+// TinyXML reads past the end of a truncated UTF-8 sequence (found by
+// fuzz/fuzz_urdf_loader): such a file is refused first, where the byte is.
+TEST(UrdfErrors, InvalidUtf8IsRefusedWhereItIs) {
+  const std::string msg = error_of("<robot name=\"r\">\n<link name=\"a\xF0");
+  std::cout << "[ message ] " << msg << "\n";
+  EXPECT_EQ(msg, "bad.urdf:2:14: not valid UTF-8 (byte 0xf0): a URDF is UTF-8 text");
+}
+
 }  // namespace
 }  // namespace hamilton

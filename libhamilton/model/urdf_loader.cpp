@@ -129,8 +129,39 @@ std::string attribute(const TiXmlElement* e, const char* key) {
   return v ? std::string(v) : std::string();
 }
 
+// TinyXML 2.6 steps over a UTF-8 sequence by the length its lead byte
+// announces, so a truncated sequence at the end makes it read past the
+// string (found by fuzz/fuzz_urdf_loader): only valid UTF-8 is passed on.
+void check_utf8(const std::string& xml, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto c = static_cast<unsigned char>(xml[i]);
+    const std::size_t length = c < 0x80           ? 1
+                               : (c >> 5) == 0x6  ? 2
+                               : (c >> 4) == 0xE  ? 3
+                               : (c >> 3) == 0x1E ? 4
+                                                  : 0;
+    bool valid = length > 0 && i + length <= xml.size();
+    for (std::size_t k = 1; valid && k < length; ++k)
+      valid = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
+    if (!valid) {
+      std::ostringstream s;
+      s << "not valid UTF-8 (byte 0x" << std::hex << int(c) << "): a URDF is UTF-8 text";
+      throw ModelFileError(file, line, column, "", s.str());
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
 // TinyXML knows the line and column of a syntax error, which urdfdom drops.
 XmlRobot read_xml(const std::string& xml, const std::string& file) {
+  check_utf8(xml, file);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -182,17 +213,30 @@ void check_joint_types(const XmlRobot& r, const Source& src) {
 // A URDF is one tree. urdfdom finds two roots, and no root at all, but not a
 // link with two parent joints (it keeps the last) nor a loop hanging off a
 // tree whose root it did find; walking such a "tree" would never end. When
-// names are duplicated or a joint names an unknown link, urdfdom's own
-// message is the right one, so this check stands aside.
+// names are duplicated, urdfdom's own message is the right one, so this
+// check stands aside; a joint naming an unknown link is refused here.
 void check_tree(const XmlRobot& r, const Source& src) {
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < r.links.size(); ++i)
     if (r.links[i].first.empty() || !index.emplace(r.links[i].first, i).second) return;
   std::set<std::string> joint_names;
   for (const XmlJoint& j : r.joints)
-    if (j.name.empty() || !joint_names.insert(j.name).second || !index.count(j.parent) ||
-        !index.count(j.child))
-      return;
+    if (j.name.empty() || !joint_names.insert(j.name).second) return;
+  // urdfdom would say so too, but only after linking the rest of the tree,
+  // and a loop among that rest then leaks (found by fuzz/fuzz_urdf_loader).
+  std::vector<std::string> link_names;
+  for (const auto& l : r.links) link_names.push_back(l.first);
+  for (const XmlJoint& j : r.joints)
+    for (const auto& [role, link] :
+         {std::pair{"parent", &j.parent}, std::pair{"child", &j.child}}) {
+      if (index.count(*link)) continue;
+      std::string reason = link->empty() ? std::string("has no ") + role + " link"
+                                         : std::string("its ") + role + " link " +
+                                               in_quotes(*link) + " is not a link of the robot";
+      if (auto close = closest_match(*link, link_names))
+        reason.append("; did you mean ").append(in_quotes(*close)).append("?");
+      src.fail_joint(j.name, reason);
+    }
 
   const std::size_t n = r.links.size();
   std::vector<const XmlJoint*> parent_joint(n, nullptr);
