@@ -168,6 +168,21 @@ TEST(Reactions, BowlNormalForceMatchesPaperEq8AtSecondOrder) {
   EXPECT_NEAR(e2 / e3, 4.0, 0.4);
 }
 
+// CVODE's multiplier belongs to its state (not to a step): the reaction is
+// Eq. 8 at that state, to round-off.
+TEST(Reactions, CvodeMultiplierIsTheForceAtTheState) {
+  testing::Bowl bowl = testing::make_bowl();
+  InitialState init;
+  init.state = bowl.initial;
+  SimulationOptions o;
+  o.scheme.name = "cvode";
+  o.dt = 0.01;
+  Simulation sim(std::move(bowl.system), init, o);
+  ASSERT_TRUE(sim.run(1.0).completed());
+  const double N = eq8_normal_force(0.5, sim.state().q, sim.state().v);
+  EXPECT_NEAR(sim.reaction("bowl").force_magnitude(), N, 1e-9 * N);
+}
+
 TEST(Reactions, UnknownJointIsAnActionableError) {
   Simulation sim = Simulation::load(HAMILTON_MODELS_DIR "/bowl.yaml");
   try {

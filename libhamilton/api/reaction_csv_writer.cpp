@@ -9,11 +9,8 @@
 namespace hamilton {
 
 ReactionCsvWriter::ReactionCsvWriter(const std::string& path, const Scheme& scheme)
-    : path_(path), step_multipliers_(scheme.name() == "endpoint" || scheme.name() == "midpoint") {
-  if (scheme.name() == "implicit")
-    throw ModelError(
-        "reaction forces: scheme 'implicit' eliminates the constraint and has no "
-        "multipliers; use endpoint, cvode or ida");
+    : path_(path), step_multipliers_(multipliers_of_step(scheme)) {
+  require_multipliers(scheme);
   file_ = std::fopen(path.c_str(), "w");
   if (!file_)
     throw OutputError("cannot write reaction forces to '" + path + "': " + std::strerror(errno));

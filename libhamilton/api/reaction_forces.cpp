@@ -113,6 +113,17 @@ JointReaction joint_reaction(const System& system, std::size_t c, const VectorVi
   return r;
 }
 
+bool multipliers_of_step(const Scheme& scheme) {
+  return scheme.name() == "endpoint" || scheme.name() == "midpoint";
+}
+
+void require_multipliers(const Scheme& scheme) {
+  if (scheme.name() == "implicit")
+    throw ModelError(
+        "reaction forces: scheme 'implicit' eliminates the constraint and has no "
+        "multipliers; use endpoint, cvode or ida");
+}
+
 std::vector<JointReaction> joint_reactions(const System& system, const VectorView& q1,
                                            const VectorView& q2, double t2, double h,
                                            const VectorView& lambda) {

@@ -53,11 +53,11 @@ struct Simulation::Impl {
       if (cs[c]->name() == name) return c;
     throw ModelError("no joint named '" + name + "' in model '" + model.name + "'");
   }
-  void require_multipliers() const {
-    if (scheme->name() == "implicit")
-      throw ModelError(
-          "scheme 'implicit' eliminates the constraint and has no multipliers; use endpoint "
-          "(or cvode, ida) for reaction forces");
+  // The step that produced State::lambda, for reactions: none (h = 0) when
+  // the multipliers belong to the state (SUNDIALS) or before the first step.
+  double reaction_step() const {
+    require_multipliers(*scheme);
+    return multipliers_of_step(*scheme) ? last_h : 0.0;
   }
 };
 
@@ -272,15 +272,14 @@ JointState Simulation::joint_state(const std::string& name) const {
 }
 
 std::vector<JointReaction> Simulation::reactions() const {
-  impl_->require_multipliers();
-  return joint_reactions(system(), impl_->q_before, state().q, state().t, impl_->last_h,
-                         state().lambda);
+  const double h = impl_->reaction_step();
+  return joint_reactions(system(), impl_->q_before, state().q, state().t, h, state().lambda);
 }
 
 JointReaction Simulation::reaction(const std::string& joint) const {
-  impl_->require_multipliers();
+  const double h = impl_->reaction_step();
   return joint_reaction(system(), impl_->constraint_index(joint), impl_->q_before, state().q,
-                        state().t, impl_->last_h, state().lambda);
+                        state().t, h, state().lambda);
 }
 
 }  // namespace hamilton

@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "hamilton/scheme.hpp"
 #include "hamilton/system.hpp"
 
 namespace hamilton {
@@ -58,6 +59,15 @@ struct JointReaction {
 /// -G(q, t)^T lambda at q. Throws ModelError for a constraint with no body.
 JointReaction joint_reaction(const System& system, std::size_t c, const VectorView& q1,
                              const VectorView& q2, double t2, double h, const VectorView& lambda);
+
+/// True when the scheme's State::lambda are the multipliers of the step
+/// just taken (Hamilton's law: endpoint, midpoint), so that a reaction is
+/// taken over the step; false when they belong to the state (cvode, ida).
+bool multipliers_of_step(const Scheme& scheme);
+
+/// Throws ModelError, naming the scheme, when it has no multipliers
+/// (implicit eliminates the constraint).
+void require_multipliers(const Scheme& scheme);
 
 /// joint_reaction() for every constraint that is not a body's own (director)
 /// rows, in System::constraints() order.
