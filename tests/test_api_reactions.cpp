@@ -5,12 +5,15 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "bodies/particle.hpp"
 #include "bodies/rigid_body.hpp"
 #include "bowl_system.hpp"
 #include "effects/gravity.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/reaction_csv_writer.hpp"
 #include "hamilton/simulation.hpp"
 #include "joints/distance_joint.hpp"
 #include "joints/revolute_joint.hpp"
@@ -181,6 +184,41 @@ TEST(Reactions, CvodeMultiplierIsTheForceAtTheState) {
   ASSERT_TRUE(sim.run(1.0).completed());
   const double N = eq8_normal_force(0.5, sim.state().q, sim.state().v);
   EXPECT_NEAR(sim.reaction("bowl").force_magnitude(), N, 1e-9 * N);
+}
+
+// multibody-sim run --reactions: the CSV writer through simulate(); the row
+// at t = 0 is the released rod's m g / 4 (magnitude of the joint-frame components).
+TEST(Reactions, CsvWriterThroughSimulate) {
+  Model model = load_model(HAMILTON_MODELS_DIR "/S1_pendulum.yaml");
+  auto scheme = make_scheme(model.system, SchemeSpec{});
+  const std::string path = ::testing::TempDir() + "reactions.csv";
+  {
+    ReactionCsvWriter writer(path, *scheme);
+    RunOptions o;
+    o.duration = 0.01;
+    o.energy_scale = model.simulation.energy_scale;
+    ASSERT_TRUE(simulate(model.system, *scheme, model.initial.state, o, &writer).completed);
+  }
+  std::ifstream in(path);
+  std::string comment, header, row;
+  std::getline(in, comment);
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(comment, "# hinge1 on rod1");
+  EXPECT_EQ(header, "t,hinge1.Fx,hinge1.Fy,hinge1.Fz,hinge1.Tx,hinge1.Ty,hinge1.Tz");
+  std::stringstream cells(row);
+  std::vector<double> v;
+  for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_NEAR(std::hypot(v[1], v[2], v[3]), 9.81 / 4, 1e-12);
+  int rows = 1;
+  while (std::getline(in, row)) ++rows;
+  EXPECT_EQ(rows, 11);  // t = 0 and 10 steps
+  Model bowl = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");
+  SchemeSpec implicit_spec;
+  implicit_spec.name = "implicit";
+  auto implicit = make_scheme(bowl.system, implicit_spec);
+  EXPECT_THROW(ReactionCsvWriter(path, *implicit), ModelError);
 }
 
 TEST(Reactions, UnknownJointIsAnActionableError) {
