@@ -22,7 +22,10 @@ namespace hamilton {
 enum class Storage { Dense, Sparse };
 
 // Systems with at most this many unknowns use the dense path by default.
-inline constexpr int kDefaultDenseLimit = 60;
+// Measured (docs/performance.md, BM_ChainStorage / BM_ModelStorage): with the
+// structural zeros left out, KLU is already 1.45x faster at 23 unknowns (one
+// rigid link) and level with dense LU at 4 (the bowl).
+inline constexpr int kDefaultDenseLimit = 10;
 
 enum class FactorStatus { Ok, Singular, NonFinite };
 
