@@ -68,7 +68,10 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     potentials_.clear();
     for (const auto& p : sys_.potentials()) {
       const int k = p->local_size();
-      PotentialWork w{p.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), {}};
+      // No Hessian storage for a zero Hessian: gravity spans every body, and
+      // k x k would be 115 GB for a 10000-link chain.
+      const int kh = p->has_zero_hessian() ? 0 : k;
+      PotentialWork w{p.get(), Vector(k), Vector(k), Vector(k), Matrix(kh, kh), {}};
       if (!p->has_zero_hessian()) w.slots = make_block_slots(J, p->dofs(), p->dofs());
       potentials_.push_back(std::move(w));
     }
