@@ -43,6 +43,10 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
   sparse_.setFromTriplets(triplets.begin(), triplets.end());
   sparse_.makeCompressed();
   values_ = sparse_.valuePtr();
+  row_scale_ = Vector::Ones(size);
+  col_scale_ = Vector::Ones(size);
+  scaled_b_ = Vector::Zero(size);
+  scaled_values_ = Vector::Zero(sparse_.nonZeros());
   sparse_lu_ =
       std::make_unique<KluFactorization>(size, sparse_.outerIndexPtr(), sparse_.innerIndexPtr());
 }
@@ -94,18 +98,32 @@ FactorStatus JacobianMatrix::factorize_values() {
   }
   const Eigen::Map<const Vector> v(sparse_.valuePtr(), sparse_.nonZeros());
   if (!v.allFinite()) return FactorStatus::NonFinite;
-  return sparse_lu_->factorize(sparse_.valuePtr());
+  // The same equilibration as the dense path, on the compressed columns.
+  const int* outer = sparse_.outerIndexPtr();
+  const int* inner = sparse_.innerIndexPtr();
+  row_scale_.setZero();
+  for (int k = 0; k < outer[size_]; ++k)
+    row_scale_[inner[k]] = std::max(row_scale_[inner[k]], std::abs(v[k]));
+  for (Index i = 0; i < size_; ++i) row_scale_[i] = inverse_power_of_two(row_scale_[i]);
+  for (int j = 0; j < size_; ++j) {
+    double m = 0.0;
+    for (int k = outer[j]; k < outer[j + 1]; ++k)
+      m = std::max(m, std::abs(row_scale_[inner[k]] * v[k]));
+    col_scale_[j] = inverse_power_of_two(m);
+    for (int k = outer[j]; k < outer[j + 1]; ++k)
+      scaled_values_[k] = row_scale_[inner[k]] * v[k] * col_scale_[j];
+  }
+  return sparse_lu_->factorize(scaled_values_.data());
 }
 
 void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
-  if (storage_ == Storage::Dense) {
-    // J^-1 b = C (R J C)^-1 R b
-    scaled_b_ = row_scale_.cwiseProduct(b);
+  // J^-1 b = C (R J C)^-1 R b
+  scaled_b_ = row_scale_.cwiseProduct(b);
+  if (storage_ == Storage::Dense)
     x.noalias() = dense_lu_.solve(scaled_b_);
-    x.array() *= col_scale_.array();
-  } else {
-    sparse_lu_->solve(b, x);
-  }
+  else
+    sparse_lu_->solve(scaled_b_, x);
+  x.array() *= col_scale_.array();
 }
 
 Matrix JacobianMatrix::to_dense() const {

@@ -62,11 +62,12 @@ class JacobianMatrix {
   double* values_ = nullptr;
   Matrix dense_;
   Eigen::PartialPivLU<Matrix> dense_lu_;
-  // Dense LU factorizes diag(row_scale_) J diag(col_scale_): powers of two
+  // Both paths factorize diag(row_scale_) J diag(col_scale_): powers of two
   // that bring every row and column to magnitude about 1, so the pivot test
   // does not depend on the model's units (mass 1e6 kg with lengths 1e3 m).
   Vector row_scale_, col_scale_, scaled_b_;
   Eigen::SparseMatrix<double> sparse_;
+  Vector scaled_values_;  // sparse: the equilibrated values handed to KLU
   std::unique_ptr<class KluFactorization> sparse_lu_;
   double pivot_ratio_ = 1.0;
   bool factorized_ = false;
