@@ -216,12 +216,20 @@ void check_joint_types(const XmlRobot& r, const Source& src) {
 // names are duplicated, urdfdom's own message is the right one, so this
 // check stands aside; a joint naming an unknown link is refused here.
 void check_tree(const XmlRobot& r, const Source& src) {
+  // A nameless link would make urdfdom link a partial tree before failing,
+  // and a loop in that partial tree leaks (found by fuzz/fuzz_urdf_loader).
+  for (const auto& [name, at] : r.links)
+    if (name.empty())
+      throw ModelFileError(src.file, at.line, at.column, "link", "has no name attribute");
+  for (const XmlJoint& j : r.joints)
+    if (j.name.empty())
+      throw ModelFileError(src.file, j.at.line, j.at.column, "joint", "has no name attribute");
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < r.links.size(); ++i)
-    if (r.links[i].first.empty() || !index.emplace(r.links[i].first, i).second) return;
+    if (!index.emplace(r.links[i].first, i).second) return;
   std::set<std::string> joint_names;
   for (const XmlJoint& j : r.joints)
-    if (j.name.empty() || !joint_names.insert(j.name).second) return;
+    if (!joint_names.insert(j.name).second) return;
   // urdfdom would say so too, but only after linking the rest of the tree,
   // and a loop among that rest then leaks (found by fuzz/fuzz_urdf_loader).
   std::vector<std::string> link_names;

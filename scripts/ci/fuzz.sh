@@ -4,6 +4,9 @@
 #
 #   scripts/ci/fuzz.sh [SECONDS_PER_TARGET]     (default 60)
 #
+# The seed is fixed (FUZZ_SEED, default 1) so that a CI run explores the same
+# inputs first and a failure reproduces; set FUZZ_SEED=0 for a random one.
+#
 # Run from the repository root after scripts/setup.sh. Seeds: the models in
 # models/ and the regression inputs in fuzz/regressions/ (every crash the
 # fuzzers found, kept so that it stays fixed). Each target first replays its
@@ -35,7 +38,7 @@ run() {
   echo "fuzz.sh: ${target}: regressions" >&2
   "${build}/fuzz/${target}" -runs=0 "${root}/fuzz/regressions/${kind}"
   echo "fuzz.sh: ${target}: ${seconds} s" >&2
-  "${build}/fuzz/${target}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
+  "${build}/fuzz/${target}" -seed="${FUZZ_SEED:-1}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 \
     -max_len=65536 -print_final_stats=1 -artifact_prefix="${build}/artifacts/${target}-" \
     "${corpus}" "${root}/fuzz/regressions/${kind}"
 }
