@@ -11,19 +11,12 @@ namespace {
 using Local = ScalarJointCoordinate::LocalVector;
 using LocalMatrix = ScalarJointCoordinate::LocalMatrix;
 
-ScalarJointCoordinate coordinate_of(const std::string& effect, const Constraint& joint, int index) {
-  try {
-    return ScalarJointCoordinate(joint, index);
-  } catch (const ModelError& e) {
-    throw ModelError("effect '" + effect + "': " + e.what());
-  }
-}
-
 }  // namespace
 
 JointDamper::JointDamper(std::string name, const Constraint& joint, double damping, int coordinate)
     : Force(std::move(name), joint.bodies()),
-      theta_(coordinate_of(this->name(), joint, coordinate)),
+      theta_(
+          ScalarJointCoordinate::for_element("effect '" + this->name() + "'", joint, coordinate)),
       c_(damping) {
   if (!(std::isfinite(damping) && damping >= 0.0))
     throw ModelError("effect '" + this->name() + "': damping must be finite and >= 0");

@@ -11,20 +11,13 @@ namespace {
 
 using Local = ScalarJointCoordinate::LocalVector;
 
-ScalarJointCoordinate coordinate_of(const std::string& effect, const Constraint& joint, int index) {
-  try {
-    return ScalarJointCoordinate(joint, index);
-  } catch (const ModelError& e) {
-    throw ModelError("effect '" + effect + "': " + e.what());
-  }
-}
-
 }  // namespace
 
 JointSpring::JointSpring(std::string name, const Constraint& joint, double stiffness,
                          double rest_position, int coordinate)
     : Potential(std::move(name), joint.bodies()),
-      theta_(coordinate_of(this->name(), joint, coordinate)),
+      theta_(
+          ScalarJointCoordinate::for_element("effect '" + this->name() + "'", joint, coordinate)),
       k_(stiffness),
       theta0_(rest_position) {
   if (!(std::isfinite(stiffness) && stiffness >= 0.0))

@@ -13,20 +13,13 @@ namespace {
 using Local = ScalarJointCoordinate::LocalVector;
 using LocalMatrix = ScalarJointCoordinate::LocalMatrix;
 
-ScalarJointCoordinate coordinate_of(const std::string& name, const Constraint& joint, int index) {
-  try {
-    return ScalarJointCoordinate(joint, index);
-  } catch (const ModelError& e) {
-    throw ModelError("joint '" + name + "' (prescribed_motion): " + e.what());
-  }
-}
-
 }  // namespace
 
 PrescribedMotion::PrescribedMotion(std::string name, const Constraint& joint, TimeFunction position,
                                    int coordinate)
     : Constraint(std::move(name), joint.bodies()),
-      theta_(coordinate_of(this->name(), joint, coordinate)),
+      theta_(ScalarJointCoordinate::for_element("joint '" + this->name() + "' (prescribed_motion)",
+                                                joint, coordinate)),
       f_(std::move(position)) {
   const JointCoordinates* jc = joint_coordinates_of(joint);
   label_ = joint.name() + "." + jc->joint_coordinate_name(coordinate) + " - f(t)";

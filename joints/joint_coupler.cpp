@@ -39,14 +39,8 @@ std::vector<Index> local_index(const Constraint& joint, const std::vector<const 
   return out;
 }
 
-ScalarJointCoordinate coordinate_of(const std::string& coupler, const Constraint& joint,
-                                    int index) {
-  try {
-    return ScalarJointCoordinate(joint, index);
-  } catch (const ModelError& e) {
-    throw ModelError("joint '" + coupler + "' (coupler): " + e.what());
-  }
-}
+// How a coupler names itself in an error about one of its joints.
+std::string owner(const std::string& coupler) { return "joint '" + coupler + "' (coupler)"; }
 
 // Into (-pi, pi]: the follower is an angle, so g is defined modulo 2 pi.
 double wrapped(double x) { return std::remainder(x, 2.0 * std::numbers::pi); }
@@ -57,10 +51,11 @@ JointCoupler::JointCoupler(std::string name, const Constraint& follower, const C
                            double ratio, double offset, int follower_coordinate,
                            int leader_coordinate)
     : Constraint(std::move(name), distinct_bodies(follower, leader)),
-      follower_{coordinate_of(this->name(), follower, follower_coordinate),
-                local_index(follower, bodies()), coordinate_label(follower, follower_coordinate)},
-      leader_{coordinate_of(this->name(), leader, leader_coordinate), local_index(leader, bodies()),
-              coordinate_label(leader, leader_coordinate)},
+      follower_{
+          ScalarJointCoordinate::for_element(owner(this->name()), follower, follower_coordinate),
+          local_index(follower, bodies()), coordinate_label(follower, follower_coordinate)},
+      leader_{ScalarJointCoordinate::for_element(owner(this->name()), leader, leader_coordinate),
+              local_index(leader, bodies()), coordinate_label(leader, leader_coordinate)},
       ratio_(ratio),
       offset_(offset) {
   const std::string prefix = "joint '" + this->name() + "' (coupler): ";

@@ -76,6 +76,15 @@ ScalarJointCoordinate::ScalarJointCoordinate(const Frame& F, const Frame& M,
   }
 }
 
+ScalarJointCoordinate ScalarJointCoordinate::for_element(const std::string& owner,
+                                                         const Constraint& joint, int index) {
+  try {
+    return ScalarJointCoordinate(joint, index);
+  } catch (const ModelError& e) {
+    throw ModelError(owner + ": " + e.what());
+  }
+}
+
 ScalarJointCoordinate::ScalarJointCoordinate(const Constraint& joint, int index)
     : ScalarJointCoordinate([&]() -> ScalarJointCoordinate {
         JointCoordinateForm form{JointCoordinateKind::Displacement};

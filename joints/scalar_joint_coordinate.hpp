@@ -56,6 +56,10 @@ class ScalarJointCoordinate {
   // these two forms (revolute, in-plane revolute, prismatic, cylindrical and
   // planar joints have them; spherical and universal joints do not).
   ScalarJointCoordinate(const Constraint& joint, int index);
+  // The same for the element `owner` names (e.g. "effect 'k1'"): the
+  // joint's ModelError comes back prefixed with it.
+  static ScalarJointCoordinate for_element(const std::string& owner, const Constraint& joint,
+                                           int index);
   // The same, on two frames directly (both in one joint's local coordinates).
   ScalarJointCoordinate(const Frame& F, const Frame& M, JointCoordinateForm form);
 
