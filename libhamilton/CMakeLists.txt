@@ -19,6 +19,7 @@ add_library(hamilton_core
   src/saddle_point_system.cpp
   src/scheme.cpp
   src/structural_pattern.cpp
+  src/interval_stepper.cpp
   src/simulator.cpp
   src/step_failure.cpp
   src/system.cpp

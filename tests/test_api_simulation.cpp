@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -39,6 +40,45 @@ TEST(Simulation, FailedRunIsAValueWithTheCliReason) {
   ASSERT_TRUE(summary.failure.has_value());
   EXPECT_EQ(r.last.reason, summary.failure->reason);
   EXPECT_EQ(r.steps + 1, summary.failure->step);
+}
+
+// Step reduction through the API is the command line's: the pendulum at
+// dt = 0.5 s fails without it (tests/hard_cases, "large dt") and, with it,
+// Simulation::step() takes the same sub-steps simulate() takes, bit for bit,
+// and keeps energy and the constraint to round-off.
+TEST(Simulation, StepReductionIsTheCommandLines) {
+  const double dt = 0.5, T = 20.0;
+  Model model = load_model(HAMILTON_MODELS_DIR "/S1_pendulum.yaml");
+  SimulationOptions o = Simulation::options_of(model);
+  o.dt = dt;
+  {
+    Simulation plain(load_model(HAMILTON_MODELS_DIR "/S1_pendulum.yaml"), o);
+    EXPECT_FALSE(plain.run(T).completed());
+  }
+  o.step_reduction.enabled = true;
+  Simulation sim(std::move(model), o);
+  long reductions = 0;
+  for (long k = 1; k <= std::lround(T / dt); ++k) {
+    const StepResult r = sim.step();
+    ASSERT_TRUE(r.ok()) << r.reason;
+    reductions += r.step_reductions;
+  }
+  EXPECT_GT(reductions, 0);
+  EXPECT_LT(std::abs(sim.energy_change()), 1e-10);
+  EXPECT_LT(sim.position_residuals().cwiseAbs().maxCoeff(), 1e-12);
+
+  Model again = load_model(HAMILTON_MODELS_DIR "/S1_pendulum.yaml");
+  auto scheme = make_scheme(again.system, o.scheme);
+  RunOptions ro;
+  ro.dt = dt;
+  ro.duration = T;
+  ro.step_reduction = o.step_reduction;
+  const RunSummary summary = simulate(again.system, *scheme, again.initial.state, ro);
+  ASSERT_TRUE(summary.completed);
+  EXPECT_EQ(reductions, summary.step_reductions);
+  EXPECT_EQ(sim.time(), scheme->state().t);
+  EXPECT_EQ(sim.state().q, scheme->state().q);
+  EXPECT_EQ(sim.state().v, scheme->state().v);
 }
 
 TEST(Simulation, MisuseThrowsActionableErrors) {

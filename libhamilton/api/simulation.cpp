@@ -18,16 +18,14 @@ struct Simulation::Impl {
   SimulationOptions options;
   std::unique_ptr<Scheme> scheme;
   std::unique_ptr<MetricsAccumulator> metrics;
-  Vector q_before;      // coordinates at the start of the last step (reactions)
-  double last_h = 0.0;  // s, 0 before the first step
+  std::unique_ptr<IntervalStepper> stepper;  // the same stepping as simulate()
   long steps = 0;
   double E0 = 0.0;
   double scale = 1.0;
 
   void restart(const State& s) {
     scheme->initialize(s);
-    q_before = s.q;
-    last_h = 0.0;
+    stepper = std::make_unique<IntervalStepper>(*scheme, options.dt, options.step_reduction);
     steps = 0;
     E0 = model.system.energy(s.q, s.v);
     scale = options.energy_scale > 0.0 ? options.energy_scale : (E0 != 0.0 ? std::abs(E0) : 1.0);
@@ -57,7 +55,7 @@ struct Simulation::Impl {
   // the multipliers belong to the state (SUNDIALS) or before the first step.
   double reaction_step() const {
     require_multipliers(*scheme);
-    return multipliers_of_step(*scheme) ? last_h : 0.0;
+    return multipliers_of_step(*scheme) ? stepper->last_step() : 0.0;
   }
 };
 
@@ -102,6 +100,7 @@ SimulationOptions Simulation::options_of(const Model& model) {
   o.scheme.atol = model.simulation.atol;
   o.dt = model.simulation.dt;
   o.energy_scale = model.simulation.energy_scale;
+  o.step_reduction = model.simulation.step_reduction;
   return o;
 }
 
@@ -120,18 +119,17 @@ StepResult Simulation::step(double h) {
   if (!(std::isfinite(h) && h > 0.0))
     throw ModelError("Simulation::step(h): h must be a positive number of seconds");
   Impl& m = *impl_;
-  const double t_before = m.scheme->state().t;
   const long k = m.steps + 1;
-  m.q_before = m.scheme->state().q;
-  const StepReport r = check_finite(m.scheme->advance(h), m.scheme->state());
+  const long reductions_before = m.stepper->tally().step_reductions;
+  const std::optional<Failure> f = m.stepper->advance(h, k);
   StepResult out;
-  out.newton_iterations = r.newton_iterations;
-  if (!r.ok()) {
-    out.status = r.status;
-    out.reason = describe_failure(r, t_before, k);
+  out.newton_iterations = m.stepper->last_newton_iterations();
+  out.step_reductions = m.stepper->tally().step_reductions - reductions_before;
+  if (f) {
+    out.status = f->status;
+    out.reason = f->reason;
     return out;
   }
-  m.last_h = h;
   m.steps = k;
   if (m.options.energy_limit > 0.0) {
     const double dE = std::abs(energy_change());
@@ -273,13 +271,14 @@ JointState Simulation::joint_state(const std::string& name) const {
 
 std::vector<JointReaction> Simulation::reactions() const {
   const double h = impl_->reaction_step();
-  return joint_reactions(system(), impl_->q_before, state().q, state().t, h, state().lambda);
+  return joint_reactions(system(), impl_->stepper->last_step_start(), state().q, state().t, h,
+                         state().lambda);
 }
 
 JointReaction Simulation::reaction(const std::string& joint) const {
   const double h = impl_->reaction_step();
-  return joint_reaction(system(), impl_->constraint_index(joint), impl_->q_before, state().q,
-                        state().t, h, state().lambda);
+  return joint_reaction(system(), impl_->constraint_index(joint), impl_->stepper->last_step_start(),
+                        state().q, state().t, h, state().lambda);
 }
 
 }  // namespace hamilton

@@ -30,10 +30,11 @@ namespace hamilton {
 
 /// How a Simulation steps.
 struct SimulationOptions {
-  SchemeSpec scheme;          ///< scheme name ("endpoint" default), Newton and SUNDIALS settings
-  double dt = 1e-3;           ///< s, the step of step() and run(); cvode/ida: output interval
-  double energy_scale = 0.0;  ///< J, for relative energy changes; <= 0: |E0|
-  double energy_limit = 0.0;  ///< stop with Diverged once |dE| / scale exceeds it; 0: never
+  SchemeSpec scheme;             ///< scheme name ("endpoint" default), Newton and SUNDIALS settings
+  double dt = 1e-3;              ///< s, the step of step() and run(); cvode/ida: output interval
+  double energy_scale = 0.0;     ///< J, for relative energy changes; <= 0: |E0|
+  double energy_limit = 0.0;     ///< stop with Diverged once |dE| / scale exceeds it; 0: never
+  StepReduction step_reduction;  ///< halve and retry a failed step (off by default), as `run`
 };
 
 /// The outcome of step() or of the last step of run(): Ok, or why not.
@@ -41,6 +42,7 @@ struct StepResult {
   StepStatus status = StepStatus::Ok;
   std::string reason;         ///< empty when Ok; otherwise the CLI's one-line reason
   int newton_iterations = 0;  ///< linear solves of the step (0 for SUNDIALS)
+  long step_reductions = 0;   ///< halvings during this step (step reduction on)
   bool ok() const { return status == StepStatus::Ok; }
 };
 
@@ -100,7 +102,9 @@ class Simulation {
 
   /// Advances by options().dt seconds.
   StepResult step();
-  /// Advances by h seconds (h > 0; a Hamilton's-law step of any size).
+  /// Advances by h seconds (h > 0; a Hamilton's-law step of any size). With
+  /// options().step_reduction enabled a failed step is retried in sub-steps
+  /// of dt / 2^k, exactly as the command line's `run` does.
   StepResult step(double h);
   /// Steps of options().dt until time() == t_end (s; the last step is
   /// shortened to land on it), stopping at the first failed step. With an

@@ -2,37 +2,19 @@
 // Runs a scheme from a consistent initial state for a duration, feeding an
 // observer and accumulating the metrics. A failed step ends the run with a
 // reason naming the time, the step and the worst equation; nothing is
-// thrown for a numerical failure. With step reduction enabled, a step whose
-// Newton iteration fails is retried at half the size (repeatedly), and the
-// size grows back by doubling once steps succeed; output and metrics stay on
-// the dt grid (docs/stability.md).
+// thrown for a numerical failure. Each dt interval is taken by an
+// IntervalStepper (step reduction there); output and metrics stay on the dt
+// grid (docs/stability.md).
 
 #include <functional>
 #include <optional>
 #include <string>
 
+#include "hamilton/interval_stepper.hpp"
 #include "hamilton/metrics.hpp"
 #include "hamilton/scheme.hpp"
 
 namespace hamilton {
-
-struct Failure {
-  double time = 0.0;  // s, start of the step that failed
-  long step = 0;      // 1-based index of the step that failed
-  StepStatus status = StepStatus::Ok;
-  std::string reason;  // one line
-  // The equation with the largest normalised residual (empty when unknown,
-  // e.g. an energy-limit stop or a SUNDIALS failure).
-  std::string component, equation;
-  double residual = 0.0;  // its normalised residual
-};
-
-// Halve-and-retry on a failed step (off by default).
-struct StepReduction {
-  bool enabled = false;
-  int max_halvings = 10;  // smallest step: dt / 2^max_halvings
-  int grow_after = 4;     // successful steps at a reduced size before doubling it
-};
 
 struct RunSummary {
   std::string scheme;
