@@ -19,28 +19,39 @@
 
 namespace hamilton {
 
+/// A joint's (or a body's internal) holonomic constraint rows g(q, t) = 0.
 class Constraint : public Element {
  public:
   using Element::Element;
 
+  /// Number of rows of g.
   virtual int rows() const = 0;
+  /// Name of row r in messages and CSV headers ("x", "axis_1"); "row r" by default.
   virtual std::string row_label(int r) const;
 
+  /// g(q, t), rows() values in the rows' own units (m for point rows, 1 for
+  /// direction rows); q local (m, directors 1), t in s.
   virtual void evaluate(const VectorView& q, double t, VectorOut g) const = 0;
+  /// G = dg/dq(q, t), rows() x local_size().
   virtual void jacobian(const VectorView& q, double t, MatrixOut G) const = 0;
+  /// H = sum_r mu_r d2g_r/dq2 (local_size() square); mu one weight per row.
   virtual void hessian_contract(const VectorView& q, double t, const VectorView& mu,
                                 MatrixOut H) const = 0;
 
-  // True when g is at most quadratic in q, so that the midpoint gradient is a
-  // discrete gradient and the defaults below are exact.
+  /// True when g is at most quadratic in q, so that the midpoint gradient is a
+  /// discrete gradient and the defaults below are exact.
   virtual bool is_quadratic() const = 0;
+  /// Gd(q1, q2), rows() x local_size(), with Gd (q2 - q1) = g(q2) - g(q1)
+  /// exactly; the midpoint Jacobian by default (exact when is_quadratic()).
   virtual void discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
                                  MatrixOut Gd) const;
-  // d/dq2 of Gd(q1, q2)^T mu.
+  /// d/dq2 of Gd(q1, q2)^T mu (local_size() square).
   virtual void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
                                             const VectorView& mu, MatrixOut H) const;
 
+  /// dg/dt at fixed q (per s; prescribed motion), zero by default.
   virtual void time_derivative(const VectorView& q, double t, VectorOut g_t) const;
+  /// v^T (d2g/dq2) v + 2 (dG/dt) v + d2g/dt2 (per s^2): G a = -bias keeps g = 0.
   virtual void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                                  VectorOut bias) const;
 };

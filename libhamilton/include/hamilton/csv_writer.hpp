@@ -15,7 +15,7 @@ namespace hamilton {
 
 class CsvWriter final : public Observer {
  public:
-  // Throws OutputError naming the path when it cannot be opened.
+  /// Throws OutputError naming the path when it cannot be opened.
   explicit CsvWriter(const std::string& path);
   ~CsvWriter() override;
   CsvWriter(const CsvWriter&) = delete;

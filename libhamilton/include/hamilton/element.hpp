@@ -16,20 +16,28 @@ namespace hamilton {
 
 class Body;
 
+/// A joint or effect acting on the coordinates of the bodies it names.
 class Element {
  public:
+  /// `name`: the model's name for it (used in every message); `bodies`: the
+  /// bodies whose coordinates form its local vector, in this order.
   Element(std::string name, std::vector<const Body*> bodies);
   virtual ~Element() = default;
   Element(const Element&) = delete;
   Element& operator=(const Element&) = delete;
 
+  /// The model's name of this element.
   const std::string& name() const { return name_; }
+  /// The YAML type name ("revolute", "spring", ...).
   virtual std::string_view type() const = 0;
+  /// The bodies whose coordinates form the local vector, in order.
   const std::vector<const Body*>& bodies() const { return bodies_; }
 
-  // Global coordinate indices of the local coordinates (valid after System::finalize()).
+  /// Global coordinate indices of the local coordinates (valid after System::finalize()).
   const std::vector<int>& dofs() const { return dofs_; }
+  /// Number of local coordinates: the sum of the bodies' coordinate counts.
   int local_size() const { return static_cast<int>(dofs_.size()); }
+  /// Fills dofs() from the bodies' offsets; called by System::finalize().
   void assign_dofs();
 
  private:

@@ -7,14 +7,14 @@
 
 namespace hamilton {
 
-// Bad input a user can fix: the message names what to fix.
+/// Bad input a user can fix: the message names what to fix.
 class ModelError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// A model file could not be read or interpreted; what() is one line,
-// "FILE:LINE:COLUMN: FIELD: reason".
+/// A model file could not be read or interpreted; what() is one line,
+/// "FILE:LINE:COLUMN: FIELD: reason".
 class ModelFileError : public ModelError {
  public:
   ModelFileError(std::string file, int line, int column, std::string field, std::string reason);
@@ -32,7 +32,7 @@ class ModelFileError : public ModelError {
   std::string reason_;
 };
 
-// An output file could not be written.
+/// An output file could not be written.
 class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

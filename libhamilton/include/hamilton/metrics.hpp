@@ -14,30 +14,37 @@
 
 namespace hamilton {
 
+/// Statistics of one metric's time series.
 struct SeriesStats {
-  long count = 0;
-  double sum_squares = 0.0;
-  double max_abs = 0.0;
-  double final = 0.0;
+  long count = 0;            ///< samples
+  double sum_squares = 0.0;  ///< sum x_i^2
+  double max_abs = 0.0;      ///< max |x_i|
+  double final = 0.0;        ///< the last sample
+  /// Adds one sample.
   void add(double x);
+  /// sqrt(sum x_i^2 / N).
   double rms() const;
+  /// sqrt(sum x_i^2), the paper's ||.||.
   double norm() const;
 };
 
-// One sampled state's diagnostics.
+/// One sampled state's diagnostics.
 struct Sample {
-  double energy = 0.0;         // E = T + V, J
-  double energy_change = 0.0;  // dE, relative to the energy scale
-  double energy_projected_change = 0.0;
-  double position_error = 0.0;  // max |g|
-  double velocity_error = 0.0;  // max |G v + g_t|
+  double energy = 0.0;                   ///< E = T + V, J
+  double energy_change = 0.0;            ///< dE, relative to the energy scale
+  double energy_projected_change = 0.0;  ///< dE after projecting v onto the constraint tangent
+  double position_error = 0.0;           ///< max |g|
+  double velocity_error = 0.0;           ///< max |G v + g_t|
 };
 
+/// Samples the metrics of every reported state of a run.
 class MetricsAccumulator {
  public:
-  // energy_scale <= 0: use |E_0| (falls back to 1 J when E_0 = 0, with a warning).
+  /// energy_scale <= 0: use |E_0| (falls back to 1 J when E_0 = 0, with a warning).
   MetricsAccumulator(const System& system, double energy_scale);
+  /// Takes E_0 (and the scale) from the initial state.
   void start(const State& s0);
+  /// Measures one state, adds it to the series and returns it.
   Sample observe(const State& s);
 
   double energy_scale() const { return scale_; }
@@ -46,10 +53,10 @@ class MetricsAccumulator {
   const SeriesStats& energy_projected() const { return energy_projected_; }
   const SeriesStats& position() const { return position_; }
   const SeriesStats& velocity() const { return velocity_; }
-  // Sample state r as g values (signed), for CSV output.
+  /// Sample state r as g values (signed), for CSV output.
   const Vector& last_constraints() const { return g_; }
   const Vector& last_velocity_constraints() const { return gv_; }
-  // First time |dE| exceeded `threshold` (reported as energy growth onset).
+  /// First time |dE| exceeded `threshold` (reported as energy growth onset).
   std::optional<double> first_exceed_time() const { return first_exceed_; }
   static constexpr double kEnergyGrowthThreshold = 1e-3;
 

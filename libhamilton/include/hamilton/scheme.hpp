@@ -12,30 +12,36 @@
 
 namespace hamilton {
 
+/// How a step ended: Ok, or the kind of failure.
 enum class StepStatus { Ok, NotConverged, Diverged, Singular, NonFinite, SolverError };
+/// "ok", "not converged", ... as printed in reasons and summaries.
 const char* to_string(StepStatus s);
 
+/// What one advance() did.
 struct StepReport {
   StepStatus status = StepStatus::Ok;
-  int newton_iterations = 0;
-  std::string reason;    // empty when Ok; one line otherwise
-  EquationOrigin worst;  // equation with the largest residual, on failure
-  double worst_residual = 0.0;
+  int newton_iterations = 0;    ///< linear solves of the step (0 for SUNDIALS)
+  std::string reason;           ///< empty when Ok; one line otherwise
+  EquationOrigin worst;         ///< equation with the largest residual, on failure
+  double worst_residual = 0.0;  ///< its normalised residual
   bool ok() const { return status == StepStatus::Ok; }
 };
 
+/// A time-stepping scheme over one System (endpoint, midpoint, implicit, cvode, ida).
 class Scheme {
  public:
   virtual ~Scheme() = default;
+  /// The scheme's name as the model and the CLI spell it ("endpoint").
   virtual std::string_view name() const = 0;
-  // One line: what the scheme is and its settings (tolerances, method).
+  /// One line: what the scheme is and its settings (tolerances, method).
   virtual std::string description() const = 0;
-  // s0 must satisfy the position and velocity constraints (see initial_conditions.hpp).
+  /// s0 must satisfy the position and velocity constraints (see initial_conditions.hpp).
   virtual void initialize(const State& s0) = 0;
-  // Advances from state().t to state().t + h.
+  /// Advances from state().t to state().t + h.
   virtual StepReport advance(double h) = 0;
+  /// The current state (t in s; q, v, lambda in the system's coordinates).
   virtual const State& state() const = 0;
-  // Steps taken by the integrator itself (SUNDIALS); equals advance() calls otherwise.
+  /// Steps taken by the integrator itself (SUNDIALS); equals advance() calls otherwise.
   virtual long internal_steps() const = 0;
 };
 

@@ -16,47 +16,57 @@
 
 namespace hamilton {
 
+/// What simulate() did: counts, the metrics' statistics, timings, a failure.
 struct RunSummary {
-  std::string scheme;
-  double dt = 0.0;
-  double duration = 0.0;
-  long steps = 0;           // completed steps (output intervals for SUNDIALS)
-  long internal_steps = 0;  // integrator steps
-  bool completed = false;
-  std::optional<Failure> failure;
-  double energy_scale = 0.0;
-  double initial_energy = 0.0;
+  std::string scheme;              ///< its name
+  double dt = 0.0;                 ///< s
+  double duration = 0.0;           ///< s, as requested
+  long steps = 0;                  ///< completed steps (output intervals for SUNDIALS)
+  long internal_steps = 0;         ///< integrator steps
+  bool completed = false;          ///< the whole duration was simulated
+  std::optional<Failure> failure;  ///< why not, when not
+  double energy_scale = 0.0;       ///< J, the scale of the relative energy changes
+  double initial_energy = 0.0;     ///< J
+  /// Relative energy change, the same with v projected, max |g| (m) and
+  /// max |G v + g_t| (m/s), over the reported states.
   SeriesStats energy, energy_projected, position, velocity;
-  std::optional<double> energy_growth_time;  // first |dE| > 1e-3
-  long step_reductions = 0;                  // halvings after a failed step (each logged)
-  long reduced_steps = 0;  // steps taken below dt (sub-steps of a reduced interval)
-  double smallest_step = 0.0;
-  long newton_iterations_total = 0;
-  int newton_iterations_max = 0;
-  double wall_seconds = 0.0;  // whole run including diagnostics and output
-  double step_seconds = 0.0;  // time inside the scheme's advance() only
+  std::optional<double> energy_growth_time;  ///< first |dE| > 1e-3
+  long step_reductions = 0;                  ///< halvings after a failed step (each logged)
+  long reduced_steps = 0;            ///< steps taken below dt (sub-steps of a reduced interval)
+  double smallest_step = 0.0;        ///< s
+  long newton_iterations_total = 0;  ///< over all steps
+  int newton_iterations_max = 0;     ///< in one step
+  double wall_seconds = 0.0;         ///< whole run including diagnostics and output
+  double step_seconds = 0.0;         ///< time inside the scheme's advance() only
+  /// step_seconds / steps.
   double seconds_per_step() const { return steps ? step_seconds / double(steps) : 0.0; }
 };
 
+/// Sees the initial state and every reported state of a run (a CSV writer, a plot).
 class Observer {
  public:
   virtual ~Observer() = default;
+  /// Called once with the consistent initial state.
   virtual void on_start(const System&, const State&) {}
+  /// Called after every dt step with its sample and the metrics so far.
   virtual void on_step(const State& s, const Sample& sample, const MetricsAccumulator& m) = 0;
 };
 
+/// How simulate() runs.
 struct RunOptions {
-  double dt = 1e-3;
-  double duration = 1.0;
-  double energy_scale = 0.0;  // <= 0: |E_0|
-  // Stop with status Diverged once |dE| exceeds this (0: never). For a
-  // conservative system a change of the whole energy scale is divergence.
+  double dt = 1e-3;           ///< s, the step (output interval for SUNDIALS)
+  double duration = 1.0;      ///< s
+  double energy_scale = 0.0;  ///< <= 0: |E_0|
+  /// Stop with status Diverged once |dE| exceeds this (0: never). For a
+  /// conservative system a change of the whole energy scale is divergence.
   double energy_limit = 0.0;
-  StepReduction step_reduction;
-  // Called about every 1% of the run with the fraction done.
+  StepReduction step_reduction;  ///< halve and retry failed steps (off by default)
+  /// Called about every 1% of the run with the fraction done.
   std::function<void(double)> progress;
 };
 
+/// Runs `scheme` on `system` from the consistent state s0 for options.duration.
+/// A numerical failure ends the run and is reported in the summary, not thrown.
 RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
                     const RunOptions& options, Observer* observer = nullptr);
 
