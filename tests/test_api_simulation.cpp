@@ -6,12 +6,16 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "bodies/particle.hpp"
 #include "bodies/rigid_body.hpp"
 #include "hamilton/csv_writer.hpp"
 #include "hamilton/input_load.hpp"
 #include "hamilton/simulation.hpp"
+#include "model/yaml_loader.hpp"
 
 namespace hamilton {
 namespace {
@@ -97,6 +101,45 @@ TEST(Simulation, MisuseThrowsActionableErrors) {
     EXPECT_NE(std::string(e.what()).find("the system has 12"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Simulation::load(HAMILTON_MODELS_DIR "/missing.yaml"), ModelFileError);
+}
+
+// The CSV's first row reports the velocity constraint G v + g_t as every
+// later row does: for a prescribed hinge angle, G v alone is -g_t = the
+// drive's rate (pi rad/s here), not zero.
+TEST(Simulation, CsvFirstRowVelocityConstraintIncludesTheDrive) {
+  Model model = load_yaml_model_from_string(R"(
+bodies:
+  - {name: a, type: rigid_body, mass: 1, inertia: {ixx: 0.2, iyy: 0.2, izz: 0.3}, position: [0, 0, 0]}
+joints:
+  - {name: ha, type: revolute, bodies: [world, a], anchor: [0, 0, 0], axis: [0, 0, 1]}
+  - name: motor
+    type: prescribed_motion
+    joint: ha
+    position: {function: sine, amplitude: 0.5, frequency: 1, offset: 0}
+)",
+                                            "motor.yaml");
+  Simulation sim(std::move(model));
+  const std::string csv = ::testing::TempDir() + "motor.csv";
+  {
+    CsvWriter writer(csv);
+    ASSERT_TRUE(sim.run(0.01, &writer).completed());
+  }
+  std::ifstream in(csv);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::vector<std::string> names, values;
+  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {
+  }
+  for (std::stringstream r(first); std::getline(r, values.emplace_back(), ',');) {
+  }
+  int checked = 0;
+  for (std::size_t c = 0; c < names.size() && c < values.size(); ++c)
+    if (names[c].rfind("gdot:", 0) == 0) {
+      EXPECT_LT(std::abs(std::stod(values[c])), 1e-9) << names[c];
+      ++checked;
+    }
+  EXPECT_GT(checked, 5);  // six director rows, five hinge rows, the drive
 }
 
 // S1: the rod starts horizontal at rest; after run(), body and joint states

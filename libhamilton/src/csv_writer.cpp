@@ -51,11 +51,13 @@ void CsvWriter::on_start(const System& system, const State& s0) {
   // The initial state is the first row, with zero changes by definition.
   Sample s;
   s.energy = system.energy(s0.q, s0.v);
-  Vector g(m), gv(m);
+  Vector g(m);
   system.constraints(s0.q, s0.t, g);
-  Matrix G(m, system.coordinate_count());
-  system.constraint_jacobian(s0.q, s0.t, G);
-  gv = G * s0.v;
+  // G v + g_t as the metrics measure it, by the sparse projector: a dense
+  // G would need m x n doubles (10 GB for the 10000-link chain).
+  VelocityProjector projector(system);
+  projector.project(s0);
+  const Vector gv = projector.velocity_residual();
   s.position_error = m ? g.cwiseAbs().maxCoeff() : 0.0;
   s.velocity_error = m ? gv.cwiseAbs().maxCoeff() : 0.0;
   write_row(s0, s, g, gv);
