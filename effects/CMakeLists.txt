@@ -7,6 +7,7 @@ add_library(hamilton_effects
   gravity.cpp
   joint_damper.cpp
   joint_spring.cpp
+  joint_targets.cpp
   point_pair.cpp
   prescribed_motion.cpp
   spring.cpp

@@ -34,8 +34,9 @@ std::vector<bool> active_rows(const System& system, const State& s) {
 // cannot change and dependent rows.
 class Correction {
  public:
-  Correction(const System& system, const std::vector<bool>& active, const std::vector<bool>& free)
-      : kkt_(system, active), n_(system.coordinate_count()) {
+  Correction(const System& system, const std::vector<bool>& active, const std::vector<bool>& free,
+             const std::vector<const Constraint*>& held)
+      : kkt_(system, active, held), n_(system.coordinate_count()) {
     for (int i = 0; i < n_; ++i)
       if (!free.empty() && free[static_cast<std::size_t>(i)]) free_.push_back(i);
     if (free_.empty()) return;
@@ -55,7 +56,7 @@ class Correction {
         }
     }
     L_ = W.llt().matrixL();
-    Gs_.resize(system.constraint_count(), k);
+    Gs_.resize(kkt_.rows(), k);
   }
   SaddlePointSystem& kkt() { return kkt_; }
 
@@ -82,17 +83,67 @@ class Correction {
   Vector y_;
 };
 
-std::string worst_constraint(const System& system, const Vector& g) {
+std::string worst_constraint(const System& system, const std::vector<const Constraint*>& held,
+                             const Vector& g) {
   Index r = 0;
   g.cwiseAbs().maxCoeff(&r);
+  if (r >= system.constraint_count()) {
+    int row = static_cast<int>(r) - system.constraint_count();
+    for (const Constraint* c : held) {
+      if (row < c->rows()) return "joint '" + c->name() + "' (" + c->row_label(row) + ")";
+      row -= c->rows();
+    }
+  }
   const EquationOrigin o = system.constraint_origin(static_cast<int>(r));
   return "joint '" + o.component + "' (" + o.equation + ")";
+}
+
+// The held rows that join one projection, and their targets for errors.
+struct Held {
+  std::vector<const Constraint*> rows;
+  std::string targets;  // "joint 'a': angle 1 rad, joint 'b': ..."
+  int row_count = 0;
+};
+Held held_in(const std::vector<HeldRow>& held, bool positions) {
+  Held out;
+  for (const HeldRow& h : held) {
+    if (!(positions ? h.in_positions : h.in_velocities)) continue;
+    out.rows.push_back(h.constraint.get());
+    out.row_count += h.constraint->rows();
+    out.targets +=
+        (out.targets.empty() ? "" : ", ") + (positions ? h.position_target : h.velocity_target);
+  }
+  return out;
+}
+
+// g(q, t) or g_t(q, t) of the system's rows, then of the held ones.
+void all_rows(const System& system, const Held& held, const Vector& q, double t, bool rate,
+              Vector& out) {
+  const int m = system.constraint_count();
+  out.resize(m + held.row_count);
+  auto head = out.head(m);
+  if (rate)
+    system.constraint_time_derivative(q, t, head);
+  else
+    system.constraints(q, t, head);
+  int row = m;
+  for (const Constraint* c : held.rows) {
+    Vector local(c->local_size());
+    gather(*c, q, local);
+    auto g = out.segment(row, c->rows());
+    if (rate)
+      c->time_derivative(local, t, g);
+    else
+      c->evaluate(local, t, g);
+    row += c->rows();
+  }
 }
 
 }  // namespace
 
 ConsistencyReport make_consistent(const System& system, InitialState& init,
-                                  InconsistentPolicy policy, double tolerance) {
+                                  InconsistentPolicy policy, double tolerance,
+                                  const std::vector<HeldRow>& held) {
   ConsistencyReport report;
   const int n = system.coordinate_count();
   const int m = system.constraint_count();
@@ -104,21 +155,22 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
     if (vf) s.v[i] = 0.0;
   }
   if (s.lambda.size() != m) s.lambda = Vector::Zero(m);
-  if (m == 0) return report;
+  if (m == 0 && held.empty()) return report;
 
   const Vector q_given = s.q;
   const Vector v_given = s.v;
   const std::vector<bool> active = active_rows(system, s);
+  const Held held_q = held_in(held, true), held_v = held_in(held, false);
   Vector dx(n);
 
   // Positions: Gauss-Newton on g(q) = 0 with minimum-norm (M-weighted) steps.
-  Vector g(m);
-  system.constraints(s.q, s.t, g);
+  Vector g;
+  all_rows(system, held_q, s.q, s.t, false, g);
   bool all_given = init.position_free.empty() ||
                    std::find(init.position_free.begin(), init.position_free.end(), true) ==
                        init.position_free.end();
-  report.position_residual_before = all_given ? max_abs(g) : 0.0;
-  Correction positions(system, active, init.position_free);
+  report.position_residual_before = all_given ? max_abs(g.head(m)) : 0.0;
+  Correction positions(system, active, init.position_free, held_q.rows);
   bool done = false;
   for (int it = 0; s.q.allFinite(); ++it) {
     positions.kkt().set_configuration(s.q, s.t);
@@ -128,31 +180,41 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
     // A singular matrix here is a loop that cannot close: reported below by its worst row.
     if (!positions.compute(-g, dx)) break;
     s.q += dx;
-    system.constraints(s.q, s.t, g);
+    all_rows(system, held_q, s.q, s.t, false, g);
     report.iterations = it + 1;
   }
   if (!done || !s.q.allFinite()) {
     std::ostringstream msg;
-    msg << "initial conditions: the position constraints cannot be satisfied; worst is "
-        << worst_constraint(system, g) << " with residual " << max_abs(g);
+    if (!held_q.rows.empty())
+      msg << held_q.targets << " cannot be reached: position residual " << max_abs(g) << " ("
+          << worst_constraint(system, held_q.rows, g) << ") after " << report.iterations
+          << " iterations";
+    else
+      msg << "initial conditions: the position constraints cannot be satisfied; worst is "
+          << worst_constraint(system, held_q.rows, g) << " with residual " << max_abs(g);
     throw ModelError(msg.str());
   }
 
   // Velocities: one linear solve of G dv = -(G v + g_t).
-  Correction velocities(system, active, init.velocity_free);
+  Correction velocities(system, active, init.velocity_free, held_v.rows);
   velocities.kkt().set_configuration(s.q, s.t);
-  Vector g_t(m), gv(m);
-  system.constraint_time_derivative(s.q, s.t, g_t);
+  Vector g_t, gv(m + held_v.row_count);
+  all_rows(system, held_v, s.q, s.t, true, g_t);
   velocities.kkt().jacobian_times(s.v, gv);
   gv += g_t;
   bool all_v_given = init.velocity_free.empty() ||
                      std::find(init.velocity_free.begin(), init.velocity_free.end(), true) ==
                          init.velocity_free.end();
-  report.velocity_residual_before = all_v_given ? max_abs(gv) : 0.0;
-  if (!velocities.compute(-gv, dx))
+  report.velocity_residual_before = all_v_given ? max_abs(gv.head(m)) : 0.0;
+  if (!velocities.compute(-gv, dx)) {
+    if (!held_v.rows.empty())
+      throw ModelError(held_v.targets +
+                       " cannot be set: with the constraints their rate rows are dependent "
+                       "(a coordinate the joints already fix, or given twice)");
     throw ModelError(
         "initial conditions: the velocity constraints cannot be solved: their Jacobian is rank "
         "deficient (or a body has a zero mass)");
+  }
   s.v += dx;
 
   for (int i = 0; i < n; ++i) {
@@ -187,7 +249,8 @@ const Vector& VelocityProjector::project(const State& s) {
   residual_.resize(m);
   if (m == 0) return projected_;
   if (!kkt_) {
-    kkt_ = std::make_unique<SaddlePointSystem>(system_, active_rows(system_, s));
+    kkt_ = std::make_unique<SaddlePointSystem>(system_, active_rows(system_, s),
+                                               std::vector<const Constraint*>{});
     g_t_.resize(m);
     y_.resize(m);
     dv_.resize(n);

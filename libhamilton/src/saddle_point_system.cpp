@@ -8,14 +8,21 @@
 namespace hamilton {
 
 SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<bool>& active_rows,
-                                     int dense_limit)
-    : system_(system),
-      n_(system.coordinate_count()),
-      m_(system.constraint_count()),
-      y_row_(static_cast<std::size_t>(m_), -1) {
+                                     const std::vector<const Constraint*>& extra, int dense_limit)
+    : system_(system), n_(system.coordinate_count()), m_(system.constraint_count()) {
+  // The system's constraints, then the extra ones, each with its first row.
+  std::vector<std::pair<const Constraint*, int>> all;
+  for (std::size_t c = 0; c < system.constraints().size(); ++c)
+    all.emplace_back(system.constraints()[c].get(), system.row_offset(c));
+  for (const Constraint* c : extra) {
+    all.emplace_back(c, m_);
+    m_ += c->rows();
+  }
+  y_row_.assign(static_cast<std::size_t>(m_), -1);
   int next = n_;
   for (int r = 0; r < m_; ++r)
-    if (active_rows.empty() || active_rows[static_cast<std::size_t>(r)])
+    if (r >= system.constraint_count() || active_rows.empty() ||
+        active_rows[static_cast<std::size_t>(r)])
       y_row_[static_cast<std::size_t>(r)] = next++;
   const int size = next;
   auto y_rows = [&](int first, int count) {
@@ -28,16 +35,16 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
   // Only the blocks' structural non-zeros (structural_pattern.hpp).
   std::vector<BlockMask> mass_masks, G_masks;
   for (const auto& b : system.bodies()) mass_masks.push_back(nonzero_mask(b->mass_matrix()));
-  for (const auto& c : system.constraints()) G_masks.push_back(constraint_pattern(*c).G);
+  for (const auto& [c, first] : all) G_masks.push_back(constraint_pattern(*c).G);
   std::vector<std::pair<int, int>> pattern;
   for (std::size_t i = 0; i < system.bodies().size(); ++i) {
     const Body& b = *system.bodies()[i];
     const auto cols = index_range(b.offset(), b.coordinate_count());
     add_block_pattern(pattern, cols, cols, mass_masks[i]);
   }
-  for (std::size_t c = 0; c < system.constraints().size(); ++c) {
-    const Constraint& con = *system.constraints()[c];
-    const auto rows = y_rows(system.row_offset(c), con.rows());
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    const Constraint& con = *all[c].first;
+    const auto rows = y_rows(all[c].second, con.rows());
     add_block_pattern(pattern, rows, con.dofs(), G_masks[c]);
     add_block_pattern(pattern, con.dofs(), rows,
                       transposed_mask(G_masks[c], con.rows(), con.local_size()));
@@ -50,9 +57,9 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     const auto cols = index_range(b.offset(), b.coordinate_count());
     body_slots_.push_back(make_block_slots(*J_, cols, cols, mass_masks[i]));
   }
-  for (std::size_t c = 0; c < system.constraints().size(); ++c) {
-    const Constraint& con = *system.constraints()[c];
-    const int first = system.row_offset(c);
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    const Constraint& con = *all[c].first;
+    const int first = all[c].second;
     const auto rows = y_rows(first, con.rows());
     constraints_.push_back(
         {&con, first, Vector(con.local_size()), Matrix(con.rows(), con.local_size()),

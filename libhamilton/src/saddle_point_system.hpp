@@ -15,6 +15,8 @@
 // chain instead of the O(n^3) of a dense pseudo-inverse.
 //
 // Rows left out (`active_rows[r]` false, e.g. redundant loop rows) get y_r = 0.
+// Extra constraints (rows held only while the state is made consistent, e.g.
+// a joint coordinate at a target) follow the system's rows, always active.
 
 #include <memory>
 #include <vector>
@@ -26,8 +28,10 @@ namespace hamilton {
 
 class SaddlePointSystem {
  public:
-  // Empty active_rows: every row active.
+  // Empty active_rows: every row active. `extra` (dofs assigned) must
+  // outlive this object.
   SaddlePointSystem(const System& system, const std::vector<bool>& active_rows,
+                    const std::vector<const Constraint*>& extra = {},
                     int dense_limit = kDefaultDenseLimit);
   ~SaddlePointSystem();
   SaddlePointSystem(const SaddlePointSystem&) = delete;
@@ -38,9 +42,12 @@ class SaddlePointSystem {
   // Assembles the matrix with the last G and factorizes it.
   FactorStatus factorize();
   // Solves with the last factorization: f has one entry per coordinate, b
-  // one per constraint row of the system (rows left out are ignored).
+  // one per constraint row of the system, then of the extra constraints
+  // (rows left out are ignored).
   void solve(const VectorView& f, const VectorView& b, VectorOut x, VectorOut y);
 
+  // Rows: the system's, then the extra constraints'.
+  int rows() const { return m_; }
   // G v (the rows left out included).
   void jacobian_times(const VectorView& v, VectorOut out) const;
   // The columns `cols` of G, dense (rows x cols.size()).

@@ -31,11 +31,25 @@ struct ConsistencyReport {
   bool moved_given_values() const { return position_moved > 0.0 || velocity_moved > 0.0; }
 };
 
-// Throws ModelError when the constraints cannot be satisfied, or when the
-// given values would have to move and the policy is Refuse. The projections
-// solve sparse saddle-point systems [M G^T; G 0] (O(n) for a chain).
+// A constraint held, beside the system's own, only while a state is made
+// consistent: a joint coordinate at a target value and rate (a prescribed
+// motion through the target, effects/joint_targets.hpp builds them). The
+// given poses are then only the starting guess of the position Newton.
+struct HeldRow {
+  std::shared_ptr<const Constraint> constraint;  // dofs assigned (after System::finalize())
+  bool in_positions = true;                      // g(q, t0) = 0 joins the position projection
+  bool in_velocities = true;                     // G v + g_t = 0 joins the velocity projection
+  std::string position_target;                   // for errors: "joint 'crank': angle 3.5 rad"
+  std::string velocity_target;                   // "joint 'crank': angle rate 2 rad/s"
+};
+
+// Throws ModelError when the constraints cannot be satisfied (with held
+// rows: naming the held targets), or when the given values would have to
+// move and the policy is Refuse. The projections solve sparse saddle-point
+// systems [M G^T; G 0] (O(n) for a chain).
 ConsistencyReport make_consistent(const System& system, InitialState& init,
-                                  InconsistentPolicy policy, double tolerance = 1e-13);
+                                  InconsistentPolicy policy, double tolerance = 1e-13,
+                                  const std::vector<HeldRow>& held = {});
 
 class SaddlePointSystem;
 
