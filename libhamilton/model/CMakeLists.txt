@@ -8,6 +8,7 @@ add_library(hamilton_model
   rigid_components.cpp
   urdf_loader.cpp
   yaml_include.cpp
+  yaml_joint_targets.cpp
   yaml_loader.cpp
   yaml_reader.cpp
 )

@@ -11,6 +11,7 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "yaml_include.hpp"
+#include "yaml_joint_targets.hpp"
 #include "yaml_reader.hpp"
 
 namespace hamilton {
@@ -259,9 +260,12 @@ Model build_model(const YamlField& root, const std::string& source,
 
   std::optional<FieldLocation> policy_at;
   if (auto f = top.optional("simulation")) model.simulation = read_simulation(*f, policy_at);
+  const auto initial = top.optional("initial");
   top.finish();
 
   located(root, [&] { model.system.finalize(); });
+  const std::vector<HeldRow> held =
+      initial ? read_initial_joint_targets(*initial, model.system, 0.0) : std::vector<HeldRow>{};
 
   InitialState& init = model.initial;
   init.state.t = 0.0;
@@ -270,10 +274,15 @@ Model build_model(const YamlField& root, const std::string& source,
   init.position_free = free_mask(q_free);
   init.velocity_free = free_mask(v_free);
 
-  // Unsatisfiable constraints are the joints' fault more often than the bodies'.
-  located(joints ? *joints : bodies, [&] {
-    model.consistency = make_consistent(model.system, init, InconsistentPolicy::Project);
-  });
+  // Unsatisfiable constraints are the joints' fault more often than the
+  // bodies', or that of the joint coordinates asked for.
+  located(!held.empty() ? *initial
+          : joints      ? *joints
+                        : bodies,
+          [&] {
+            model.consistency =
+                make_consistent(model.system, init, InconsistentPolicy::Project, 1e-13, held);
+          });
   check_free_determined(model.system, init.state, q_free, "position");
   check_free_determined(model.system, init.state, v_free, "velocity");
 
@@ -282,7 +291,13 @@ Model build_model(const YamlField& root, const std::string& source,
         model.system, init.state, included->options.g, included->robot.root_origin);
 
   const ConsistencyReport& r = model.consistency;
-  if (r.moved_given_values()) {
+  if (!held.empty()) {
+    // Given joint coordinates make the bodies' poses a starting guess only.
+    logger()->info(
+        "{}: bodies placed at the joint coordinates of 'initial': moved by up to {:.3g} m, "
+        "velocities by up to {:.3g} m/s",
+        source, r.position_moved, r.velocity_moved);
+  } else if (r.moved_given_values()) {
     if (model.simulation.initial_conditions == InconsistentPolicy::Refuse) {
       std::ostringstream msg;
       msg << "the given initial conditions violate the constraints (they would move by "
