@@ -5,6 +5,7 @@
 
 #include "bodies/particle.hpp"
 #include "bodies/rigid_body.hpp"
+#include "effects/joint_targets.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/step_failure.hpp"
@@ -269,6 +270,43 @@ JointState Simulation::joint_state(const std::string& name) const {
   for (int i = 0; i < nj; ++i) out.names.push_back(jc->joint_coordinate_name(i));
   jc->joint_coordinates(q, v, out.position, out.rate);
   return out;
+}
+
+ConsistencyReport Simulation::set_joint_state(const std::string& name, const JointState& s) {
+  return set_joint_states({{name, s}});
+}
+
+ConsistencyReport Simulation::set_joint_states(const std::map<std::string, JointState>& joints) {
+  std::vector<HeldRow> held;
+  for (const auto& [name, js] : joints) {
+    const Constraint& c = *system().constraints()[impl_->constraint_index(name)];
+    const JointCoordinates* jc = joint_coordinates_of(c);
+    const int count = jc ? jc->joint_coordinate_count() : 0;
+    if (count == 0)
+      throw ModelError("set_joint_state: joint '" + name + "' (" + std::string(c.type()) +
+                       ") has no joint coordinates");
+    for (const auto& [values, what] : {std::pair{&js.position, "positions"}, {&js.rate, "rates"}})
+      if (values->size() != 0 && values->size() != count) {
+        std::ostringstream e;
+        e << "set_joint_state: joint '" << name << "' (" << c.type() << ") has " << count
+          << " coordinate" << (count == 1 ? "" : "s") << "; got " << values->size() << " " << what;
+        throw ModelError(e.str());
+      }
+    for (int i = 0; i < count; ++i) {
+      JointTarget t{&c, i, std::nullopt, std::nullopt};
+      if (js.position.size() != 0) t.position = js.position[i];
+      if (js.rate.size() != 0) t.rate = js.rate[i];
+      held.push_back(held_joint_target(t, time()));
+    }
+  }
+  InitialState init;
+  init.state.t = state().t;
+  init.state.q = state().q;
+  init.state.v = state().v;
+  const ConsistencyReport report =
+      make_consistent(system(), init, InconsistentPolicy::Project, 1e-13, held);
+  impl_->restart(init.state);
+  return report;
 }
 
 std::vector<JointReaction> Simulation::reactions() const {

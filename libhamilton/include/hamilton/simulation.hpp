@@ -13,6 +13,7 @@
 // parallel threads, each on its own Simulation (tests/test_api_threads.cpp).
 // One Simulation is not to be used from two threads at once.
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -140,6 +141,18 @@ class Simulation {
   /// Coordinates and rates of joint `name`; throws ModelError for an unknown
   /// name or a joint without joint coordinates (point_on_surface).
   JointState joint_state(const std::string& name) const;
+  /// Moves the system to joint `name`'s coordinates `s.position` (rad or m)
+  /// and rates `s.rate` (rad/s or m/s), one entry per joint coordinate, an
+  /// empty vector: not held (names ignored; joint_state() gives a template).
+  /// The state is made consistent from the current one with these held
+  /// (other joints follow, M-weighted least change), then the scheme and
+  /// the energy reference restart. Throws ModelError naming the joint for an
+  /// unknown name, a joint without coordinates, a wrong count, a non-finite
+  /// value or a target the mechanism cannot reach; the state is then unchanged.
+  ConsistencyReport set_joint_state(const std::string& name, const JointState& s);
+  /// The same for several joints at once (all held together: give every
+  /// joint of a chain whose coordinates should stay as they are).
+  ConsistencyReport set_joint_states(const std::map<std::string, JointState>& joints);
 
   /// The wrench every joint transmits (reaction_forces.hpp), from the last
   /// step's multipliers; before the first step, from the index-1 multipliers
