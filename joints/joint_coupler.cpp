@@ -7,6 +7,7 @@
 
 #include "hamilton/body.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/logging.hpp"
 #include "joint_coordinates.hpp"
 
 namespace hamilton {
@@ -42,8 +43,17 @@ std::vector<Index> local_index(const Constraint& joint, const std::vector<const 
 // How a coupler names itself in an error about one of its joints.
 std::string owner(const std::string& coupler) { return "joint '" + coupler + "' (coupler)"; }
 
-// Into (-pi, pi]: the follower is an angle, so g is defined modulo 2 pi.
-double wrapped(double x) { return std::remainder(x, 2.0 * std::numbers::pi); }
+// The largest denominator looked for in a ratio p/k (gear ratios are small fractions).
+constexpr int kMaxRatioDenominator = 12;
+
+// The smallest k <= kMaxRatioDenominator with ratio k an integer, or 0.
+int ratio_denominator(double ratio) {
+  for (int k = 1; k <= kMaxRatioDenominator; ++k) {
+    const double rk = ratio * k;
+    if (std::abs(rk - std::round(rk)) <= 1e-12 * std::max(1.0, std::abs(rk))) return k;
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -64,6 +74,20 @@ JointCoupler::JointCoupler(std::string name, const Constraint& follower, const C
                      follower_.label + "'");
   if (!std::isfinite(ratio)) throw ModelError(prefix + "the ratio must be finite");
   if (!std::isfinite(offset)) throw ModelError(prefix + "the offset must be finite");
+  // g's period: 2 pi / k for an angle follower (see the header), none for a
+  // displacement follower.
+  const bool angle_leader = leader_.coordinate.is_angle();
+  const int k = angle_leader ? ratio_denominator(ratio) : 1;
+  if (follower_.coordinate.is_angle()) period_ = 2.0 * std::numbers::pi / std::max(k, 1);
+  if (angle_leader && (k == 0 || !follower_.coordinate.is_angle()) && ratio != 0.0)
+    logger()->warn(
+        "{}the relation holds only while the leader angle '{}' stays inside (-pi, pi): {}; a "
+        "step that takes it through pi fails",
+        prefix, leader_.label,
+        follower_.coordinate.is_angle()
+            ? "the ratio " + std::to_string(ratio) +
+                  " is not a fraction p/k with k <= " + std::to_string(kMaxRatioDenominator)
+            : std::string("a displacement follower does not wrap with it"));
 }
 
 std::string JointCoupler::row_label(int) const {
@@ -93,7 +117,7 @@ void JointCoupler::scatter_add(const Side& s, const LocalMatrix& part, double sc
 void JointCoupler::evaluate(const VectorView& q, double, VectorOut g) const {
   const double r = follower_.coordinate.value(gather(follower_, q)) -
                    ratio_ * leader_.coordinate.value(gather(leader_, q)) - offset_;
-  g[0] = follower_.coordinate.is_angle() ? wrapped(r) : r;
+  g[0] = period_ > 0.0 ? std::remainder(r, period_) : r;
 }
 
 void JointCoupler::jacobian(const VectorView& q, double, MatrixOut G) const {

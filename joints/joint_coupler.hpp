@@ -4,7 +4,7 @@
 //
 //   g(q) = theta_f(q) - ratio theta_l(q) - offset = 0,
 //
-// wrapped into (-pi, pi] when the follower is an angle. The coordinates are
+// wrapped into (-P/2, P/2] when the follower is an angle. The coordinates are
 // ScalarJointCoordinates (angles about z_A, displacements along an axis of
 // A) of two other joints, which keep their own rows.
 //
@@ -19,12 +19,22 @@
 // bilinear), so the row uses the invariant-based discrete gradient of
 // scalar_joint_coordinate.hpp rather than the midpoint gradient.
 //
-// Angles: the row is continuous on the whole circle when the ratio is an
-// integer (a jump of 2 pi in either angle changes g by a multiple of 2 pi,
-// removed by the wrap). With a non-integer ratio and an angle leader, the
-// relation is many-valued on the circle: it holds while the leader angle
-// stays inside (-pi, pi); a leader crossing pi makes the row jump, and the
-// step that meets it fails with this joint named.
+// Angles: the angles are reported in (-pi, pi], so g must not see their
+// jumps of 2 pi. A follower's jump changes g by 2 pi; a leader's by
+// ratio 2 pi, which for ratio = p/k (k the smallest such denominator) is a
+// multiple of 2 pi / k. The wrap period P is therefore 2 pi / k: the row is
+// continuous on the whole circle for integer ratios (k = 1) and for the
+// fractions of gear trains (1/2, 2/3, ...; k <= 12 is looked for), with no
+// state to carry. Energy stays exact: g = 0 at both step ends means
+// dtheta_f - ratio dtheta_l is a multiple of P, zero unless the step jumps
+// to another branch theta_f = ratio theta_l + offset + j P, which needs a
+// follower motion of P (>= 30 deg) beyond the relation in one step. The
+// branches do exist: an initial follower more than P/2 off the relation is
+// projected onto the nearest branch. Other ratios (and a displacement
+// follower on an angle leader, a rack on a pinion) are many-valued on the
+// circle: the relation holds while the leader angle stays inside (-pi, pi),
+// and the step that takes the leader through pi fails (Newton cannot
+// follow the jump); a warning at construction says so.
 //
 // The local coordinates are the distinct bodies of both joints, follower's
 // first (up to four rigid bodies).
@@ -78,6 +88,7 @@ class JointCoupler final : public Constraint {
 
   Side follower_, leader_;
   double ratio_, offset_;
+  double period_ = 0.0;  // g is wrapped modulo this (rad); 0: not wrapped
 };
 
 }  // namespace hamilton
