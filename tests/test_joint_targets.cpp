@@ -72,7 +72,8 @@ TEST(JointTargets, DoublePendulumByJointAnglesAndRates) {
 // The crank-rocker S4 (a = 0.3, b = 1, c = 0.8, d = 1 m) set by its crank
 // angle alone, including angles next to +-pi where atan2 wraps.
 TEST(JointTargets, FourBarByCrankAngleClosesTheLoop) {
-  for (const double theta : {2.5, std::numbers::pi - 1e-3, -std::numbers::pi + 1e-3, -0.4}) {
+  for (const double theta :
+       {2.5, std::numbers::pi, std::numbers::pi - 1e-3, -std::numbers::pi + 1e-3, -0.4}) {
     Model model = load_model(HAMILTON_MODELS_DIR "/S4_fourbar.yaml");
     make_consistent(model.system, model.initial, InconsistentPolicy::Project, 1e-13,
                     held(model.system, {{"A", theta, 1.0}}));
