@@ -43,8 +43,10 @@ std::vector<Index> local_index(const Constraint& joint, const std::vector<const 
 // How a coupler names itself in an error about one of its joints.
 std::string owner(const std::string& coupler) { return "joint '" + coupler + "' (coupler)"; }
 
-// The largest denominator looked for in a ratio p/k (gear ratios are small fractions).
-constexpr int kMaxRatioDenominator = 12;
+// The largest denominator looked for in a ratio p/k: gear ratios are small
+// fractions, and a larger k would put the spurious branches (2 pi / k apart)
+// within reach of a rough initial guess.
+constexpr int kMaxRatioDenominator = 4;
 
 // The smallest k <= kMaxRatioDenominator with ratio k an integer, or 0.
 int ratio_denominator(double ratio) {
@@ -79,15 +81,17 @@ JointCoupler::JointCoupler(std::string name, const Constraint& follower, const C
   const bool angle_leader = leader_.coordinate.is_angle();
   const int k = angle_leader ? ratio_denominator(ratio) : 1;
   if (follower_.coordinate.is_angle()) period_ = 2.0 * std::numbers::pi / std::max(k, 1);
-  if (angle_leader && (k == 0 || !follower_.coordinate.is_angle()) && ratio != 0.0)
+  if (angle_leader && (k == 0 || !follower_.coordinate.is_angle()) && ratio != 0.0) {
+    std::ostringstream why;
+    if (follower_.coordinate.is_angle())
+      why << "the ratio " << ratio << " is not a fraction p/k with k <= " << kMaxRatioDenominator;
+    else
+      why << "a displacement follower does not wrap with it";
     logger()->warn(
         "{}the relation holds only while the leader angle '{}' stays inside (-pi, pi): {}; a "
         "step that takes it through pi fails",
-        prefix, leader_.label,
-        follower_.coordinate.is_angle()
-            ? "the ratio " + std::to_string(ratio) +
-                  " is not a fraction p/k with k <= " + std::to_string(kMaxRatioDenominator)
-            : std::string("a displacement follower does not wrap with it"));
+        prefix, leader_.label, why.str());
+  }
 }
 
 std::string JointCoupler::row_label(int) const {

@@ -24,11 +24,11 @@
 // ratio 2 pi, which for ratio = p/k (k the smallest such denominator) is a
 // multiple of 2 pi / k. The wrap period P is therefore 2 pi / k: the row is
 // continuous on the whole circle for integer ratios (k = 1) and for the
-// fractions of gear trains (1/2, 2/3, ...; k <= 12 is looked for), with no
+// fractions of gear trains (1/2, 2/3, 3/4, ...; k <= 4 is looked for), with no
 // state to carry. Energy stays exact: g = 0 at both step ends means
 // dtheta_f - ratio dtheta_l is a multiple of P, zero unless the step jumps
 // to another branch theta_f = ratio theta_l + offset + j P, which needs a
-// follower motion of P (>= 30 deg) beyond the relation in one step. The
+// follower motion of P (>= 90 deg) beyond the relation in one step. The
 // branches do exist: an initial follower more than P/2 off the relation is
 // projected onto the nearest branch. Other ratios (and a displacement
 // follower on an angle leader, a rack on a pinion) are many-valued on the

@@ -1,5 +1,5 @@
 // A coupler on an angle leader that turns through +-pi (joints/joint_coupler.hpp):
-// a fractional ratio p/k (k <= 12) is wrapped modulo 2 pi / k and follows the
+// a fractional ratio p/k (k <= 4) is wrapped modulo 2 pi / k and follows the
 // leader round and round; another ratio breaks at the step that takes the
 // leader through pi, and says so with a warning when the model is loaded.
 //
