@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -13,7 +14,9 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/redundancy.hpp"
 #include "hamilton/simulator.hpp"
+#include "joints/joint_coordinates.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
@@ -108,6 +111,108 @@ TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
   auto endpoint = make_scheme(m.system, SchemeSpec{});
   endpoint->initialize(m.initial.state);
   EXPECT_TRUE(endpoint->advance(1e-3).ok());
+}
+
+// The orthogonal Bricard loop (models/bricard.yaml): 5 moving rigid bodies and
+// the world closed by 6 revolute joints. Grubler-Kutzbach: 6 (6 - 1) - 6 x 5 = 0,
+// yet it moves with 1 dof, so exactly one of the 30 joint rows depends on the
+// others: with the 30 director rows, rank 59 of 60, and 60 - 59 = 1 dof.
+// Without j6 the loop is an open chain whose rows are independent, so the
+// dependent row found in declaration order is one of j6's.
+TEST(MechanismModels, BricardLoopHasOneDependentRowAndMovesWithOneDof) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  EXPECT_EQ(m.system.coordinate_count(), 60);
+  EXPECT_EQ(m.system.constraint_count(), 60);
+  const RedundancyReport r = find_redundant_rows(m.system, m.initial.state);
+  ASSERT_TRUE(r.checked);
+  EXPECT_EQ(r.rank, 59);
+  ASSERT_EQ(r.dependent.size(), 1u);
+  EXPECT_EQ(r.dependent[0].component, "j6");
+
+  ModelRun run;
+  std::vector<const Constraint*> joints;
+  for (const auto& c : m.system.constraints())
+    if (c->type() == "revolute") joints.push_back(c.get());
+  ASSERT_EQ(joints.size(), 6u);
+  std::vector<double> lo(6, 1e300), hi(6, -1e300), last(6, 0.0), unwrapped(6, 0.0);
+  bool first = true;
+  run.balance.each = [&](const State& s) {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const auto& jc = *joint_coordinates_of(*joints[j]);
+      const Index k = joints[j]->local_size();
+      Vector lq(k), lv(k), pos(1), rate(1);
+      gather(*joints[j], s.q, lq);
+      gather(*joints[j], s.v, lv);
+      jc.joint_coordinates(lq, lv, pos, rate);
+      // Unwrap: a step turns a joint by far less than pi.
+      double d = first ? pos[0] : std::remainder(pos[0] - last[j], 2.0 * M_PI);
+      unwrapped[j] += d;
+      last[j] = pos[0];
+      lo[j] = std::min(lo[j], unwrapped[j]);
+      hi[j] = std::max(hi[j], unwrapped[j]);
+    }
+    first = false;
+  };
+  run_model("bricard.yaml", 10000, run);
+  ASSERT_TRUE(run.summary.completed) << (run.summary.failure ? run.summary.failure->reason : "");
+  EXPECT_FALSE(run.model.consistency.moved_given_values());  // the file's state is consistent
+  EXPECT_LT(run.summary.energy.max_abs, 1e-11);
+  EXPECT_LT(run.balance.joint_max, 1e-12);
+  EXPECT_LT(run.balance.director_max, 1e-13);
+  // Along the cycle every joint angle sweeps +-120 deg (the 6R closure traced
+  // off-line: max |angle| = 2 pi / 3); it must cover at least 200 deg of that.
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_GT(hi[j] - lo[j], 200.0 * M_PI / 180.0) << joints[j]->name();
+    EXPECT_LT(hi[j] - lo[j], 240.5 * M_PI / 180.0) << joints[j]->name();
+  }
+  std::printf("[ measured ] bricard joint angle ranges (deg):");
+  for (std::size_t j = 0; j < 6; ++j) std::printf(" %.1f", (hi[j] - lo[j]) * 180.0 / M_PI);
+  std::printf("\n");
+  report("Bricard loop", run);
+}
+
+// A rough guess of the rates (only one link turning) is projected onto the
+// loop's one-dimensional tangent space: the result is a multiple of the
+// file's exact rates.
+TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
+  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const Model exact = load_yaml_model_from_string(yaml, "bricard.yaml");
+  for (const char* rate :
+       {"velocity: [-3.0, 0.0, 0.0]", "velocity: [-3.0, 3.0, 0.0]", "velocity: [-3.0, 0.0, 3.0]",
+        "angular_velocity: [15.0, 0.0, 15.0]", "angular_velocity: [15.0, 15.0, 15.0]",
+        "angular_velocity: [15.0, 15.0, 0.0]", "angular_velocity: [0.0, 15.0, 0.0]"}) {
+    std::size_t at;
+    while ((at = yaml.find(rate)) != std::string::npos) yaml.erase(at, std::string(rate).size());
+  }
+  const std::string policy = "initial_conditions: refuse";
+  ASSERT_NE(yaml.find(policy), std::string::npos);
+  yaml.replace(yaml.find(policy), policy.size(), "initial_conditions: project");
+  const Model rough = load_yaml_model_from_string(yaml, "bricard_rough.yaml");
+  const Vector& v = rough.initial.state.v;
+  const Vector& ve = exact.initial.state.v;
+  const double c = v.dot(ve) / ve.dot(ve);
+  EXPECT_GT(std::abs(c), 0.05);  // it does move
+  EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
+}
+
+// The ODE and DAE baselines cannot drop the dependent row: they refuse and name it.
+TEST(MechanismModels, BricardBaselinesRefuseAndNameTheDependentRow) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  for (const char* name : {"cvode", "ida"}) {
+    SchemeSpec spec;
+    spec.name = name;
+    auto scheme = make_scheme(m.system, spec);
+    try {
+      scheme->initialize(m.initial.state);
+      ADD_FAILURE() << name << " accepted the dependent row";
+    } catch (const ModelError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("dependent rows: 'j6'"), std::string::npos) << what;
+    }
+  }
 }
 
 }  // namespace
