@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <climits>
 #include <map>
 #include <memory>
@@ -77,6 +78,8 @@ void step_endpoint(benchmark::State& st, const Model& model, HamiltonOptions opt
     st.counters["assembly_us"] = 1e6 * work.assembly_seconds / n;
     st.counters["factorization_us"] = 1e6 * work.factorization_seconds / n;
     st.counters["solve_us"] = 1e6 * work.solve_seconds / n;
+    st.counters["assembly_us_per_evaluation"] =
+        1e6 * work.assembly_seconds / double(std::max(1L, work.jacobian_evaluations));
   }
 }
 
@@ -137,6 +140,41 @@ void BM_ModelStorage(benchmark::State& st) {
   step_endpoint(st, model_named(kModels[st.range(0)]), o);
 }
 BENCHMARK(BM_ModelStorage)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+
+// --- a scene pays only for what it declares (issue 3) ---------------------
+
+// range(1): 0 = nothing declared, 1 = gravity (S3), 2-4 = gravity plus one
+// effect on every hinge or rod pair. Same chain, same run: the step time of
+// k against 1 is the declared effect's own cost.
+const char* const kEffects[] = {"none", "gravity", "gravity+joint_springs", "gravity+joint_dampers",
+                                "gravity+point_springs"};
+
+hamilton::ChainEffects chain_effects(long which) {
+  hamilton::ChainEffects e;
+  e.gravity = which != 0;
+  e.joint_springs = which == 2;
+  e.joint_dampers = which == 3;
+  e.point_springs = which == 4;
+  return e;
+}
+
+void BM_EffectCost(benchmark::State& st) {
+  static std::map<std::pair<long, long>, std::unique_ptr<Model>> cache;
+  auto& slot = cache[{st.range(0), st.range(1)}];
+  if (!slot)
+    slot = std::make_unique<Model>(
+        hamilton::make_chain_model(static_cast<int>(st.range(0)), chain_effects(st.range(1))));
+  st.SetLabel(kEffects[st.range(1)]);
+  // Newton's timers on: one assembly (residual and Jacobian) is where a
+  // declared effect costs; the step time also holds the iteration count,
+  // which differs when nothing moves the chain ("none" stays at rest).
+  HamiltonOptions o;
+  o.newton.profile = true;
+  step_endpoint(st, *slot, o);
+  st.counters["components"] =
+      double(slot->system.potentials().size() + slot->system.forces().size());
+}
+BENCHMARK(BM_EffectCost)->ArgsProduct({{10, 100}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMicrosecond);
 
 // --- the bowl under every scheme (issue 2) --------------------------------
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
@@ -67,6 +68,68 @@ TEST(ModifiedNewton, KeepsEnergyAndConstraintsExact) {
   // It did reuse: far fewer factorizations than Newton iterations.
   EXPECT_LT(a.newton_profile().factorizations, a.newton_profile().solves / 3);
   EXPECT_GT(b.newton_profile().factorizations, b.newton_profile().solves / 2);
+}
+
+// A scene pays only for what it declares: a chain without springs holds no
+// spring component, and its Newton matrix no entry reserved for one. Gravity's
+// Hessian is zero, so declaring it adds no entry at all; a declared effect adds
+// at most its own dofs x dofs blocks (structural, not timed; the time is
+// BM_EffectCost in benchmarks/bench_step.cpp).
+long newton_entries(const Model& m) {
+  HamiltonOptions o;
+  o.dense_limit = 0;  // sparse: the matrix holds its pattern only
+  HamiltonScheme scheme(m.system, o);
+  scheme.initialize(m.initial.state);
+  return scheme.newton_matrix_entries();
+}
+
+TEST(ChainModel, UndeclaredEffectsCostNoComponentAndNoMatrixEntry) {
+  constexpr int kLinks = 10;
+  ChainEffects none;
+  none.gravity = false;
+  const Model bare = make_chain_model(kLinks, none);
+  const Model gravity = make_chain_model(kLinks);
+  EXPECT_TRUE(bare.system.potentials().empty());
+  EXPECT_TRUE(bare.system.forces().empty());
+  ASSERT_EQ(gravity.system.potentials().size(), 1u);
+  EXPECT_EQ(gravity.system.potentials()[0]->type(), "gravity");
+  EXPECT_TRUE(gravity.system.forces().empty());
+  const long bare_entries = newton_entries(bare);
+  EXPECT_EQ(newton_entries(gravity), bare_entries);
+
+  struct Declared {
+    ChainEffects effects;
+    const char* type;
+    std::size_t count;
+  };
+  ChainEffects springs, dampers, points;
+  springs.joint_springs = true;
+  dampers.joint_dampers = true;
+  points.point_springs = true;
+  for (const Declared& d :
+       {Declared{springs, "joint_spring", kLinks}, Declared{dampers, "joint_damper", kLinks},
+        Declared{points, "spring", kLinks - 1}}) {
+    const Model with = make_chain_model(kLinks, d.effects);
+    std::size_t found = 0;
+    long block_entries = 0;  // what the declared effect may add at most
+    for (const auto& p : with.system.potentials())
+      if (p->type() == d.type) {
+        ++found;
+        block_entries += long(p->dofs().size()) * long(p->dofs().size());
+      }
+    for (const auto& f : with.system.forces())
+      if (f->type() == d.type) {
+        ++found;
+        block_entries += long(f->dofs().size()) * long(f->dofs().size());
+      }
+    EXPECT_EQ(found, d.count) << d.type;
+    EXPECT_EQ(with.system.potentials().size() + with.system.forces().size(), d.count + 1) << d.type;
+    const long entries = newton_entries(with);
+    EXPECT_GE(entries, bare_entries) << d.type;
+    EXPECT_LE(entries - bare_entries, block_entries) << d.type;
+    std::printf("[ measured ] chain N = %d, %s: %ld Newton matrix entries (%ld without)\n", kLinks,
+                d.type, entries, bare_entries);
+  }
 }
 
 TEST(ChainModel, RefusesAnEmptyChain) { EXPECT_THROW(make_chain_model(0), ModelError); }

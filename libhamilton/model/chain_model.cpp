@@ -5,13 +5,16 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
+#include "effects/joint_damper.hpp"
+#include "effects/joint_spring.hpp"
+#include "effects/spring.hpp"
 #include "hamilton/errors.hpp"
 #include "joints/revolute_joint.hpp"
 #include "joints/rotation.hpp"
 
 namespace hamilton {
 
-Model make_chain_model(int links) {
+Model make_chain_model(int links, const ChainEffects& effects) {
   if (links < 1) throw ModelError("a chain needs at least one link, got " + std::to_string(links));
   constexpr double kMass = 0.1;      // kg
   constexpr double kLength = 0.1;    // m
@@ -47,10 +50,25 @@ Model make_chain_model(int links) {
     const Body* parent = k == 1 ? nullptr : rods[static_cast<std::size_t>(k - 2)];
     const FramePlacement X_AF{Vector3(k == 1 ? 0.0 : kLength, 0, 0), R_hinge};
     const FramePlacement X_BM{Vector3::Zero(), R_hinge};
-    model.system.add_constraint(std::make_unique<RevoluteJoint>(
+    const Constraint& hinge = model.system.add_constraint(std::make_unique<RevoluteJoint>(
         "hinge" + std::to_string(k), parent, X_AF, rods[static_cast<std::size_t>(k - 1)], X_BM));
+    const std::string n = std::to_string(k);
+    if (effects.joint_springs)
+      model.system.add_potential(
+          std::make_unique<JointSpring>("hinge_spring" + n, hinge, 0.01, 0.0));
+    if (effects.joint_dampers)
+      model.system.add_force(std::make_unique<JointDamper>("hinge_damper" + n, hinge, 1e-4));
   }
-  model.system.add_potential(std::make_unique<Gravity>("gravity", rods, Vector3(0, 0, -kG)));
+  if (effects.point_springs)
+    for (std::size_t k = 1; k < rods.size(); ++k) {
+      const std::string name = "spring" + std::to_string(k);
+      const Attachment mid_a{rods[k - 1], Vector3(kLength / 2, 0, 0)};
+      const Attachment mid_b{rods[k], Vector3(kLength / 2, 0, 0)};
+      model.system.add_potential(
+          std::make_unique<LinearSpring>(name, PointPair(name, mid_a, mid_b), 10.0, kLength));
+    }
+  if (effects.gravity)
+    model.system.add_potential(std::make_unique<Gravity>("gravity", rods, Vector3(0, 0, -kG)));
   model.system.finalize();
 
   InitialState& init = model.initial;

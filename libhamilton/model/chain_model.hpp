@@ -12,6 +12,15 @@
 
 namespace hamilton {
 
-Model make_chain_model(int links);
+// Effects declared on top of the chain, so that the same chain can be compared
+// with and without each (benchmarks/bench_step.cpp BM_EffectCost).
+struct ChainEffects {
+  bool gravity = true;         // SCENES.md S3
+  bool joint_springs = false;  // on every hinge: 0.01 N m/rad about the straight chain
+  bool joint_dampers = false;  // on every hinge: 1e-4 N m s/rad
+  bool point_springs = false;  // midpoint of rod k to midpoint of rod k+1: 10 N/m, rest L
+};
+
+Model make_chain_model(int links, const ChainEffects& effects = {});
 
 }  // namespace hamilton

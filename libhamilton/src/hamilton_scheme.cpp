@@ -306,6 +306,12 @@ Storage HamiltonScheme::storage() const {
   return J_->storage();
 }
 
+long HamiltonScheme::newton_matrix_entries() const {
+  if (!J_)
+    throw std::logic_error("HamiltonScheme::newton_matrix_entries(): call initialize() first");
+  return J_->stored_entries();
+}
+
 void HamiltonScheme::initialize(const State& s0) {
   const int m = system_.constraint_count();
   // Dependent rows are found at the initial state and dropped for the run

@@ -53,6 +53,10 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
 
 JacobianMatrix::~JacobianMatrix() = default;
 
+long JacobianMatrix::stored_entries() const {
+  return storage_ == Storage::Dense ? long(size_) * long(size_) : long(sparse_.nonZeros());
+}
+
 int JacobianMatrix::slot(int row, int col) const {
   if (storage_ == Storage::Dense) return col * size_ + row;
   const int* outer = sparse_.outerIndexPtr();

@@ -49,6 +49,8 @@ class HamiltonScheme final : public Scheme {
   const RedundancyReport& redundancy() const { return redundancy_; }
   // Size of y = (dq, mu) after dropping redundant rows (after initialize()).
   int unknown_count() const;
+  // Entries of the Newton matrix (JacobianMatrix::stored_entries; after initialize()).
+  long newton_matrix_entries() const;
   // Newton's work since initialize() (timed with options.newton.profile).
   const NewtonProfile& newton_profile() const { return newton_.profile(); }
 

@@ -39,6 +39,8 @@ class JacobianMatrix {
 
   int size() const { return size_; }
   Storage storage() const { return storage_; }
+  // Entries held: the pattern plus the diagonal (sparse), size^2 (dense).
+  long stored_entries() const;
   // Position of (row, col) in values(); the entry must be in the pattern.
   int slot(int row, int col) const;
   double* values() { return values_; }
