@@ -4,14 +4,9 @@ namespace hamilton {
 
 InPlaneRevolute::InPlaneRevolute(std::string name, const Body* body_A, const FramePlacement& X_AF,
                                  const Body* body_B, const FramePlacement& X_BM)
-    : FrameJoint(std::move(name), "in_plane_revolute", body_A, X_AF, body_B, X_BM, true) {
+    : HingeJoint(std::move(name), "in_plane_revolute", body_A, X_AF, body_B, X_BM, true) {
   add_offset_row(0);
   add_offset_row(1);
-}
-
-void InPlaneRevolute::joint_coordinates(const VectorView& q, const VectorView& v,
-                                        VectorOut position, VectorOut rate) const {
-  angle_about_z(state_A(q, v), state_B(q, v), position[0], rate[0]);
 }
 
 }  // namespace hamilton

@@ -15,23 +15,16 @@
 // would let them separate along z_A and tilt. Joint coordinate "angle" as
 // for RevoluteJoint.
 
-#include "frame_joint.hpp"
+#include "hinge_joint.hpp"
 
 namespace hamilton {
 
-class InPlaneRevolute final : public FrameJoint {
+class InPlaneRevolute final : public HingeJoint {
  public:
   InPlaneRevolute(std::string name, const Body* body_A, const FramePlacement& X_AF,
                   const Body* body_B, const FramePlacement& X_BM);
 
   std::string_view type() const override { return "in_plane_revolute"; }
-  int joint_coordinate_count() const override { return 1; }
-  std::string joint_coordinate_name(int) const override { return "angle"; }
-  std::optional<JointCoordinateForm> coordinate_form(int) const override {
-    return JointCoordinateForm{JointCoordinateKind::Angle};
-  }
-  void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
-                         VectorOut rate) const override;
 };
 
 }  // namespace hamilton

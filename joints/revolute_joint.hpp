@@ -8,23 +8,16 @@
 // revolute, use InPlaneRevolute (in_plane_revolute_joint.hpp) for the
 // closing joint: these 5 rows would be 3 dependent ones there.
 
-#include "frame_joint.hpp"
+#include "hinge_joint.hpp"
 
 namespace hamilton {
 
-class RevoluteJoint final : public FrameJoint {
+class RevoluteJoint final : public HingeJoint {
  public:
   RevoluteJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                 const Body* body_B, const FramePlacement& X_BM);
 
   std::string_view type() const override { return "revolute"; }
-  int joint_coordinate_count() const override { return 1; }
-  std::string joint_coordinate_name(int) const override { return "angle"; }
-  std::optional<JointCoordinateForm> coordinate_form(int) const override {
-    return JointCoordinateForm{JointCoordinateKind::Angle};
-  }
-  void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
-                         VectorOut rate) const override;
 };
 
 }  // namespace hamilton

@@ -40,6 +40,7 @@
 #include "model/effect_components.hpp"
 #include "model/yaml_loader.hpp"
 #include "support/counting_malloc.hpp"
+#include "support/energy_balance.hpp"
 #include "support/finite_differences.hpp"
 
 namespace hamilton {
@@ -697,19 +698,7 @@ class StepRecorder final : public Observer {
     L0 = angular_momentum(s0);
   }
   void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
-    const double h = s.t - last.t;
-    const Vector dq = s.q - last.q;
-    const Vector qm = last.q + 0.5 * dq, vm = dq / h;
-    double work = 0.0;
-    for (const auto& f : sys.forces()) {
-      const Index k = f->local_size();
-      Vector lq(k), lv(k), ldq(k), Q(k);
-      gather(*f, qm, lq);
-      gather(*f, vm, lv);
-      gather(*f, dq, ldq);
-      f->evaluate(lq, lv, last.t + 0.5 * h, Q);
-      work += ldq.dot(Q);
-    }
+    const double work = testing::discrete_work(sys, last, s);
     const double dE = sys.energy(s.q, s.v) - sys.energy(last.q, last.v);
     worst_balance = std::max(worst_balance, std::abs(dE - work));
     max_increase = std::max(max_increase, dE);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
@@ -81,17 +82,24 @@ TEST(MechanismModels, SpringMassDamperChainLosesExactlyTheDamperWork) {
   report("spring-mass-damper chain", r);
 }
 
-// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
-// drops them; the ODE and DAE baselines cannot, and refuse with the rows named.
-TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
-  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/S4_fourbar.yaml");
+// The text of a file in models/, for tests that load an edited copy.
+std::string model_text(const std::string& file) {
+  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/" + file);
   std::stringstream text;
   text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string closing = "type: in_plane_revolute";
-  ASSERT_NE(yaml.find(closing), std::string::npos);
-  yaml.replace(yaml.find(closing), closing.size(), "type: revolute");
-  const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
+  return text.str();
+}
+
+// Replaces the first `from` in `text`, which must hold it.
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// What CVODE and IDA say when initialised on `m`, which they must refuse.
+std::vector<std::string> baseline_refusals(const Model& m) {
+  std::vector<std::string> out;
   for (const char* name : {"cvode", "ida"}) {
     SchemeSpec spec;
     spec.name = name;
@@ -100,13 +108,24 @@ TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
       scheme->initialize(m.initial.state);
       ADD_FAILURE() << name << " accepted dependent rows";
     } catch (const ModelError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("rank 71 of 74"), std::string::npos) << what;
-      EXPECT_NE(what.find("dependent rows: 'C' (revolute position, world y), 'C' (revolute axis, "
-                          "z_A . x_B), 'C' (revolute axis, z_A . y_B)"),
-                std::string::npos)
-          << what;
+      out.emplace_back(e.what());
     }
+  }
+  return out;
+}
+
+// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
+// drops them; the ODE and DAE baselines cannot, and refuse with the rows named.
+TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
+  std::string yaml = model_text("S4_fourbar.yaml");
+  replace_once(yaml, "type: in_plane_revolute", "type: revolute");
+  const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
+  for (const std::string& what : baseline_refusals(m)) {
+    EXPECT_NE(what.find("rank 71 of 74"), std::string::npos) << what;
+    EXPECT_NE(what.find("dependent rows: 'C' (revolute position, world y), 'C' (revolute axis, "
+                        "z_A . x_B), 'C' (revolute axis, z_A . y_B)"),
+              std::string::npos)
+        << what;
   }
   auto endpoint = make_scheme(m.system, SchemeSpec{});
   endpoint->initialize(m.initial.state);
@@ -175,10 +194,7 @@ TEST(MechanismModels, BricardLoopHasOneDependentRowAndMovesWithOneDof) {
 // loop's one-dimensional tangent space: the result is a multiple of the
 // file's exact rates.
 TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
-  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = model_text("bricard.yaml");
   const Model exact = load_yaml_model_from_string(yaml, "bricard.yaml");
   for (const char* rate :
        {"velocity: [-3.0, 0.0, 0.0]", "velocity: [-3.0, 3.0, 0.0]", "velocity: [-3.0, 0.0, 3.0]",
@@ -187,9 +203,7 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
     std::size_t at;
     while ((at = yaml.find(rate)) != std::string::npos) yaml.erase(at, std::string(rate).size());
   }
-  const std::string policy = "initial_conditions: refuse";
-  ASSERT_NE(yaml.find(policy), std::string::npos);
-  yaml.replace(yaml.find(policy), policy.size(), "initial_conditions: project");
+  replace_once(yaml, "initial_conditions: refuse", "initial_conditions: project");
   const Model rough = load_yaml_model_from_string(yaml, "bricard_rough.yaml");
   const Vector& v = rough.initial.state.v;
   const Vector& ve = exact.initial.state.v;
@@ -201,17 +215,13 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
 // The ODE and DAE baselines cannot drop the dependent row: they refuse and name it.
 TEST(MechanismModels, BricardBaselinesRefuseAndNameTheDependentRow) {
   const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
-  for (const char* name : {"cvode", "ida"}) {
-    SchemeSpec spec;
-    spec.name = name;
-    auto scheme = make_scheme(m.system, spec);
-    try {
-      scheme->initialize(m.initial.state);
-      ADD_FAILURE() << name << " accepted the dependent row";
-    } catch (const ModelError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("dependent rows: 'j6'"), std::string::npos) << what;
-    }
+  const std::vector<std::string> refusals = baseline_refusals(m);
+  EXPECT_EQ(refusals.size(), 2u);
+  for (const std::string& what : refusals) {
+    // [M G^T; G 0] is 60 + 60 square and one short of full rank.
+    EXPECT_NE(what.find("rank 119 of 120"), std::string::npos) << what;
+    EXPECT_NE(what.find("dependent rows: 'j6' (revolute axis, z_A . y_B);"), std::string::npos)
+        << what;
   }
 }
 

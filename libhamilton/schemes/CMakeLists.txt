@@ -4,6 +4,7 @@ add_library(hamilton_schemes
   implicit_scheme.cpp
   cvode_scheme.cpp
   ida_scheme.cpp
+  sundials_support.cpp
   scheme_factory.cpp
 )
 target_include_directories(hamilton_schemes PUBLIC

@@ -8,8 +8,6 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <Eigen/LU>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "hamilton/errors.hpp"
@@ -223,7 +221,8 @@ class CvodeScheme::Integrator {
     if (!memory_) throw std::runtime_error("CVODE: CVodeCreate failed");
     check(CVodeInit(memory_, &Integrator::rhs, s0.t, y_), "CVodeInit");
     check(CVodeSetUserData(memory_, this), "CVodeSetUserData");
-    check(CVodeSetErrHandlerFn(memory_, &Integrator::on_message, this), "CVodeSetErrHandlerFn");
+    check(CVodeSetErrHandlerFn(memory_, &SundialsMessages::handler, &messages_),
+          "CVodeSetErrHandlerFn");
     check(CVodeSStolerances(memory_, options_.rtol, options_.atol), "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(memory_, options_.max_steps), "CVodeSetMaxNumSteps");
     if (nonlinear_solver_)
@@ -237,56 +236,28 @@ class CvodeScheme::Integrator {
 
   // CVode's flag; on a negative flag, failure() describes it.
   int integrate_to(double tout, double& tret) {
-    solver_message_.clear();
-    callback_error_.clear();
+    messages_.clear();
     return CVode(memory_, tout, y_, &tret, CV_NORMAL);
   }
 
   std::string failure(int flag, double t) const {
-    char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-    std::string reason =
-        "CVODE " + std::string(name ? name : "?") + " at t = " + format_number(t) + " s";
-    std::free(name);
-    if (!solver_message_.empty()) reason += ": " + solver_message_;
-    if (!callback_error_.empty()) reason += "; " + callback_error_;
-    return reason;
+    return messages_.failure("CVODE", CVodeGetReturnFlagName(flag), t);
   }
 
-  long steps() const { return counter(&CVodeGetNumSteps); }
-  long nonlinear_iterations() const { return counter(&CVodeGetNumNonlinSolvIters); }
+  long steps() const { return sundials_counter(memory_, &CVodeGetNumSteps); }
+  long nonlinear_iterations() const {
+    return sundials_counter(memory_, &CVodeGetNumNonlinSolvIters);
+  }
 
  private:
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     auto* self = static_cast<Integrator*>(user_data);
-    try {
+    return guarded_callback(self->messages_, "right-hand side", [&] {
       return self->ode_.rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    } catch (const std::exception& e) {
-      self->callback_error_ = std::string("right-hand side threw: ") + e.what();
-      return -1;
-    }
+    });
   }
 
-  // Errors are kept for the StepReport; warnings go to the library log.
-  static void on_message(int code, const char* module, const char* function, char* message,
-                         void* user_data) {
-    auto* self = static_cast<Integrator*>(user_data);
-    if (code == CV_WARNING)
-      logger()->warn("{} {}: {}", module, function, message);
-    else
-      self->solver_message_ = std::string(function) + ": " + message;
-  }
-
-  long counter(int (*get)(void*, long*)) const {
-    long value = 0;
-    if (memory_) get(memory_, &value);
-    return value;
-  }
-
-  static void check(int flag, const char* call) {
-    if (flag < 0)
-      throw std::runtime_error(std::string("CVODE: ") + call + " failed (flag " +
-                               std::to_string(flag) + ")");
-  }
+  static void check(int flag, const char* call) { check_sundials_flag("CVODE", flag, call); }
 
   Ode& ode_;
   CvodeOptions options_;
@@ -296,8 +267,7 @@ class CvodeScheme::Integrator {
   SUNLinearSolver linear_solver_ = nullptr;
   SUNNonlinearSolver nonlinear_solver_ = nullptr;
   void* memory_ = nullptr;
-  std::string solver_message_;
-  std::string callback_error_;
+  SundialsMessages messages_{CV_WARNING};
 };
 
 bool CvodeScheme::minimal_form_applies(const System& system, std::string* why_not) {

@@ -7,8 +7,6 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <Eigen/LU>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "hamilton/errors.hpp"
@@ -116,7 +114,8 @@ class IdaScheme::Integrator {
     if (!memory_) throw std::runtime_error("IDA: IDACreate failed");
     check(IDAInit(memory_, &Integrator::residual, s0.t, y_, yp_), "IDAInit");
     check(IDASetUserData(memory_, this), "IDASetUserData");
-    check(IDASetErrHandlerFn(memory_, &Integrator::on_message, this), "IDASetErrHandlerFn");
+    check(IDASetErrHandlerFn(memory_, &SundialsMessages::handler, &messages_),
+          "IDASetErrHandlerFn");
     check(IDASStolerances(memory_, options_.rtol, options_.atol), "IDASStolerances");
     check(IDASetMaxNumSteps(memory_, options_.max_steps), "IDASetMaxNumSteps");
     check(IDASetId(memory_, id_), "IDASetId");
@@ -129,57 +128,27 @@ class IdaScheme::Integrator {
 
   // IDASolve's flag; on a negative flag, failure() describes it.
   int integrate_to(double tout, double& tret) {
-    solver_message_.clear();
-    callback_error_.clear();
+    messages_.clear();
     return IDASolve(memory_, tout, &tret, y_, yp_, IDA_NORMAL);
   }
 
   std::string failure(int flag, double t) const {
-    char* name = IDAGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-    std::string reason =
-        "IDA " + std::string(name ? name : "?") + " at t = " + format_number(t) + " s";
-    std::free(name);
-    if (!solver_message_.empty()) reason += ": " + solver_message_;
-    if (!callback_error_.empty()) reason += "; " + callback_error_;
-    return reason;
+    return messages_.failure("IDA", IDAGetReturnFlagName(flag), t);
   }
 
-  long steps() const { return counter(&IDAGetNumSteps); }
-  long nonlinear_iterations() const { return counter(&IDAGetNumNonlinSolvIters); }
+  long steps() const { return sundials_counter(memory_, &IDAGetNumSteps); }
+  long nonlinear_iterations() const { return sundials_counter(memory_, &IDAGetNumNonlinSolvIters); }
 
  private:
   static int residual(sunrealtype t, N_Vector y, N_Vector yp, N_Vector r, void* user_data) {
     auto* self = static_cast<Integrator*>(user_data);
-    try {
+    return guarded_callback(self->messages_, "residual", [&] {
       return self->residual_.evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
                                       N_VGetArrayPointer(r));
-    } catch (const std::exception& e) {
-      self->callback_error_ = std::string("residual threw: ") + e.what();
-      return -1;
-    }
+    });
   }
 
-  // Errors are kept for the StepReport; warnings go to the library log.
-  static void on_message(int code, const char* module, const char* function, char* message,
-                         void* user_data) {
-    auto* self = static_cast<Integrator*>(user_data);
-    if (code == IDA_WARNING)
-      logger()->warn("{} {}: {}", module, function, message);
-    else
-      self->solver_message_ = std::string(function) + ": " + message;
-  }
-
-  long counter(int (*get)(void*, long*)) const {
-    long value = 0;
-    if (memory_) get(memory_, &value);
-    return value;
-  }
-
-  static void check(int flag, const char* call) {
-    if (flag < 0)
-      throw std::runtime_error(std::string("IDA: ") + call + " failed (flag " +
-                               std::to_string(flag) + ")");
-  }
+  static void check(int flag, const char* call) { check_sundials_flag("IDA", flag, call); }
 
   Residual& residual_;
   IdaOptions options_;
@@ -188,8 +157,7 @@ class IdaScheme::Integrator {
   SUNMatrix matrix_ = nullptr;
   SUNLinearSolver linear_solver_ = nullptr;
   void* memory_ = nullptr;
-  std::string solver_message_;
-  std::string callback_error_;
+  SundialsMessages messages_{IDA_WARNING};
 };
 
 IdaScheme::IdaScheme(const System& system, IdaOptions options)

@@ -12,6 +12,25 @@
 
 namespace hamilton::testing {
 
+// The discrete work of the system's forces over the step from a to b,
+// dq . Q(qm, vm, tm) at the midpoint, with vm = dq / h.
+inline double discrete_work(const System& sys, const State& a, const State& b) {
+  const double h = b.t - a.t;
+  const Vector dq = b.q - a.q;
+  const Vector qm = a.q + 0.5 * dq, vm = dq / h;
+  double work = 0.0;
+  for (const auto& f : sys.forces()) {
+    const Index k = f->local_size();
+    Vector lq(k), lv(k), ldq(k), Q(k);
+    gather(*f, qm, lq);
+    gather(*f, vm, lv);
+    gather(*f, dq, ldq);
+    f->evaluate(lq, lv, a.t + 0.5 * h, Q);
+    work += ldq.dot(Q);
+  }
+  return work;
+}
+
 // Per step: energy change against the discrete work of the forces,
 // dq . Q(qm, vm, tm), and the largest joint-row violation.
 class Balance final : public Observer {
@@ -21,19 +40,7 @@ class Balance final : public Observer {
     last = s0;
   }
   void on_step(const State& s, const Sample&, const MetricsAccumulator& m) override {
-    const double h = s.t - last.t;
-    const Vector dq = s.q - last.q;
-    const Vector qm = last.q + 0.5 * dq, vm = dq / h;
-    double work = 0.0;
-    for (const auto& f : sys->forces()) {
-      const Index k = f->local_size();
-      Vector lq(k), lv(k), ldq(k), Q(k);
-      gather(*f, qm, lq);
-      gather(*f, vm, lv);
-      gather(*f, dq, ldq);
-      f->evaluate(lq, lv, last.t + 0.5 * h, Q);
-      work += ldq.dot(Q);
-    }
+    const double work = discrete_work(*sys, last, s);
     const double dE = sys->energy(s.q, s.v) - sys->energy(last.q, last.v);
     worst_balance = std::max(worst_balance, std::abs(dE - work));
     max_increase = std::max(max_increase, dE);
