@@ -50,24 +50,26 @@ void report(const char* name, const ModelRun& r) {
       double(r.summary.newton_iterations_total) / double(r.summary.steps));
 }
 
-TEST(MechanismModels, SpatialFourBarKeepsEnergyAndItsLoop) {
-  ModelRun r;
-  run_model("spatial_fourbar.yaml", 10000, r);
-  ASSERT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
-  EXPECT_FALSE(r.model.consistency.moved_given_values());  // the file's state is consistent
+// What a conservative model must show over its run (this file's head comment).
+void expect_conserved(const ModelRun& r) {
+  EXPECT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
   EXPECT_LT(r.summary.energy.max_abs, 1e-11);
   EXPECT_LT(r.balance.joint_max, 1e-12);
   EXPECT_LT(r.balance.director_max, 1e-13);
+}
+
+TEST(MechanismModels, SpatialFourBarKeepsEnergyAndItsLoop) {
+  ModelRun r;
+  run_model("spatial_fourbar.yaml", 10000, r);
+  expect_conserved(r);
+  EXPECT_FALSE(r.model.consistency.moved_given_values());  // the file's state is consistent
   report("spatial four-bar (RSSR)", r);
 }
 
 TEST(MechanismModels, TopInTheBowlKeepsEnergyAndTheSurface) {
   ModelRun r;
   run_model("bowl_rigid_body.yaml", 10000, r);
-  ASSERT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
-  EXPECT_LT(r.summary.energy.max_abs, 1e-11);
-  EXPECT_LT(r.balance.joint_max, 1e-12);
-  EXPECT_LT(r.balance.director_max, 1e-13);
+  expect_conserved(r);
   report("top in the bowl", r);
 }
 
@@ -173,11 +175,8 @@ TEST(MechanismModels, BricardLoopHasOneDependentRowAndMovesWithOneDof) {
     first = false;
   };
   run_model("bricard.yaml", 10000, run);
-  ASSERT_TRUE(run.summary.completed) << (run.summary.failure ? run.summary.failure->reason : "");
+  expect_conserved(run);
   EXPECT_FALSE(run.model.consistency.moved_given_values());  // the file's state is consistent
-  EXPECT_LT(run.summary.energy.max_abs, 1e-11);
-  EXPECT_LT(run.balance.joint_max, 1e-12);
-  EXPECT_LT(run.balance.director_max, 1e-13);
   // Along the cycle every joint angle sweeps +-120 deg (the 6R closure traced
   // off-line: max |angle| = 2 pi / 3); it must cover at least 200 deg of that.
   for (std::size_t j = 0; j < 6; ++j) {
