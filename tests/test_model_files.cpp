@@ -6,14 +6,18 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/redundancy.hpp"
 #include "hamilton/simulator.hpp"
+#include "joints/joint_coordinates.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
@@ -46,24 +50,26 @@ void report(const char* name, const ModelRun& r) {
       double(r.summary.newton_iterations_total) / double(r.summary.steps));
 }
 
-TEST(MechanismModels, SpatialFourBarKeepsEnergyAndItsLoop) {
-  ModelRun r;
-  run_model("spatial_fourbar.yaml", 10000, r);
-  ASSERT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
-  EXPECT_FALSE(r.model.consistency.moved_given_values());  // the file's state is consistent
+// What a conservative model must show over its run (this file's head comment).
+void expect_conserved(const ModelRun& r) {
+  EXPECT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
   EXPECT_LT(r.summary.energy.max_abs, 1e-11);
   EXPECT_LT(r.balance.joint_max, 1e-12);
   EXPECT_LT(r.balance.director_max, 1e-13);
+}
+
+TEST(MechanismModels, SpatialFourBarKeepsEnergyAndItsLoop) {
+  ModelRun r;
+  run_model("spatial_fourbar.yaml", 10000, r);
+  expect_conserved(r);
+  EXPECT_FALSE(r.model.consistency.moved_given_values());  // the file's state is consistent
   report("spatial four-bar (RSSR)", r);
 }
 
 TEST(MechanismModels, TopInTheBowlKeepsEnergyAndTheSurface) {
   ModelRun r;
   run_model("bowl_rigid_body.yaml", 10000, r);
-  ASSERT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
-  EXPECT_LT(r.summary.energy.max_abs, 1e-11);
-  EXPECT_LT(r.balance.joint_max, 1e-12);
-  EXPECT_LT(r.balance.director_max, 1e-13);
+  expect_conserved(r);
   report("top in the bowl", r);
 }
 
@@ -78,17 +84,24 @@ TEST(MechanismModels, SpringMassDamperChainLosesExactlyTheDamperWork) {
   report("spring-mass-damper chain", r);
 }
 
-// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
-// drops them; the ODE and DAE baselines cannot, and refuse with the rows named.
-TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
-  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/S4_fourbar.yaml");
+// The text of a file in models/, for tests that load an edited copy.
+std::string model_text(const std::string& file) {
+  std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/" + file);
   std::stringstream text;
   text << in.rdbuf();
-  std::string yaml = text.str();
-  const std::string closing = "type: in_plane_revolute";
-  ASSERT_NE(yaml.find(closing), std::string::npos);
-  yaml.replace(yaml.find(closing), closing.size(), "type: revolute");
-  const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
+  return text.str();
+}
+
+// Replaces the first `from` in `text`, which must hold it.
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// What CVODE and IDA say when initialised on `m`, which they must refuse.
+std::vector<std::string> baseline_refusals(const Model& m) {
+  std::vector<std::string> out;
   for (const char* name : {"cvode", "ida"}) {
     SchemeSpec spec;
     spec.name = name;
@@ -97,17 +110,118 @@ TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
       scheme->initialize(m.initial.state);
       ADD_FAILURE() << name << " accepted dependent rows";
     } catch (const ModelError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("rank 71 of 74"), std::string::npos) << what;
-      EXPECT_NE(what.find("dependent rows: 'C' (revolute position, world y), 'C' (revolute axis, "
-                          "z_A . x_B), 'C' (revolute axis, z_A . y_B)"),
-                std::string::npos)
-          << what;
+      out.emplace_back(e.what());
     }
+  }
+  return out;
+}
+
+// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
+// drops them; the ODE and DAE baselines cannot, and refuse with the rows named.
+TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
+  std::string yaml = model_text("S4_fourbar.yaml");
+  replace_once(yaml, "type: in_plane_revolute", "type: revolute");
+  const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
+  for (const std::string& what : baseline_refusals(m)) {
+    EXPECT_NE(what.find("rank 71 of 74"), std::string::npos) << what;
+    EXPECT_NE(what.find("dependent rows: 'C' (revolute position, world y), 'C' (revolute axis, "
+                        "z_A . x_B), 'C' (revolute axis, z_A . y_B)"),
+              std::string::npos)
+        << what;
   }
   auto endpoint = make_scheme(m.system, SchemeSpec{});
   endpoint->initialize(m.initial.state);
   EXPECT_TRUE(endpoint->advance(1e-3).ok());
+}
+
+// The orthogonal Bricard loop (models/bricard.yaml): 5 moving rigid bodies and
+// the world closed by 6 revolute joints. Grubler-Kutzbach: 6 (6 - 1) - 6 x 5 = 0,
+// yet it moves with 1 dof, so exactly one of the 30 joint rows depends on the
+// others: with the 30 director rows, rank 59 of 60, and 60 - 59 = 1 dof.
+// Without j6 the loop is an open chain whose rows are independent, so the
+// dependent row found in declaration order is one of j6's.
+TEST(MechanismModels, BricardLoopHasOneDependentRowAndMovesWithOneDof) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  EXPECT_EQ(m.system.coordinate_count(), 60);
+  EXPECT_EQ(m.system.constraint_count(), 60);
+  const RedundancyReport r = find_redundant_rows(m.system, m.initial.state);
+  ASSERT_TRUE(r.checked);
+  EXPECT_EQ(r.rank, 59);
+  ASSERT_EQ(r.dependent.size(), 1u);
+  EXPECT_EQ(r.dependent[0].component, "j6");
+
+  ModelRun run;
+  std::vector<const Constraint*> joints;
+  for (const auto& c : m.system.constraints())
+    if (c->type() == "revolute") joints.push_back(c.get());
+  ASSERT_EQ(joints.size(), 6u);
+  std::vector<double> lo(6, 1e300), hi(6, -1e300), last(6, 0.0), unwrapped(6, 0.0);
+  bool first = true;
+  run.balance.each = [&](const State& s) {
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const auto& jc = *joint_coordinates_of(*joints[j]);
+      const Index k = joints[j]->local_size();
+      Vector lq(k), lv(k), pos(1), rate(1);
+      gather(*joints[j], s.q, lq);
+      gather(*joints[j], s.v, lv);
+      jc.joint_coordinates(lq, lv, pos, rate);
+      // Unwrap: a step turns a joint by far less than pi.
+      double d = first ? pos[0] : std::remainder(pos[0] - last[j], 2.0 * M_PI);
+      unwrapped[j] += d;
+      last[j] = pos[0];
+      lo[j] = std::min(lo[j], unwrapped[j]);
+      hi[j] = std::max(hi[j], unwrapped[j]);
+    }
+    first = false;
+  };
+  run_model("bricard.yaml", 10000, run);
+  expect_conserved(run);
+  EXPECT_FALSE(run.model.consistency.moved_given_values());  // the file's state is consistent
+  // Along the cycle every joint angle sweeps +-120 deg (the 6R closure traced
+  // off-line: max |angle| = 2 pi / 3); it must cover at least 200 deg of that.
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_GT(hi[j] - lo[j], 200.0 * M_PI / 180.0) << joints[j]->name();
+    EXPECT_LT(hi[j] - lo[j], 240.5 * M_PI / 180.0) << joints[j]->name();
+  }
+  std::printf("[ measured ] bricard joint angle ranges (deg):");
+  for (std::size_t j = 0; j < 6; ++j) std::printf(" %.1f", (hi[j] - lo[j]) * 180.0 / M_PI);
+  std::printf("\n");
+  report("Bricard loop", run);
+}
+
+// A rough guess of the rates (only one link turning) is projected onto the
+// loop's one-dimensional tangent space: the result is a multiple of the
+// file's exact rates.
+TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
+  std::string yaml = model_text("bricard.yaml");
+  const Model exact = load_yaml_model_from_string(yaml, "bricard.yaml");
+  for (const char* rate :
+       {"velocity: [-3.0, 0.0, 0.0]", "velocity: [-3.0, 3.0, 0.0]", "velocity: [-3.0, 0.0, 3.0]",
+        "angular_velocity: [15.0, 0.0, 15.0]", "angular_velocity: [15.0, 15.0, 15.0]",
+        "angular_velocity: [15.0, 15.0, 0.0]", "angular_velocity: [0.0, 15.0, 0.0]"}) {
+    std::size_t at;
+    while ((at = yaml.find(rate)) != std::string::npos) yaml.erase(at, std::string(rate).size());
+  }
+  replace_once(yaml, "initial_conditions: refuse", "initial_conditions: project");
+  const Model rough = load_yaml_model_from_string(yaml, "bricard_rough.yaml");
+  const Vector& v = rough.initial.state.v;
+  const Vector& ve = exact.initial.state.v;
+  const double c = v.dot(ve) / ve.dot(ve);
+  EXPECT_GT(std::abs(c), 0.05);  // it does move
+  EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
+}
+
+// The ODE and DAE baselines cannot drop the dependent row: they refuse and name it.
+TEST(MechanismModels, BricardBaselinesRefuseAndNameTheDependentRow) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  const std::vector<std::string> refusals = baseline_refusals(m);
+  EXPECT_EQ(refusals.size(), 2u);
+  for (const std::string& what : refusals) {
+    // [M G^T; G 0] is 60 + 60 square and one short of full rank.
+    EXPECT_NE(what.find("rank 119 of 120"), std::string::npos) << what;
+    EXPECT_NE(what.find("dependent rows: 'j6' (revolute axis, z_A . y_B);"), std::string::npos)
+        << what;
+  }
 }
 
 }  // namespace
