@@ -10,6 +10,8 @@ add_library(hamilton_core
   src/hamilton_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp
+  src/block_factorization.cpp
+  src/unknown_blocks.cpp
   src/klu_factorization.cpp
   src/logging.cpp
   src/metrics.cpp

@@ -194,7 +194,7 @@ TEST(BowlPaper, EndpointTrajectoryIsSecondOrder) {
 TEST(BowlPaper, SparseAndDensePathsAgree) {
   auto bowl = make_bowl(0.5, 0.3);
   HamiltonOptions sparse;
-  sparse.dense_limit = 0;
+  sparse.newton.linear_solver = LinearSolver::Klu;
   HamiltonScheme a(bowl.system, HamiltonOptions{});
   HamiltonScheme b(bowl.system, sparse);
   const RunSummary sa = run(bowl.system, a, bowl.initial, 1e-3, 2.0);

@@ -54,23 +54,33 @@ TEST(NoAllocation, EndpointAndMidpointSteps) {
 TEST(NoAllocation, SparsePathSteps) {
   auto bowl = testing::make_bowl();
   HamiltonOptions o;
-  o.dense_limit = 0;  // force the sparse LU on a small system
+  o.newton.linear_solver = LinearSolver::Klu;  // force the sparse LU on a small system
   HamiltonScheme scheme(bowl.system, o);
   EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 200), 0);
   EXPECT_EQ(scheme.storage(), Storage::Sparse);
+}
+
+// The block factorization works in the blocks it allocated at set-up.
+TEST(NoAllocation, BlockPathSteps) {
+  auto bowl = testing::make_bowl();
+  HamiltonOptions o;
+  o.newton.linear_solver = LinearSolver::Block;
+  HamiltonScheme scheme(bowl.system, o);
+  EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 200), 0);
+  EXPECT_EQ(scheme.storage(), Storage::Block);
 }
 
 // Modified Newton (reused factorizations, with refactorization when it
 // slows), dense and sparse, and Newton's optional timers.
 TEST(NoAllocation, ModifiedNewtonSteps) {
   auto bowl = testing::make_bowl();
-  for (int dense_limit : {kDefaultDenseLimit, 0}) {
+  for (LinearSolver solver : {LinearSolver::Dense, LinearSolver::Klu, LinearSolver::Block}) {
     HamiltonOptions o;
-    o.dense_limit = dense_limit;
+    o.newton.linear_solver = solver;
     o.newton.reuse_jacobian = true;
     o.newton.profile = true;
     HamiltonScheme scheme(bowl.system, o);
-    EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 500), 0) << dense_limit;
+    EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 500), 0) << int(solver);
     EXPECT_LT(scheme.newton_profile().factorizations, scheme.newton_profile().solves / 2);
   }
 }

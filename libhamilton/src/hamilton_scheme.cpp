@@ -7,6 +7,7 @@
 #include "hamilton/logging.hpp"
 #include "saddle_point_system.hpp"
 #include "structural_pattern.hpp"
+#include "unknown_blocks.hpp"
 
 namespace hamilton {
 
@@ -57,6 +58,9 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     }
     return e;
   }
+
+  // The block of each unknown (unknown_blocks.hpp).
+  std::vector<int> blocks() const { return unknown_blocks(sys_, y_row_, size_); }
 
   void bind(const JacobianMatrix& J) {
     bodies_.clear();
@@ -295,7 +299,7 @@ std::string_view HamiltonScheme::name() const {
 std::string HamiltonScheme::description() const {
   std::string d = std::string("Hamilton's law direct solution, constraints at step ") +
                   (options_.placement == ConstraintPlacement::EndPoint ? "ends" : "midpoints");
-  if (J_) d += J_->storage() == Storage::Dense ? ", dense LU" : ", sparse LU";
+  if (J_) d += std::string(", ") + to_string(J_->storage());
   if (!redundancy_.dependent_rows.empty())
     d += ", " + std::to_string(redundancy_.dependent_rows.size()) + " redundant rows dropped";
   return d;
@@ -323,8 +327,10 @@ void HamiltonScheme::initialize(const State& s0) {
   }
   problem_ = std::make_unique<Problem>(system_, options_.placement, active);
   const int size = problem_->size();
+  const Storage storage = choose_storage(options_.newton.linear_solver, size, options_.dense_limit);
   J_ = std::make_unique<JacobianMatrix>(
-      size, problem_->pattern(), size <= options_.dense_limit ? Storage::Dense : Storage::Sparse);
+      size, problem_->pattern(), storage,
+      storage == Storage::Block ? problem_->blocks() : std::vector<int>{});
   problem_->bind(*J_);
   newton_.reset_profile();
   y_ = Vector::Zero(size);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "block_factorization.hpp"
 #include "klu_factorization.hpp"
 
 namespace hamilton {
@@ -21,8 +22,27 @@ double inverse_power_of_two(double x) {
 
 }  // namespace
 
+Storage choose_storage(LinearSolver solver, int size, int dense_limit) {
+  switch (solver) {
+    case LinearSolver::Dense: return Storage::Dense;
+    case LinearSolver::Klu: return Storage::Sparse;
+    case LinearSolver::Block: return Storage::Block;
+    case LinearSolver::Auto: break;
+  }
+  return size <= dense_limit ? Storage::Dense : Storage::Block;
+}
+
+const char* to_string(Storage storage) {
+  switch (storage) {
+    case Storage::Dense: return "dense LU";
+    case Storage::Sparse: return "sparse LU";
+    case Storage::Block: return "block LU";
+  }
+  return "?";
+}
+
 JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries,
-                               Storage storage)
+                               Storage storage, const std::vector<int>& block_of)
     : size_(size), storage_(storage) {
   if (storage_ == Storage::Dense) {
     dense_ = Matrix::Zero(size, size);
@@ -49,6 +69,9 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
   scaled_values_ = Vector::Zero(sparse_.nonZeros());
   sparse_lu_ =
       std::make_unique<KluFactorization>(size, sparse_.outerIndexPtr(), sparse_.innerIndexPtr());
+  if (storage_ == Storage::Block)
+    block_lu_ = std::make_unique<BlockFactorization>(size, sparse_.outerIndexPtr(),
+                                                     sparse_.innerIndexPtr(), block_of, entries);
 }
 
 JacobianMatrix::~JacobianMatrix() = default;
@@ -113,6 +136,16 @@ FactorStatus JacobianMatrix::factorize_values() {
     for (int k = outer[j]; k < outer[j + 1]; ++k)
       scaled_values_[k] = row_scale_[inner[k]] * v[k] * col_scale_[j];
   }
+  block_holds_ = false;
+  if (block_lu_) {
+    const FactorStatus status = block_lu_->factorize(scaled_values_.data());
+    pivot_ratio_ = block_lu_->pivot_ratio();
+    if (status == FactorStatus::Ok) {
+      block_holds_ = true;
+      return status;
+    }
+    ++block_fallbacks_;  // full sparse pivoting: never less robust than KLU alone
+  }
   return sparse_lu_->factorize(scaled_values_.data());
 }
 
@@ -121,6 +154,8 @@ void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
   scaled_b_ = row_scale_.cwiseProduct(b);
   if (storage_ == Storage::Dense)
     x.noalias() = dense_lu_.solve(scaled_b_);
+  else if (block_holds_)
+    block_lu_->solve(scaled_b_, x);
   else
     sparse_lu_->solve(scaled_b_, x);
   x.array() *= col_scale_.array();

@@ -7,7 +7,10 @@
 // code fills the dense and the sparse storage. Dense LU (partial pivoting)
 // serves small systems; sparse LU (SuiteSparse KLU) with the symbolic
 // analysis done once, and refactorization that reuses its memory, serves
-// large ones.
+// large ones. The block path (block_factorization.hpp) eliminates the
+// model's own blocks (bodies, joints) in a tree-following order with dense
+// kernels, and falls back to KLU for a factorization whose block pivots are
+// not trusted.
 
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
@@ -19,7 +22,7 @@
 
 namespace hamilton {
 
-enum class Storage { Dense, Sparse };
+enum class Storage { Dense, Sparse, Block };
 
 // Systems with at most this many unknowns use the dense path by default.
 // Measured (docs/performance.md, BM_ChainStorage / BM_ModelStorage): with the
@@ -27,12 +30,22 @@ enum class Storage { Dense, Sparse };
 // rigid link) and level with dense LU at 4 (the bowl).
 inline constexpr int kDefaultDenseLimit = 10;
 
+// The factorization a user may force (NewtonOptions::linear_solver, YAML
+// `newton: {linear_solver: auto|dense|klu|block}`); Auto chooses by size.
+enum class LinearSolver { Auto, Dense, Klu, Block };
+// The storage for a system of `size` unknowns. Auto: dense LU up to
+// dense_limit, the block factorization above (docs/performance.md).
+Storage choose_storage(LinearSolver solver, int size, int dense_limit);
+const char* to_string(Storage storage);
+
 enum class FactorStatus { Ok, Singular, NonFinite };
 
 class JacobianMatrix {
  public:
   // entries: the (row, column) pairs that may be non-zero; duplicates allowed.
-  JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries, Storage storage);
+  // block_of (Storage::Block only): the block of each unknown.
+  JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries, Storage storage,
+                 const std::vector<int>& block_of = {});
   ~JacobianMatrix();
   JacobianMatrix(const JacobianMatrix&) = delete;
   JacobianMatrix& operator=(const JacobianMatrix&) = delete;
@@ -50,8 +63,12 @@ class JacobianMatrix {
   // A successful factorization is held (solve() may be called).
   bool factorized() const { return factorized_; }
   // Ratio of smallest to largest pivot magnitude of the last dense
-  // factorization, of the equilibrated matrix (1 for sparse).
+  // factorization, of the equilibrated matrix (1 for sparse; the block
+  // pivots' ratio for block storage).
   double pivot_ratio() const { return pivot_ratio_; }
+  // Block storage: factorizations handed to KLU because the block pivots
+  // were not trusted (since construction).
+  long block_fallbacks() const { return block_fallbacks_; }
 
   Matrix to_dense() const;
 
@@ -69,6 +86,9 @@ class JacobianMatrix {
   Eigen::SparseMatrix<double> sparse_;
   Vector scaled_values_;  // sparse: the equilibrated values handed to KLU
   std::unique_ptr<class KluFactorization> sparse_lu_;
+  std::unique_ptr<class BlockFactorization> block_lu_;
+  bool block_holds_ = false;  // the last factorization is the block one
+  long block_fallbacks_ = 0;
   double pivot_ratio_ = 1.0;
   bool factorized_ = false;
 };

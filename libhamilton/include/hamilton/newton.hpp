@@ -30,6 +30,9 @@ struct NewtonOptions {
   // convergence test is unchanged, so the residual still reaches tolerance.
   bool reuse_jacobian = false;
   double reuse_rate = 0.1;
+  // The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
+  // chooses by size.
+  LinearSolver linear_solver = LinearSolver::Auto;
   // Time assembly, factorization and solves (NewtonProfile); off: counts only.
   bool profile = false;
 };

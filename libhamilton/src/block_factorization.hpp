@@ -1,0 +1,77 @@
+#pragma once
+// Block LU of the Newton matrix following the model's structure (internal).
+//
+// The unknowns are grouped into blocks the model knows: a body's coordinates
+// with its own rows (directors, a particle's surface), and each other
+// constraint's rows. Eliminating whole blocks in an order chosen on the
+// block graph (minimum degree, so a tree is eliminated leaves first with no
+// fill, the idea of Baraff 1996) turns the sparse LU into a few dense
+// operations on 5..23-sized blocks, where KLU's scalar kernels spend most of
+// their time on bookkeeping. A block is eligible for elimination only once
+// its diagonal is non-zero: a joint's rows (zero diagonal of the saddle point)
+// wait until one of their bodies has been eliminated into them.
+//
+// Pivoting is partial, inside each diagonal block only; the caller falls back
+// to a fully pivoted sparse LU when the pivots say that was not enough.
+// Everything is allocated by the constructor: factorize() and solve() do not
+// allocate.
+
+#include <utility>
+#include <vector>
+
+#include "hamilton/jacobian_matrix.hpp"
+
+namespace hamilton {
+
+class BlockFactorization {
+ public:
+  // A compressed column matrix of `size` (col_starts, row_indices, which must
+  // outlive this object); block_of[i] is the block of unknown i;
+  // `structural` the (row, col) pairs that may be non-zero (the explicit
+  // zeros of the compressed pattern's diagonal left out).
+  BlockFactorization(int size, const int* col_starts, const int* row_indices,
+                     const std::vector<int>& block_of,
+                     const std::vector<std::pair<int, int>>& structural);
+
+  // values: one per entry of the compressed pattern. Singular when a pivot
+  // ratio (smallest over largest pivot magnitude) falls below the bound at
+  // which the fixed block order is not trusted.
+  FactorStatus factorize(const double* values);
+  // x = A^-1 b with the last factorization; x and b may not alias.
+  void solve(const VectorView& b, VectorOut x);
+  double pivot_ratio() const { return pivot_ratio_; }
+  int block_count() const { return static_cast<int>(size_of_.size()); }
+  // Dense entries stored, fill included (against the pattern's for the tests).
+  Index stored_entries() const { return static_cast<Index>(store_.size()); }
+
+ private:
+  struct Coupling {
+    int block;  // a later-eliminated neighbour u of the pivot block k
+    int lower;  // offset of block (u, k)
+    int upper;  // offset of block (k, u)
+  };
+  struct Update {
+    int target;  // offset of block (u, v) -= (u, k) * (k, v)
+    int lower, upper;
+    int rows, cols;  // sizes of u and v
+  };
+  struct Pivot {
+    int block;
+    int diagonal;  // offset of block (k, k)
+    int couplings_begin, couplings_end;
+    int updates_begin, updates_end;
+  };
+  std::vector<int> size_of_, start_of_;  // per block; start in the block-ordered vector
+  std::vector<int> position_;            // unknown -> position in the block-ordered vector
+  std::vector<int> destination_;         // pattern entry -> offset in store_
+  std::vector<Pivot> pivots_;            // in elimination order
+  std::vector<Coupling> couplings_;
+  std::vector<Update> updates_;
+  std::vector<double> store_;   // every dense block, column-major
+  std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
+  Vector work_;
+  int entries_ = 0;
+  double pivot_ratio_ = 1.0;
+};
+
+}  // namespace hamilton

@@ -1,0 +1,20 @@
+#pragma once
+// The blocks of a saddle-point system's unknowns (coordinates, then the
+// multipliers of the active constraint rows), for the block factorization
+// (block_factorization.hpp): each body's coordinates together with the rows
+// of every constraint that involves that body alone (a rigid body's director
+// rows, a particle's surface), one block per other constraint's rows, and a
+// block of its own for a coordinate that belongs to no body.
+
+#include <vector>
+
+#include "hamilton/system.hpp"
+
+namespace hamilton {
+
+// y_row[r]: the unknown of global constraint row r, -1 for a row left out.
+// Returns the block of each of the `size` unknowns, numbered from 0 with no
+// empty block.
+std::vector<int> unknown_blocks(const System& system, const std::vector<int>& y_row, int size);
+
+}  // namespace hamilton
