@@ -16,6 +16,10 @@ namespace {
 // which KLU stops reusing its pivot sequence, klu_factorization.cpp): the
 // caller refactorizes with full sparse pivoting instead.
 constexpr double kTrustedPivotRatio = 1e-12;
+// Below this pivot ratio a solve is refined once against the matrix: block
+// pivoting alone lost up to 1e-12 relative (the slider-crank's 1e-7 kg m^2
+// crank) where dense LU keeps 1e-16.
+constexpr double kRefinedPivotRatio = 1e-6;
 
 using BlockMap = Eigen::Map<Matrix>;
 
@@ -32,7 +36,8 @@ void apply_inverse(const BlockMap& lu, const int* swaps, M&& x) {
 
 BlockFactorization::BlockFactorization(int size, const int* col_starts, const int* row_indices,
                                        const std::vector<int>& block_of,
-                                       const std::vector<std::pair<int, int>>& structural) {
+                                       const std::vector<std::pair<int, int>>& structural)
+    : col_starts_(col_starts), row_indices_(row_indices) {
   if (static_cast<int>(block_of.size()) != size)
     throw std::logic_error("BlockFactorization: one block per unknown expected");
   const int blocks = size == 0 ? 0 : 1 + *std::max_element(block_of.begin(), block_of.end());
@@ -50,55 +55,95 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
     position_[static_cast<std::size_t>(i)] =
         start_of_[static_cast<std::size_t>(block_of[i])] + local[static_cast<std::size_t>(i)];
 
-  // The block graph; a block whose own diagonal has entries can be a pivot.
+  // The block graph, and each block's freedom: unknowns with a diagonal
+  // entry (coordinates) less those without (multipliers): 6 for a rigid
+  // body with its director rows, -5 for a revolute joint's rows.
   std::vector<std::set<int>> adjacent(ublocks);
-  std::vector<char> eligible(ublocks, 0);
+  std::vector<char> has_diagonal(static_cast<std::size_t>(size), 0);
   for (auto [r, c] : structural) {
     const int br = block_of[static_cast<std::size_t>(r)];
     const int bc = block_of[static_cast<std::size_t>(c)];
-    if (br == bc) {
-      eligible[static_cast<std::size_t>(br)] = 1;
-    } else {
+    if (r == c) has_diagonal[static_cast<std::size_t>(r)] = 1;
+    if (br != bc) {
       adjacent[static_cast<std::size_t>(br)].insert(bc);
       adjacent[static_cast<std::size_t>(bc)].insert(br);
     }
   }
+  std::vector<int> freedom(ublocks, 0);
+  for (int i = 0; i < size; ++i)
+    freedom[static_cast<std::size_t>(block_of[static_cast<std::size_t>(i)])] +=
+        has_diagonal[static_cast<std::size_t>(i)] ? 1 : -1;
 
-  // Minimum degree among the eligible blocks; eliminating k makes its
-  // remaining neighbours a clique (the fill) with non-zero diagonals.
+  // Minimum degree among the blocks whose pivot is regular: a joint's rows
+  // (zero diagonal) only once eliminated bodies have passed them at least as
+  // much freedom as they have rows. A body eliminated into a single
+  // neighbour passes it its freedom (a tree, leaves first: Baraff's order);
+  // into several (a loop) the freedom goes to a pool those share, which the
+  // first of them to be eliminated draws on. Otherwise the second joint on a
+  // body would pivot on the one degree of freedom the first left it: zero.
+  std::vector<int> pool_freedom;
+  std::vector<std::vector<int>> pool_members;
+  std::vector<std::vector<int>> pools_of(ublocks);
+  auto available = [&](int b) {
+    int f = freedom[static_cast<std::size_t>(b)];
+    for (int p : pools_of[static_cast<std::size_t>(b)])
+      f += pool_freedom[static_cast<std::size_t>(p)];
+    return f;
+  };
   std::set<std::pair<std::size_t, int>> ready;
   std::vector<char> queued(ublocks, 0), done(ublocks, 0);
-  auto enqueue = [&](int b) {
+  auto requeue = [&](int b, bool force) {
     const auto ub = static_cast<std::size_t>(b);
     if (queued[ub]) ready.erase({adjacent[ub].size(), b});
-    ready.insert({adjacent[ub].size(), b});
-    queued[ub] = 1;
+    queued[ub] = force || available(b) >= 0;
+    if (queued[ub]) ready.insert({adjacent[ub].size(), b});
   };
-  for (int b = 0; b < blocks; ++b)
-    if (eligible[static_cast<std::size_t>(b)]) enqueue(b);
+  for (int b = 0; b < blocks; ++b) requeue(b, false);
   std::vector<int> order;
   std::vector<std::vector<int>> later(ublocks);
   while (static_cast<int>(order.size()) < blocks) {
-    if (ready.empty())  // only zero diagonals left: the pivot test will tell
+    if (ready.empty())  // nothing provably regular: the pivot test will tell
       for (int b = 0; b < blocks; ++b)
-        if (!done[static_cast<std::size_t>(b)]) enqueue(b);
+        if (!done[static_cast<std::size_t>(b)]) requeue(b, true);
     const int k = ready.begin()->second;
     const auto uk = static_cast<std::size_t>(k);
     ready.erase(ready.begin());
+    queued[uk] = 0;
     done[uk] = 1;
     order.push_back(k);
     later[uk].assign(adjacent[uk].begin(), adjacent[uk].end());
-    for (int u : later[uk])
-      if (queued[static_cast<std::size_t>(u)])
-        ready.erase({adjacent[static_cast<std::size_t>(u)].size(), u});
+    // Draw the rows' freedom from the pools; pass on what is left.
+    std::set<int> touched(later[uk].begin(), later[uk].end());
+    int deficit = std::max(0, -freedom[uk]);
+    for (int p : pools_of[uk]) {
+      auto& f = pool_freedom[static_cast<std::size_t>(p)];
+      const int take = std::min(f, deficit);
+      f -= take;
+      deficit -= take;
+    }
+    const int passed = std::max(0, freedom[uk]);
     for (int u : later[uk]) {
       auto& a = adjacent[static_cast<std::size_t>(u)];
+      if (queued[static_cast<std::size_t>(u)]) ready.erase({a.size(), u});
+      queued[static_cast<std::size_t>(u)] = 0;
       a.erase(k);
       for (int v : later[uk])
         if (v != u) a.insert(v);
-      queued[static_cast<std::size_t>(u)] = 0;
-      enqueue(u);
     }
+    if (later[uk].size() == 1) {
+      freedom[static_cast<std::size_t>(later[uk].front())] += passed;
+    } else if (later[uk].size() > 1 && passed > 0) {
+      const int p = static_cast<int>(pool_freedom.size());
+      pool_freedom.push_back(passed);
+      pool_members.push_back(later[uk]);
+      for (int u : later[uk]) pools_of[static_cast<std::size_t>(u)].push_back(p);
+    }
+    // Pools k drew on may no longer cover their other members.
+    for (int p : pools_of[uk])
+      for (int b : pool_members[static_cast<std::size_t>(p)])
+        if (!done[static_cast<std::size_t>(b)]) touched.insert(b);
+    for (int u : touched) requeue(u, false);
+    pools_of[uk].clear();
     adjacent[uk].clear();
   }
 
@@ -151,9 +196,12 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   store_.assign(static_cast<std::size_t>(total), 0.0);
   row_swaps_.assign(static_cast<std::size_t>(size), 0);
   work_ = Vector::Zero(size);
+  residual_ = Vector::Zero(size);
+  correction_ = Vector::Zero(size);
 }
 
 FactorStatus BlockFactorization::factorize(const double* values) {
+  values_ = values;
   std::fill(store_.begin(), store_.end(), 0.0);
   double* s = store_.data();
   for (int e = 0; e < entries_; ++e) s[destination_[static_cast<std::size_t>(e)]] = values[e];
@@ -193,6 +241,18 @@ FactorStatus BlockFactorization::factorize(const double* values) {
 }
 
 void BlockFactorization::solve(const VectorView& b, VectorOut x) {
+  substitute(b, x);
+  if (pivot_ratio_ >= kRefinedPivotRatio) return;
+  residual_ = b;
+  const Index n = x.size();
+  for (Index c = 0; c < n; ++c)
+    for (int e = col_starts_[c]; e < col_starts_[c + 1]; ++e)
+      residual_[row_indices_[e]] -= values_[e] * x[c];
+  substitute(residual_, correction_);
+  x += correction_;
+}
+
+void BlockFactorization::substitute(const VectorView& b, VectorOut x) {
   const Index size = static_cast<Index>(position_.size());
   for (Index i = 0; i < size; ++i) work_[position_[static_cast<std::size_t>(i)]] = b[i];
   double* s = store_.data();

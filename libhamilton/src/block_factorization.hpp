@@ -33,7 +33,8 @@ class BlockFactorization {
                      const std::vector<int>& block_of,
                      const std::vector<std::pair<int, int>>& structural);
 
-  // values: one per entry of the compressed pattern. Singular when a pivot
+  // values: one per entry of the compressed pattern (kept, unchanged, until
+  // the last solve: an ill-conditioned solve is refined once). Singular when a pivot
   // ratio (smallest over largest pivot magnitude) falls below the bound at
   // which the fixed block order is not trusted.
   FactorStatus factorize(const double* values);
@@ -61,6 +62,10 @@ class BlockFactorization {
     int couplings_begin, couplings_end;
     int updates_begin, updates_end;
   };
+  void substitute(const VectorView& b, VectorOut x);  // block forward and back substitution
+  const int* col_starts_;
+  const int* row_indices_;
+  const double* values_ = nullptr;
   std::vector<int> size_of_, start_of_;  // per block; start in the block-ordered vector
   std::vector<int> position_;            // unknown -> position in the block-ordered vector
   std::vector<int> destination_;         // pattern entry -> offset in store_
@@ -69,7 +74,7 @@ class BlockFactorization {
   std::vector<Update> updates_;
   std::vector<double> store_;   // every dense block, column-major
   std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
-  Vector work_;
+  Vector work_, residual_, correction_;
   int entries_ = 0;
   double pivot_ratio_ = 1.0;
 };

@@ -14,11 +14,16 @@ std::vector<int> unknown_blocks(const System& system, const std::vector<int>& y_
   const auto& constraints = system.constraints();
   for (std::size_t c = 0; c < constraints.size(); ++c) {
     const auto& dofs = constraints[c]->dofs();
-    // The body's own block when every dof is in one body, else a new one.
-    int own = dofs.empty() ? -1 : block[static_cast<std::size_t>(dofs.front())];
-    for (int d : dofs)
-      if (block[static_cast<std::size_t>(d)] != own) own = -1;
-    if (own >= static_cast<int>(bodies.size())) own = -1;
+    // A body's own rows join its block. Not a joint to the ground: eliminated
+    // with the body it would leave the body's block without the free motion
+    // the next joint's rows need (a zero pivot in that joint's block).
+    int own = -1;
+    if (c < system.internal_constraint_count() && !dofs.empty()) {
+      own = block[static_cast<std::size_t>(dofs.front())];
+      for (int d : dofs)
+        if (block[static_cast<std::size_t>(d)] != own) own = -1;
+      if (own >= static_cast<int>(bodies.size())) own = -1;
+    }
     bool any = false;
     for (int r = 0; r < constraints[c]->rows(); ++r) {
       const int y = y_row[static_cast<std::size_t>(system.row_offset(c) + r)];

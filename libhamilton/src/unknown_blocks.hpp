@@ -1,10 +1,9 @@
 #pragma once
 // The blocks of a saddle-point system's unknowns (coordinates, then the
 // multipliers of the active constraint rows), for the block factorization
-// (block_factorization.hpp): each body's coordinates together with the rows
-// of every constraint that involves that body alone (a rigid body's director
-// rows, a particle's surface), one block per other constraint's rows, and a
-// block of its own for a coordinate that belongs to no body.
+// (block_factorization.hpp): each body's coordinates together with its own
+// rows (a rigid body's director rows), one block per other constraint's rows,
+// and a block of its own for a coordinate that belongs to no body.
 
 #include <vector>
 

@@ -1,0 +1,206 @@
+// The block factorization (src/block_factorization.hpp) against dense LU with
+// partial pivoting on the Newton matrices of the scene models at random
+// states: the same solution to round-off, no fill on trees, and a KLU
+// fallback when a block pivot vanishes.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+
+#include "block_factorization.hpp"
+#include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/jacobian_matrix.hpp"
+#include "model/chain_model.hpp"
+#include "model/load_model.hpp"
+#include "unknown_blocks.hpp"
+
+namespace hamilton {
+namespace {
+
+struct NewtonMatrix {
+  Matrix dense;
+  std::vector<std::pair<int, int>> entries;  // the non-zeros
+  std::vector<int> blocks;
+};
+
+// The Newton matrix of the endpoint scheme at a random state near the
+// initial one, with random unknowns (dq, mu): every entry the model can make
+// non-zero is non-zero there.
+NewtonMatrix newton_matrix(const Model& model, unsigned seed) {
+  HamiltonScheme scheme(model.system, {});
+  scheme.initialize(model.initial.state);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  State s = model.initial.state;
+  for (Index i = 0; i < s.q.size(); ++i) s.q[i] += 1e-2 * u(rng);
+  for (Index i = 0; i < s.v.size(); ++i) s.v[i] += u(rng);
+  const int size = scheme.unknown_count();
+  Vector y(size), R(size);
+  for (Index i = 0; i < size; ++i) y[i] = 1e-3 * u(rng);
+  NewtonMatrix out;
+  scheme.step_equations(s, model.simulation.dt, y, R, &out.dense);
+  for (Index c = 0; c < size; ++c)
+    for (Index r = 0; r < size; ++r)
+      if (out.dense(r, c) != 0.0) out.entries.emplace_back(int(r), int(c));
+  const int n = model.system.coordinate_count();
+  std::vector<int> y_row(static_cast<std::size_t>(model.system.constraint_count()), -1);
+  std::set<int> dropped(scheme.redundancy().dependent_rows.begin(),
+                        scheme.redundancy().dependent_rows.end());
+  int next = n;
+  for (int r = 0; r < model.system.constraint_count(); ++r)
+    if (!dropped.count(r)) y_row[static_cast<std::size_t>(r)] = next++;
+  EXPECT_EQ(next, size);
+  out.blocks = unknown_blocks(model.system, y_row, size);
+  return out;
+}
+
+std::unique_ptr<JacobianMatrix> block_matrix(const NewtonMatrix& m) {
+  auto J =
+      std::make_unique<JacobianMatrix>(int(m.dense.rows()), m.entries, Storage::Block, m.blocks);
+  J->set_zero();
+  for (auto [r, c] : m.entries) J->values()[J->slot(r, c)] = m.dense(r, c);
+  return J;
+}
+
+// Entries a fill-free block elimination stores: the diagonal blocks and both
+// blocks of every coupled pair of blocks.
+Index fill_free_entries(const NewtonMatrix& m) {
+  std::map<int, Index> size;
+  for (int b : m.blocks) ++size[b];
+  std::set<std::pair<int, int>> pairs;
+  for (auto [r, c] : m.entries) {
+    const int br = m.blocks[std::size_t(r)], bc = m.blocks[std::size_t(c)];
+    if (br != bc) pairs.insert({std::min(br, bc), std::max(br, bc)});
+  }
+  Index total = 0;
+  for (auto [b, s] : size) total += s * s;
+  for (auto [a, b] : pairs) total += 2 * size[a] * size[b];
+  return total;
+}
+
+// "S4_fourbar.yaml" -> "S4_fourbar".
+std::string test_name(const ::testing::TestParamInfo<std::string>& param) {
+  std::string s = param.param.substr(0, param.param.find('.'));
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
+}
+
+class ModelMatrices : public ::testing::TestWithParam<std::string> {};
+
+Model model_for(const std::string& name) {
+  if (name.rfind("chain", 0) == 0) return make_chain_model(std::stoi(name.substr(5)));
+  return load_model(std::string(HAMILTON_MODELS_DIR) + "/" + name);
+}
+
+TEST_P(ModelMatrices, BlockSolveMatchesDenseLU) {
+  const Model model = model_for(GetParam());
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const NewtonMatrix m = newton_matrix(model, seed);
+    auto J = block_matrix(m);
+    ASSERT_EQ(J->factorize(), FactorStatus::Ok);
+    EXPECT_EQ(J->block_fallbacks(), 0) << "the block pivots were trusted";
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Vector b(m.dense.rows()), x(m.dense.rows());
+    for (Index i = 0; i < b.size(); ++i) b[i] = u(rng);
+    J->solve(b, x);
+    // Reference in extended precision; the block solve must be as accurate
+    // as double-precision dense LU (1e-12 relative, or within 10x of dense
+    // LU's own error on the ill-conditioned ones, e.g. the slider-crank's
+    // 1e-7 kg m^2 crank inertia).
+    using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+    using LongVector = Eigen::Matrix<long double, Eigen::Dynamic, 1>;
+    const LongVector exact = LongMatrix(m.dense.cast<long double>())
+                                 .fullPivLu()
+                                 .solve(LongVector(b.cast<long double>()));
+    const Vector expected = exact.cast<double>();
+    const double dense_error = (m.dense.partialPivLu().solve(b) - expected).norm();
+    EXPECT_LT((x - expected).norm(), std::max(1e-12 * expected.norm(), 10.0 * dense_error))
+        << GetParam() << " seed " << seed << " dense LU error " << dense_error;
+    EXPECT_LT((m.dense * x - b).norm(), 1e-12 * (m.dense.norm() * x.norm() + b.norm()));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ModelMatrices,
+                         ::testing::Values("S1_pendulum.yaml", "S2_double_pendulum.yaml",
+                                           "S4_fourbar.yaml", "chain10", "ur5_with_additions.yaml",
+                                           "spatial_fourbar.yaml", "slider_crank.yaml", "bowl.yaml",
+                                           "bowl_rigid_body.yaml", "panda_dampers.yaml"),
+                         test_name);
+
+// A chain is a tree of blocks: eliminated leaves first, nothing fills in.
+TEST(BlockFactorization, TreeHasNoFill) {
+  const NewtonMatrix m = newton_matrix(make_chain_model(10), 7);
+  Eigen::SparseMatrix<double> pattern(m.dense.rows(), m.dense.cols());
+  std::vector<Eigen::Triplet<double>> t;
+  for (auto [r, c] : m.entries) t.emplace_back(r, c, 1.0);
+  for (Index i = 0; i < m.dense.rows(); ++i) t.emplace_back(i, i, 0.0);
+  pattern.setFromTriplets(t.begin(), t.end());
+  pattern.makeCompressed();
+  BlockFactorization f(int(m.dense.rows()), pattern.outerIndexPtr(), pattern.innerIndexPtr(),
+                       m.blocks, m.entries);
+  EXPECT_EQ(f.block_count(), 10 + 10);  // links (18 unknowns) and joints (5)
+  EXPECT_EQ(f.stored_entries(), fill_free_entries(m));
+}
+
+// A closed loop (the four-bar) fills in, boundedly, and still solves exactly.
+TEST(BlockFactorization, LoopFillsIn) {
+  const NewtonMatrix m = newton_matrix(model_for("S4_fourbar.yaml"), 3);
+  Eigen::SparseMatrix<double> pattern(m.dense.rows(), m.dense.cols());
+  std::vector<Eigen::Triplet<double>> t;
+  for (auto [r, c] : m.entries) t.emplace_back(r, c, 1.0);
+  for (Index i = 0; i < m.dense.rows(); ++i) t.emplace_back(i, i, 0.0);
+  pattern.setFromTriplets(t.begin(), t.end());
+  pattern.makeCompressed();
+  BlockFactorization f(int(m.dense.rows()), pattern.outerIndexPtr(), pattern.innerIndexPtr(),
+                       m.blocks, m.entries);
+  EXPECT_GT(f.stored_entries(), fill_free_entries(m));
+  EXPECT_LT(f.stored_entries(), m.dense.size());
+}
+
+// A block whose pivot vanishes (here a 1x1 block holding 0 although the
+// matrix is regular) hands the factorization to KLU, which pivots across
+// blocks; a singular matrix is still reported singular.
+TEST(BlockFactorization, VanishingBlockPivotFallsBackToKlu) {
+  const std::vector<std::pair<int, int>> entries{{0, 0}, {0, 1}, {1, 0}, {1, 1},
+                                                 {2, 2}, {1, 2}, {2, 1}};
+  JacobianMatrix J(3, entries, Storage::Block, {0, 1, 2});
+  auto fill = [&](double a00) {
+    J.set_zero();
+    J.values()[J.slot(0, 0)] = a00;
+    J.values()[J.slot(0, 1)] = 2.0;
+    J.values()[J.slot(1, 0)] = 3.0;
+    J.values()[J.slot(1, 1)] = 1.0;
+    J.values()[J.slot(2, 2)] = 4.0;
+    J.values()[J.slot(1, 2)] = 1.0;
+    J.values()[J.slot(2, 1)] = 1.0;
+  };
+  fill(0.0);
+  ASSERT_EQ(J.factorize(), FactorStatus::Ok);
+  EXPECT_EQ(J.block_fallbacks(), 1);
+  // [0 2 0; 3 1 1; 0 1 4] x = (2, 5, 5): x = (1, 1, 1).
+  Vector x(3);
+  J.solve(Vector::Constant(3, 0.0) + Eigen::Vector3d(2.0, 5.0, 5.0), x);
+  EXPECT_LT((x - Vector::Ones(3)).norm(), 1e-15);
+  fill(1.0);  // the block pivots are fine again: no fallback
+  ASSERT_EQ(J.factorize(), FactorStatus::Ok);
+  EXPECT_EQ(J.block_fallbacks(), 1);
+  J.solve(Eigen::Vector3d(3.0, 5.0, 5.0), x);
+  EXPECT_LT((x - Vector::Ones(3)).norm(), 1e-14);
+  // Singular: rows 0 and 1 equal after a00 = 6, a01 = 2 (3 1 | 6 2 is rank 1)
+  J.set_zero();
+  J.values()[J.slot(0, 0)] = 6.0;
+  J.values()[J.slot(0, 1)] = 2.0;
+  J.values()[J.slot(1, 0)] = 3.0;
+  J.values()[J.slot(1, 1)] = 1.0;
+  J.values()[J.slot(2, 2)] = 4.0;
+  EXPECT_EQ(J.factorize(), FactorStatus::Singular);
+}
+
+}  // namespace
+}  // namespace hamilton
