@@ -73,6 +73,7 @@ void step_endpoint(benchmark::State& st, const Model& model, HamiltonOptions opt
   st.counters["factorizations_per_step"] = double(work.factorizations) / n;
   st.counters["unknowns"] = scheme.unknown_count();
   st.counters["dense"] = scheme.storage() == hamilton::Storage::Dense ? 1 : 0;
+  st.counters["block"] = scheme.storage() == hamilton::Storage::Block ? 1 : 0;
   if (options.newton.profile) {
     st.counters["assembly_us"] = 1e6 * work.assembly_seconds / n;
     st.counters["factorization_us"] = 1e6 * work.factorization_seconds / n;
@@ -119,24 +120,41 @@ void BM_ChainBreakdown(benchmark::State& st) {
 }
 BENCHMARK(BM_ChainBreakdown)->ArgsProduct({{10, 200, 1000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
-// Dense LU against KLU on the same chain: where to switch (kDefaultDenseLimit).
-// range(0): N links (23 N unknowns); range(1): 1 = dense.
+// The linear solvers on the same model: where to switch (choose_storage).
+const hamilton::LinearSolver kSolvers[] = {
+    hamilton::LinearSolver::Klu, hamilton::LinearSolver::Dense, hamilton::LinearSolver::Block};
+const char* const kSolverNames[] = {"klu", "dense", "block"};
+
+// range(0): N links (23 N unknowns); range(1): 0 = KLU, 1 = dense, 2 = block.
 void BM_ChainStorage(benchmark::State& st) {
   HamiltonOptions o;
-  o.dense_limit = st.range(1) ? INT_MAX : 0;
-  st.SetLabel(st.range(1) ? "dense" : "sparse");
+  o.newton.linear_solver = kSolvers[st.range(1)];
+  st.SetLabel(kSolverNames[st.range(1)]);
   step_endpoint(st, model_named("chain" + std::to_string(st.range(0))), o);
 }
-BENCHMARK(BM_ChainStorage)->ArgsProduct({{1, 2, 3, 4, 6, 8}, {0, 1}});
+BENCHMARK(BM_ChainStorage)->ArgsProduct({{1, 2, 3, 4, 6, 8}, {0, 1, 2}});
 
-// The same for the scenes (bowl 4, S1 23, S2 46, S4 71 unknowns).
+// The same for the scenes (bowl 4, S1 23, S2 46, S4 71 unknowns, UR5, Panda).
 void BM_ModelStorage(benchmark::State& st) {
   HamiltonOptions o;
-  o.dense_limit = st.range(1) ? INT_MAX : 0;
-  st.SetLabel(std::string(kModels[st.range(0)]) + (st.range(1) ? " dense" : " sparse"));
+  o.newton.linear_solver = kSolvers[st.range(1)];
+  st.SetLabel(std::string(kModels[st.range(0)]) + " " + kSolverNames[st.range(1)]);
   step_endpoint(st, model_named(kModels[st.range(0)]), o);
 }
-BENCHMARK(BM_ModelStorage)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+BENCHMARK(BM_ModelStorage)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0, 1, 2}});
+
+// Block against KLU on long chains, fresh and modified Newton (dense is
+// O(n^3) there). range(0): N links; range(1): 0 = KLU, 2 = block;
+// range(2): modified Newton.
+void BM_ChainSolver(benchmark::State& st) {
+  HamiltonOptions o = endpoint_options(st.range(2) != 0);
+  o.newton.linear_solver = kSolvers[st.range(1)];
+  st.SetLabel(std::string(kSolverNames[st.range(1)]) + (st.range(2) ? " reuse" : " fresh"));
+  step_endpoint(st, model_named("chain" + std::to_string(st.range(0))), o);
+}
+BENCHMARK(BM_ChainSolver)
+    ->ArgsProduct({{1, 10, 100, 200, 1000, 10000}, {0, 2}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 // --- the bowl under every scheme (issue 2) --------------------------------
 

@@ -36,6 +36,15 @@ for mode, label in ((0, "fresh"), (1, "reuse")):
     if len(pts) >= 2:
         print(f"chain per-step exponent ({label}, N = {pts[0][0]}..{pts[-1][0]}): "
               f"{fit(*zip(*pts)):.3f}")
+for solver in (0, 2):
+    for mode, label in ((0, "fresh"), (1, "reuse")):
+        pts = [(int(r["name"].split("/")[1]), us(r)) for r in runs
+               if r["name"].startswith("BM_ChainSolver/")
+               and r["name"].endswith(f"/{solver}/{mode}")]
+        pts = [p for p in pts if p[0] >= 10]
+        if len(pts) >= 2:
+            print(f"chain per-step exponent ({'klu' if solver == 0 else 'block'} {label}, "
+                  f"N = {pts[0][0]}..{pts[-1][0]}): {fit(*zip(*pts)):.3f}")
 mem = [tuple(map(int, l.split())) for l in open(f"{out}/memory.txt")]
 print("\npeak resident memory: links unknowns peak_kB")
 for m in mem:

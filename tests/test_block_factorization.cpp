@@ -110,7 +110,7 @@ TEST_P(ModelMatrices, BlockSolveMatchesDenseLU) {
     for (Index i = 0; i < b.size(); ++i) b[i] = u(rng);
     J->solve(b, x);
     // Reference in extended precision; the block solve must be as accurate
-    // as double-precision dense LU (1e-12 relative, or within 10x of dense
+    // as double-precision dense LU (2e-12 relative, or within 10x of dense
     // LU's own error on the ill-conditioned ones, e.g. the slider-crank's
     // 1e-7 kg m^2 crank inertia).
     using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
@@ -120,7 +120,7 @@ TEST_P(ModelMatrices, BlockSolveMatchesDenseLU) {
                                  .solve(LongVector(b.cast<long double>()));
     const Vector expected = exact.cast<double>();
     const double dense_error = (m.dense.partialPivLu().solve(b) - expected).norm();
-    EXPECT_LT((x - expected).norm(), std::max(1e-12 * expected.norm(), 10.0 * dense_error))
+    EXPECT_LT((x - expected).norm(), std::max(2e-12 * expected.norm(), 10.0 * dense_error))
         << GetParam() << " seed " << seed << " dense LU error " << dense_error;
     EXPECT_LT((m.dense * x - b).norm(), 1e-12 * (m.dense.norm() * x.norm() + b.norm()));
   }

@@ -1,6 +1,5 @@
 #include "block_factorization.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,24 +11,82 @@ namespace hamilton {
 
 namespace {
 
-// Below this pivot ratio the fixed block order is not trusted (the bound at
-// which KLU stops reusing its pivot sequence, klu_factorization.cpp): the
-// caller refactorizes with full sparse pivoting instead.
+// Below this pivot ratio inside one diagonal block the fixed block order is
+// not trusted (the bound at which KLU stops reusing its pivot sequence,
+// klu_factorization.cpp): the caller refactorizes with full sparse pivoting
+// instead. Per block, not over the whole matrix: a slender link's axial
+// inertia makes pivots of 1e-8 in its body block and, eliminated, of 1e7 in
+// its joint's, a ratio of 1e-15 between blocks that is the model's, not
+// a breakdown of the order.
 constexpr double kTrustedPivotRatio = 1e-12;
-// Below this pivot ratio a solve is refined once against the matrix: block
-// pivoting alone lost up to 1e-12 relative (the slider-crank's 1e-7 kg m^2
-// crank) where dense LU keeps 1e-16.
+// Below this ratio of the smallest to the largest pivot over all blocks a
+// solve is refined once against the matrix: block pivoting alone lost up to
+// 1e-12 relative (the slider-crank's 1e-7 kg m^2 crank, ratio 1e-8) where
+// dense LU keeps 1e-16.
 constexpr double kRefinedPivotRatio = 1e-6;
 
-using BlockMap = Eigen::Map<Matrix>;
+// Plain loops rather than Eigen's blocked kernels: at 5..23 rows their
+// packing costs more than the arithmetic, and skipping zero multipliers
+// keeps most of the sparsity inside the blocks (the mass blocks are
+// kron(J, I3), a joint's rows touch few coordinates).
 
-// X = D^-1 X with D's in-place LU and its row interchanges.
-template <class M>
-void apply_inverse(const BlockMap& lu, const int* swaps, M&& x) {
-  for (Index j = 0; j < lu.rows(); ++j)
-    if (swaps[j] != j) x.row(j).swap(x.row(swaps[j]));
-  lu.triangularView<Eigen::UnitLower>().solveInPlace(x);
-  lu.triangularView<Eigen::Upper>().solveInPlace(x);
+// x = D^-1 x for the `cols` columns of x (n rows each), with D's in-place LU
+// (column-major, n x n) and its row interchanges.
+void apply_inverse(const double* lu, int n, const int* swaps, double* x, int cols) {
+  for (int c = 0; c < cols; ++c, x += n) {
+    for (int j = 0; j < n; ++j)
+      if (swaps[j] != j) std::swap(x[j], x[swaps[j]]);
+    for (int j = 0; j < n; ++j) {
+      const double xj = x[j];
+      if (xj == 0.0) continue;
+      const double* l = lu + j * n;
+      for (int i = j + 1; i < n; ++i) x[i] -= l[i] * xj;
+    }
+    for (int j = n - 1; j >= 0; --j) {
+      if (x[j] == 0.0) continue;
+      const double* u = lu + j * n;
+      const double xj = x[j] /= u[j];
+      for (int i = 0; i < j; ++i) x[i] -= u[i] * xj;
+    }
+  }
+}
+
+// c -= a b with a (rows x depth), b (depth x cols), c (rows x cols).
+void subtract_product(double* c, const double* a, const double* b, int rows, int depth, int cols) {
+  for (int k = 0; k < cols; ++k, c += rows, b += depth)
+    for (int d = 0; d < depth; ++d) {
+      const double f = b[d];
+      if (f == 0.0) continue;
+      const double* ad = a + d * rows;
+      for (int r = 0; r < rows; ++r) c[r] -= ad[r] * f;
+    }
+}
+
+// In-place LU with partial pivoting of the column-major n x n block d;
+// false on a zero or non-finite pivot. Tracks the pivot magnitudes.
+bool factor_block(double* d, int n, int* swaps, double& smallest, double& largest) {
+  for (int j = 0; j < n; ++j) {
+    double* dj = d + j * n;
+    int row = j;
+    for (int i = j + 1; i < n; ++i)
+      if (std::abs(dj[i]) > std::abs(dj[row])) row = i;
+    const double magnitude = std::abs(dj[row]);
+    if (!(magnitude > 0.0) || !std::isfinite(magnitude)) return false;
+    smallest = std::min(smallest, magnitude);
+    largest = std::max(largest, magnitude);
+    swaps[j] = row;
+    if (row != j)
+      for (int c = 0; c < n; ++c) std::swap(d[c * n + j], d[c * n + row]);
+    const double inverse = 1.0 / dj[j];
+    for (int i = j + 1; i < n; ++i) dj[i] *= inverse;
+    for (int c = j + 1; c < n; ++c) {
+      double* dc = d + c * n;
+      const double f = dc[j];
+      if (f == 0.0) continue;
+      for (int i = j + 1; i < n; ++i) dc[i] -= dj[i] * f;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -208,36 +265,29 @@ FactorStatus BlockFactorization::factorize(const double* values) {
   double min_pivot = std::numeric_limits<double>::infinity();
   double max_pivot = 0.0;
   pivot_ratio_ = 0.0;
+  double worst_block_ratio = 1.0;
   for (const Pivot& p : pivots_) {
     const int n = size_of_[static_cast<std::size_t>(p.block)];
-    BlockMap d(s + p.diagonal, n, n);
+    double* d = s + p.diagonal;
     int* swaps = row_swaps_.data() + start_of_[static_cast<std::size_t>(p.block)];
-    // LU with partial pivoting inside the block.
-    for (int j = 0; j < n; ++j) {
-      Index row = 0;
-      const double magnitude = d.col(j).tail(n - j).cwiseAbs().maxCoeff(&row);
-      if (!(magnitude > 0.0) || !std::isfinite(magnitude)) return FactorStatus::Singular;
-      min_pivot = std::min(min_pivot, magnitude);
-      max_pivot = std::max(max_pivot, magnitude);
-      swaps[j] = j + static_cast<int>(row);
-      if (row != 0) d.row(j).swap(d.row(swaps[j]));
-      const int rest = n - j - 1;
-      d.col(j).tail(rest) /= d(j, j);
-      d.bottomRightCorner(rest, rest).noalias() -= d.col(j).tail(rest) * d.row(j).tail(rest);
+    double block_min = std::numeric_limits<double>::infinity(), block_max = 0.0;
+    if (!factor_block(d, n, swaps, block_min, block_max)) return FactorStatus::Singular;
+    if (n > 0) {
+      worst_block_ratio = std::min(worst_block_ratio, block_min / block_max);
+      min_pivot = std::min(min_pivot, block_min);
+      max_pivot = std::max(max_pivot, block_max);
     }
     for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
-      apply_inverse(d, swaps,
-                    BlockMap(s + k.upper, n, size_of_[static_cast<std::size_t>(k.block)]));
+      apply_inverse(d, n, swaps, s + k.upper, size_of_[static_cast<std::size_t>(k.block)]);
     }
     for (int u = p.updates_begin; u < p.updates_end; ++u) {
       const Update& k = updates_[static_cast<std::size_t>(u)];
-      BlockMap(s + k.target, k.rows, k.cols).noalias() -=
-          BlockMap(s + k.lower, k.rows, n) * BlockMap(s + k.upper, n, k.cols);
+      subtract_product(s + k.target, s + k.lower, s + k.upper, k.rows, n, k.cols);
     }
   }
   pivot_ratio_ = max_pivot > 0.0 ? min_pivot / max_pivot : 1.0;
-  return pivot_ratio_ < kTrustedPivotRatio ? FactorStatus::Singular : FactorStatus::Ok;
+  return worst_block_ratio < kTrustedPivotRatio ? FactorStatus::Singular : FactorStatus::Ok;
 }
 
 void BlockFactorization::solve(const VectorView& b, VectorOut x) {
@@ -260,25 +310,23 @@ void BlockFactorization::substitute(const VectorView& b, VectorOut x) {
   for (const Pivot& p : pivots_) {
     const auto uk = static_cast<std::size_t>(p.block);
     const int n = size_of_[uk];
-    auto z = work_.segment(start_of_[uk], n);
-    apply_inverse(BlockMap(s + p.diagonal, n, n), row_swaps_.data() + start_of_[uk], z);
+    double* z = work_.data() + start_of_[uk];
+    apply_inverse(s + p.diagonal, n, row_swaps_.data() + start_of_[uk], z, 1);
     for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
       const auto uu = static_cast<std::size_t>(k.block);
-      work_.segment(start_of_[uu], size_of_[uu]).noalias() -=
-          BlockMap(s + k.lower, size_of_[uu], n) * z;
+      subtract_product(work_.data() + start_of_[uu], s + k.lower, z, size_of_[uu], n, 1);
     }
   }
   // Backward: x_k = z_k - sum_u (D_k^-1 (k, u)) x_u.
   for (auto p = pivots_.rbegin(); p != pivots_.rend(); ++p) {
     const auto uk = static_cast<std::size_t>(p->block);
     const int n = size_of_[uk];
-    auto z = work_.segment(start_of_[uk], n);
+    double* z = work_.data() + start_of_[uk];
     for (int c = p->couplings_begin; c < p->couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
       const auto uu = static_cast<std::size_t>(k.block);
-      z.noalias() -=
-          BlockMap(s + k.upper, n, size_of_[uu]) * work_.segment(start_of_[uu], size_of_[uu]);
+      subtract_product(z, s + k.upper, work_.data() + start_of_[uu], n, size_of_[uu], 1);
     }
   }
   for (Index i = 0; i < size; ++i) x[i] = work_[position_[static_cast<std::size_t>(i)]];

@@ -40,6 +40,7 @@ class BlockFactorization {
   FactorStatus factorize(const double* values);
   // x = A^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
+  // Smallest over largest pivot magnitude over all blocks.
   double pivot_ratio() const { return pivot_ratio_; }
   int block_count() const { return static_cast<int>(size_of_.size()); }
   // Dense entries stored, fill included (against the pattern's for the tests).

@@ -29,7 +29,8 @@ Storage choose_storage(LinearSolver solver, int size, int dense_limit) {
     case LinearSolver::Block: return Storage::Block;
     case LinearSolver::Auto: break;
   }
-  return size <= dense_limit ? Storage::Dense : Storage::Block;
+  if (size <= dense_limit) return Storage::Dense;
+  return size >= kDefaultBlockMinimum ? Storage::Block : Storage::Sparse;
 }
 
 const char* to_string(Storage storage) {

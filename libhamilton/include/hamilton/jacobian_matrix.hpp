@@ -29,12 +29,18 @@ enum class Storage { Dense, Sparse, Block };
 // structural zeros left out, KLU is already 1.45x faster at 23 unknowns (one
 // rigid link) and level with dense LU at 4 (the bowl).
 inline constexpr int kDefaultDenseLimit = 10;
+// From this many unknowns on the block factorization beats KLU by default
+// (docs/performance.md, BM_ModelStorage / BM_ChainSolver: 1.25x at 230, the
+// 10-link chain, and at the Panda's 232; 0.8x at the UR5's 162, 0.8x at the
+// double pendulum's 46, where KLU's sparsity inside the blocks wins).
+inline constexpr int kDefaultBlockMinimum = 200;
 
 // The factorization a user may force (NewtonOptions::linear_solver, YAML
 // `newton: {linear_solver: auto|dense|klu|block}`); Auto chooses by size.
 enum class LinearSolver { Auto, Dense, Klu, Block };
 // The storage for a system of `size` unknowns. Auto: dense LU up to
-// dense_limit, the block factorization above (docs/performance.md).
+// dense_limit, the block factorization from kDefaultBlockMinimum on, KLU
+// between (docs/performance.md).
 Storage choose_storage(LinearSolver solver, int size, int dense_limit);
 const char* to_string(Storage storage);
 
