@@ -17,6 +17,10 @@ KluFactorization::KluFactorization(int size, const int* col_starts, const int* r
   // the fill of a chain superlinear (291 MB at N = 1000, against 12 MB at
   // N = 100). A column ordering bounds the fill whatever the row pivots.
   common_.ordering = 1;
+  // No scaling of its own: JacobianMatrix hands KLU a matrix already
+  // equilibrated by powers of two; KLU's row scaling pass was 5% of the
+  // double pendulum's step (perf, docs/performance.md).
+  common_.scale = 0;
   symbolic_ =
       klu_analyze(size, const_cast<int*>(col_starts), const_cast<int*>(row_indices), &common_);
   if (!symbolic_) throw std::runtime_error("KLU: symbolic analysis failed");
