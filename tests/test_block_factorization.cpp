@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <set>
@@ -16,6 +18,7 @@
 #include "hamilton/jacobian_matrix.hpp"
 #include "model/chain_model.hpp"
 #include "model/load_model.hpp"
+#include "model/yaml_loader.hpp"
 #include "unknown_blocks.hpp"
 
 namespace hamilton {
@@ -200,6 +203,43 @@ TEST(BlockFactorization, VanishingBlockPivotFallsBackToKlu) {
   J.values()[J.slot(1, 1)] = 1.0;
   J.values()[J.slot(2, 2)] = 4.0;
   EXPECT_EQ(J.factorize(), FactorStatus::Singular);
+}
+
+// `simulation: newton: linear_solver:` forces a path; the steps agree.
+TEST(BlockFactorization, YamlChoosesTheLinearSolver) {
+  std::string text;
+  {
+    std::ifstream in(std::string(HAMILTON_MODELS_DIR) + "/S2_double_pendulum.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto with_solver = [&](const std::string& solver) {
+    std::string t = text;
+    t.replace(t.find("simulation:\n"), 12,
+              "simulation:\n  newton: {linear_solver: " + solver + "}\n");
+    return t;
+  };
+  const std::pair<const char*, Storage> cases[] = {
+      {"dense", Storage::Dense}, {"klu", Storage::Sparse}, {"block", Storage::Block}};
+  std::vector<Vector> end;
+  for (const auto& [name, storage] : cases) {
+    const Model m = load_yaml_model_from_string(with_solver(name), "S2.yaml");
+    HamiltonOptions o;
+    o.newton = m.simulation.newton;
+    HamiltonScheme scheme(m.system, o);
+    scheme.initialize(m.initial.state);
+    EXPECT_EQ(scheme.storage(), storage) << name;
+    for (int k = 0; k < 200; ++k) ASSERT_TRUE(scheme.advance(m.simulation.dt).ok()) << name;
+    end.push_back(scheme.state().q);
+  }
+  EXPECT_LT((end[0] - end[1]).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((end[0] - end[2]).cwiseAbs().maxCoeff(), 1e-12);
+  try {
+    (void)load_yaml_model_from_string(with_solver("lu"), "S2.yaml");
+    ADD_FAILURE() << "linear_solver: lu accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("simulation.newton.linear_solver"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

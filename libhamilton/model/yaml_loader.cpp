@@ -94,6 +94,13 @@ SimulationSettings read_simulation(const YamlField& field,
       s.newton.increment_tolerance = g->positive_number();
     if (auto g = n.optional("polish")) s.newton.polish = g->boolean();
     if (auto g = n.optional("reuse_jacobian")) s.newton.reuse_jacobian = g->boolean();
+    if (auto g = n.optional("linear_solver")) {
+      const std::string v = g->choice({"auto", "dense", "klu", "block"});
+      s.newton.linear_solver = v == "dense"   ? LinearSolver::Dense
+                               : v == "klu"   ? LinearSolver::Klu
+                               : v == "block" ? LinearSolver::Block
+                                              : LinearSolver::Auto;
+    }
     if (auto g = n.optional("divergence_factor")) {
       s.newton.divergence_factor = g->number();
       if (!(s.newton.divergence_factor > 1.0))
