@@ -1,15 +1,15 @@
 #pragma once
 // Block LU of the Newton matrix following the model's structure (internal).
 //
-// The unknowns are grouped into blocks the model knows: a body's coordinates
-// with its own rows (directors, a particle's surface), and each other
+// The unknowns are grouped into blocks the model knows (unknown_blocks.hpp):
+// a body's coordinates with its own rows (directors), and each other
 // constraint's rows. Eliminating whole blocks in an order chosen on the
 // block graph (minimum degree, so a tree is eliminated leaves first with no
-// fill, the idea of Baraff 1996) turns the sparse LU into a few dense
-// operations on 5..23-sized blocks, where KLU's scalar kernels spend most of
-// their time on bookkeeping. A block is eligible for elimination only once
-// its diagonal is non-zero: a joint's rows (zero diagonal of the saddle point)
-// wait until one of their bodies has been eliminated into them.
+// fill, the idea of Baraff 1996) turns the sparse LU into dense operations
+// on 3..18-sized blocks, cheaper than KLU's bookkeeping from ~200 unknowns
+// on (docs/performance.md). A joint's rows (zero diagonal of the saddle
+// point) become eligible only once eliminated bodies have passed them as
+// much freedom as they have rows.
 //
 // Pivoting is partial, inside each diagonal block only; the caller falls back
 // to a fully pivoted sparse LU when the pivots say that was not enough.
