@@ -1,0 +1,335 @@
+#include "block_factorization.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace hamilton {
+
+namespace {
+
+// Below this pivot ratio inside one diagonal block the fixed block order is
+// not trusted (the bound at which KLU stops reusing its pivot sequence,
+// klu_factorization.cpp): the caller refactorizes with full sparse pivoting
+// instead. Per block, not over the whole matrix: a slender link's axial
+// inertia makes pivots of 1e-8 in its body block and, eliminated, of 1e7 in
+// its joint's, a ratio of 1e-15 between blocks that is the model's, not
+// a breakdown of the order.
+constexpr double kTrustedPivotRatio = 1e-12;
+// Below this ratio of the smallest to the largest pivot over all blocks a
+// solve is refined once against the matrix: block pivoting alone lost up to
+// 1e-12 relative (the slider-crank's 1e-7 kg m^2 crank, ratio 1e-8) where
+// dense LU keeps 1e-16.
+constexpr double kRefinedPivotRatio = 1e-6;
+
+// Plain loops rather than Eigen's blocked kernels: at 5..23 rows their
+// packing costs more than the arithmetic, and skipping zero multipliers
+// keeps most of the sparsity inside the blocks (the mass blocks are
+// kron(J, I3), a joint's rows touch few coordinates).
+
+// x = D^-1 x for the `cols` columns of x (n rows each), with D's in-place LU
+// (column-major, n x n) and its row interchanges.
+void apply_inverse(const double* lu, int n, const int* swaps, double* x, int cols) {
+  for (int c = 0; c < cols; ++c, x += n) {
+    for (int j = 0; j < n; ++j)
+      if (swaps[j] != j) std::swap(x[j], x[swaps[j]]);
+    for (int j = 0; j < n; ++j) {
+      const double xj = x[j];
+      if (xj == 0.0) continue;
+      const double* l = lu + j * n;
+      for (int i = j + 1; i < n; ++i) x[i] -= l[i] * xj;
+    }
+    for (int j = n - 1; j >= 0; --j) {
+      if (x[j] == 0.0) continue;
+      const double* u = lu + j * n;
+      const double xj = x[j] /= u[j];
+      for (int i = 0; i < j; ++i) x[i] -= u[i] * xj;
+    }
+  }
+}
+
+// c -= a b with a (rows x depth), b (depth x cols), c (rows x cols).
+void subtract_product(double* c, const double* a, const double* b, int rows, int depth, int cols) {
+  for (int k = 0; k < cols; ++k, c += rows, b += depth)
+    for (int d = 0; d < depth; ++d) {
+      const double f = b[d];
+      if (f == 0.0) continue;
+      const double* ad = a + d * rows;
+      for (int r = 0; r < rows; ++r) c[r] -= ad[r] * f;
+    }
+}
+
+// In-place LU with partial pivoting of the column-major n x n block d;
+// false on a zero or non-finite pivot. Tracks the pivot magnitudes.
+bool factor_block(double* d, int n, int* swaps, double& smallest, double& largest) {
+  for (int j = 0; j < n; ++j) {
+    double* dj = d + j * n;
+    int row = j;
+    for (int i = j + 1; i < n; ++i)
+      if (std::abs(dj[i]) > std::abs(dj[row])) row = i;
+    const double magnitude = std::abs(dj[row]);
+    if (!(magnitude > 0.0) || !std::isfinite(magnitude)) return false;
+    smallest = std::min(smallest, magnitude);
+    largest = std::max(largest, magnitude);
+    swaps[j] = row;
+    if (row != j)
+      for (int c = 0; c < n; ++c) std::swap(d[c * n + j], d[c * n + row]);
+    const double inverse = 1.0 / dj[j];
+    for (int i = j + 1; i < n; ++i) dj[i] *= inverse;
+    for (int c = j + 1; c < n; ++c) {
+      double* dc = d + c * n;
+      const double f = dc[j];
+      if (f == 0.0) continue;
+      for (int i = j + 1; i < n; ++i) dc[i] -= dj[i] * f;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+BlockFactorization::BlockFactorization(int size, const int* col_starts, const int* row_indices,
+                                       const std::vector<int>& block_of,
+                                       const std::vector<std::pair<int, int>>& structural)
+    : col_starts_(col_starts), row_indices_(row_indices) {
+  if (static_cast<int>(block_of.size()) != size)
+    throw std::logic_error("BlockFactorization: one block per unknown expected");
+  const int blocks = size == 0 ? 0 : 1 + *std::max_element(block_of.begin(), block_of.end());
+  const auto ublocks = static_cast<std::size_t>(blocks);
+  size_of_.assign(ublocks, 0);
+  std::vector<int> local(static_cast<std::size_t>(size));
+  for (int i = 0; i < size; ++i)
+    local[static_cast<std::size_t>(i)] = size_of_[static_cast<std::size_t>(block_of[i])]++;
+  start_of_.assign(ublocks, 0);
+  for (int b = 1; b < blocks; ++b)
+    start_of_[static_cast<std::size_t>(b)] =
+        start_of_[static_cast<std::size_t>(b - 1)] + size_of_[static_cast<std::size_t>(b - 1)];
+  position_.resize(static_cast<std::size_t>(size));
+  for (int i = 0; i < size; ++i)
+    position_[static_cast<std::size_t>(i)] =
+        start_of_[static_cast<std::size_t>(block_of[i])] + local[static_cast<std::size_t>(i)];
+
+  // The block graph, and each block's freedom: unknowns with a diagonal
+  // entry (coordinates) less those without (multipliers): 6 for a rigid
+  // body with its director rows, -5 for a revolute joint's rows.
+  std::vector<std::set<int>> adjacent(ublocks);
+  std::vector<char> has_diagonal(static_cast<std::size_t>(size), 0);
+  for (auto [r, c] : structural) {
+    const int br = block_of[static_cast<std::size_t>(r)];
+    const int bc = block_of[static_cast<std::size_t>(c)];
+    if (r == c) has_diagonal[static_cast<std::size_t>(r)] = 1;
+    if (br != bc) {
+      adjacent[static_cast<std::size_t>(br)].insert(bc);
+      adjacent[static_cast<std::size_t>(bc)].insert(br);
+    }
+  }
+  std::vector<int> freedom(ublocks, 0);
+  for (int i = 0; i < size; ++i)
+    freedom[static_cast<std::size_t>(block_of[static_cast<std::size_t>(i)])] +=
+        has_diagonal[static_cast<std::size_t>(i)] ? 1 : -1;
+
+  // Minimum degree among the blocks whose pivot is regular: a joint's rows
+  // (zero diagonal) only once eliminated bodies have passed them at least as
+  // much freedom as they have rows. A body eliminated into a single
+  // neighbour passes it its freedom (a tree, leaves first: Baraff's order);
+  // into several (a loop) the freedom goes to a pool those share, which the
+  // first of them to be eliminated draws on. Otherwise the second joint on a
+  // body would pivot on the one degree of freedom the first left it: zero.
+  std::vector<int> pool_freedom;
+  std::vector<std::vector<int>> pool_members;
+  std::vector<std::vector<int>> pools_of(ublocks);
+  auto available = [&](int b) {
+    int f = freedom[static_cast<std::size_t>(b)];
+    for (int p : pools_of[static_cast<std::size_t>(b)])
+      f += pool_freedom[static_cast<std::size_t>(p)];
+    return f;
+  };
+  std::set<std::pair<std::size_t, int>> ready;
+  std::vector<char> queued(ublocks, 0), done(ublocks, 0);
+  auto requeue = [&](int b, bool force) {
+    const auto ub = static_cast<std::size_t>(b);
+    if (queued[ub]) ready.erase({adjacent[ub].size(), b});
+    queued[ub] = force || available(b) >= 0;
+    if (queued[ub]) ready.insert({adjacent[ub].size(), b});
+  };
+  for (int b = 0; b < blocks; ++b) requeue(b, false);
+  std::vector<int> order;
+  std::vector<std::vector<int>> later(ublocks);
+  while (static_cast<int>(order.size()) < blocks) {
+    if (ready.empty())  // nothing provably regular: the pivot test will tell
+      for (int b = 0; b < blocks; ++b)
+        if (!done[static_cast<std::size_t>(b)]) requeue(b, true);
+    const int k = ready.begin()->second;
+    const auto uk = static_cast<std::size_t>(k);
+    ready.erase(ready.begin());
+    queued[uk] = 0;
+    done[uk] = 1;
+    order.push_back(k);
+    later[uk].assign(adjacent[uk].begin(), adjacent[uk].end());
+    // Draw the rows' freedom from the pools; pass on what is left.
+    std::set<int> touched(later[uk].begin(), later[uk].end());
+    int deficit = std::max(0, -freedom[uk]);
+    for (int p : pools_of[uk]) {
+      auto& f = pool_freedom[static_cast<std::size_t>(p)];
+      const int take = std::min(f, deficit);
+      f -= take;
+      deficit -= take;
+    }
+    const int passed = std::max(0, freedom[uk]);
+    for (int u : later[uk]) {
+      auto& a = adjacent[static_cast<std::size_t>(u)];
+      if (queued[static_cast<std::size_t>(u)]) ready.erase({a.size(), u});
+      queued[static_cast<std::size_t>(u)] = 0;
+      a.erase(k);
+      for (int v : later[uk])
+        if (v != u) a.insert(v);
+    }
+    if (later[uk].size() == 1) {
+      freedom[static_cast<std::size_t>(later[uk].front())] += passed;
+    } else if (later[uk].size() > 1 && passed > 0) {
+      const int p = static_cast<int>(pool_freedom.size());
+      pool_freedom.push_back(passed);
+      pool_members.push_back(later[uk]);
+      for (int u : later[uk]) pools_of[static_cast<std::size_t>(u)].push_back(p);
+    }
+    // Pools k drew on may no longer cover their other members.
+    for (int p : pools_of[uk])
+      for (int b : pool_members[static_cast<std::size_t>(p)])
+        if (!done[static_cast<std::size_t>(b)]) touched.insert(b);
+    for (int u : touched) requeue(u, false);
+    pools_of[uk].clear();
+    adjacent[uk].clear();
+  }
+
+  // Storage: the diagonal blocks, then (u, k) and (k, u) for every pivot k and
+  // later neighbour u; these include every fill block.
+  std::vector<int> diagonal(ublocks);
+  std::unordered_map<long long, int> offset_of;
+  int total = 0;
+  for (int b = 0; b < blocks; ++b) {
+    diagonal[static_cast<std::size_t>(b)] = total;
+    total += size_of_[static_cast<std::size_t>(b)] * size_of_[static_cast<std::size_t>(b)];
+  }
+  auto key = [blocks](int i, int j) { return static_cast<long long>(i) * blocks + j; };
+  for (int k : order)
+    for (int u : later[static_cast<std::size_t>(k)]) {
+      const int area =
+          size_of_[static_cast<std::size_t>(k)] * size_of_[static_cast<std::size_t>(u)];
+      offset_of[key(u, k)] = total;
+      offset_of[key(k, u)] = total + area;
+      total += 2 * area;
+    }
+  auto offset = [&](int i, int j) {
+    return i == j ? diagonal[static_cast<std::size_t>(i)] : offset_of.at(key(i, j));
+  };
+  for (int k : order) {
+    const auto& us = later[static_cast<std::size_t>(k)];
+    Pivot p{k, diagonal[static_cast<std::size_t>(k)], static_cast<int>(couplings_.size()),
+            0, static_cast<int>(updates_.size()),     0};
+    for (int u : us) couplings_.push_back({u, offset(u, k), offset(k, u)});
+    for (int u : us)
+      for (int v : us)
+        updates_.push_back({offset(u, v), offset(u, k), offset(k, v),
+                            size_of_[static_cast<std::size_t>(u)],
+                            size_of_[static_cast<std::size_t>(v)]});
+    p.couplings_end = static_cast<int>(couplings_.size());
+    p.updates_end = static_cast<int>(updates_.size());
+    pivots_.push_back(p);
+  }
+  entries_ = col_starts[size];
+  destination_.resize(static_cast<std::size_t>(entries_));
+  for (int c = 0; c < size; ++c) {
+    const auto uc = static_cast<std::size_t>(c);
+    for (int e = col_starts[c]; e < col_starts[c + 1]; ++e) {
+      const auto ur = static_cast<std::size_t>(row_indices[e]);
+      const int br = block_of[ur];
+      destination_[static_cast<std::size_t>(e)] =
+          offset(br, block_of[uc]) + local[ur] + local[uc] * size_of_[static_cast<std::size_t>(br)];
+    }
+  }
+  store_.assign(static_cast<std::size_t>(total), 0.0);
+  row_swaps_.assign(static_cast<std::size_t>(size), 0);
+  work_ = Vector::Zero(size);
+  residual_ = Vector::Zero(size);
+  correction_ = Vector::Zero(size);
+}
+
+FactorStatus BlockFactorization::factorize(const double* values) {
+  values_ = values;
+  std::fill(store_.begin(), store_.end(), 0.0);
+  double* s = store_.data();
+  for (int e = 0; e < entries_; ++e) s[destination_[static_cast<std::size_t>(e)]] = values[e];
+  double min_pivot = std::numeric_limits<double>::infinity();
+  double max_pivot = 0.0;
+  pivot_ratio_ = 0.0;
+  double worst_block_ratio = 1.0;
+  for (const Pivot& p : pivots_) {
+    const int n = size_of_[static_cast<std::size_t>(p.block)];
+    double* d = s + p.diagonal;
+    int* swaps = row_swaps_.data() + start_of_[static_cast<std::size_t>(p.block)];
+    double block_min = std::numeric_limits<double>::infinity(), block_max = 0.0;
+    if (!factor_block(d, n, swaps, block_min, block_max)) return FactorStatus::Singular;
+    if (n > 0) {
+      worst_block_ratio = std::min(worst_block_ratio, block_min / block_max);
+      min_pivot = std::min(min_pivot, block_min);
+      max_pivot = std::max(max_pivot, block_max);
+    }
+    for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
+      const Coupling& k = couplings_[static_cast<std::size_t>(c)];
+      apply_inverse(d, n, swaps, s + k.upper, size_of_[static_cast<std::size_t>(k.block)]);
+    }
+    for (int u = p.updates_begin; u < p.updates_end; ++u) {
+      const Update& k = updates_[static_cast<std::size_t>(u)];
+      subtract_product(s + k.target, s + k.lower, s + k.upper, k.rows, n, k.cols);
+    }
+  }
+  pivot_ratio_ = max_pivot > 0.0 ? min_pivot / max_pivot : 1.0;
+  return worst_block_ratio < kTrustedPivotRatio ? FactorStatus::Singular : FactorStatus::Ok;
+}
+
+void BlockFactorization::solve(const VectorView& b, VectorOut x) {
+  substitute(b, x);
+  if (pivot_ratio_ >= kRefinedPivotRatio) return;
+  residual_ = b;
+  const Index n = x.size();
+  for (Index c = 0; c < n; ++c)
+    for (int e = col_starts_[c]; e < col_starts_[c + 1]; ++e)
+      residual_[row_indices_[e]] -= values_[e] * x[c];
+  substitute(residual_, correction_);
+  x += correction_;
+}
+
+void BlockFactorization::substitute(const VectorView& b, VectorOut x) {
+  const Index size = static_cast<Index>(position_.size());
+  for (Index i = 0; i < size; ++i) work_[position_[static_cast<std::size_t>(i)]] = b[i];
+  double* s = store_.data();
+  // Forward: z_k = D_k^-1 b_k, then b_u -= (u, k) z_k for the later blocks.
+  for (const Pivot& p : pivots_) {
+    const auto uk = static_cast<std::size_t>(p.block);
+    const int n = size_of_[uk];
+    double* z = work_.data() + start_of_[uk];
+    apply_inverse(s + p.diagonal, n, row_swaps_.data() + start_of_[uk], z, 1);
+    for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
+      const Coupling& k = couplings_[static_cast<std::size_t>(c)];
+      const auto uu = static_cast<std::size_t>(k.block);
+      subtract_product(work_.data() + start_of_[uu], s + k.lower, z, size_of_[uu], n, 1);
+    }
+  }
+  // Backward: x_k = z_k - sum_u (D_k^-1 (k, u)) x_u.
+  for (auto p = pivots_.rbegin(); p != pivots_.rend(); ++p) {
+    const auto uk = static_cast<std::size_t>(p->block);
+    const int n = size_of_[uk];
+    double* z = work_.data() + start_of_[uk];
+    for (int c = p->couplings_begin; c < p->couplings_end; ++c) {
+      const Coupling& k = couplings_[static_cast<std::size_t>(c)];
+      const auto uu = static_cast<std::size_t>(k.block);
+      subtract_product(z, s + k.upper, work_.data() + start_of_[uu], n, size_of_[uu], 1);
+    }
+  }
+  for (Index i = 0; i < size; ++i) x[i] = work_[position_[static_cast<std::size_t>(i)]];
+}
+
+}  // namespace hamilton

@@ -1,0 +1,83 @@
+#pragma once
+// Block LU of the Newton matrix following the model's structure (internal).
+//
+// The unknowns are grouped into blocks the model knows (unknown_blocks.hpp):
+// a body's coordinates with its own rows (directors), and each other
+// constraint's rows. Eliminating whole blocks in an order chosen on the
+// block graph (minimum degree, so a tree is eliminated leaves first with no
+// fill, the idea of Baraff 1996) turns the sparse LU into dense operations
+// on 3..18-sized blocks, cheaper than KLU's bookkeeping from ~200 unknowns
+// on (docs/performance.md). A joint's rows (zero diagonal of the saddle
+// point) become eligible only once eliminated bodies have passed them as
+// much freedom as they have rows.
+//
+// Pivoting is partial, inside each diagonal block only; the caller falls back
+// to a fully pivoted sparse LU when the pivots say that was not enough.
+// Everything is allocated by the constructor: factorize() and solve() do not
+// allocate.
+
+#include <utility>
+#include <vector>
+
+#include "hamilton/jacobian_matrix.hpp"
+
+namespace hamilton {
+
+class BlockFactorization {
+ public:
+  // A compressed column matrix of `size` (col_starts, row_indices, which must
+  // outlive this object); block_of[i] is the block of unknown i;
+  // `structural` the (row, col) pairs that may be non-zero (the explicit
+  // zeros of the compressed pattern's diagonal left out).
+  BlockFactorization(int size, const int* col_starts, const int* row_indices,
+                     const std::vector<int>& block_of,
+                     const std::vector<std::pair<int, int>>& structural);
+
+  // values: one per entry of the compressed pattern (kept, unchanged, until
+  // the last solve: an ill-conditioned solve is refined once). Singular when a pivot
+  // ratio (smallest over largest pivot magnitude) falls below the bound at
+  // which the fixed block order is not trusted.
+  FactorStatus factorize(const double* values);
+  // x = A^-1 b with the last factorization; x and b may not alias.
+  void solve(const VectorView& b, VectorOut x);
+  // Smallest over largest pivot magnitude over all blocks.
+  double pivot_ratio() const { return pivot_ratio_; }
+  int block_count() const { return static_cast<int>(size_of_.size()); }
+  // Dense entries stored, fill included (against the pattern's for the tests).
+  Index stored_entries() const { return static_cast<Index>(store_.size()); }
+
+ private:
+  struct Coupling {
+    int block;  // a later-eliminated neighbour u of the pivot block k
+    int lower;  // offset of block (u, k)
+    int upper;  // offset of block (k, u)
+  };
+  struct Update {
+    int target;  // offset of block (u, v) -= (u, k) * (k, v)
+    int lower, upper;
+    int rows, cols;  // sizes of u and v
+  };
+  struct Pivot {
+    int block;
+    int diagonal;  // offset of block (k, k)
+    int couplings_begin, couplings_end;
+    int updates_begin, updates_end;
+  };
+  void substitute(const VectorView& b, VectorOut x);  // block forward and back substitution
+  const int* col_starts_;
+  const int* row_indices_;
+  const double* values_ = nullptr;
+  std::vector<int> size_of_, start_of_;  // per block; start in the block-ordered vector
+  std::vector<int> position_;            // unknown -> position in the block-ordered vector
+  std::vector<int> destination_;         // pattern entry -> offset in store_
+  std::vector<Pivot> pivots_;            // in elimination order
+  std::vector<Coupling> couplings_;
+  std::vector<Update> updates_;
+  std::vector<double> store_;   // every dense block, column-major
+  std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
+  Vector work_, residual_, correction_;
+  int entries_ = 0;
+  double pivot_ratio_ = 1.0;
+};
+
+}  // namespace hamilton
