@@ -7,7 +7,7 @@ namespace hamilton {
 
 class Particle final : public Body {
  public:
-  // Throws ModelError unless mass is finite and positive.
+  /// Throws ModelError unless mass is finite and positive.
   Particle(std::string name, double mass);
 
   std::string_view type() const override { return "particle"; }

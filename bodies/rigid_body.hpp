@@ -30,84 +30,84 @@
 
 namespace hamilton {
 
-// Which point a given inertia tensor is taken about.
+/// Which point a given inertia tensor is taken about.
 enum class InertiaReference {
-  CentreOfMass,  // J itself
-  BodyOrigin,    // J_o about the body frame's origin: J = J_o - m (|c|^2 I - c c^T)
+  CentreOfMass,  ///< J itself
+  BodyOrigin,    ///< J_o about the body frame's origin: J = J_o - m (|c|^2 I - c c^T)
 };
 
-// A pose of the body frame in the world: origin position and rotation.
+/// A pose of the body frame in the world: origin position and rotation.
 struct Pose {
-  Vector3 p_WBo = Vector3::Zero();     // m, world
-  Matrix3 R_WB = Matrix3::Identity();  // columns: body axes in world
+  Vector3 p_WBo = Vector3::Zero();     ///< m, world
+  Matrix3 R_WB = Matrix3::Identity();  ///< columns: body axes in world
 };
 
 class RigidBody final : public Body {
  public:
-  // mass (kg), centre of mass c = p_BoBcm_B (m, body frame), inertia tensor
-  // (kg m^2, body axes, symmetric, off-diagonal entries allowed) about the
-  // point `about` says. Throws ModelError, naming the body, for non-finite
-  // values, mass <= 0, an asymmetric or indefinite tensor, one violating
-  // the triangle inequality J1 + J2 >= J3 of its principal moments (relative
-  // tolerance kInertiaTolerance), or one whose Euler tensor is singular (see
-  // the header comment).
+  /// mass (kg), centre of mass c = p_BoBcm_B (m, body frame), inertia tensor
+  /// (kg m^2, body axes, symmetric, off-diagonal entries allowed) about the
+  /// point `about` says. Throws ModelError, naming the body, for non-finite
+  /// values, mass <= 0, an asymmetric or indefinite tensor, one violating
+  /// the triangle inequality J1 + J2 >= J3 of its principal moments (relative
+  /// tolerance kInertiaTolerance), or one whose Euler tensor is singular (see
+  /// the header comment).
   RigidBody(std::string name, double mass, const Vector3& centre_of_mass_B,
             const Matrix3& inertia_B, InertiaReference about = InertiaReference::CentreOfMass);
 
-  // Relative tolerance (of tr J) of the symmetry, definiteness, triangle and
-  // singularity tests.
+  /// Relative tolerance (of tr J) of the symmetry, definiteness, triangle and
+  /// singularity tests.
   static constexpr double kInertiaTolerance = 1e-10;
 
   std::string_view type() const override { return "rigid_body"; }
   int coordinate_count() const override { return 12; }
-  // "x", "y", "z" (the centre of mass), then "d1_x" ... "d3_z".
+  /// "x", "y", "z" (the centre of mass), then "d1_x" ... "d3_z".
   std::string coordinate_name(int i) const override;
   const Matrix& mass_matrix() const override { return mass_matrix_; }
   double mass() const override { return mass_; }
-  // c in the body frame: point_map(c) maps q to phi.
+  /// c in the body frame: point_map(c) maps q to phi.
   Vector3 centre_of_mass() const override { return c_; }
   Matrix point_map(const Vector3& xi_B) const override;
   bool has_extent() const override { return true; }
-  // e(n) = D(n) q = sum_k n_k d_k: D = [0, n_1 I, n_2 I, n_3 I], 3 x 12.
+  /// e(n) = D(n) q = sum_k n_k d_k: D = [0, n_1 I, n_2 I, n_3 I], 3 x 12.
   Matrix direction_map(const Vector3& n_B) const override;
-  // One constraint "<name>.directors" with 6 rows d_i . d_j - delta_ij
-  // (i <= j: 11, 12, 13, 22, 23, 33), quadratic, exact Hessians.
+  /// One constraint "<name>.directors" with 6 rows d_i . d_j - delta_ij
+  /// (i <= j: 11, 12, 13, 22, 23, 33), quadratic, exact Hessians.
   std::vector<std::unique_ptr<Constraint>> internal_constraints() const override;
 
   const Matrix3& inertia() const { return J_; }  // about the centre of mass, body axes
   const Matrix3& euler_tensor() const { return E_; }
 
-  // --- set-up helpers: body coordinates from a pose and its rates ---------
-  // q = (p_WBo + R c, R e_1, R e_2, R e_3).
+  /// --- set-up helpers: body coordinates from a pose and its rates ---------
+  /// q = (p_WBo + R c, R e_1, R e_2, R e_3).
   Vector coordinates(const Pose& X_WB) const;
-  // Rates from the velocity of the body frame ORIGIN (not the centre of
-  // mass) and the angular velocity, both in world: dphi/dt = v_WBo + w x (R c),
-  // dd_k/dt = w x d_k.
+  /// Rates from the velocity of the body frame ORIGIN (not the centre of
+  /// mass) and the angular velocity, both in world: dphi/dt = v_WBo + w x (R c),
+  /// dd_k/dt = w x d_k.
   Vector rates(const Pose& X_WB, const Vector3& v_WBo, const Vector3& w_WB) const;
 
-  // --- read-back from the body's 12 coordinates q and rates v -------------
-  static Matrix3 orientation(const VectorView& q);     // [d1 d2 d3]
-  Vector3 origin_position(const VectorView& q) const;  // phi - R c
-  Vector3 origin_velocity(const VectorView& v) const;  // dphi/dt - [dd1 dd2 dd3] c
-  // w = 1/2 sum_k d_k x dd_k/dt: exact when dd_k/dt = w x d_k and the
-  // directors are orthonormal (sum_k d_k x (w x d_k) = 3w - w = 2w); for
-  // rates off that tangent space it is their skew-symmetric part.
+  /// --- read-back from the body's 12 coordinates q and rates v -------------
+  static Matrix3 orientation(const VectorView& q);     ///< [d1 d2 d3]
+  Vector3 origin_position(const VectorView& q) const;  ///< phi - R c
+  Vector3 origin_velocity(const VectorView& v) const;  ///< dphi/dt - [dd1 dd2 dd3] c
+  /// w = 1/2 sum_k d_k x dd_k/dt: exact when dd_k/dt = w x d_k and the
+  /// directors are orthonormal (sum_k d_k x (w x d_k) = 3w - w = 2w); for
+  /// rates off that tangent space it is their skew-symmetric part.
   static Vector3 angular_velocity(const VectorView& q, const VectorView& v);
-  // About the world origin: L = m phi x dphi/dt + sum_ij E_ij d_i x dd_j/dt
-  // (the integral of rho x(xi) x dx/dt, cross terms vanishing because phi is
-  // the centre of mass). On the tangent space it equals
-  // m phi x dphi/dt + R J R^T w.
+  /// About the world origin: L = m phi x dphi/dt + sum_ij E_ij d_i x dd_j/dt
+  /// (the integral of rho x(xi) x dx/dt, cross terms vanishing because phi is
+  /// the centre of mass). On the tangent space it equals
+  /// m phi x dphi/dt + R J R^T w.
   Vector3 angular_momentum(const VectorView& q, const VectorView& v) const;
 
-  // The pose the model gave for t = 0, when it came from a model file: joint
-  // builders use it to turn world anchors and axes into body frames.
+  /// The pose the model gave for t = 0, when it came from a model file: joint
+  /// builders use it to turn world anchors and axes into body frames.
   const std::optional<Pose>& initial_pose() const { return initial_pose_; }
   void set_initial_pose(const Pose& X_WB) { initial_pose_ = X_WB; }
 
  private:
   double mass_;
   Vector3 c_;
-  Matrix3 J_;  // about the centre of mass
+  Matrix3 J_;  ///< about the centre of mass
   Matrix3 E_;
   Matrix mass_matrix_;
   std::optional<Pose> initial_pose_;

@@ -11,11 +11,11 @@ namespace hamilton {
 
 class AppliedForce final : public Force {
  public:
-  // point_B in the body frame (m); the force in N. At most 12 body coordinates.
+  /// point_B in the body frame (m); the force in N. At most 12 body coordinates.
   AppliedForce(std::string name, const Body& body, const Vector3& point_B, TimeFunction3 force);
 
   std::string_view type() const override { return "force"; }
-  // f(t) in N.
+  /// f(t) in N.
   Vector3 force(double t) const { return value_at(f_, t); }
 
   void evaluate(const VectorView& q, const VectorView& v, double t, VectorOut Q) const override;

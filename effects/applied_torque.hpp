@@ -25,12 +25,12 @@ namespace hamilton {
 
 class AppliedTorque final : public Force {
  public:
-  // Throws ModelError for a body without extent (a particle) or with more
-  // than 12 coordinates. The torque in N m.
+  /// Throws ModelError for a body without extent (a particle) or with more
+  /// than 12 coordinates. The torque in N m.
   AppliedTorque(std::string name, const Body& body, TimeFunction3 torque);
 
   std::string_view type() const override { return "torque"; }
-  // tau(t) in N m.
+  /// tau(t) in N m.
   Vector3 torque(double t) const { return value_at(tau_, t); }
 
   void evaluate(const VectorView& q, const VectorView& v, double t, VectorOut Q) const override;
@@ -39,7 +39,7 @@ class AppliedTorque final : public Force {
 
  private:
   using DirectionMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12>;
-  std::array<DirectionMap, 3> D_;  // d_k = D_k q
+  std::array<DirectionMap, 3> D_;  ///< d_k = D_k q
   TimeFunction3 tau_;
 };
 

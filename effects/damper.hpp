@@ -17,7 +17,7 @@ namespace hamilton {
 
 class LinearDamper final : public Force {
  public:
-  // Throws ModelError unless damping is finite and >= 0 (N s/m).
+  /// Throws ModelError unless damping is finite and >= 0 (N s/m).
   LinearDamper(std::string name, PointPair ends, double damping);
 
   std::string_view type() const override { return "damper"; }

@@ -9,7 +9,7 @@ namespace hamilton {
 
 class Gravity final : public Potential {
  public:
-  // g: acceleration of gravity in m/s^2, e.g. (0, 0, -9.81).
+  /// g: acceleration of gravity in m/s^2, e.g. (0, 0, -9.81).
   Gravity(std::string name, std::vector<const Body*> bodies, const Vector3& g);
 
   std::string_view type() const override { return "gravity"; }
@@ -25,7 +25,7 @@ class Gravity final : public Potential {
 
  private:
   Vector3 g_;
-  Vector force_;  // generalized gravity force, local coordinates
+  Vector force_;  ///< generalized gravity force, local coordinates
 };
 
 }  // namespace hamilton

@@ -17,8 +17,8 @@ namespace hamilton {
 
 class JointDamper final : public Force {
  public:
-  // Throws ModelError naming this effect for a joint without such a
-  // coordinate, or damping that is not finite and >= 0.
+  /// Throws ModelError naming this effect for a joint without such a
+  /// coordinate, or damping that is not finite and >= 0.
   JointDamper(std::string name, const Constraint& joint, double damping, int coordinate = 0);
 
   std::string_view type() const override { return "joint_damper"; }

@@ -28,17 +28,17 @@ namespace hamilton {
 
 class JointSpring final : public Potential {
  public:
-  // Acts on coordinate `coordinate` of `joint` (see ScalarJointCoordinate),
-  // between the joint's bodies. Throws ModelError naming this effect for a
-  // joint without such a coordinate or a stiffness or rest position that is
-  // not finite (stiffness also >= 0).
+  /// Acts on coordinate `coordinate` of `joint` (see ScalarJointCoordinate),
+  /// between the joint's bodies. Throws ModelError naming this effect for a
+  /// joint without such a coordinate or a stiffness or rest position that is
+  /// not finite (stiffness also >= 0).
   JointSpring(std::string name, const Constraint& joint, double stiffness, double rest_position,
               int coordinate = 0);
 
   std::string_view type() const override { return "joint_spring"; }
   double stiffness() const { return k_; }
   double rest_position() const { return theta0_; }
-  // delta(q), wrapped for an angle.
+  /// delta(q), wrapped for an angle.
   double deflection(const VectorView& q) const;
 
   double energy(const VectorView& q) const override;
@@ -50,7 +50,7 @@ class JointSpring final : public Potential {
                                     MatrixOut H) const override;
 
  private:
-  // s, and ds/dq2 = slope_derivative grad theta(q2).
+  /// s, and ds/dq2 = slope_derivative grad theta(q2).
   double secant_slope(const VectorView& q1, const VectorView& q2, double& slope_derivative) const;
   ScalarJointCoordinate theta_;
   double k_, theta0_;

@@ -19,14 +19,14 @@ namespace hamilton {
 
 struct JointTarget {
   const Constraint* joint = nullptr;
-  int coordinate = 0;              // JointCoordinates index
-  std::optional<double> position;  // rad or m; none: not held in positions
-  std::optional<double> rate;      // rad/s or m/s; none: not held in velocities
+  int coordinate = 0;              ///< JointCoordinates index
+  std::optional<double> position;  ///< rad or m; none: not held in positions
+  std::optional<double> rate;      ///< rad/s or m/s; none: not held in velocities
 };
 
-// The held row of `target` at time t0 (s), on a finalized system's joint.
-// Throws ModelError naming the joint when it has no such coordinate or a
-// value is not finite.
+/// The held row of `target` at time t0 (s), on a finalized system's joint.
+/// Throws ModelError naming the joint when it has no such coordinate or a
+/// value is not finite.
 HeldRow held_joint_target(const JointTarget& target, double t0);
 
 }  // namespace hamilton

@@ -24,7 +24,7 @@ namespace hamilton {
 
 class PrescribedMotion final : public Constraint {
  public:
-  // Throws ModelError naming this element for a joint without such a coordinate.
+  /// Throws ModelError naming this element for a joint without such a coordinate.
   PrescribedMotion(std::string name, const Constraint& joint, TimeFunction position,
                    int coordinate = 0);
 

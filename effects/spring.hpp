@@ -28,21 +28,21 @@ namespace hamilton {
 
 class LinearSpring final : public Potential {
  public:
-  // Throws ModelError unless stiffness and rest_length are finite and >= 0.
+  /// Throws ModelError unless stiffness and rest_length are finite and >= 0.
   LinearSpring(std::string name, PointPair ends, double stiffness, double rest_length);
 
   std::string_view type() const override { return "spring"; }
   const PointPair& ends() const { return ends_; }
   double stiffness() const { return k_; }
   double rest_length() const { return L0_; }
-  // l(q) = |x_A - x_B|, m.
+  /// l(q) = |x_A - x_B|, m.
   double length(const VectorView& q) const { return ends_.separation(q).norm(); }
 
   double energy(const VectorView& q) const override;
   void gradient(const VectorView& q, VectorOut dV) const override;
   void hessian(const VectorView& q, MatrixOut H) const override;
-  // Quadratic only with L0 = 0 (V = k/2 |d|^2); the discrete gradient below is
-  // used either way (for L0 = 0 it is the midpoint gradient).
+  /// Quadratic only with L0 = 0 (V = k/2 |d|^2); the discrete gradient below is
+  /// used either way (for L0 = 0 it is the midpoint gradient).
   bool is_quadratic() const override { return L0_ == 0.0; }
   void discrete_gradient(const VectorView& q1, const VectorView& q2, VectorOut dV) const override;
   void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2,

@@ -9,7 +9,7 @@ namespace hamilton {
 
 class ViscousDrag final : public Force {
  public:
-  // coefficient c in N s/m, >= 0.
+  /// coefficient c in N s/m, >= 0.
   ViscousDrag(std::string name, const Body& body, const Vector3& point_B, double coefficient);
 
   std::string_view type() const override { return "viscous_drag"; }
@@ -18,7 +18,7 @@ class ViscousDrag final : public Force {
                  MatrixOut dQ_dv) const override;
 
  private:
-  Matrix BtB_;  // B^T B
+  Matrix BtB_;  ///< B^T B
   double c_;
 };
 

@@ -12,13 +12,13 @@
 
 namespace hamilton {
 
-// Local coordinates of a joint between two rigid bodies (2 x 12).
+/// Local coordinates of a joint between two rigid bodies (2 x 12).
 inline constexpr int kMaxJointLocal = 24;
 
 using JointMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJointLocal>;
 
 struct AffineMap {
-  JointMap L;  // 3 x local_size
+  JointMap L;  ///< 3 x local_size
   Vector3 c = Vector3::Zero();
 
   static AffineMap constant(const Vector3& value, Index local_size) {
@@ -27,13 +27,13 @@ struct AffineMap {
   Index local_size() const { return L.cols(); }
   bool is_constant() const { return L.isZero(0.0); }
 
-  // a(q)
+  /// a(q)
   Vector3 value(const VectorView& q) const {
     Vector3 out = c;
     out.noalias() += L * q;
     return out;
   }
-  // da/dt = L v (c is constant)
+  /// da/dt = L v (c is constant)
   Vector3 rate(const VectorView& v) const {
     Vector3 out;
     out.noalias() = L * v;

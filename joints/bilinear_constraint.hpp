@@ -38,7 +38,7 @@ class BilinearConstraint : public Constraint {
 
  protected:
   using Constraint::Constraint;
-  // Appends the row a . b - target; a and b map the joint's local coordinates.
+  /// Appends the row a . b - target; a and b map the joint's local coordinates.
   void add_row(const AffineMap& a, const AffineMap& b, double target, std::string label);
 
  private:
@@ -49,7 +49,7 @@ class BilinearConstraint : public Constraint {
     double target;
     std::string label;
     bool a_constant, b_constant;
-    LocalMatrix H;  // La^T Lb + Lb^T La; empty when a or b is constant (a linear row)
+    LocalMatrix H;  ///< La^T Lb + Lb^T La; empty when a or b is constant (a linear row)
   };
   std::vector<Row> rows_;
 };

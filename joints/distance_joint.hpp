@@ -12,8 +12,8 @@ namespace hamilton {
 
 class DistanceJoint final : public FrameJoint {
  public:
-  // point_A, point_B in their bodies' frames (world coordinates for the
-  // world); length L in m.
+  /// point_A, point_B in their bodies' frames (world coordinates for the
+  /// world); length L in m.
   DistanceJoint(std::string name, const Body* body_A, const Vector3& point_A, const Body* body_B,
                 const Vector3& point_B, double length);
 

@@ -16,27 +16,27 @@
 
 namespace hamilton {
 
-// X_BF: where frame F sits in its body's frame B (for the world: in world
-// coordinates). The columns of R_BF are F's axes in B.
+/// X_BF: where frame F sits in its body's frame B (for the world: in world
+/// coordinates). The columns of R_BF are F's axes in B.
 struct FramePlacement {
-  Vector3 p_BF = Vector3::Zero();      // m
-  Matrix3 R_BF = Matrix3::Identity();  // a rotation
+  Vector3 p_BF = Vector3::Zero();      ///< m
+  Matrix3 R_BF = Matrix3::Identity();  ///< a rotation
 };
 
 class Frame {
  public:
-  // `body` == nullptr: the world. The body's coordinates occupy
-  // [offset, offset + coordinate_count) of the joint's local vector of size
-  // local_size. Throws ModelError for a placement that is not finite or not
-  // a rotation, and for a particle frame away from the particle.
+  /// `body` == nullptr: the world. The body's coordinates occupy
+  /// [offset, offset + coordinate_count) of the joint's local vector of size
+  /// local_size. Throws ModelError for a placement that is not finite or not
+  /// a rotation, and for a particle frame away from the particle.
   Frame(const Body* body, const FramePlacement& X_BF, Index offset, Index local_size);
 
   const Body* body() const { return body_; }
   bool on_world() const { return body_ == nullptr; }
-  // False on a body without extent (a particle): it has a position, no axes.
+  /// False on a body without extent (a particle): it has a position, no axes.
   bool has_axes() const { return has_axes_; }
   const FramePlacement& placement() const { return X_BF_; }
-  // "body 'rod'" or "the world", for messages.
+  /// "body 'rod'" or "the world", for messages.
   std::string describe() const;
 
   const AffineMap& origin() const { return origin_; }      // p_WF(q)

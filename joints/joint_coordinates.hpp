@@ -17,16 +17,16 @@ namespace hamilton {
 class JointCoordinates {
  public:
   virtual ~JointCoordinates() = default;
-  // Fixed and distance joints report none.
+  /// Fixed and distance joints report none.
   virtual int joint_coordinate_count() const = 0;
-  // Short label, e.g. "angle", "displacement" (output column JOINT.label).
+  /// Short label, e.g. "angle", "displacement" (output column JOINT.label).
   virtual std::string joint_coordinate_name(int i) const = 0;
-  // position and rate have joint_coordinate_count() entries.
+  /// position and rate have joint_coordinate_count() entries.
   virtual void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                                  VectorOut rate) const = 0;
 };
 
-// The joint-coordinate interface of a constraint, or nullptr when it has none.
+/// The joint-coordinate interface of a constraint, or nullptr when it has none.
 inline const JointCoordinates* joint_coordinates_of(const Constraint& c) {
   return dynamic_cast<const JointCoordinates*>(&c);
 }

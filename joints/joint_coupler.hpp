@@ -47,9 +47,9 @@ namespace hamilton {
 
 class JointCoupler final : public Constraint {
  public:
-  // follower / leader: joints with a scalar coordinate (index: which one,
-  // see ScalarJointCoordinate). Throws ModelError naming this joint for the
-  // same coordinate on both sides or a ratio or offset that is not finite.
+  /// follower / leader: joints with a scalar coordinate (index: which one,
+  /// see ScalarJointCoordinate). Throws ModelError naming this joint for the
+  /// same coordinate on both sides or a ratio or offset that is not finite.
   JointCoupler(std::string name, const Constraint& follower, const Constraint& leader, double ratio,
                double offset, int follower_coordinate = 0, int leader_coordinate = 0);
 
@@ -73,22 +73,22 @@ class JointCoupler final : public Constraint {
   double offset() const { return offset_; }
 
  private:
-  // A joint coordinate and where its joint's local coordinates sit in ours.
+  /// A joint coordinate and where its joint's local coordinates sit in ours.
   struct Side {
     ScalarJointCoordinate coordinate;
-    std::vector<Index> index;  // local index of each of the joint's local coordinates
-    std::string label;         // "joint.coordinate"
+    std::vector<Index> index;  ///< local index of each of the joint's local coordinates
+    std::string label;         ///< "joint.coordinate"
   };
   using Local = ScalarJointCoordinate::LocalVector;
   using LocalMatrix = ScalarJointCoordinate::LocalMatrix;
   Local gather(const Side& s, const VectorView& q) const;
-  // out[index] += scale * part
+  /// out[index] += scale * part
   static void scatter_add(const Side& s, const Local& part, double scale, VectorOut out);
   static void scatter_add(const Side& s, const LocalMatrix& part, double scale, MatrixOut out);
 
   Side follower_, leader_;
   double ratio_, offset_;
-  double period_ = 0.0;  // g is wrapped modulo this (rad); 0: not wrapped
+  double period_ = 0.0;  ///< g is wrapped modulo this (rad); 0: not wrapped
 };
 
 }  // namespace hamilton

@@ -43,10 +43,10 @@ class PointOnSurface final : public Constraint {
                          VectorOut bias) const override;
 
  private:
-  // 3 x local_size, at most 12 columns (a rigid body): fixed storage, so
-  // products with it need no heap.
+  /// 3 x local_size, at most 12 columns (a rigid body): fixed storage, so
+  /// products with it need no heap.
   using PointMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12>;
-  PointMap B_;  // x = B q
+  PointMap B_;  ///< x = B q
   std::shared_ptr<const Surface> surface_;
 };
 

@@ -28,12 +28,12 @@ class PolynomialSurface final : public Surface {
  public:
   struct Term {
     double coefficient = 0.0;
-    std::array<int, 3> powers{0, 0, 0};  // of y_x, y_y, y_z; each in [0, kMaxPower]
+    std::array<int, 3> powers{0, 0, 0};  ///< of y_x, y_y, y_z; each in [0, kMaxPower]
   };
   static constexpr int kMaxPower = 12;
 
-  // Throws ModelError for no terms, a coefficient that is not finite, a power
-  // outside [0, kMaxPower], all terms constant, or a length that is not > 0.
+  /// Throws ModelError for no terms, a coefficient that is not finite, a power
+  /// outside [0, kMaxPower], all terms constant, or a length that is not > 0.
   PolynomialSurface(std::vector<Term> terms, const Vector3& centre, double length);
 
   std::string describe() const override;

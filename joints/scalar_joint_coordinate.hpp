@@ -39,10 +39,10 @@ class Frame;
 
 enum class JointCoordinateKind { Angle, Displacement };
 
-// How a frame joint's coordinate i is formed (FrameJoint::coordinate_form).
+/// How a frame joint's coordinate i is formed (FrameJoint::coordinate_form).
 struct JointCoordinateForm {
   JointCoordinateKind kind;
-  int axis = 2;  // for a displacement: along e_axis(F)
+  int axis = 2;  ///< for a displacement: along e_axis(F)
 };
 
 class ScalarJointCoordinate {
@@ -51,39 +51,39 @@ class ScalarJointCoordinate {
   using LocalMatrix =
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJointLocal, kMaxJointLocal>;
 
-  // Coordinate `index` of `joint` (joint_coordinate_name(index) names it).
-  // Throws ModelError naming the joint when it has no such coordinate of
-  // these two forms (revolute, in-plane revolute, prismatic, cylindrical and
-  // planar joints have them; spherical and universal joints do not).
+  /// Coordinate `index` of `joint` (joint_coordinate_name(index) names it).
+  /// Throws ModelError naming the joint when it has no such coordinate of
+  /// these two forms (revolute, in-plane revolute, prismatic, cylindrical and
+  /// planar joints have them; spherical and universal joints do not).
   ScalarJointCoordinate(const Constraint& joint, int index);
-  // The same for the element `owner` names (e.g. "effect 'k1'"): the
-  // joint's ModelError comes back prefixed with it.
+  /// The same for the element `owner` names (e.g. "effect 'k1'"): the
+  /// joint's ModelError comes back prefixed with it.
   static ScalarJointCoordinate for_element(const std::string& owner, const Constraint& joint,
                                            int index);
-  // The same, on two frames directly (both in one joint's local coordinates).
+  /// The same, on two frames directly (both in one joint's local coordinates).
   ScalarJointCoordinate(const Frame& F, const Frame& M, JointCoordinateForm form);
 
   JointCoordinateKind kind() const { return kind_; }
   bool is_angle() const { return kind_ == JointCoordinateKind::Angle; }
   Index local_size() const { return size_; }
 
-  // theta(q) in (-pi, pi] (rad), or d(q) (m).
+  /// theta(q) in (-pi, pi] (rad), or d(q) (m).
   double value(const VectorView& q) const;
-  // theta(q2) - theta(q1) the short way (in (-pi, pi]), or d(q2) - d(q1).
+  /// theta(q2) - theta(q1) the short way (in (-pi, pi]), or d(q2) - d(q1).
   double increment(const VectorView& q1, const VectorView& q2) const;
-  // d theta/dq (local_size entries); the rate is gradient . v.
+  /// d theta/dq (local_size entries); the rate is gradient . v.
   void gradient(const VectorView& q, VectorOut out) const;
   double rate(const VectorView& q, const VectorView& v) const;
-  // H += scale d2theta/dq2.
+  /// H += scale d2theta/dq2.
   void add_hessian(const VectorView& q, double scale, MatrixOut H) const;
-  // Gd(q1, q2) with Gd . (q2 - q1) = increment(q1, q2) exactly.
+  /// Gd(q1, q2) with Gd . (q2 - q1) = increment(q1, q2) exactly.
   void discrete_gradient(const VectorView& q1, const VectorView& q2, VectorOut out) const;
-  // H += scale dGd/dq2.
+  /// H += scale dGd/dq2.
   void add_discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double scale,
                                         MatrixOut H) const;
 
  private:
-  // a . b with a, b affine in q: value, gradient b^T La + a^T Lb, constant Hessian.
+  /// a . b with a, b affine in q: value, gradient b^T La + a^T Lb, constant Hessian.
   struct Bilinear {
     AffineMap a, b;
     LocalMatrix H;
@@ -94,8 +94,8 @@ class ScalarJointCoordinate {
 
   JointCoordinateKind kind_;
   Index size_;
-  Bilinear c_;  // x_M . x_F (angle) or the displacement itself
-  Bilinear s_;  // x_M . y_F (angle only)
+  Bilinear c_;  ///< x_M . x_F (angle) or the displacement itself
+  Bilinear s_;  ///< x_M . y_F (angle only)
 };
 
 }  // namespace hamilton

@@ -25,28 +25,34 @@ namespace hamilton {
 class Surface {
  public:
   virtual ~Surface() = default;
+  /// One line for messages and `check`, e.g. "paraboloid z = (x^2 + y^2) / (2 a), a = 1 m".
   virtual std::string describe() const = 0;
+  /// f(x) at a world point x (m); the surface is f = 0.
   virtual double value(const Vector3& x) const = 0;
+  /// df/dx at x.
   virtual Vector3 gradient(const Vector3& x) const = 0;
+  /// d2f/dx2 at x.
   virtual Matrix3 hessian(const Vector3& x) const = 0;
-  // True when F is at most quadratic: the midpoint gradient is then exact.
+  /// True when F is at most quadratic: the midpoint gradient is then exact.
   virtual bool is_quadratic() const = 0;
-  // For a non-quadratic F, the length over which its curvature changes (m):
-  // the Gonzalez discrete gradient falls back to the midpoint gradient for
-  // point steps below cbrt(eps) times it. Unused for quadrics.
+  /// For a non-quadratic F, the length over which its curvature changes (m):
+  /// the Gonzalez discrete gradient falls back to the midpoint gradient for
+  /// point steps below cbrt(eps) times it. Unused for quadrics.
   virtual double length_scale() const { return 1.0; }
 
-  // Graph form z = f(x, y), when the surface has one: F(x) = z - f(x, y).
+  /// Graph form z = f(x, y), when the surface has one: F(x) = z - f(x, y).
   struct Graph {
     double f;
-    Eigen::Vector2d grad;  // df/d(x, y)
-    Eigen::Matrix2d hess;  // d2f/d(x, y)2
+    Eigen::Vector2d grad;  ///< df/d(x, y)
+    Eigen::Matrix2d hess;  ///< d2f/d(x, y)2
   };
+  /// True when the surface is a graph z = f(x, y) (the implicit scheme needs one).
   virtual bool is_graph() const { return false; }
+  /// f and its derivatives at (x, y) (m), when is_graph().
   virtual Graph graph(double, double) const { return {}; }
 };
 
-// z = a x^2 + b y^2 (a = b: the paper's circular bowl), vertex at the origin.
+/// z = a x^2 + b y^2 (a = b: the paper's circular bowl), vertex at the origin.
 class Paraboloid final : public Surface {
  public:
   Paraboloid(double a, double b) : a_(a), b_(b) {}
@@ -69,25 +75,25 @@ class Paraboloid final : public Surface {
   double a_, b_;
 };
 
-// A quadric written about an origin o (so that a surface far from the world
-// origin loses no accuracy to cancellation): with y = x - o,
-//   F(x) = y^T A y + b . y + c,  grad F = 2 A y + b,  hess F = 2 A  (A symmetric).
-// The factories build the ellipsoid, sphere, plane and circular cylinder and
-// throw ModelError for degenerate parameters.
+/// A quadric written about an origin o (so that a surface far from the world
+/// origin loses no accuracy to cancellation): with y = x - o,
+///   F(x) = y^T A y + b . y + c,  grad F = 2 A y + b,  hess F = 2 A  (A symmetric).
+/// The factories build the ellipsoid, sphere, plane and circular cylinder and
+/// throw ModelError for degenerate parameters.
 class Quadric final : public Surface {
  public:
   Quadric(std::string description, const Vector3& origin, const Matrix3& A, const Vector3& b,
           double c);
 
-  // ((x-p)_x/a)^2 + ((x-p)_y/b)^2 + ((x-p)_z/c)^2 = 1, axes along the world
-  // axes; semi-axes > 0 (m). F = L/2 (sum (y_i/a_i)^2 - 1), L = (a b c)^(1/3).
+  /// ((x-p)_x/a)^2 + ((x-p)_y/b)^2 + ((x-p)_z/c)^2 = 1, axes along the world
+  /// axes; semi-axes > 0 (m). F = L/2 (sum (y_i/a_i)^2 - 1), L = (a b c)^(1/3).
   static Quadric ellipsoid(const Vector3& centre, const Vector3& semi_axes);
-  // |x - p| = r, r > 0: the ellipsoid with a = b = c = r, F = (|y|^2 - r^2)/(2r).
+  /// |x - p| = r, r > 0: the ellipsoid with a = b = c = r, F = (|y|^2 - r^2)/(2r).
   static Quadric sphere(const Vector3& centre, double radius);
-  // n . (x - p) = 0 with n normalized (n != 0): F is the signed distance.
+  /// n . (x - p) = 0 with n normalized (n != 0): F is the signed distance.
   static Quadric plane(const Vector3& point, const Vector3& normal);
-  // Distance r > 0 from the axis through p along u (u != 0, normalized):
-  // F = (|y|^2 - (u . y)^2 - r^2)/(2r).
+  /// Distance r > 0 from the axis through p along u (u != 0, normalized):
+  /// F = (|y|^2 - (u . y)^2 - r^2)/(2r).
   static Quadric cylinder(const Vector3& axis_point, const Vector3& axis, double radius);
 
   std::string describe() const override { return description_; }
@@ -104,14 +110,14 @@ class Quadric final : public Surface {
   double c_;
 };
 
-// A ring torus: the points at distance r from the circle of radius R about
-// the axis u through the centre p, 0 < r < R (m). With y = x - p,
-// s = |y|^2 + R^2 - r^2 and rho^2 = |y|^2 - (u . y)^2 (squared distance from
-// the axis),
-//   F = (s^2 - 4 R^2 rho^2) / (8 R^2 r)   (quartic: not quadratic),
-//   grad F = (4 s y - 8 R^2 P y) / (8 R^2 r),            P = I - u u^T,
-//   hess F = (8 y y^T + 4 s I - 8 R^2 P) / (8 R^2 r).
-// Its gradient vanishes only off the surface (on the centre circle and at p).
+/// A ring torus: the points at distance r from the circle of radius R about
+/// the axis u through the centre p, 0 < r < R (m). With y = x - p,
+/// s = |y|^2 + R^2 - r^2 and rho^2 = |y|^2 - (u . y)^2 (squared distance from
+/// the axis),
+///   F = (s^2 - 4 R^2 rho^2) / (8 R^2 r)   (quartic: not quadratic),
+///   grad F = (4 s y - 8 R^2 P y) / (8 R^2 r),            P = I - u u^T,
+///   hess F = (8 y y^T + 4 s I - 8 R^2 P) / (8 R^2 r).
+/// Its gradient vanishes only off the surface (on the centre circle and at p).
 class Torus final : public Surface {
  public:
   Torus(const Vector3& centre, const Vector3& axis, double major_radius, double minor_radius);
@@ -121,14 +127,14 @@ class Torus final : public Surface {
   Vector3 gradient(const Vector3& x) const override;
   Matrix3 hessian(const Vector3& x) const override;
   bool is_quadratic() const override { return false; }
-  // The tube radius: the shortest length over which F's curvature changes.
+  /// The tube radius: the shortest length over which F's curvature changes.
   double length_scale() const override { return r_; }
 
  private:
   Vector3 centre_;
-  Vector3 axis_;  // unit
+  Vector3 axis_;  ///< unit
   double R_, r_;
-  double scale_;  // 1 / (8 R^2 r)
+  double scale_;  ///< 1 / (8 R^2 r)
 };
 
 }  // namespace hamilton

@@ -13,17 +13,17 @@
 
 namespace hamilton {
 
-// The `simulation:` block; every field has a default, so a model may omit it.
+/// The `simulation:` block; every field has a default, so a model may omit it.
 struct SimulationSettings {
-  std::string scheme = "endpoint";  // endpoint | midpoint | implicit | cvode | ida
-  double dt = 1e-3;                 // s; the output interval for cvode and ida
-  double duration = 1.0;            // s
-  double energy_scale = 0.0;        // J; <= 0: |E0|
+  std::string scheme = "endpoint";  ///< endpoint | midpoint | implicit | cvode | ida
+  double dt = 1e-3;                 ///< s; the output interval for cvode and ida
+  double duration = 1.0;            ///< s
+  double energy_scale = 0.0;        ///< J; <= 0: |E0|
   InconsistentPolicy initial_conditions = InconsistentPolicy::Project;
   NewtonOptions newton;
-  std::string cvode_method = "adams";  // adams | bdf
-  std::optional<double> rtol, atol;    // cvode and ida; unset: the scheme's defaults
-  StepReduction step_reduction;        // halve and retry a failed step; off by default
+  std::string cvode_method = "adams";  ///< adams | bdf
+  std::optional<double> rtol, atol;    ///< cvode and ida; unset: the scheme's defaults
+  StepReduction step_reduction;        ///< halve and retry a failed step; off by default
 };
 
 struct Model {
@@ -33,10 +33,10 @@ struct Model {
 
   std::string name;
   std::string description;
-  std::string source;             // the file path, or the label given to the string loader
-  System system;                  // finalized
-  InitialState initial;           // consistent: satisfies g = 0 and G v + g_t = 0
-  ConsistencyReport consistency;  // how far the given values had to move
+  std::string source;             ///< the file path, or the label given to the string loader
+  System system;                  ///< finalized
+  InitialState initial;           ///< consistent: satisfies g = 0 and G v + g_t = 0
+  ConsistencyReport consistency;  ///< how far the given values had to move
   SimulationSettings simulation;
 };
 

@@ -13,9 +13,9 @@ namespace hamilton {
 class ComponentRegistry;
 
 Model load_yaml_model(const std::string& path);
-// `display_name` stands for the file in messages and in Model::source.
+/// `display_name` stands for the file in messages and in Model::source.
 Model load_yaml_model_from_string(const std::string& text, const std::string& display_name);
-// With component types beyond the built-in ones (see component_registry.hpp).
+/// With component types beyond the built-in ones (see component_registry.hpp).
 Model load_yaml_model_from_string(const std::string& text, const std::string& display_name,
                                   const ComponentRegistry& registry);
 

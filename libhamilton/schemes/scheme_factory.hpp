@@ -22,15 +22,15 @@ namespace hamilton {
 struct SchemeSpec {
   std::string name = "endpoint";
   NewtonOptions newton;
-  std::string cvode_method = "adams";  // adams | bdf
-  std::optional<double> rtol;          // SUNDIALS schemes; defaults in their headers
+  std::string cvode_method = "adams";  ///< adams | bdf
+  std::optional<double> rtol;          ///< SUNDIALS schemes; defaults in their headers
   std::optional<double> atol;
 };
 
 const std::vector<std::string>& scheme_names();
-// False (with the reason) when the scheme cannot run this system.
+/// False (with the reason) when the scheme cannot run this system.
 bool scheme_applies(const System& system, const std::string& name, std::string* why_not);
-// Throws ModelError for an unknown or inapplicable scheme.
+/// Throws ModelError for an unknown or inapplicable scheme.
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec);
 
 }  // namespace hamilton

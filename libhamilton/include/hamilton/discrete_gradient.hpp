@@ -41,15 +41,15 @@
 
 namespace hamilton {
 
-// True when |q2 - q1| <= cbrt(eps) length: the midpoint gradient is used.
+/// True when |q2 - q1| <= cbrt(eps) length: the midpoint gradient is used.
 bool gonzalez_uses_midpoint(const VectorView& q1, const VectorView& q2, double length);
 
-// dG(q1, q2) into dG (size n). f1 = f(q1), f2 = f(q2), grad_m = g(qm);
-// length: L above, in the units of q.
+/// dG(q1, q2) into dG (size n). f1 = f(q1), f2 = f(q2), grad_m = g(qm);
+/// length: L above, in the units of q.
 void gonzalez_discrete_gradient(const VectorView& q1, const VectorView& q2, double length,
                                 double f1, double f2, const VectorView& grad_m, VectorOut dG);
 
-// d dG / d q2 into J (n x n). grad_2 = g(q2); hess_m = H(qm), symmetric.
+/// d dG / d q2 into J (n x n). grad_2 = g(q2); hess_m = H(qm), symmetric.
 void gonzalez_discrete_gradient_derivative(const VectorView& q1, const VectorView& q2,
                                            double length, double f1, double f2,
                                            const VectorView& grad_m, const VectorView& grad_2,

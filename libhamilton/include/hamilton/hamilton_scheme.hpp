@@ -27,8 +27,8 @@ enum class ConstraintPlacement { EndPoint, MidPoint };
 struct HamiltonOptions {
   ConstraintPlacement placement = ConstraintPlacement::EndPoint;
   NewtonOptions newton;
-  int dense_limit = kDefaultDenseLimit;  // unknowns at or below: dense LU
-  // Find dependent constraint rows at initialize() and leave them out.
+  int dense_limit = kDefaultDenseLimit;  ///< unknowns at or below: dense LU
+  /// Find dependent constraint rows at initialize() and leave them out.
   bool drop_redundant_rows = true;
 };
 
@@ -45,18 +45,18 @@ class HamiltonScheme final : public Scheme {
   long internal_steps() const override { return steps_; }
   Storage storage() const;
 
-  // What initialize() found: the rows left out of the step equations.
+  /// What initialize() found: the rows left out of the step equations.
   const RedundancyReport& redundancy() const { return redundancy_; }
-  // Size of y = (dq, mu) after dropping redundant rows (after initialize()).
+  /// Size of y = (dq, mu) after dropping redundant rows (after initialize()).
   int unknown_count() const;
-  // Entries of the Newton matrix (JacobianMatrix::stored_entries; after initialize()).
+  /// Entries of the Newton matrix (JacobianMatrix::stored_entries; after initialize()).
   long newton_matrix_entries() const;
-  // Newton's work since initialize() (timed with options.newton.profile).
+  /// Newton's work since initialize() (timed with options.newton.profile).
   const NewtonProfile& newton_profile() const { return newton_.profile(); }
 
-  // The step equations from state s1 with step h at unknowns y = (dq, mu):
-  // residual R and, if J is given, the dense Jacobian dR/dy (for tests and
-  // diagnostics; not the hot path).
+  /// The step equations from state s1 with step h at unknowns y = (dq, mu):
+  /// residual R and, if J is given, the dense Jacobian dR/dy (for tests and
+  /// diagnostics; not the hot path).
   void step_equations(const State& s1, double h, const Vector& y, Vector& R, Matrix* J);
 
  private:
@@ -64,7 +64,7 @@ class HamiltonScheme final : public Scheme {
   const System& system_;
   HamiltonOptions options_;
   State state_;
-  Vector accel_;  // last step's (v2 - v1)/h, for the predictor
+  Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
   Vector y_;
   std::unique_ptr<Problem> problem_;
   int constraint_row(int y_index) const;
@@ -74,8 +74,8 @@ class HamiltonScheme final : public Scheme {
   long steps_ = 0;
 };
 
-// Accelerations and multipliers of the index-1 system
-// [M G^T; G 0] [a; lambda] = [f; -bias] at a consistent state.
+/// Accelerations and multipliers of the index-1 system
+/// [M G^T; G 0] [a; lambda] = [f; -bias] at a consistent state.
 void index1_accelerations(const System& system, const State& s, Vector& a, Vector& lambda);
 
 }  // namespace hamilton

@@ -42,8 +42,8 @@ class InputLoad final : public Force {
 
  private:
   using PointMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12>;
-  PointMap B_;                 // x(point) = B q
-  std::array<PointMap, 3> D_;  // body axes d_k = D_k q (extent only)
+  PointMap B_;                 ///< x(point) = B q
+  std::array<PointMap, 3> D_;  ///< body axes d_k = D_k q (extent only)
   bool has_extent_;
   Vector3 force_ = Vector3::Zero();
   Vector3 torque_ = Vector3::Zero();

@@ -67,8 +67,8 @@ class IntervalStepper {
   Scheme& scheme_;
   double dt_;
   StepReduction reduction_;
-  int level_ = 0;      // current step is dt / 2^level
-  int successes_ = 0;  // steps in a row at this level
+  int level_ = 0;      ///< current step is dt / 2^level
+  int successes_ = 0;  ///< steps in a row at this level
   StepTally tally_;
   int last_iterations_ = 0;
   double last_step_ = 0.0;

@@ -24,23 +24,23 @@ namespace hamilton {
 
 enum class Storage { Dense, Sparse, Block };
 
-// Systems with at most this many unknowns use the dense path by default.
-// Measured (docs/performance.md, BM_ChainStorage / BM_ModelStorage): with the
-// structural zeros left out, KLU is already 1.45x faster at 23 unknowns (one
-// rigid link) and level with dense LU at 4 (the bowl).
+/// Systems with at most this many unknowns use the dense path by default.
+/// Measured (docs/performance.md, BM_ChainStorage / BM_ModelStorage): with the
+/// structural zeros left out, KLU is already 1.45x faster at 23 unknowns (one
+/// rigid link) and level with dense LU at 4 (the bowl).
 inline constexpr int kDefaultDenseLimit = 10;
-// From this many unknowns on the block factorization beats KLU by default
-// (docs/performance.md, BM_ModelStorage / BM_ChainSolver: 1.25x at 230, the
-// 10-link chain, and at the Panda's 232; 0.8x at the UR5's 162, 0.8x at the
-// double pendulum's 46, where KLU's sparsity inside the blocks wins).
+/// From this many unknowns on the block factorization beats KLU by default
+/// (docs/performance.md, BM_ModelStorage / BM_ChainSolver: 1.25x at 230, the
+/// 10-link chain, and at the Panda's 232; 0.8x at the UR5's 162, 0.8x at the
+/// double pendulum's 46, where KLU's sparsity inside the blocks wins).
 inline constexpr int kDefaultBlockMinimum = 200;
 
-// The factorization a user may force (NewtonOptions::linear_solver, YAML
-// `newton: {linear_solver: auto|dense|klu|block}`); Auto chooses by size.
+/// The factorization a user may force (NewtonOptions::linear_solver, YAML
+/// `newton: {linear_solver: auto|dense|klu|block}`); Auto chooses by size.
 enum class LinearSolver { Auto, Dense, Klu, Block };
-// The storage for a system of `size` unknowns. Auto: dense LU up to
-// dense_limit, the block factorization from kDefaultBlockMinimum on, KLU
-// between (docs/performance.md).
+/// The storage for a system of `size` unknowns. Auto: dense LU up to
+/// dense_limit, the block factorization from kDefaultBlockMinimum on, KLU
+/// between (docs/performance.md).
 Storage choose_storage(LinearSolver solver, int size, int dense_limit);
 const char* to_string(Storage storage);
 
@@ -48,8 +48,8 @@ enum class FactorStatus { Ok, Singular, NonFinite };
 
 class JacobianMatrix {
  public:
-  // entries: the (row, column) pairs that may be non-zero; duplicates allowed.
-  // block_of (Storage::Block only): the block of each unknown.
+  /// entries: the (row, column) pairs that may be non-zero; duplicates allowed.
+  /// block_of (Storage::Block only): the block of each unknown.
   JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries, Storage storage,
                  const std::vector<int>& block_of = {});
   ~JacobianMatrix();
@@ -58,24 +58,24 @@ class JacobianMatrix {
 
   int size() const { return size_; }
   Storage storage() const { return storage_; }
-  // Entries held: the pattern plus the diagonal (sparse), size^2 (dense).
+  /// Entries held: the pattern plus the diagonal (sparse), size^2 (dense).
   long stored_entries() const;
-  // Position of (row, col) in values(); the entry must be in the pattern.
+  /// Position of (row, col) in values(); the entry must be in the pattern.
   int slot(int row, int col) const;
   double* values() { return values_; }
   void set_zero();
 
   FactorStatus factorize();
-  // x = J^-1 b with the last factorization; x and b may not alias.
+  /// x = J^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
-  // A successful factorization is held (solve() may be called).
+  /// A successful factorization is held (solve() may be called).
   bool factorized() const { return factorized_; }
-  // Ratio of smallest to largest pivot magnitude of the last dense
-  // factorization, of the equilibrated matrix (1 for sparse; the block
-  // pivots' ratio for block storage).
+  /// Ratio of smallest to largest pivot magnitude of the last dense
+  /// factorization, of the equilibrated matrix (1 for sparse; the block
+  /// pivots' ratio for block storage).
   double pivot_ratio() const { return pivot_ratio_; }
-  // Block storage: factorizations handed to KLU because the block pivots
-  // were not trusted (since construction).
+  /// Block storage: factorizations handed to KLU because the block pivots
+  /// were not trusted (since construction).
   long block_fallbacks() const { return block_fallbacks_; }
 
   Matrix to_dense() const;
@@ -87,47 +87,47 @@ class JacobianMatrix {
   double* values_ = nullptr;
   Matrix dense_;
   Eigen::PartialPivLU<Matrix> dense_lu_;
-  // Both paths factorize diag(row_scale_) J diag(col_scale_): powers of two
-  // that bring every row and column to magnitude about 1, so the pivot test
-  // does not depend on the model's units (mass 1e6 kg with lengths 1e3 m).
+  /// Both paths factorize diag(row_scale_) J diag(col_scale_): powers of two
+  /// that bring every row and column to magnitude about 1, so the pivot test
+  /// does not depend on the model's units (mass 1e6 kg with lengths 1e3 m).
   Vector row_scale_, col_scale_, scaled_b_;
   Eigen::SparseMatrix<double> sparse_;
-  Vector scaled_values_;  // sparse: the equilibrated values handed to KLU
+  Vector scaled_values_;  ///< sparse: the equilibrated values handed to KLU
   std::unique_ptr<class KluFactorization> sparse_lu_;
   std::unique_ptr<class BlockFactorization> block_lu_;
-  bool block_holds_ = false;  // the last factorization is the block one
+  bool block_holds_ = false;  ///< the last factorization is the block one
   long block_fallbacks_ = 0;
   double pivot_ratio_ = 1.0;
   bool factorized_ = false;
 };
 
-// Where a component's dense local block goes in the matrix: the block
-// entries (i, j) the matrix holds, each with its slot. Entries not listed are
-// never added: those of a dropped redundant row, and structural zeros
-// (structural_pattern.hpp).
+/// Where a component's dense local block goes in the matrix: the block
+/// entries (i, j) the matrix holds, each with its slot. Entries not listed are
+/// never added: those of a dropped redundant row, and structural zeros
+/// (structural_pattern.hpp).
 struct BlockSlots {
   struct Entry {
     int i, j, slot;
   };
   std::vector<Entry> entries;
-  // values[slot] += scale * block(i, j) for each entry.
+  /// values[slot] += scale * block(i, j) for each entry.
   void add(double* values, const MatrixView& block, double scale) const;
-  // values[slot] += scale * block(j, i): the transposed block.
+  /// values[slot] += scale * block(j, i): the transposed block.
   void add_transposed(double* values, const MatrixView& block, double scale) const;
 };
 
-// A mask marks, row-major over rows x cols, the entries that may be non-zero;
-// an empty mask marks all.
+/// A mask marks, row-major over rows x cols, the entries that may be non-zero;
+/// an empty mask marks all.
 using BlockMask = std::vector<bool>;
 
-// The pattern of a block: (r, c) for every row in `rows` and column in `cols`
-// (global indices; -1 marks a dropped row or column, left out) the mask allows.
+/// The pattern of a block: (r, c) for every row in `rows` and column in `cols`
+/// (global indices; -1 marks a dropped row or column, left out) the mask allows.
 void add_block_pattern(std::vector<std::pair<int, int>>& entries, const std::vector<int>& rows,
                        const std::vector<int>& cols, const BlockMask& mask = {});
-// The slots of that block in J.
+/// The slots of that block in J.
 BlockSlots make_block_slots(const JacobianMatrix& J, const std::vector<int>& rows,
                             const std::vector<int>& cols, const BlockMask& mask = {});
-// first, first + 1, ..., first + count - 1.
+/// first, first + 1, ..., first + count - 1.
 std::vector<int> index_range(int first, int count);
 
 }  // namespace hamilton

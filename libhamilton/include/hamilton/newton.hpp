@@ -20,49 +20,49 @@ const char* to_string(NewtonStatus s);
 
 struct NewtonOptions {
   int max_iterations = 25;
-  double residual_tolerance = 1e-10;  // on |R_i| / (term size of row i)
-  double increment_tolerance = 1e-9;  // on |dy_i| / (|y_i| + increment floor)
-  bool polish = true;                 // one extra step after convergence
-  double divergence_factor = 1e8;     // residual growth over the best seen
-  // Modified Newton: keep the last factorization, across iterations and
-  // steps, while each iteration still shrinks the residual by at least
-  // `reuse_rate`; refactorize at the current iterate when it does not. The
-  // convergence test is unchanged, so the residual still reaches tolerance.
+  double residual_tolerance = 1e-10;  ///< on |R_i| / (term size of row i)
+  double increment_tolerance = 1e-9;  ///< on |dy_i| / (|y_i| + increment floor)
+  bool polish = true;                 ///< one extra step after convergence
+  double divergence_factor = 1e8;     ///< residual growth over the best seen
+  /// Modified Newton: keep the last factorization, across iterations and
+  /// steps, while each iteration still shrinks the residual by at least
+  /// `reuse_rate`; refactorize at the current iterate when it does not. The
+  /// convergence test is unchanged, so the residual still reaches tolerance.
   bool reuse_jacobian = false;
   double reuse_rate = 0.1;
-  // The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
-  // chooses by size.
+  /// The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
+  /// chooses by size.
   LinearSolver linear_solver = LinearSolver::Auto;
-  // Time assembly, factorization and solves (NewtonProfile); off: counts only.
+  /// Time assembly, factorization and solves (NewtonProfile); off: counts only.
   bool profile = false;
 };
 
-// Work done by a NewtonSolver since it was made (or reset): counts always,
-// seconds only with NewtonOptions::profile.
+/// Work done by a NewtonSolver since it was made (or reset): counts always,
+/// seconds only with NewtonOptions::profile.
 struct NewtonProfile {
-  long residual_evaluations = 0;  // residual only
-  long jacobian_evaluations = 0;  // residual and Jacobian (assembly)
+  long residual_evaluations = 0;  ///< residual only
+  long jacobian_evaluations = 0;  ///< residual and Jacobian (assembly)
   long factorizations = 0;
   long solves = 0;
-  double assembly_seconds = 0.0;  // evaluations with the Jacobian, zeroing included
+  double assembly_seconds = 0.0;  ///< evaluations with the Jacobian, zeroing included
   double factorization_seconds = 0.0;
   double solve_seconds = 0.0;
 };
 
 struct NewtonResult {
   NewtonStatus status = NewtonStatus::Converged;
-  int iterations = 0;     // linear solves
-  double residual = 0.0;  // final normalised residual
-  int worst_row = -1;     // row with the largest normalised residual
+  int iterations = 0;     ///< linear solves
+  double residual = 0.0;  ///< final normalised residual
+  int worst_row = -1;     ///< row with the largest normalised residual
 };
 
 class NewtonProblem {
  public:
   virtual ~NewtonProblem() = default;
-  // R: residual at y; S: magnitude of the terms of each row (|R_i| <= S_i);
-  // with J, also the Jacobian dR/dy into J->values().
+  /// R: residual at y; S: magnitude of the terms of each row (|R_i| <= S_i);
+  /// with J, also the Jacobian dR/dy into J->values().
   virtual void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) = 0;
-  // Absolute size below which an increment component counts as zero.
+  /// Absolute size below which an increment component counts as zero.
   virtual void increment_floor(const Vector& y, Vector& floor) = 0;
 };
 
@@ -72,7 +72,7 @@ class NewtonSolver {
   NewtonResult solve(NewtonProblem& problem, JacobianMatrix& J, Vector& y,
                      const NewtonOptions& options);
 
-  // Normalised residual max_i |R_i| / S_i with floors relative to max S.
+  /// Normalised residual max_i |R_i| / S_i with floors relative to max S.
   static double normalised_residual(const Vector& R, const Vector& S, int* worst_row);
 
   const NewtonProfile& profile() const { return profile_; }

@@ -33,7 +33,7 @@ class ReactionCsvWriter final : public Observer {
   void write_row(const State& s, double h);
   std::string path_;
   std::FILE* file_ = nullptr;
-  bool step_multipliers_;  // Hamilton's law: lambda belongs to the step just taken
+  bool step_multipliers_;  ///< Hamilton's law: lambda belongs to the step just taken
   const System* system_ = nullptr;
   Vector q_before_;
   double t_before_ = 0.0;

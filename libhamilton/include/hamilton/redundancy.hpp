@@ -20,21 +20,21 @@
 namespace hamilton {
 
 struct RedundancyReport {
-  bool checked = false;             // false: tree structure, or too large to factorise
-  std::string note;                 // why not checked, when not
-  int rank = 0;                     // of the constraint Jacobian (when checked)
-  std::vector<int> dependent_rows;  // global row indices, ascending
+  bool checked = false;             ///< false: tree structure, or too large to factorise
+  std::string note;                 ///< why not checked, when not
+  int rank = 0;                     ///< of the constraint Jacobian (when checked)
+  std::vector<int> dependent_rows;  ///< global row indices, ascending
   std::vector<EquationOrigin> dependent;
 };
 
-// Largest n * m for which the dense check runs (about 1 s of work).
+/// Largest n * m for which the dense check runs (about 1 s of work).
 inline constexpr double kRedundancyCheckLimit = 2.5e7;
 
 RedundancyReport find_redundant_rows(const System& system, const State& s, double tolerance = 1e-9);
 
-// For a scheme that cannot run with dependent rows (the ODE/DAE baselines):
-// "; dependent rows: joint 'C' (axis, z_A . x_B), ...; <what to do>", or ""
-// when none are found.
+/// For a scheme that cannot run with dependent rows (the ODE/DAE baselines):
+/// "; dependent rows: joint 'C' (axis, z_A . x_B), ...; <what to do>", or ""
+/// when none are found.
 std::string dependent_rows_advice(const System& system, const State& s);
 
 }  // namespace hamilton

@@ -20,7 +20,7 @@ class SystemEvaluator {
       constraints_.emplace_back(c->local_size(), c->rows());
   }
 
-  // f = -dV/dq + Q(q, v, t).
+  /// f = -dV/dq + Q(q, v, t).
   void applied_force(const VectorView& q, const VectorView& v, double t, VectorOut f) {
     f.setZero();
     for (std::size_t i = 0; i < potentials_.size(); ++i) {
@@ -53,7 +53,7 @@ class SystemEvaluator {
     }
   }
 
-  // The part of d2g/dt2 without the acceleration (constraint.hpp).
+  /// The part of d2g/dt2 without the acceleration (constraint.hpp).
   void acceleration_bias(const VectorView& q, const VectorView& v, double t, VectorOut bias) {
     for (std::size_t c = 0; c < constraints_.size(); ++c) {
       const Constraint& con = *system_.constraints()[c];
@@ -64,7 +64,7 @@ class SystemEvaluator {
     }
   }
 
-  // dg/dt at fixed q (prescribed motion).
+  /// dg/dt at fixed q (prescribed motion).
   void constraint_time_derivative(const VectorView& q, double t, VectorOut g_t) {
     for (std::size_t c = 0; c < constraints_.size(); ++c) {
       const Constraint& con = *system_.constraints()[c];

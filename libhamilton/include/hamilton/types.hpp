@@ -11,10 +11,10 @@ using Matrix = Eigen::MatrixXd;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 
-// Read-only views accept any Eigen expression that can be viewed without copying.
+/// Read-only views accept any Eigen expression that can be viewed without copying.
 using VectorView = Eigen::Ref<const Vector>;
 using MatrixView = Eigen::Ref<const Matrix>;
-// Writable views into caller-owned storage: components never allocate.
+/// Writable views into caller-owned storage: components never allocate.
 using VectorOut = Eigen::Ref<Vector>;
 using MatrixOut = Eigen::Ref<Matrix>;
 
