@@ -9,4 +9,5 @@ set xlabel 'time step dt (s)'
 set ylabel 'rms energy change dE (relative)'
 set title 'ur5: rms energy change vs dt'
 schemes = 'endpoint midpoint'
-plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:8 with linespoints pt 7 title word(schemes, i)
+colours = '#9400d3 #009e73'
+plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:8 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)

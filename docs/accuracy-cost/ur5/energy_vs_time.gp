@@ -10,4 +10,5 @@ set xlabel 'time t (s)'
 set ylabel '|dE| (relative energy change)'
 set title 'ur5: energy change vs time at dt = 0.001 s'
 schemes = 'endpoint midpoint'
-plot for [s in schemes] 'energy_vs_time.csv' using 2:(strcol(1) eq s ? (abs($3) > 1e-17 ? abs($3) : 1e-17) : NaN) with lines title s
+colours = '#9400d3 #009e73'
+plot for [i=1:words(schemes)] 'energy_vs_time.csv' using 2:(strcol(1) eq word(schemes, i) ? (abs($3) > 1e-17 ? abs($3) : 1e-17) : NaN) with lines lc rgb word(colours, i) title word(schemes, i)

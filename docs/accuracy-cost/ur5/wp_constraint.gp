@@ -10,8 +10,10 @@ set multiplot layout 1,2 title 'ur5: constraint error vs cost (lower left is bet
 set xlabel 'wall time of the stepping (s)'
 set ylabel 'max |g| (position constraint)'
 schemes = 'endpoint midpoint cvode cvode-bdf ida'
-plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:6 with linespoints pt 7 title word(schemes, i)
+colours = '#9400d3 #009e73 #e69f00 #0072b2 #d55e00'
+plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:6 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 set ylabel 'max |G v| (velocity constraint)'
 schemes = 'endpoint midpoint cvode cvode-bdf ida'
-plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:7 with linespoints pt 7 title word(schemes, i)
+colours = '#9400d3 #009e73 #e69f00 #0072b2 #d55e00'
+plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:7 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 unset multiplot

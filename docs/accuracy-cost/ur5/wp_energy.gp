@@ -10,5 +10,6 @@ set multiplot layout 1,1 title 'ur5: energy error vs cost (lower left is better;
 set xlabel 'wall time of the stepping (s)'
 set ylabel 'max |dE| (relative energy change)'
 schemes = 'endpoint midpoint cvode cvode-bdf ida'
-plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:5 with linespoints pt 7 title word(schemes, i)
+colours = '#9400d3 #009e73 #e69f00 #0072b2 #d55e00'
+plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:5 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 unset multiplot

@@ -10,8 +10,10 @@ set multiplot layout 1,2 title 'ur5: trajectory error vs cost (lower left is bet
 set xlabel 'wall time of the stepping (s)'
 set ylabel 'trajectory error at the final time (relative)'
 schemes = 'endpoint midpoint cvode cvode-bdf ida'
-plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:3 with linespoints pt 7 title word(schemes, i)
+colours = '#9400d3 #009e73 #e69f00 #0072b2 #d55e00'
+plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:3 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 set ylabel 'max trajectory error over the run (relative)'
 schemes = 'endpoint midpoint cvode cvode-bdf ida'
-plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:4 with linespoints pt 7 title word(schemes, i)
+colours = '#9400d3 #009e73 #e69f00 #0072b2 #d55e00'
+plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:4 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 unset multiplot
