@@ -19,8 +19,10 @@ KluFactorization::KluFactorization(int size, const int* col_starts, const int* r
   common_.ordering = 1;
   // No scaling of its own: JacobianMatrix hands KLU a matrix already
   // equilibrated by powers of two; KLU's row scaling pass was 5% of the
-  // double pendulum's step (perf, docs/performance.md).
-  common_.scale = 0;
+  // double pendulum's step (perf, docs/performance.md). -1, not 0: with 0
+  // klu_refactor still walks the matrix to validate its pattern (another 5%);
+  // the pattern is ours and fixed, and the values are checked finite first.
+  common_.scale = -1;
   symbolic_ =
       klu_analyze(size, const_cast<int*>(col_starts), const_cast<int*>(row_indices), &common_);
   if (!symbolic_) throw std::runtime_error("KLU: symbolic analysis failed");
