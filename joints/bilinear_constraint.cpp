@@ -10,25 +10,25 @@ void BilinearConstraint::add_row(const AffineMap& a, const AffineMap& b, double 
     throw std::logic_error("BilinearConstraint: row maps of different sizes");
   Row row{a,  b,  target, std::move(label), a.is_constant(), b.is_constant(), LocalMatrix(),
           {}, {}, {}};
-  for (Index k = 0; k < a.local_size(); ++k) {
-    if (!a.L.col(k).isZero(0.0)) row.a_cols.push_back(static_cast<int>(k));
-    if (!b.L.col(k).isZero(0.0)) row.b_cols.push_back(static_cast<int>(k));
-  }
+  const auto non_zeros = [](const auto& M, std::vector<Row::Entry>& out) {
+    for (Index j = 0; j < M.cols(); ++j)
+      for (Index i = 0; i < M.rows(); ++i)
+        if (M(i, j) != 0.0) out.push_back({static_cast<int>(i), static_cast<int>(j), M(i, j)});
+  };
+  non_zeros(a.L, row.a_entries);
+  non_zeros(b.L, row.b_entries);
   if (!row.a_constant && !row.b_constant) {
     row.H = a.L.transpose() * b.L;
     row.H += b.L.transpose() * a.L;
-    for (Index j = 0; j < row.H.cols(); ++j)
-      for (Index i = 0; i < row.H.rows(); ++i)
-        if (row.H(i, j) != 0.0)
-          row.h_entries.push_back({static_cast<int>(i), static_cast<int>(j), row.H(i, j)});
+    non_zeros(row.H, row.h_entries);
   }
   rows_.push_back(std::move(row));
 }
 
-Vector3 BilinearConstraint::value_of(const AffineMap& m, const std::vector<int>& cols,
+Vector3 BilinearConstraint::value_of(const Vector3& c, const std::vector<Row::Entry>& L,
                                      const VectorView& q) {
-  Vector3 out = m.c;
-  for (const int k : cols) out += m.L.col(k) * q[k];
+  Vector3 out = c;
+  for (const Row::Entry& e : L) out[e.i] += e.value * q[e.j];
   return out;
 }
 
@@ -36,7 +36,7 @@ void BilinearConstraint::evaluate(const VectorView& q, double, VectorOut g) cons
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     g[static_cast<Index>(r)] =
-        value_of(row.a, row.a_cols, q).dot(value_of(row.b, row.b_cols, q)) - row.target;
+        value_of(row.a.c, row.a_entries, q).dot(value_of(row.b.c, row.b_entries, q)) - row.target;
   }
 }
 
@@ -46,10 +46,10 @@ void BilinearConstraint::jacobian(const VectorView& q, double, MatrixOut G) cons
     const Index i = static_cast<Index>(r);
     // d(a . b)/dq = b^T La + a^T Lb
     G.row(i).setZero();
-    const Vector3 a = value_of(row.a, row.a_cols, q);
-    const Vector3 b = value_of(row.b, row.b_cols, q);
-    for (const int k : row.a_cols) G(i, k) += b.dot(row.a.L.col(k));
-    for (const int k : row.b_cols) G(i, k) += a.dot(row.b.L.col(k));
+    const Vector3 a = value_of(row.a.c, row.a_entries, q);
+    const Vector3 b = value_of(row.b.c, row.b_entries, q);
+    for (const Row::Entry& e : row.a_entries) G(i, e.j) += b[e.i] * e.value;
+    for (const Row::Entry& e : row.b_entries) G(i, e.j) += a[e.i] * e.value;
   }
 }
 

@@ -14,9 +14,9 @@
 //
 // The constant Hessians are formed once, at construction. Nothing in the
 // per-step functions allocates (fixed-maximum Eigen types, kMaxJointLocal).
-// A map touches few of the local coordinates (a body axis: 3 of 24), so each
-// row keeps the columns its maps use and its Hessian's non-zeros, and the
-// per-step functions visit only those (exact: the skipped terms are zeros).
+// A map touches few of the local coordinates (a body axis: 3 of 72 entries
+// of L), so each row keeps the non-zeros of its maps and of its Hessian, and
+// the per-step functions visit only those (exact: the skipped terms are zeros).
 
 #include <string>
 #include <vector>
@@ -53,15 +53,15 @@ class BilinearConstraint : public Constraint {
     std::string label;
     bool a_constant, b_constant;
     LocalMatrix H;  ///< La^T Lb + Lb^T La; empty when a or b is constant (a linear row)
-    std::vector<int> a_cols, b_cols;  ///< columns of La, Lb with a non-zero
     struct Entry {
       int i, j;
       double value;
     };
-    std::vector<Entry> h_entries;  ///< the non-zeros of H
+    std::vector<Entry> a_entries, b_entries;  ///< the non-zeros of La, Lb
+    std::vector<Entry> h_entries;             ///< the non-zeros of H
   };
-  /// a(q) from the columns the map uses.
-  static Vector3 value_of(const AffineMap& m, const std::vector<int>& cols, const VectorView& q);
+  /// L q + c from the non-zeros of L.
+  static Vector3 value_of(const Vector3& c, const std::vector<Row::Entry>& L, const VectorView& q);
   std::vector<Row> rows_;
 };
 
