@@ -8,8 +8,7 @@ void BilinearConstraint::add_row(const AffineMap& a, const AffineMap& b, double 
                                  std::string label) {
   if (a.local_size() != b.local_size())
     throw std::logic_error("BilinearConstraint: row maps of different sizes");
-  Row row{a,  b,  target, std::move(label), a.is_constant(), b.is_constant(), LocalMatrix(),
-          {}, {}, {}};
+  Row row{a.c, b.c, target, std::move(label), {}, {}, {}};
   const auto non_zeros = [](const auto& M, std::vector<Row::Entry>& out) {
     for (Index j = 0; j < M.cols(); ++j)
       for (Index i = 0; i < M.rows(); ++i)
@@ -17,10 +16,9 @@ void BilinearConstraint::add_row(const AffineMap& a, const AffineMap& b, double 
   };
   non_zeros(a.L, row.a_entries);
   non_zeros(b.L, row.b_entries);
-  if (!row.a_constant && !row.b_constant) {
-    row.H = a.L.transpose() * b.L;
-    row.H += b.L.transpose() * a.L;
-    non_zeros(row.H, row.h_entries);
+  if (!a.is_constant() && !b.is_constant()) {
+    const Matrix H = a.L.transpose() * b.L + b.L.transpose() * a.L;
+    non_zeros(H, row.h_entries);
   }
   rows_.push_back(std::move(row));
 }
@@ -36,7 +34,7 @@ void BilinearConstraint::evaluate(const VectorView& q, double, VectorOut g) cons
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     g[static_cast<Index>(r)] =
-        value_of(row.a.c, row.a_entries, q).dot(value_of(row.b.c, row.b_entries, q)) - row.target;
+        value_of(row.ca, row.a_entries, q).dot(value_of(row.cb, row.b_entries, q)) - row.target;
   }
 }
 
@@ -46,8 +44,8 @@ void BilinearConstraint::jacobian(const VectorView& q, double, MatrixOut G) cons
     const Index i = static_cast<Index>(r);
     // d(a . b)/dq = b^T La + a^T Lb
     G.row(i).setZero();
-    const Vector3 a = value_of(row.a.c, row.a_entries, q);
-    const Vector3 b = value_of(row.b.c, row.b_entries, q);
+    const Vector3 a = value_of(row.ca, row.a_entries, q);
+    const Vector3 b = value_of(row.cb, row.b_entries, q);
     for (const Row::Entry& e : row.a_entries) G(i, e.j) += b[e.i] * e.value;
     for (const Row::Entry& e : row.b_entries) G(i, e.j) += a[e.i] * e.value;
   }
@@ -66,7 +64,11 @@ void BilinearConstraint::acceleration_bias(const VectorView&, const VectorView& 
                                            VectorOut bias) const {
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
-    bias[static_cast<Index>(r)] = row.H.size() > 0 ? 2.0 * row.a.rate(v).dot(row.b.rate(v)) : 0.0;
+    const Vector3 zero = Vector3::Zero();
+    bias[static_cast<Index>(r)] =
+        row.h_entries.empty()
+            ? 0.0
+            : 2.0 * value_of(zero, row.a_entries, v).dot(value_of(zero, row.b_entries, v));
   }
 }
 

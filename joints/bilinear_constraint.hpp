@@ -15,8 +15,10 @@
 // The constant Hessians are formed once, at construction. Nothing in the
 // per-step functions allocates (fixed-maximum Eigen types, kMaxJointLocal).
 // A map touches few of the local coordinates (a body axis: 3 of 72 entries
-// of L), so each row keeps the non-zeros of its maps and of its Hessian, and
-// the per-step functions visit only those (exact: the skipped terms are zeros).
+// of L), so each row keeps only the non-zeros of its maps and of its Hessian,
+// and the per-step functions visit only those (exact: the skipped terms are
+// zeros). Dense fixed-maximum 24 x 24 Hessians per row had made a revolute
+// joint 48 kB (80 MB for the 1000-link chain) and the step memory-bound.
 
 #include <string>
 #include <vector>
@@ -45,20 +47,18 @@ class BilinearConstraint : public Constraint {
   void add_row(const AffineMap& a, const AffineMap& b, double target, std::string label);
 
  private:
-  using LocalMatrix =
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxJointLocal, kMaxJointLocal>;
   struct Row {
-    AffineMap a, b;
-    double target;
-    std::string label;
-    bool a_constant, b_constant;
-    LocalMatrix H;  ///< La^T Lb + Lb^T La; empty when a or b is constant (a linear row)
     struct Entry {
       int i, j;
       double value;
     };
-    std::vector<Entry> a_entries, b_entries;  ///< the non-zeros of La, Lb
-    std::vector<Entry> h_entries;             ///< the non-zeros of H
+    Vector3 ca, cb;  ///< the maps' constant parts
+    double target;
+    std::string label;
+    std::vector<Entry> a_entries, b_entries;  ///< the non-zeros of La, Lb (3 x local)
+    /// The non-zeros of the constant Hessian La^T Lb + Lb^T La; empty for a
+    /// linear row (a or b constant).
+    std::vector<Entry> h_entries;
   };
   /// L q + c from the non-zeros of L.
   static Vector3 value_of(const Vector3& c, const std::vector<Row::Entry>& L, const VectorView& q);
