@@ -99,10 +99,11 @@ void replace_once(std::string& text, const std::string& from, const std::string&
   text.replace(at, from.size(), to);
 }
 
-// What CVODE and IDA say when initialised on `m`, which they must refuse.
+// What IDA says when initialised on `m`, which it must refuse (CVODE drops
+// dependent rows like the endpoint scheme; IDA's DAE does not).
 std::vector<std::string> baseline_refusals(const Model& m) {
   std::vector<std::string> out;
-  for (const char* name : {"cvode", "ida"}) {
+  for (const char* name : {"ida"}) {
     SchemeSpec spec;
     spec.name = name;
     auto scheme = make_scheme(m.system, spec);
@@ -117,7 +118,7 @@ std::vector<std::string> baseline_refusals(const Model& m) {
 }
 
 // S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
-// drops them; the ODE and DAE baselines cannot, and refuse with the rows named.
+// and CVODE drop them; IDA cannot, and refuses with the rows named.
 TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
   std::string yaml = model_text("S4_fourbar.yaml");
   replace_once(yaml, "type: in_plane_revolute", "type: revolute");
@@ -211,17 +212,51 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
   EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
 }
 
-// The ODE and DAE baselines cannot drop the dependent row: they refuse and name it.
-TEST(MechanismModels, BricardBaselinesRefuseAndNameTheDependentRow) {
+// IDA cannot drop the dependent row: it refuses and names it.
+TEST(MechanismModels, BricardIdaRefusesAndNamesTheDependentRow) {
   const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
   const std::vector<std::string> refusals = baseline_refusals(m);
-  EXPECT_EQ(refusals.size(), 2u);
+  EXPECT_EQ(refusals.size(), 1u);
   for (const std::string& what : refusals) {
     // [M G^T; G 0] is 60 + 60 square and one short of full rank.
     EXPECT_NE(what.find("rank 119 of 120"), std::string::npos) << what;
     EXPECT_NE(what.find("dependent rows: 'j6' (revolute axis, z_A . y_B);"), std::string::npos)
         << what;
   }
+}
+
+// CVODE leaves the dependent row out (its multiplier 0) and runs the loop:
+// the trajectory agrees with the endpoint scheme at a small step, energy is
+// held to CVODE's tolerance, and the loop stays closed to the same order.
+TEST(MechanismModels, BricardCvodeDropsTheDependentRowAndAgreesWithTheEndpointScheme) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  const double T = 0.2;
+  SchemeSpec cv;
+  cv.name = "cvode";
+  cv.rtol = 1e-10;
+  cv.atol = 1e-12;
+  auto cvode = make_scheme(m.system, cv);
+  RunOptions o;
+  o.dt = 1e-3;
+  o.duration = T;
+  const RunSummary c = simulate(m.system, *cvode, m.initial.state, o);
+  ASSERT_TRUE(c.completed) << (c.failure ? c.failure->reason : "");
+  EXPECT_NE(cvode->description().find("1 redundant rows dropped"), std::string::npos)
+      << cvode->description();
+  EXPECT_LT(c.energy.max_abs, 1e-7);
+  EXPECT_LT(c.position.max_abs, 1e-7);
+
+  auto endpoint = make_scheme(m.system, SchemeSpec{});
+  RunOptions e = o;
+  e.dt = 1e-4;
+  const RunSummary r = simulate(m.system, *endpoint, m.initial.state, e);
+  ASSERT_TRUE(r.completed);
+  const double dq = (cvode->state().q - endpoint->state().q).cwiseAbs().maxCoeff();
+  std::printf(
+      "[ measured ] Bricard, CVODE rtol 1e-10: max |dE|/E_s %.2e, max |g| %.2e; "
+      "max |q_cvode - q_endpoint(dt 1e-4)| %.2e at t = %g s\n",
+      c.energy.max_abs, c.position.max_abs, dq, T);
+  EXPECT_LT(dq, 1e-5);
 }
 
 }  // namespace

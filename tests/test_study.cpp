@@ -151,7 +151,7 @@ namespace {
 
 // A scheme that refuses the model is skipped with its reason, not a failure:
 // the four-bar with a spatial revolute closing the loop has 3 dependent
-// rows, which CVODE's index-1 form cannot take.
+// rows, which IDA's Newton matrix cannot take (CVODE leaves them out).
 TEST(Study, SkipsASchemeThatRefusesTheModel) {
   std::ifstream in(std::string(MODELS_DIR) + "/S4_fourbar.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -165,7 +165,7 @@ TEST(Study, SkipsASchemeThatRefusesTheModel) {
   std::ofstream(model) << text;
   const std::string cmd = std::string(MULTIBODY_SIM) + " --log-level warn study " + model.string() +
                           " --dts 0.01,0.005 --reference-dt 0.005 --duration 0.05 --schemes "
-                          "endpoint,cvode --no-plots --out-dir " +
+                          "endpoint,ida --no-plots --out-dir " +
                           (dir / "out").string() + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -173,7 +173,7 @@ TEST(Study, SkipsASchemeThatRefusesTheModel) {
   while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
   const int status = pclose(p);
   EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << out;
-  EXPECT_NE(out.find("skipped cvode: it refuses this model: CVODE index-1 form"), std::string::npos)
+  EXPECT_NE(out.find("skipped ida: it refuses this model: IDA: the matrix"), std::string::npos)
       << out;
   const auto rows = read_csv(dir / "out" / "study.csv");
   EXPECT_EQ(rows.size(), 2u);  // the two endpoint runs

@@ -19,25 +19,26 @@ struct SimulationSettings {
   double dt = 1e-3;                 ///< s; the output interval for cvode and ida
   double duration = 1.0;            ///< s
   double energy_scale = 0.0;        ///< J; <= 0: |E0|
-  InconsistentPolicy initial_conditions = InconsistentPolicy::Project;
-  NewtonOptions newton;
+  InconsistentPolicy initial_conditions = InconsistentPolicy::Project;  ///< project | refuse
+  NewtonOptions newton;  ///< the `newton:` block (tolerances, linear solver, modified Newton)
   std::string cvode_method = "adams";  ///< adams | bdf
   std::optional<double> rtol, atol;    ///< cvode and ida; unset: the scheme's defaults
   StepReduction step_reduction;        ///< halve and retry a failed step; off by default
 };
 
+/// A loaded (or built) model: the system, its consistent initial state, its settings.
 struct Model {
   Model() = default;
-  Model(Model&&) = default;
-  Model& operator=(Model&&) = default;
+  Model(Model&&) = default;             ///< movable (a System owns its components)
+  Model& operator=(Model&&) = default;  ///< movable
 
-  std::string name;
-  std::string description;
+  std::string name;               ///< the file's `name:` (or the file name)
+  std::string description;        ///< the file's `description:`
   std::string source;             ///< the file path, or the label given to the string loader
   System system;                  ///< finalized
   InitialState initial;           ///< consistent: satisfies g = 0 and G v + g_t = 0
   ConsistencyReport consistency;  ///< how far the given values had to move
-  SimulationSettings simulation;
+  SimulationSettings simulation;  ///< the `simulation:` block
 };
 
 }  // namespace hamilton

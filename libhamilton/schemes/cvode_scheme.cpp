@@ -43,6 +43,7 @@ class CvodeScheme::Ode {
   // Full q, v and lambda at time t.
   virtual void unpack(double t, const double* y, State& s) = 0;
   virtual void check_initial_state(const State&) {}
+  virtual std::size_t dropped_rows() const { return 0; }
 };
 
 // Paper Eqs. 4-7: (x, y, u, v) of one particle on a graph surface z = f(x, y).
@@ -147,8 +148,21 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
   }
 
   // Partial pivoting keeps the right-hand side free of allocations but needs
-  // a nonsingular matrix: refuse dependent rows up front, with a clear reason.
+  // a nonsingular matrix. Dependent rows (a closed loop of spatial joints)
+  // are found at the initial state and left out as the endpoint scheme does:
+  // each becomes the row lambda_r = 0, which changes nothing else because
+  // its condition is implied by the rows kept. Anything still singular is
+  // refused with a clear reason.
   void check_initial_state(const State& s0) override {
+    const RedundancyReport redundancy = find_redundant_rows(system_, s0);
+    dropped_ = redundancy.dependent_rows;
+    if (!dropped_.empty()) {
+      std::string rows;
+      for (const auto& o : redundancy.dependent)
+        rows += (rows.empty() ? "" : "; ") + ("'" + o.component + "' (" + o.equation + ")");
+      logger()->info("cvode: {} redundant constraint row(s) left out (rank {} of {}): {}",
+                     dropped_.size(), redundancy.rank, m_, rows);
+    }
     solve(s0.t, s0.q, s0.v);
     const Eigen::FullPivLU<Matrix> full(K_);
     if (full.rank() < n_ + m_)
@@ -160,6 +174,9 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
           dependent_rows_advice(system_, s0));
   }
 
+  /// Rows left out, for description().
+  std::size_t dropped_rows() const override { return dropped_.size(); }
+
  private:
   void solve(double t, const VectorView& q, const VectorView& v) {
     evaluator_.constraint_jacobian(q, t, G_);
@@ -168,6 +185,12 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
     evaluator_.applied_force(q, v, t, rhs_.head(n_));
     evaluator_.acceleration_bias(q, v, t, rhs_.tail(m_));
     rhs_.tail(m_) *= -1.0;
+    for (const int r : dropped_) {
+      K_.row(n_ + r).setZero();
+      K_.col(n_ + r).setZero();
+      K_(n_ + r, n_ + r) = 1.0;
+      rhs_[n_ + r] = 0.0;
+    }
     lu_.compute(K_);
     solution_ = lu_.solve(rhs_);
   }
@@ -178,6 +201,7 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
   Matrix K_, G_;
   Vector rhs_, solution_;
   Eigen::PartialPivLU<Matrix> lu_;
+  std::vector<int> dropped_;  // dependent rows, left out (lambda = 0)
 };
 
 // Owns the SUNDIALS objects; they all hang off one context per scheme, so
@@ -318,7 +342,10 @@ std::string CvodeScheme::description() const {
   const bool minimal = options_.form == CvodeOptions::Form::Minimal;
   return std::string("CVODE ") + (adams ? "Adams (fixed point)" : "BDF (Newton, dense)") + ", " +
          (minimal ? "minimal coordinates" : "index-1 ODE") + ", rtol " +
-         format_number(options_.rtol) + ", atol " + format_number(options_.atol);
+         format_number(options_.rtol) + ", atol " + format_number(options_.atol) +
+         (ode_->dropped_rows()
+              ? ", " + std::to_string(ode_->dropped_rows()) + " redundant rows dropped"
+              : "");
 }
 
 void CvodeScheme::initialize(const State& s0) {

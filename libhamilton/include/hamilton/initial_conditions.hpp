@@ -14,20 +14,23 @@
 
 namespace hamilton {
 
+/// A state as given, with the coordinates the constraints are to solve for.
 struct InitialState {
-  State state;
+  State state;                      ///< t (s), q, v as given; consistent after make_consistent()
   std::vector<bool> position_free;  ///< per coordinate; empty: none free
-  std::vector<bool> velocity_free;
+  std::vector<bool> velocity_free;  ///< per rate; empty: none free
 };
 
 enum class InconsistentPolicy { Project, Refuse };
 
+/// What make_consistent() found and did.
 struct ConsistencyReport {
   double position_residual_before = 0.0;  ///< max |g| as given
   double velocity_residual_before = 0.0;  ///< max |G v + g_t| as given
   double position_moved = 0.0;            ///< max |dq| over coordinates that were given
   double velocity_moved = 0.0;            ///< max |dv| over rates that were given
-  int iterations = 0;
+  int iterations = 0;                     ///< Newton iterations of the position projection
+  /// True when a given coordinate or rate had to move.
   bool moved_given_values() const { return position_moved > 0.0 || velocity_moved > 0.0; }
 };
 
@@ -59,6 +62,7 @@ class SaddlePointSystem;
 /// left out. Diagnostics, not the step.
 class VelocityProjector {
  public:
+  /// Builds the sparse saddle point of `system` (once).
   explicit VelocityProjector(const System& system);
   ~VelocityProjector();
   /// The projected velocity (NaN where the constraints lost rank), valid until the next call.

@@ -17,10 +17,10 @@ namespace hamilton {
 
 /// A step that could not be taken: where, and why.
 struct Failure {
-  double time = 0.0;  ///< s, start of the step that failed
-  long step = 0;      ///< 1-based index of the interval that failed
-  StepStatus status = StepStatus::Ok;
-  std::string reason;  ///< one line, the text the command line prints
+  double time = 0.0;                   ///< s, start of the step that failed
+  long step = 0;                       ///< 1-based index of the interval that failed
+  StepStatus status = StepStatus::Ok;  ///< the kind of failure
+  std::string reason;                  ///< one line, the text the command line prints
   /// The equation with the largest normalised residual (empty when unknown,
   /// e.g. an energy-limit stop or a SUNDIALS failure).
   std::string component, equation;
@@ -29,21 +29,22 @@ struct Failure {
 
 /// Halve-and-retry on a failed step (off by default).
 struct StepReduction {
-  bool enabled = false;
+  bool enabled = false;   ///< off by default: a failed step ends the run
   int max_halvings = 10;  ///< smallest step: dt / 2^max_halvings
   int grow_after = 4;     ///< successful steps at a reduced size before doubling it
 };
 
 /// Counts over all intervals an IntervalStepper took.
 struct StepTally {
-  long step_reductions = 0;    ///< halvings after a failed step (each logged)
-  long reduced_steps = 0;      ///< steps taken below dt (sub-steps of a reduced interval)
-  double smallest_step = 0.0;  ///< s
-  long newton_iterations_total = 0;
-  int newton_iterations_max = 0;                     ///< per step that succeeded
+  long step_reductions = 0;          ///< halvings after a failed step (each logged)
+  long reduced_steps = 0;            ///< steps taken below dt (sub-steps of a reduced interval)
+  double smallest_step = 0.0;        ///< s
+  long newton_iterations_total = 0;  ///< over all steps, failed attempts included
+  int newton_iterations_max = 0;     ///< per step that succeeded
   std::chrono::steady_clock::duration in_scheme{0};  ///< time inside Scheme::advance()
 };
 
+/// Takes the dt intervals of a run on one scheme, with step reduction.
 class IntervalStepper {
  public:
   /// dt (s): the nominal step, the base of the reduced sizes dt / 2^level.
@@ -55,6 +56,7 @@ class IntervalStepper {
   /// left by a step that said Ok is reported, not retried).
   std::optional<Failure> advance(double length, long interval);
 
+  /// Counts over all intervals so far.
   const StepTally& tally() const { return tally_; }
   /// Newton iterations of the last advance() (all its sub-steps).
   int last_newton_iterations() const { return last_iterations_; }

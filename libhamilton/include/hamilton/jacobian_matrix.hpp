@@ -46,6 +46,7 @@ const char* to_string(Storage storage);
 
 enum class FactorStatus { Ok, Singular, NonFinite };
 
+/// The Newton matrix: fixed pattern, flat value slots, dense LU, KLU or block LU.
 class JacobianMatrix {
  public:
   /// entries: the (row, column) pairs that may be non-zero; duplicates allowed.
@@ -56,15 +57,20 @@ class JacobianMatrix {
   JacobianMatrix(const JacobianMatrix&) = delete;
   JacobianMatrix& operator=(const JacobianMatrix&) = delete;
 
+  /// Unknowns (rows = columns).
   int size() const { return size_; }
+  /// Which factorization serves it.
   Storage storage() const { return storage_; }
   /// Entries held: the pattern plus the diagonal (sparse), size^2 (dense).
   long stored_entries() const;
   /// Position of (row, col) in values(); the entry must be in the pattern.
   int slot(int row, int col) const;
+  /// The value slots components add into.
   double* values() { return values_; }
+  /// Zeroes every value slot.
   void set_zero();
 
+  /// Factorizes the current values (equilibrated); Ok, Singular or NonFinite.
   FactorStatus factorize();
   /// x = J^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
@@ -78,6 +84,7 @@ class JacobianMatrix {
   /// were not trusted (since construction).
   long block_fallbacks() const { return block_fallbacks_; }
 
+  /// The matrix as a dense copy (tests, diagnostics).
   Matrix to_dense() const;
 
  private:
@@ -106,10 +113,11 @@ class JacobianMatrix {
 /// never added: those of a dropped redundant row, and structural zeros
 /// (structural_pattern.hpp).
 struct BlockSlots {
+  /// Block entry (i, j) goes to values()[slot].
   struct Entry {
     int i, j, slot;
   };
-  std::vector<Entry> entries;
+  std::vector<Entry> entries;  ///< the entries the matrix holds
   /// values[slot] += scale * block(i, j) for each entry.
   void add(double* values, const MatrixView& block, double scale) const;
   /// values[slot] += scale * block(j, i): the transposed block.

@@ -47,18 +47,25 @@ class MetricsAccumulator {
   /// Measures one state, adds it to the series and returns it.
   Sample observe(const State& s);
 
+  /// J, the scale of the relative energy changes.
   double energy_scale() const { return scale_; }
+  /// J, E_0.
   double initial_energy() const { return E0_; }
+  /// Relative energy change over the samples.
   const SeriesStats& energy() const { return energy_; }
+  /// The same with v projected onto the constraint tangent space.
   const SeriesStats& energy_projected() const { return energy_projected_; }
+  /// max |g| (m) over the samples.
   const SeriesStats& position() const { return position_; }
+  /// max |G v + g_t| (m/s) over the samples.
   const SeriesStats& velocity() const { return velocity_; }
   /// Sample state r as g values (signed), for CSV output.
   const Vector& last_constraints() const { return g_; }
+  /// G v + g_t of the last sample, per row.
   const Vector& last_velocity_constraints() const { return gv_; }
   /// First time |dE| exceeded `threshold` (reported as energy growth onset).
   std::optional<double> first_exceed_time() const { return first_exceed_; }
-  static constexpr double kEnergyGrowthThreshold = 1e-3;
+  static constexpr double kEnergyGrowthThreshold = 1e-3;  ///< relative |dE| of the onset
 
  private:
   Sample measure(const State& s);

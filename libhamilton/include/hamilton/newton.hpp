@@ -15,11 +15,14 @@
 
 namespace hamilton {
 
+/// How a Newton solve ended.
 enum class NewtonStatus { Converged, NotConverged, Diverged, Singular, NonFinite };
+/// "converged", "not converged", ...
 const char* to_string(NewtonStatus s);
 
+/// Newton's settings (the model's `simulation: newton:` block).
 struct NewtonOptions {
-  int max_iterations = 25;
+  int max_iterations = 25;            ///< linear solves before NotConverged
   double residual_tolerance = 1e-10;  ///< on |R_i| / (term size of row i)
   double increment_tolerance = 1e-9;  ///< on |dy_i| / (|y_i| + increment floor)
   bool polish = true;                 ///< one extra step after convergence
@@ -29,7 +32,7 @@ struct NewtonOptions {
   /// `reuse_rate`; refactorize at the current iterate when it does not. The
   /// convergence test is unchanged, so the residual still reaches tolerance.
   bool reuse_jacobian = false;
-  double reuse_rate = 0.1;
+  double reuse_rate = 0.1;  ///< required residual reduction per reused iteration
   /// The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
   /// chooses by size.
   LinearSolver linear_solver = LinearSolver::Auto;
@@ -40,22 +43,24 @@ struct NewtonOptions {
 /// Work done by a NewtonSolver since it was made (or reset): counts always,
 /// seconds only with NewtonOptions::profile.
 struct NewtonProfile {
-  long residual_evaluations = 0;  ///< residual only
-  long jacobian_evaluations = 0;  ///< residual and Jacobian (assembly)
-  long factorizations = 0;
-  long solves = 0;
-  double assembly_seconds = 0.0;  ///< evaluations with the Jacobian, zeroing included
-  double factorization_seconds = 0.0;
-  double solve_seconds = 0.0;
+  long residual_evaluations = 0;       ///< residual only
+  long jacobian_evaluations = 0;       ///< residual and Jacobian (assembly)
+  long factorizations = 0;             ///< numeric factorizations
+  long solves = 0;                     ///< triangular solves
+  double assembly_seconds = 0.0;       ///< evaluations with the Jacobian, zeroing included
+  double factorization_seconds = 0.0;  ///< s
+  double solve_seconds = 0.0;          ///< s
 };
 
+/// What one Newton solve did.
 struct NewtonResult {
-  NewtonStatus status = NewtonStatus::Converged;
-  int iterations = 0;     ///< linear solves
-  double residual = 0.0;  ///< final normalised residual
-  int worst_row = -1;     ///< row with the largest normalised residual
+  NewtonStatus status = NewtonStatus::Converged;  ///< how it ended
+  int iterations = 0;                             ///< linear solves
+  double residual = 0.0;                          ///< final normalised residual
+  int worst_row = -1;                             ///< row with the largest normalised residual
 };
 
+/// The equations R(y) = 0 a NewtonSolver solves (a scheme's step).
 class NewtonProblem {
  public:
   virtual ~NewtonProblem() = default;
@@ -66,16 +71,21 @@ class NewtonProblem {
   virtual void increment_floor(const Vector& y, Vector& floor) = 0;
 };
 
+/// Newton's method with row-scaled residual and increment tests and a polish step.
 class NewtonSolver {
  public:
+  /// For problems of `size` unknowns (buffers allocated here, not per solve).
   explicit NewtonSolver(int size);
+  /// Solves R(y) = 0 from the guess y (overwritten), assembling into J.
   NewtonResult solve(NewtonProblem& problem, JacobianMatrix& J, Vector& y,
                      const NewtonOptions& options);
 
   /// Normalised residual max_i |R_i| / S_i with floors relative to max S.
   static double normalised_residual(const Vector& R, const Vector& S, int* worst_row);
 
+  /// The work done since construction or reset_profile().
   const NewtonProfile& profile() const { return profile_; }
+  /// Zeroes profile().
   void reset_profile() { profile_ = {}; }
 
  private:
