@@ -89,8 +89,10 @@ std::vector<HeldRow> read_initial_joint_targets(const YamlField& initial, const 
   m.finish();
   std::vector<HeldRow> out;
   for (const auto& key : order) {
-    const auto& [target, where] = targets.at(key);
-    out.push_back(located(where, [&] { return held_joint_target(target, t0); }));
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one.
+    const auto& entry = targets.at(key);
+    const auto& target = entry.first;
+    out.push_back(located(entry.second, [&] { return held_joint_target(target, t0); }));
   }
   return out;
 }
