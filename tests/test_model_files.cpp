@@ -133,6 +133,12 @@ TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
   auto endpoint = make_scheme(m.system, SchemeSpec{});
   endpoint->initialize(m.initial.state);
   EXPECT_TRUE(endpoint->advance(1e-3).ok());
+  SchemeSpec cv;
+  cv.name = "cvode";
+  auto cvode = make_scheme(m.system, cv);
+  cvode->initialize(m.initial.state);
+  EXPECT_NE(cvode->description().find("3 redundant rows dropped"), std::string::npos);
+  EXPECT_TRUE(cvode->advance(1e-3).ok());
 }
 
 // The orthogonal Bricard loop (models/bricard.yaml): 5 moving rigid bodies and

@@ -330,7 +330,8 @@ TEST(Failures, InvalidInputIsAModelError) {
   minimal.form = CvodeOptions::Form::Minimal;
   EXPECT_THROW(CvodeScheme(free_fall, minimal), ModelError);
 
-  // The same joint twice: dependent rows, a singular [M G^T; G 0].
+  // The same joint twice: dependent rows, a singular [M G^T; G 0]. CVODE
+  // leaves the second out (as the endpoint scheme does); IDA refuses.
   System doubled;
   auto& q = doubled.emplace_body<Particle>("particle", 1.0);
   auto surface = std::make_shared<Paraboloid>(0.5, 0.5);
@@ -339,7 +340,9 @@ TEST(Failures, InvalidInputIsAModelError) {
   doubled.finalize();
   CvodeScheme cvode(doubled);
   EXPECT_EQ(cvode.form(), CvodeOptions::Form::Index1);
-  EXPECT_THROW(cvode.initialize(bowl->initial), ModelError);
+  EXPECT_NO_THROW(cvode.initialize(bowl->initial));
+  EXPECT_NE(cvode.description().find("1 redundant rows dropped"), std::string::npos);
+  EXPECT_TRUE(cvode.advance(1e-3).ok());
   IdaScheme ida(doubled);
   EXPECT_THROW(ida.initialize(bowl->initial), ModelError);
 }

@@ -156,13 +156,7 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
   void check_initial_state(const State& s0) override {
     const RedundancyReport redundancy = find_redundant_rows(system_, s0);
     dropped_ = redundancy.dependent_rows;
-    if (!dropped_.empty()) {
-      std::string rows;
-      for (const auto& o : redundancy.dependent)
-        rows += (rows.empty() ? "" : "; ") + ("'" + o.component + "' (" + o.equation + ")");
-      logger()->info("cvode: {} redundant constraint row(s) left out (rank {} of {}): {}",
-                     dropped_.size(), redundancy.rank, m_, rows);
-    }
+    log_dropped_rows("cvode", redundancy, m_);
     solve(s0.t, s0.q, s0.v);
     const Eigen::FullPivLU<Matrix> full(K_);
     if (full.rank() < n_ + m_)

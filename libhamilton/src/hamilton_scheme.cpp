@@ -324,13 +324,7 @@ void HamiltonScheme::initialize(const State& s0) {
       options_.drop_redundant_rows ? find_redundant_rows(system_, s0) : RedundancyReport{};
   std::vector<bool> active(static_cast<std::size_t>(m), true);
   for (int r : redundancy_.dependent_rows) active[static_cast<std::size_t>(r)] = false;
-  if (!redundancy_.dependent_rows.empty()) {
-    std::string rows;
-    for (const auto& o : redundancy_.dependent)
-      rows += (rows.empty() ? "" : "; ") + ("'" + o.component + "' (" + o.equation + ")");
-    logger()->info("{} redundant constraint row(s) dropped (rank {} of {}): {}",
-                   redundancy_.dependent_rows.size(), redundancy_.rank, m, rows);
-  }
+  log_dropped_rows(std::string(name()).c_str(), redundancy_, m);
   problem_ = std::make_unique<Problem>(system_, options_.placement, active);
   const int size = problem_->size();
   const Storage storage = choose_storage(options_.newton.linear_solver, size, options_.dense_limit);

@@ -3,6 +3,8 @@
 #include <map>
 #include <numeric>
 
+#include "hamilton/logging.hpp"
+
 namespace hamilton {
 
 namespace {
@@ -75,18 +77,27 @@ RedundancyReport find_redundant_rows(const System& system, const State& s, doubl
   return report;
 }
 
+std::string dependent_rows_list(const RedundancyReport& r, const char* separator) {
+  std::string out;
+  for (std::size_t k = 0; k < r.dependent.size(); ++k) {
+    if (k > 0) out += separator;
+    out += "'" + r.dependent[k].component + "' (" + r.dependent[k].equation + ")";
+  }
+  return out;
+}
+
+void log_dropped_rows(const char* scheme, const RedundancyReport& r, int rows) {
+  if (r.dependent_rows.empty()) return;
+  logger()->info("{}: {} redundant constraint row(s) dropped (rank {} of {}): {}", scheme,
+                 r.dependent_rows.size(), r.rank, rows, dependent_rows_list(r, "; "));
+}
+
 std::string dependent_rows_advice(const System& system, const State& s) {
   const RedundancyReport r = find_redundant_rows(system, s);
   if (r.dependent.empty()) return "";
-  std::string out = "; dependent rows: ";
-  for (std::size_t k = 0; k < r.dependent.size(); ++k) {
-    if (k > 0) out += ", ";
-    out += "'" + r.dependent[k].component + "' (" + r.dependent[k].equation + ")";
-  }
-  out +=
-      "; the endpoint and midpoint schemes drop them, or close a planar loop with an "
-      "in_plane_revolute joint";
-  return out;
+  return "; dependent rows: " + dependent_rows_list(r, ", ") +
+         "; the endpoint and midpoint schemes drop them, or close a planar loop with an "
+         "in_plane_revolute joint";
 }
 
 }  // namespace hamilton

@@ -32,6 +32,12 @@ inline constexpr double kRedundancyCheckLimit = 2.5e7;
 
 RedundancyReport find_redundant_rows(const System& system, const State& s, double tolerance = 1e-9);
 
+/// "'C' (axis, z_A . x_B)<separator>..." for the dependent rows of `r`.
+std::string dependent_rows_list(const RedundancyReport& r, const char* separator);
+
+/// Logs (info) that `scheme` dropped r's dependent rows, if any, of `rows` rows.
+void log_dropped_rows(const char* scheme, const RedundancyReport& r, int rows);
+
 /// For a scheme that cannot run with dependent rows (the ODE/DAE baselines):
 /// "; dependent rows: joint 'C' (axis, z_A . x_B), ...; <what to do>", or ""
 /// when none are found.
