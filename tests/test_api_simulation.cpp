@@ -16,6 +16,7 @@
 #include "hamilton/input_load.hpp"
 #include "hamilton/simulation.hpp"
 #include "model/yaml_loader.hpp"
+#include "support/model_texts.hpp"
 
 namespace hamilton {
 namespace {
@@ -107,17 +108,7 @@ TEST(Simulation, MisuseThrowsActionableErrors) {
 // later row does: for a prescribed hinge angle, G v alone is -g_t = the
 // drive's rate (pi rad/s here), not zero.
 TEST(Simulation, CsvFirstRowVelocityConstraintIncludesTheDrive) {
-  Model model = load_yaml_model_from_string(R"(
-bodies:
-  - {name: a, type: rigid_body, mass: 1, inertia: {ixx: 0.2, iyy: 0.2, izz: 0.3}, position: [0, 0, 0]}
-joints:
-  - {name: ha, type: revolute, bodies: [world, a], anchor: [0, 0, 0], axis: [0, 0, 1]}
-  - name: motor
-    type: prescribed_motion
-    joint: ha
-    position: {function: sine, amplitude: 0.5, frequency: 1, offset: 0}
-)",
-                                            "motor.yaml");
+  Model model = load_yaml_model_from_string(testing::kDrivenHinge, "motor.yaml");
   Simulation sim(std::move(model));
   const std::string csv = ::testing::TempDir() + "motor.csv";
   {

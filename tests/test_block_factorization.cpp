@@ -136,17 +136,23 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ModelMatrices,
                                            "bowl_rigid_body.yaml", "panda_dampers.yaml"),
                          test_name);
 
-// A chain is a tree of blocks: eliminated leaves first, nothing fills in.
-TEST(BlockFactorization, TreeHasNoFill) {
-  const NewtonMatrix m = newton_matrix(make_chain_model(10), 7);
+// The block factorization's symbolic analysis of m's pattern (the diagonal
+// always included, as JacobianMatrix does).
+BlockFactorization block_factorization_of(const NewtonMatrix& m) {
   Eigen::SparseMatrix<double> pattern(m.dense.rows(), m.dense.cols());
   std::vector<Eigen::Triplet<double>> t;
   for (auto [r, c] : m.entries) t.emplace_back(r, c, 1.0);
   for (Index i = 0; i < m.dense.rows(); ++i) t.emplace_back(i, i, 0.0);
   pattern.setFromTriplets(t.begin(), t.end());
   pattern.makeCompressed();
-  BlockFactorization f(int(m.dense.rows()), pattern.outerIndexPtr(), pattern.innerIndexPtr(),
-                       m.blocks, m.entries);
+  return BlockFactorization(int(m.dense.rows()), pattern.outerIndexPtr(), pattern.innerIndexPtr(),
+                            m.blocks, m.entries);
+}
+
+// A chain is a tree of blocks: eliminated leaves first, nothing fills in.
+TEST(BlockFactorization, TreeHasNoFill) {
+  const NewtonMatrix m = newton_matrix(make_chain_model(10), 7);
+  BlockFactorization f = block_factorization_of(m);
   EXPECT_EQ(f.block_count(), 10 + 10);  // links (18 unknowns) and joints (5)
   EXPECT_EQ(f.stored_entries(), fill_free_entries(m));
 }
@@ -154,14 +160,7 @@ TEST(BlockFactorization, TreeHasNoFill) {
 // A closed loop (the four-bar) fills in, boundedly, and still solves exactly.
 TEST(BlockFactorization, LoopFillsIn) {
   const NewtonMatrix m = newton_matrix(model_for("S4_fourbar.yaml"), 3);
-  Eigen::SparseMatrix<double> pattern(m.dense.rows(), m.dense.cols());
-  std::vector<Eigen::Triplet<double>> t;
-  for (auto [r, c] : m.entries) t.emplace_back(r, c, 1.0);
-  for (Index i = 0; i < m.dense.rows(); ++i) t.emplace_back(i, i, 0.0);
-  pattern.setFromTriplets(t.begin(), t.end());
-  pattern.makeCompressed();
-  BlockFactorization f(int(m.dense.rows()), pattern.outerIndexPtr(), pattern.innerIndexPtr(),
-                       m.blocks, m.entries);
+  BlockFactorization f = block_factorization_of(m);
   EXPECT_GT(f.stored_entries(), fill_free_entries(m));
   EXPECT_LT(f.stored_entries(), m.dense.size());
 }

@@ -38,6 +38,7 @@
 #include "model/yaml_loader.hpp"
 #include "support/energy_balance.hpp"
 #include "support/finite_differences.hpp"
+#include "support/model_texts.hpp"
 
 namespace hamilton {
 namespace {
@@ -808,17 +809,7 @@ TEST(JointYaml, CouplerSpringAndDamperBuildAndRun) {
 // A prescribed hinge angle from a model file: the initial rate is projected
 // to f'(0) and the angle follows f.
 TEST(JointYaml, PrescribedMotion) {
-  const Model model = load_yaml_model_from_string(R"(
-bodies:
-  - {name: a, type: rigid_body, mass: 1, inertia: {ixx: 0.2, iyy: 0.2, izz: 0.3}, position: [0, 0, 0]}
-joints:
-  - {name: ha, type: revolute, bodies: [world, a], anchor: [0, 0, 0], axis: [0, 0, 1]}
-  - name: motor
-    type: prescribed_motion
-    joint: ha
-    position: {function: sine, amplitude: 0.5, frequency: 1, offset: 0}
-)",
-                                                  "motor.yaml");
+  const Model model = load_yaml_model_from_string(testing::kDrivenHinge, "motor.yaml");
   const State& s0 = model.initial.state;
   EXPECT_NEAR(RigidBody::angular_velocity(s0.q, s0.v)[2], 0.5 * 2 * kPi, 1e-9);
   HamiltonScheme scheme(model.system, HamiltonOptions{});

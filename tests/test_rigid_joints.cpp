@@ -55,6 +55,7 @@
 #include "model/component_registry.hpp"
 #include "model/rigid_components.hpp"
 #include "model/yaml_loader.hpp"
+#include "support/model_texts.hpp"
 #endif
 
 #include "support/counting_malloc.hpp"
@@ -1174,30 +1175,7 @@ TEST(ModelFiles, WorldAnchorsMatchBodyFrames) {
 }
 
 // A small valid model; each bad-input case replaces some of its lines.
-const char* const kRigidBase =
-    "bodies:\n"                                               // 1
-    "  - name: rod\n"                                         // 2
-    "    type: rigid_body\n"                                  // 3
-    "    mass: 1.0\n"                                         // 4
-    "    centre_of_mass: [0.5, 0, 0]\n"                       // 5
-    "    inertia: {ixx: 5.0e-7, iyy: 0.0833, izz: 0.0833}\n"  // 6
-    "    position: [0, 0, 0]\n"                               // 7
-    "    orientation: {rpy: [0, 0, 0]}\n"                     // 8
-    "  - name: ball\n"                                        // 9
-    "    type: particle\n"                                    // 10
-    "    mass: 1.0\n"                                         // 11
-    "    position: [1.5, 0, 0]\n"                             // 12
-    "joints:\n"                                               // 13
-    "  - name: hinge\n"                                       // 14
-    "    type: revolute\n"                                    // 15
-    "    bodies: [world, rod]\n"                              // 16
-    "    frame_A: {position: [0, 0, 0], axis: [0, -1, 0]}\n"  // 17
-    "    frame_B: {position: [0, 0, 0], axis: [0, -1, 0]}\n"  // 18
-    "  - name: tie\n"                                         // 19
-    "    type: distance\n"                                    // 20
-    "    bodies: [rod, ball]\n"                               // 21
-    "    point_A: [1.0, 0, 0]\n"                              // 22
-    "    length: 0.5\n";                                      // 23
+const char* const kRigidBase = testing::kRodAndBall;
 
 // kRigidBase with the given lines (1-based) replaced; an empty text deletes.
 std::string with_lines(const std::vector<std::pair<int, std::string>>& edits) {

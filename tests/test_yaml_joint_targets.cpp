@@ -8,10 +8,12 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "hamilton/errors.hpp"
 #include "hamilton/simulation.hpp"
 #include "model/yaml_loader.hpp"
+#include "support/model_texts.hpp"
 
 namespace hamilton {
 namespace {
@@ -20,36 +22,12 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-// A rod hinged to the world with a ball tied to its tip (a distance joint).
-const char* const kBase =
-    "bodies:\n"                                               // 1
-    "  - name: rod\n"                                         // 2
-    "    type: rigid_body\n"                                  // 3
-    "    mass: 1.0\n"                                         // 4
-    "    centre_of_mass: [0.5, 0, 0]\n"                       // 5
-    "    inertia: {ixx: 5.0e-7, iyy: 0.0833, izz: 0.0833}\n"  // 6
-    "    position: [0, 0, 0]\n"                               // 7
-    "    orientation: {rpy: [0, 0, 0]}\n"                     // 8
-    "  - name: ball\n"                                        // 9
-    "    type: particle\n"                                    // 10
-    "    mass: 1.0\n"                                         // 11
-    "    position: [1.5, 0, 0]\n"                             // 12
-    "joints:\n"                                               // 13
-    "  - name: hinge\n"                                       // 14
-    "    type: revolute\n"                                    // 15
-    "    bodies: [world, rod]\n"                              // 16
-    "    frame_A: {position: [0, 0, 0], axis: [0, -1, 0]}\n"  // 17
-    "    frame_B: {position: [0, 0, 0], axis: [0, -1, 0]}\n"  // 18
-    "  - name: tie\n"                                         // 19
-    "    type: distance\n"                                    // 20
-    "    bodies: [rod, ball]\n"                               // 21
-    "    point_A: [1.0, 0, 0]\n"                              // 22
-    "    length: 0.5\n"                                       // 23
-    "initial:\n";                                             // 24
+// The rod and ball (support/model_texts.hpp), then its initial block.
+const std::string kBase = std::string(testing::kRodAndBall) + "initial:\n";
 
 std::string error_of(const std::string& initial) {
   try {
-    load_yaml_model_from_string(std::string(kBase) + initial, "bad.yaml");
+    load_yaml_model_from_string(kBase + initial, "bad.yaml");
   } catch (const ModelFileError& e) {
     return e.what();
   }
