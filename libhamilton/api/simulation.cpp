@@ -46,6 +46,17 @@ struct Simulation::Impl {
     if (const Body* b = model.system.find_body(name)) return *b;
     throw ModelError("no body named '" + name + "' in model '" + model.name + "'");
   }
+  // Joint `name` and its coordinates; a joint without any is refused, the
+  // message starting with `caller`.
+  std::pair<const Constraint*, const JointCoordinates*> joint_with_coordinates(
+      const std::string& name, const std::string& caller) const {
+    const Constraint& c = *model.system.constraints()[constraint_index(name)];
+    const JointCoordinates* jc = joint_coordinates_of(c);
+    if (!jc || jc->joint_coordinate_count() == 0)
+      throw ModelError(caller + "joint '" + name + "' (" + std::string(c.type()) +
+                       ") has no joint coordinates");
+    return {&c, jc};
+  }
   std::size_t constraint_index(const std::string& name) const {
     const auto& cs = model.system.constraints();
     for (std::size_t c = model.system.internal_constraint_count(); c < cs.size(); ++c)
@@ -252,11 +263,8 @@ void Simulation::set_body_state(State& s, const std::string& name, const BodySta
 }
 
 JointState Simulation::joint_state(const std::string& name) const {
-  const Constraint& c = *system().constraints()[impl_->constraint_index(name)];
-  const JointCoordinates* jc = joint_coordinates_of(c);
-  if (!jc || jc->joint_coordinate_count() == 0)
-    throw ModelError("joint '" + name + "' (" + std::string(c.type()) +
-                     ") has no joint coordinates");
+  const auto [joint, jc] = impl_->joint_with_coordinates(name, "");
+  const Constraint& c = *joint;
   const int k = c.local_size();
   Vector q(k), v(k);
   gather(c, state().q, q);
@@ -277,12 +285,9 @@ ConsistencyReport Simulation::set_joint_state(const std::string& name, const Joi
 ConsistencyReport Simulation::set_joint_states(const std::map<std::string, JointState>& joints) {
   std::vector<HeldRow> held;
   for (const auto& [name, js] : joints) {
-    const Constraint& c = *system().constraints()[impl_->constraint_index(name)];
-    const JointCoordinates* jc = joint_coordinates_of(c);
-    const int count = jc ? jc->joint_coordinate_count() : 0;
-    if (count == 0)
-      throw ModelError("set_joint_state: joint '" + name + "' (" + std::string(c.type()) +
-                       ") has no joint coordinates");
+    const auto [joint, jc] = impl_->joint_with_coordinates(name, "set_joint_state: ");
+    const Constraint& c = *joint;
+    const int count = jc->joint_coordinate_count();
     for (const auto& [values, what] : {std::pair{&js.position, "positions"}, {&js.rate, "rates"}})
       if (values->size() != 0 && values->size() != count) {
         std::ostringstream e;
