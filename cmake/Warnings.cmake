@@ -11,13 +11,15 @@ if(HAMILTON_SANITIZE)
   # instrumentation (seen in std::regex at -O1); the Release build keeps it.
   target_compile_options(hamilton_build_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-    -Wno-maybe-uninitialized)
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(hamilton_build_flags INTERFACE -fsanitize=address,undefined)
 endif()
 if(HAMILTON_BUILD_FUZZERS)
-  # libFuzzer's coverage counters and AddressSanitizer in every libhamilton
-  # target; only the fuzz targets link libFuzzer's main (fuzz/CMakeLists.txt).
-  target_compile_options(hamilton_build_flags INTERFACE
-    -fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  # AddressSanitizer in every libhamilton target; libFuzzer's coverage
+  # counters only in the loaders (libhamilton/model/CMakeLists.txt), whose
+  # branches the fuzzers explore: in the numerical code they would slow the
+  # sanitized suite, built in the same directory by CI, about fivefold. Only
+  # the fuzz targets link libFuzzer's main (fuzz/CMakeLists.txt).
+  target_compile_options(hamilton_build_flags INTERFACE -fsanitize=address -fno-omit-frame-pointer)
   target_link_options(hamilton_build_flags INTERFACE -fsanitize=address)
 endif()

@@ -6,7 +6,7 @@ function(hamilton_test name)
   target_link_libraries(${name} PRIVATE hamilton_model hamilton_schemes GTest::gmock
     GTest::gtest_main hamilton_build_flags)
   target_compile_definitions(${name} PRIVATE HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

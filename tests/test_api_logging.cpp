@@ -14,7 +14,10 @@ namespace hamilton {
 namespace {
 
 TEST(Logging, HostRedirectsAndSilencesTheNamedLogger) {
-  ASSERT_EQ(spdlog::get("hamilton"), logger());
+  // logger() first: it creates and registers the logger (argument order is
+  // unspecified, clang evaluates spdlog::get first).
+  const auto ours = logger();
+  ASSERT_EQ(spdlog::get("hamilton"), ours);
   std::ostringstream captured;
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(captured);
   auto old_sinks = logger()->sinks();

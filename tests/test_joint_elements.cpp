@@ -219,8 +219,12 @@ TEST(JointElements, SpringGradientHessianAndDiscreteGradient) {
             Vector d(c.n);
             spring.discrete_gradient(q1, q2, d);
             const double dE = spring.energy(q2) - spring.energy(q1);
-            EXPECT_NEAR(d.dot(q2 - q1), dE, 1e-14 * (spring.energy(q1) + spring.energy(q2)))
-                << label;
+            // Round-off bound of the identity: V(q) is evaluated to about
+            // eps |dV| |q| (the coordinate's rounding times the spring's
+            // force), which near rest is far above eps V.
+            const double scale = spring.energy(q1) + spring.energy(q2) +
+                                 d.cwiseAbs().dot(q1.cwiseAbs() + q2.cwiseAbs());
+            EXPECT_NEAR(d.dot(q2 - q1), dE, 1e-14 * scale) << label;
             auto dd = [&](const Vector& x) {
               Vector g(c.n);
               spring.discrete_gradient(q1, x, g);

@@ -18,6 +18,10 @@ target_link_libraries(hamilton_model
   PUBLIC hamilton_core hamilton_bodies hamilton_joints hamilton_effects
   PRIVATE yaml-cpp hamilton_build_flags)
 set_target_properties(hamilton_model PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(HAMILTON_BUILD_FUZZERS)
+  # libFuzzer's coverage feedback comes from the loaders (cmake/Warnings.cmake).
+  target_compile_options(hamilton_model PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 # URDF import: urdfdom and its console_bridge and TinyXML, private to the loader.
 target_include_directories(hamilton_model SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(hamilton_model PRIVATE ${urdfdom_LIBRARIES} tinyxml)

@@ -11,6 +11,7 @@ target_link_libraries(test_hard_cases_long PRIVATE hamilton_model hamilton_schem
   GTest::gtest_main hamilton_build_flags)
 target_compile_definitions(test_hard_cases_long PRIVATE
   HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+target_include_directories(test_hard_cases_long PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(test_hard_cases_long DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 600)
 
 option(HAMILTON_STABILITY_FULL "Add the full-length hard cases (label stability-full)" OFF)

@@ -17,14 +17,11 @@
 #include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
+#include "support/sanitizers.hpp"
 
 namespace hamilton::hard {
 
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kSanitized = true;
-#else
-inline constexpr bool kSanitized = false;
-#endif
+inline constexpr bool kSanitized = HAMILTON_TEST_UNDER_ASAN;
 
 // HAMILTON_STABILITY_FULL=1 (the `stability-full` CTest label) runs every
 // case at the full length.

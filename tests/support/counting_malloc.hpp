@@ -9,7 +9,9 @@
 #include <atomic>
 #include <cstddef>
 
-#if defined(__SANITIZE_ADDRESS__)
+#include "support/sanitizers.hpp"
+
+#if HAMILTON_TEST_UNDER_ASAN
 inline constexpr bool kCountingMalloc = false;
 #else
 inline constexpr bool kCountingMalloc = true;
@@ -17,7 +19,7 @@ inline constexpr bool kCountingMalloc = true;
 
 inline std::atomic<long> g_allocations{0};
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if !HAMILTON_TEST_UNDER_ASAN
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
