@@ -72,6 +72,37 @@ TEST(YamlJointTargets, DoublePendulumModelFile) {
   EXPECT_LT(std::abs(sim.energy_change()), 1e-12);
 }
 
+// A `free` entry that only an `initial:` target fixes: a slider on a
+// prismatic joint along world x with its x position and rate left free is
+// placed by the slide's target (displacement 0.3 m at 0.5 m/s), not refused
+// as undetermined; without the target it is refused.
+TEST(YamlJointTargets, FreeEntryFixedOnlyByATargetIsSolved) {
+  const std::string slider = R"(
+bodies:
+  - name: slider
+    type: rigid_body
+    mass: 2.0
+    inertia: {ixx: 0.1, iyy: 0.2, izz: 0.25}
+    position: [free, 0, 0]
+    velocity: [free, 0, 0]
+joints:
+  - {name: slide, type: prismatic, bodies: [world, slider], anchor: [0, 0, 0], axis: [1, 0, 0]}
+)";
+  Simulation sim(load_yaml_model_from_string(
+      slider + "initial:\n  joint_positions: {slide: 0.3}\n  joint_velocities: {slide: 0.5}\n",
+      "slider.yaml"));
+  EXPECT_NEAR(sim.body_state("slider").position.x(), 0.3, 1e-14);
+  EXPECT_NEAR(sim.body_state("slider").velocity.x(), 0.5, 1e-14);
+  EXPECT_NEAR(sim.joint_state("slide").position[0], 0.3, 1e-14);
+  try {
+    load_yaml_model_from_string(slider, "slider.yaml");
+    ADD_FAILURE() << "an undetermined free entry was accepted";
+  } catch (const ModelFileError& e) {
+    EXPECT_THAT(e.what(), AllOf(StartsWith("slider.yaml:7:"),
+                                HasSubstr("is not determined by the constraints")));
+  }
+}
+
 TEST(YamlJointTargets, BadEntriesAreReportedWhereWritten) {
   EXPECT_THAT(error_of("  joint_positions: {hinj: 0.3}\n"),
               AllOf(StartsWith("bad.yaml:25:"), HasSubstr("no joint 'hinj' in the model"),

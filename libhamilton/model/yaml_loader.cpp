@@ -124,17 +124,43 @@ SimulationSettings read_simulation(const YamlField& field,
   return s;
 }
 
-// A `free` entry must be fixed by the constraints: its column of G has to be
-// independent of the other free columns. Otherwise make_consistent would
-// leave it at 0 without a word.
+// The Jacobian of the system's rows, then of the held rows that join the
+// position (or velocity) projection: the rows make_consistent solves.
+Matrix projection_jacobian(const System& system, const State& s, const std::vector<HeldRow>& held,
+                           bool positions) {
+  const int n = system.coordinate_count();
+  int m = system.constraint_count();
+  for (const HeldRow& h : held)
+    if (positions ? h.in_positions : h.in_velocities) m += h.constraint->rows();
+  Matrix G = Matrix::Zero(m, n);
+  if (system.constraint_count() > 0)
+    system.constraint_jacobian(s.q, s.t, G.topRows(system.constraint_count()));
+  int row = system.constraint_count();
+  for (const HeldRow& h : held) {
+    if (!(positions ? h.in_positions : h.in_velocities)) continue;
+    const Constraint& c = *h.constraint;
+    Vector local(c.local_size());
+    gather(c, s.q, local);
+    Matrix Gl(c.rows(), c.local_size());
+    c.jacobian(local, s.t, Gl);
+    for (int j = 0; j < c.local_size(); ++j)
+      G.block(row, c.dofs()[static_cast<std::size_t>(j)], c.rows(), 1) += Gl.col(j);
+    row += c.rows();
+  }
+  return G;
+}
+
+// A `free` entry must be fixed by the constraints or the `initial:` targets
+// held with them: its column of G has to be independent of the other free
+// columns. Otherwise make_consistent would leave it at 0 without a word.
 void check_free_determined(const System& system, const State& s, const FreeMarks& free,
-                           const char* quantity) {
+                           const std::vector<HeldRow>& held, bool positions) {
   if (std::none_of(free.begin(), free.end(), [](const auto& mark) { return mark.has_value(); }))
     return;  // nothing to check, and no dense G for a large model
+  const char* quantity = positions ? "position" : "velocity";
   const int n = system.coordinate_count();
-  const int m = system.constraint_count();
-  Matrix G = Matrix::Zero(m, n);
-  if (m > 0) system.constraint_jacobian(s.q, s.t, G);
+  const Matrix G = projection_jacobian(system, s, held, positions);
+  const Index m = G.rows();
   // All free columns at once first: independent (the usual case) means
   // done, in one factorization; only otherwise are they added one by one to
   // name the first dependent entry (a rank per entry is O(k^4) for k free
@@ -290,8 +316,8 @@ Model build_model(const YamlField& root, const std::string& source,
             model.consistency =
                 make_consistent(model.system, init, InconsistentPolicy::Project, 1e-13, held);
           });
-  check_free_determined(model.system, init.state, q_free, "position");
-  check_free_determined(model.system, init.state, v_free, "velocity");
+  check_free_determined(model.system, init.state, q_free, held, true);
+  check_free_determined(model.system, init.state, v_free, held, false);
 
   if (included && included->options.gravity && model.simulation.energy_scale <= 0.0)
     model.simulation.energy_scale = gravity_energy_scale(
