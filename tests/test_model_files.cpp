@@ -1,4 +1,4 @@
-// The mechanism models of models/ that are not benchmark scenes, each run
+// The mechanism models of models/ (and the chain generator), each run
 // for 10^4 steps of the endpoint scheme against what it must show (issue 3):
 // conservative ones keep energy to < 1e-11 of their stated scale, joint rows
 // < 1e-12 and director rows < 1e-13; damped ones never gain energy and lose
@@ -18,6 +18,7 @@
 #include "hamilton/redundancy.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
+#include "model/chain_model.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
@@ -31,14 +32,18 @@ struct ModelRun {
   testing::Balance balance;
 };
 
-void run_model(const std::string& file, long steps, ModelRun& out) {
-  out.model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+void run_loaded(long steps, ModelRun& out) {
   HamiltonScheme scheme(out.model.system, HamiltonOptions{});
   RunOptions o;
   o.dt = out.model.simulation.dt;
   o.duration = o.dt * double(steps);
   o.energy_scale = out.model.simulation.energy_scale;
   out.summary = simulate(out.model.system, scheme, out.model.initial.state, o, &out.balance);
+}
+
+void run_model(const std::string& file, long steps, ModelRun& out) {
+  out.model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+  run_loaded(steps, out);
 }
 
 void report(const char* name, const ModelRun& r) {
@@ -115,6 +120,113 @@ std::vector<std::string> baseline_refusals(const Model& m) {
     }
   }
   return out;
+}
+
+// The conservative models of models/ not run for 10^4 steps elsewhere (S1,
+// S2, S4 and the T-handle built in code: test_rigid_joints.cpp; the spatial
+// four-bar, the Bricard loop and the top in the bowl above), each for 10^4
+// steps at its file's dt against the same bounds. The spring-mass-damper
+// chain without its dampers is conservative too. (The N-link chain: below.)
+struct ConservativeCase {
+  const char* file;
+  const char* drop;  // text removed from the file (every occurrence), or ""
+};
+class ConservativeModelFile : public ::testing::TestWithParam<ConservativeCase> {};
+
+TEST_P(ConservativeModelFile, KeepsEnergyJointAndDirectorRowsFor1e4Steps) {
+  std::string yaml = model_text(GetParam().file);
+  const std::string drop = GetParam().drop;
+  for (std::size_t at; !drop.empty() && (at = yaml.find(drop)) != std::string::npos;)
+    yaml.erase(at, drop.size());
+  ModelRun r;
+  r.model = load_yaml_model_from_string(yaml, GetParam().file);
+  EXPECT_TRUE(r.model.system.forces().empty());  // nothing non-conservative left
+  run_loaded(10000, r);
+  expect_conserved(r);
+  report(GetParam().file, r);
+}
+
+INSTANTIATE_TEST_SUITE_P(MechanismModels, ConservativeModelFile,
+                         ::testing::Values(ConservativeCase{"S4_fourbar.yaml", ""},
+                                           ConservativeCase{"slider_crank.yaml", ""},
+                                           ConservativeCase{"heavy_top.yaml", ""},
+                                           ConservativeCase{"spring_mass_damper_chain.yaml",
+                                                            ", damping: 0.3"}),
+                         [](const ::testing::TestParamInfo<ConservativeCase>& param) {
+                           std::string name = param.param.file;
+                           name = name.substr(0, name.find('.'));
+                           return name + (*param.param.drop ? "_undamped" : "");
+                         });
+
+// The N-link chain (SCENES.md S3) from its generator at N = 4, released
+// horizontal: its free end whips (the hard case of the falling chain, N = 10
+// for 2 s in test_hard_cases_long.cpp). N = 4 keeps 10^4 steps cheap.
+TEST(MechanismModels, FourLinkChainKeepsEnergyJointAndDirectorRowsFor1e4Steps) {
+  ModelRun r;
+  r.model = make_chain_model(4);
+  run_loaded(10000, r);
+  expect_conserved(r);
+  report("chain N = 4", r);
+}
+
+// A free system with no external force: a T-handle and a rod joined by a
+// spherical joint, a spring from the rod to a particle, no gravity, the
+// whole moving at 0.7 m/s and tumbling. Its linear momentum
+// sum m_b v_com,b is kept to round-off (the rows and the spring are
+// translation invariant) over 10^4 steps.
+TEST(MechanismModels, FreeSystemKeepsItsLinearMomentum) {
+  const Model m = load_yaml_model_from_string(R"(
+bodies:
+  - name: handle
+    type: rigid_body
+    mass: 0.1
+    centre_of_mass: [0.0, 0.06, 0.0]
+    inertia: {ixx: 0.00042760416666666674, iyy: 4.260416666666668e-05, izz: 0.0004689583333333334}
+    inertia_about: body_origin
+    position: [0, 0, 0]
+    velocity: [0.7, 0.0, -1.2]
+    angular_velocity: [20.0, 0.01, 0.01]
+  - name: rod
+    type: rigid_body
+    mass: 0.3
+    centre_of_mass: [0.2, 0, 0]
+    inertia: {ixx: 2.0e-4, iyy: 4.0e-3, izz: 4.1e-3, ixy: 2.0e-5}
+    position: [0, 0.12, 0]
+    velocity: [0.7, 0, 0]
+    angular_velocity: [0, 0, 3.0]
+  - {name: ball, type: particle, mass: 0.2, position: [0.6, 0.3, 0.1], velocity: [0.7, -0.5, 0.2]}
+joints:
+  - {name: ball_joint, type: spherical, bodies: [handle, rod], anchor: [0, 0.12, 0]}
+effects:
+  - {name: tether, type: spring, bodies: [rod, ball], point_A: [0.4, 0, 0], stiffness: 30, rest_length: 0.2}
+simulation: {dt: 0.001, initial_conditions: project}
+)",
+                                              "free.yaml");
+  auto momentum = [&](const State& s) {
+    Vector3 p = Vector3::Zero();
+    for (const auto& b : m.system.bodies())
+      p += b->mass() *
+           (b->point_map(b->centre_of_mass()) * s.v.segment(b->offset(), b->coordinate_count()));
+    return p;
+  };
+  const Vector3 p0 = momentum(m.initial.state);
+  ModelRun r;
+  double worst = 0.0;
+  r.balance.each = [&](const State& s) { worst = std::max(worst, (momentum(s) - p0).norm()); };
+  HamiltonScheme scheme(m.system, HamiltonOptions{});
+  RunOptions o;
+  o.dt = 1e-3;
+  o.duration = 10.0;
+  r.summary = simulate(m.system, scheme, m.initial.state, o, &r.balance);
+  ASSERT_TRUE(r.summary.completed);
+  std::printf(
+      "[ measured ] free system, %ld steps: |p - p0|/|p0| %.2e (|p0| %.3f kg m/s), "
+      "max |dE|/E0 %.2e, joint rows %.2e\n",
+      r.summary.steps, worst / p0.norm(), p0.norm(), r.summary.energy.max_abs, r.balance.joint_max);
+  EXPECT_GT(p0.norm(), 0.3);
+  EXPECT_LT(worst / p0.norm(), 1e-13);
+  EXPECT_LT(r.summary.energy.max_abs, 1e-11);
+  EXPECT_LT(r.balance.joint_max, 1e-12);
 }
 
 // S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme

@@ -32,6 +32,19 @@ struct Simulation::Impl {
     scale = options.energy_scale > 0.0 ? options.energy_scale : (E0 != 0.0 ? std::abs(E0) : 1.0);
   }
 
+  // Restarts from `s` made consistent (with `held` joint targets held while
+  // it is projected), for set_state and set_joint_states.
+  ConsistencyReport restart_consistent(const State& s, InconsistentPolicy policy,
+                                       const std::vector<HeldRow>& held = {}) {
+    InitialState init;
+    init.state.t = s.t;
+    init.state.q = s.q;
+    init.state.v = s.v;
+    const ConsistencyReport report = make_consistent(model.system, init, policy, 1e-13, held);
+    restart(init.state);
+    return report;
+  }
+
   void start(const SimulationOptions& o) {
     if (!(std::isfinite(o.dt) && o.dt > 0.0))
       throw ModelError("SimulationOptions::dt must be a positive number of seconds");
@@ -193,13 +206,7 @@ ConsistencyReport Simulation::set_state(const State& s, InconsistentPolicy polic
   }
   if (!std::isfinite(s.t) || !s.q.allFinite() || !s.v.allFinite())
     throw ModelError("set_state: the state has a non-finite time, coordinate or rate");
-  InitialState init;
-  init.state.t = s.t;
-  init.state.q = s.q;
-  init.state.v = s.v;
-  const ConsistencyReport report = make_consistent(system(), init, policy);
-  impl_->restart(init.state);
-  return report;
+  return impl_->restart_consistent(s, policy);
 }
 
 double Simulation::energy() const { return system().energy(state().q, state().v); }
@@ -302,14 +309,7 @@ ConsistencyReport Simulation::set_joint_states(const std::map<std::string, Joint
       held.push_back(held_joint_target(t, time()));
     }
   }
-  InitialState init;
-  init.state.t = state().t;
-  init.state.q = state().q;
-  init.state.v = state().v;
-  const ConsistencyReport report =
-      make_consistent(system(), init, InconsistentPolicy::Project, 1e-13, held);
-  impl_->restart(init.state);
-  return report;
+  return impl_->restart_consistent(state(), InconsistentPolicy::Project, held);
 }
 
 std::vector<JointReaction> Simulation::reactions() const {
