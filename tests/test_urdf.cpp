@@ -42,6 +42,7 @@
 #include "model/urdf_loader.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
+#include "support/energy_balance.hpp"
 
 namespace hamilton {
 namespace {
@@ -1272,18 +1273,11 @@ TEST(UrdfErrors, MimicOfAnUnknownJointNamesTheFollower) {
 
 // ------------------------------- the Panda's dampers, one YAML line on or off
 
-class EnergyRecorder final : public Observer {
- public:
-  void on_step(const State&, const Sample& s, const MetricsAccumulator&) override {
-    energy.push_back(s.energy);
-  }
-  std::vector<double> energy;  // J, after each step
-};
-
 struct DampedRun {
   RunSummary summary;
   double E0 = 0.0;
-  std::vector<double> energy;
+  std::vector<double> energy;  // J, after each step
+  double worst_balance = 0.0;  // J, max over steps of |dE - the dampers' discrete work|
 };
 
 // models/panda_dampers.yaml (the Panda in its "ready" pose, released at rest
@@ -1297,11 +1291,12 @@ DampedRun run_panda_with_dampers(bool on, double T) {
   if (!on) yaml.replace(at, line.size(), "joint_damping: false");
   const Model m = load_yaml_model_from_string(yaml, models_file("panda_dampers.yaml"));
   EXPECT_EQ(m.system.forces().size(), on ? 9u : 0u);
-  EnergyRecorder rec;
+  testing::Balance rec;
   DampedRun r;
+  rec.each = [&](const State& s) { r.energy.push_back(m.system.energy(s.q, s.v)); };
   r.summary = run_endpoint(m.system, m.initial.state, 1e-3, T, m.simulation.energy_scale, &rec);
   r.E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
-  r.energy = std::move(rec.energy);
+  r.worst_balance = rec.worst_balance;
   return r;
 }
 
@@ -1318,12 +1313,15 @@ void expect_dampers_dissipate_and_off_conserves(double T) {
   const double lost = on.E0 - on.energy.back();
   std::cout << "[ measured ] Panda from URDF, " << T << " s at dt = 1e-3: dampers on: energy "
             << "lost " << lost << " J (" << lost / scale << " E_s), largest one-step change "
-            << largest_rise << " J; dampers off: max |dE| / E_s = " << off.summary.energy.max_abs
+            << largest_rise << " J, worst |dE - W_dampers| / E_s " << on.worst_balance / scale
+            << "; dampers off: max |dE| / E_s = " << off.summary.energy.max_abs
             << ", max |g| on/off = " << on.summary.position.max_abs << " / "
             << off.summary.position.max_abs << "\n";
   // On: every step loses energy (the discrete damper work is -h c qd^2 <= 0).
   EXPECT_LT(largest_rise, 0.0);
   EXPECT_GT(lost, 1e-6 * scale);
+  // Each step loses exactly the dampers' discrete work dq . Q(qm, vm).
+  EXPECT_LT(on.worst_balance / scale, 1e-12);
   // Off: the same arm conserves it.
   EXPECT_LT(off.summary.energy.max_abs, 1e-10);
   EXPECT_LT(on.summary.position.max_abs, 1e-12);
