@@ -25,6 +25,7 @@ add_library(hamilton_core
   src/simulator.cpp
   src/step_failure.cpp
   src/system.cpp
+  src/kinematic_loops.cpp
 )
 target_include_directories(hamilton_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

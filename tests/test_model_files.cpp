@@ -330,6 +330,36 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
   EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
 }
 
+// A loop that cannot be assembled is refused naming the loop: S4 with its
+// ground pivot D moved to x = 3 m, beyond the reach a + b + c = 2.1 m of
+// the crank, coupler and rocker. A pendulum hung beside it (a tree branch
+// that does close) is not named.
+TEST(MechanismModels, UnassemblableLoopIsRefusedNamingItsJoints) {
+  std::string yaml = model_text("S4_fourbar.yaml");
+  replace_once(yaml, "position: [1.0, 0.0, 0.0]                     # m: D",
+               "position: [3.0, 0.0, 0.0]");
+  replace_once(yaml, "frame_A: {position: [1.0, 0.0, 0.0], axis: [0, -1, 0]}   # ground pivot D",
+               "frame_A: {position: [3.0, 0.0, 0.0], axis: [0, -1, 0]}");
+  replace_once(yaml, "joints:\n",
+               R"(  - {name: bob, type: particle, mass: 1.0, position: [0, 2, -1]}
+joints:
+  - {name: string, type: distance, bodies: [world, bob], point_A: [0, 2, 0], length: 1.0}
+)");
+  try {
+    load_yaml_model_from_string(yaml, "far.yaml");
+    ADD_FAILURE() << "an open loop was accepted";
+  } catch (const ModelFileError& e) {
+    const std::string what = e.what();
+    std::printf("[ message ] %s\n", what.c_str());
+    EXPECT_NE(what.find("the position constraints cannot be satisfied; the loop of joints 'A', "
+                        "'B', 'D', 'C' cannot be closed; worst is"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("string"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
 // IDA cannot drop the dependent row: it refuses and names it.
 TEST(MechanismModels, BricardIdaRefusesAndNamesTheDependentRow) {
   const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");

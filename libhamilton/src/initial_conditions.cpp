@@ -8,6 +8,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/redundancy.hpp"
+#include "kinematic_loops.hpp"
 #include "saddle_point_system.hpp"
 
 namespace hamilton {
@@ -96,6 +97,18 @@ std::string worst_constraint(const System& system, const std::vector<const Const
   }
   const EquationOrigin o = system.constraint_origin(static_cast<int>(r));
   return "joint '" + o.component + "' (" + o.equation + ")";
+}
+
+// "; the loop of joints 'A', 'B', 'D', 'C' cannot be closed" when the worst
+// of the system's rows g lies on a loop (a joint of it, or a body's
+// directors): the loop is what failed, not that one row.
+std::string loop_clause(const System& system, const Vector& g) {
+  Index r = 0;
+  g.head(system.constraint_count()).cwiseAbs().maxCoeff(&r);
+  std::size_t c = 0;
+  while (c + 1 < system.constraints().size() && system.row_offset(c + 1) <= r) ++c;
+  const std::string loops = loops_through(system, c);
+  return loops.empty() ? "" : "; " + loops + " cannot be closed";
 }
 
 // The held rows that join one projection, and their targets for errors.
@@ -190,8 +203,9 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
           << worst_constraint(system, held_q.rows, g) << ") after " << report.iterations
           << " iterations";
     else
-      msg << "initial conditions: the position constraints cannot be satisfied; worst is "
-          << worst_constraint(system, held_q.rows, g) << " with residual " << max_abs(g);
+      msg << "initial conditions: the position constraints cannot be satisfied"
+          << loop_clause(system, g) << "; worst is " << worst_constraint(system, held_q.rows, g)
+          << " with residual " << max_abs(g);
     throw ModelError(msg.str());
   }
 

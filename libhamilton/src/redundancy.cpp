@@ -1,37 +1,9 @@
 #include "hamilton/redundancy.hpp"
 
-#include <map>
-#include <numeric>
-
 #include "hamilton/logging.hpp"
+#include "kinematic_loops.hpp"
 
 namespace hamilton {
-
-namespace {
-
-// Union-find over bodies plus the world: a joint whose two ends are already
-// connected closes a loop.
-bool has_loop(const System& system) {
-  std::map<const Body*, const Body*> parent;
-  auto find = [&](const Body* b) {
-    while (parent.count(b) && parent[b] != b) b = parent[b];
-    return b;
-  };
-  for (std::size_t c = system.internal_constraint_count(); c < system.constraints().size(); ++c) {
-    const auto& bodies = system.constraints()[c]->bodies();
-    const Body* a = bodies.size() > 0 ? bodies[0] : nullptr;
-    const Body* b = bodies.size() > 1 ? bodies[1] : nullptr;  // nullptr: the world
-    if (!parent.count(a)) parent[a] = a;
-    if (!parent.count(b)) parent[b] = b;
-    const Body* ra = find(a);
-    const Body* rb = find(b);
-    if (ra == rb) return true;
-    parent[ra] = rb;
-  }
-  return false;
-}
-
-}  // namespace
 
 RedundancyReport find_redundant_rows(const System& system, const State& s, double tolerance) {
   RedundancyReport report;
@@ -42,7 +14,7 @@ RedundancyReport find_redundant_rows(const System& system, const State& s, doubl
     report.checked = true;
     return report;
   }
-  if (!has_loop(system)) {
+  if (kinematic_loops(system).empty()) {
     report.note = "tree structure: joint rows are independent";
     return report;
   }
