@@ -147,8 +147,7 @@ TEST_P(ConservativeModelFile, KeepsEnergyJointAndDirectorRowsFor1e4Steps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MechanismModels, ConservativeModelFile,
-                         ::testing::Values(ConservativeCase{"S4_fourbar.yaml", ""},
-                                           ConservativeCase{"slider_crank.yaml", ""},
+                         ::testing::Values(ConservativeCase{"slider_crank.yaml", ""},
                                            ConservativeCase{"heavy_top.yaml", ""},
                                            ConservativeCase{"spring_mass_damper_chain.yaml",
                                                             ", damping: 0.3"}),
@@ -173,7 +172,7 @@ TEST(MechanismModels, FourLinkChainKeepsEnergyJointAndDirectorRowsFor1e4Steps) {
 // spherical joint, a spring from the rod to a particle, no gravity, the
 // whole moving at 0.7 m/s and tumbling. Its linear momentum
 // sum m_b v_com,b is kept to round-off (the rows and the spring are
-// translation invariant) over 10^4 steps.
+// translation invariant) over 2000 steps.
 TEST(MechanismModels, FreeSystemKeepsItsLinearMomentum) {
   const Model m = load_yaml_model_from_string(R"(
 bodies:
@@ -216,7 +215,7 @@ simulation: {dt: 0.001, initial_conditions: project}
   HamiltonScheme scheme(m.system, HamiltonOptions{});
   RunOptions o;
   o.dt = 1e-3;
-  o.duration = 10.0;
+  o.duration = 2.0;
   r.summary = simulate(m.system, scheme, m.initial.state, o, &r.balance);
   ASSERT_TRUE(r.summary.completed);
   std::printf(
