@@ -19,6 +19,7 @@
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
 #include "model/chain_model.hpp"
+#include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
@@ -226,6 +227,47 @@ simulation: {dt: 0.001, initial_conditions: project}
   EXPECT_LT(worst / p0.norm(), 1e-13);
   EXPECT_LT(r.summary.energy.max_abs, 1e-11);
   EXPECT_LT(r.balance.joint_max, 1e-12);
+}
+
+// Every model file under the endpoint, midpoint and CVODE schemes: 20 steps
+// at the file's dt, each final configuration against the endpoint scheme's
+// at dt / 4 (one motion, discretized three ways: each is off by its O(dt^2)
+// error, or CVODE's tolerance). The midpoint scheme (constraints at step
+// midpoints, so step ends off them by O(dt^2)) measures 1 to 9 times the
+// endpoint scheme's error: the same order; CVODE at its default tolerance
+// is closer than either. (IDA: test_sundials.cpp.)
+TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
+  for (const char* file :
+       {"S1_pendulum.yaml", "S2_double_pendulum.yaml", "S3_chain_N10.yaml", "S4_fourbar.yaml",
+        "S4_fourbar_urdf.yaml", "slider_crank.yaml", "heavy_top.yaml", "t_handle.yaml",
+        "spatial_fourbar.yaml", "bricard.yaml", "bowl.yaml", "bowl_elliptic.yaml",
+        "bowl_rigid_body.yaml", "double_pendulum_by_joint_angles.yaml",
+        "spring_mass_damper_chain.yaml", "joint_gallery.yaml", "panda_dampers.yaml",
+        "ur5_with_additions.yaml"}) {
+    SCOPED_TRACE(file);
+    const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+    auto run = [&](const char* name, double dt) {
+      SchemeSpec spec;
+      spec.name = name;
+      auto scheme = make_scheme(m.system, spec);
+      RunOptions o;
+      o.dt = dt;
+      o.duration = 20 * m.simulation.dt;
+      const RunSummary r = simulate(m.system, *scheme, m.initial.state, o);
+      EXPECT_TRUE(r.completed) << name << ": " << (r.failure ? r.failure->reason : "");
+      return Vector(scheme->state().q);
+    };
+    const double dt = m.simulation.dt;
+    const Vector ref = run("endpoint", dt / 4);
+    auto error = [&](const char* name) { return (run(name, dt) - ref).cwiseAbs().maxCoeff(); };
+    const double endpoint = error("endpoint"), midpoint = error("midpoint"), cvode = error("cvode");
+    std::printf(
+        "[ measured ] %s, 20 steps: max |q - q_ref| endpoint %.1e, midpoint %.1e, "
+        "cvode %.1e\n",
+        file, endpoint, midpoint, cvode);
+    EXPECT_LT(midpoint, 20.0 * endpoint + 1e-7);
+    EXPECT_LT(cvode, std::max(1e-6, endpoint));
+  }
 }
 
 // S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
