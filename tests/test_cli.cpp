@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -141,6 +142,48 @@ TEST(Cli, HelpExplains) {
   EXPECT_EQ(r.code, 0);
   for (const char* word : {"--scheme", "--dt", "--out", "--summary-json", "endpoint", "midpoint"})
     EXPECT_THAT(r.out, HasSubstr(word));
+}
+
+// --joints: every joint with coordinates of its own gets a column per
+// coordinate and one per rate; the first row is the file's initial state.
+TEST(Cli, JointCoordinatesCsv) {
+  const fs::path d = scratch();
+  const Result r = sim("run " + model("joint_gallery.yaml") + " --duration 0.01 -q --joints " +
+                       (d / "j.csv").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(d / "j.csv");
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::vector<std::string> names, values;
+  for (std::stringstream h(header); std::getline(h, names.emplace_back(), ',');) {
+  }
+  for (std::stringstream v(first); std::getline(v, values.emplace_back(), ',');) {
+  }
+  names.pop_back();
+  values.pop_back();
+  ASSERT_EQ(names.size(), values.size()) << header;
+  auto value = [&](const std::string& column) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == column) return std::stod(values[i]);
+    ADD_FAILURE() << "no column " << column << " in " << header;
+    return 0.0;
+  };
+  // 1 + 2 x (3 + 2 + 1 + 1 + 2 + 3 + 1 + 1) coordinates.
+  EXPECT_EQ(names.size(), 29u) << header;
+  EXPECT_EQ(value("t"), 0.0);
+  EXPECT_EQ(value("shaft.displacement"), 0.0);
+  EXPECT_DOUBLE_EQ(value("shaft.displacement_dot"), 0.5);  // the sleeve's given velocity
+  EXPECT_DOUBLE_EQ(value("table.y_dot"), 0.4);
+  EXPECT_DOUBLE_EQ(value("axle_a.angle_dot"), 2.0);
+  EXPECT_DOUBLE_EQ(value("axle_b.angle_dot"), -1.0);
+  for (const char* column :
+       {"ball_joint.rx", "hooke.angle_y", "hinge.angle", "rail.displacement", "table.angle_dot"})
+    EXPECT_EQ(value(column), 0.0) << column;
+  EXPECT_EQ(header.find("weld"), std::string::npos);  // no coordinates, no column
+  int rows = 1;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 11);  // t = 0 and 10 steps
 }
 
 TEST(Cli, CheckReportsTheModel) {

@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--reactions", run.reactions,
                       "CSV of joint reaction forces, one row per step: t, then per joint "
                       "Fx, Fy, Fz (N) and Tx, Ty, Tz (N m) in the joint frame");
+  run_cmd->add_option("--joints", run.joints,
+                      "CSV of the joints' own coordinates and rates, one row per step: t, "
+                      "JOINT.angle ... (rad or m), then JOINT.angle_dot ... (per s)");
   run_cmd->add_flag("--step-reduction", run.step_reduction,
                     "halve a step whose Newton iteration fails and retry, growing back after "
                     "successes (as simulation.step_reduction in the model)");

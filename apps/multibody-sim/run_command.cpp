@@ -5,6 +5,7 @@
 
 #include "exit_codes.hpp"
 #include "hamilton/csv_writer.hpp"
+#include "hamilton/joint_csv_writer.hpp"
 #include "hamilton/observer_chain.hpp"
 #include "hamilton/reaction_csv_writer.hpp"
 #include "model/load_model.hpp"
@@ -26,14 +27,18 @@ int run_command(const RunArgs& args) {
   std::unique_ptr<hamilton::ReactionCsvWriter> reactions;
   if (!args.reactions.empty())
     reactions = std::make_unique<hamilton::ReactionCsvWriter>(args.reactions, *scheme);
+  std::unique_ptr<hamilton::JointCsvWriter> joints;
+  if (!args.joints.empty()) joints = std::make_unique<hamilton::JointCsvWriter>(args.joints);
   hamilton::ObserverChain observers;
   observers.add(csv.get());
   observers.add(reactions.get());
+  observers.add(joints.get());
   const hamilton::RunSummary summary =
       hamilton::simulate(model.system, *scheme, model.initial.state, options,
                          observers.empty() ? nullptr : &observers);
   csv.reset();  // flush and close before reporting
   reactions.reset();
+  joints.reset();
 
   const nlohmann::json j =
       summary_json(model, args.model, scheme->description(), summary, options.step_reduction);

@@ -14,6 +14,7 @@ struct RunArgs {
   std::string summary_json;     // path or "-"; empty: none
   bool quiet = false;           // no human summary, no progress
   std::string reactions;        // CSV of joint reaction forces; empty: none
+  std::string joints;           // CSV of joint coordinates and rates; empty: none
   bool step_reduction = false;  // halve and retry failed steps, whatever the model says
 };
 

@@ -2,6 +2,7 @@
 # one object, joint reaction forces, and the host's input loads.
 add_library(hamilton_api
   input_load.cpp
+  joint_csv_writer.cpp
   reaction_csv_writer.cpp
   reaction_forces.cpp
   simulation.cpp

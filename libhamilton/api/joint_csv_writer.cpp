@@ -1,0 +1,70 @@
+#include "hamilton/joint_csv_writer.hpp"
+
+#include <cerrno>
+#include <cstring>
+
+#include "hamilton/errors.hpp"
+#include "joints/joint_coordinates.hpp"
+
+namespace hamilton {
+
+JointCsvWriter::JointCsvWriter(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_)
+    throw OutputError("cannot write joint coordinates to '" + path + "': " + std::strerror(errno));
+}
+
+JointCsvWriter::~JointCsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void JointCsvWriter::on_start(const System& system, const State& s0) {
+  system_ = &system;
+  std::string header = "t", rates;
+  const auto& cs = system.constraints();
+  for (std::size_t c = system.internal_constraint_count(); c < cs.size(); ++c) {
+    const JointCoordinates* jc = joint_coordinates_of(*cs[c]);
+    if (!jc || jc->joint_coordinate_count() == 0) continue;
+    joints_.push_back(c);
+    for (int i = 0; i < jc->joint_coordinate_count(); ++i) {
+      const std::string column = cs[c]->name() + "." + jc->joint_coordinate_name(i);
+      header += "," + column;
+      rates += "," + column + "_dot";
+    }
+  }
+  if (joints_.empty()) throw ModelError("joint coordinates: no joint of the model has any");
+  std::fprintf(file_, "%s%s\n", header.c_str(), rates.c_str());
+  write_row(s0);
+}
+
+void JointCsvWriter::on_step(const State& s, const Sample&, const MetricsAccumulator&) {
+  write_row(s);
+}
+
+void JointCsvWriter::write_row(const State& s) {
+  line_.clear();
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", s.t);
+  line_ += buf;
+  std::string rates;
+  for (const std::size_t c : joints_) {
+    const Constraint& joint = *system_->constraints()[c];
+    const JointCoordinates& jc = *joint_coordinates_of(joint);
+    const int k = joint.local_size(), nj = jc.joint_coordinate_count();
+    Vector q(k), v(k), position(nj), rate(nj);
+    gather(joint, s.q, q);
+    gather(joint, s.v, v);
+    jc.joint_coordinates(q, v, position, rate);
+    for (int i = 0; i < nj; ++i) {
+      std::snprintf(buf, sizeof buf, ",%.12g", position[i]);
+      line_ += buf;
+      std::snprintf(buf, sizeof buf, ",%.12g", rate[i]);
+      rates += buf;
+    }
+  }
+  line_ += rates;
+  line_ += '\n';
+  std::fputs(line_.c_str(), file_);
+}
+
+}  // namespace hamilton
