@@ -1254,6 +1254,27 @@ TEST(ModelFiles, BadRigidInputIsReportedWithItsLocation) {
   }
 }
 
+// `inertia_axes`: a tensor given in axes turned 0.5 rad about body z. A spin
+// about the tensor's own x axis, (cos 0.5, sin 0.5, 0) in body (= world)
+// axes, has T = ixx w^2 / 2; about its z axis, izz w^2 / 2.
+TEST(ModelFiles, InertiaInRotatedAxes) {
+  const double w = 3.0;
+  for (const auto& [spin, J] : {std::pair{"[2.6327476856711183, 1.438276615812609, 0]", 0.1},
+                                std::pair{"[0, 0, 3.0]", 0.25}}) {
+    const Model m = load_text(std::string(R"(
+bodies:
+  - name: box
+    type: rigid_body
+    mass: 2.0
+    inertia: {ixx: 0.1, iyy: 0.2, izz: 0.25}
+    inertia_axes: {axis_angle: {axis: [0, 0, 1], angle: 0.5}}
+    position: [0, 0, 0]
+    angular_velocity: )") + spin +
+                              "\n");
+    EXPECT_NEAR(m.system.kinetic_energy(m.initial.state.v), 0.5 * J * w * w, 1e-14) << spin;
+  }
+}
+
 // `free` entries of a rigid body's position and velocity are solved from the joints.
 TEST(ModelFiles, FreeOriginEntriesAreSolved) {
   const Model given = load_text(kRigidBase);

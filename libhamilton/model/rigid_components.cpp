@@ -160,7 +160,13 @@ BuiltBody build_rigid_body(YamlMap& node, const std::string& name, const BuildCo
   Vector3 c = Vector3::Zero();                                  // body frame, m
   if (auto f = node.optional("centre_of_mass")) c = f->vector3();
   const YamlField inertia_field = node.required("inertia");
-  const Matrix3 J = read_inertia(inertia_field);  // kg m^2, body axes
+  Matrix3 J = read_inertia(inertia_field);  // kg m^2, in the axes below
+  // The axes the tensor is given in, as columns in body axes (a CAD tool's
+  // principal axes, say): J in body axes is R J R^T.
+  if (auto f = node.optional("inertia_axes")) {
+    const Matrix3 R = read_orientation(*f);
+    J = R * J * R.transpose();
+  }
   InertiaReference about = InertiaReference::CentreOfMass;
   if (auto f = node.optional("inertia_about"))
     if (f->choice({"centre_of_mass", "body_origin"}) == "body_origin")
