@@ -22,6 +22,13 @@ namespace {
 using ::testing::HasSubstr;
 
 constexpr double kTol = 1e-12;
+// Unoptimised builds (the Debug + ASan job, about 80 times slower) run
+// 0.1 s instead of 1 s: the same code paths.
+#ifdef NDEBUG
+constexpr double kDuration = 1.0;
+#else
+constexpr double kDuration = 0.1;
+#endif
 
 TEST(JointGallery, EveryJointTypeLoadsRunsAndReportsItsCoordinates) {
   Simulation sim = Simulation::load(HAMILTON_MODELS_DIR "/joint_gallery.yaml");
@@ -31,7 +38,7 @@ TEST(JointGallery, EveryJointTypeLoadsRunsAndReportsItsCoordinates) {
                         "cylindrical", "planar", "point_on_surface", "coupler"})
     EXPECT_TRUE(types.count(t)) << t;
 
-  ASSERT_TRUE(sim.run(1.0).completed());  // 1000 steps of dt = 1e-3
+  ASSERT_TRUE(sim.run(kDuration).completed());  // steps of dt = 1e-3
   EXPECT_LT(std::abs(sim.energy_change()), 1e-12);
   EXPECT_LT(sim.position_residuals().cwiseAbs().maxCoeff(), kTol);
 
@@ -106,7 +113,7 @@ TEST(JointGallery, EveryJointTypeLoadsRunsAndReportsItsCoordinates) {
       EXPECT_THAT(e.what(), HasSubstr("has no joint coordinates")) << none;
     }
   }
-  std::printf("[ measured ] joint gallery, 1000 steps: |dE|/E_s %.2e, max |g| %.2e\n",
+  std::printf("[ measured ] joint gallery, %ld steps: |dE|/E_s %.2e, max |g| %.2e\n", sim.steps(),
               sim.energy_change(), sim.position_residuals().cwiseAbs().maxCoeff());
 }
 

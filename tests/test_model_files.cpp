@@ -27,6 +27,17 @@
 namespace hamilton {
 namespace {
 
+// The runs this file adds for issue 3's audit take their lengths from here.
+// Unoptimised builds (the Debug + ASan job, about 80 times slower) run the
+// same code paths over fewer steps.
+#ifdef NDEBUG
+constexpr long kLongRun = 10000;  // the issue's 10^4 steps
+constexpr int kShortRun = 20;
+#else
+constexpr long kLongRun = 300;
+constexpr int kShortRun = 2;
+#endif
+
 struct ModelRun {
   Model model;
   RunSummary summary;
@@ -142,7 +153,7 @@ TEST_P(ConservativeModelFile, KeepsEnergyJointAndDirectorRowsFor1e4Steps) {
   ModelRun r;
   r.model = load_yaml_model_from_string(yaml, GetParam().file);
   EXPECT_TRUE(r.model.system.forces().empty());  // nothing non-conservative left
-  run_loaded(10000, r);
+  run_loaded(kLongRun, r);
   expect_conserved(r);
   report(GetParam().file, r);
 }
@@ -164,7 +175,7 @@ INSTANTIATE_TEST_SUITE_P(MechanismModels, ConservativeModelFile,
 TEST(MechanismModels, FourLinkChainKeepsEnergyJointAndDirectorRowsFor1e4Steps) {
   ModelRun r;
   r.model = make_chain_model(4);
-  run_loaded(10000, r);
+  run_loaded(kLongRun, r);
   expect_conserved(r);
   report("chain N = 4", r);
 }
@@ -173,7 +184,7 @@ TEST(MechanismModels, FourLinkChainKeepsEnergyJointAndDirectorRowsFor1e4Steps) {
 // spherical joint, a spring from the rod to a particle, no gravity, the
 // whole moving at 0.7 m/s and tumbling. Its linear momentum
 // sum m_b v_com,b is kept to round-off (the rows and the spring are
-// translation invariant) over 2000 steps.
+// translation invariant) over kLongRun / 5 steps.
 TEST(MechanismModels, FreeSystemKeepsItsLinearMomentum) {
   const Model m = load_yaml_model_from_string(R"(
 bodies:
@@ -216,7 +227,7 @@ simulation: {dt: 0.001, initial_conditions: project}
   HamiltonScheme scheme(m.system, HamiltonOptions{});
   RunOptions o;
   o.dt = 1e-3;
-  o.duration = 2.0;
+  o.duration = 1e-3 * double(kLongRun / 5);
   r.summary = simulate(m.system, scheme, m.initial.state, o, &r.balance);
   ASSERT_TRUE(r.summary.completed);
   std::printf(
@@ -237,13 +248,27 @@ simulation: {dt: 0.001, initial_conditions: project}
 // endpoint scheme's error: the same order; CVODE at its default tolerance
 // is closer than either. (IDA: test_sundials.cpp.)
 TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
-  for (const char* file :
-       {"S1_pendulum.yaml", "S2_double_pendulum.yaml", "S3_chain_N10.yaml", "S4_fourbar.yaml",
-        "S4_fourbar_urdf.yaml", "slider_crank.yaml", "heavy_top.yaml", "t_handle.yaml",
-        "spatial_fourbar.yaml", "bricard.yaml", "bowl.yaml", "bowl_elliptic.yaml",
-        "bowl_rigid_body.yaml", "double_pendulum_by_joint_angles.yaml",
-        "spring_mass_damper_chain.yaml", "joint_gallery.yaml", "panda_dampers.yaml",
-        "ur5_with_additions.yaml"}) {
+  std::vector<const char*> files = {"S1_pendulum.yaml",
+                                    "S2_double_pendulum.yaml",
+                                    "S3_chain_N10.yaml",
+                                    "S4_fourbar.yaml",
+                                    "S4_fourbar_urdf.yaml",
+                                    "slider_crank.yaml",
+                                    "heavy_top.yaml",
+                                    "t_handle.yaml",
+                                    "spatial_fourbar.yaml",
+                                    "bricard.yaml",
+                                    "bowl.yaml",
+                                    "bowl_elliptic.yaml",
+                                    "bowl_rigid_body.yaml",
+                                    "double_pendulum_by_joint_angles.yaml",
+                                    "spring_mass_damper_chain.yaml",
+                                    "joint_gallery.yaml",
+                                    "panda_dampers.yaml",
+                                    "ur5_with_additions.yaml"};
+  // Unoptimised: a closed loop and a body on a surface.
+  if (kShortRun < 20) files = {"S4_fourbar.yaml", "bowl_rigid_body.yaml"};
+  for (const char* file : files) {
     SCOPED_TRACE(file);
     const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
     auto run = [&](const char* name, double dt) {
@@ -252,7 +277,7 @@ TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
       auto scheme = make_scheme(m.system, spec);
       RunOptions o;
       o.dt = dt;
-      o.duration = 20 * m.simulation.dt;
+      o.duration = kShortRun * m.simulation.dt;
       const RunSummary r = simulate(m.system, *scheme, m.initial.state, o);
       EXPECT_TRUE(r.completed) << name << ": " << (r.failure ? r.failure->reason : "");
       return Vector(scheme->state().q);
@@ -262,9 +287,10 @@ TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
     auto error = [&](const char* name) { return (run(name, dt) - ref).cwiseAbs().maxCoeff(); };
     const double endpoint = error("endpoint"), midpoint = error("midpoint"), cvode = error("cvode");
     std::printf(
-        "[ measured ] %s, 20 steps: max |q - q_ref| endpoint %.1e, midpoint %.1e, "
+        "[ measured ] %s, %d steps: max |q - q_ref| endpoint %.1e, midpoint %.1e, "
         "cvode %.1e\n",
-        file, endpoint, midpoint, cvode);
+        file, kShortRun, endpoint, midpoint, cvode);
+    if (kShortRun < 20) continue;  // unoptimised: the code paths only
     EXPECT_LT(midpoint, 20.0 * endpoint + 1e-7);
     EXPECT_LT(cvode, std::max(1e-6, endpoint));
   }

@@ -960,7 +960,11 @@ TEST(Physics, S4FourBarClosedLoop) {
   s.system.constraint_jacobian(s.initial.q, 0.0, G);
   EXPECT_EQ(G.rows(), 35);
   EXPECT_EQ(rank_of(G), 35);
+#ifdef NDEBUG
   const RunResult r = run(s, 1e-3, 10.0);  // 10^4 steps, 3.2 crank turns
+#else
+  const RunResult r = run(s, 1e-3, 5.0);  // unoptimised (Debug + ASan): half
+#endif
   report("S4", r);
   ASSERT_TRUE(r.summary.completed) << r.summary.failure->reason;
   EXPECT_LT(r.summary.energy.max_abs, 1e-11);
