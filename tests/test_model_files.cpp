@@ -1,4 +1,4 @@
-// The mechanism models of models/ that are not benchmark scenes, each run
+// The mechanism models of models/ (and the chain generator), each run
 // for 10^4 steps of the endpoint scheme against what it must show (issue 3):
 // conservative ones keep energy to < 1e-11 of their stated scale, joint rows
 // < 1e-12 and director rows < 1e-13; damped ones never gain energy and lose
@@ -18,6 +18,8 @@
 #include "hamilton/redundancy.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
+#include "model/chain_model.hpp"
+#include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
@@ -25,20 +27,35 @@
 namespace hamilton {
 namespace {
 
+// The runs this file adds for issue 3's audit take their lengths from here.
+// Unoptimised builds (the Debug + ASan job, about 80 times slower) run the
+// same code paths over fewer steps.
+#ifdef NDEBUG
+constexpr long kLongRun = 10000;  // the issue's 10^4 steps
+constexpr int kShortRun = 20;
+#else
+constexpr long kLongRun = 300;
+constexpr int kShortRun = 2;
+#endif
+
 struct ModelRun {
   Model model;
   RunSummary summary;
   testing::Balance balance;
 };
 
-void run_model(const std::string& file, long steps, ModelRun& out) {
-  out.model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+void run_loaded(long steps, ModelRun& out) {
   HamiltonScheme scheme(out.model.system, HamiltonOptions{});
   RunOptions o;
   o.dt = out.model.simulation.dt;
   o.duration = o.dt * double(steps);
   o.energy_scale = out.model.simulation.energy_scale;
   out.summary = simulate(out.model.system, scheme, out.model.initial.state, o, &out.balance);
+}
+
+void run_model(const std::string& file, long steps, ModelRun& out) {
+  out.model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+  run_loaded(steps, out);
 }
 
 void report(const char* name, const ModelRun& r) {
@@ -115,6 +132,168 @@ std::vector<std::string> baseline_refusals(const Model& m) {
     }
   }
   return out;
+}
+
+// The conservative models of models/ not run for 10^4 steps elsewhere (S1,
+// S2, S4 and the T-handle built in code: test_rigid_joints.cpp; the spatial
+// four-bar, the Bricard loop and the top in the bowl above), each for 10^4
+// steps at its file's dt against the same bounds. The spring-mass-damper
+// chain without its dampers is conservative too. (The N-link chain: below.)
+struct ConservativeCase {
+  const char* file;
+  const char* drop;  // text removed from the file (every occurrence), or ""
+};
+class ConservativeModelFile : public ::testing::TestWithParam<ConservativeCase> {};
+
+TEST_P(ConservativeModelFile, KeepsEnergyJointAndDirectorRowsFor1e4Steps) {
+  std::string yaml = model_text(GetParam().file);
+  const std::string drop = GetParam().drop;
+  for (std::size_t at; !drop.empty() && (at = yaml.find(drop)) != std::string::npos;)
+    yaml.erase(at, drop.size());
+  ModelRun r;
+  r.model = load_yaml_model_from_string(yaml, GetParam().file);
+  EXPECT_TRUE(r.model.system.forces().empty());  // nothing non-conservative left
+  run_loaded(kLongRun, r);
+  expect_conserved(r);
+  report(GetParam().file, r);
+}
+
+INSTANTIATE_TEST_SUITE_P(MechanismModels, ConservativeModelFile,
+                         ::testing::Values(ConservativeCase{"slider_crank.yaml", ""},
+                                           ConservativeCase{"heavy_top.yaml", ""},
+                                           ConservativeCase{"spring_mass_damper_chain.yaml",
+                                                            ", damping: 0.3"}),
+                         [](const ::testing::TestParamInfo<ConservativeCase>& param) {
+                           std::string name = param.param.file;
+                           name = name.substr(0, name.find('.'));
+                           return name + (*param.param.drop ? "_undamped" : "");
+                         });
+
+// The N-link chain (SCENES.md S3) from its generator at N = 4, released
+// horizontal: its free end whips (the hard case of the falling chain, N = 10
+// for 2 s in test_hard_cases_long.cpp). N = 4 keeps 10^4 steps cheap.
+TEST(MechanismModels, FourLinkChainKeepsEnergyJointAndDirectorRowsFor1e4Steps) {
+  ModelRun r;
+  r.model = make_chain_model(4);
+  run_loaded(kLongRun, r);
+  expect_conserved(r);
+  report("chain N = 4", r);
+}
+
+// A free system with no external force: a T-handle and a rod joined by a
+// spherical joint, a spring from the rod to a particle, no gravity, the
+// whole moving at 0.7 m/s and tumbling. Its linear momentum
+// sum m_b v_com,b is kept to round-off (the rows and the spring are
+// translation invariant) over kLongRun / 5 steps.
+TEST(MechanismModels, FreeSystemKeepsItsLinearMomentum) {
+  const Model m = load_yaml_model_from_string(R"(
+bodies:
+  - name: handle
+    type: rigid_body
+    mass: 0.1
+    centre_of_mass: [0.0, 0.06, 0.0]
+    inertia: {ixx: 0.00042760416666666674, iyy: 4.260416666666668e-05, izz: 0.0004689583333333334}
+    inertia_about: body_origin
+    position: [0, 0, 0]
+    velocity: [0.7, 0.0, -1.2]
+    angular_velocity: [20.0, 0.01, 0.01]
+  - name: rod
+    type: rigid_body
+    mass: 0.3
+    centre_of_mass: [0.2, 0, 0]
+    inertia: {ixx: 2.0e-4, iyy: 4.0e-3, izz: 4.1e-3, ixy: 2.0e-5}
+    position: [0, 0.12, 0]
+    velocity: [0.7, 0, 0]
+    angular_velocity: [0, 0, 3.0]
+  - {name: ball, type: particle, mass: 0.2, position: [0.6, 0.3, 0.1], velocity: [0.7, -0.5, 0.2]}
+joints:
+  - {name: ball_joint, type: spherical, bodies: [handle, rod], anchor: [0, 0.12, 0]}
+effects:
+  - {name: tether, type: spring, bodies: [rod, ball], point_A: [0.4, 0, 0], stiffness: 30, rest_length: 0.2}
+simulation: {dt: 0.001, initial_conditions: project}
+)",
+                                              "free.yaml");
+  auto momentum = [&](const State& s) {
+    Vector3 p = Vector3::Zero();
+    for (const auto& b : m.system.bodies())
+      p += b->mass() *
+           (b->point_map(b->centre_of_mass()) * s.v.segment(b->offset(), b->coordinate_count()));
+    return p;
+  };
+  const Vector3 p0 = momentum(m.initial.state);
+  ModelRun r;
+  double worst = 0.0;
+  r.balance.each = [&](const State& s) { worst = std::max(worst, (momentum(s) - p0).norm()); };
+  HamiltonScheme scheme(m.system, HamiltonOptions{});
+  RunOptions o;
+  o.dt = 1e-3;
+  o.duration = 1e-3 * double(kLongRun / 5);
+  r.summary = simulate(m.system, scheme, m.initial.state, o, &r.balance);
+  ASSERT_TRUE(r.summary.completed);
+  std::printf(
+      "[ measured ] free system, %ld steps: |p - p0|/|p0| %.2e (|p0| %.3f kg m/s), "
+      "max |dE|/E0 %.2e, joint rows %.2e\n",
+      r.summary.steps, worst / p0.norm(), p0.norm(), r.summary.energy.max_abs, r.balance.joint_max);
+  EXPECT_GT(p0.norm(), 0.3);
+  EXPECT_LT(worst / p0.norm(), 1e-13);
+  EXPECT_LT(r.summary.energy.max_abs, 1e-11);
+  EXPECT_LT(r.balance.joint_max, 1e-12);
+}
+
+// Every model file under the endpoint, midpoint and CVODE schemes: 20 steps
+// at the file's dt, each final configuration against the endpoint scheme's
+// at dt / 4 (one motion, discretized three ways: each is off by its O(dt^2)
+// error, or CVODE's tolerance). The midpoint scheme (constraints at step
+// midpoints, so step ends off them by O(dt^2)) measures 1 to 9 times the
+// endpoint scheme's error: the same order; CVODE at its default tolerance
+// is closer than either. (IDA: test_sundials.cpp.)
+TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
+  std::vector<const char*> files = {"S1_pendulum.yaml",
+                                    "S2_double_pendulum.yaml",
+                                    "S3_chain_N10.yaml",
+                                    "S4_fourbar.yaml",
+                                    "S4_fourbar_urdf.yaml",
+                                    "slider_crank.yaml",
+                                    "heavy_top.yaml",
+                                    "t_handle.yaml",
+                                    "spatial_fourbar.yaml",
+                                    "bricard.yaml",
+                                    "bowl.yaml",
+                                    "bowl_elliptic.yaml",
+                                    "bowl_rigid_body.yaml",
+                                    "double_pendulum_by_joint_angles.yaml",
+                                    "spring_mass_damper_chain.yaml",
+                                    "joint_gallery.yaml",
+                                    "panda_dampers.yaml",
+                                    "ur5_with_additions.yaml"};
+  // Unoptimised: a closed loop and a body on a surface.
+  if (kShortRun < 20) files = {"S4_fourbar.yaml", "bowl_rigid_body.yaml"};
+  for (const char* file : files) {
+    SCOPED_TRACE(file);
+    const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/" + file);
+    auto run = [&](const char* name, double dt) {
+      SchemeSpec spec;
+      spec.name = name;
+      auto scheme = make_scheme(m.system, spec);
+      RunOptions o;
+      o.dt = dt;
+      o.duration = kShortRun * m.simulation.dt;
+      const RunSummary r = simulate(m.system, *scheme, m.initial.state, o);
+      EXPECT_TRUE(r.completed) << name << ": " << (r.failure ? r.failure->reason : "");
+      return Vector(scheme->state().q);
+    };
+    const double dt = m.simulation.dt;
+    const Vector ref = run("endpoint", dt / 4);
+    auto error = [&](const char* name) { return (run(name, dt) - ref).cwiseAbs().maxCoeff(); };
+    const double endpoint = error("endpoint"), midpoint = error("midpoint"), cvode = error("cvode");
+    std::printf(
+        "[ measured ] %s, %d steps: max |q - q_ref| endpoint %.1e, midpoint %.1e, "
+        "cvode %.1e\n",
+        file, kShortRun, endpoint, midpoint, cvode);
+    if (kShortRun < 20) continue;  // unoptimised: the code paths only
+    EXPECT_LT(midpoint, 20.0 * endpoint + 1e-7);
+    EXPECT_LT(cvode, std::max(1e-6, endpoint));
+  }
 }
 
 // S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
@@ -216,6 +395,36 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
   const double c = v.dot(ve) / ve.dot(ve);
   EXPECT_GT(std::abs(c), 0.05);  // it does move
   EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
+}
+
+// A loop that cannot be assembled is refused naming the loop: S4 with its
+// ground pivot D moved to x = 3 m, beyond the reach a + b + c = 2.1 m of
+// the crank, coupler and rocker. A pendulum hung beside it (a tree branch
+// that does close) is not named.
+TEST(MechanismModels, UnassemblableLoopIsRefusedNamingItsJoints) {
+  std::string yaml = model_text("S4_fourbar.yaml");
+  replace_once(yaml, "position: [1.0, 0.0, 0.0]                     # m: D",
+               "position: [3.0, 0.0, 0.0]");
+  replace_once(yaml, "frame_A: {position: [1.0, 0.0, 0.0], axis: [0, -1, 0]}   # ground pivot D",
+               "frame_A: {position: [3.0, 0.0, 0.0], axis: [0, -1, 0]}");
+  replace_once(yaml, "joints:\n",
+               R"(  - {name: bob, type: particle, mass: 1.0, position: [0, 2, -1]}
+joints:
+  - {name: string, type: distance, bodies: [world, bob], point_A: [0, 2, 0], length: 1.0}
+)");
+  try {
+    load_yaml_model_from_string(yaml, "far.yaml");
+    ADD_FAILURE() << "an open loop was accepted";
+  } catch (const ModelFileError& e) {
+    const std::string what = e.what();
+    std::printf("[ message ] %s\n", what.c_str());
+    EXPECT_NE(what.find("the position constraints cannot be satisfied; the loop of joints 'A', "
+                        "'B', 'D', 'C' cannot be closed; worst is"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(what.find("string"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
 }
 
 // IDA cannot drop the dependent row: it refuses and names it.

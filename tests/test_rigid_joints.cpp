@@ -960,7 +960,11 @@ TEST(Physics, S4FourBarClosedLoop) {
   s.system.constraint_jacobian(s.initial.q, 0.0, G);
   EXPECT_EQ(G.rows(), 35);
   EXPECT_EQ(rank_of(G), 35);
-  const RunResult r = run(s, 1e-3, 5.0);  // 1.6 crank turns
+#ifdef NDEBUG
+  const RunResult r = run(s, 1e-3, 10.0);  // 10^4 steps, 3.2 crank turns
+#else
+  const RunResult r = run(s, 1e-3, 5.0);  // unoptimised (Debug + ASan): half
+#endif
   report("S4", r);
   ASSERT_TRUE(r.summary.completed) << r.summary.failure->reason;
   EXPECT_LT(r.summary.energy.max_abs, 1e-11);
@@ -1251,6 +1255,27 @@ TEST(ModelFiles, BadRigidInputIsReportedWithItsLocation) {
     const std::string what = error_of(with_lines({{c.line, c.text}}));
     EXPECT_NE(what.find(c.expect), std::string::npos) << c.text << "\n  got: " << what;
     EXPECT_EQ(what.rfind("bad.yaml:", 0), 0u) << what;
+  }
+}
+
+// `inertia_axes`: a tensor given in axes turned 0.5 rad about body z. A spin
+// about the tensor's own x axis, (cos 0.5, sin 0.5, 0) in body (= world)
+// axes, has T = ixx w^2 / 2; about its z axis, izz w^2 / 2.
+TEST(ModelFiles, InertiaInRotatedAxes) {
+  const double w = 3.0;
+  for (const auto& [spin, J] : {std::pair{"[2.6327476856711183, 1.438276615812609, 0]", 0.1},
+                                std::pair{"[0, 0, 3.0]", 0.25}}) {
+    const Model m = load_text(std::string(R"(
+bodies:
+  - name: box
+    type: rigid_body
+    mass: 2.0
+    inertia: {ixx: 0.1, iyy: 0.2, izz: 0.25}
+    inertia_axes: {axis_angle: {axis: [0, 0, 1], angle: 0.5}}
+    position: [0, 0, 0]
+    angular_velocity: )") + spin +
+                              "\n");
+    EXPECT_NEAR(m.system.kinetic_energy(m.initial.state.v), 0.5 * J * w * w, 1e-14) << spin;
   }
 }
 
