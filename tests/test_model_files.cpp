@@ -5,6 +5,7 @@
 // exactly the dampers' discrete work per step.
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/logging.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
@@ -99,46 +101,140 @@ void replace_once(std::string& text, const std::string& from, const std::string&
   text.replace(at, from.size(), to);
 }
 
-// What IDA says when initialised on `m`, which it must refuse (CVODE drops
-// dependent rows like the endpoint scheme; IDA's DAE does not).
-std::vector<std::string> baseline_refusals(const Model& m) {
-  std::vector<std::string> out;
-  for (const char* name : {"ida"}) {
-    SchemeSpec spec;
-    spec.name = name;
-    auto scheme = make_scheme(m.system, spec);
-    try {
-      scheme->initialize(m.initial.state);
-      ADD_FAILURE() << name << " accepted dependent rows";
-    } catch (const ModelError& e) {
-      out.emplace_back(e.what());
-    }
+// The endpoint scheme's configuration at time T, Richardson-extrapolated
+// from steps h and h/2 (its error is O(h^2), observed order 2.00 in
+// docs/accuracy-cost.md), with a bound on the extrapolation's own error: its
+// distance from the extrapolation from 2h and h (the study's check).
+struct EndpointReference {
+  Vector q;
+  double error_bound = 0.0;
+};
+
+EndpointReference endpoint_reference(const Model& m, double T, double h) {
+  Vector q[3];
+  for (int k = 0; k < 3; ++k) {
+    auto endpoint = make_scheme(m.system, SchemeSpec{});
+    RunOptions o;
+    o.dt = 2.0 * h / double(1 << k);
+    o.duration = T;
+    const RunSummary s = simulate(m.system, *endpoint, m.initial.state, o);
+    EXPECT_TRUE(s.completed) << (s.failure ? s.failure->reason : "");
+    q[k] = endpoint->state().q;
   }
-  return out;
+  EndpointReference r;
+  r.q = (4.0 * q[2] - q[1]) / 3.0;
+  r.error_bound = (r.q - (4.0 * q[1] - q[0]) / 3.0).cwiseAbs().maxCoeff();
+  return r;
 }
 
-// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme
-// and CVODE drop them; IDA cannot, and refuses with the rows named.
-TEST(MechanismModels, BaselinesRefuseDependentRowsAndNameThem) {
+// The library log while `body` runs.
+template <class Body>
+std::string captured_log(Body&& body) {
+  std::ostringstream captured;
+  auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(captured);
+  const auto old_sinks = logger()->sinks();
+  const auto old_level = logger()->level();
+  logger()->sinks() = {sink};
+  logger()->set_level(spdlog::level::info);
+  body();
+  logger()->sinks() = old_sinks;
+  logger()->set_level(old_level);
+  return captured.str();
+}
+
+struct IdaRun {
+  RunSummary summary;
+  Vector q;
+  std::string description, log;
+};
+
+IdaRun run_ida(const Model& m, const char* form, double rtol, double T) {
+  SchemeSpec spec;
+  spec.name = "ida";
+  spec.ida_form = form;
+  spec.rtol = rtol;
+  spec.atol = rtol / 100.0;
+  auto ida = make_scheme(m.system, spec);
+  RunOptions o;
+  o.dt = 1e-2;
+  o.duration = T;
+  o.energy_scale = m.simulation.energy_scale;
+  IdaRun r;
+  r.log = captured_log([&] { r.summary = simulate(m.system, *ida, m.initial.state, o); });
+  r.q = ida->state().q;
+  r.description = ida->description();
+  return r;
+}
+
+// What IDA at rtol (atol = rtol / 100) must show against the endpoint
+// reference, from its own error control: each internal step's local error
+// is held to about rtol |q| + atol, so, accumulated without growth, the
+// configuration after N steps is within N (rtol |q|_max + atol) of the exact
+// one (plus the reference's own error), and the energy within N rtol of E_s.
+// The velocity constraint is imposed, to the Newton tolerance of v with a
+// margin of 100 (the output state is interpolated); the position constraint
+// is imposed by GGL only (10 times its Newton tolerance), otherwise it drifts
+// by at most the accumulated local error, |G| <= 2 times.
+void expect_within_tolerance(const IdaRun& r, const EndpointReference& ref, double rtol, bool ggl,
+                             const char* what) {
+  ASSERT_TRUE(r.summary.completed)
+      << what << ": " << (r.summary.failure ? r.summary.failure->reason : "");
+  const double atol = rtol / 100.0;
+  const double steps = double(r.summary.internal_steps);
+  const double q_scale = ref.q.cwiseAbs().maxCoeff();
+  const double dq = (r.q - ref.q).cwiseAbs().maxCoeff();
+  std::printf(
+      "[ measured ] %s, IDA %s rtol %g: %ld internal steps, max |q - q_ref| %.2e (reference "
+      "bound %.1e), max |dE|/E_s %.2e, max |g| %.2e, max |G v| %.2e\n",
+      what, ggl ? "ggl" : "index2", rtol, r.summary.internal_steps, dq, ref.error_bound,
+      r.summary.energy.max_abs, r.summary.position.max_abs, r.summary.velocity.max_abs);
+  EXPECT_LT(dq, steps * (rtol * q_scale + atol) + ref.error_bound) << what;
+  EXPECT_LT(r.summary.energy.max_abs, steps * rtol) << what;
+  EXPECT_LT(r.summary.velocity.max_abs, 100.0 * (rtol * 2.0 + atol)) << what;
+  if (ggl)
+    EXPECT_LT(r.summary.position.max_abs, 10.0 * (rtol * q_scale + atol)) << what;
+  else
+    EXPECT_LT(r.summary.position.max_abs, 2.0 * steps * (rtol * q_scale + atol)) << what;
+}
+
+// The four-bar (35 independent rows) at the tolerances where IDA used to
+// stop at t = 0 with IDA_CONV_FAIL (lambda's Newton correction grew as 1/h;
+// ida_scheme.hpp): 2 s, both forms.
+TEST(MechanismModels, IdaRunsTheFourBarAtTightTolerances) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/S4_fourbar.yaml");
+  const double T = 2.0;
+  const EndpointReference ref = endpoint_reference(m, T, 1e-3);
+  for (const double rtol : {1e-8, 1e-10})
+    expect_within_tolerance(run_ida(m, "index2", rtol, T), ref, rtol, false, "S4");
+  expect_within_tolerance(run_ida(m, "ggl", 1e-10, T), ref, 1e-10, true, "S4");
+}
+
+// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme,
+// CVODE and IDA drop them (IDA logs their names) and agree.
+TEST(MechanismModels, BaselinesDropDependentRowsAndNameThem) {
   std::string yaml = model_text("S4_fourbar.yaml");
   replace_once(yaml, "type: in_plane_revolute", "type: revolute");
   const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
-  for (const std::string& what : baseline_refusals(m)) {
-    EXPECT_NE(what.find("rank 71 of 74"), std::string::npos) << what;
-    EXPECT_NE(what.find("dependent rows: 'C' (revolute position, world y), 'C' (revolute axis, "
-                        "z_A . x_B), 'C' (revolute axis, z_A . y_B)"),
-              std::string::npos)
-        << what;
-  }
-  auto endpoint = make_scheme(m.system, SchemeSpec{});
-  endpoint->initialize(m.initial.state);
-  EXPECT_TRUE(endpoint->advance(1e-3).ok());
   SchemeSpec cv;
   cv.name = "cvode";
   auto cvode = make_scheme(m.system, cv);
   cvode->initialize(m.initial.state);
   EXPECT_NE(cvode->description().find("3 redundant rows dropped"), std::string::npos);
   EXPECT_TRUE(cvode->advance(1e-3).ok());
+
+  const double T = 0.2;
+  const EndpointReference ref = endpoint_reference(m, T, 2e-4);
+  for (const char* form : {"index2", "ggl"}) {
+    const IdaRun ida = run_ida(m, form, 1e-8, T);
+    EXPECT_NE(ida.description.find("3 redundant rows dropped"), std::string::npos)
+        << ida.description;
+    EXPECT_NE(ida.log.find("ida: 3 redundant constraint row(s) dropped (rank 35 of 38): 'C' "
+                           "(revolute position, world y); 'C' (revolute axis, z_A . x_B); 'C' "
+                           "(revolute axis, z_A . y_B)"),
+              std::string::npos)
+        << ida.log;
+    expect_within_tolerance(ida, ref, 1e-8, std::string(form) == "ggl", "spatial four-bar");
+  }
 }
 
 // The orthogonal Bricard loop (models/bricard.yaml): 5 moving rigid bodies and
@@ -218,17 +314,18 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
   EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
 }
 
-// IDA cannot drop the dependent row: it refuses and names it.
-TEST(MechanismModels, BricardIdaRefusesAndNamesTheDependentRow) {
+// IDA leaves the dependent row out too (Lambda_r = 0), names it, and agrees
+// with the endpoint scheme (GGL: the index-2 form needs 5x the steps here).
+TEST(MechanismModels, BricardIdaDropsTheDependentRowAndAgreesWithTheEndpointScheme) {
   const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
-  const std::vector<std::string> refusals = baseline_refusals(m);
-  EXPECT_EQ(refusals.size(), 1u);
-  for (const std::string& what : refusals) {
-    // [M G^T; G 0] is 60 + 60 square and one short of full rank.
-    EXPECT_NE(what.find("rank 119 of 120"), std::string::npos) << what;
-    EXPECT_NE(what.find("dependent rows: 'j6' (revolute axis, z_A . y_B);"), std::string::npos)
-        << what;
-  }
+  const double T = 0.1;
+  const IdaRun ida = run_ida(m, "ggl", 1e-8, T);
+  EXPECT_NE(ida.description.find("1 redundant rows dropped"), std::string::npos) << ida.description;
+  EXPECT_NE(ida.log.find("ida: 1 redundant constraint row(s) dropped (rank 59 of 60): 'j6' "
+                         "(revolute axis, z_A . y_B)"),
+            std::string::npos)
+      << ida.log;
+  expect_within_tolerance(ida, endpoint_reference(m, T, 1e-4), 1e-8, true, "Bricard");
 }
 
 // CVODE leaves the dependent row out (its multiplier 0) and runs the loop:

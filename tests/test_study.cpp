@@ -149,10 +149,10 @@ TEST_F(StudyQuick, ReferenceErrorIsFarBelowEveryErrorItJudges) {
 
 namespace {
 
-// A scheme that refuses the model is skipped with its reason, not a failure:
-// the four-bar with a spatial revolute closing the loop has 3 dependent
-// rows, which IDA's Newton matrix cannot take (CVODE leaves them out).
-TEST(Study, SkipsASchemeThatRefusesTheModel) {
+// The four-bar with a spatial revolute closing the loop has 3 dependent
+// rows: IDA, like the endpoint scheme and CVODE, leaves them out, and the
+// study runs it (it used to refuse the model and be skipped).
+TEST(Study, RunsIdaWithTheDependentRowsLeftOut) {
   std::ifstream in(std::string(MODELS_DIR) + "/S4_fourbar.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto at = text.find("type: in_plane_revolute");
@@ -165,7 +165,7 @@ TEST(Study, SkipsASchemeThatRefusesTheModel) {
   std::ofstream(model) << text;
   const std::string cmd = std::string(MULTIBODY_SIM) + " --log-level warn study " + model.string() +
                           " --dts 0.01,0.005 --reference-dt 0.005 --duration 0.05 --schemes "
-                          "endpoint,ida --no-plots --out-dir " +
+                          "endpoint,ida --rtols 1e-6,1e-8 --no-plots --out-dir " +
                           (dir / "out").string() + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
@@ -173,11 +173,15 @@ TEST(Study, SkipsASchemeThatRefusesTheModel) {
   while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
   const int status = pclose(p);
   EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << out;
-  EXPECT_NE(out.find("skipped ida: it refuses this model: IDA: the matrix"), std::string::npos)
-      << out;
+  EXPECT_EQ(out.find("skipped ida"), std::string::npos) << out;
   const auto rows = read_csv(dir / "out" / "study.csv");
-  EXPECT_EQ(rows.size(), 2u);  // the two endpoint runs
-  for (const auto& r : rows) EXPECT_EQ(r.at("scheme"), "endpoint");
+  ASSERT_EQ(rows.size(), 4u);  // two endpoint runs, two IDA runs
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.at("completed"), "true") << r.at("scheme") << " " << r.at("rtol");
+    if (r.at("scheme") == "ida") {
+      EXPECT_LT(std::stod(r.at("position_max_abs")), 1e-6);
+    }
+  }
   fs::remove_all(dir);
 }
 

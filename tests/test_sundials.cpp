@@ -210,8 +210,8 @@ TEST(Ida, Index2DaeOnTheBowl) {
   IdaScheme ida(bowl->system);
   EXPECT_EQ(ida.name(), "ida");
   EXPECT_EQ(ida.description(),
-            "IDA index-2 DAE (velocity constraint, algebraic variables out of the error test), "
-            "rtol 1e-8, atol 1e-10");
+            "IDA index-2 DAE (velocity constraint, integrated multipliers out of the error "
+            "test), rtol 1e-8, atol 1e-10");
   EnergyTrend trend;
   const RunSummary s = run(*bowl, ida, kOutputInterval, &trend);
   report(ida, s, trend.per_second());
@@ -331,7 +331,7 @@ TEST(Failures, InvalidInputIsAModelError) {
   EXPECT_THROW(CvodeScheme(free_fall, minimal), ModelError);
 
   // The same joint twice: dependent rows, a singular [M G^T; G 0]. CVODE
-  // leaves the second out (as the endpoint scheme does); IDA refuses.
+  // and IDA leave the second out (as the endpoint scheme does).
   System doubled;
   auto& q = doubled.emplace_body<Particle>("particle", 1.0);
   auto surface = std::make_shared<Paraboloid>(0.5, 0.5);
@@ -343,8 +343,16 @@ TEST(Failures, InvalidInputIsAModelError) {
   EXPECT_NO_THROW(cvode.initialize(bowl->initial));
   EXPECT_NE(cvode.description().find("1 redundant rows dropped"), std::string::npos);
   EXPECT_TRUE(cvode.advance(1e-3).ok());
-  IdaScheme ida(doubled);
-  EXPECT_THROW(ida.initialize(bowl->initial), ModelError);
+  for (const auto form : {IdaOptions::Form::Index2, IdaOptions::Form::Ggl}) {
+    IdaOptions io;
+    io.form = form;
+    IdaScheme ida(doubled, io);
+    EXPECT_NO_THROW(ida.initialize(bowl->initial));
+    EXPECT_EQ(ida.dropped_rows(), 1u);
+    EXPECT_NE(ida.description().find("1 redundant rows dropped"), std::string::npos);
+    EXPECT_TRUE(ida.advance(1e-3).ok());
+    EXPECT_EQ(ida.state().lambda[1], 0.0);  // the dropped row's multiplier
+  }
 }
 
 // The index-1 form with no constraints: free fall, a parabola in time.

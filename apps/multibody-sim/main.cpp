@@ -25,6 +25,9 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
                   "stop as diverged once |dE| exceeds this relative change (default 1 for "
                   "conservative models, off otherwise; 0 turns it off)");
   cmd->add_option("--cvode-method", o.cvode_method, "adams (default) or bdf");
+  cmd->add_option("--ida-form", o.ida_form,
+                  "index2 (default: velocity constraint, the paper's) or ggl (stabilised: "
+                  "position and velocity constraints)");
   cmd->add_option("--rtol", o.rtol, "relative tolerance of cvode/ida (default 1e-8)");
   cmd->add_option("--atol", o.atol, "absolute tolerance of cvode/ida (default 1e-10)");
 }

@@ -17,6 +17,7 @@ struct Overrides {
   std::optional<double> duration;
   std::optional<double> energy_limit;
   std::optional<std::string> cvode_method;
+  std::optional<std::string> ida_form;
   std::optional<double> rtol;
   std::optional<double> atol;
 };

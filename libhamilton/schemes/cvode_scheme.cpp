@@ -157,15 +157,7 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
     const RedundancyReport redundancy = find_redundant_rows(system_, s0);
     dropped_ = redundancy.dependent_rows;
     log_dropped_rows("cvode", redundancy, m_);
-    solve(s0.t, s0.q, s0.v);
-    const Eigen::FullPivLU<Matrix> full(K_);
-    if (full.rank() < n_ + m_)
-      throw ModelError(
-          "CVODE index-1 form: the matrix [M G^T; G 0] is singular at t = " + format_number(s0.t) +
-          " s (rank " + std::to_string(full.rank()) + " of " + std::to_string(n_ + m_) +
-          "); the constraint rows must be independent and M positive definite "
-          "on their null space" +
-          dependent_rows_advice(system_, s0));
+    require_regular_saddle_point("CVODE index-1 form", system_, s0, dropped_);
   }
 
   /// Rows left out, for description().

@@ -6,8 +6,8 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <Eigen/LU>
 #include <stdexcept>
+#include <vector>
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
@@ -25,37 +25,57 @@ using Map = Eigen::Map<Vector>;
 
 }  // namespace
 
-// F(t, Y, Y') for Y = (q, v, lambda).
+// F(t, Y, Y') for Y = (q, v, Lambda[, Mu]) (ida_scheme.hpp).
 class IdaScheme::Residual {
  public:
-  explicit Residual(const System& system)
+  Residual(const System& system, IdaOptions::Form form)
       : evaluator_(system),
         mass_(system.mass_matrix()),
         n_(system.coordinate_count()),
         m_(system.constraint_count()),
+        ggl_(form == IdaOptions::Form::Ggl),
         f_(n_),
+        g_(m_),
         g_t_(m_),
         G_(m_, n_) {}
 
-  int size() const { return 2 * n_ + m_; }
+  int size() const { return 2 * n_ + (ggl_ ? 2 * m_ : m_); }
   int coordinates() const { return n_; }
+  int constraints() const { return m_; }
+  bool ggl() const { return ggl_; }
+  void set_dropped(std::vector<int> rows) { dropped_ = std::move(rows); }
+  std::size_t dropped() const { return dropped_.size(); }
 
   // 0 on success, 1 when the values are not finite (IDA retries a smaller step).
   int evaluate(double t, const double* y, const double* yp, double* r) {
     const ConstMap Y(y, size()), Yp(yp, size());
     Map R(r, size());
-    const auto q = Y.head(n_), v = Y.segment(n_, n_), lambda = Y.tail(m_);
+    const auto q = Y.head(n_), v = Y.segment(n_, n_);
+    const auto lambda = Yp.segment(2 * n_, m_);
     evaluator_.applied_force(q, v, t, f_);
     evaluator_.constraint_jacobian(q, t, G_);
     evaluator_.constraint_time_derivative(q, t, g_t_);
+    if (ggl_) evaluator_.constraints(q, t, g_);
+    for (const int k : dropped_) {
+      G_.row(k).setZero();
+      g_t_[k] = 0.0;
+      g_[k] = 0.0;
+    }
     R.head(n_) = Yp.head(n_) - v;
+    if (ggl_) R.head(n_).noalias() += G_.transpose() * Yp.tail(m_);
     auto momentum = R.segment(n_, n_);
     momentum.noalias() = mass_ * Yp.segment(n_, n_);
     momentum -= f_;
     momentum.noalias() += G_.transpose() * lambda;
-    auto velocity_constraint = R.tail(m_);
+    auto velocity_constraint = R.segment(2 * n_, m_);
     velocity_constraint.noalias() = G_ * v;
     velocity_constraint += g_t_;
+    if (ggl_) R.tail(m_) = g_;
+    // A dependent row's multipliers are zero.
+    for (const int k : dropped_) {
+      R[2 * n_ + k] = Y[2 * n_ + k];
+      if (ggl_) R[2 * n_ + m_ + k] = Y[2 * n_ + m_ + k];
+    }
     return R.allFinite() ? 0 : 1;
   }
 
@@ -63,8 +83,10 @@ class IdaScheme::Residual {
   SystemEvaluator evaluator_;
   Matrix mass_;
   int n_, m_;
-  Vector f_, g_t_;
+  bool ggl_;
+  Vector f_, g_, g_t_;
   Matrix G_;
+  std::vector<int> dropped_;
 };
 
 // Owns the SUNDIALS objects; they all hang off one context per scheme, so
@@ -81,7 +103,7 @@ class IdaScheme::Integrator {
     matrix_ = id_ ? SUNDenseMatrix(size, size, context_) : nullptr;
     linear_solver_ = matrix_ ? SUNLinSol_Dense(y_, matrix_, context_) : nullptr;
     if (!linear_solver_) throw std::runtime_error("IDA: cannot allocate vectors and solver");
-    // q and v are differential, lambda algebraic.
+    // q and v are differential; the integrated multipliers stay out of the error test.
     Map id(N_VGetArrayPointer(id_), size);
     id.setZero();
     id.head(2 * residual.coordinates()).setOnes();
@@ -98,14 +120,17 @@ class IdaScheme::Integrator {
   Integrator(const Integrator&) = delete;
   Integrator& operator=(const Integrator&) = delete;
 
-  // Y = (q, v, lambda), Y' = (v, a, 0) from the index-1 system.
+  // Y = (q, v, 0[, 0]), Y' = (v, a, lambda[, 0]) from the index-1 system.
   void start(const State& s0, const Vector& a, const Vector& lambda) {
     const int n = residual_.coordinates();
     Map Y(N_VGetArrayPointer(y_), residual_.size()), Yp(N_VGetArrayPointer(yp_), residual_.size());
-    Y << s0.q, s0.v, lambda;
+    Y.setZero();
+    Y.head(n) = s0.q;
+    Y.segment(n, n) = s0.v;
     Yp.setZero();
     Yp.head(n) = s0.v;
     Yp.segment(n, n) = a;
+    Yp.segment(2 * n, residual_.constraints()) = lambda;
     if (memory_) {
       check(IDAReInit(memory_, s0.t, y_, yp_), "IDAReInit");
       return;
@@ -125,6 +150,7 @@ class IdaScheme::Integrator {
 
   bool started() const { return memory_ != nullptr; }
   const double* y() const { return N_VGetArrayPointer(y_); }
+  const double* yp() const { return N_VGetArrayPointer(yp_); }
 
   // IDASolve's flag; on a negative flag, failure() describes it.
   int integrate_to(double tout, double& tret) {
@@ -167,16 +193,23 @@ IdaScheme::IdaScheme(const System& system, IdaOptions options)
     throw ModelError("IDA: need rtol > 0, atol >= 0 and max_steps > 0 (got rtol " +
                      format_number(options.rtol) + ", atol " + format_number(options.atol) +
                      ", max_steps " + std::to_string(options.max_steps) + ")");
-  residual_ = std::make_unique<Residual>(system);
+  residual_ = std::make_unique<Residual>(system, options.form);
   integrator_ = std::make_unique<Integrator>(*residual_, options_);
 }
 
 IdaScheme::~IdaScheme() = default;
 
 std::string IdaScheme::description() const {
-  return "IDA index-2 DAE (velocity constraint, algebraic variables out of the error test), rtol " +
-         format_number(options_.rtol) + ", atol " + format_number(options_.atol);
+  const std::string form = residual_->ggl()
+                               ? "IDA GGL stabilised index-2 DAE (position and velocity constraints"
+                               : "IDA index-2 DAE (velocity constraint";
+  const std::size_t dropped = residual_->dropped();
+  return form + ", integrated multipliers out of the error test), rtol " +
+         format_number(options_.rtol) + ", atol " + format_number(options_.atol) +
+         (dropped ? ", " + std::to_string(dropped) + " redundant rows dropped" : "");
 }
+
+std::size_t IdaScheme::dropped_rows() const { return residual_->dropped(); }
 
 void IdaScheme::initialize(const State& s0) {
   const int n = system_.coordinate_count();
@@ -185,21 +218,14 @@ void IdaScheme::initialize(const State& s0) {
     throw ModelError("IDA: the initial state has " + std::to_string(s0.q.size()) +
                      " coordinates and " + std::to_string(s0.v.size()) + " rates; the system has " +
                      std::to_string(n));
-  // IDA's Newton matrix contains [M G^T; G 0]: dependent rows make it singular.
-  Matrix K = Matrix::Zero(n + m, n + m);
-  K.topLeftCorner(n, n) = system_.mass_matrix();
-  Matrix G(m, n);
-  system_.constraint_jacobian(s0.q, s0.t, G);
-  K.topRightCorner(n, m) = G.transpose();
-  K.bottomLeftCorner(m, n) = G;
-  const Eigen::FullPivLU<Matrix> lu(K);
-  if (lu.rank() < n + m)
-    throw ModelError("IDA: the matrix [M G^T; G 0] is singular at t = " + format_number(s0.t) +
-                     " s (rank " + std::to_string(lu.rank()) + " of " + std::to_string(n + m) +
-                     "); the constraint rows must be independent" +
-                     dependent_rows_advice(system_, s0));
+  // IDA's Newton matrix contains [M G^T; G 0]: dependent rows would make it
+  // singular, so they are left out as the endpoint scheme and CVODE do.
+  const RedundancyReport redundancy = find_redundant_rows(system_, s0);
+  log_dropped_rows("ida", redundancy, m);
+  require_regular_saddle_point("IDA", system_, s0, redundancy.dependent_rows);
+  residual_->set_dropped(redundancy.dependent_rows);
   Vector a, lambda;
-  index1_accelerations(system_, s0, a, lambda);
+  index1_accelerations(system_, s0, a, lambda);  // leaves the same rows out
   integrator_->start(s0, a, lambda);
   state_.t = s0.t;
   state_.q = s0.q;
@@ -220,10 +246,10 @@ StepReport IdaScheme::advance(double h) {
     return report;
   }
   const int n = system_.coordinate_count();
-  const ConstMap Y(integrator_->y(), residual_->size());
+  const ConstMap Y(integrator_->y(), residual_->size()), Yp(integrator_->yp(), residual_->size());
   state_.q = Y.head(n);
   state_.v = Y.segment(n, n);
-  state_.lambda = Y.tail(system_.constraint_count());
+  state_.lambda = Yp.segment(2 * n, system_.constraint_count());
   state_.t = t_reached;
   return report;
 }

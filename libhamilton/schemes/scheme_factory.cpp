@@ -43,6 +43,10 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
   }
   if (spec.name == "ida") {
     IdaOptions o;
+    if (spec.ida_form == "ggl")
+      o.form = IdaOptions::Form::Ggl;
+    else if (spec.ida_form != "index2")
+      throw ModelError("unknown IDA form '" + spec.ida_form + "' (index2 or ggl)");
     if (spec.rtol) o.rtol = *spec.rtol;
     if (spec.atol) o.atol = *spec.atol;
     return std::make_unique<IdaScheme>(system, o);

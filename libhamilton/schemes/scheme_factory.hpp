@@ -23,6 +23,7 @@ struct SchemeSpec {
   std::string name = "endpoint";
   NewtonOptions newton;
   std::string cvode_method = "adams";  ///< adams | bdf
+  std::string ida_form = "index2";     ///< index2 | ggl
   std::optional<double> rtol;          ///< SUNDIALS schemes; defaults in their headers
   std::optional<double> atol;
 };

@@ -1,8 +1,10 @@
 #include "sundials_support.hpp"
 
+#include <Eigen/LU>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 
 namespace hamilton {
@@ -44,6 +46,30 @@ std::string SundialsMessages::failure(const char* solver, char* flag_name, doubl
   if (!solver_message_.empty()) reason += ": " + solver_message_;
   if (!callback_error_.empty()) reason += "; " + callback_error_;
   return reason;
+}
+
+void require_regular_saddle_point(const std::string& who, const System& system, const State& s,
+                                  const std::vector<int>& dropped) {
+  const int n = system.coordinate_count();
+  const int m = system.constraint_count();
+  Matrix G(m, n);
+  system.constraint_jacobian(s.q, s.t, G);
+  Matrix K = Matrix::Zero(n + m, n + m);
+  K.topLeftCorner(n, n) = system.mass_matrix();
+  K.topRightCorner(n, m) = G.transpose();
+  K.bottomLeftCorner(m, n) = G;
+  for (const int r : dropped) {
+    K.row(n + r).setZero();
+    K.col(n + r).setZero();
+    K(n + r, n + r) = 1.0;
+  }
+  const Eigen::FullPivLU<Matrix> lu(K);
+  if (lu.rank() == n + m) return;
+  throw ModelError(who + ": the matrix [M G^T; G 0] is singular at t = " + format_number(s.t) +
+                   " s (rank " + std::to_string(lu.rank()) + " of " + std::to_string(n + m) + ", " +
+                   std::to_string(dropped.size()) +
+                   " dependent rows left out): M must be positive definite on the null space "
+                   "of the constraint rows");
 }
 
 }  // namespace hamilton

@@ -1,11 +1,16 @@
 #pragma once
 // What the two SUNDIALS baselines share (internal to libhamilton/schemes):
-// number formatting, flag checks, counters, and the messages a failed call
-// leaves behind for the StepReport.
+// number formatting, flag checks, counters, the messages a failed call
+// leaves behind for the StepReport, and the check that the constraint rows
+// kept leave [M G^T; G 0] regular.
 
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
+
+#include "hamilton/state.hpp"
+#include "hamilton/system.hpp"
 
 namespace hamilton {
 
@@ -51,6 +56,13 @@ class SundialsMessages {
   std::string solver_message_;
   std::string callback_error_;
 };
+
+// Both baselines' Newton matrices hold [M G^T; G 0] (a dependent row `r`
+// replaced by lambda_r = 0). Throws ModelError "WHO: the matrix ... is
+// singular at t = T s (rank R of N, D dependent rows left out); ..." when it
+// is singular at s, i.e. M is not positive definite on the rows' null space.
+void require_regular_saddle_point(const std::string& who, const System& system, const State& s,
+                                  const std::vector<int>& dropped);
 
 // Runs a callback of ours for SUNDIALS: its flag, or -1 (a failure SUNDIALS
 // reports) with what it threw kept in `messages` under `name`.

@@ -40,6 +40,16 @@ class SystemEvaluator {
     }
   }
 
+  /// g(q, t), m values.
+  void constraints(const VectorView& q, double t, VectorOut g) {
+    for (std::size_t c = 0; c < constraints_.size(); ++c) {
+      const Constraint& con = *system_.constraints()[c];
+      Local& b = constraints_[c];
+      gather(con, q, b.q);
+      con.evaluate(b.q, t, g.segment(system_.row_offset(c), con.rows()));
+    }
+  }
+
   void constraint_jacobian(const VectorView& q, double t, MatrixOut G) {
     G.setZero();
     for (std::size_t c = 0; c < constraints_.size(); ++c) {
