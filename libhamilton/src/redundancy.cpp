@@ -92,12 +92,4 @@ void log_dropped_rows(const char* scheme, const RedundancyReport& r, int rows) {
                  r.dependent_rows.size(), r.rank, rows, dependent_rows_list(r, "; "));
 }
 
-std::string dependent_rows_advice(const System& system, const State& s) {
-  const RedundancyReport r = find_redundant_rows(system, s);
-  if (r.dependent.empty()) return "";
-  return "; dependent rows: " + dependent_rows_list(r, ", ") +
-         "; the endpoint and midpoint schemes drop them, or close a planar loop with an "
-         "in_plane_revolute joint";
-}
-
 }  // namespace hamilton

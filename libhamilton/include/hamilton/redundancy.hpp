@@ -1,7 +1,8 @@
 #pragma once
 // Redundant constraint rows: closed loops built from spatial joints repeat
 // conditions (a planar four-bar of four revolute joints has 3 dependent rows
-// of 38). Left in, the Newton matrix is singular; the step then drops them.
+// of 38). Left in, the Newton matrix is singular; the endpoint step, CVODE
+// and IDA drop them.
 //
 // Rows are taken in declaration order and a row is dependent when it lies,
 // to a relative tolerance, in the span of the rows kept before it (Gram-
@@ -37,10 +38,5 @@ std::string dependent_rows_list(const RedundancyReport& r, const char* separator
 
 /// Logs (info) that `scheme` dropped r's dependent rows, if any, of `rows` rows.
 void log_dropped_rows(const char* scheme, const RedundancyReport& r, int rows);
-
-/// For a scheme that cannot run with dependent rows (the ODE/DAE baselines):
-/// "; dependent rows: joint 'C' (axis, z_A . x_B), ...; <what to do>", or ""
-/// when none are found.
-std::string dependent_rows_advice(const System& system, const State& s);
 
 }  // namespace hamilton
