@@ -7,7 +7,10 @@ function(hamilton_test name)
     GTest::gtest_main hamilton_build_flags)
   target_compile_definitions(${name} PRIVATE HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # Suites named *Long carry the label `long` (too slow under the sanitizers).
+  gtest_discover_tests(${name} TEST_FILTER "-*Long.*" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "*Long.*" DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS long TIMEOUT 600)
 endfunction()
 
 hamilton_test(test_jacobians test_jacobians.cpp)

@@ -199,19 +199,24 @@ void expect_within_tolerance(const IdaRun& r, const EndpointReference& ref, doub
 
 // The four-bar (35 independent rows) at the tolerances where IDA used to
 // stop at t = 0 with IDA_CONV_FAIL (lambda's Newton correction grew as 1/h;
-// ida_scheme.hpp): 2 s, both forms.
-TEST(MechanismModels, IdaRunsTheFourBarAtTightTolerances) {
+// ida_scheme.hpp), over T: the index-2 form at rtol 1e-8 and 1e-10 and, with
+// `ggl`, the GGL form at 1e-10.
+void ida_on_the_four_bar(double T, bool ggl) {
   const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/S4_fourbar.yaml");
-  const double T = 2.0;
   const EndpointReference ref = endpoint_reference(m, T, 1e-3);
   for (const double rtol : {1e-8, 1e-10})
     expect_within_tolerance(run_ida(m, "index2", rtol, T), ref, rtol, false, "S4");
-  expect_within_tolerance(run_ida(m, "ggl", 1e-10, T), ref, 1e-10, true, "S4");
+  if (ggl) expect_within_tolerance(run_ida(m, "ggl", 1e-10, T), ref, 1e-10, true, "S4");
 }
 
-// S4 closed by a spatial revolute has 3 dependent rows. The endpoint scheme,
-// CVODE and IDA drop them (IDA logs their names) and agree.
-TEST(MechanismModels, BaselinesDropDependentRowsAndNameThem) {
+TEST(MechanismModels, IdaStartsTheFourBarAtTightTolerances) { ida_on_the_four_bar(0.01, false); }
+// 2 s: a meaningful horizon (the study's), label `long` (too slow under ASan).
+TEST(IdaLong, FourBarTwoSecondsAtTightTolerances) { ida_on_the_four_bar(2.0, true); }
+
+// S4 closed by a spatial revolute has 3 dependent rows. CVODE and IDA (both
+// forms) drop them as the endpoint scheme does; IDA logs their names and
+// agrees with the endpoint scheme over T (with `ggl`, both forms).
+void ida_on_the_spatial_four_bar(double T, bool ggl) {
   std::string yaml = model_text("S4_fourbar.yaml");
   replace_once(yaml, "type: in_plane_revolute", "type: revolute");
   const Model m = load_yaml_model_from_string(yaml, "fourbar_spatial.yaml");
@@ -222,9 +227,9 @@ TEST(MechanismModels, BaselinesDropDependentRowsAndNameThem) {
   EXPECT_NE(cvode->description().find("3 redundant rows dropped"), std::string::npos);
   EXPECT_TRUE(cvode->advance(1e-3).ok());
 
-  const double T = 0.2;
   const EndpointReference ref = endpoint_reference(m, T, 2e-4);
   for (const char* form : {"index2", "ggl"}) {
+    if (!ggl && std::string(form) == "ggl") continue;
     const IdaRun ida = run_ida(m, form, 1e-8, T);
     EXPECT_NE(ida.description.find("3 redundant rows dropped"), std::string::npos)
         << ida.description;
@@ -236,6 +241,11 @@ TEST(MechanismModels, BaselinesDropDependentRowsAndNameThem) {
     expect_within_tolerance(ida, ref, 1e-8, std::string(form) == "ggl", "spatial four-bar");
   }
 }
+
+TEST(MechanismModels, BaselinesDropDependentRowsAndNameThem) {
+  ida_on_the_spatial_four_bar(0.01, false);
+}
+TEST(IdaLong, SpatialFourBarAgreesWithTheEndpointScheme) { ida_on_the_spatial_four_bar(0.2, true); }
 
 // The orthogonal Bricard loop (models/bricard.yaml): 5 moving rigid bodies and
 // the world closed by 6 revolute joints. Grubler-Kutzbach: 6 (6 - 1) - 6 x 5 = 0,
@@ -314,11 +324,11 @@ TEST(MechanismModels, BricardRoughRatesProjectOntoItsOneMotion) {
   EXPECT_LT((v - c * ve).norm(), 1e-10 * ve.norm());
 }
 
-// IDA leaves the dependent row out too (Lambda_r = 0), names it, and agrees
-// with the endpoint scheme (GGL: the index-2 form needs 5x the steps here).
-TEST(MechanismModels, BricardIdaDropsTheDependentRowAndAgreesWithTheEndpointScheme) {
+// IDA leaves the Bricard loop's dependent row out too (Lambda_r = 0), names
+// it, and agrees with the endpoint scheme over T (GGL form: the index-2 form
+// costs 5x more on this loop, rigid-bodies-and-joints.md).
+void ida_on_bricard(double T) {
   const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
-  const double T = 0.1;
   const IdaRun ida = run_ida(m, "ggl", 1e-8, T);
   EXPECT_NE(ida.description.find("1 redundant rows dropped"), std::string::npos) << ida.description;
   EXPECT_NE(ida.log.find("ida: 1 redundant constraint row(s) dropped (rank 59 of 60): 'j6' "
@@ -327,6 +337,18 @@ TEST(MechanismModels, BricardIdaDropsTheDependentRowAndAgreesWithTheEndpointSche
       << ida.log;
   expect_within_tolerance(ida, endpoint_reference(m, T, 1e-4), 1e-8, true, "Bricard");
 }
+
+// Cheap: initialize only (IDA's first steps on this loop take 0.2 s).
+TEST(MechanismModels, BricardIdaDropsTheDependentRow) {
+  const Model m = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/bricard.yaml");
+  SchemeSpec spec;
+  spec.name = "ida";
+  auto ida = make_scheme(m.system, spec);
+  const std::string log = captured_log([&] { ida->initialize(m.initial.state); });
+  EXPECT_NE(ida->description().find("1 redundant rows dropped"), std::string::npos);
+  EXPECT_NE(log.find("'j6' (revolute axis, z_A . y_B)"), std::string::npos) << log;
+}
+TEST(IdaLong, BricardAgreesWithTheEndpointScheme) { ida_on_bricard(0.1); }
 
 // CVODE leaves the dependent row out (its multiplier 0) and runs the loop:
 // the trajectory agrees with the endpoint scheme at a small step, energy is
