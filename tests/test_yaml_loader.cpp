@@ -175,6 +175,7 @@ TEST(YamlLoader, ReadsEverySimulationSetting) {
                                                                 "    polish: false\n"
                                                                 "    divergence_factor: 1e6\n"
                                                                 "  cvode_method: bdf\n"
+                                                                "  ida_form: ggl\n"
                                                                 "  rtol: 1e-8\n"
                                                                 "  atol: 1e-10\n"),
                                                   "good.yaml");
@@ -190,6 +191,7 @@ TEST(YamlLoader, ReadsEverySimulationSetting) {
   EXPECT_FALSE(s.newton.polish);
   EXPECT_EQ(s.newton.divergence_factor, 1e6);
   EXPECT_EQ(s.cvode_method, "bdf");
+  EXPECT_EQ(s.ida_form, "ggl");
   EXPECT_EQ(s.rtol, 1e-8);
   EXPECT_EQ(s.atol, 1e-10);
 }
@@ -496,6 +498,9 @@ TEST(YamlLoaderErrors, UnknownSchemeAndOtherChoices) {
   EXPECT_THAT(error_of(with_appended("simulation:\n  cvode_method: gear\n")),
               StartsWith("bad.yaml:16:17: simulation.cvode_method: 'gear' is not one of 'adams', "
                          "'bdf'"));
+  EXPECT_THAT(error_of(with_appended("simulation:\n  ida_form: plain\n")),
+              StartsWith("bad.yaml:16:13: simulation.ida_form: 'plain' is not one of 'index2', "
+                         "'ggl'"));
   EXPECT_THAT(error_of(with_appended("simulation:\n  initial_conditions: fix\n")),
               StartsWith("bad.yaml:16:23: simulation.initial_conditions: 'fix' is not one of"));
 }

@@ -11,7 +11,7 @@ hamilton::SchemeSpec scheme_spec(const hamilton::Model& model, const Overrides& 
   spec.name = o.scheme.value_or(model.simulation.scheme);
   spec.newton = model.simulation.newton;
   spec.cvode_method = o.cvode_method.value_or(model.simulation.cvode_method);
-  if (o.ida_form) spec.ida_form = *o.ida_form;
+  spec.ida_form = o.ida_form.value_or(model.simulation.ida_form);
   spec.rtol = o.rtol ? o.rtol : model.simulation.rtol;
   spec.atol = o.atol ? o.atol : model.simulation.atol;
   return spec;

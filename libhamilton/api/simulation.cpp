@@ -108,6 +108,7 @@ SimulationOptions Simulation::options_of(const Model& model) {
   o.scheme.name = model.simulation.scheme;
   o.scheme.newton = model.simulation.newton;
   o.scheme.cvode_method = model.simulation.cvode_method;
+  o.scheme.ida_form = model.simulation.ida_form;
   o.scheme.rtol = model.simulation.rtol;
   o.scheme.atol = model.simulation.atol;
   o.dt = model.simulation.dt;

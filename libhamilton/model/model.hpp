@@ -22,6 +22,7 @@ struct SimulationSettings {
   InconsistentPolicy initial_conditions = InconsistentPolicy::Project;  ///< project | refuse
   NewtonOptions newton;  ///< the `newton:` block (tolerances, linear solver, modified Newton)
   std::string cvode_method = "adams";  ///< adams | bdf
+  std::string ida_form = "index2";     ///< index2 | ggl
   std::optional<double> rtol, atol;    ///< cvode and ida; unset: the scheme's defaults
   StepReduction step_reduction;        ///< halve and retry a failed step; off by default
 };

@@ -110,6 +110,7 @@ SimulationSettings read_simulation(const YamlField& field,
     n.finish();
   }
   if (auto f = m.optional("cvode_method")) s.cvode_method = f->choice({"adams", "bdf"});
+  if (auto f = m.optional("ida_form")) s.ida_form = f->choice({"index2", "ggl"});
   if (auto f = m.optional("rtol")) s.rtol = f->positive_number();
   if (auto f = m.optional("atol")) s.atol = f->positive_number();
   if (auto f = m.optional("step_reduction")) {
