@@ -64,6 +64,7 @@ class DirectorConstraint final : public Constraint {
   }
 
   bool is_quadratic() const override { return true; }
+  bool has_constant_hessian() const override { return true; }
 
   void acceleration_bias(const VectorView&, const VectorView& v, double,
                          VectorOut bias) const override {

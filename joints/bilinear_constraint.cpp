@@ -8,25 +8,27 @@ void BilinearConstraint::add_row(const AffineMap& a, const AffineMap& b, double 
                                  std::string label) {
   if (a.local_size() != b.local_size())
     throw std::logic_error("BilinearConstraint: row maps of different sizes");
-  Row row{a.c, b.c, target, std::move(label), {}, {}, {}};
-  const auto non_zeros = [](const auto& M, std::vector<Row::Entry>& out) {
+  const auto non_zeros = [this](const auto& M) {
+    Span span{static_cast<int>(entries_.size()), 0};
     for (Index j = 0; j < M.cols(); ++j)
       for (Index i = 0; i < M.rows(); ++i)
-        if (M(i, j) != 0.0) out.push_back({static_cast<int>(i), static_cast<int>(j), M(i, j)});
+        if (M(i, j) != 0.0) entries_.push_back({static_cast<int>(i), static_cast<int>(j), M(i, j)});
+    span.end = static_cast<int>(entries_.size());
+    return span;
   };
-  non_zeros(a.L, row.a_entries);
-  non_zeros(b.L, row.b_entries);
-  if (!a.is_constant() && !b.is_constant()) {
-    const Matrix H = a.L.transpose() * b.L + b.L.transpose() * a.L;
-    non_zeros(H, row.h_entries);
-  }
-  rows_.push_back(std::move(row));
+  Row row{a.c, b.c, target, non_zeros(a.L), non_zeros(b.L), {0, 0}};
+  if (!a.is_constant() && !b.is_constant())
+    row.h = non_zeros(Matrix(a.L.transpose() * b.L + b.L.transpose() * a.L));
+  rows_.push_back(row);
+  labels_.push_back(std::move(label));
 }
 
-Vector3 BilinearConstraint::value_of(const Vector3& c, const std::vector<Row::Entry>& L,
-                                     const VectorView& q) {
+Vector3 BilinearConstraint::value_of(const Vector3& c, Span L, const VectorView& q) const {
   Vector3 out = c;
-  for (const Row::Entry& e : L) out[e.i] += e.value * q[e.j];
+  for (int k = L.begin; k < L.end; ++k) {
+    const Entry& e = entries_[static_cast<std::size_t>(k)];
+    out[e.i] += e.value * q[e.j];
+  }
   return out;
 }
 
@@ -34,20 +36,26 @@ void BilinearConstraint::evaluate(const VectorView& q, double, VectorOut g) cons
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     g[static_cast<Index>(r)] =
-        value_of(row.ca, row.a_entries, q).dot(value_of(row.cb, row.b_entries, q)) - row.target;
+        value_of(row.ca, row.a, q).dot(value_of(row.cb, row.b, q)) - row.target;
   }
 }
 
 void BilinearConstraint::jacobian(const VectorView& q, double, MatrixOut G) const {
+  G.setZero();  // whole (contiguous), not row by row (strided)
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     const Index i = static_cast<Index>(r);
     // d(a . b)/dq = b^T La + a^T Lb
-    G.row(i).setZero();
-    const Vector3 a = value_of(row.ca, row.a_entries, q);
-    const Vector3 b = value_of(row.cb, row.b_entries, q);
-    for (const Row::Entry& e : row.a_entries) G(i, e.j) += b[e.i] * e.value;
-    for (const Row::Entry& e : row.b_entries) G(i, e.j) += a[e.i] * e.value;
+    const Vector3 a = value_of(row.ca, row.a, q);
+    const Vector3 b = value_of(row.cb, row.b, q);
+    for (int k = row.a.begin; k < row.a.end; ++k) {
+      const Entry& e = entries_[static_cast<std::size_t>(k)];
+      G(i, e.j) += b[e.i] * e.value;
+    }
+    for (int k = row.b.begin; k < row.b.end; ++k) {
+      const Entry& e = entries_[static_cast<std::size_t>(k)];
+      G(i, e.j) += a[e.i] * e.value;
+    }
   }
 }
 
@@ -56,7 +64,10 @@ void BilinearConstraint::hessian_contract(const VectorView&, double, const Vecto
   H.setZero();
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const double m = mu[static_cast<Index>(r)];
-    for (const Row::Entry& e : rows_[r].h_entries) H(e.i, e.j) += m * e.value;
+    for (int k = rows_[r].h.begin; k < rows_[r].h.end; ++k) {
+      const Entry& e = entries_[static_cast<std::size_t>(k)];
+      H(e.i, e.j) += m * e.value;
+    }
   }
 }
 
@@ -66,9 +77,8 @@ void BilinearConstraint::acceleration_bias(const VectorView&, const VectorView& 
     const Row& row = rows_[r];
     const Vector3 zero = Vector3::Zero();
     bias[static_cast<Index>(r)] =
-        row.h_entries.empty()
-            ? 0.0
-            : 2.0 * value_of(zero, row.a_entries, v).dot(value_of(zero, row.b_entries, v));
+        row.h.begin == row.h.end ? 0.0
+                                 : 2.0 * value_of(zero, row.a, v).dot(value_of(zero, row.b, v));
   }
 }
 

@@ -19,6 +19,8 @@
 // and the per-step functions visit only those (exact: the skipped terms are
 // zeros). Dense fixed-maximum 24 x 24 Hessians per row had made a revolute
 // joint 48 kB (80 MB for the 1000-link chain) and the step memory-bound.
+// All rows' non-zeros sit in one array, the labels apart: the per-step
+// functions read one contiguous run per joint, not three heap blocks a row.
 
 #include <string>
 #include <vector>
@@ -31,13 +33,14 @@ namespace hamilton {
 class BilinearConstraint : public Constraint {
  public:
   int rows() const override { return static_cast<int>(rows_.size()); }
-  std::string row_label(int r) const override { return rows_[static_cast<std::size_t>(r)].label; }
+  std::string row_label(int r) const override { return labels_[static_cast<std::size_t>(r)]; }
 
   void evaluate(const VectorView& q, double t, VectorOut g) const override;
   void jacobian(const VectorView& q, double t, MatrixOut G) const override;
   void hessian_contract(const VectorView& q, double t, const VectorView& mu,
                         MatrixOut H) const override;
   bool is_quadratic() const override { return true; }
+  bool has_constant_hessian() const override { return true; }
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
 
@@ -47,22 +50,27 @@ class BilinearConstraint : public Constraint {
   void add_row(const AffineMap& a, const AffineMap& b, double target, std::string label);
 
  private:
+  struct Entry {
+    int i, j;
+    double value;
+  };
+  /// A run [begin, end) of entries_.
+  struct Span {
+    int begin, end;
+  };
   struct Row {
-    struct Entry {
-      int i, j;
-      double value;
-    };
     Vector3 ca, cb;  ///< the maps' constant parts
     double target;
-    std::string label;
-    std::vector<Entry> a_entries, b_entries;  ///< the non-zeros of La, Lb (3 x local)
+    Span a, b;  ///< the non-zeros of La, Lb (3 x local)
     /// The non-zeros of the constant Hessian La^T Lb + Lb^T La; empty for a
     /// linear row (a or b constant).
-    std::vector<Entry> h_entries;
+    Span h;
   };
   /// L q + c from the non-zeros of L.
-  static Vector3 value_of(const Vector3& c, const std::vector<Row::Entry>& L, const VectorView& q);
+  Vector3 value_of(const Vector3& c, Span L, const VectorView& q) const;
   std::vector<Row> rows_;
+  std::vector<Entry> entries_;  ///< every row's non-zeros, row by row
+  std::vector<std::string> labels_;
 };
 
 }  // namespace hamilton

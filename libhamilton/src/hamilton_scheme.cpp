@@ -67,7 +67,10 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
       const Body* b = sys_.bodies()[i].get();
       auto idx = index_range(b->offset(), b->coordinate_count());
-      bodies_.push_back({b, make_block_slots(J, idx, idx, mass_masks_[i])});
+      BodyWork w{b, make_block_slots(J, idx, idx, mass_masks_[i]), {}};
+      for (const BlockSlots::Entry& e : w.slots.entries)
+        w.mass.push_back(b->mass_matrix()(e.i, e.j));
+      bodies_.push_back(std::move(w));
     }
     potentials_.clear();
     for (const auto& p : sys_.potentials()) {
@@ -92,11 +95,25 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       const int r = con.rows();
       auto rows = y_rows(sys_.row_offset(c), r);
       const ConstraintPattern& cp = constraint_patterns_[c];
-      constraints_.push_back({&con, rows, Vector(k), Vector(k), Vector(k), Vector(r), Vector(r),
-                              Matrix(r, k), Matrix(r, k), Matrix(k, k),
+      // A constant Hessian is contracted from its non-zeros: no dense k x k per iteration.
+      const int kh = con.has_constant_hessian() ? 0 : k;
+      constraints_.push_back({&con,
+                              rows,
+                              Vector(k),
+                              Vector(k),
+                              Vector(k),
+                              Vector(r),
+                              Vector(r),
+                              Matrix(r, k),
+                              Matrix(r, k),
+                              Matrix(kh, kh),
                               make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                               make_block_slots(J, rows, con.dofs(), cp.G),
-                              make_block_slots(J, con.dofs(), con.dofs(), cp.H)});
+                              make_block_slots(J, con.dofs(), con.dofs(), cp.H),
+                              {}});
+      if (con.has_constant_hessian())
+        constraints_.back().constant_hessian =
+            constant_hessian_terms(con, constraints_.back().H_slots);
     }
   }
 
@@ -123,20 +140,25 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     double* values = J ? J->values() : nullptr;
 
     for (const auto& bw : bodies_) {
-      const Matrix& M = bw.body->mass_matrix();
+      // M (dq - h v1) over the mass block's non-zeros (row-major, as the
+      // slots list them): a rigid body's 12 of 144.
       const int o = bw.body->offset();
-      const int k = bw.body->coordinate_count();
-      for (int i = 0; i < k; ++i) {
+      const auto& entries = bw.slots.entries;
+      std::size_t e = 0;
+      while (e < entries.size()) {
+        const int i = entries[e].i;
         double r = 0.0, s = 0.0;
-        for (int j = 0; j < k; ++j) {
-          const double step = dq[o + j] - h * v1[o + j];
-          r += M(i, j) * step;
-          s += std::abs(M(i, j)) * (std::abs(dq[o + j]) + h * std::abs(v1[o + j]));
+        for (; e < entries.size() && entries[e].i == i; ++e) {
+          const int j = o + entries[e].j;
+          const double m = bw.mass[e];
+          r += m * (dq[j] - h * v1[j]);
+          s += std::abs(m) * (std::abs(dq[j]) + h * std::abs(v1[j]));
         }
         R[o + i] += r;
         S[o + i] += s;
       }
-      if (values) bw.slots.add(values, M, 1.0);
+      if (values)
+        for (std::size_t k = 0; k < entries.size(); ++k) values[entries[k].slot] += bw.mass[k];
     }
 
     for (auto& pw : potentials_) {
@@ -201,8 +223,12 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       if (values) {
         cw.GdT_slots.add_transposed(values, cw.Gd, 1.0);
         cw.G_slots.add(values, cw.G, end ? 1.0 : 0.5);
-        con.discrete_gradient_derivative(cw.q1, cw.q2, tm, cw.mu, cw.H);
-        cw.H_slots.add(values, cw.H, 1.0);
+        if (con.has_constant_hessian()) {
+          cw.constant_hessian.add(values, cw.mu);
+        } else {
+          con.discrete_gradient_derivative(cw.q1, cw.q2, tm, cw.mu, cw.H);
+          cw.H_slots.add(values, cw.H, 1.0);
+        }
       }
     }
   }
@@ -238,7 +264,8 @@ class HamiltonScheme::Problem final : public NewtonProblem {
 
   struct BodyWork {
     const Body* body;
-    BlockSlots slots;
+    BlockSlots slots;          // the mass block's non-zeros
+    std::vector<double> mass;  // M at each of them
   };
   struct PotentialWork {
     const Potential* p;
@@ -258,12 +285,61 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     return v;
   }
 
+  // d/d dq of Gd^T mu for a constraint whose Hessians are constant
+  // (Constraint::has_constant_hessian()): half of sum_r mu_r d2g_r/dq2, per
+  // matrix entry, from the rows' non-zero Hessian terms. Sums in row order as
+  // hessian_contract() does, so the values are the dense path's bit for bit.
+  struct ConstantHessian {
+    struct Term {
+      int row;
+      double value;  // d2g_row/dq2 at the entry
+    };
+    struct Entry {
+      int slot;
+      int terms_end;  // this entry's terms end here (they start where the last one's end)
+    };
+    std::vector<Entry> entries;
+    std::vector<Term> terms;
+    void add(double* values, const Vector& mu) const {
+      std::size_t t = 0;
+      for (const Entry& e : entries) {
+        double sum = 0.0;
+        for (; t < static_cast<std::size_t>(e.terms_end); ++t)
+          sum += mu[terms[t].row] * terms[t].value;
+        values[e.slot] += 0.5 * sum;
+      }
+    }
+  };
+
+  // The constant Hessian of each row, formed once, at the entries the matrix holds.
+  static ConstantHessian constant_hessian_terms(const Constraint& con, const BlockSlots& slots) {
+    const int k = con.local_size();
+    const int r = con.rows();
+    std::vector<Matrix> rows(static_cast<std::size_t>(r), Matrix(k, k));
+    const Vector q = Vector::Zero(k);  // any q: the Hessian does not depend on it
+    Vector unit = Vector::Zero(r);
+    for (int i = 0; i < r; ++i) {
+      unit.setZero();
+      unit[i] = 1.0;
+      con.hessian_contract(q, 0.0, unit, rows[static_cast<std::size_t>(i)]);
+    }
+    ConstantHessian h;
+    for (const BlockSlots::Entry& e : slots.entries) {
+      for (int i = 0; i < r; ++i)
+        if (const double v = rows[static_cast<std::size_t>(i)](e.i, e.j); v != 0.0)
+          h.terms.push_back({i, v});
+      h.entries.push_back({e.slot, static_cast<int>(h.terms.size())});
+    }
+    return h;
+  }
+
   struct ConstraintWork {
     const Constraint* c;
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     Vector q1, q2, qm, mu, g;
     Matrix Gd, G, H;
     BlockSlots GdT_slots, G_slots, H_slots;
+    ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
   };
 
   const System& sys_;

@@ -48,6 +48,12 @@ class Constraint : public Element {
   /// d/dq2 of Gd(q1, q2)^T mu (local_size() square).
   virtual void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
                                             const VectorView& mu, MatrixOut H) const;
+  /// True when hessian_contract() does not depend on q or t (every row at most
+  /// quadratic with constant coefficients) and discrete_gradient_derivative()
+  /// is the default, half of it: the scheme then forms each row's Hessian once
+  /// and contracts only its non-zeros per iteration instead of a dense
+  /// local_size() square (docs/performance.md, the chain).
+  virtual bool has_constant_hessian() const { return false; }
 
   /// dg/dt at fixed q (per s; prescribed motion), zero by default.
   virtual void time_derivative(const VectorView& q, double t, VectorOut g_t) const;
