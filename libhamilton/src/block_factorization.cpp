@@ -204,23 +204,32 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
     adjacent[uk].clear();
   }
 
-  // Storage: the diagonal blocks, then (u, k) and (k, u) for every pivot k and
-  // later neighbour u; these include every fill block.
+  // Storage: for every pivot k in elimination order its diagonal block and
+  // the blocks (u, k) of its later neighbours u, then the blocks (k, u) in
+  // reverse elimination order (these include every fill block). The
+  // factorization and the forward substitution stream forward through the
+  // first part, the back substitution through the second: on a long chain the
+  // blocks outgrow the caches, and laid out by block number they had been
+  // interleaved streams, two of them backwards.
   std::vector<int> diagonal(ublocks);
   std::unordered_map<long long, int> offset_of;
   int total = 0;
-  for (int b = 0; b < blocks; ++b) {
-    diagonal[static_cast<std::size_t>(b)] = total;
-    total += size_of_[static_cast<std::size_t>(b)] * size_of_[static_cast<std::size_t>(b)];
-  }
   auto key = [blocks](int i, int j) { return static_cast<long long>(i) * blocks + j; };
-  for (int k : order)
+  auto area = [this](int i, int j) {
+    return size_of_[static_cast<std::size_t>(i)] * size_of_[static_cast<std::size_t>(j)];
+  };
+  for (int k : order) {
+    diagonal[static_cast<std::size_t>(k)] = total;
+    total += area(k, k);
     for (int u : later[static_cast<std::size_t>(k)]) {
-      const int area =
-          size_of_[static_cast<std::size_t>(k)] * size_of_[static_cast<std::size_t>(u)];
       offset_of[key(u, k)] = total;
-      offset_of[key(k, u)] = total + area;
-      total += 2 * area;
+      total += area(u, k);
+    }
+  }
+  for (auto k = order.rbegin(); k != order.rend(); ++k)
+    for (int u : later[static_cast<std::size_t>(*k)]) {
+      offset_of[key(*k, u)] = total;
+      total += area(*k, u);
     }
   auto offset = [&](int i, int j) {
     return i == j ? diagonal[static_cast<std::size_t>(i)] : offset_of.at(key(i, j));
@@ -228,7 +237,8 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   for (int k : order) {
     const auto& us = later[static_cast<std::size_t>(k)];
     Pivot p{k, diagonal[static_cast<std::size_t>(k)], static_cast<int>(couplings_.size()),
-            0, static_cast<int>(updates_.size()),     0};
+            0, static_cast<int>(updates_.size()),     0,
+            0};
     for (int u : us) couplings_.push_back({u, offset(u, k), offset(k, u)});
     for (int u : us)
       for (int v : us)
@@ -239,16 +249,44 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
     p.updates_end = static_cast<int>(updates_.size());
     pivots_.push_back(p);
   }
-  entries_ = col_starts[size];
-  destination_.resize(static_cast<std::size_t>(entries_));
+  // Each block is zeroed and receives its matrix entries just before the
+  // first pivot that reads or updates it: one pass over the store per
+  // factorization instead of a fill, a scatter and the elimination.
+  std::unordered_map<int, std::vector<std::pair<int, int>>> entries_of;  // block -> (offset, e)
   for (int c = 0; c < size; ++c) {
     const auto uc = static_cast<std::size_t>(c);
     for (int e = col_starts[c]; e < col_starts[c + 1]; ++e) {
       const auto ur = static_cast<std::size_t>(row_indices[e]);
       const int br = block_of[ur];
-      destination_[static_cast<std::size_t>(e)] =
-          offset(br, block_of[uc]) + local[ur] + local[uc] * size_of_[static_cast<std::size_t>(br)];
+      const int base = offset(br, block_of[uc]);
+      entries_of[base].push_back(
+          {base + local[ur] + local[uc] * size_of_[static_cast<std::size_t>(br)], e});
     }
+  }
+  std::vector<char> prepared(static_cast<std::size_t>(total), 0);  // by block base offset
+  auto prepare = [&](int base, int block_area) {
+    if (prepared[static_cast<std::size_t>(base)]) return;
+    prepared[static_cast<std::size_t>(base)] = 1;
+    auto& list = entries_of[base];
+    std::sort(list.begin(), list.end());
+    for (auto [target, e] : list) {
+      scatter_target_.push_back(target);
+      scatter_source_.push_back(e);
+    }
+    preparations_.push_back({base, block_area, static_cast<int>(scatter_target_.size())});
+  };
+  for (Pivot& p : pivots_) {
+    prepare(p.diagonal, area(p.block, p.block));
+    for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
+      const Coupling& k = couplings_[static_cast<std::size_t>(c)];
+      prepare(k.lower, area(k.block, p.block));
+      prepare(k.upper, area(p.block, k.block));
+    }
+    for (int u = p.updates_begin; u < p.updates_end; ++u) {
+      const Update& k = updates_[static_cast<std::size_t>(u)];
+      prepare(k.target, k.rows * k.cols);
+    }
+    p.preparations_end = static_cast<int>(preparations_.size());
   }
   store_.assign(static_cast<std::size_t>(total), 0.0);
   row_swaps_.assign(static_cast<std::size_t>(size), 0);
@@ -259,14 +297,20 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
 
 FactorStatus BlockFactorization::factorize(const double* values) {
   values_ = values;
-  std::fill(store_.begin(), store_.end(), 0.0);
   double* s = store_.data();
-  for (int e = 0; e < entries_; ++e) s[destination_[static_cast<std::size_t>(e)]] = values[e];
   double min_pivot = std::numeric_limits<double>::infinity();
   double max_pivot = 0.0;
   pivot_ratio_ = 0.0;
   double worst_block_ratio = 1.0;
+  int preparation = 0, entry = 0;
   for (const Pivot& p : pivots_) {
+    for (; preparation < p.preparations_end; ++preparation) {
+      const Preparation& b = preparations_[static_cast<std::size_t>(preparation)];
+      std::fill(s + b.offset, s + b.offset + b.area, 0.0);
+      for (; entry < b.entries_end; ++entry)
+        s[scatter_target_[static_cast<std::size_t>(entry)]] =
+            values[scatter_source_[static_cast<std::size_t>(entry)]];
+    }
     const int n = size_of_[static_cast<std::size_t>(p.block)];
     double* d = s + p.diagonal;
     int* swaps = row_swaps_.data() + start_of_[static_cast<std::size_t>(p.block)];

@@ -62,21 +62,28 @@ class BlockFactorization {
     int diagonal;  // offset of block (k, k)
     int couplings_begin, couplings_end;
     int updates_begin, updates_end;
+    int preparations_end;  // blocks to fill before this pivot (from the last pivot's end)
+  };
+  // A block zeroed and given its matrix entries (scatter_* up to entries_end).
+  struct Preparation {
+    int offset, area;
+    int entries_end;
   };
   void substitute(const VectorView& b, VectorOut x);  // block forward and back substitution
   const int* col_starts_;
   const int* row_indices_;
   const double* values_ = nullptr;
-  std::vector<int> size_of_, start_of_;  // per block; start in the block-ordered vector
-  std::vector<int> position_;            // unknown -> position in the block-ordered vector
-  std::vector<int> destination_;         // pattern entry -> offset in store_
-  std::vector<Pivot> pivots_;            // in elimination order
+  std::vector<int> size_of_, start_of_;    // per block; start in the block-ordered vector
+  std::vector<int> position_;              // unknown -> position in the block-ordered vector
+  std::vector<Preparation> preparations_;  // in the order the pivots need them
+  std::vector<int> scatter_target_;        // offset in store_ of each entry ...
+  std::vector<int> scatter_source_;        // ... and its position in the values
+  std::vector<Pivot> pivots_;              // in elimination order
   std::vector<Coupling> couplings_;
   std::vector<Update> updates_;
   std::vector<double> store_;   // every dense block, column-major
   std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
   Vector work_, residual_, correction_;
-  int entries_ = 0;
   double pivot_ratio_ = 1.0;
 };
 
