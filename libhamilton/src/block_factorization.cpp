@@ -295,9 +295,10 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   correction_ = Vector::Zero(size);
 }
 
-FactorStatus BlockFactorization::factorize(const double* values) {
+FactorStatus BlockFactorization::factorize(const double* values, const double* b) {
   values_ = values;
   double* s = store_.data();
+  if (b) load(b);
   double min_pivot = std::numeric_limits<double>::infinity();
   double max_pivot = 0.0;
   pivot_ratio_ = 0.0;
@@ -305,9 +306,9 @@ FactorStatus BlockFactorization::factorize(const double* values) {
   int preparation = 0, entry = 0;
   for (const Pivot& p : pivots_) {
     for (; preparation < p.preparations_end; ++preparation) {
-      const Preparation& b = preparations_[static_cast<std::size_t>(preparation)];
-      std::fill(s + b.offset, s + b.offset + b.area, 0.0);
-      for (; entry < b.entries_end; ++entry)
+      const Preparation& block = preparations_[static_cast<std::size_t>(preparation)];
+      std::fill(s + block.offset, s + block.offset + block.area, 0.0);
+      for (; entry < block.entries_end; ++entry)
         s[scatter_target_[static_cast<std::size_t>(entry)]] =
             values[scatter_source_[static_cast<std::size_t>(entry)]];
     }
@@ -329,6 +330,7 @@ FactorStatus BlockFactorization::factorize(const double* values) {
       const Update& k = updates_[static_cast<std::size_t>(u)];
       subtract_product(s + k.target, s + k.lower, s + k.upper, k.rows, n, k.cols);
     }
+    if (b) forward(p);
   }
   pivot_ratio_ = max_pivot > 0.0 ? min_pivot / max_pivot : 1.0;
   return worst_block_ratio < kTrustedPivotRatio ? FactorStatus::Singular : FactorStatus::Ok;
@@ -336,6 +338,15 @@ FactorStatus BlockFactorization::factorize(const double* values) {
 
 void BlockFactorization::solve(const VectorView& b, VectorOut x) {
   substitute(b, x);
+  refine(b, x);
+}
+
+void BlockFactorization::finish_solve(const VectorView& b, VectorOut x) {
+  backward(x);
+  refine(b, x);
+}
+
+void BlockFactorization::refine(const VectorView& b, VectorOut x) {
   if (pivot_ratio_ >= kRefinedPivotRatio) return;
   residual_ = b;
   const Index n = x.size();
@@ -347,22 +358,32 @@ void BlockFactorization::solve(const VectorView& b, VectorOut x) {
 }
 
 void BlockFactorization::substitute(const VectorView& b, VectorOut x) {
-  const Index size = static_cast<Index>(position_.size());
-  for (Index i = 0; i < size; ++i) work_[position_[static_cast<std::size_t>(i)]] = b[i];
-  double* s = store_.data();
-  // Forward: z_k = D_k^-1 b_k, then b_u -= (u, k) z_k for the later blocks.
-  for (const Pivot& p : pivots_) {
-    const auto uk = static_cast<std::size_t>(p.block);
-    const int n = size_of_[uk];
-    double* z = work_.data() + start_of_[uk];
-    apply_inverse(s + p.diagonal, n, row_swaps_.data() + start_of_[uk], z, 1);
-    for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
-      const Coupling& k = couplings_[static_cast<std::size_t>(c)];
-      const auto uu = static_cast<std::size_t>(k.block);
-      subtract_product(work_.data() + start_of_[uu], s + k.lower, z, size_of_[uu], n, 1);
-    }
+  load(b.data());
+  for (const Pivot& p : pivots_) forward(p);
+  backward(x);
+}
+
+void BlockFactorization::load(const double* b) {
+  const auto size = position_.size();
+  for (std::size_t i = 0; i < size; ++i) work_[position_[i]] = b[i];
+}
+
+void BlockFactorization::forward(const Pivot& p) {
+  const double* s = store_.data();
+  const auto uk = static_cast<std::size_t>(p.block);
+  const int n = size_of_[uk];
+  double* z = work_.data() + start_of_[uk];
+  apply_inverse(s + p.diagonal, n, row_swaps_.data() + start_of_[uk], z, 1);
+  for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
+    const Coupling& k = couplings_[static_cast<std::size_t>(c)];
+    const auto uu = static_cast<std::size_t>(k.block);
+    subtract_product(work_.data() + start_of_[uu], s + k.lower, z, size_of_[uu], n, 1);
   }
-  // Backward: x_k = z_k - sum_u (D_k^-1 (k, u)) x_u.
+}
+
+void BlockFactorization::backward(VectorOut x) {
+  const Index size = static_cast<Index>(position_.size());
+  double* s = store_.data();
   for (auto p = pivots_.rbegin(); p != pivots_.rend(); ++p) {
     const auto uk = static_cast<std::size_t>(p->block);
     const int n = size_of_[uk];

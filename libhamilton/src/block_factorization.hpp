@@ -37,9 +37,14 @@ class BlockFactorization {
   // the last solve: an ill-conditioned solve is refined once). Singular when a pivot
   // ratio (smallest over largest pivot magnitude) falls below the bound at
   // which the fixed block order is not trusted.
-  FactorStatus factorize(const double* values);
+  // With b (size unknowns), the forward substitution of b is done in the
+  // same sweep, while each block is still in cache; finish_solve(b, x) then
+  // completes x = A^-1 b.
+  FactorStatus factorize(const double* values, const double* b = nullptr);
   // x = A^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
+  // The rest of solve(b, x) after factorize(values, b) with the same b.
+  void finish_solve(const VectorView& b, VectorOut x);
   // Smallest over largest pivot magnitude over all blocks.
   double pivot_ratio() const { return pivot_ratio_; }
   int block_count() const { return static_cast<int>(size_of_.size()); }
@@ -70,6 +75,10 @@ class BlockFactorization {
     int entries_end;
   };
   void substitute(const VectorView& b, VectorOut x);  // block forward and back substitution
+  void load(const double* b);                         // work_ = b in block order
+  void forward(const Pivot& p);                       // z_k = D_k^-1 b_k, then b_u -= (u, k) z_k
+  void backward(VectorOut x);  // x_k = z_k - sum_u (D_k^-1 (k, u)) x_u, x from work_
+  void refine(const VectorView& b, VectorOut x);  // once, when the pivot ratio asks for it
   const int* col_starts_;
   const int* row_indices_;
   const double* values_ = nullptr;

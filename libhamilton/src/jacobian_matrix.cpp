@@ -108,12 +108,26 @@ void JacobianMatrix::set_zero() {
 }
 
 FactorStatus JacobianMatrix::factorize() {
-  const FactorStatus status = factorize_values();
+  const FactorStatus status = factorize_values(nullptr);
   factorized_ = status == FactorStatus::Ok;
   return status;
 }
 
-FactorStatus JacobianMatrix::factorize_values() {
+FactorStatus JacobianMatrix::factorize_and_solve(const VectorView& b, VectorOut x) {
+  const FactorStatus status = factorize_values(&b);
+  factorized_ = status == FactorStatus::Ok;
+  if (!factorized_) return status;
+  if (block_holds_) {  // forward substitution done: scaled_b_ holds R b
+    block_lu_->finish_solve(scaled_b_, x);
+    x.array() *= col_scale_.array();
+  } else {
+    solve(b, x);
+  }
+  return status;
+}
+
+// b: also start the solve of J x = b (block path only; see factorize_and_solve).
+FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
   if (storage_ == Storage::Dense) {
     if (!dense_.allFinite()) return FactorStatus::NonFinite;
     // Rows first, then columns of the row-scaled matrix.
@@ -153,7 +167,9 @@ FactorStatus JacobianMatrix::factorize_values() {
   }
   block_holds_ = false;
   if (block_lu_) {
-    const FactorStatus status = block_lu_->factorize(scaled_values_.data());
+    if (b) scaled_b_ = row_scale_.cwiseProduct(*b);
+    const FactorStatus status =
+        block_lu_->factorize(scaled_values_.data(), b ? scaled_b_.data() : nullptr);
     pivot_ratio_ = block_lu_->pivot_ratio();
     if (status == FactorStatus::Ok) {
       block_holds_ = true;

@@ -74,11 +74,11 @@ void NewtonSolver::evaluate(NewtonProblem& problem, JacobianMatrix* J, const Vec
   problem.evaluate(y, R_, S_, J);
 }
 
-FactorStatus NewtonSolver::factorize(JacobianMatrix& J, bool timed) {
+FactorStatus NewtonSolver::factorize_and_solve(JacobianMatrix& J, bool timed) {
   ScopedTimer t(timed, profile_.factorization_seconds);
   ++profile_.factorizations;
-  const FactorStatus fs = J.factorize();
-  return fs;
+  ++profile_.solves;
+  return J.factorize_and_solve(R_, dy_);
 }
 
 void NewtonSolver::linear_solve(JacobianMatrix& J, bool timed) {
@@ -121,14 +121,15 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     best = std::min(best, res);
     previous = res;
     if (fresh) {
-      const FactorStatus fs = factorize(J, timed);
+      const FactorStatus fs = factorize_and_solve(J, timed);
       if (fs != FactorStatus::Ok) {
         result.status =
             fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
         return result;
       }
+    } else {
+      linear_solve(J, timed);
     }
-    linear_solve(J, timed);
     y -= dy_;
     ++result.iterations;
     if (!dy_.allFinite()) {

@@ -74,6 +74,11 @@ class JacobianMatrix {
   FactorStatus factorize();
   /// x = J^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
+  /// factorize(), then x = J^-1 b (x untouched unless Ok). The same x as the
+  /// two calls; the block path does the forward substitution inside the
+  /// factorization's sweep, which on a long chain saves a pass over blocks
+  /// that no longer fit in cache.
+  FactorStatus factorize_and_solve(const VectorView& b, VectorOut x);
   /// A successful factorization is held (solve() may be called).
   bool factorized() const { return factorized_; }
   /// Ratio of smallest to largest pivot magnitude of the last dense
@@ -88,7 +93,7 @@ class JacobianMatrix {
   Matrix to_dense() const;
 
  private:
-  FactorStatus factorize_values();
+  FactorStatus factorize_values(const VectorView* b);
   int size_;
   Storage storage_;
   double* values_ = nullptr;

@@ -48,8 +48,8 @@ struct NewtonProfile {
   long factorizations = 0;             ///< numeric factorizations
   long solves = 0;                     ///< triangular solves
   double assembly_seconds = 0.0;       ///< evaluations with the Jacobian, zeroing included
-  double factorization_seconds = 0.0;  ///< s
-  double solve_seconds = 0.0;          ///< s
+  double factorization_seconds = 0.0;  ///< s; with the solve that follows it (one sweep)
+  double solve_seconds = 0.0;          ///< s; solves with a kept factorization
 };
 
 /// What one Newton solve did.
@@ -90,7 +90,8 @@ class NewtonSolver {
 
  private:
   void evaluate(NewtonProblem& problem, JacobianMatrix* J, const Vector& y, bool timed);
-  FactorStatus factorize(JacobianMatrix& J, bool timed);
+  // A fresh matrix's factorization and solve in one (timed as factorization).
+  FactorStatus factorize_and_solve(JacobianMatrix& J, bool timed);
   void linear_solve(JacobianMatrix& J, bool timed);
   Vector R_, S_, dy_, floor_;
   NewtonProfile profile_;
