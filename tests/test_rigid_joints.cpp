@@ -325,6 +325,14 @@ TEST(JointConformance, EveryJointTypeDerivativesDiscreteGradientBiasAndRates) {
           return Vector(Gx.transpose() * mu);
         };
         EXPECT_LT(relative_error(Hd, numeric_jacobian(Gdmu, q2, c.n)), 1e-8);
+        // A constant Hessian (the scheme then forms it once, per row): the same
+        // at another q and t, and the discrete gradient's derivative half of it.
+        if (con.has_constant_hessian()) {
+          Matrix H2(c.n, c.n);
+          con.hessian_contract(q2, 0.7, mu, H2);
+          EXPECT_LT((H2 - H).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + H.norm()));
+          EXPECT_LT((Hd - 0.5 * H).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + H.norm()));
+        }
         // Acceleration bias, row by row: v^T (d2g_r/dq2) v.
         Vector bias(m);
         con.acceleration_bias(q, v, 0.0, bias);
@@ -661,6 +669,11 @@ TEST(RigidBody, DirectorRowsDerivatives) {
     return Vector(Gx.transpose() * mu);
   };
   EXPECT_LT(relative_error(H, numeric_jacobian(Gmu, q, 12)), 1e-9);
+  // Constant (has_constant_hessian): the same at another q and t.
+  EXPECT_TRUE(d.has_constant_hessian());
+  Matrix H_elsewhere(12, 12);
+  d.hessian_contract(q + v, 2.5, mu, H_elsewhere);
+  EXPECT_TRUE(H_elsewhere == H);
   Vector bias(6);
   d.acceleration_bias(q, v, 0.0, bias);
   for (Index r = 0; r < 6; ++r) {
