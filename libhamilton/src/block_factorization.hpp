@@ -37,9 +37,14 @@ class BlockFactorization {
   // the last solve: an ill-conditioned solve is refined once). Singular when a pivot
   // ratio (smallest over largest pivot magnitude) falls below the bound at
   // which the fixed block order is not trusted.
-  FactorStatus factorize(const double* values);
+  // With b (size unknowns), the forward substitution of b is done in the
+  // same sweep, while each block is still in cache; finish_solve(b, x) then
+  // completes x = A^-1 b.
+  FactorStatus factorize(const double* values, const double* b = nullptr);
   // x = A^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
+  // The rest of solve(b, x) after factorize(values, b) with the same b.
+  void finish_solve(const VectorView& b, VectorOut x);
   // Smallest over largest pivot magnitude over all blocks.
   double pivot_ratio() const { return pivot_ratio_; }
   int block_count() const { return static_cast<int>(size_of_.size()); }
@@ -62,21 +67,32 @@ class BlockFactorization {
     int diagonal;  // offset of block (k, k)
     int couplings_begin, couplings_end;
     int updates_begin, updates_end;
+    int preparations_end;  // blocks to fill before this pivot (from the last pivot's end)
+  };
+  // A block zeroed and given its matrix entries (scatter_* up to entries_end).
+  struct Preparation {
+    int offset, area;
+    int entries_end;
   };
   void substitute(const VectorView& b, VectorOut x);  // block forward and back substitution
+  void load(const double* b);                         // work_ = b in block order
+  void forward(const Pivot& p);                       // z_k = D_k^-1 b_k, then b_u -= (u, k) z_k
+  void backward(VectorOut x);  // x_k = z_k - sum_u (D_k^-1 (k, u)) x_u, x from work_
+  void refine(const VectorView& b, VectorOut x);  // once, when the pivot ratio asks for it
   const int* col_starts_;
   const int* row_indices_;
   const double* values_ = nullptr;
-  std::vector<int> size_of_, start_of_;  // per block; start in the block-ordered vector
-  std::vector<int> position_;            // unknown -> position in the block-ordered vector
-  std::vector<int> destination_;         // pattern entry -> offset in store_
-  std::vector<Pivot> pivots_;            // in elimination order
+  std::vector<int> size_of_, start_of_;    // per block; start in the block-ordered vector
+  std::vector<int> position_;              // unknown -> position in the block-ordered vector
+  std::vector<Preparation> preparations_;  // in the order the pivots need them
+  std::vector<int> scatter_target_;        // offset in store_ of each entry ...
+  std::vector<int> scatter_source_;        // ... and its position in the values
+  std::vector<Pivot> pivots_;              // in elimination order
   std::vector<Coupling> couplings_;
   std::vector<Update> updates_;
   std::vector<double> store_;   // every dense block, column-major
   std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
   Vector work_, residual_, correction_;
-  int entries_ = 0;
   double pivot_ratio_ = 1.0;
 };
 
