@@ -250,14 +250,15 @@ simulation: {dt: 0.001, initial_conditions: project}
   EXPECT_LT(r.balance.joint_max, 1e-12);
 }
 
-// Every model file under the endpoint, midpoint and CVODE schemes: 20 steps
+// Every model file under the endpoint, midpoint, CVODE and IDA schemes: 20 steps
 // at the file's dt, each final configuration against the endpoint scheme's
 // at dt / 4 (one motion, discretized three ways: each is off by its O(dt^2)
 // error, or CVODE's tolerance). The midpoint scheme (constraints at step
 // midpoints, so step ends off them by O(dt^2)) measures 1 to 9 times the
 // endpoint scheme's error: the same order; CVODE at its default tolerance
-// is closer than either. (IDA: test_sundials.cpp.)
-TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
+// is closer than either, and so is IDA (index-2 form, its default tolerance)
+// at twice CVODE's bound (IDA's error test leaves the multipliers out).
+TEST(MechanismModels, EveryModelRunsUnderEveryBaselineScheme) {
   std::vector<const char*> files = {"S1_pendulum.yaml",
                                     "S2_double_pendulum.yaml",
                                     "S3_chain_N10.yaml",
@@ -295,14 +296,16 @@ TEST(MechanismModels, EveryModelRunsUnderEndpointMidpointAndCvode) {
     const double dt = m.simulation.dt;
     const Vector ref = run("endpoint", dt / 4);
     auto error = [&](const char* name) { return (run(name, dt) - ref).cwiseAbs().maxCoeff(); };
-    const double endpoint = error("endpoint"), midpoint = error("midpoint"), cvode = error("cvode");
+    const double endpoint = error("endpoint"), midpoint = error("midpoint"), cvode = error("cvode"),
+                 ida = error("ida");
     std::printf(
         "[ measured ] %s, %d steps: max |q - q_ref| endpoint %.1e, midpoint %.1e, "
-        "cvode %.1e\n",
-        file, kShortRun, endpoint, midpoint, cvode);
+        "cvode %.1e, ida %.1e\n",
+        file, kShortRun, endpoint, midpoint, cvode, ida);
     if (kShortRun < 20) continue;  // unoptimised: the code paths only
     EXPECT_LT(midpoint, 20.0 * endpoint + 1e-7);
     EXPECT_LT(cvode, std::max(1e-6, endpoint));
+    EXPECT_LT(ida, 2.0 * std::max(1e-6, endpoint));
   }
 }
 
