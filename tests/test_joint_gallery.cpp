@@ -24,10 +24,14 @@ using ::testing::HasSubstr;
 constexpr double kTol = 1e-12;
 // Unoptimised builds (the Debug + ASan job, about 80 times slower) run
 // 0.1 s instead of 1 s: the same code paths.
+// What the swinging joints must have turned by then (measured at 0.1 s:
+// 0.052 rad for the ball joint, 0.077 rad for the universal).
 #ifdef NDEBUG
 constexpr double kDuration = 1.0;
+constexpr double kSwing = 0.1;  // rad
 #else
 constexpr double kDuration = 0.1;
+constexpr double kSwing = 0.02;  // rad
 #endif
 
 TEST(JointGallery, EveryJointTypeLoadsRunsAndReportsItsCoordinates) {
@@ -49,14 +53,14 @@ TEST(JointGallery, EveryJointTypeLoadsRunsAndReportsItsCoordinates) {
              sim.body_state("ball_bob").orientation)
                 .norm(),
             kTol);
-  EXPECT_GT(ball.position.norm(), 0.1);  // it swung
+  EXPECT_GT(ball.position.norm(), kSwing);  // it swung
   // Universal: R = Rx(angle_x) Ry(angle_y).
   const JointState hooke = sim.joint_state("hooke");
   ASSERT_EQ(hooke.position.size(), 2);
   const Matrix3 Rxy = rotation_from_axis_angle(Vector3::UnitX(), hooke.position[0]) *
                       rotation_from_axis_angle(Vector3::UnitY(), hooke.position[1]);
   EXPECT_LT((Rxy - sim.body_state("cross_bob").orientation).norm(), kTol);
-  EXPECT_GT(std::abs(hooke.position[0]) + std::abs(hooke.position[1]), 0.1);
+  EXPECT_GT(std::abs(hooke.position[0]) + std::abs(hooke.position[1]), kSwing);
   // Revolute about -y (frame x = e_x, y = e_z): angle = atan2(R_20, R_00),
   // rate = -w_y.
   const BodyState arm = sim.body_state("arm");
