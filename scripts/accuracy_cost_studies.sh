@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces docs/accuracy-cost.md: the study of the five models, written to
 # docs/accuracy-cost/<model>/. Run from the repo root after building
-# (cmake --build build). The five take about 2.5 minutes on the 2-core
-# machine (bowl 1 s ... 10-link chain 99 s, 2026-12-15); pass model names
-# (bowl S2 S3 S4 ur5) to run only some.
+# (cmake --build build). The five take about 2.2 minutes on the 2-core
+# machine at load ~1 (bowl 2 s ... 10-link chain 86 s, 2026-12-15); pass
+# model names (bowl S2 S3 S4 ur5) to run only some.
 set -euo pipefail
 sim=${MULTIBODY_SIM:-build/apps/multibody-sim/multibody-sim}
 out=docs/accuracy-cost

@@ -18,7 +18,7 @@ schemes = 'endpoint'
 colours = '#9400d3'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:5 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 set ylabel 'max |G v| (velocity constraint)'
-a = 3.620834e-04; h0 = 6.250000e-04
+a = 3.620836e-04; h0 = 6.250000e-04
 schemes = 'endpoint'
 colours = '#9400d3'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:7 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i), a * (x / h0) with lines dt 2 lw 2 lc 'gray40' title 'order 1 (through endpoint)', a * (x / h0)**2 with lines dt 3 lw 2 lc 'black' title 'order 2'
