@@ -19,13 +19,14 @@
 
 namespace hamilton {
 
+/// Which scheme make_scheme() builds, and its options (the CLI's --scheme).
 struct SchemeSpec {
-  std::string name = "endpoint";
-  NewtonOptions newton;
+  std::string name = "endpoint";       ///< one of scheme_names()
+  NewtonOptions newton;                ///< endpoint, midpoint, implicit
   std::string cvode_method = "adams";  ///< adams | bdf
   std::string ida_form = "index2";     ///< index2 | ggl
   std::optional<double> rtol;          ///< SUNDIALS schemes; defaults in their headers
-  std::optional<double> atol;
+  std::optional<double> atol;          ///< SUNDIALS schemes; defaults in their headers
 };
 
 const std::vector<std::string>& scheme_names();

@@ -17,12 +17,13 @@ class ModelError : public std::runtime_error {
 /// "FILE:LINE:COLUMN: FIELD: reason".
 class ModelFileError : public ModelError {
  public:
+  /// `line` and `column` 1-based; 0 when the position is not known.
   ModelFileError(std::string file, int line, int column, std::string field, std::string reason);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  int column() const { return column_; }
-  const std::string& field() const { return field_; }
-  const std::string& reason() const { return reason_; }
+  const std::string& file() const { return file_; }      ///< the model file's path
+  int line() const { return line_; }                     ///< 1-based, 0 unknown
+  int column() const { return column_; }                 ///< 1-based, 0 unknown
+  const std::string& field() const { return field_; }    ///< e.g. "bodies[2].mass"
+  const std::string& reason() const { return reason_; }  ///< the message without its location
 
  private:
   std::string file_;

@@ -22,18 +22,25 @@
 
 namespace hamilton {
 
+/// Where a step enforces the position constraints: at its end (exact at
+/// every step end, energy conserved) or at its midpoint (the paper's
+/// failing variant, kept for comparison).
 enum class ConstraintPlacement { EndPoint, MidPoint };
 
+/// Options of the Hamilton's-law direct solution.
 struct HamiltonOptions {
-  ConstraintPlacement placement = ConstraintPlacement::EndPoint;
-  NewtonOptions newton;
+  ConstraintPlacement placement = ConstraintPlacement::EndPoint;  ///< `endpoint` or `midpoint`
+  NewtonOptions newton;                  ///< the per-step Newton solve (tolerances, linear solver)
   int dense_limit = kDefaultDenseLimit;  ///< unknowns at or below: dense LU
   /// Find dependent constraint rows at initialize() and leave them out.
   bool drop_redundant_rows = true;
 };
 
+/// The direct solution of Hamilton's law per step (THEORY.md sections 2-4):
+/// Newton on (dq, mu) with the constraints appended by Lagrange multipliers.
 class HamiltonScheme final : public Scheme {
  public:
+  /// `system` must outlive the scheme.
   HamiltonScheme(const System& system, HamiltonOptions options);
   ~HamiltonScheme() override;
 
@@ -43,7 +50,7 @@ class HamiltonScheme final : public Scheme {
   StepReport advance(double h) override;
   const State& state() const override { return state_; }
   long internal_steps() const override { return steps_; }
-  Storage storage() const;
+  Storage storage() const;  ///< the Newton matrix's storage chosen for this system
 
   /// What initialize() found: the rows left out of the step equations.
   const RedundancyReport& redundancy() const { return redundancy_; }

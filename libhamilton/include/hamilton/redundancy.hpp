@@ -20,12 +20,13 @@
 
 namespace hamilton {
 
+/// What the rank-revealing check found among the constraint rows.
 struct RedundancyReport {
-  bool checked = false;             ///< false: tree structure, or too large to factorise
-  std::string note;                 ///< why not checked, when not
-  int rank = 0;                     ///< of the constraint Jacobian (when checked)
-  std::vector<int> dependent_rows;  ///< global row indices, ascending
-  std::vector<EquationOrigin> dependent;
+  bool checked = false;                   ///< false: tree structure, or too large to factorise
+  std::string note;                       ///< why not checked, when not
+  int rank = 0;                           ///< of the constraint Jacobian (when checked)
+  std::vector<int> dependent_rows;        ///< global row indices, ascending
+  std::vector<EquationOrigin> dependent;  ///< their constraints' names and rows, for messages
 };
 
 /// Largest n * m for which the dense check runs (about 1 s of work).

@@ -72,6 +72,9 @@ struct JointState {
   Vector rate;                     ///< rad/s or m/s
 };
 
+/// The embedding API: a model loaded or built in code, stepped by the host,
+/// with state, energy, residuals and joint reactions to read between steps
+/// (docs/api.md).
 class Simulation {
  public:
   /// A model built in code: `system` (finalized here if it is not yet) from
