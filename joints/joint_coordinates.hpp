@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hamilton/constraint.hpp"
+#include "hamilton/system.hpp"
 
 namespace hamilton {
 
@@ -29,6 +30,17 @@ class JointCoordinates {
 /// The joint-coordinate interface of a constraint, or nullptr when it has none.
 inline const JointCoordinates* joint_coordinates_of(const Constraint& c) {
   return dynamic_cast<const JointCoordinates*>(&c);
+}
+
+/// The coordinates and rates of `joint` (whose interface is `jc`) at the
+/// system's global q and v: the joint's entries gathered, then evaluated.
+inline void joint_coordinates_at(const Constraint& joint, const JointCoordinates& jc,
+                                 const VectorView& q, const VectorView& v, VectorOut position,
+                                 VectorOut rate) {
+  Vector local_q(joint.local_size()), local_v(joint.local_size());
+  gather(joint, q, local_q);
+  gather(joint, v, local_v);
+  jc.joint_coordinates(local_q, local_v, position, rate);
 }
 
 }  // namespace hamilton

@@ -50,11 +50,9 @@ void JointCsvWriter::write_row(const State& s) {
   for (const std::size_t c : joints_) {
     const Constraint& joint = *system_->constraints()[c];
     const JointCoordinates& jc = *joint_coordinates_of(joint);
-    const int k = joint.local_size(), nj = jc.joint_coordinate_count();
-    Vector q(k), v(k), position(nj), rate(nj);
-    gather(joint, s.q, q);
-    gather(joint, s.v, v);
-    jc.joint_coordinates(q, v, position, rate);
+    const int nj = jc.joint_coordinate_count();
+    Vector position(nj), rate(nj);
+    joint_coordinates_at(joint, jc, s.q, s.v, position, rate);
     for (int i = 0; i < nj; ++i) {
       std::snprintf(buf, sizeof buf, ",%.12g", position[i]);
       line_ += buf;

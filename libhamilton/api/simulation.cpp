@@ -272,17 +272,12 @@ void Simulation::set_body_state(State& s, const std::string& name, const BodySta
 
 JointState Simulation::joint_state(const std::string& name) const {
   const auto [joint, jc] = impl_->joint_with_coordinates(name, "");
-  const Constraint& c = *joint;
-  const int k = c.local_size();
-  Vector q(k), v(k);
-  gather(c, state().q, q);
-  gather(c, state().v, v);
   JointState out;
   const int nj = jc->joint_coordinate_count();
   out.position.resize(nj);
   out.rate.resize(nj);
   for (int i = 0; i < nj; ++i) out.names.push_back(jc->joint_coordinate_name(i));
-  jc->joint_coordinates(q, v, out.position, out.rate);
+  joint_coordinates_at(*joint, *jc, state().q, state().v, out.position, out.rate);
   return out;
 }
 
