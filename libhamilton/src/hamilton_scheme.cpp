@@ -75,38 +75,36 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     potentials_.clear();
     for (const auto& p : sys_.potentials()) {
       const int k = p->local_size();
+      scratch_.reserve_vectors(k);
+      PotentialWork w{p.get(), {}};
       // No Hessian storage for a zero Hessian: gravity spans every body, and
       // k x k would be 115 GB for a 10000-link chain.
-      const int kh = p->has_zero_hessian() ? 0 : k;
-      PotentialWork w{p.get(), Vector(k), Vector(k), Vector(k), Matrix(kh, kh), {}};
-      if (!p->has_zero_hessian()) w.slots = make_block_slots(J, p->dofs(), p->dofs());
+      if (!p->has_zero_hessian()) {
+        scratch_.reserve_square(k);
+        w.slots = make_block_slots(J, p->dofs(), p->dofs());
+      }
       potentials_.push_back(std::move(w));
     }
     forces_.clear();
     for (const auto& f : sys_.forces()) {
       const int k = f->local_size();
-      forces_.push_back({f.get(), Vector(k), Vector(k), Vector(k), Matrix(k, k), Matrix(k, k),
-                         make_block_slots(J, f->dofs(), f->dofs())});
+      scratch_.reserve_vectors(k);
+      scratch_.reserve_square(k);
+      forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
     }
     constraints_.clear();
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
       const auto& con = *sys_.constraints()[c];
       const int k = con.local_size();
       const int r = con.rows();
+      scratch_.reserve_vectors(std::max(k, r));
+      scratch_.reserve_rows(r * k);
+      // A constant Hessian is contracted from its non-zeros: no dense k x k per iteration.
+      if (!con.has_constant_hessian()) scratch_.reserve_square(k);
       auto rows = y_rows(sys_.row_offset(c), r);
       const ConstraintPattern& cp = constraint_patterns_[c];
-      // A constant Hessian is contracted from its non-zeros: no dense k x k per iteration.
-      const int kh = con.has_constant_hessian() ? 0 : k;
       constraints_.push_back({&con,
                               rows,
-                              Vector(k),
-                              Vector(k),
-                              Vector(k),
-                              Vector(r),
-                              Vector(r),
-                              Matrix(r, k),
-                              Matrix(r, k),
-                              Matrix(kh, kh),
                               make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                               make_block_slots(J, rows, con.dofs(), cp.G),
                               make_block_slots(J, con.dofs(), con.dofs(), cp.H),
@@ -161,73 +159,85 @@ class HamiltonScheme::Problem final : public NewtonProblem {
         for (std::size_t k = 0; k < entries.size(); ++k) values[entries[k].slot] += bw.mass[k];
     }
 
-    for (auto& pw : potentials_) {
-      gather(*pw.p, q1, pw.q1);
-      gather(*pw.p, q2_, pw.q2);
-      pw.p->discrete_gradient(pw.q1, pw.q2, pw.dV);
-      scatter_add(pw.p->dofs(), pw.dV, c, R, S);
+    Scratch& w = scratch_;
+    for (const auto& pw : potentials_) {
+      const int k = pw.p->local_size();
+      auto q1l = w.vector(w.a, k), q2l = w.vector(w.b, k), dV = w.vector(w.c, k);
+      gather(*pw.p, q1, q1l);
+      gather(*pw.p, q2_, q2l);
+      pw.p->discrete_gradient(q1l, q2l, dV);
+      scatter_add(pw.p->dofs(), dV, c, R, S);
       if (values && !pw.p->has_zero_hessian()) {
-        pw.p->discrete_gradient_derivative(pw.q1, pw.q2, pw.H);
-        pw.slots.add(values, pw.H, c);
+        auto H = w.matrix(w.square, k, k);
+        pw.p->discrete_gradient_derivative(q1l, q2l, H);
+        pw.slots.add(values, H, c);
       }
     }
 
-    for (auto& fw : forces_) {
-      gather(*fw.f, qm_, fw.qm);
-      gather(*fw.f, vm_, fw.vm);
-      fw.f->evaluate(fw.qm, fw.vm, tm, fw.Q);
-      scatter_add(fw.f->dofs(), fw.Q, -c, R, S);
+    for (const auto& fw : forces_) {
+      const int k = fw.f->local_size();
+      auto qml = w.vector(w.a, k), vml = w.vector(w.b, k), Q = w.vector(w.c, k);
+      gather(*fw.f, qm_, qml);
+      gather(*fw.f, vm_, vml);
+      fw.f->evaluate(qml, vml, tm, Q);
+      scatter_add(fw.f->dofs(), Q, -c, R, S);
       if (values) {
-        fw.f->jacobians(fw.qm, fw.vm, tm, fw.dQ_dq, fw.dQ_dv);
+        auto dQ_dq = w.matrix(w.square, k, k), dQ_dv = w.matrix(w.square2, k, k);
+        fw.f->jacobians(qml, vml, tm, dQ_dq, dQ_dv);
         // d Q(qm, vm)/d dq = dQ/dq / 2 + dQ/dv / h
-        fw.slots.add(values, fw.dQ_dq, -0.5 * c);
-        fw.slots.add(values, fw.dQ_dv, -c / h);
+        fw.slots.add(values, dQ_dq, -0.5 * c);
+        fw.slots.add(values, dQ_dv, -c / h);
       }
     }
 
-    for (auto& cw : constraints_) {
+    for (const auto& cw : constraints_) {
       const Constraint& con = *cw.c;
       const int r = con.rows();
-      gather(con, q1, cw.q1);
-      gather(con, q2_, cw.q2);
+      const int k = con.local_size();
+      auto q1l = w.vector(w.a, k), q2l = w.vector(w.b, k), qml = w.vector(w.c, k);
+      auto mu = w.vector(w.d, r), g = w.vector(w.e, r);
+      auto Gd = w.matrix(w.rows, r, k), G = w.matrix(w.rows2, r, k);
+      gather(con, q1, q1l);
+      gather(con, q2_, q2l);
       for (int i = 0; i < r; ++i) {
         const int yr = cw.y_rows[static_cast<std::size_t>(i)];
-        cw.mu[i] = yr >= 0 ? y[yr] : 0.0;
+        mu[i] = yr >= 0 ? y[yr] : 0.0;
       }
-      con.discrete_gradient(cw.q1, cw.q2, tm, cw.Gd);
+      con.discrete_gradient(q1l, q2l, tm, Gd);
       const auto& dofs = con.dofs();
-      for (std::size_t k = 0; k < dofs.size(); ++k) {
+      for (std::size_t j = 0; j < dofs.size(); ++j) {
         double f = 0.0, s = 0.0;
         for (int i = 0; i < r; ++i) {
-          f += cw.Gd(i, static_cast<Index>(k)) * cw.mu[i];
-          s += std::abs(cw.Gd(i, static_cast<Index>(k)) * cw.mu[i]);
+          f += Gd(i, static_cast<Index>(j)) * mu[i];
+          s += std::abs(Gd(i, static_cast<Index>(j)) * mu[i]);
         }
-        R[dofs[k]] += f;
-        S[dofs[k]] += s;
+        R[dofs[j]] += f;
+        S[dofs[j]] += s;
       }
       // The constraint rows, at the step end or at the midpoint.
       const bool end = placement_ == ConstraintPlacement::EndPoint;
-      const Vector& qc = end ? cw.q2 : cw.qm;
-      if (!end) cw.qm = 0.5 * (cw.q1 + cw.q2);
+      if (!end) qml = 0.5 * (q1l + q2l);
+      const VectorView qc = end ? q2l : qml;
       const double tc = end ? t2 : tm;
-      con.evaluate(qc, tc, cw.g);
-      con.jacobian(qc, tc, cw.G);
+      con.evaluate(qc, tc, g);
+      con.jacobian(qc, tc, G);
       for (int i = 0; i < r; ++i) {
         const int yr = cw.y_rows[static_cast<std::size_t>(i)];
         if (yr < 0) continue;
-        R[yr] = cw.g[i];
-        double s = std::abs(cw.g[i]);
-        for (Index k = 0; k < cw.G.cols(); ++k) s += std::abs(cw.G(i, k) * qc[k]);
+        R[yr] = g[i];
+        double s = std::abs(g[i]);
+        for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);
         S[yr] = s;
       }
       if (values) {
-        cw.GdT_slots.add_transposed(values, cw.Gd, 1.0);
-        cw.G_slots.add(values, cw.G, end ? 1.0 : 0.5);
+        cw.GdT_slots.add_transposed(values, Gd, 1.0);
+        cw.G_slots.add(values, G, end ? 1.0 : 0.5);
         if (con.has_constant_hessian()) {
-          cw.constant_hessian.add(values, cw.mu);
+          cw.constant_hessian.add(values, mu);
         } else {
-          con.discrete_gradient_derivative(cw.q1, cw.q2, tm, cw.mu, cw.H);
-          cw.H_slots.add(values, cw.H, 1.0);
+          auto H = w.matrix(w.square, k, k);
+          con.discrete_gradient_derivative(q1l, q2l, tm, mu, H);
+          cw.H_slots.add(values, H, 1.0);
         }
       }
     }
@@ -253,7 +263,7 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   int y_row(int r) const { return y_row_[static_cast<std::size_t>(r)]; }
 
  private:
-  static void scatter_add(const std::vector<int>& dofs, const Vector& local, double scale,
+  static void scatter_add(const std::vector<int>& dofs, const VectorView& local, double scale,
                           Vector& R, Vector& S) {
     for (std::size_t k = 0; k < dofs.size(); ++k) {
       const double x = scale * local[static_cast<Index>(k)];
@@ -269,15 +279,38 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   };
   struct PotentialWork {
     const Potential* p;
-    Vector q1, q2, dV;
-    Matrix H;
     BlockSlots slots;
   };
   struct ForceWork {
     const Force* f;
-    Vector qm, vm, Q;
-    Matrix dQ_dq, dQ_dv;
     BlockSlots slots;
+  };
+  // The local vectors and blocks of one component's evaluation, shared by
+  // every component in turn and sized for the largest: they stay in L1. One
+  // set per component (a joint's ~2 kB, spread over the heap) was written
+  // cold on every iteration of a long chain, its largest cost growing with N.
+  struct Scratch {
+    std::vector<double> a, b, c, d, e;  // local vectors
+    std::vector<double> rows, rows2;    // rows x local blocks
+    std::vector<double> square, square2;
+    static void reserve(std::vector<double>& v, int size) {
+      if (static_cast<int>(v.size()) < size) v.resize(static_cast<std::size_t>(size));
+    }
+    void reserve_vectors(int size) {
+      for (auto* v : {&a, &b, &c, &d, &e}) reserve(*v, size);
+    }
+    void reserve_rows(int size) {
+      reserve(rows, size);
+      reserve(rows2, size);
+    }
+    void reserve_square(int k) {
+      reserve(square, k * k);
+      reserve(square2, k * k);
+    }
+    static Eigen::Map<Vector> vector(std::vector<double>& v, int size) { return {v.data(), size}; }
+    static Eigen::Map<Matrix> matrix(std::vector<double>& v, int rows, int cols) {
+      return {v.data(), rows, cols};
+    }
   };
   std::vector<int> y_rows(int first_row, int count) const {
     std::vector<int> v(static_cast<std::size_t>(count));
@@ -300,7 +333,7 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     };
     std::vector<Entry> entries;
     std::vector<Term> terms;
-    void add(double* values, const Vector& mu) const {
+    void add(double* values, const VectorView& mu) const {
       std::size_t t = 0;
       for (const Entry& e : entries) {
         double sum = 0.0;
@@ -336,8 +369,6 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   struct ConstraintWork {
     const Constraint* c;
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
-    Vector q1, q2, qm, mu, g;
-    Matrix Gd, G, H;
     BlockSlots GdT_slots, G_slots, H_slots;
     ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
   };
@@ -354,6 +385,7 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   std::vector<PotentialWork> potentials_;
   std::vector<ForceWork> forces_;
   std::vector<ConstraintWork> constraints_;
+  Scratch scratch_;
   std::vector<int> y_row_;
   int size_ = 0;
   // Structural zeros of the blocks, left out of the matrix.
