@@ -347,7 +347,7 @@ void BlockFactorization::finish_solve(const VectorView& b, VectorOut x) {
 }
 
 void BlockFactorization::refine(const VectorView& b, VectorOut x) {
-  if (pivot_ratio_ >= kRefinedPivotRatio) return;
+  if (!refinement_ || pivot_ratio_ >= kRefinedPivotRatio) return;
   residual_ = b;
   const Index n = x.size();
   for (Index c = 0; c < n; ++c)

@@ -45,6 +45,10 @@ class BlockFactorization {
   void solve(const VectorView& b, VectorOut x);
   // The rest of solve(b, x) after factorize(values, b) with the same b.
   void finish_solve(const VectorView& b, VectorOut x);
+  // An ill-conditioned solve is refined once against the matrix (default);
+  // a caller that iterates on its own true residual (Newton: each iteration
+  // is a refinement step) turns that off and saves a pass over every block.
+  void set_refinement(bool on) { refinement_ = on; }
   // Smallest over largest pivot magnitude over all blocks.
   double pivot_ratio() const { return pivot_ratio_; }
   int block_count() const { return static_cast<int>(size_of_.size()); }
@@ -94,6 +98,7 @@ class BlockFactorization {
   std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
   Vector work_, residual_, correction_;
   double pivot_ratio_ = 1.0;
+  bool refinement_ = true;
 };
 
 }  // namespace hamilton

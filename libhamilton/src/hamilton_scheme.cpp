@@ -439,6 +439,7 @@ void HamiltonScheme::initialize(const State& s0) {
   J_ = std::make_unique<JacobianMatrix>(
       size, problem_->pattern(), storage,
       storage == Storage::Block ? problem_->blocks() : std::vector<int>{});
+  J_->set_refinement(false);  // Newton iterates on the step's true residual
   problem_->bind(*J_);
   newton_.reset_profile();
   y_ = Vector::Zero(size);

@@ -107,6 +107,10 @@ void JacobianMatrix::set_zero() {
   std::fill(values_, values_ + count, 0.0);
 }
 
+void JacobianMatrix::set_refinement(bool on) {
+  if (block_lu_) block_lu_->set_refinement(on);
+}
+
 FactorStatus JacobianMatrix::factorize() {
   const FactorStatus status = factorize_values(nullptr);
   factorized_ = status == FactorStatus::Ok;

@@ -79,6 +79,11 @@ class JacobianMatrix {
   /// factorization's sweep, which on a long chain saves a pass over blocks
   /// that no longer fit in cache.
   FactorStatus factorize_and_solve(const VectorView& b, VectorOut x);
+  /// Block storage refines an ill-conditioned solve once against the matrix
+  /// (on by default). A caller that iterates on its true residual anyway
+  /// (Newton's next iteration is a refinement step) may turn it off: on a
+  /// slender-link chain it ran on every solve, a second pass over all blocks.
+  void set_refinement(bool on);
   /// A successful factorization is held (solve() may be called).
   bool factorized() const { return factorized_; }
   /// Ratio of smallest to largest pivot magnitude of the last dense
