@@ -234,6 +234,7 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   auto offset = [&](int i, int j) {
     return i == j ? diagonal[static_cast<std::size_t>(i)] : offset_of.at(key(i, j));
   };
+  std::vector<int> target_rows, target_cols;  // per update: the blocks of its target
   for (int k : order) {
     const auto& us = later[static_cast<std::size_t>(k)];
     Pivot p{k, diagonal[static_cast<std::size_t>(k)], static_cast<int>(couplings_.size()),
@@ -241,10 +242,13 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
             0};
     for (int u : us) couplings_.push_back({u, offset(u, k), offset(k, u)});
     for (int u : us)
-      for (int v : us)
+      for (int v : us) {
         updates_.push_back({offset(u, v), offset(u, k), offset(k, v),
                             size_of_[static_cast<std::size_t>(u)],
                             size_of_[static_cast<std::size_t>(v)]});
+        target_rows.push_back(u);
+        target_cols.push_back(v);
+      }
     p.couplings_end = static_cast<int>(couplings_.size());
     p.updates_end = static_cast<int>(updates_.size());
     pivots_.push_back(p);
@@ -264,27 +268,33 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
     }
   }
   std::vector<char> prepared(static_cast<std::size_t>(total), 0);  // by block base offset
-  auto prepare = [&](int base, int block_area) {
+  auto prepare = [&](int base, int row_block, int col_block) {
     if (prepared[static_cast<std::size_t>(base)]) return;
     prepared[static_cast<std::size_t>(base)] = 1;
     auto& list = entries_of[base];
     std::sort(list.begin(), list.end());
+    const auto ur = static_cast<std::size_t>(row_block);
+    const auto uc = static_cast<std::size_t>(col_block);
     for (auto [target, e] : list) {
       scatter_target_.push_back(target);
       scatter_source_.push_back(e);
+      scatter_row_.push_back(start_of_[ur] + (target - base) % size_of_[ur]);
+      scatter_col_.push_back(start_of_[uc] + (target - base) / size_of_[ur]);
     }
-    preparations_.push_back({base, block_area, static_cast<int>(scatter_target_.size())});
+    preparations_.push_back(
+        {base, area(row_block, col_block), static_cast<int>(scatter_target_.size())});
   };
   for (Pivot& p : pivots_) {
-    prepare(p.diagonal, area(p.block, p.block));
+    prepare(p.diagonal, p.block, p.block);
     for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
-      prepare(k.lower, area(k.block, p.block));
-      prepare(k.upper, area(p.block, k.block));
+      prepare(k.lower, k.block, p.block);
+      prepare(k.upper, p.block, k.block);
     }
     for (int u = p.updates_begin; u < p.updates_end; ++u) {
       const Update& k = updates_[static_cast<std::size_t>(u)];
-      prepare(k.target, k.rows * k.cols);
+      prepare(k.target, target_rows[static_cast<std::size_t>(u)],
+              target_cols[static_cast<std::size_t>(u)]);
     }
     p.preparations_end = static_cast<int>(preparations_.size());
   }
@@ -293,10 +303,22 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   work_ = Vector::Zero(size);
   residual_ = Vector::Zero(size);
   correction_ = Vector::Zero(size);
+  row_scale_at_ = Vector::Ones(size);
+  col_scale_at_ = Vector::Ones(size);
 }
 
-FactorStatus BlockFactorization::factorize(const double* values, const double* b) {
+FactorStatus BlockFactorization::factorize(const double* values, const double* row_scale,
+                                           const double* col_scale, const double* b) {
   values_ = values;
+  row_scale_ = row_scale;
+  col_scale_ = col_scale;
+  const auto size = position_.size();
+  for (std::size_t i = 0; i < size; ++i) {
+    row_scale_at_[position_[i]] = row_scale ? row_scale[i] : 1.0;
+    col_scale_at_[position_[i]] = col_scale ? col_scale[i] : 1.0;
+  }
+  const double* rs = row_scale_at_.data();
+  const double* cs = col_scale_at_.data();
   double* s = store_.data();
   if (b) load(b);
   double min_pivot = std::numeric_limits<double>::infinity();
@@ -308,9 +330,12 @@ FactorStatus BlockFactorization::factorize(const double* values, const double* b
     for (; preparation < p.preparations_end; ++preparation) {
       const Preparation& block = preparations_[static_cast<std::size_t>(preparation)];
       std::fill(s + block.offset, s + block.offset + block.area, 0.0);
-      for (; entry < block.entries_end; ++entry)
-        s[scatter_target_[static_cast<std::size_t>(entry)]] =
-            values[scatter_source_[static_cast<std::size_t>(entry)]];
+      // (r v) c, as a scaled copy of the values had been computed.
+      for (; entry < block.entries_end; ++entry) {
+        const auto ue = static_cast<std::size_t>(entry);
+        s[scatter_target_[ue]] =
+            (rs[scatter_row_[ue]] * values[scatter_source_[ue]]) * cs[scatter_col_[ue]];
+      }
     }
     const int n = size_of_[static_cast<std::size_t>(p.block)];
     double* d = s + p.diagonal;
@@ -350,9 +375,13 @@ void BlockFactorization::refine(const VectorView& b, VectorOut x) {
   if (!refinement_ || pivot_ratio_ >= kRefinedPivotRatio) return;
   residual_ = b;
   const Index n = x.size();
-  for (Index c = 0; c < n; ++c)
-    for (int e = col_starts_[c]; e < col_starts_[c + 1]; ++e)
-      residual_[row_indices_[e]] -= values_[e] * x[c];
+  for (Index c = 0; c < n; ++c) {
+    const double col = col_scale_ ? col_scale_[c] : 1.0;
+    for (int e = col_starts_[c]; e < col_starts_[c + 1]; ++e) {
+      const int r = row_indices_[e];
+      residual_[r] -= ((row_scale_ ? row_scale_[r] : 1.0) * values_[e]) * col * x[c];
+    }
+  }
   substitute(residual_, correction_);
   x += correction_;
 }

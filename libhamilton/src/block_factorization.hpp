@@ -33,14 +33,18 @@ class BlockFactorization {
                      const std::vector<int>& block_of,
                      const std::vector<std::pair<int, int>>& structural);
 
-  // values: one per entry of the compressed pattern (kept, unchanged, until
-  // the last solve: an ill-conditioned solve is refined once). Singular when a pivot
-  // ratio (smallest over largest pivot magnitude) falls below the bound at
-  // which the fixed block order is not trusted.
+  // Factorizes A = diag(row_scale) V diag(col_scale), V the matrix of
+  // `values`, one per entry of the compressed pattern (kept, unchanged, until
+  // the last solve: an ill-conditioned solve is refined once); a null scale
+  // is all ones. Each block is scaled as it is filled, while in cache: a
+  // scaled copy of the values was a write and a read more per entry.
+  // Singular when a pivot ratio (smallest over largest pivot magnitude)
+  // falls below the bound at which the fixed block order is not trusted.
   // With b (size unknowns), the forward substitution of b is done in the
   // same sweep, while each block is still in cache; finish_solve(b, x) then
   // completes x = A^-1 b.
-  FactorStatus factorize(const double* values, const double* b = nullptr);
+  FactorStatus factorize(const double* values, const double* row_scale = nullptr,
+                         const double* col_scale = nullptr, const double* b = nullptr);
   // x = A^-1 b with the last factorization; x and b may not alias.
   void solve(const VectorView& b, VectorOut x);
   // The rest of solve(b, x) after factorize(values, b) with the same b.
@@ -86,17 +90,21 @@ class BlockFactorization {
   const int* col_starts_;
   const int* row_indices_;
   const double* values_ = nullptr;
-  std::vector<int> size_of_, start_of_;    // per block; start in the block-ordered vector
-  std::vector<int> position_;              // unknown -> position in the block-ordered vector
-  std::vector<Preparation> preparations_;  // in the order the pivots need them
-  std::vector<int> scatter_target_;        // offset in store_ of each entry ...
-  std::vector<int> scatter_source_;        // ... and its position in the values
-  std::vector<Pivot> pivots_;              // in elimination order
+  const double* row_scale_ = nullptr;  // of the last factorize(), null for ones
+  const double* col_scale_ = nullptr;
+  std::vector<int> size_of_, start_of_;         // per block; start in the block-ordered vector
+  std::vector<int> position_;                   // unknown -> position in the block-ordered vector
+  std::vector<Preparation> preparations_;       // in the order the pivots need them
+  std::vector<int> scatter_target_;             // offset in store_ of each entry ...
+  std::vector<int> scatter_source_;             // ... its position in the values ...
+  std::vector<int> scatter_row_, scatter_col_;  // ... and its row and column in block order
+  std::vector<Pivot> pivots_;                   // in elimination order
   std::vector<Coupling> couplings_;
   std::vector<Update> updates_;
   std::vector<double> store_;   // every dense block, column-major
   std::vector<int> row_swaps_;  // per position: LU row interchange inside its block
   Vector work_, residual_, correction_;
+  Vector row_scale_at_, col_scale_at_;  // the scales in block order
   double pivot_ratio_ = 1.0;
   bool refinement_ = true;
 };

@@ -166,14 +166,12 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
     for (int k = outer[j]; k < outer[j + 1]; ++k)
       m = std::max(m, std::abs(row_scale_[inner[k]] * v[k]));
     col_scale_[j] = inverse_power_of_two(m);
-    for (int k = outer[j]; k < outer[j + 1]; ++k)
-      scaled_values_[k] = row_scale_[inner[k]] * v[k] * col_scale_[j];
   }
   block_holds_ = false;
-  if (block_lu_) {
+  if (block_lu_) {  // scales each block as it fills it: no scaled copy
     if (b) scaled_b_ = row_scale_.cwiseProduct(*b);
-    const FactorStatus status =
-        block_lu_->factorize(scaled_values_.data(), b ? scaled_b_.data() : nullptr);
+    const FactorStatus status = block_lu_->factorize(v.data(), row_scale_.data(), col_scale_.data(),
+                                                     b ? scaled_b_.data() : nullptr);
     pivot_ratio_ = block_lu_->pivot_ratio();
     if (status == FactorStatus::Ok) {
       block_holds_ = true;
@@ -181,6 +179,9 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
     }
     ++block_fallbacks_;  // full sparse pivoting: never less robust than KLU alone
   }
+  for (int j = 0; j < size_; ++j)
+    for (int k = outer[j]; k < outer[j + 1]; ++k)
+      scaled_values_[k] = row_scale_[inner[k]] * v[k] * col_scale_[j];
   return sparse_lu_->factorize(scaled_values_.data());
 }
 
