@@ -11,8 +11,9 @@
 // multipliers -y for f the applied force and b the acceleration bias.
 // It is stored like the step's Newton matrix (jacobian_matrix.hpp): pattern
 // declared once from the bodies' blocks and the joints' dofs, dense LU for
-// small systems, KLU above, so that it costs O(n) per factorization for a
-// chain instead of the O(n^3) of a dense pseudo-inverse.
+// small systems, KLU above and the block factorization for large ones, so
+// that it costs O(n) per factorization for a chain instead of the O(n^3) of
+// a dense pseudo-inverse.
 //
 // Rows left out (`active_rows[r]` false, e.g. redundant loop rows) get y_r = 0.
 // Extra constraints (rows held only while the state is made consistent, e.g.
