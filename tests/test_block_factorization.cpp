@@ -69,20 +69,54 @@ std::unique_ptr<JacobianMatrix> block_matrix(const NewtonMatrix& m) {
   return J;
 }
 
-// Entries a fill-free block elimination stores: the diagonal blocks and both
-// blocks of every coupled pair of blocks.
-Index fill_free_entries(const NewtonMatrix& m) {
+// The coupled pairs of blocks of m and, for each ordered pair (a, b), the
+// leading corner (rows, cols) of block (a, b) that holds its non-zeros (the
+// unknowns numbered inside each block in their global order).
+struct BlockStructure {
   std::map<int, Index> size;
-  for (int b : m.blocks) ++size[b];
-  std::set<std::pair<int, int>> pairs;
+  std::set<std::pair<int, int>> pairs;  // a < b
+  std::map<std::pair<int, int>, std::pair<Index, Index>> corner;
+};
+BlockStructure block_structure(const NewtonMatrix& m) {
+  BlockStructure s;
+  std::vector<Index> local(m.blocks.size());
+  for (std::size_t i = 0; i < m.blocks.size(); ++i) local[i] = s.size[m.blocks[i]]++;
   for (auto [r, c] : m.entries) {
     const int br = m.blocks[std::size_t(r)], bc = m.blocks[std::size_t(c)];
-    if (br != bc) pairs.insert({std::min(br, bc), std::max(br, bc)});
+    if (br == bc) continue;
+    s.pairs.insert({std::min(br, bc), std::max(br, bc)});
+    auto& k = s.corner[{br, bc}];
+    k.first = std::max(k.first, local[std::size_t(r)] + 1);
+    k.second = std::max(k.second, local[std::size_t(c)] + 1);
   }
+  return s;
+}
+
+// Entries a fill-free block elimination holding whole blocks stores: the
+// diagonal blocks and both blocks of every coupled pair.
+Index whole_block_entries(const BlockStructure& s) {
   Index total = 0;
-  for (auto [b, s] : size) total += s * s;
-  for (auto [a, b] : pairs) total += 2 * size[a] * size[b];
+  for (auto [b, n] : s.size) total += n * n;
+  for (auto [a, b] : s.pairs) total += 2 * s.size.at(a) * s.size.at(b);
   return total;
+}
+
+// What it stores holding only the corners: the block below the pivot as its
+// corner, the block above it with all the pivot's rows. Which of a pair is
+// eliminated first is the factorization's choice: {least, most} over both.
+std::pair<Index, Index> corner_entries(const BlockStructure& s) {
+  Index least = 0, most = 0;
+  for (auto [b, n] : s.size) least += n * n;
+  most = least;
+  for (auto [a, b] : s.pairs) {
+    const auto [ab_rows, ab_cols] = s.corner.at({a, b});
+    const auto [ba_rows, ba_cols] = s.corner.at({b, a});
+    const Index a_first = ba_rows * ba_cols + s.size.at(a) * ab_cols;
+    const Index b_first = ab_rows * ab_cols + s.size.at(b) * ba_cols;
+    least += std::min(a_first, b_first);
+    most += std::max(a_first, b_first);
+  }
+  return {least, most};
 }
 
 // "S4_fourbar.yaml" -> "S4_fourbar".
@@ -150,18 +184,26 @@ BlockFactorization block_factorization_of(const NewtonMatrix& m) {
 }
 
 // A chain is a tree of blocks: eliminated leaves first, nothing fills in.
+// Only the corners that can be non-zero are stored: a joint's Hessian couples
+// two links' 12 coordinates, not their 18 x 18 blocks (director rows
+// included), which is most of the saving against whole blocks.
 TEST(BlockFactorization, TreeHasNoFill) {
   const NewtonMatrix m = newton_matrix(make_chain_model(10), 7);
   BlockFactorization f = block_factorization_of(m);
+  const BlockStructure s = block_structure(m);
   EXPECT_EQ(f.block_count(), 10 + 10);  // links (18 unknowns) and joints (5)
-  EXPECT_EQ(f.stored_entries(), fill_free_entries(m));
+  EXPECT_EQ(f.off_diagonal_blocks(), 2 * Index(s.pairs.size()));
+  const auto [least, most] = corner_entries(s);
+  EXPECT_GE(f.stored_entries(), least);
+  EXPECT_LE(f.stored_entries(), most);
+  EXPECT_LT(double(f.stored_entries()), 0.8 * double(whole_block_entries(s)));
 }
 
 // A closed loop (the four-bar) fills in, boundedly, and still solves exactly.
 TEST(BlockFactorization, LoopFillsIn) {
   const NewtonMatrix m = newton_matrix(model_for("S4_fourbar.yaml"), 3);
   BlockFactorization f = block_factorization_of(m);
-  EXPECT_GT(f.stored_entries(), fill_free_entries(m));
+  EXPECT_GT(f.off_diagonal_blocks(), 2 * Index(block_structure(m).pairs.size()));
   EXPECT_LT(f.stored_entries(), m.dense.size());
 }
 

@@ -51,9 +51,11 @@ void apply_inverse(const double* lu, int n, const int* swaps, double* x, int col
   }
 }
 
-// c -= a b with a (rows x depth), b (depth x cols), c (rows x cols).
-void subtract_product(double* c, const double* a, const double* b, int rows, int depth, int cols) {
-  for (int k = 0; k < cols; ++k, c += rows, b += depth)
+// c -= a b with a (rows x depth), b (depth x cols), c (rows x cols), all
+// column-major; b's and c's columns ldb and ldc apart.
+void subtract_product(double* c, const double* a, const double* b, int rows, int depth, int cols,
+                      int ldc, int ldb) {
+  for (int k = 0; k < cols; ++k, c += ldc, b += ldb)
     for (int d = 0; d < depth; ++d) {
       const double f = b[d];
       if (f == 0.0) continue;
@@ -204,6 +206,50 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
     adjacent[uk].clear();
   }
 
+  // Extents: a block (u, k) off the diagonal is stored as its leading
+  // rows x cols, the corner that can be non-zero. A body's unknowns are its
+  // coordinates, then its director multipliers, and what couples it to
+  // another block touches coordinates only: a joint's Hessian couples two
+  // bodies' 12 coordinates, not the 18 x 18 of their blocks. Elimination
+  // keeps the corners: L (u, k) U (k, v) fills (u, v) in rows(u, k) x
+  // cols(k, v). Only a block (k, u) above the pivot k fills all its rows
+  // (D_k^-1 (k, u)), so it is stored with all of k's. The skipped entries
+  // are exact zeros: the results are those of the full blocks, bit for bit.
+  std::vector<int> rank(ublocks);
+  for (std::size_t r = 0; r < order.size(); ++r) rank[static_cast<std::size_t>(order[r])] = int(r);
+  auto key = [blocks](int i, int j) { return static_cast<long long>(i) * blocks + j; };
+  std::unordered_map<long long, std::pair<int, int>> extent;  // (i, j) -> rows, cols used
+  auto widen = [&](int i, int j, int rows, int cols) {
+    auto& e = extent[key(i, j)];
+    e.first = std::max(e.first, rows);
+    e.second = std::max(e.second, cols);
+  };
+  auto extent_of = [&](int i, int j) {  // none: a structurally zero block
+    const auto it = extent.find(key(i, j));
+    return it == extent.end() ? std::pair<int, int>{0, 0} : it->second;
+  };
+  for (int c = 0; c < size; ++c)
+    for (int e = col_starts[c]; e < col_starts[c + 1]; ++e) {
+      const auto ur = static_cast<std::size_t>(row_indices[e]);
+      const auto uc = static_cast<std::size_t>(c);
+      if (block_of[ur] != block_of[uc])
+        widen(block_of[ur], block_of[uc], local[ur] + 1, local[uc] + 1);
+    }
+  for (int k : order) {
+    const auto& us = later[static_cast<std::size_t>(k)];
+    for (int u : us)
+      for (int v : us)
+        if (u != v) widen(u, v, extent_of(u, k).first, extent_of(k, v).second);
+  }
+  // Stored rows (the leading dimension) and columns of block (i, j).
+  auto stored = [&](int i, int j) -> std::pair<int, int> {
+    if (i == j)
+      return {size_of_[static_cast<std::size_t>(i)], size_of_[static_cast<std::size_t>(i)]};
+    const auto [rows, cols] = extent_of(i, j);
+    const bool above = rank[static_cast<std::size_t>(i)] < rank[static_cast<std::size_t>(j)];
+    return {above ? size_of_[static_cast<std::size_t>(i)] : rows, cols};
+  };
+
   // Storage: for every pivot k in elimination order its diagonal block and
   // the blocks (u, k) of its later neighbours u, then the blocks (k, u) in
   // reverse elimination order (these include every fill block). The
@@ -214,9 +260,9 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   std::vector<int> diagonal(ublocks);
   std::unordered_map<long long, int> offset_of;
   int total = 0;
-  auto key = [blocks](int i, int j) { return static_cast<long long>(i) * blocks + j; };
-  auto area = [this](int i, int j) {
-    return size_of_[static_cast<std::size_t>(i)] * size_of_[static_cast<std::size_t>(j)];
+  auto area = [&](int i, int j) {
+    const auto [rows, cols] = stored(i, j);
+    return rows * cols;
   };
   for (int k : order) {
     diagonal[static_cast<std::size_t>(k)] = total;
@@ -234,20 +280,23 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   auto offset = [&](int i, int j) {
     return i == j ? diagonal[static_cast<std::size_t>(i)] : offset_of.at(key(i, j));
   };
-  std::vector<int> target_rows, target_cols;  // per update: the blocks of its target
+  std::vector<int> target_areas;  // per update
   for (int k : order) {
     const auto& us = later[static_cast<std::size_t>(k)];
     Pivot p{k, diagonal[static_cast<std::size_t>(k)], static_cast<int>(couplings_.size()),
             0, static_cast<int>(updates_.size()),     0,
             0};
-    for (int u : us) couplings_.push_back({u, offset(u, k), offset(k, u)});
+    for (int u : us) {
+      const auto [lower_rows, lower_cols] = stored(u, k);
+      couplings_.push_back(
+          {u, offset(u, k), offset(k, u), lower_rows, lower_cols, stored(k, u).second});
+    }
     for (int u : us)
       for (int v : us) {
-        updates_.push_back({offset(u, v), offset(u, k), offset(k, v),
-                            size_of_[static_cast<std::size_t>(u)],
-                            size_of_[static_cast<std::size_t>(v)]});
-        target_rows.push_back(u);
-        target_cols.push_back(v);
+        const auto [rows, depth] = stored(u, k);
+        updates_.push_back({offset(u, v), offset(u, k), offset(k, v), rows, depth,
+                            stored(k, v).second, stored(u, v).first});
+        target_areas.push_back(area(u, v));
       }
     p.couplings_end = static_cast<int>(couplings_.size());
     p.updates_end = static_cast<int>(updates_.size());
@@ -256,45 +305,46 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
   // Each block is zeroed and receives its matrix entries just before the
   // first pivot that reads or updates it: one pass over the store per
   // factorization instead of a fill, a scatter and the elimination.
-  std::unordered_map<int, std::vector<std::pair<int, int>>> entries_of;  // block -> (offset, e)
+  struct Scatter {
+    int target, source, row, col;  // row, col: positions in block order (for the scaling)
+    bool operator<(const Scatter& o) const { return target < o.target; }
+  };
+  std::unordered_map<int, std::vector<Scatter>> entries_of;  // block offset -> its entries
   for (int c = 0; c < size; ++c) {
     const auto uc = static_cast<std::size_t>(c);
     for (int e = col_starts[c]; e < col_starts[c + 1]; ++e) {
       const auto ur = static_cast<std::size_t>(row_indices[e]);
       const int br = block_of[ur];
-      const int base = offset(br, block_of[uc]);
+      const int bc = block_of[uc];
+      const int base = offset(br, bc);
       entries_of[base].push_back(
-          {base + local[ur] + local[uc] * size_of_[static_cast<std::size_t>(br)], e});
+          {base + local[ur] + local[uc] * stored(br, bc).first, e, position_[ur], position_[uc]});
     }
   }
-  std::vector<char> prepared(static_cast<std::size_t>(total), 0);  // by block base offset
-  auto prepare = [&](int base, int row_block, int col_block) {
+  std::vector<char> prepared(static_cast<std::size_t>(total) + 1, 0);  // by block base offset
+  auto prepare = [&](int base, int block_area) {
     if (prepared[static_cast<std::size_t>(base)]) return;
     prepared[static_cast<std::size_t>(base)] = 1;
     auto& list = entries_of[base];
     std::sort(list.begin(), list.end());
-    const auto ur = static_cast<std::size_t>(row_block);
-    const auto uc = static_cast<std::size_t>(col_block);
-    for (auto [target, e] : list) {
-      scatter_target_.push_back(target);
-      scatter_source_.push_back(e);
-      scatter_row_.push_back(start_of_[ur] + (target - base) % size_of_[ur]);
-      scatter_col_.push_back(start_of_[uc] + (target - base) / size_of_[ur]);
+    for (const Scatter& e : list) {
+      scatter_target_.push_back(e.target);
+      scatter_source_.push_back(e.source);
+      scatter_row_.push_back(e.row);
+      scatter_col_.push_back(e.col);
     }
-    preparations_.push_back(
-        {base, area(row_block, col_block), static_cast<int>(scatter_target_.size())});
+    preparations_.push_back({base, block_area, static_cast<int>(scatter_target_.size())});
   };
   for (Pivot& p : pivots_) {
-    prepare(p.diagonal, p.block, p.block);
+    prepare(p.diagonal, area(p.block, p.block));
     for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
-      prepare(k.lower, k.block, p.block);
-      prepare(k.upper, p.block, k.block);
+      prepare(k.lower, k.lower_rows * k.lower_cols);
+      prepare(k.upper, size_of_[static_cast<std::size_t>(p.block)] * k.upper_cols);
     }
     for (int u = p.updates_begin; u < p.updates_end; ++u) {
       const Update& k = updates_[static_cast<std::size_t>(u)];
-      prepare(k.target, target_rows[static_cast<std::size_t>(u)],
-              target_cols[static_cast<std::size_t>(u)]);
+      prepare(k.target, target_areas[static_cast<std::size_t>(u)]);
     }
     p.preparations_end = static_cast<int>(preparations_.size());
   }
@@ -349,11 +399,12 @@ FactorStatus BlockFactorization::factorize(const double* values, const double* r
     }
     for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
-      apply_inverse(d, n, swaps, s + k.upper, size_of_[static_cast<std::size_t>(k.block)]);
+      apply_inverse(d, n, swaps, s + k.upper, k.upper_cols);
     }
     for (int u = p.updates_begin; u < p.updates_end; ++u) {
       const Update& k = updates_[static_cast<std::size_t>(u)];
-      subtract_product(s + k.target, s + k.lower, s + k.upper, k.rows, n, k.cols);
+      subtract_product(s + k.target, s + k.lower, s + k.upper, k.rows, k.depth, k.cols,
+                       k.target_rows, n);
     }
     if (b) forward(p);
   }
@@ -406,7 +457,8 @@ void BlockFactorization::forward(const Pivot& p) {
   for (int c = p.couplings_begin; c < p.couplings_end; ++c) {
     const Coupling& k = couplings_[static_cast<std::size_t>(c)];
     const auto uu = static_cast<std::size_t>(k.block);
-    subtract_product(work_.data() + start_of_[uu], s + k.lower, z, size_of_[uu], n, 1);
+    subtract_product(work_.data() + start_of_[uu], s + k.lower, z, k.lower_rows, k.lower_cols, 1, 0,
+                     0);
   }
 }
 
@@ -420,7 +472,7 @@ void BlockFactorization::backward(VectorOut x) {
     for (int c = p->couplings_begin; c < p->couplings_end; ++c) {
       const Coupling& k = couplings_[static_cast<std::size_t>(c)];
       const auto uu = static_cast<std::size_t>(k.block);
-      subtract_product(z, s + k.upper, work_.data() + start_of_[uu], n, size_of_[uu], 1);
+      subtract_product(z, s + k.upper, work_.data() + start_of_[uu], n, k.upper_cols, 1, 0, 0);
     }
   }
   for (Index i = 0; i < size; ++i) x[i] = work_[position_[static_cast<std::size_t>(i)]];

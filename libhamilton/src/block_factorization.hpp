@@ -58,17 +58,24 @@ class BlockFactorization {
   int block_count() const { return static_cast<int>(size_of_.size()); }
   // Dense entries stored, fill included (against the pattern's for the tests).
   Index stored_entries() const { return static_cast<Index>(store_.size()); }
+  // Blocks stored off the diagonal, fill blocks included.
+  Index off_diagonal_blocks() const { return 2 * static_cast<Index>(couplings_.size()); }
 
  private:
+  // Off the diagonal, a block is stored as its leading corner that can be
+  // non-zero (the constructor's extents): (u, k) below the pivot k as
+  // lower_rows x lower_cols, (k, u) above it with all of k's rows x upper_cols.
   struct Coupling {
     int block;  // a later-eliminated neighbour u of the pivot block k
     int lower;  // offset of block (u, k)
     int upper;  // offset of block (k, u)
+    int lower_rows, lower_cols, upper_cols;
   };
   struct Update {
     int target;  // offset of block (u, v) -= (u, k) * (k, v)
     int lower, upper;
-    int rows, cols;  // sizes of u and v
+    int rows, depth, cols;  // the corner (u, k) is rows x depth, (k, v) used depth x cols
+    int target_rows;        // stored rows of (u, v)
   };
   struct Pivot {
     int block;
