@@ -16,9 +16,18 @@ void BilinearConstraint::add_row(const AffineMap& a, const AffineMap& b, double 
     span.end = static_cast<int>(entries_.size());
     return span;
   };
-  Row row{a.c, b.c, target, non_zeros(a.L), non_zeros(b.L), {0, 0}};
-  if (!a.is_constant() && !b.is_constant())
+  Row row{a.c, b.c, target, {0, 0}, {0, 0}, {0, 0}, false};
+  if (a.is_constant() || b.is_constant()) {
+    // Linear: g = w . q + ca . cb - target with the constant gradient
+    // w = cb^T La + ca^T Lb (one term zero): a third of the maps' non-zeros
+    // for a spherical row (p_B - p_A) . e.
+    row.linear = true;
+    row.a = non_zeros(Eigen::RowVectorXd(b.c.transpose() * a.L + a.c.transpose() * b.L));
+  } else {
+    row.a = non_zeros(a.L);
+    row.b = non_zeros(b.L);
     row.h = non_zeros(Matrix(a.L.transpose() * b.L + b.L.transpose() * a.L));
+  }
   rows_.push_back(row);
   labels_.push_back(std::move(label));
 }
@@ -35,6 +44,15 @@ Vector3 BilinearConstraint::value_of(const Vector3& c, Span L, const VectorView&
 void BilinearConstraint::evaluate(const VectorView& q, double, VectorOut g) const {
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
+    if (row.linear) {
+      double value = row.ca.dot(row.cb);
+      for (int k = row.a.begin; k < row.a.end; ++k) {
+        const Entry& e = entries_[static_cast<std::size_t>(k)];
+        value += e.value * q[e.j];
+      }
+      g[static_cast<Index>(r)] = value - row.target;
+      continue;
+    }
     g[static_cast<Index>(r)] =
         value_of(row.ca, row.a, q).dot(value_of(row.cb, row.b, q)) - row.target;
   }
@@ -45,6 +63,13 @@ void BilinearConstraint::jacobian(const VectorView& q, double, MatrixOut G) cons
   for (std::size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     const Index i = static_cast<Index>(r);
+    if (row.linear) {
+      for (int k = row.a.begin; k < row.a.end; ++k) {
+        const Entry& e = entries_[static_cast<std::size_t>(k)];
+        G(i, e.j) += e.value;
+      }
+      continue;
+    }
     // d(a . b)/dq = b^T La + a^T Lb
     const Vector3 a = value_of(row.ca, row.a, q);
     const Vector3 b = value_of(row.cb, row.b, q);

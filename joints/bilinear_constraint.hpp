@@ -61,10 +61,13 @@ class BilinearConstraint : public Constraint {
   struct Row {
     Vector3 ca, cb;  ///< the maps' constant parts
     double target;
-    Span a, b;  ///< the non-zeros of La, Lb (3 x local)
+    /// The non-zeros of La, Lb (3 x local); for a linear row, a holds those
+    /// of its constant gradient (1 x local) and b is empty.
+    Span a, b;
     /// The non-zeros of the constant Hessian La^T Lb + Lb^T La; empty for a
-    /// linear row (a or b constant).
+    /// linear row.
     Span h;
+    bool linear;  ///< a or b constant
   };
   /// L q + c from the non-zeros of L.
   Vector3 value_of(const Vector3& c, Span L, const VectorView& q) const;
