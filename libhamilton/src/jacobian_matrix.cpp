@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include "block_factorization.hpp"
@@ -153,13 +154,18 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
     return pivot_ratio_ < 1e-15 ? FactorStatus::Singular : FactorStatus::Ok;
   }
   const Eigen::Map<const Vector> v(sparse_.valuePtr(), sparse_.nonZeros());
-  if (!v.allFinite()) return FactorStatus::NonFinite;
-  // The same equilibration as the dense path, on the compressed columns.
+  // The same equilibration as the dense path, on the compressed columns;
+  // the finiteness check rides on the first pass (one pass fewer over values).
   const int* outer = sparse_.outerIndexPtr();
   const int* inner = sparse_.innerIndexPtr();
   row_scale_.setZero();
-  for (int k = 0; k < outer[size_]; ++k)
-    row_scale_[inner[k]] = std::max(row_scale_[inner[k]], std::abs(v[k]));
+  bool finite = true;
+  for (int k = 0; k < outer[size_]; ++k) {
+    const double a = std::abs(v[k]);
+    finite &= a <= std::numeric_limits<double>::max();  // false for inf and NaN
+    row_scale_[inner[k]] = std::max(row_scale_[inner[k]], a);
+  }
+  if (!finite) return FactorStatus::NonFinite;
   for (Index i = 0; i < size_; ++i) row_scale_[i] = inverse_power_of_two(row_scale_[i]);
   for (int j = 0; j < size_; ++j) {
     double m = 0.0;
