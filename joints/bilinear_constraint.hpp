@@ -27,6 +27,7 @@
 
 #include "affine_map.hpp"
 #include "hamilton/constraint.hpp"
+#include "hamilton/prefetch.hpp"
 
 namespace hamilton {
 
@@ -41,6 +42,10 @@ class BilinearConstraint : public Constraint {
                         MatrixOut H) const override;
   bool is_quadratic() const override { return true; }
   bool has_constant_hessian() const override { return true; }
+  void prefetch_data() const override {
+    prefetch(rows_);
+    prefetch(entries_);
+  }
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
 

@@ -5,6 +5,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/prefetch.hpp"
 #include "saddle_point_system.hpp"
 #include "structural_pattern.hpp"
 #include "unknown_blocks.hpp"
@@ -137,7 +138,9 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     S.setZero();
     double* values = J ? J->values() : nullptr;
 
-    for (const auto& bw : bodies_) {
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const BodyWork& bw = bodies_[b];
+      if (b + 1 < bodies_.size()) bodies_[b + 1].prefetch();
       // M (dq - h v1) over the mass block's non-zeros (row-major, as the
       // slots list them): a rigid body's 12 of 144.
       const int o = bw.body->offset();
@@ -190,7 +193,9 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       }
     }
 
-    for (const auto& cw : constraints_) {
+    for (std::size_t ci = 0; ci < constraints_.size(); ++ci) {
+      const ConstraintWork& cw = constraints_[ci];
+      if (ci + 1 < constraints_.size()) constraints_[ci + 1].prefetch();
       const Constraint& con = *cw.c;
       const int r = con.rows();
       const int k = con.local_size();
@@ -276,6 +281,10 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     const Body* body;
     BlockSlots slots;          // the mass block's non-zeros
     std::vector<double> mass;  // M at each of them
+    void prefetch() const {
+      hamilton::prefetch(slots.entries);
+      hamilton::prefetch(mass);
+    }
   };
   struct PotentialWork {
     const Potential* p;
@@ -371,6 +380,15 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     BlockSlots GdT_slots, G_slots, H_slots;
     ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
+    void prefetch() const {            // what evaluate() reads of it
+      hamilton::prefetch(y_rows);
+      hamilton::prefetch(c->dofs());
+      hamilton::prefetch(GdT_slots.entries);
+      hamilton::prefetch(G_slots.entries);
+      hamilton::prefetch(constant_hessian.entries);  // empty unless constant
+      hamilton::prefetch(constant_hessian.terms);
+      c->prefetch_data();
+    }
   };
 
   const System& sys_;

@@ -54,6 +54,10 @@ class Constraint : public Element {
   /// and contracts only its non-zeros per iteration instead of a dense
   /// local_size() square (docs/performance.md, the chain).
   virtual bool has_constant_hessian() const { return false; }
+  /// Hints this constraint's per-step data into cache (hamilton/prefetch.hpp):
+  /// the step calls it for the next constraint while evaluating one. No-op
+  /// by default.
+  virtual void prefetch_data() const {}
 
   /// dg/dt at fixed q (per s; prescribed motion), zero by default.
   virtual void time_derivative(const VectorView& q, double t, VectorOut g_t) const;
