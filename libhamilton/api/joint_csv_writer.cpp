@@ -46,21 +46,25 @@ void JointCsvWriter::write_row(const State& s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", s.t);
   line_ += buf;
-  std::string rates;
+  rates_.clear();
   for (const std::size_t c : joints_) {
     const Constraint& joint = *system_->constraints()[c];
     const JointCoordinates& jc = *joint_coordinates_of(joint);
     const int nj = jc.joint_coordinate_count();
-    Vector position(nj), rate(nj);
+    if (position_.size() < nj) {
+      position_.resize(nj);
+      rate_.resize(nj);
+    }
+    auto position = position_.head(nj), rate = rate_.head(nj);
     joint_coordinates_at(joint, jc, s.q, s.v, position, rate);
     for (int i = 0; i < nj; ++i) {
       std::snprintf(buf, sizeof buf, ",%.12g", position[i]);
       line_ += buf;
       std::snprintf(buf, sizeof buf, ",%.12g", rate[i]);
-      rates += buf;
+      rates_ += buf;
     }
   }
-  line_ += rates;
+  line_ += rates_;
   line_ += '\n';
   std::fputs(line_.c_str(), file_);
 }

@@ -132,13 +132,13 @@ Matrix projection_jacobian(const System& system, const State& s, const std::vect
   const int n = system.coordinate_count();
   int m = system.constraint_count();
   for (const HeldRow& h : held)
-    if (positions ? h.in_positions : h.in_velocities) m += h.constraint->rows();
+    if (h.in_projection(positions)) m += h.constraint->rows();
   Matrix G = Matrix::Zero(m, n);
   if (system.constraint_count() > 0)
     system.constraint_jacobian(s.q, s.t, G.topRows(system.constraint_count()));
   int row = system.constraint_count();
   for (const HeldRow& h : held) {
-    if (!(positions ? h.in_positions : h.in_velocities)) continue;
+    if (!h.in_projection(positions)) continue;
     const Constraint& c = *h.constraint;
     Vector local(c.local_size());
     gather(c, s.q, local);

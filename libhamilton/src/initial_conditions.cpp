@@ -120,7 +120,7 @@ struct Held {
 Held held_in(const std::vector<HeldRow>& held, bool positions) {
   Held out;
   for (const HeldRow& h : held) {
-    if (!(positions ? h.in_positions : h.in_velocities)) continue;
+    if (!h.in_projection(positions)) continue;
     out.rows.push_back(h.constraint.get());
     out.row_count += h.constraint->rows();
     out.targets +=

@@ -44,6 +44,8 @@ struct HeldRow {
   bool in_velocities = true;                     ///< G v + g_t = 0 joins the velocity projection
   std::string position_target;                   ///< for errors: "joint 'crank': angle 3.5 rad"
   std::string velocity_target;                   ///< "joint 'crank': angle rate 2 rad/s"
+  /// Joins the position projection (positions) or the velocity projection.
+  bool in_projection(bool positions) const { return positions ? in_positions : in_velocities; }
 };
 
 /// Throws ModelError when the constraints cannot be satisfied (with held

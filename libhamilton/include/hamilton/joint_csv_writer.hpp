@@ -34,7 +34,8 @@ class JointCsvWriter final : public Observer {
   std::FILE* file_ = nullptr;
   std::vector<std::size_t> joints_;  ///< constraint indices of the joints with coordinates
   const System* system_ = nullptr;
-  std::string line_;
+  std::string line_, rates_;  ///< a row, and its rates' half (kept: no allocation per row)
+  Vector position_, rate_;    ///< one joint's coordinates and rates
 };
 
 }  // namespace hamilton
