@@ -42,46 +42,32 @@ class SystemEvaluator {
 
   /// g(q, t), m values.
   void constraints(const VectorView& q, double t, VectorOut g) {
-    for (std::size_t c = 0; c < constraints_.size(); ++c) {
-      const Constraint& con = *system_.constraints()[c];
-      Local& b = constraints_[c];
-      gather(con, q, b.q);
-      con.evaluate(b.q, t, g.segment(system_.row_offset(c), con.rows()));
-    }
+    each_constraint(q, nullptr, [&](const Constraint& con, Local& b, int r0) {
+      con.evaluate(b.q, t, g.segment(r0, con.rows()));
+    });
   }
 
   void constraint_jacobian(const VectorView& q, double t, MatrixOut G) {
     G.setZero();
-    for (std::size_t c = 0; c < constraints_.size(); ++c) {
-      const Constraint& con = *system_.constraints()[c];
-      Local& b = constraints_[c];
-      gather(con, q, b.q);
+    each_constraint(q, nullptr, [&](const Constraint& con, Local& b, int r0) {
       con.jacobian(b.q, t, b.jac);
-      const int r0 = system_.row_offset(c);
       for (int k = 0; k < con.local_size(); ++k)
         G.col(con.dofs()[std::size_t(k)]).segment(r0, con.rows()) += b.jac.col(k);
-    }
+    });
   }
 
   /// The part of d2g/dt2 without the acceleration (constraint.hpp).
   void acceleration_bias(const VectorView& q, const VectorView& v, double t, VectorOut bias) {
-    for (std::size_t c = 0; c < constraints_.size(); ++c) {
-      const Constraint& con = *system_.constraints()[c];
-      Local& b = constraints_[c];
-      gather(con, q, b.q);
-      gather(con, v, b.v);
-      con.acceleration_bias(b.q, b.v, t, bias.segment(system_.row_offset(c), con.rows()));
-    }
+    each_constraint(q, &v, [&](const Constraint& con, Local& b, int r0) {
+      con.acceleration_bias(b.q, b.v, t, bias.segment(r0, con.rows()));
+    });
   }
 
   /// dg/dt at fixed q (prescribed motion).
   void constraint_time_derivative(const VectorView& q, double t, VectorOut g_t) {
-    for (std::size_t c = 0; c < constraints_.size(); ++c) {
-      const Constraint& con = *system_.constraints()[c];
-      Local& b = constraints_[c];
-      gather(con, q, b.q);
-      con.time_derivative(b.q, t, g_t.segment(system_.row_offset(c), con.rows()));
-    }
+    each_constraint(q, nullptr, [&](const Constraint& con, Local& b, int r0) {
+      con.time_derivative(b.q, t, g_t.segment(r0, con.rows()));
+    });
   }
 
  private:
@@ -90,6 +76,18 @@ class SystemEvaluator {
     Vector q, v, out;
     Matrix jac;
   };
+  /// Calls f(constraint, its buffers, its first row) for every constraint,
+  /// its coordinates gathered into the buffers' q (and v when given).
+  template <class F>
+  void each_constraint(const VectorView& q, const VectorView* v, F&& f) {
+    for (std::size_t c = 0; c < constraints_.size(); ++c) {
+      const Constraint& con = *system_.constraints()[c];
+      Local& b = constraints_[c];
+      gather(con, q, b.q);
+      if (v) gather(con, *v, b.v);
+      f(con, b, system_.row_offset(c));
+    }
+  }
   const System& system_;
   std::vector<Local> potentials_, forces_, constraints_;
 };
