@@ -3,11 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/initial_conditions.hpp"
 #include "model/chain_model.hpp"
 #include "model/load_model.hpp"
 
@@ -130,6 +133,44 @@ TEST(ChainModel, UndeclaredEffectsCostNoComponentAndNoMatrixEntry) {
     std::printf("[ measured ] chain N = %d, %s: %ld Newton matrix entries (%ld without)\n", kLinks,
                 d.type, entries, bare_entries);
   }
+}
+
+// A long chain (460 unknowns) is made consistent through the block
+// factorization, as its saddle-point systems take the block path from 200
+// unknowns: the positions land on the constraints, and the velocities are
+// the M-orthogonal projection of the given ones onto G v = 0, against a
+// dense solve of that saddle point.
+TEST(ChainModel, LongChainIsMadeConsistentOnTheBlockPath) {
+  const Model m = make_chain_model(20);
+  const System& system = m.system;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  InitialState init;
+  init.state = m.initial.state;
+  for (Index i = 0; i < init.state.q.size(); ++i) init.state.q[i] += 1e-4 * u(rng);
+  for (Index i = 0; i < init.state.v.size(); ++i) init.state.v[i] += 0.1 * u(rng);
+  const Vector v_given = init.state.v;
+  const ConsistencyReport report = make_consistent(system, init, InconsistentPolicy::Project);
+  EXPECT_GT(report.position_moved, 1e-5);
+  EXPECT_GT(report.velocity_moved, 1e-2);
+
+  const State& s = init.state;
+  const int n = system.coordinate_count(), rows = system.constraint_count();
+  Vector g(rows);
+  system.constraints(s.q, s.t, g);
+  EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-12);
+  Matrix G(rows, n);
+  system.constraint_jacobian(s.q, s.t, G);
+  const Matrix M = system.mass_matrix();
+  Matrix kkt = Matrix::Zero(n + rows, n + rows);
+  kkt.topLeftCorner(n, n) = M;
+  kkt.topRightCorner(n, rows) = G.transpose();
+  kkt.bottomLeftCorner(rows, n) = G;
+  Vector rhs = Vector::Zero(n + rows);
+  rhs.head(n) = M * v_given;
+  const Vector v_expected = Eigen::FullPivLU<Matrix>(kkt).solve(rhs).head(n);
+  EXPECT_LT((s.v - v_expected).cwiseAbs().maxCoeff(), 1e-10 * v_given.cwiseAbs().maxCoeff());
+  EXPECT_LT((G * s.v).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(ChainModel, RefusesAnEmptyChain) { EXPECT_THROW(make_chain_model(0), ModelError); }
