@@ -132,8 +132,10 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     const double t2 = t1_ + h;
     const auto dq = y.head(n_);
     q2_ = q1 + dq;
-    qm_ = q1 + 0.5 * dq;
-    vm_ = dq / h;
+    if (!forces_.empty()) {  // only forces are evaluated at the midpoint state
+      qm_ = q1 + 0.5 * dq;
+      vm_ = dq / h;
+    }
     R.setZero();
     S.setZero();
     double* values = J ? J->values() : nullptr;
