@@ -30,18 +30,23 @@ enum class Storage { Dense, Sparse, Block };
 /// rigid link) and level with dense LU at 4 (the bowl).
 inline constexpr int kDefaultDenseLimit = 10;
 /// From this many unknowns on the block factorization beats KLU by default
-/// (docs/performance.md, BM_ModelStorage / BM_ChainSolver: 1.25x at 230, the
-/// 10-link chain, and at the Panda's 232; 0.8x at the UR5's 162, 0.8x at the
-/// double pendulum's 46, where KLU's sparsity inside the blocks wins).
-inline constexpr int kDefaultBlockMinimum = 200;
+/// (docs/performance.md, BM_ModelStorage / BM_ChainStorage, minima of six
+/// interleaved rounds since it stores only the blocks' non-zero corners:
+/// 1.38x at the 4-link chain's 92 unknowns, 1.33x at the UR5's 162; level
+/// at 46-71, the double pendulum, the 3-link chain and the four-bar). For a
+/// model with closed loops, whose elimination fills in, from
+/// kDefaultLoopBlockMinimum: KLU is 1.37x faster on the Bricard linkage (138).
+inline constexpr int kDefaultBlockMinimum = 90;
+inline constexpr int kDefaultLoopBlockMinimum = 200;
 
 /// The factorization a user may force (NewtonOptions::linear_solver, YAML
 /// `newton: {linear_solver: auto|dense|klu|block}`); Auto chooses by size.
 enum class LinearSolver { Auto, Dense, Klu, Block };
 /// The storage for a system of `size` unknowns. Auto: dense LU up to
-/// dense_limit, the block factorization from kDefaultBlockMinimum on, KLU
-/// between (docs/performance.md).
-Storage choose_storage(LinearSolver solver, int size, int dense_limit);
+/// dense_limit, the block factorization from kDefaultBlockMinimum on
+/// (kDefaultLoopBlockMinimum when the model has closed loops), KLU between
+/// (docs/performance.md).
+Storage choose_storage(LinearSolver solver, int size, int dense_limit, bool loops = false);
 const char* to_string(Storage storage);
 
 enum class FactorStatus { Ok, Singular, NonFinite };
