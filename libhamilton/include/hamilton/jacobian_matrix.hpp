@@ -37,7 +37,6 @@ inline constexpr int kDefaultDenseLimit = 10;
 /// model with closed loops, whose elimination fills in, from
 /// kDefaultLoopBlockMinimum: KLU is 1.37x faster on the Bricard linkage (138).
 inline constexpr int kDefaultBlockMinimum = 90;
-/// The same for a model with closed loops (src/kinematic_loops.hpp).
 inline constexpr int kDefaultLoopBlockMinimum = 200;
 
 /// The factorization a user may force (NewtonOptions::linear_solver, YAML
