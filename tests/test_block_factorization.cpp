@@ -247,25 +247,6 @@ TEST(BlockFactorization, VanishingBlockPivotFallsBackToKlu) {
 }
 
 // `simulation: newton: linear_solver:` forces a path; the steps agree.
-// Auto: the block path from 90 unknowns on a tree, but a model with closed
-// loops (fill) only from 200: the UR5 (162, a tree) takes it, the UR5 with
-// its added loop and the Bricard linkage keep KLU.
-TEST(BlockFactorization, AutoTakesTheBlockPathEarlierOnTrees) {
-  auto storage_of = [](const char* file) {
-    const Model m = model_for(file);
-    HamiltonScheme scheme(m.system, {});
-    scheme.initialize(m.initial.state);
-    return std::make_pair(scheme.storage(), scheme.unknown_count());
-  };
-  const auto [ur5, ur5_size] = storage_of("urdf/ur5_robot.urdf");
-  EXPECT_EQ(ur5, Storage::Block) << ur5_size;
-  const auto [loop, loop_size] = storage_of("ur5_with_additions.yaml");
-  EXPECT_EQ(loop, Storage::Sparse) << loop_size;
-  EXPECT_GE(loop_size, kDefaultBlockMinimum);
-  EXPECT_EQ(storage_of("bricard.yaml").first, Storage::Sparse);
-  EXPECT_EQ(choose_storage(LinearSolver::Auto, kDefaultLoopBlockMinimum, 10, true), Storage::Block);
-}
-
 TEST(BlockFactorization, YamlChoosesTheLinearSolver) {
   std::string text;
   {

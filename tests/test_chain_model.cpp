@@ -136,8 +136,8 @@ TEST(ChainModel, UndeclaredEffectsCostNoComponentAndNoMatrixEntry) {
 }
 
 // A long chain (460 unknowns) is made consistent through the block
-// factorization, as its saddle-point systems take the block path from
-// kDefaultBlockMinimum unknowns: the positions land on the constraints, and the velocities are
+// factorization, as its saddle-point systems take the block path from 200
+// unknowns: the positions land on the constraints, and the velocities are
 // the M-orthogonal projection of the given ones onto G v = 0, against a
 // dense solve of that saddle point.
 TEST(ChainModel, LongChainIsMadeConsistentOnTheBlockPath) {

@@ -6,7 +6,7 @@
 // constraint's rows. Eliminating whole blocks in an order chosen on the
 // block graph (minimum degree, so a tree is eliminated leaves first with no
 // fill, the idea of Baraff 1996) turns the sparse LU into dense operations
-// on 3..18-sized blocks, cheaper than KLU's bookkeeping from ~90 unknowns
+// on 3..18-sized blocks, cheaper than KLU's bookkeeping from ~200 unknowns
 // on (docs/performance.md). A joint's rows (zero diagonal of the saddle
 // point) become eligible only once eliminated bodies have passed them as
 // much freedom as they have rows.

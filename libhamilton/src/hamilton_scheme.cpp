@@ -6,7 +6,6 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/prefetch.hpp"
-#include "kinematic_loops.hpp"
 #include "saddle_point_system.hpp"
 #include "structural_pattern.hpp"
 #include "unknown_blocks.hpp"
@@ -456,8 +455,7 @@ void HamiltonScheme::initialize(const State& s0) {
   log_dropped_rows(std::string(name()).c_str(), redundancy_, m);
   problem_ = std::make_unique<Problem>(system_, options_.placement, active);
   const int size = problem_->size();
-  const Storage storage = choose_storage(options_.newton.linear_solver, size, options_.dense_limit,
-                                         !kinematic_loops(system_).empty());
+  const Storage storage = choose_storage(options_.newton.linear_solver, size, options_.dense_limit);
   J_ = std::make_unique<JacobianMatrix>(
       size, problem_->pattern(), storage,
       storage == Storage::Block ? problem_->blocks() : std::vector<int>{});

@@ -33,7 +33,7 @@ double inverse_power_of_two(double x) {
 
 }  // namespace
 
-Storage choose_storage(LinearSolver solver, int size, int dense_limit, bool loops) {
+Storage choose_storage(LinearSolver solver, int size, int dense_limit) {
   switch (solver) {
     case LinearSolver::Dense: return Storage::Dense;
     case LinearSolver::Klu: return Storage::Sparse;
@@ -41,8 +41,7 @@ Storage choose_storage(LinearSolver solver, int size, int dense_limit, bool loop
     case LinearSolver::Auto: break;
   }
   if (size <= dense_limit) return Storage::Dense;
-  return size >= (loops ? kDefaultLoopBlockMinimum : kDefaultBlockMinimum) ? Storage::Block
-                                                                           : Storage::Sparse;
+  return size >= kDefaultBlockMinimum ? Storage::Block : Storage::Sparse;
 }
 
 const char* to_string(Storage storage) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinematic_loops.hpp"
 #include "structural_pattern.hpp"
 #include "unknown_blocks.hpp"
 
@@ -51,14 +50,15 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     add_block_pattern(pattern, con.dofs(), rows,
                       transposed_mask(G_masks[c], con.rows(), con.local_size()));
   }
-  // Chosen as the step's (jacobian_matrix.hpp), but with extra rows held
-  // (which belong to no block) never the block factorization.
-  Storage storage =
-      choose_storage(LinearSolver::Auto, size, dense_limit, !kinematic_loops(system).empty());
-  if (storage == Storage::Block && !extra.empty()) storage = Storage::Sparse;
+  // Large systems factorize along the model's blocks, as the step does
+  // (jacobian_matrix.hpp), unless extra rows (which belong to no block) are held.
+  const bool by_blocks = size > dense_limit && size >= kDefaultBlockMinimum && extra.empty();
+  const Storage storage = size <= dense_limit ? Storage::Dense
+                          : by_blocks         ? Storage::Block
+                                              : Storage::Sparse;
   J_ = std::make_unique<JacobianMatrix>(
       size, pattern, storage,
-      storage == Storage::Block ? unknown_blocks(system, y_row_, size) : std::vector<int>{});
+      by_blocks ? unknown_blocks(system, y_row_, size) : std::vector<int>{});
 
   for (std::size_t i = 0; i < system.bodies().size(); ++i) {
     const Body& b = *system.bodies()[i];

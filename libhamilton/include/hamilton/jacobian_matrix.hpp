@@ -30,23 +30,19 @@ enum class Storage { Dense, Sparse, Block };
 /// rigid link) and level with dense LU at 4 (the bowl).
 inline constexpr int kDefaultDenseLimit = 10;
 /// From this many unknowns on the block factorization beats KLU by default
-/// (docs/performance.md, BM_ModelStorage / BM_ChainStorage, minima of six
-/// interleaved rounds since it stores only the blocks' non-zero corners:
-/// 1.38x at the 4-link chain's 92 unknowns, 1.33x at the UR5's 162; level
-/// at 46-71, the double pendulum, the 3-link chain and the four-bar). For a
-/// model with closed loops, whose elimination fills in, from
-/// kDefaultLoopBlockMinimum: KLU is 1.37x faster on the Bricard linkage (138).
-inline constexpr int kDefaultBlockMinimum = 90;
-inline constexpr int kDefaultLoopBlockMinimum = 200;
+/// (docs/performance.md, BM_ModelStorage / BM_ChainStorage, re-measured after
+/// it began storing only the blocks' non-zero corners: 1.2-1.5x on the
+/// Panda's 232; the chains gain from 92, but the UR5's 162 is still 1.11x
+/// faster on KLU, which keeps the sparsity inside its full-inertia blocks).
+inline constexpr int kDefaultBlockMinimum = 200;
 
 /// The factorization a user may force (NewtonOptions::linear_solver, YAML
 /// `newton: {linear_solver: auto|dense|klu|block}`); Auto chooses by size.
 enum class LinearSolver { Auto, Dense, Klu, Block };
 /// The storage for a system of `size` unknowns. Auto: dense LU up to
-/// dense_limit, the block factorization from kDefaultBlockMinimum on
-/// (kDefaultLoopBlockMinimum when the model has closed loops), KLU between
-/// (docs/performance.md).
-Storage choose_storage(LinearSolver solver, int size, int dense_limit, bool loops = false);
+/// dense_limit, the block factorization from kDefaultBlockMinimum on, KLU
+/// between (docs/performance.md).
+Storage choose_storage(LinearSolver solver, int size, int dense_limit);
 const char* to_string(Storage storage);
 
 enum class FactorStatus { Ok, Singular, NonFinite };
