@@ -50,15 +50,13 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     add_block_pattern(pattern, con.dofs(), rows,
                       transposed_mask(G_masks[c], con.rows(), con.local_size()));
   }
-  // Large systems factorize along the model's blocks, as the step does
-  // (jacobian_matrix.hpp), unless extra rows (which belong to no block) are held.
-  const bool by_blocks = size > dense_limit && size >= kDefaultBlockMinimum && extra.empty();
-  const Storage storage = size <= dense_limit ? Storage::Dense
-                          : by_blocks         ? Storage::Block
-                                              : Storage::Sparse;
+  // Chosen as the step's matrix is (choose_storage), except that extra rows
+  // (which belong to no block) keep a large system on KLU.
+  Storage storage = choose_storage(LinearSolver::Auto, size, dense_limit);
+  if (storage == Storage::Block && !extra.empty()) storage = Storage::Sparse;
   J_ = std::make_unique<JacobianMatrix>(
       size, pattern, storage,
-      by_blocks ? unknown_blocks(system, y_row_, size) : std::vector<int>{});
+      storage == Storage::Block ? unknown_blocks(system, y_row_, size) : std::vector<int>{});
 
   for (std::size_t i = 0; i < system.bodies().size(); ++i) {
     const Body& b = *system.bodies()[i];
