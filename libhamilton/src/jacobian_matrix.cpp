@@ -167,11 +167,14 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
   }
   if (!finite) return FactorStatus::NonFinite;
   for (Index i = 0; i < size_; ++i) row_scale_[i] = inverse_power_of_two(row_scale_[i]);
+  // KLU storage scales its copy of the values in this pass; the block path
+  // scales as it fills its blocks and makes the copy only for a fallback.
   for (int j = 0; j < size_; ++j) {
     double m = 0.0;
     for (int k = outer[j]; k < outer[j + 1]; ++k)
       m = std::max(m, std::abs(row_scale_[inner[k]] * v[k]));
     col_scale_[j] = inverse_power_of_two(m);
+    if (!block_lu_) scale_column(j);
   }
   block_holds_ = false;
   if (block_lu_) {  // scales each block as it fills it: no scaled copy
@@ -185,10 +188,17 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
     }
     ++block_fallbacks_;  // full sparse pivoting: never less robust than KLU alone
   }
-  for (int j = 0; j < size_; ++j)
-    for (int k = outer[j]; k < outer[j + 1]; ++k)
-      scaled_values_[k] = row_scale_[inner[k]] * v[k] * col_scale_[j];
+  if (block_lu_)
+    for (int j = 0; j < size_; ++j) scale_column(j);
   return sparse_lu_->factorize(scaled_values_.data());
+}
+
+void JacobianMatrix::scale_column(int j) {
+  const int* outer = sparse_.outerIndexPtr();
+  const int* inner = sparse_.innerIndexPtr();
+  const double* v = sparse_.valuePtr();
+  for (int k = outer[j]; k < outer[j + 1]; ++k)
+    scaled_values_[k] = row_scale_[inner[k]] * v[k] * col_scale_[j];
 }
 
 void JacobianMatrix::solve(const VectorView& b, VectorOut x) {

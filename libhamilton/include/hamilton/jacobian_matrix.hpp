@@ -100,6 +100,8 @@ class JacobianMatrix {
 
  private:
   FactorStatus factorize_values(const VectorView* b);
+  /// scaled_values_ of column j: row_scale_ J col_scale_ (sparse storage).
+  void scale_column(int j);
   int size_;
   Storage storage_;
   double* values_ = nullptr;
