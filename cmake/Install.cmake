@@ -29,7 +29,7 @@ foreach(dir bodies joints effects)
   install(DIRECTORY ${dir} DESTINATION ${HAMILTON_INSTALL_INCLUDEDIR}
     FILES_MATCHING PATTERN "*.hpp")
 endforeach()
-install(FILES libhamilton/model/model.hpp libhamilton/model/load_model.hpp
+install(FILES libhamilton/model/model.hpp libhamilton/model/geometry.hpp libhamilton/model/load_model.hpp
   libhamilton/model/yaml_loader.hpp libhamilton/model/urdf_loader.hpp
   DESTINATION ${HAMILTON_INSTALL_INCLUDEDIR}/model)
 install(FILES libhamilton/schemes/scheme_factory.hpp libhamilton/schemes/implicit_scheme.hpp

@@ -5,12 +5,15 @@ add_library(hamilton_model
   component_registry.cpp
   effect_components.cpp
   load_model.cpp
+  mesh_path.cpp
   rigid_components.cpp
   urdf_loader.cpp
+  urdf_visuals.cpp
   yaml_include.cpp
   yaml_joint_targets.cpp
   yaml_loader.cpp
   yaml_reader.cpp
+  yaml_visual.cpp
 )
 target_include_directories(hamilton_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

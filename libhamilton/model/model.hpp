@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "geometry.hpp"
 #include "hamilton/initial_conditions.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/simulator.hpp"
@@ -40,6 +41,7 @@ struct Model {
   InitialState initial;           ///< consistent: satisfies g = 0 and G v + g_t = 0
   ConsistencyReport consistency;  ///< how far the given values had to move
   SimulationSettings simulation;  ///< the `simulation:` block
+  ModelGeometry geometry;         ///< what the bodies look like (for drawing only)
 };
 
 }  // namespace hamilton

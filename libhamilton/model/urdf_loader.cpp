@@ -29,6 +29,7 @@
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
 #include "joints/rotation.hpp"
+#include "urdf_visuals.hpp"
 #include "yaml_reader.hpp"  // read_model_file, closest_match, quoted_list
 
 namespace hamilton {
@@ -914,6 +915,7 @@ Model build(const std::string& xml, const std::string& file, const UrdfOptions& 
   model.initial.state.t = 0.0;
   model.initial.state.q = robot.q0;
   model.initial.state.v = robot.v0;
+  model.geometry = robot.geometry;
   try {
     model.system.finalize();
   } catch (const ModelError& e) {
@@ -981,6 +983,11 @@ UrdfRobot add_urdf_robot(System& system, const std::string& xml, const std::stri
     else if (n.group == kWorld)
       out.merged_links.emplace(n.link->name, "world");
   out.root_origin = t.nodes.front().X_WL.p;
+  for (const Node& n : t.nodes) {
+    const std::string body = n.group == kWorld ? "world" : t.groups[n.group].body->name();
+    for (Visual& v : urdf_link_visuals(*n.link, n.X_GL.R, n.X_GL.p, file))
+      out.geometry.visuals[body].push_back(std::move(v));
+  }
 
   if (!t.merged.empty())
     logger()->info("{}: merged {} fixed joints{}: {}", file, t.merged.size(),

@@ -20,8 +20,9 @@
 // - mimic -> JointCoupler (follower = multiplier leader + offset, the
 //   follower started there unless given); <dynamics damping> -> JointDamper
 //   (options.joint_damping). Friction (Coulomb) and limits are not modelled:
-//   one log line per model says which joints carry them. Visual and
-//   collision geometry is ignored; meshes need not exist.
+//   one log line per model says which joints carry them. <visual>s become
+//   the bodies' geometry (urdf_visuals.hpp); collision geometry is ignored;
+//   meshes need not exist (a missing one is drawn as a box).
 //
 // Every problem is a ModelFileError "FILE:LINE:COLUMN: link 'x': reason"
 // (or "joint 'x'"), one line; urdfdom's own messages are passed through
@@ -72,6 +73,7 @@ struct UrdfRobot {
   /// ("world" for the massless root and what is welded to it).
   std::map<std::string, std::string> merged_links;
   std::vector<std::string> names;  ///< the body, joint and effect names the robot took
+  ModelGeometry geometry;          ///< the links' <visual>s, by the body carrying them
 };
 
 /// Reports a bad entry of UrdfOptions::joint_positions or joint_velocities

@@ -13,6 +13,7 @@
 #include "yaml_include.hpp"
 #include "yaml_joint_targets.hpp"
 #include "yaml_reader.hpp"
+#include "yaml_visual.hpp"
 
 namespace hamilton {
 
@@ -237,6 +238,7 @@ Model build_model(const YamlField& root, const std::string& source,
     for (const std::string& n : robot.names)
       names.reserve(n, "the included robot " + included->file);
     lookup.explain_missing(merged_link_notes(*included));
+    model.geometry = robot.geometry;
     q0.assign(robot.q0.data(), robot.q0.data() + robot.q0.size());
     v0.assign(robot.v0.data(), robot.v0.data() + robot.v0.size());
     q_free.resize(q0.size());
@@ -251,6 +253,7 @@ Model build_model(const YamlField& root, const std::string& source,
     const YamlField name_field = node.required("name");
     const std::string name = component_name(name_field);
     names.claim(name, entry.path(), name_field, false);
+    if (auto f = node.optional("visual")) model.geometry.visuals[name] = read_visuals(*f, source);
     BuiltBody b = registry.build_body(node, name, ctx);
     for (Index i = 0; i < b.position.size(); ++i) {
       q0.push_back(b.position[i]);
