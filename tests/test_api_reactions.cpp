@@ -200,11 +200,9 @@ TEST(Reactions, CsvWriterThroughSimulate) {
     ASSERT_TRUE(simulate(model.system, *scheme, model.initial.state, o, &writer).completed);
   }
   std::ifstream in(path);
-  std::string comment, header, row;
-  std::getline(in, comment);
-  std::getline(in, header);
+  std::string header, row;
+  std::getline(in, header);  // the first line: no comment lines before it
   std::getline(in, row);
-  EXPECT_EQ(comment, "# hinge1 on rod1");
   EXPECT_EQ(header, "t,hinge1.Fx,hinge1.Fy,hinge1.Fz,hinge1.Tx,hinge1.Ty,hinge1.Tz");
   std::stringstream cells(row);
   std::vector<double> v;

@@ -1,8 +1,10 @@
 # The embedding API (hamilton/simulation.hpp): a model and a scheme behind
 # one object, joint reaction forces, and the host's input loads.
 add_library(hamilton_api
+  body_pose.cpp
   input_load.cpp
   joint_csv_writer.cpp
+  pose_csv_writer.cpp
   reaction_csv_writer.cpp
   reaction_forces.cpp
   simulation.cpp

@@ -25,10 +25,11 @@ void ReactionCsvWriter::on_start(const System& system, const State& s0) {
   if (system.constraints().size() == system.internal_constraint_count())
     throw ModelError("reaction forces: the model has no joints");
   std::string header = "t";
-  for (const auto& r : joint_reactions(system, s0.q, s0.q, s0.t, 0.0, s0.lambda)) {
-    std::fprintf(file_, "# %s on %s\n", r.joint.c_str(), r.body.c_str());
+  // No comment lines: every CSV we write is read by a default
+  // pandas.read_csv. Which body each wrench acts on is the rule of
+  // reaction_forces.hpp (docs/cli.md).
+  for (const auto& r : joint_reactions(system, s0.q, s0.q, s0.t, 0.0, s0.lambda))
     for (const char* c : {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"}) header += "," + r.joint + "." + c;
-  }
   std::fprintf(file_, "%s\n", header.c_str());
   write_row(s0, 0.0);
   q_before_ = s0.q;

@@ -3,8 +3,8 @@
 // as CSV, one row per reported state:
 //   t, then for every joint JOINT.Fx, JOINT.Fy, JOINT.Fz (N) and
 //   JOINT.Tx, JOINT.Ty, JOINT.Tz (N m, about the joint point), components
-//   in the joint frame; the body each acts on is in the header's
-//   "# JOINT on BODY" comment lines.
+//   in the joint frame, acting on the body reaction_forces.hpp says (B of a
+//   frame joint, A when B is the world). No comment lines.
 // For the Hamilton's-law schemes the row at t is the force of the step that
 // ended at t (taken as in the step equations); for CVODE and IDA it is the
 // multiplier at t. Multiplier-free schemes (implicit) are refused.
