@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages libhamilton needs, only those missing.
+# Installs the Debian packages libhamilton needs, only those missing
+# (the npm packages of the 3-D player are installed by the build: `npm ci`).
 # Safe to run again: it does nothing when everything is there.
 set -euo pipefail
 
@@ -11,7 +12,11 @@ packages=(
   gnuplot-nox
   doxygen
   clang libclang-rt-14-dev
+  libassimp-dev chromium
 )
+# The 3-D player is bundled with npm at build time (apps/viewer): Debian's
+# nodejs and npm, unless a node with npm is already there.
+command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -20,4 +20,4 @@ target_link_libraries(multibody_sim_commands
 
 add_executable(multibody-sim main.cpp)
 target_link_libraries(multibody-sim PRIVATE multibody_sim_commands CLI11::CLI11 hamilton_build_flags)
-target_link_libraries(multibody_sim_commands PUBLIC hamilton_api)
+target_link_libraries(multibody_sim_commands PUBLIC hamilton_api hamilton_viewer)

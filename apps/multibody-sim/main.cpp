@@ -64,6 +64,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--joints", run.joints,
                       "CSV of the joints' own coordinates and rates, one row per step: t, "
                       "JOINT.angle ... (rad or m), then JOINT.angle_dot ... (per s)");
+  run_cmd->add_option("--html", run.html,
+                      "the run as ONE self-contained HTML page that plays it in 3-D (no network "
+                      "needed): play/pause, time slider, speed, orbit camera, joint frames, "
+                      "labels; |dE| and max |g| against time below");
+  run_cmd->add_option("--poses", run.poses,
+                      "CSV of body poses, one row per step: t, then per body BODY.x, .y, .z "
+                      "(m, world, body frame origin) and BODY.qw, .qx, .qy, .qz (unit "
+                      "quaternion, w >= 0): MuJoCo's free-joint qpos order");
   run_cmd->add_flag("--step-reduction", run.step_reduction,
                     "halve a step whose Newton iteration fails and retry, growing back after "
                     "successes (as simulation.step_reduction in the model)");
@@ -122,6 +130,12 @@ int main(int argc, char** argv) {
   study_cmd->add_flag("--quick", study.quick,
                       "for CI: step sizes 0.01, 0.005, 0.0025, 0.00125 s; rtol 1e-4, "
                       "1e-6, 1e-8");
+  study_cmd
+      ->add_option("--html", study.html_run,
+                   "SCHEME,DT: that run also writes the 3-D player page OUT_DIR/SCHEME_dtDT.html "
+                   "(as run --html), e.g. --html endpoint,0.001")
+      ->delimiter(',')
+      ->expected(2);
   bool no_plots = false;
   study_cmd->add_flag("--no-plots", no_plots, "write the tables only");
   add_overrides(study_cmd, study.overrides, false);

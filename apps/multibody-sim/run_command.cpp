@@ -2,12 +2,15 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "exit_codes.hpp"
 #include "hamilton/csv_writer.hpp"
 #include "hamilton/joint_csv_writer.hpp"
 #include "hamilton/observer_chain.hpp"
+#include "hamilton/pose_csv_writer.hpp"
 #include "hamilton/reaction_csv_writer.hpp"
+#include "html_player.hpp"
 #include "model/load_model.hpp"
 #include "progress_bar.hpp"
 #include "summary_json.hpp"
@@ -29,7 +32,15 @@ int run_command(const RunArgs& args) {
     reactions = std::make_unique<hamilton::ReactionCsvWriter>(args.reactions, *scheme);
   std::unique_ptr<hamilton::JointCsvWriter> joints;
   if (!args.joints.empty()) joints = std::make_unique<hamilton::JointCsvWriter>(args.joints);
+  std::unique_ptr<hamilton::PoseCsvWriter> poses;
+  if (!args.poses.empty()) poses = std::make_unique<hamilton::PoseCsvWriter>(args.poses);
+  std::unique_ptr<hamilton::viewer::HtmlPlayer> html;
+  if (!args.html.empty())
+    html = std::make_unique<hamilton::viewer::HtmlPlayer>(args.html, model, options.dt,
+                                                          options.duration);
   hamilton::ObserverChain observers;
+  observers.add(poses.get());
+  observers.add(html.get());
   observers.add(csv.get());
   observers.add(reactions.get());
   observers.add(joints.get());
@@ -39,6 +50,11 @@ int run_command(const RunArgs& args) {
   csv.reset();  // flush and close before reporting
   reactions.reset();
   joints.reset();
+  if (poses) poses->close();
+  if (html)
+    html->finish(scheme->description(), summary.failure
+                                            ? std::optional<std::string>(summary.failure->reason)
+                                            : std::nullopt);
 
   const nlohmann::json j =
       summary_json(model, args.model, scheme->description(), summary, options.step_reduction);

@@ -16,6 +16,8 @@ struct RunArgs {
   std::string reactions;        // CSV of joint reaction forces; empty: none
   std::string joints;           // CSV of joint coordinates and rates; empty: none
   bool step_reduction = false;  // halve and retry failed steps, whatever the model says
+  std::string html;             // the 3-D player page; empty: none
+  std::string poses;            // CSV of body positions and quaternions; empty: none
 };
 
 int run_command(const RunArgs& args);

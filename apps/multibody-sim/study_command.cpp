@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 
 #include "exit_codes.hpp"
 #include "gnuplot.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/observer_chain.hpp"
+#include "html_player.hpp"
 #include "model/load_model.hpp"
 #include "progress_bar.hpp"
 #include "study_plots.hpp"
@@ -224,6 +227,25 @@ int study_command(const StudyArgs& args) {
   std::printf("%7s %-9s %8s %7s %4s %9s %9s %9s %9s %9s %6s %9s\n", "run", "scheme", "dt[s]",
               "rtol", "ok", "traj@T", "traj max", "max|dE|", "max|g|", "max|Gv|", "it/st",
               "wall[s]");
+  // The run that also writes a player page: checked before any run.
+  std::optional<std::pair<std::string, double>> html_run;
+  if (!args.html_run.empty()) {
+    const std::string& label = args.html_run[0];
+    double h = 0.0;
+    try {
+      h = std::stod(args.html_run.at(1));
+    } catch (const std::exception&) {
+      throw hamilton::ModelError("--html: expected SCHEME,DT (e.g. endpoint,0.001)");
+    }
+    const bool in_study =
+        std::any_of(schemes.begin(), schemes.end(),
+                    [&](const StudyScheme& s) { return s.label == label; }) &&
+        std::any_of(dts.begin(), dts.end(), [&](double d) { return std::abs(d - h) <= 1e-9 * d; });
+    if (!in_study)
+      throw hamilton::ModelError("--html: the study has no run of '" + label + "' at dt " +
+                                 fmt(h, "%g") + " s (schemes and --dts of this study)");
+    html_run.emplace(label, h);
+  }
   std::vector<StudyRow> rows;
   std::vector<std::string> drawn;
   long index = 0;
@@ -250,15 +272,27 @@ int study_command(const StudyArgs& args) {
       options.progress = progress_bar(true, label);
       const bool trace = !rtol && std::abs(dt - series_dt) <= 1e-9 * dt;
       EnergyTrace tracer(series, sc.label, std::lround(duration / dt));
+      std::unique_ptr<hamilton::viewer::HtmlPlayer> page;
+      if (html_run && !rtol && html_run->first == sc.label &&
+          std::abs(dt - html_run->second) <= 1e-9 * dt)
+        page = std::make_unique<hamilton::viewer::HtmlPlayer>(
+            dir + "/" + sc.label + "_dt" + fmt(dt, "%g") + ".html", model, dt, duration);
+      hamilton::ObserverChain observers;
+      if (trace) observers.add(&tracer);
+      observers.add(page.get());
       StudyRun run;
       try {
         run = run_sampled(model, scheme_spec(model, o), options, sample_dt, repeat,
-                          trace ? &tracer : nullptr, args.repeat_limit);
+                          observers.empty() ? nullptr : &observers, args.repeat_limit);
       } catch (const hamilton::ModelError& e) {
         report.line("skipped %s: it refuses this model: %s", sc.label.c_str(), e.what());
         break;
       }
       if (trace) traced.push_back(sc.label);
+      if (page)
+        page->finish(run.description, run.summary.failure
+                                          ? std::optional<std::string>(run.summary.failure->reason)
+                                          : std::nullopt);
       StudyRow row{sc.label,
                    rtol.has_value(),
                    dt,

@@ -38,6 +38,9 @@ struct StudyArgs {
   bool plots = true;
   bool quick = false;   // fewer step sizes and tolerances, for CI
   Overrides overrides;  // duration, tolerances
+  // {scheme label, dt}: that run also writes the 3-D player page
+  // OUT_DIR/SCHEME_dtDT.html; empty: none.
+  std::vector<std::string> html_run;
 };
 
 int study_command(const StudyArgs& args);

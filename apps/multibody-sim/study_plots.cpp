@@ -85,9 +85,9 @@ std::vector<std::string> titles(const std::vector<Block>& bs) {
 }
 
 const char* kHeader =
-    "set terminal pngcairo size 1400,560 noenhanced\n"
+    "set terminal pngcairo size 1400,640 noenhanced\n"
     "set logscale xy\nset format y '%.0e'\nset format x '%.0e'\nset grid\n"
-    "set key bottom left\n";
+    "set key below horizontal\n";  // outside the panels: it covers no data
 
 // One panel: `column` of `data` against column x_column, one line per block.
 void panel(std::ofstream& g, const std::string& data, const std::vector<Block>& bs, int x_column,
