@@ -1,10 +1,10 @@
 # Errors against the step size (SUNDIALS: output interval), with order lines.
-set terminal pngcairo size 1400,560 noenhanced
+set terminal pngcairo size 1400,640 noenhanced
 set logscale xy
 set format y '%.0e'
 set format x '%.0e'
 set grid
-set key bottom left
+set key below horizontal
 set output 'error_vs_dt.png'
 set multiplot layout 1,3 title 'S2_double_pendulum: errors vs dt'
 set xlabel 'time step dt (s)'

@@ -1,10 +1,10 @@
 # Work-precision: error against the stepping wall time (median of the repeats).
-set terminal pngcairo size 1400,560 noenhanced
+set terminal pngcairo size 1400,640 noenhanced
 set logscale xy
 set format y '%.0e'
 set format x '%.0e'
 set grid
-set key bottom left
+set key below horizontal
 set output 'wp_constraint.png'
 set multiplot layout 1,2 title 'S2_double_pendulum: constraint error vs cost (lower left is better; exact zeros drawn at 1e-17)'
 set xlabel 'wall time of the stepping (s)'
