@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 struct Result {
   int code;
@@ -245,6 +246,42 @@ TEST(Cli, CheckRefusesASchemeThatDoesNotApply) {
   const Result r = sim("check " + f.string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("implicit"));
+}
+
+// --html and --poses: opened before the run (an unwritable one fails at
+// once, exit 4), the page written whole; the study's chosen run writes one,
+// a pair it does not run is refused before any run.
+TEST(Cli, PlayerPageAndPoses) {
+  const fs::path d = scratch();
+  const Result bad = sim("run " + model("bowl.yaml") + " --html /nonexistent/dir/p.html");
+  EXPECT_EQ(bad.code, 4) << bad.out;
+  EXPECT_THAT(bad.out, HasSubstr("/nonexistent/dir/p.html"));
+  EXPECT_THAT(bad.out, Not(HasSubstr("result      completed")));
+  const Result r = sim("run " + model("bowl.yaml") + " -q --duration 1 --poses " +
+                       (d / "p.csv").string() + " --html " + (d / "p.html").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream poses(d / "p.csv");
+  std::string header;
+  std::getline(poses, header);
+  EXPECT_EQ(header,
+            "t,particle.x,particle.y,particle.z,particle.qw,particle.qx,particle.qy,particle.qz");
+  if (fs::exists(d / "p.html")) {  // a build without npm has no page and says so instead
+    EXPECT_GT(fs::file_size(d / "p.html"), 100000u);
+    EXPECT_FALSE(fs::exists(d / "p.html.part"));
+  } else {
+    ADD_FAILURE() << "no page: " << r.out;
+  }
+  const fs::path s = d / "study_html";
+  const Result none =
+      sim("study " + model("bowl.yaml") + " --quick --schemes endpoint --no-plots " +
+          "--html midpoint,0.01 --out-dir " + s.string());
+  EXPECT_EQ(none.code, 2) << none.out;
+  EXPECT_THAT(none.out, HasSubstr("--html: the study has no run of 'midpoint' at dt 0.01 s"));
+  const Result study =
+      sim("study " + model("bowl.yaml") + " --quick --schemes endpoint --no-plots " +
+          "--html endpoint,0.005 --out-dir " + s.string());
+  ASSERT_EQ(study.code, 0) << study.out;
+  EXPECT_TRUE(fs::exists(s / "endpoint_dt0.005.html"));
 }
 
 }  // namespace
