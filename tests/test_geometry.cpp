@@ -152,6 +152,7 @@ TEST(UrdfVisuals, EveryVisualIsKeptAndMissingMeshesArePlaceholders) {
     for (const Visual& v : list) {
       EXPECT_EQ(v.shape, Visual::Shape::Mesh);
       EXPECT_TRUE(v.mesh_file.empty());  // not in the repository
+      EXPECT_EQ(v.mesh_name.rfind("package://example-robot-data/", 0), 0u) << v.mesh_name;
       EXPECT_NE(v.origin.find("link '"), std::string::npos);
     }
   }
@@ -276,8 +277,9 @@ TEST(PoseCsv, PositionAndQuaternionOfEveryBody) {
   std::ifstream in(path);
   std::string header, line, last;
   std::getline(in, header);
-  EXPECT_EQ(header.rfind("t,crank.x,crank.y,crank.z,crank.qw,crank.qx,crank.qy,crank.qz,coupler.x", 0),
-            0u)
+  EXPECT_EQ(
+      header.rfind("t,crank.x,crank.y,crank.z,crank.qw,crank.qx,crank.qy,crank.qz,coupler.x", 0),
+      0u)
       << header;
   int rows = 0;
   while (std::getline(in, line)) {
@@ -335,6 +337,13 @@ bodies:
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   // 0.5 s at 30 frames per second, and the start.
   EXPECT_NE(html.find("\"frame_stride\":3"), std::string::npos);
+
+  // A failed run's page carries its reason, escaped like the names.
+  viewer::HtmlPlayer failed(path, m, o.dt, o.duration);
+  ASSERT_TRUE(simulate(m.system, *scheme, m.initial.state, o, &failed).completed);
+  failed.finish("endpoint", std::string("Newton failed at </script>"));
+  EXPECT_NE(read_all(path).find("\"failure\":\"Newton failed at \\u003c/script\\u003e\""),
+            std::string::npos);
 }
 
 }  // namespace

@@ -129,7 +129,10 @@ void append_model_visual(std::string& out, const Visual& v, const Body* body, co
                          double scale, const Colour& fallback) {
   if (v.shape != Visual::Shape::Mesh) return append_visual(out, v, fallback, nullptr, false);
   TriangleMesh mesh;
-  if (!v.mesh_file.empty()) {
+  if (v.mesh_file.empty()) {
+    logger()->info("{}: mesh '{}' not found; drawn as a box of the body's size", v.origin,
+                   v.mesh_name);
+  } else {
     std::string error;
     mesh = read_mesh(v.mesh_file, v.size, error);
     if (mesh.empty())

@@ -29,10 +29,10 @@ struct Visual {
   Vector3 p_BV = Vector3::Zero();      ///< the visual frame's origin in the body frame, m
   Matrix3 R_BV = Matrix3::Identity();  ///< its axes in the body frame
   std::optional<Colour> colour;        ///< unset: the body's default colour
-  /// Mesh: the file as resolved (an absolute or working-directory path);
-  /// empty when it could not be found: the player then draws a box of the
-  /// body's size (the loader has said so once).
-  std::string mesh_file;
+  /// Mesh: the name the model gave, and the file it resolved to (empty
+  /// when it could not be found: the player then draws a box of the body's
+  /// size, and says so once).
+  std::string mesh_name, mesh_file;
   std::string origin;  ///< where it was declared ("model.yaml:12", "robot.urdf link 'x'")
 };
 

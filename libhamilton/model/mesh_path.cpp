@@ -5,8 +5,6 @@
 #include <sstream>
 #include <vector>
 
-#include "hamilton/logging.hpp"
-
 namespace hamilton {
 
 namespace fs = std::filesystem;
@@ -51,10 +49,6 @@ std::string resolve_mesh_path(const std::string& name, const std::string& model_
   const fs::path p = name.rfind(file, 0) == 0 ? fs::path(name.substr(file.size())) : fs::path(name);
   const fs::path found = p.is_absolute() ? p : model_dir / p;
   return is_file(found) ? found.string() : "";
-}
-
-void notice_missing_mesh(const std::string& name, const std::string& origin) {
-  logger()->info("{}: mesh '{}' not found; drawn as a box of the body's size", origin, name);
 }
 
 }  // namespace hamilton

@@ -8,11 +8,7 @@
 
 namespace hamilton {
 
-// The path found, or "" (the caller says so once and draws a placeholder).
+// The path found, or "" (the player says so once and draws a placeholder).
 std::string resolve_mesh_path(const std::string& name, const std::string& model_source);
-
-// The one notice (info level) for a mesh that was not found: `name` as the
-// model gave it, declared at `origin`, drawn as a box of the body's size.
-void notice_missing_mesh(const std::string& name, const std::string& origin);
 
 }  // namespace hamilton

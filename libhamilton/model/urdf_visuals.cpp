@@ -36,8 +36,8 @@ std::vector<Visual> urdf_link_visuals(const urdf::Link& link, const Matrix3& R_G
         const auto& m = static_cast<const urdf::Mesh&>(g);
         v.shape = Visual::Shape::Mesh;
         v.size = Vector3(m.scale.x, m.scale.y, m.scale.z);
+        v.mesh_name = m.filename;
         v.mesh_file = resolve_mesh_path(m.filename, urdf_file);
-        if (v.mesh_file.empty()) notice_missing_mesh(m.filename, v.origin);
         break;
       }
       default: continue;

@@ -3,7 +3,7 @@
 // link (docs/urdf.md): box, sphere, cylinder and mesh, with their <origin>
 // and the colour of their <material>. Mesh names (package://, relative) are
 // resolved against the URDF file; one that is not found is drawn as a box
-// of the body's size, with one notice naming it.
+// of the body's size, with one notice naming it (by the player).
 //
 // Internal to hamilton_model (includes urdfdom's headers).
 

@@ -51,8 +51,8 @@ Visual read_visual(const YamlField& entry, const std::string& model_source) {
     const YamlField file = m.required("file");
     v.size = Vector3::Ones();
     if (auto f = m.optional("scale")) v.size = read_scale(*f);
-    v.mesh_file = resolve_mesh_path(file.string(), model_source);
-    if (v.mesh_file.empty()) notice_missing_mesh(file.string(), v.origin);
+    v.mesh_name = file.string();
+    v.mesh_file = resolve_mesh_path(v.mesh_name, model_source);
   }
   if (auto f = m.optional("position")) v.p_BV = f->vector3();  // m, body frame
   auto rpy = m.optional("rpy");

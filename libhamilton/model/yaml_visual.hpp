@@ -18,7 +18,7 @@
 namespace hamilton {
 
 // Mesh files are resolved against the folder of `model_source`; a missing
-// one is said once (a notice naming it) and drawn as a box, never an error.
+// one is no error (the player draws a box and says so).
 std::vector<Visual> read_visuals(const YamlField& field, const std::string& model_source);
 
 }  // namespace hamilton
