@@ -8,6 +8,7 @@ packages=(
   build-essential cmake
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libsundials-dev liburdfdom-dev libtinyxml-dev
   libcli11-dev nlohmann-json3-dev libsuitesparse-dev
+  libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   doxygen

@@ -10,6 +10,7 @@
 #include "hamilton/logging.hpp"
 #include "run_command.hpp"
 #include "study_command.hpp"
+#include "sweep_command.hpp"
 
 namespace {
 
@@ -145,6 +146,23 @@ int main(int argc, char** argv) {
       "check", "load a model and report its bodies, joints, coordinates and constraint rows");
   check_cmd->add_option("MODEL", check_model, "model file (.yaml)")->required();
 
+  msim::SweepArgs sweep;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep",
+      "many runs of one model with parameters varied (a sweep file: the model, the parameters\n"
+      "by their path in it as lists, ranges, grids or seeded random samples, what to record;\n"
+      "docs/sweeps.md), one row per run in run-id order; on threads, or across processes and\n"
+      "machines as `mpirun -n N multibody-sim sweep ...`");
+  sweep_cmd->add_option("FILE", sweep.file, "sweep file (.yaml)")->required();
+  sweep_cmd->add_option("--out", sweep.out, "results table (CSV), appended as runs finish")
+      ->required();
+  sweep_cmd->add_option("--threads", sweep.threads, "parallel runs (default: the cores; MPI: 1)")
+      ->check(CLI::PositiveNumber);
+  sweep_cmd->add_flag("--resume", sweep.resume,
+                      "keep the rows already in --out and run only the missing run ids");
+  sweep_cmd->add_flag("--overwrite", sweep.overwrite, "start --out afresh if it exists");
+  sweep_cmd->add_flag("-q,--quiet", sweep.quiet, "no progress bar, no closing summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -155,6 +173,7 @@ int main(int argc, char** argv) {
   study.plots = !no_plots;
 
   if (*run_cmd) return msim::guarded("run", [&] { return msim::run_command(run); });
+  if (*sweep_cmd) return msim::guarded("sweep", [&] { return msim::sweep_command(sweep); });
   if (*study_cmd) return msim::guarded("study", [&] { return msim::study_command(study); });
   return msim::guarded("check", [&] { return msim::check_command(check_model); });
 }

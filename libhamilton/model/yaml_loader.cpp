@@ -365,4 +365,8 @@ Model load_yaml_model_from_string(const std::string& text, const std::string& di
   return build_model(parse_yaml(text, display_name), display_name, registry);
 }
 
+Model load_yaml_model(const YamlField& root, const std::string& source) {
+  return build_model(root, source, ComponentRegistry::builtin());
+}
+
 }  // namespace hamilton

@@ -11,6 +11,7 @@
 namespace hamilton {
 
 class ComponentRegistry;
+class YamlField;
 
 Model load_yaml_model(const std::string& path);
 /// `display_name` stands for the file in messages and in Model::source.
@@ -18,5 +19,9 @@ Model load_yaml_model_from_string(const std::string& text, const std::string& di
 /// With component types beyond the built-in ones (see component_registry.hpp).
 Model load_yaml_model_from_string(const std::string& text, const std::string& display_name,
                                   const ComponentRegistry& registry);
+/// From a document already parsed (parse_yaml in yaml_reader.hpp) and perhaps
+/// edited, as `multibody-sim sweep` does per run; `source` names the file in
+/// messages and is where relative includes are resolved from.
+Model load_yaml_model(const YamlField& root, const std::string& source);
 
 }  // namespace hamilton
