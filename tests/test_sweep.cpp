@@ -167,6 +167,52 @@ TEST(Sweep, RowsAgreeWithRunOfTheSameModel) {
                    j["constraint"]["position_max_abs"].get<double>());
 }
 
+TEST(Sweep, ReactionPeakAndJointAngleAgreeWithRunOutputs) {
+  // The four-bar from a held crank angle and rate: the sweep's peak |F| at
+  // joint A and final rocker angle against `run --reactions` / `--joints`
+  // of the same model file with the same `initial:` (12 digits there).
+  const fs::path d = scratch("reaction");
+  std::ifstream src(model("S4_fourbar.yaml"));
+  std::stringstream text;
+  text << src.rdbuf()
+       << "initial:\n  joint_positions: {A: 1.0471975511965976}\n"
+          "  joint_velocities: {A: 4.0}\n";
+  write(d / "m.yaml", text.str());
+  write(d / "s.yaml",
+        "model: m.yaml\n"
+        "set: {initial.joint_positions.A: 1.0471975511965976,\n"
+        "      simulation.duration: 1.0}\n"
+        "parameters:\n"
+        "  - {path: initial.joint_velocities.A, values: [1.0, 4.0]}\n"
+        "record:\n"
+        "  quantities:\n"
+        "    - {name: peak, reaction: A, force: magnitude, at: max}\n"
+        "    - {name: rocker, joint: D}\n");
+  ASSERT_EQ(sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string()).code,
+            0);
+  const auto row = table(d / "r.csv")[1];
+  ASSERT_EQ(row.at("initial.joint_velocities.A"), "4.0");
+  ASSERT_EQ(sim("run " + (d / "m.yaml").string() + " -q --duration 1 --reactions " +
+                (d / "f.csv").string() + " --joints " + (d / "j.csv").string())
+                .code,
+            0);
+  std::ifstream f(d / "f.csv");
+  std::string line;
+  double peak = 0.0;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+    double t, fx, fy, fz;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &fx, &fy, &fz), 4);
+    peak = std::max(peak, std::sqrt(fx * fx + fy * fy + fz * fz));
+  }
+  EXPECT_GT(peak, 20.6);  // more than the weight: the crank drives the loop
+  EXPECT_NEAR(std::stod(row.at("peak")), peak, 1e-9 * peak);
+  const auto joints = table(d / "j.csv");
+  const double rocker = std::stod(joints.back().at("D.angle"));
+  // The sweep unwraps; the joint CSV is in (-pi, pi].
+  EXPECT_NEAR(std::remainder(std::stod(row.at("rocker")) - rocker, 2 * M_PI), 0.0, 1e-9);
+}
+
 TEST(Sweep, AnyNumberOfThreadsWritesTheSameTable) {
   const fs::path d = scratch("threads");
   write(d / "s.yaml", bowl_sweep());

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -27,58 +28,79 @@ std::string table_dir(const std::string& out) {
   return dir.empty() ? "." : dir.string();
 }
 
-// Builds one model and its recording, as a run would, without stepping.
-void try_model(const SweepRunner& runner, const std::vector<SweepValue>& values) {
-  SweepRunner::Prepared p = runner.prepare(values);
-  SweepRecorder recorder(p.sim, runner.spec().quantities);
-}
-
 // What can be known before any run: every path is in the model, and each
 // value of each parameter (the others at their first) gives a valid model
 // (for random samples: the interval's two ends). Combinations that fail
-// only together are failed rows.
-void check_before_running(const SweepRunner& runner) {
+// only together are failed rows. The models are built on `threads`
+// threads; the first failure in probe order is reported, as one thread would.
+void check_before_running(const SweepRunner& runner, int threads) {
   const SweepSpec& spec = runner.spec();
   const std::vector<SweepValue> first = spec.values(0);
   const auto params = spec.parameters();
-  try {
-    try_model(runner, first);
-  } catch (const SweepPathError&) {
-    throw;
-  } catch (const hamilton::ModelError& e) {
-    std::string values;
-    for (std::size_t i = 0; i < params.size(); ++i)
-      values += (i ? ", " : "") + params[i]->path.text() + " = " + first[i].cell;
-    throw hamilton::ModelError(spec.file + ": run 0 (" + values +
-                               ") gives an invalid model: " + e.what());
-  }
+  struct Probe {
+    std::vector<SweepValue> values;
+    std::optional<hamilton::FieldLocation> where;  // none: run 0
+    std::string what;
+  };
+  std::vector<Probe> probes;
+  std::string run0;
+  for (std::size_t i = 0; i < params.size(); ++i)
+    run0 += (i ? ", " : "") + params[i]->path.text() + " = " + first[i].cell;
+  probes.push_back({first, std::nullopt, run0});
   std::size_t offset = 0;
   for (const SweepAxis& axis : spec.axes) {
-    std::vector<std::pair<std::vector<SweepValue>, hamilton::FieldLocation>> probes;
+    std::vector<std::pair<std::vector<SweepValue>, hamilton::FieldLocation>> alternatives;
     if (axis.samples > 0) {
       for (const auto* ends : {&axis.low, &axis.high}) {
         std::vector<SweepValue> v;
         for (double x : *ends) v.push_back(number_value(x));
-        probes.emplace_back(std::move(v), axis.parameters[0].where);
+        alternatives.emplace_back(std::move(v), axis.parameters[0].where);
       }
     } else {
       for (std::size_t k = 1; k < axis.values.size(); ++k)
-        probes.emplace_back(std::vector<SweepValue>{axis.values[k]}, axis.value_where[k]);
+        alternatives.emplace_back(std::vector<SweepValue>{axis.values[k]}, axis.value_where[k]);
     }
-    for (const auto& [probe, where] : probes) {
-      std::vector<SweepValue> values = first;
-      std::string what;
-      for (std::size_t j = 0; j < probe.size(); ++j) {
-        values[offset + j] = probe[j];
-        what += (j ? ", " : "") + axis.parameters[j].path.text() + " = " + probe[j].cell;
+    for (auto& [alternative, where] : alternatives) {
+      Probe p{first, where, {}};
+      for (std::size_t j = 0; j < alternative.size(); ++j) {
+        p.values[offset + j] = alternative[j];
+        p.what += (j ? ", " : "") + axis.parameters[j].path.text() + " = " + alternative[j].cell;
       }
-      try {
-        try_model(runner, values);
-      } catch (const hamilton::ModelError& e) {
-        where.fail(what + " gives an invalid model: " + e.what());
-      }
+      probes.push_back(std::move(p));
     }
     offset += axis.parameters.size();
+  }
+
+  std::vector<std::exception_ptr> failures(probes.size());
+  std::atomic<std::size_t> next{0}, first_failure{probes.size()};
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < probes.size() && i < first_failure;) {
+      try {
+        SweepRunner::Prepared p = runner.prepare(probes[i].values);
+        SweepRecorder recorder(p.sim, spec.quantities);
+      } catch (...) {
+        failures[i] = std::current_exception();
+        for (std::size_t f = first_failure; i < f && !first_failure.compare_exchange_weak(f, i);) {
+        }
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(probes.size())); ++t)
+    pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (first_failure == probes.size()) return;
+  const Probe& failed = probes[first_failure];
+  try {
+    std::rethrow_exception(failures[first_failure]);
+  } catch (const SweepPathError&) {
+    throw;
+  } catch (const hamilton::ModelError& e) {
+    if (!failed.where)
+      throw hamilton::ModelError(spec.file + ": run 0 (" + failed.what +
+                                 ") gives an invalid model: " + e.what());
+    failed.where->fail(failed.what + " gives an invalid model: " + e.what());
   }
 }
 
@@ -147,13 +169,25 @@ int sweep_command(const SweepArgs& args) {
   const MpiSession mpi;
   if (mpi.rank() > 0) return serve(args, mpi);
 
+  int threads = args.threads > 0
+                    ? args.threads
+                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (mpi.active()) {
+    if (args.threads > 1)
+      std::fprintf(stderr,
+                   "multibody-sim sweep: under MPI each process runs one run at a time; "
+                   "--threads %d is ignored (start more processes)\n",
+                   args.threads);
+    threads = 1;
+  }
+
   std::optional<SweepSpec> spec;
   std::optional<SweepRunner> runner;
   std::optional<SweepTable> table;
   try {
     spec = read_sweep(args.file);
     runner.emplace(*spec, table_dir(args.out));
-    check_before_running(*runner);
+    check_before_running(*runner, threads);
     if (!spec->trajectories.empty()) {
       const std::filesystem::path dir =
           std::filesystem::path(table_dir(args.out)) / spec->trajectories;
@@ -177,17 +211,6 @@ int sweep_command(const SweepArgs& args) {
   std::vector<long> todo;
   for (long id = 0; id < spec->run_count(); ++id)
     if (!table->has(id)) todo.push_back(id);
-  int threads = args.threads > 0
-                    ? args.threads
-                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (mpi.active()) {
-    if (args.threads > 1)
-      std::fprintf(stderr,
-                   "multibody-sim sweep: under MPI each process runs one run at a time; "
-                   "--threads %d is ignored (start more processes)\n",
-                   args.threads);
-    threads = 1;
-  }
   threads = std::max(1, std::min<int>(threads, static_cast<int>(todo.size())));
   const int workers = threads + mpi.size() - 1;
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -60,6 +62,10 @@ void read_range(const hamilton::YamlField& f, SweepAxis& axis) {
   for (int k = 0; k < count; ++k) {
     const double s = count == 1 ? 0.0 : double(k) / double(count - 1);
     double x = log ? from * std::pow(to / from, s) : from + (to - from) * s;
+    // 15 significant digits: 0.005, not the 0.004999999999999999 of pow's rounding.
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.15g", x);
+    x = std::strtod(buf, nullptr);
     if (k == count - 1) x = count == 1 ? from : to;  // the ends exactly as written
     axis.values.push_back(number_value(x));
     axis.value_where.push_back(f.location());

@@ -13,7 +13,7 @@ parameters:
     range: {from: 0.02, to: 0.000625, count: 6, spacing: log}   # s: 0.02, 0.01, ... 0.000625
 
 record:
-  summary: [completed, steps, energy_max, position_max, velocity_max, seconds_per_step]
+  summary: [steps, energy_max, position_max, velocity_max, seconds_per_step]
   quantities:
     - {name: x_end_m, body: particle, position: x}
     - {name: y_end_m, body: particle, position: y}
