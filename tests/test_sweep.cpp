@@ -148,6 +148,21 @@ TEST(Sweep, ParametersReachTheModel) {
   }
 }
 
+TEST(Sweep, EachRunsTrajectoryEndsWhereItsRowSays) {
+  const fs::path d = scratch("trajectories");
+  write(d / "s.yaml", bowl_sweep("  trajectories: runs\n"));
+  ASSERT_EQ(sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string()).code,
+            0);
+  const auto rows = table(d / "r.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto steps = table(d / "runs" / ("run-" + std::to_string(i) + ".csv"));
+    ASSERT_EQ(steps.size(), std::stoul(rows[i].at("steps")) + 1);  // the initial state too
+    EXPECT_NEAR(std::stod(steps.back().at("particle.x")), std::stod(rows[i].at("x")), 1e-12);
+    EXPECT_NEAR(std::stod(steps.back().at("t")), 1.0, 1e-12);
+  }
+}
+
 TEST(Sweep, RowsAgreeWithRunOfTheSameModel) {
   // The sweep steps through the API's Simulation, `run` through simulate():
   // the same model must give the same metrics.
@@ -375,7 +390,7 @@ std::string pendulum_sweep() {
          "    - {name: peak, reaction: hinge1, force: magnitude, at: max}\n";
 }
 
-TEST(Sweep, ResumeAfterAKilledSweepGivesTheSameTable) {
+TEST(SweepLong, ResumeAfterAKilledSweepGivesTheSameTable) {
   const fs::path d = scratch("resume");
   write(d / "s.yaml", pendulum_sweep());
   const std::string out = (d / "r.csv").string();

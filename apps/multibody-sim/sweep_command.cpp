@@ -185,6 +185,10 @@ int sweep_command(const SweepArgs& args) {
   std::optional<SweepRunner> runner;
   std::optional<SweepTable> table;
   try {
+    const SweepTable::Existing existing = args.resume      ? SweepTable::Existing::Resume
+                                          : args.overwrite ? SweepTable::Existing::Overwrite
+                                                           : SweepTable::Existing::Refuse;
+    SweepTable::refuse_existing(args.out, existing);
     spec = read_sweep(args.file);
     runner.emplace(*spec, table_dir(args.out));
     check_before_running(*runner, threads);
@@ -197,9 +201,6 @@ int sweep_command(const SweepArgs& args) {
         throw hamilton::OutputError(dir.string() + ": cannot make the trajectory folder (" +
                                     ec.message() + ")");
     }
-    const SweepTable::Existing existing = args.resume      ? SweepTable::Existing::Resume
-                                          : args.overwrite ? SweepTable::Existing::Overwrite
-                                                           : SweepTable::Existing::Refuse;
     table.emplace(args.out, runner->header(), existing, spec->run_count(),
                   [&](long id) { return runner->parameter_cells(id); });
   } catch (...) {

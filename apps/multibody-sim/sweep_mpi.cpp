@@ -1,8 +1,10 @@
 #include "sweep_mpi.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 #ifdef HAMILTON_HAVE_MPI
 // The C API only: Open MPI's and MPICH's deprecated C++ bindings would need
@@ -33,6 +35,17 @@ constexpr const char* kRankVars[] = {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_R
 }
 
 #ifdef HAMILTON_HAVE_MPI
+// Waits for `request` sleeping between tests: Open MPI's blocking calls
+// poll at full speed, which would take a core from the runs (a rank waiting
+// for rank 0's checks, or at the end for the last runs of the others).
+void wait(MPI_Request& request) {
+  for (int done = 0;;) {
+    MPI_Test(&request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+}
+
 constexpr int kRowTag = 1;     // worker -> 0: a finished row, or "" (asking for the first run)
 constexpr int kAssignTag = 2;  // 0 -> worker: a run id, or -1: stop
 
@@ -113,13 +126,21 @@ MpiSession::MpiSession() {
 
 MpiSession::~MpiSession() {
 #ifdef HAMILTON_HAVE_MPI
-  if (active_) MPI_Finalize();
+  if (!active_) return;
+  MPI_Request all_here;  // MPI_Finalize's own wait for the others would poll at full speed
+  MPI_Ibarrier(MPI_COMM_WORLD, &all_here);
+  wait(all_here);
+  MPI_Finalize();
 #endif
 }
 
 int MpiSession::share_status(int code) const {
 #ifdef HAMILTON_HAVE_MPI
-  if (active_) MPI_Bcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (active_) {
+    MPI_Request shared;
+    MPI_Ibcast(&code, 1, MPI_INT, 0, MPI_COMM_WORLD, &shared);
+    wait(shared);
+  }
 #endif
   return code;
 }
@@ -147,7 +168,9 @@ void MpiSession::serve(const std::function<RunRow(long)>& work) const {
   while (true) {
     MPI_Send(msg.data(), static_cast<int>(msg.size()), MPI_CHAR, 0, kRowTag, MPI_COMM_WORLD);
     long long id = -1;
-    MPI_Recv(&id, 1, MPI_LONG_LONG, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Request assigned;
+    MPI_Irecv(&id, 1, MPI_LONG_LONG, 0, kAssignTag, MPI_COMM_WORLD, &assigned);
+    wait(assigned);
     if (id < 0) return;
     msg = encode(work(static_cast<long>(id)));
   }

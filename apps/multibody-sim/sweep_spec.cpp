@@ -316,14 +316,20 @@ SweepSpec read_sweep(const std::string& path) {
   for (const auto& [p, v] : spec.fixed)
     if (std::find(columns.begin(), columns.end(), p.path.text()) != columns.end())
       p.where.fail("'" + p.path.text() + "' is swept by 'parameters': it cannot also be 'set'");
-  columns.insert(columns.end(), spec.summary.begin(), spec.summary.end());
+  for (const std::string& c : spec.summary) {
+    if (std::find(columns.begin(), columns.end(), c) != columns.end())
+      top.field().fail("record.summary names '" + c + "' twice");
+    columns.push_back(c);
+  }
   for (const SweepQuantity& q : spec.quantities) {
     if (std::find(columns.begin(), columns.end(), q.name) != columns.end())
       q.where.fail("the column '" + q.name + "' is there already: give the quantity a 'name'");
     columns.push_back(q.name);
   }
-  if (spec.run_count() <= 0 || spec.run_count() > (1L << 40))
-    top.field().fail("the sweep has " + std::to_string(spec.run_count()) + " runs");
+  double runs = 1.0;  // in floating point: a product that would overflow a long is caught
+  for (const SweepAxis& a : spec.axes) runs *= double(a.size());
+  if (runs > double(1L << 40))
+    top.field().fail("the sweep has " + number_text(runs) + " runs, more than 2^40");
   return spec;
 }
 

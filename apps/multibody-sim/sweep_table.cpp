@@ -21,12 +21,9 @@ namespace {
 SweepTable::SweepTable(std::string path, std::string header, Existing existing, long run_count,
                        const std::function<std::string(long)>& expected_cells)
     : path_(std::move(path)), header_(std::move(header)) {
+  refuse_existing(path_, existing);
   std::error_code ec;
   const bool exists = std::filesystem::exists(path_, ec);
-  if (exists && existing == Existing::Refuse)
-    throw hamilton::ModelError(path_ +
-                               ": the results table exists; --resume continues it, --overwrite "
-                               "starts it again");
   if (exists && existing == Existing::Resume) {
     std::ifstream in(path_, std::ios::binary);
     if (!in) output_error(path_, "cannot read the results table to resume it");
@@ -78,6 +75,14 @@ SweepTable::SweepTable(std::string path, std::string header, Existing existing, 
   const std::string h = header_ + "\n";
   if (std::fwrite(h.data(), 1, h.size(), file_) != h.size() || std::fflush(file_) != 0)
     output_error(path_, "write failed");
+}
+
+void SweepTable::refuse_existing(const std::string& path, Existing existing) {
+  std::error_code ec;
+  if (existing == Existing::Refuse && std::filesystem::exists(path, ec))
+    throw hamilton::ModelError(path +
+                               ": the results table exists; --resume continues it, --overwrite "
+                               "starts it again");
 }
 
 SweepTable::~SweepTable() {

@@ -24,6 +24,9 @@ class SweepTable {
   SweepTable(std::string path, std::string header, Existing existing, long run_count,
              const std::function<std::string(long)>& expected_cells);
   ~SweepTable();
+  // The constructor's refusal of an existing table, checked early (before
+  // the sweep's checks, which may take a while): throws ModelError.
+  static void refuse_existing(const std::string& path, Existing existing);
   SweepTable(const SweepTable&) = delete;
   SweepTable& operator=(const SweepTable&) = delete;
 
