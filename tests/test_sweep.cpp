@@ -163,6 +163,43 @@ TEST(Sweep, EachRunsTrajectoryEndsWhereItsRowSays) {
   }
 }
 
+TEST(Sweep, AnInlineModelFallsAsItShould) {
+  // A free particle under gravity g from rest: z(1 s) = -g / 2 (the step
+  // equations are exact for a constant force), for each swept g.
+  const fs::path d = scratch("inline");
+  write(d / "s.yaml",
+        "model:\n"
+        "  bodies:\n"
+        "    - {name: p, type: particle, mass: 2.0, position: [0, 0, 0], velocity: [0, 0, 0]}\n"
+        "  effects:\n"
+        "    - {type: gravity, acceleration: [0, 0, -9.81]}\n"
+        "  simulation: {dt: 0.01, duration: 1.0}\n"
+        "parameters:\n"
+        "  - {path: 'effects[gravity].acceleration[2]', values: [-1.0, -9.81, -24.79]}\n"
+        "record:\n"
+        "  quantities:\n"
+        "    - {name: z, body: p, position: z}\n"
+        "    - {name: vz, body: p, velocity: z}\n");
+  const Result r = sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto rows = table(d / "r.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& row : rows) {
+    const double g = -std::stod(row.at("effects[gravity].acceleration[2]"));
+    EXPECT_NEAR(std::stod(row.at("z")), -0.5 * g, 1e-12 * g) << g;
+    EXPECT_NEAR(std::stod(row.at("vz")), -g, 1e-12 * g) << g;
+  }
+  // An error in the inline model names the sweep file and the field in it.
+  write(d / "bad.yaml",
+        "model:\n  bodies:\n    - {name: p, type: particle, mass: 2.0, position: [0, 0, 0]}\n"
+        "parameters:\n  - {path: 'bodies[p].mass', values: [1.0, 0.0]}\n");
+  const Result bad =
+      sim("sweep " + (d / "bad.yaml").string() + " --out " + (d / "bad.csv").string());
+  EXPECT_EQ(bad.code, 2) << bad.out;
+  EXPECT_THAT(bad.out, HasSubstr("bad.yaml:5:44: parameters[0].values[1]"));
+  EXPECT_THAT(bad.out, HasSubstr("model.bodies[0].mass"));
+}
+
 TEST(Sweep, RowsAgreeWithRunOfTheSameModel) {
   // The sweep steps through the API's Simulation, `run` through simulate():
   // the same model must give the same metrics.
