@@ -159,8 +159,8 @@ int sweep_command(const SweepArgs& args) {
     // Every rank would run the whole sweep: rank 0 alone does, on threads.
     if (MpiSession::launcher_rank() > 0) return kSuccess;
     std::fprintf(stderr,
-                 "multibody-sim sweep: this multibody-sim was built without MPI (CMake found "
-                 "none): rank 0 runs the whole sweep on threads, the other %d ranks do nothing\n",
+                 "multibody-sim sweep: this multibody-sim was built without MPI: rank 0 runs "
+                 "the whole sweep on its threads, the other %d ranks do nothing\n",
                  MpiSession::launcher_size() - 1);
   }
   // The loader's notes on each run's initial state would repeat per run.
