@@ -1,8 +1,8 @@
 # `multibody-sim sweep` through its command line (test_sweep.cpp). With MPI
 # found, SweepMpi.* also runs the sweep under `mpirun -n 2` (label `mpi`: as
-# root, oversubscribing the 2 cores of CI, shared memory only; kept out of
-# the sanitizer suite, whose leak check would report Open MPI's own
-# allocations). SweepLong.* (a killed and resumed sweep, a few seconds in
+# root, oversubscribing the 2 cores of CI, shared memory only; not in the
+# sanitizer build, which has no MPI: its leak check would report Open MPI's
+# own allocations). SweepLong.* (a killed and resumed sweep, a few seconds in
 # Release) has the label `long`, as the other suites' *Long tests.
 add_executable(test_sweep ${CMAKE_CURRENT_LIST_DIR}/test_sweep.cpp)
 target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json GTest::gmock
@@ -10,7 +10,7 @@ target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json GTest::gmo
 target_compile_definitions(test_sweep PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibody-sim>"
   MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(test_sweep multibody-sim)
-if(HAMILTON_MPI)
+if(HAMILTON_MPI AND NOT HAMILTON_SANITIZE)
   find_package(MPI COMPONENTS C QUIET)
 endif()
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)

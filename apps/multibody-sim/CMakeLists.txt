@@ -28,8 +28,10 @@ target_link_libraries(multibody_sim_commands
 find_package(Threads REQUIRED)
 target_link_libraries(multibody_sim_commands PRIVATE Threads::Threads)
 # MPI is optional: without it `sweep` runs on threads only (docs/sweeps.md).
+# Not in the sanitizer build: LeakSanitizer would report Open MPI's own
+# allocations (tests/CMakeLists_sweep.cmake has the same condition).
 option(HAMILTON_MPI "Build multibody-sim sweep with MPI when CMake finds it" ON)
-if(HAMILTON_MPI)
+if(HAMILTON_MPI AND NOT HAMILTON_SANITIZE)
   find_package(MPI COMPONENTS C)
 endif()
 if(MPI_C_FOUND)
