@@ -134,7 +134,8 @@ SweepQuantity read_quantity(const hamilton::YamlField& f) {
   std::string signal_name;
   if (auto j = m.optional("joint")) {
     q.target = j->string();
-    const bool rate = m.optional("rate") ? m.optional("rate")->boolean() : false;
+    const auto rate_field = m.optional("rate");
+    const bool rate = rate_field && rate_field->boolean();
     q.signal = rate ? Q::Signal::JointRate : Q::Signal::JointCoordinate;
     if (auto c = m.optional("coordinate")) q.coordinate = c->string();
     signal_name = q.target + "." + (q.coordinate.empty() ? "coordinate" : q.coordinate) +
