@@ -17,6 +17,8 @@ option(HAMILTON_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(HAMILTON_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAMILTON_BUILD_BENCHMARKS "Build the Google Benchmark targets" OFF)
 option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer targets of the model loaders (clang only)" OFF)
+set(HAMILTON_PYTHON AUTO CACHE STRING
+  "The Python package (python/): AUTO when Python3_EXECUTABLE has NumPy and pybind11, ON, OFF")
 if(HAMILTON_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "HAMILTON_BUILD_FUZZERS needs clang (libFuzzer): configure with "
                       "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
@@ -44,4 +46,7 @@ if(HAMILTON_BUILD_BENCHMARKS)
 endif()
 if(HAMILTON_BUILD_FUZZERS)
   add_subdirectory(fuzz)
+endif()
+if(NOT HAMILTON_PYTHON STREQUAL "OFF")
+  add_subdirectory(python)
 endif()

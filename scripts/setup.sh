@@ -6,6 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
+  python3-dev python3-numpy python3-pybind11 pybind11-dev python3-pytest python3-matplotlib
   libeigen3-dev libyaml-cpp-dev libspdlog-dev libsundials-dev liburdfdom-dev libtinyxml-dev
   libcli11-dev nlohmann-json3-dev libsuitesparse-dev
   libgtest-dev libgmock-dev libbenchmark-dev
