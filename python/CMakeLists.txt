@@ -73,7 +73,10 @@ execute_process(COMMAND ${Python3_EXECUTABLE} -c
   OUTPUT_VARIABLE hamilton_python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(HAMILTON_PYTHON_INSTALL_DIR ${hamilton_python_site} CACHE STRING
   "Where `cmake --install` puts the package hamilton, relative to the prefix")
-install(TARGETS hamilton_python LIBRARY DESTINATION ${HAMILTON_PYTHON_INSTALL_DIR}/hamilton)
+# OPTIONAL: an install after building only some targets (scripts/ci/consumer.sh
+# builds the C++ ones) skips the module when it was not built.
+install(TARGETS hamilton_python LIBRARY DESTINATION ${HAMILTON_PYTHON_INSTALL_DIR}/hamilton
+  OPTIONAL)
 foreach(f IN LISTS hamilton_python_files)
   install(FILES hamilton/${f} DESTINATION ${HAMILTON_PYTHON_INSTALL_DIR}/hamilton)
 endforeach()

@@ -5,8 +5,9 @@
    command line (`multibody-sim run -q --summary-json -`, its wall_seconds:
    the run with its metrics, without process start and loading), and against
    a Python loop of sim.step();
-2. threads: two simulate() calls in two Python threads against one alone
-   and two one after the other.
+2. threads: two simulate() calls in two Python threads against one alone,
+   two one after the other, and two in two processes (no GIL at all: what
+   the machine gives two runs at once).
 
 Alternatives are interleaved, repeated, and the minimum is reported, as the
 machine is shared. Usage (after the build):
@@ -16,6 +17,7 @@ machine is shared. Usage (after the build):
 """
 
 import argparse
+import concurrent.futures
 import json
 import pathlib
 import subprocess
@@ -60,14 +62,16 @@ def two_threads(model, duration):
         t.join()
 
 
+def run_ur5(duration):
+    hamilton.set_log_level("error")
+    return hamilton.simulate(REPO / "models/urdf/ur5_robot.urdf", duration=duration).completed
+
+
 def timed(f, *args):
-    """Wall seconds and the process's CPU seconds over them: on a machine
-    loaded by others the wall time says little about parallelism, but CPU /
-    wall with two threads against one does (about 2 when both threads run at
-    once, 1 when they take turns)."""
-    wall, cpu = time.perf_counter(), time.process_time()
+    """Wall seconds (a tuple, to be min()-ed)."""
+    wall = time.perf_counter()
     f(*args)
-    return time.perf_counter() - wall, time.process_time() - cpu
+    return (time.perf_counter() - wall,)
 
 
 def main():
@@ -96,18 +100,21 @@ def main():
         print(f"  Python loop of step()               {min(loop):8.4f} s  "
               f"({min(loop) / min(cli):.3f} x; no metrics)")
 
-    one, seq, par = [], [], []
-    for _ in range(args.repeat):
-        one.append(timed(lambda: hamilton.simulate(ur5, duration=1.0)))
-        seq.append(timed(lambda: [hamilton.simulate(ur5, duration=1.0) for _ in range(2)]))
-        par.append(timed(two_threads, ur5, 1.0))
+    one, seq, par, procs = [], [], [], []
+    with concurrent.futures.ProcessPoolExecutor(2) as pool:
+        list(pool.map(run_ur5, [1e-3, 1e-3]))              # the workers started and warm
+        for _ in range(args.repeat):
+            one.append(timed(lambda: hamilton.simulate(ur5, duration=1.0)))
+            seq.append(timed(lambda: [hamilton.simulate(ur5, duration=1.0) for _ in range(2)]))
+            par.append(timed(two_threads, ur5, 1.0))
+            procs.append(timed(lambda: list(pool.map(run_ur5, [1.0, 1.0]))))
     print(f"threads, UR5 1000 steps per run (min wall of {args.repeat}, interleaved):")
     for label, rows in (("one run", one), ("two runs, one thread", seq),
-                        ("two runs, two threads", par)):
-        wall, cpu = min(rows)
-        print(f"  {label:22s} {wall:.4f} s wall, CPU / wall {cpu / wall:.2f}")
+                        ("two runs, two threads", par), ("two runs, two processes", procs)):
+        print(f"  {label:24s} {min(rows)[0]:.4f} s")
     print(f"  two threads: {min(par)[0] / min(one)[0]:.2f} x the time of one run, "
-          f"{min(seq)[0] / min(par)[0]:.2f} x faster than one after the other")
+          f"{min(seq)[0] / min(par)[0]:.2f} x faster than one after the other, "
+          f"{min(par)[0] / min(procs)[0]:.2f} x the time of two processes")
 
 
 if __name__ == "__main__":

@@ -53,8 +53,9 @@ hamilton::SimulationOptions options_with(hamilton::SimulationOptions base, const
                                          const std::vector<std::string>& also_allowed = {});
 
 /// A new Simulation of `model` with the keyword options on top of the
-/// model's own settings.
-std::shared_ptr<hamilton::Simulation> simulation_of(ModelSlot& model, const py::kwargs& kw);
+/// model's own settings (`also_allowed`: keywords the caller handles).
+std::shared_ptr<hamilton::Simulation> simulation_of(
+    ModelSlot& model, const py::kwargs& kw, const std::vector<std::string>& also_allowed = {});
 
 /// A Model for a path (str or os.PathLike) or the Model itself.
 ModelHandle model_argument(const py::object& path_or_model);

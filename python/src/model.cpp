@@ -108,10 +108,11 @@ hamilton::SimulationOptions options_with(hamilton::SimulationOptions o, const py
   return o;
 }
 
-std::shared_ptr<hamilton::Simulation> simulation_of(ModelSlot& slot, const py::kwargs& kw) {
+std::shared_ptr<hamilton::Simulation> simulation_of(ModelSlot& slot, const py::kwargs& kw,
+                                                    const std::vector<std::string>& also_allowed) {
   hamilton::Model model = slot.take();
   const hamilton::SimulationOptions o =
-      options_with(hamilton::Simulation::options_of(model), kw, {"duration", "joints", "bodies"});
+      options_with(hamilton::Simulation::options_of(model), kw, also_allowed);
   auto sim = std::make_shared<hamilton::Simulation>(std::move(model), o);
   if (!slot.input_loads.empty()) slot.owner = sim;
   return sim;

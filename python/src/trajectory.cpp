@@ -129,9 +129,9 @@ py::dict simulate(const py::object& path_or_model, const py::object& joints_aske
   const ModelHandle model = model_argument(path_or_model);
   const double duration =
       kw.contains("duration") ? py::cast<double>(kw["duration"]) : model->settings.duration;
-  const std::shared_ptr<hamilton::Simulation> sim = simulation_of(*model, kw);
   if (!(std::isfinite(duration) && duration > 0.0))
     throw py::value_error("simulate: duration must be a positive number of seconds");
+  const std::shared_ptr<hamilton::Simulation> sim = simulation_of(*model, kw, {"duration"});
 
   const auto joints = names_asked(joints_asked, joint_names(sim->system(), true));
   const auto bodies = names_asked(bodies_asked, body_names(sim->system()));

@@ -57,6 +57,10 @@ def test_misuse_is_a_model_error(models):
         sim.joint_state("bowl")
     with pytest.raises(TypeError, match="unknown option 'dtt'"):
         hamilton.Simulation.load(models / "bowl.yaml", dtt=0.1)
+    with pytest.raises(TypeError, match="unknown option 'duration'"):   # simulate()'s, not here
+        hamilton.Simulation.load(models / "bowl.yaml", duration=1.0)
+    with pytest.raises(ValueError, match="duration must be a positive"):
+        hamilton.simulate(models / "bowl.yaml", duration=-1.0)
     with pytest.raises(hamilton.ModelError, match="unknown scheme|scheme"):
         hamilton.Simulation.load(models / "bowl.yaml", scheme="rk4")
 

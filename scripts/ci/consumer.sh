@@ -24,4 +24,11 @@ ex="$prefix/consumer-build/examples"
 "$ex/bowl_sweep" "$prefix/sweep.csv" 4
 cat "$prefix/sweep.csv"
 "$prefix/bin/multibody-sim" run models/bowl.yaml --quiet --duration 0.5
+# The Python package, when built, imported from where it was installed.
+if compgen -G "build/python/hamilton/_hamilton*.so" >/dev/null; then
+  site=$(sed -n 's/^HAMILTON_PYTHON_INSTALL_DIR:STRING=//p' build/CMakeCache.txt)
+  python=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' build/CMakeCache.txt)
+  (cd "$prefix" && PYTHONPATH="$prefix/$site" "$python" -c \
+    "import hamilton; assert hamilton.__file__.startswith('$prefix'); print(hamilton.simulate('$PWD/models/bowl.yaml', duration=0.5).result)")
+fi
 echo "consumer: built and ran against the installed package"
