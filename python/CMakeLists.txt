@@ -27,7 +27,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
       "(scripts/setup.sh), or point -DPython3_EXECUTABLE at a Python that has them")
   endif()
   message(STATUS "Python bindings: off (${Python3_EXECUTABLE} with NumPy and pybind11 not found; "
-    "scripts/setup.sh installs them)")
+    "scripts/setup.sh installs them for /usr/bin/python3)")
   return()
 endif()
 message(STATUS "Python bindings: for ${Python3_EXECUTABLE} (${Python3_VERSION}), "

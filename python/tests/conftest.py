@@ -14,17 +14,19 @@ def models():
     return MODELS
 
 
+def program(variable, what):
+    """The path of a built program ctest passes in `variable`; skip without it."""
+    path = os.environ.get(variable)
+    if not path:
+        pytest.skip(f"{variable} ({what}) not set; run the tests through ctest")
+    return path
+
+
 @pytest.fixture
 def joint_trace():
-    path = os.environ.get("HAMILTON_JOINT_TRACE")
-    if not path:
-        pytest.skip("HAMILTON_JOINT_TRACE (the C++ joint_trace program) not set; run via ctest")
-    return path
+    return program("HAMILTON_JOINT_TRACE", "the C++ run joint_trace")
 
 
 @pytest.fixture
 def multibody_sim():
-    path = os.environ.get("MULTIBODY_SIM")
-    if not path:
-        pytest.skip("MULTIBODY_SIM not set; run via ctest")
-    return path
+    return program("MULTIBODY_SIM", "the command line")

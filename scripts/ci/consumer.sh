@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs libhamilton into a temporary prefix, builds the separate consumer
 # project tests/consumer/ (the examples of apps/examples/) against the
-# installed package, and runs its programs. Reuses build/ (scripts/test.sh)
+# installed package, and runs its programs (and the installed Python
+# package, when it was built). Reuses build/ (scripts/test.sh)
 # when it exists.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -28,7 +29,8 @@ cat "$prefix/sweep.csv"
 if compgen -G "build/python/hamilton/_hamilton*.so" >/dev/null; then
   site=$(sed -n 's/^HAMILTON_PYTHON_INSTALL_DIR:STRING=//p' build/CMakeCache.txt)
   python=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' build/CMakeCache.txt)
+  bowl=$PWD/models/bowl.yaml
   (cd "$prefix" && PYTHONPATH="$prefix/$site" "$python" -c \
-    "import hamilton; assert hamilton.__file__.startswith('$prefix'); print(hamilton.simulate('$PWD/models/bowl.yaml', duration=0.5).result)")
+    "import hamilton; assert hamilton.__file__.startswith('$prefix'); print(hamilton.simulate('$bowl', duration=0.5).result)")
 fi
 echo "consumer: built and ran against the installed package"
