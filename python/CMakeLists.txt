@@ -51,6 +51,10 @@ pybind11_add_module(hamilton_python MODULE NO_EXTRAS
   src/trajectory.cpp
 )
 target_link_libraries(hamilton_python PRIVATE hamilton_api hamilton_build_flags)
+# The static libraries' symbols stay inside the module: bound locally, their
+# calls to each other are direct, not through the PLT (as in an executable),
+# and nothing of them is exported to clash with another module.
+target_link_options(hamilton_python PRIVATE -Wl,--exclude-libs,ALL)
 set_target_properties(hamilton_python PROPERTIES OUTPUT_NAME _hamilton
   LIBRARY_OUTPUT_DIRECTORY ${HAMILTON_PYTHON_PACKAGE_DIR})
 
