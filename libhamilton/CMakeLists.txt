@@ -8,6 +8,9 @@ add_library(hamilton_core
   src/element.cpp
   src/errors.cpp
   src/hamilton_scheme.cpp
+  src/composition.cpp
+  src/composed_scheme.cpp
+  src/adaptive_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp
   src/block_factorization.cpp

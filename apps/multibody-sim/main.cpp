@@ -28,8 +28,11 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
   cmd->add_option("--ida-form", o.ida_form,
                   "index2 (default: velocity constraint, the paper's) or ggl (stabilised: "
                   "position and velocity constraints)");
-  cmd->add_option("--rtol", o.rtol, "relative tolerance of cvode/ida (default 1e-8)");
-  cmd->add_option("--atol", o.atol, "absolute tolerance of cvode/ida (default 1e-10)");
+  cmd->add_option("--rtol", o.rtol,
+                  "relative tolerance of cvode/ida and of --adaptive (default 1e-8)");
+  cmd->add_option("--atol", o.atol,
+                  "absolute tolerance of cvode/ida (default 1e-10) and of --adaptive (default "
+                  "rtol/100)");
 }
 
 }  // namespace
@@ -72,6 +75,14 @@ int main(int argc, char** argv) {
                       "CSV of body poses, one row per step: t, then per body BODY.x, .y, .z "
                       "(m, world, body frame origin) and BODY.qw, .qx, .qy, .qz (unit "
                       "quaternion, w >= 0): MuJoCo's free-joint qpos order");
+  run_cmd
+      ->add_option("--order", run.overrides.order,
+                   "endpoint: order of the step, 2 (default), 4, 6 or 8 (symmetric compositions "
+                   "of endpoint steps: energy and constraints stay exact)")
+      ->check(CLI::IsMember({2, 4, 6, 8}));
+  run_cmd->add_flag("--adaptive", run.overrides.adaptive,
+                    "endpoint: adaptive step size by step doubling with --rtol/--atol; --dt is "
+                    "then the output interval");
   run_cmd->add_flag("--step-reduction", run.step_reduction,
                     "halve a step whose Newton iteration fails and retry, growing back after "
                     "successes (as simulation.step_reduction in the model)");

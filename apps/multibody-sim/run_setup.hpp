@@ -20,6 +20,8 @@ struct Overrides {
   std::optional<std::string> ida_form;
   std::optional<double> rtol;
   std::optional<double> atol;
+  std::optional<int> order;
+  bool adaptive = false;  // on, or the model's simulation.adaptive
 };
 
 hamilton::SchemeSpec scheme_spec(const hamilton::Model& model, const Overrides& o);

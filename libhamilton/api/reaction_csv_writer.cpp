@@ -9,7 +9,7 @@
 namespace hamilton {
 
 ReactionCsvWriter::ReactionCsvWriter(const std::string& path, const Scheme& scheme)
-    : path_(path), step_multipliers_(multipliers_of_step(scheme)) {
+    : path_(path), step_multipliers_(multipliers_of_step(scheme)), scheme_(scheme) {
   require_multipliers(scheme);
   file_ = std::fopen(path.c_str(), "w");
   if (!file_)
@@ -37,13 +37,18 @@ void ReactionCsvWriter::on_start(const System& system, const State& s0) {
 }
 
 void ReactionCsvWriter::on_step(const State& s, const Sample&, const MetricsAccumulator&) {
-  write_row(s, step_multipliers_ ? s.t - t_before_ : 0.0);
+  if (const Vector* q1 = scheme_.last_substep_start(); q1 && step_multipliers_) {
+    q_before_ = *q1;  // the multipliers are the last sub-step's
+    write_row(s, scheme_.last_substep());
+  } else {
+    write_row(s, step_multipliers_ ? s.t - t_before_ : 0.0);
+  }
   q_before_ = s.q;
   t_before_ = s.t;
 }
 
 void ReactionCsvWriter::write_row(const State& s, double h) {
-  const Vector& q1 = h > 0.0 ? q_before_ : s.q;
+  const Vector& q1 = h != 0.0 ? q_before_ : s.q;
   line_.clear();
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", s.t);

@@ -67,7 +67,7 @@ JointReaction joint_reaction(const System& system, std::size_t c, const VectorVi
   gather(con, q2, l2);
   const Vector lm = lambda.segment(system.row_offset(c), rows);
   Matrix Gd(rows, k);
-  const bool step = h > 0.0 && l1 != l2;
+  const bool step = h != 0.0 && l1 != l2;
   if (step)
     con.discrete_gradient(l1, l2, t2 - 0.5 * h, Gd);
   else

@@ -124,6 +124,8 @@ SimulationOptions Simulation::options_of(const Model& model) {
   o.scheme.ida_form = model.simulation.ida_form;
   o.scheme.rtol = model.simulation.rtol;
   o.scheme.atol = model.simulation.atol;
+  o.scheme.order = model.simulation.order;
+  o.scheme.adaptive = model.simulation.adaptive;
   o.dt = model.simulation.dt;
   o.energy_scale = model.simulation.energy_scale;
   o.step_reduction = model.simulation.step_reduction;
@@ -142,8 +144,13 @@ const SimulationOptions& Simulation::options() const { return impl_->options; }
 StepResult Simulation::step() { return step(impl_->options.dt); }
 
 StepResult Simulation::step(double h) {
-  if (!(std::isfinite(h) && h > 0.0))
-    throw ModelError("Simulation::step(h): h must be a positive number of seconds");
+  if (!(std::isfinite(h) && h != 0.0))
+    throw ModelError("Simulation::step(h): h must be a non-zero number of seconds");
+  if (h < 0.0 && !multipliers_of_step(*impl_->scheme))
+    throw ModelError(
+        "Simulation::step(h): a backward step (h < 0) needs a Hamilton's-law "
+        "scheme (endpoint, midpoint), not '" +
+        std::string(impl_->scheme->name()) + "'");
   Impl& m = *impl_;
   const long k = m.steps + 1;
   const long reductions_before = m.stepper->tally().step_reductions;

@@ -24,8 +24,10 @@ struct SimulationSettings {
   NewtonOptions newton;  ///< the `newton:` block (tolerances, linear solver, modified Newton)
   std::string cvode_method = "adams";  ///< adams | bdf
   std::string ida_form = "index2";     ///< index2 | ggl
-  std::optional<double> rtol, atol;    ///< cvode and ida; unset: the scheme's defaults
+  std::optional<double> rtol, atol;    ///< cvode, ida, adaptive endpoint; unset: defaults
   StepReduction step_reduction;        ///< halve and retry a failed step; off by default
+  int order = 2;                       ///< endpoint: 2, 4, 6 or 8 (composed steps)
+  bool adaptive = false;               ///< endpoint: adaptive step size (rtol, atol)
 };
 
 /// A loaded (or built) model: the system, its consistent initial state, its settings.

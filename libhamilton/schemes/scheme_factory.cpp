@@ -1,6 +1,8 @@
 #include "scheme_factory.hpp"
 
 #include "cvode_scheme.hpp"
+#include "hamilton/adaptive_scheme.hpp"
+#include "hamilton/composed_scheme.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "ida_scheme.hpp"
@@ -23,12 +25,23 @@ bool scheme_applies(const System& system, const std::string& name, std::string* 
 }
 
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {
+  const bool composed = spec.order != 2 || !spec.composition.empty();
+  if ((composed || spec.adaptive) && spec.name != "endpoint")
+    throw ModelError("order, composition and adaptive steps apply to the endpoint scheme, not '" +
+                     spec.name + "'");
   if (spec.name == "endpoint" || spec.name == "midpoint") {
     HamiltonOptions o;
     o.placement =
         spec.name == "endpoint" ? ConstraintPlacement::EndPoint : ConstraintPlacement::MidPoint;
     o.newton = spec.newton;
-    return std::make_unique<HamiltonScheme>(system, o);
+    if (!composed && !spec.adaptive) return std::make_unique<HamiltonScheme>(system, o);
+    const Composition& c = spec.composition.empty() ? composition_for_order(spec.order)
+                                                    : composition_named(spec.composition);
+    if (!spec.adaptive) return std::make_unique<ComposedScheme>(system, o, c);
+    AdaptiveOptions a;
+    if (spec.rtol) a.rtol = *spec.rtol;
+    a.atol = spec.atol ? *spec.atol : a.rtol / 100.0;
+    return std::make_unique<AdaptiveScheme>(system, o, c, a);
   }
   if (spec.name == "implicit") return std::make_unique<ImplicitScheme>(system, spec.newton);
   if (spec.name == "cvode") {

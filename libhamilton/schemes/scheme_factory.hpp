@@ -3,7 +3,8 @@
 // System and reports the same full-coordinate State, so all are measured by
 // the same metrics.
 //
-//   endpoint  Hamilton's law, constraints at step ends (default)
+//   endpoint  Hamilton's law, constraints at step ends (default); of order
+//             4, 6, 8 by composition, adaptive by step doubling
 //   midpoint  the same, constraints at step midpoints (the paper's failure)
 //   implicit  minimal coordinates, constraint substituted (surface particle)
 //   cvode     ODE baseline (SUNDIALS CVODE, Adams or BDF)
@@ -27,6 +28,13 @@ struct SchemeSpec {
   std::string ida_form = "index2";     ///< index2 | ggl
   std::optional<double> rtol;          ///< SUNDIALS schemes; defaults in their headers
   std::optional<double> atol;          ///< SUNDIALS schemes; defaults in their headers
+  /// endpoint: 2 (the plain step), 4, 6 or 8 (a symmetric composition, composition.hpp).
+  int order = 2;
+  /// endpoint: a composition by name (composition.hpp) instead of the order's choice.
+  std::string composition;
+  /// endpoint: adaptive step size with rtol/atol (adaptive_scheme.hpp); dt is then
+  /// the output interval.
+  bool adaptive = false;
 };
 
 const std::vector<std::string>& scheme_names();

@@ -155,7 +155,7 @@ class HamiltonScheme::Problem final : public NewtonProblem {
           const int j = o + entries[e].j;
           const double m = bw.mass[e];
           r += m * (dq[j] - h * v1[j]);
-          s += std::abs(m) * (std::abs(dq[j]) + h * std::abs(v1[j]));
+          s += std::abs(m) * (std::abs(dq[j]) + std::abs(h * v1[j]));  // h < 0 in compositions
         }
         R[o + i] += r;
         S[o + i] += s;
@@ -508,6 +508,18 @@ StepReport HamiltonScheme::advance(double h) {
   state_.t += h;
   ++steps_;
   return report;
+}
+
+void HamiltonScheme::save(Checkpoint& c) const {
+  c.state = state_;
+  c.accel = accel_;
+  c.steps = steps_;
+}
+
+void HamiltonScheme::restore(const Checkpoint& c) {
+  state_ = c.state;
+  accel_ = c.accel;
+  steps_ = c.steps;
 }
 
 int HamiltonScheme::constraint_row(int y_index) const {

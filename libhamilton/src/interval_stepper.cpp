@@ -27,7 +27,7 @@ bool retryable(StepStatus s) { return s != StepStatus::SolverError && s != StepS
 
 IntervalStepper::IntervalStepper(Scheme& scheme, double dt, const StepReduction& reduction)
     : scheme_(scheme), dt_(dt), reduction_(reduction) {
-  tally_.smallest_step = dt;
+  tally_.smallest_step = std::abs(dt);
   last_start_ = scheme.state().q;
   attempt_start_ = last_start_;
 }
@@ -37,8 +37,10 @@ std::optional<Failure> IntervalStepper::advance(double length, long interval) {
   last_iterations_ = 0;
   double remaining = length;
   for (;;) {
-    double h = level_ == 0 ? remaining : std::min(std::ldexp(dt_, -level_), remaining);
-    if (remaining - h <= 1e-9 * h) h = remaining;  // land on the interval's end
+    // Sizes are magnitudes with the interval's sign (backward steps).
+    const double reduced = std::copysign(std::ldexp(std::abs(dt_), -level_), remaining);
+    double h = level_ == 0 || std::abs(reduced) >= std::abs(remaining) ? remaining : reduced;
+    if (std::abs(remaining - h) <= 1e-9 * std::abs(h)) h = remaining;  // land on the end
     const double t_sub = scheme_.state().t;
     attempt_start_ = scheme_.state().q;  // same size after the first: no allocation
     const auto t0 = clock::now();
@@ -55,7 +57,7 @@ std::optional<Failure> IntervalStepper::advance(double length, long interval) {
         ++level_;
         successes_ = 0;
         ++tally_.step_reductions;
-        tally_.smallest_step = std::min(tally_.smallest_step, std::ldexp(dt_, -level_));
+        tally_.smallest_step = std::min(tally_.smallest_step, std::ldexp(std::abs(dt_), -level_));
         logger()->info("step reduced to {:.6g} s (dt / 2^{}): {}", std::ldexp(dt_, -level_), level_,
                        describe_failure(r, t_sub, interval));
         continue;
@@ -78,6 +80,15 @@ std::optional<Failure> IntervalStepper::advance(double length, long interval) {
     }
     if (done) return std::nullopt;
   }
+}
+
+double IntervalStepper::last_step() const {
+  return scheme_.last_substep_start() ? scheme_.last_substep() : last_step_;
+}
+
+const Vector& IntervalStepper::last_step_start() const {
+  const Vector* q = scheme_.last_substep_start();
+  return q ? *q : last_start_;
 }
 
 }  // namespace hamilton

@@ -61,6 +61,20 @@ class HamiltonScheme final : public Scheme {
   /// Newton's work since initialize() (timed with options.newton.profile).
   const NewtonProfile& newton_profile() const { return newton_.profile(); }
 
+  /// What advance() changes: the state and the predictor's acceleration, so
+  /// that a composed or adaptive step can undo its sub-steps (same sizes after
+  /// the first save: no allocation).
+  struct Checkpoint {
+    State state;
+    Vector accel;
+    long steps = 0;
+  };
+  void save(Checkpoint& c) const;     ///< copies the stepping state into c
+  void restore(const Checkpoint& c);  ///< returns to a state saved by save()
+  /// Sets the state's time (a composed step ends at t + h exactly, not at
+  /// the round-off of its sub-steps' sum).
+  void set_time(double t) { state_.t = t; }
+
   /// The step equations from state s1 with step h at unknowns y = (dq, mu):
   /// residual R and, if J is given, the dense Jacobian dR/dy (for tests and
   /// diagnostics; not the hot path).

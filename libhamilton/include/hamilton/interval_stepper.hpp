@@ -50,7 +50,8 @@ class IntervalStepper {
   /// dt (s): the nominal step, the base of the reduced sizes dt / 2^level.
   IntervalStepper(Scheme& scheme, double dt, const StepReduction& reduction);
 
-  /// Advances the scheme by `length` s (dt, or a shorter last interval);
+  /// Advances the scheme by `length` s (dt, or a shorter last interval; negative:
+  /// backward, for the Hamilton's-law schemes, with the reduced sizes negative too);
   /// `interval` is its 1-based index for messages. On failure the scheme
   /// holds the state of the last successful sub-step (a non-finite state
   /// left by a step that said Ok is reported, not retried).
@@ -62,8 +63,9 @@ class IntervalStepper {
   int last_newton_iterations() const { return last_iterations_; }
   /// s, the size of the last successful sub-step, and the coordinates at its
   /// start: the step the scheme's multipliers belong to.
-  double last_step() const { return last_step_; }
-  const Vector& last_step_start() const { return last_start_; }
+  /// For a composed or adaptive scheme: its last sub-step (Scheme::last_substep()).
+  double last_step() const;
+  const Vector& last_step_start() const;
 
  private:
   Scheme& scheme_;

@@ -34,6 +34,7 @@ class ReactionCsvWriter final : public Observer {
   std::string path_;
   std::FILE* file_ = nullptr;
   bool step_multipliers_;  ///< Hamilton's law: lambda belongs to the step just taken
+  const Scheme& scheme_;   ///< asked for the last sub-step of a composed or adaptive step
   const System* system_ = nullptr;
   Vector q_before_;
   double t_before_ = 0.0;

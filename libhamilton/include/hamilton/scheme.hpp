@@ -43,6 +43,12 @@ class Scheme {
   virtual const State& state() const = 0;
   /// Steps taken by the integrator itself (SUNDIALS); equals advance() calls otherwise.
   virtual long internal_steps() const = 0;
+  /// When advance() takes several steps (composed and adaptive endpoint
+  /// steps), state().lambda holds the multipliers of the last of them: its
+  /// start coordinates and length (s, negative for a backward sub-step).
+  /// nullptr when the multipliers belong to the whole advance() or to the state.
+  virtual const Vector* last_substep_start() const { return nullptr; }
+  virtual double last_substep() const { return 0.0; }
 };
 
 }  // namespace hamilton

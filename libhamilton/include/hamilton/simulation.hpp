@@ -7,7 +7,7 @@
 // reason is the text the command line prints for the same failure
 // (step_failure.hpp). Exceptions (ModelError) are for invalid input and
 // misuse only: an unknown body or joint name, a state of the wrong size, a
-// non-positive step, a scheme that cannot run the model.
+// zero step, a scheme that cannot run the model.
 //
 // Threads: a Simulation touches no global mutable state; several may run in
 // parallel threads, each on its own Simulation (tests/test_api_threads.cpp).
@@ -106,7 +106,9 @@ class Simulation {
 
   /// Advances by options().dt seconds.
   StepResult step();
-  /// Advances by h seconds (h > 0; a Hamilton's-law step of any size). With
+  /// Advances by h seconds (a Hamilton's-law step of any size; h < 0 steps
+  /// backward, endpoint and midpoint only: the step is symmetric, so step(h)
+  /// then step(-h) returns to the state to round-off). With
   /// options().step_reduction enabled a failed step is retried in sub-steps
   /// of dt / 2^k, exactly as the command line's `run` does.
   StepResult step(double h);
