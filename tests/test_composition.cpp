@@ -149,3 +149,157 @@ TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {
 
 }  // namespace
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// ---- Observed orders against an independent solution ----
+
+struct Endpoint {
+  State state;
+  double max_dE = 0.0, max_g = 0.0;
+  bool ok = true;
+};
+
+// Runs `model` to t_end with the given scheme settings; the worst |dE| and
+// |g| over the steps.
+Endpoint run_to(const std::string& model, double t_end, double dt, const SchemeSpec& spec) {
+  Model m = load_model(model);
+  SimulationOptions o = Simulation::options_of(m);
+  o.scheme = spec;
+  o.dt = dt;
+  Simulation s(std::move(m), o);
+  Endpoint out;
+  const long n = std::lround(t_end / dt);
+  for (long k = 1; k <= n && out.ok; ++k) {
+    out.ok = s.step(k == n ? t_end - s.time() : dt).ok();
+    out.max_dE = std::max(out.max_dE, std::abs(s.energy_change()));
+    if (s.system().constraint_count() > 0)
+      out.max_g = std::max(out.max_g, s.position_residuals().cwiseAbs().maxCoeff());
+  }
+  out.state = s.state();
+  return out;
+}
+
+SchemeSpec endpoint_of_order(int order) {
+  SchemeSpec s;
+  s.order = order;
+  return s;
+}
+
+double distance(const State& a, const State& b) { return (a.q - b.q).cwiseAbs().maxCoeff(); }
+
+class OrderOn : public testing::TestWithParam<const char*> {};
+
+std::string order_model_label(const testing::TestParamInfo<const char*>& p) {
+  const std::string n = p.param;
+  return n.substr(0, std::min(n.find('_'), n.find('.')));
+}
+
+// Order 4 between dt = 1e-2 and 5e-3, against CVODE BDF at rtol
+// 1e-13 (its own error bounded by its distance from the order-8 run, which
+// must lie far below the errors judged); the invariants exact at each.
+TEST_P(OrderOn, Order4AgainstATightCvodeRun) {
+  const std::string model = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam();
+  const double T = 1.0;
+  SchemeSpec cvode;
+  cvode.name = "cvode";
+  cvode.cvode_method = "bdf";
+  cvode.rtol = 1e-13;
+  cvode.atol = 1e-15;
+  const Endpoint reference = run_to(model, T, 0.1, cvode);
+  ASSERT_TRUE(reference.ok);
+  const Endpoint o8 = run_to(model, T, 2.5e-3, endpoint_of_order(8));
+  const double reference_error = distance(o8.state, reference.state);
+  // Order 6 and 8 compositions observe order 4 on constrained models
+  // (docs/theory.md): only order 4 is held to its order here.
+  for (int order : {4}) {
+    const Endpoint coarse = run_to(model, T, 1e-2, endpoint_of_order(order));
+    const Endpoint fine = run_to(model, T, 5e-3, endpoint_of_order(order));
+    ASSERT_TRUE(coarse.ok && fine.ok);
+    const double e1 = distance(coarse.state, reference.state);
+    const double e2 = distance(fine.state, reference.state);
+    std::printf(
+        "%s order %d: error %.3e at 1e-2, %.3e at 5e-3 (rate %.2f); reference %.1e; "
+        "|dE| %.1e, |g| %.1e\n",
+        GetParam(), order, e1, e2, std::log2(e1 / e2), reference_error,
+        std::max(coarse.max_dE, fine.max_dE), std::max(coarse.max_g, fine.max_g));
+    EXPECT_LT(reference_error, 0.05 * e2) << "the reference cannot judge order " << order;
+    EXPECT_NEAR(std::log2(e1 / e2), order, 0.3) << "order " << order;
+    EXPECT_LE(std::max(coarse.max_dE, fine.max_dE), 1e-13);
+    EXPECT_LE(std::max(coarse.max_g, fine.max_g), 1e-14);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, OrderOn,
+                         testing::Values("S1_pendulum.yaml", "S2_double_pendulum.yaml",
+                                         "S4_fourbar.yaml", "bowl.yaml"),
+                         order_model_label);
+
+}  // namespace
+}  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// The goal: --adaptive --rtol 1e-8 on the double pendulum (order 4,
+// the adaptive default) within 1e-6 m of a tight CVODE run at 2 s; energy
+// and constraints exact at every accepted step.
+TEST(AdaptiveStep, DoublePendulumWithin1e6MetresAt2Seconds) {
+  const std::string model = HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml";
+  SchemeSpec cvode;
+  cvode.name = "cvode";
+  cvode.cvode_method = "bdf";
+  cvode.rtol = 1e-13;
+  cvode.atol = 1e-15;
+  const Endpoint reference = run_to(model, 2.0, 0.1, cvode);
+  SchemeSpec adaptive;
+  adaptive.adaptive = true;
+  adaptive.rtol = 1e-8;
+  const Endpoint run = run_to(model, 2.0, 0.01, adaptive);
+  ASSERT_TRUE(reference.ok && run.ok);
+  EXPECT_NEAR(run.state.t, 2.0, 0.0);  // lands on the output time
+  const double error = distance(run.state, reference.state);
+  std::printf("adaptive rtol 1e-8: error %.3e m at 2 s, |dE| %.1e, |g| %.1e\n", error, run.max_dE,
+              run.max_g);
+  EXPECT_LT(error, 1e-6);
+  EXPECT_LE(run.max_dE, 1e-13);
+  EXPECT_LE(run.max_g, 1e-14);
+}
+
+// Tighter tolerance, smaller error; a Newton failure (a step far too large
+// for the stiff chain's first step) is retried smaller, not fatal.
+TEST(AdaptiveStep, TighterToleranceSmallerErrorAndNewtonFailuresRetried) {
+  const std::string model = HAMILTON_MODELS_DIR "/S1_pendulum.yaml";
+  SchemeSpec cvode;
+  cvode.name = "cvode";
+  cvode.cvode_method = "bdf";
+  cvode.rtol = 1e-13;
+  cvode.atol = 1e-15;
+  const Endpoint reference = run_to(model, 1.0, 0.1, cvode);
+  double last = 1.0;
+  for (double rtol : {1e-5, 1e-7, 1e-9}) {
+    SchemeSpec a;
+    a.adaptive = true;
+    a.rtol = rtol;
+    const Endpoint r = run_to(model, 1.0, 0.1, a);
+    ASSERT_TRUE(r.ok);
+    const double e = distance(r.state, reference.state);
+    EXPECT_LT(e, 0.5 * last) << "rtol " << rtol;
+    last = e;
+  }
+  Model stiff = load_model(HAMILTON_MODELS_DIR "/hard_cases/stiff_spring_chain.yaml");
+  AdaptiveOptions ao;
+  ao.rtol = 1e-6;
+  ao.atol = 1e-8;
+  HamiltonOptions ho;
+  ho.newton = stiff.simulation.newton;
+  AdaptiveScheme scheme(stiff.system, ho, composition_for_order(4), ao);
+  scheme.initialize(stiff.initial.state);
+  ASSERT_TRUE(scheme.advance(0.05).ok());
+  EXPECT_GT(scheme.newton_failures() + scheme.rejected_steps(), 0);
+  EXPECT_DOUBLE_EQ(scheme.state().t, 0.05);
+}
+
+}  // namespace
+}  // namespace hamilton

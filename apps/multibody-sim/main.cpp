@@ -77,8 +77,9 @@ int main(int argc, char** argv) {
                       "quaternion, w >= 0): MuJoCo's free-joint qpos order");
   run_cmd
       ->add_option("--order", run.overrides.order,
-                   "endpoint: order of the step, 2 (default), 4, 6 or 8 (symmetric compositions "
-                   "of endpoint steps: energy and constraints stay exact)")
+                   "endpoint: order of the step, 2 (default; 4 with --adaptive), 4, 6 or 8 "
+                   "(symmetric compositions of endpoint steps: energy and constraints stay "
+                   "exact; on constrained models 6 and 8 observe order 4, docs/theory.md)")
       ->check(CLI::IsMember({2, 4, 6, 8}));
   run_cmd->add_flag("--adaptive", run.overrides.adaptive,
                     "endpoint: adaptive step size by step doubling with --rtol/--atol; --dt is "

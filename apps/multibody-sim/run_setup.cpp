@@ -14,7 +14,7 @@ hamilton::SchemeSpec scheme_spec(const hamilton::Model& model, const Overrides& 
   spec.ida_form = o.ida_form.value_or(model.simulation.ida_form);
   spec.rtol = o.rtol ? o.rtol : model.simulation.rtol;
   spec.atol = o.atol ? o.atol : model.simulation.atol;
-  spec.order = o.order.value_or(model.simulation.order);
+  spec.order = o.order ? o.order : model.simulation.order;
   spec.adaptive = o.adaptive || model.simulation.adaptive;
   return spec;
 }

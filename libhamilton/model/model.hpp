@@ -26,7 +26,7 @@ struct SimulationSettings {
   std::string ida_form = "index2";     ///< index2 | ggl
   std::optional<double> rtol, atol;    ///< cvode, ida, adaptive endpoint; unset: defaults
   StepReduction step_reduction;        ///< halve and retry a failed step; off by default
-  int order = 2;                       ///< endpoint: 2, 4, 6 or 8 (composed steps)
+  std::optional<int> order;            ///< endpoint: 2, 4, 6 or 8; unset: 2 (adaptive: 4)
   bool adaptive = false;               ///< endpoint: adaptive step size (rtol, atol)
 };
 

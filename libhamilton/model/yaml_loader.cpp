@@ -116,7 +116,7 @@ SimulationSettings read_simulation(const YamlField& field,
   if (auto f = m.optional("atol")) s.atol = f->positive_number();
   if (auto f = m.optional("order")) {
     s.order = f->positive_integer();
-    if (s.order != 2 && s.order != 4 && s.order != 6 && s.order != 8)
+    if (*s.order != 2 && *s.order != 4 && *s.order != 6 && *s.order != 8)
       f->fail("must be 2, 4, 6 or 8, got " + f->describe());
   }
   if (auto f = m.optional("adaptive")) s.adaptive = f->boolean();

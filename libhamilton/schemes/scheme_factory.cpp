@@ -25,7 +25,8 @@ bool scheme_applies(const System& system, const std::string& name, std::string* 
 }
 
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {
-  const bool composed = spec.order != 2 || !spec.composition.empty();
+  const int order = spec.order.value_or(spec.adaptive ? 4 : 2);
+  const bool composed = order != 2 || !spec.composition.empty();
   if ((composed || spec.adaptive) && spec.name != "endpoint")
     throw ModelError("order, composition and adaptive steps apply to the endpoint scheme, not '" +
                      spec.name + "'");
@@ -35,7 +36,7 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
         spec.name == "endpoint" ? ConstraintPlacement::EndPoint : ConstraintPlacement::MidPoint;
     o.newton = spec.newton;
     if (!composed && !spec.adaptive) return std::make_unique<HamiltonScheme>(system, o);
-    const Composition& c = spec.composition.empty() ? composition_for_order(spec.order)
+    const Composition& c = spec.composition.empty() ? composition_for_order(order)
                                                     : composition_named(spec.composition);
     if (!spec.adaptive) return std::make_unique<ComposedScheme>(system, o, c);
     AdaptiveOptions a;

@@ -28,8 +28,9 @@ struct SchemeSpec {
   std::string ida_form = "index2";     ///< index2 | ggl
   std::optional<double> rtol;          ///< SUNDIALS schemes; defaults in their headers
   std::optional<double> atol;          ///< SUNDIALS schemes; defaults in their headers
-  /// endpoint: 2 (the plain step), 4, 6 or 8 (a symmetric composition, composition.hpp).
-  int order = 2;
+  /// endpoint: 2 (the plain step), 4, 6 or 8 (a symmetric composition,
+  /// composition.hpp); unset: 2, or 4 when adaptive (the cheaper, measured).
+  std::optional<int> order;
   /// endpoint: a composition by name (composition.hpp) instead of the order's choice.
   std::string composition;
   /// endpoint: adaptive step size with rtol/atol (adaptive_scheme.hpp); dt is then

@@ -34,21 +34,21 @@ void AdaptiveScheme::initialize(const State& s0) {
 
 double AdaptiveScheme::error_norm(const State& halves) const {
   // The halves' local error is the difference / (2^p - 1) (their error
-  // h^(p+1) 2^-p against the whole step's h^(p+1)); weighted as CVODE does.
+  // h^(p+1) 2^-p against the whole step's h^(p+1)), weighted as CVODE does.
+  // Positions only: the step-end velocity's component off the velocity
+  // constraint flips sign every step (G v = O(h^2)), so one step and two
+  // half steps differ there by O(h^2) whatever the order (docs/theory.md).
   const double scale = 1.0 / (std::ldexp(1.0, inner_.order()) - 1.0);
   const State& s0 = start_.state;
   double sum = 0.0;
   const Index n = halves.q.size();
   for (Index i = 0; i < n; ++i) {
-    const double wq =
+    const double w =
         options_.atol + options_.rtol * std::max(std::abs(halves.q[i]), std::abs(s0.q[i]));
-    const double wv =
-        options_.atol + options_.rtol * std::max(std::abs(halves.v[i]), std::abs(s0.v[i]));
-    const double eq = scale * (halves.q[i] - q_whole_[i]) / wq;
-    const double ev = scale * (halves.v[i] - v_whole_[i]) / wv;
-    sum += eq * eq + ev * ev;
+    const double e = scale * (halves.q[i] - q_whole_[i]) / w;
+    sum += e * e;
   }
-  return n > 0 ? std::sqrt(sum / double(2 * n)) : 0.0;
+  return n > 0 ? std::sqrt(sum / double(n)) : 0.0;
 }
 
 StepReport AdaptiveScheme::advance(double H) {
@@ -65,7 +65,6 @@ StepReport AdaptiveScheme::advance(double H) {
     total.newton_iterations += r.newton_iterations;
     if (r.ok()) {
       q_whole_ = state().q;
-      v_whole_ = state().v;
       inner_.restore(start_);
       r = inner_.advance(0.5 * h);
       total.newton_iterations += r.newton_iterations;

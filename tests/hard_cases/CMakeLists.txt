@@ -21,3 +21,23 @@ if(HAMILTON_STABILITY_FULL)
       PROPERTIES LABELS stability-full ENVIRONMENT HAMILTON_STABILITY_FULL=1 TIMEOUT 7200)
   endforeach()
 endif()
+
+# The same cases on the composed 4th-order step and on the adaptive step
+# (HAMILTON_HARD_CASE_STEP, hard_case_support.hpp). Order 4 in the suite (12 s),
+# the falling chains and every adaptive case (rtol 1e-8 resolves the fast
+# modes: 20-100 s each) under the label `long`. The stiff spring chain is
+# left out of the adaptive set: resolving its 0.35 ms period over 10 s takes
+# ~1e6 steps (96 s), and the energy, exact per step, then carries 3e-10 of
+# accumulated round-off, above the case's 1e-10 bound for its 1000 steps.
+set(hard_cases_on_other_steps
+  "HardCase.FourBarThroughToggle:HardCase.MassRatio1e6:HardCase.ChaoticDoublePendulum")
+gtest_discover_tests(test_hard_cases TEST_PREFIX "order4." DISCOVERY_TIMEOUT 60
+  TEST_FILTER "${hard_cases_on_other_steps}:HardCase.StiffSpringChain"
+  PROPERTIES ENVIRONMENT HAMILTON_HARD_CASE_STEP=order4)
+gtest_discover_tests(test_hard_cases TEST_PREFIX "adaptive." DISCOVERY_TIMEOUT 60
+  TEST_FILTER "${hard_cases_on_other_steps}"
+  PROPERTIES LABELS long TIMEOUT 600 ENVIRONMENT HAMILTON_HARD_CASE_STEP=adaptive)
+foreach(step order4 adaptive)
+  gtest_discover_tests(test_hard_cases_long TEST_PREFIX "${step}." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS long TIMEOUT 600 ENVIRONMENT HAMILTON_HARD_CASE_STEP=${step})
+endforeach()

@@ -102,11 +102,30 @@ struct Outcome {
 };
 
 // Runs `model` with its own settings and the given scheme, dt and duration.
-inline Outcome run(const Model& model, const std::string& scheme, double dt, double duration,
-                   Observer* observer = nullptr, StepReduction reduction = {}) {
+// The scheme of a case. HAMILTON_HARD_CASE_STEP=order4 | adaptive: the same
+// cases on the composed 4th-order step, or adaptive (CMakeLists.txt here).
+inline SchemeSpec hard_case_spec(const Model& model, const std::string& scheme) {
   SchemeSpec spec;
   spec.name = scheme;
   spec.newton = model.simulation.newton;
+  if (const char* v = std::getenv("HAMILTON_HARD_CASE_STEP"); v && scheme == "endpoint") {
+    if (std::string(v) == "order4") spec.order = 4;
+    if (std::string(v) == "adaptive") spec.adaptive = true;
+  }
+  return spec;
+}
+
+// Newton solves in one endpoint step of the variant: 1, the composition's 5
+// sub-steps, or 3 x 5 for an adaptive step (whole and two halves).
+inline int newton_solves_per_step() {
+  const char* v = std::getenv("HAMILTON_HARD_CASE_STEP");
+  const std::string step = v ? v : "";
+  return step == "order4" ? 5 : step == "adaptive" ? 15 : 1;
+}
+
+inline Outcome run(const Model& model, const std::string& scheme, double dt, double duration,
+                   Observer* observer = nullptr, StepReduction reduction = {}) {
+  const SchemeSpec spec = hard_case_spec(model, scheme);
   auto s = make_scheme(model.system, spec);
   RunOptions o;
   o.dt = dt;

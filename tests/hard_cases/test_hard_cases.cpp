@@ -207,7 +207,7 @@ TEST(HardCase, MassRatio1e6) {
     ASSERT_TRUE(r.summary.completed) << name << ": " << failure_reason(r.summary);
     EXPECT_LT(r.summary.position.max_abs, 1e-10) << name;
     EXPECT_LT(r.summary.energy.max_abs, 1e-10) << name;
-    EXPECT_LE(r.summary.newton_iterations_max, 8) << name;
+    EXPECT_LE(r.summary.newton_iterations_max, 8 * newton_solves_per_step()) << name;
     report(name, "max_g", r.summary.position.max_abs);
     report(name, "max_dE", r.summary.energy.max_abs);
     report(name, "newton_iterations_max", r.summary.newton_iterations_max);

@@ -34,7 +34,8 @@ ChainResult fall(int n, double duration) {
   const auto tip_velocity = [&](const State& s) -> Vector3 {
     return tip_map * s.v.segment(last->offset(), last->coordinate_count());
   };
-  HamiltonScheme scheme(sys, HamiltonOptions{});
+  const std::unique_ptr<Scheme> made = make_scheme(sys, hard_case_spec(m, "endpoint"));
+  Scheme& scheme = *made;
   scheme.initialize(m.initial.state);
   const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
   const double Es = m.simulation.energy_scale;  // N m g L (SCENES.md)

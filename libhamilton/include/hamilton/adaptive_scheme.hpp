@@ -1,7 +1,8 @@
 #pragma once
 // Adaptive step size for the endpoint scheme, at any order: each step is
 // taken whole and as two halves, their difference estimates the halves'
-// local error (step doubling, err = |y_h/2,h/2 - y_h| / (2^p - 1)), the
+// local error in the positions (step doubling, err = |q_h/2,h/2 - q_h| /
+// (2^p - 1)), the
 // halves' result is kept when the error is within tolerance, and a PI
 // controller chooses the next size. Rejected steps and Newton failures
 // retry smaller. Every accepted step is endpoint steps, so the discrete
@@ -48,8 +49,8 @@ class AdaptiveScheme final : public Scheme {
   ComposedScheme inner_;
   AdaptiveOptions options_;
   HamiltonScheme::Checkpoint start_;
-  Vector q_whole_, v_whole_;  // the whole step's result
-  double h_ = 0.0;            // next step size (magnitude)
+  Vector q_whole_;  // the whole step's positions
+  double h_ = 0.0;  // next step size (magnitude)
   double previous_error_ = 1.0;
   bool previous_rejected_ = false;
   long accepted_ = 0, rejected_ = 0, failures_ = 0;
