@@ -5,7 +5,8 @@ set(study_quick_dir ${CMAKE_CURRENT_BINARY_DIR}/study_quick_bowl)
 add_test(NAME study_quick_bowl_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${study_quick_dir})
 set_tests_properties(study_quick_bowl_clean PROPERTIES FIXTURES_SETUP study_quick_clean)
 add_test(NAME study_quick_bowl COMMAND multibody-sim --log-level warn study
-  ${PROJECT_SOURCE_DIR}/models/bowl.yaml --quick --out-dir ${study_quick_dir})
+  ${PROJECT_SOURCE_DIR}/models/bowl.yaml --quick --out-dir ${study_quick_dir}
+  --schemes endpoint,endpoint-o4,endpoint-adaptive,midpoint,implicit,cvode,cvode-bdf,ida)
 set_tests_properties(study_quick_bowl PROPERTIES
   FIXTURES_REQUIRED study_quick_clean FIXTURES_SETUP study_quick)
 

@@ -74,13 +74,31 @@ std::vector<Row> StudyQuick::rows_;
 
 TEST_F(StudyQuick, WritesTableSummaryAndPlots) {
   ASSERT_TRUE(fs::exists(dir_ / "study.csv")) << dir_;
-  // 4 step sizes for endpoint, midpoint, implicit; 3 tolerances for cvode, cvode-bdf, ida.
-  EXPECT_EQ(rows_.size(), 3u * 4u + 3u * 3u);
+  // 4 step sizes for endpoint, endpoint-o4, midpoint, implicit; 3 tolerances
+  // for endpoint-adaptive, cvode, cvode-bdf, ida.
+  EXPECT_EQ(rows_.size(), 4u * 4u + 4u * 3u);
   EXPECT_TRUE(fs::exists(dir_ / "study_summary.txt"));
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   for (const char* png : {"wp_trajectory.png", "wp_energy.png", "wp_constraint.png",
                           "error_vs_dt.png", "energy_rms_vs_dt.png", "energy_vs_time.png"})
     EXPECT_GT(fs::file_size(dir_ / png), 5000u) << png;
+}
+
+// The composed step: error ratio 16 per halving (to the reference), the
+// invariants exact; the adaptive rows complete with exact invariants too.
+TEST_F(StudyQuick, EndpointOrder4IsFourthOrderWithExactEnergyAndConstraint) {
+  const auto rows = of("endpoint-o4");
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 0; i + 2 < rows.size(); ++i) {  // the finest is near the reference's floor
+    const double ratio = num(rows[i], "traj_err_final") / num(rows[i + 1], "traj_err_final");
+    EXPECT_NEAR(std::log2(ratio), 4.0, 0.3) << "dt " << rows[i].at("dt");
+  }
+  for (const char* scheme : {"endpoint-o4", "endpoint-adaptive"})
+    for (const auto& r : of(scheme)) {
+      EXPECT_EQ(r.at("completed"), "true") << scheme;
+      EXPECT_LT(num(r, "energy_max_abs"), 1e-13) << scheme;
+      EXPECT_LT(num(r, "position_max_abs"), 1e-14) << scheme;
+    }
 }
 
 TEST_F(StudyQuick, EndpointIsSecondOrderWithExactEnergyAndConstraint) {
@@ -138,11 +156,20 @@ TEST_F(StudyQuick, ReferenceErrorIsFarBelowEveryErrorItJudges) {
   ASSERT_NE(at, std::string::npos) << text;
   const double estimate = std::stod(text.substr(at + 16));
   EXPECT_GT(estimate, 0.0);
+  // 1000x below the 2nd-order rows, 10x below the 4th-order ones.
   for (const auto& r : rows_)
     if (r.at("completed") == "true") {
-      EXPECT_GT(num(r, "traj_err_max"), 1000.0 * estimate) << r.at("scheme") << " " << r.at("dt");
+      const bool fourth = r.at("scheme").rfind("endpoint-", 0) == 0;
+      EXPECT_GT(num(r, "traj_err_max"), (fourth ? 10.0 : 1000.0) * estimate)
+          << r.at("scheme") << " " << r.at("dt");
     }
-  EXPECT_NE(text.find("observed order of the endpoint scheme 2.0"), std::string::npos) << text;
+  // The reference is order 4 (Richardson of the composed step); near its
+  // round-off at dt 0.3-1.25 ms its observed order dips below 4.
+  const auto order_at = text.find("observed order of the endpoint scheme ");
+  ASSERT_NE(order_at, std::string::npos) << text;
+  const double order = std::stod(text.substr(order_at + 38));
+  EXPECT_GT(order, 3.5);
+  EXPECT_LT(order, 4.3);
 }
 
 }  // namespace

@@ -99,9 +99,11 @@ int main(int argc, char** argv) {
   study_cmd->add_option("MODEL", study.model, "model file (.yaml or .urdf)")->required();
   study_cmd
       ->add_option("--schemes", study.schemes,
-                   "schemes to run, comma separated: endpoint, midpoint, implicit, cvode "
-                   "(Adams), cvode-bdf, ida (default: all that apply; a scheme that refuses "
-                   "the model is skipped with its reason)")
+                   "schemes to run, comma separated: endpoint, endpoint-o4, endpoint-o6, "
+                   "endpoint-o8 (composed steps of order 4, 6, 8), endpoint-adaptive (order 4, "
+                   "swept over rtol), midpoint, implicit, cvode (Adams), cvode-bdf, ida "
+                   "(default: all that apply; a scheme that refuses the model is skipped with "
+                   "its reason)")
       ->delimiter(',');
   study_cmd
       ->add_option("--dts", study.dts,
@@ -128,6 +130,10 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--reference-dt", study.reference_dt,
                         "h of the reference: endpoint runs at h, h/2, h/4 (default: the smallest "
                         "step size)");
+  study_cmd
+      ->add_option("--reference-order", study.reference_order,
+                   "order of the reference's endpoint runs and extrapolation: 4 (default) or 2")
+      ->check(CLI::IsMember({2, 4}));
   study_cmd->add_option("--series-dt", study.time_series_dt,
                         "step size of the energy-vs-time plot (default: the step closest to "
                         "0.001 s)");

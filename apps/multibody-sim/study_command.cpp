@@ -43,19 +43,36 @@ class EnergyTrace final : public hamilton::Observer {
   long count_ = 0;
 };
 
-// A scheme as the study labels it: cvode appears twice, Adams and BDF.
+// A scheme as the study labels it: cvode appears twice, Adams and BDF; the
+// endpoint scheme at each order and adaptive (order 4, its default).
 struct StudyScheme {
   std::string label;
   std::string name;
   std::optional<std::string> cvode_method;
-  bool variable_step() const { return name == "cvode" || name == "ida"; }
+  std::optional<int> order = std::nullopt;
+  bool adaptive = false;
+  bool variable_step() const { return name == "cvode" || name == "ida" || adaptive; }
 };
 
 const std::vector<StudyScheme>& study_schemes() {
   static const std::vector<StudyScheme> all = {
-      {"endpoint", "endpoint", {}}, {"midpoint", "midpoint", {}},  {"implicit", "implicit", {}},
-      {"cvode", "cvode", "adams"},  {"cvode-bdf", "cvode", "bdf"}, {"ida", "ida", {}}};
+      {"endpoint", "endpoint", {}},
+      {"endpoint-o4", "endpoint", {}, 4},
+      {"endpoint-o6", "endpoint", {}, 6},
+      {"endpoint-o8", "endpoint", {}, 8},
+      {"endpoint-adaptive", "endpoint", {}, std::nullopt, true},
+      {"midpoint", "midpoint", {}},
+      {"implicit", "implicit", {}},
+      {"cvode", "cvode", "adams"},
+      {"cvode-bdf", "cvode", "bdf"},
+      {"ida", "ida", {}}};
   return all;
+}
+
+std::string study_scheme_list() {
+  std::string s;
+  for (const auto& sc : study_schemes()) s += (s.empty() ? "" : ", ") + sc.label;
+  return s;
 }
 
 // printf to stdout and to the summary kept for study_summary.txt.
@@ -169,8 +186,8 @@ int study_command(const StudyArgs& args) {
   for (const auto& label : args.schemes)
     if (std::none_of(study_schemes().begin(), study_schemes().end(),
                      [&](const StudyScheme& s) { return s.label == label; }))
-      throw hamilton::ModelError("--schemes: unknown scheme '" + label +
-                                 "' (endpoint, midpoint, implicit, cvode, cvode-bdf, ida)");
+      throw hamilton::ModelError("--schemes: unknown scheme '" + label + "' (" +
+                                 study_scheme_list() + ")");
   Report report;
   report.line("study of %s (%s): duration %g s, trajectory sampled every %g s", args.model.c_str(),
               model.name.c_str(), duration, sample_dt);
@@ -202,11 +219,12 @@ int study_command(const StudyArgs& args) {
       repeat, args.repeat_limit);
 
   // The reference first: every run is judged against it.
-  const Reference ref = endpoint_reference(model, args.overrides, reference_dt, sample_dt, true);
+  const Reference ref = endpoint_reference(model, args.overrides, reference_dt, sample_dt,
+                                           args.reference_order, true);
   report.line(
-      "reference: Richardson extrapolation (order 2) of the endpoint scheme from dt = "
+      "reference: Richardson extrapolation (order %d) of the order-%d endpoint scheme from dt = "
       "%g, %g s (checked against the one from %g, %g s)",
-      ref.dt / 2, ref.dt / 4, ref.dt, ref.dt / 2);
+      ref.order, ref.order, ref.dt / 2, ref.dt / 4, ref.dt, ref.dt / 2);
   report.line(
       "reference: observed order of the endpoint scheme %.2f; length scale L = %.4g m "
       "(largest centre-of-mass displacement); estimated error %.2e L",
@@ -261,6 +279,8 @@ int study_command(const StudyArgs& args) {
       o.scheme = sc.name;
       o.dt = dt;
       if (sc.cvode_method) o.cvode_method = sc.cvode_method;
+      o.order = sc.order;
+      o.adaptive = sc.adaptive;
       if (rtol) {
         o.rtol = *rtol;
         o.atol = *rtol / 100.0;

@@ -31,6 +31,7 @@ struct StudyArgs {
   bool sundials_dts = false;
   std::optional<double> sample_dt;       // common output times; default: least common multiple
   std::optional<double> reference_dt;    // h of the reference; default: the smallest dt
+  int reference_order = 4;               // of the reference's endpoint runs (2 or 4)
   std::optional<double> time_series_dt;  // dt of the energy-vs-time plot; default: closest to 1 ms
   std::string out_dir;                   // empty: study-<model name>
   int repeat = 1;                        // timing: median over repeats

@@ -1,6 +1,6 @@
 #pragma once
 // The study's reference solution: Richardson extrapolation of the endpoint
-// scheme (second order, and it runs on every model, including those the
+// scheme (of order 2 or 4, and it runs on every model, including those the
 // SUNDIALS baselines refuse). Runs at h, h/2 and h/4 give two
 // extrapolations, R1 from (h, h/2) and R2 from (h/2, h/4); R2 is the
 // reference, and max_t |R2 - R1| / L, an estimate of R1's error and thus an
@@ -20,13 +20,15 @@ struct Reference {
   double length_scale = 1.0;     // L, m: motion_length_scale of R2
   double error_estimate = 0.0;   // max_t |R2 - R1| / L
   double observed_order = 0.0;
+  int order = 2;         // of the endpoint runs, and of the extrapolation
   double seconds = 0.0;  // stepping time of the three runs
   std::string description;
 };
 
 // Throws ModelError when the endpoint scheme fails on the model (no
 // reference, no study).
+// `order`: of the endpoint runs (2 or 4; 6 and 8 observe 4 on constrained models).
 Reference endpoint_reference(const hamilton::Model& model, const Overrides& overrides, double h,
-                             double sample_dt, bool progress);
+                             double sample_dt, int order, bool progress);
 
 }  // namespace msim
