@@ -303,3 +303,43 @@ TEST(AdaptiveStep, TighterToleranceSmallerErrorAndNewtonFailuresRetried) {
 
 }  // namespace
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// --project-velocities: the reported velocities meet G v + g_t = 0 to
+// round-off, are the M-orthogonal projection (v - v_projected is M^-1 G^T x:
+// M-orthogonal to every tangent velocity), and the scheme's state is the
+// same as without the option.
+TEST(ProjectVelocities, ReportedVelocitiesMeetTheVelocityConstraintSchemeUntouched) {
+  const std::string model = HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml";
+  SimulationOptions o = Simulation::options_of(load_model(model));
+  o.dt = 1e-2;
+  Simulation raw(load_model(model), o);
+  o.project_velocities = true;
+  Simulation projected(load_model(model), o);
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_TRUE(raw.step().ok());
+    ASSERT_TRUE(projected.step().ok());
+  }
+  EXPECT_EQ(raw.state().q, projected.state().q);  // the scheme's states agree bit for bit
+  EXPECT_GT(raw.velocity_residuals().cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(projected.velocity_residuals().cwiseAbs().maxCoeff(), 1e-12);
+  // M-orthogonality: dv^T M w = 0 for a tangent w (the projection of any vector).
+  const System& sys = raw.system();
+  const int n = sys.coordinate_count();
+  Matrix M = Matrix::Zero(n, n);
+  for (const auto& b : sys.bodies())
+    M.block(b->offset(), b->offset(), b->coordinate_count(), b->coordinate_count()) =
+        b->mass_matrix();
+  Matrix G(sys.constraint_count(), n);
+  sys.constraint_jacobian(raw.state().q, raw.state().t, G);
+  const Vector dv = raw.state().v - projected.state().v;
+  const Eigen::FullPivLU<Matrix> lu(G);
+  const Matrix tangent = lu.kernel();
+  EXPECT_LT((tangent.transpose() * M * dv).cwiseAbs().maxCoeff(),
+            1e-10 * (M * dv).cwiseAbs().maxCoeff() * tangent.cwiseAbs().maxCoeff() + 1e-14);
+}
+
+}  // namespace
+}  // namespace hamilton

@@ -84,6 +84,10 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--adaptive", run.overrides.adaptive,
                     "endpoint: adaptive step size by step doubling with --rtol/--atol; --dt is "
                     "then the output interval");
+  run_cmd->add_flag("--project-velocities", run.project_velocities,
+                    "write the velocities projected M-orthogonally onto the velocity constraint "
+                    "(G v = 0) to --out and --joints; the scheme's state and the summary's "
+                    "metrics are untouched");
   run_cmd->add_flag("--step-reduction", run.step_reduction,
                     "halve a step whose Newton iteration fails and retry, growing back after "
                     "successes (as simulation.step_reduction in the model)");

@@ -24,6 +24,7 @@ int run_command(const RunArgs& args) {
   std::unique_ptr<hamilton::Scheme> scheme = hamilton::make_scheme(model.system, spec);
   options.progress = progress_bar(!args.quiet);
   if (args.step_reduction) options.step_reduction.enabled = true;
+  options.project_velocities = args.project_velocities;
 
   std::unique_ptr<hamilton::CsvWriter> csv;
   if (!args.out.empty()) csv = std::make_unique<hamilton::CsvWriter>(args.out);

@@ -104,9 +104,21 @@ std::string summary_text(const nlohmann::json& j) {
   else
     o << "result      FAILED: " << j["failure"]["reason"].get<std::string>() << "\n";
   const auto& e = j["energy"];
-  o << "energy      max |dE| " << num(e["max_abs"], "%.3e") << ", rms " << num(e["rms"], "%.3e")
-    << " (relative to " << num(e["scale"], "%.6g") << " J); projected onto the velocity "
-    << "constraint: max " << num(j["energy_projected"]["max_abs"], "%.3e") << "\n";
+  const auto& ep = j["energy_projected"]["max_abs"];
+  // The discrete energy is exact; the physical one (v projected onto the
+  // velocity constraint) is what a user compares with other tools: it leads
+  // when the two differ by more than 10x.
+  const bool physical_first = !ep.is_null() && !e["max_abs"].is_null() &&
+                              ep.get<double>() > 10.0 * e["max_abs"].get<double>();
+  if (physical_first)
+    o << "energy      max |dE| " << num(ep, "%.3e")
+      << " with v projected onto the velocity constraint (physical; relative to "
+      << num(e["scale"], "%.6g") << " J); the scheme's discrete energy: max "
+      << num(e["max_abs"], "%.3e") << ", rms " << num(e["rms"], "%.3e") << "\n";
+  else
+    o << "energy      max |dE| " << num(e["max_abs"], "%.3e") << ", rms " << num(e["rms"], "%.3e")
+      << " (relative to " << num(e["scale"], "%.6g") << " J); projected onto the velocity "
+      << "constraint: max " << num(ep, "%.3e") << "\n";
   if (!e["growth_onset"]["time"].is_null())
     o << "            |dE| passed " << num(e["growth_onset"]["threshold"], "%g")
       << " at t = " << num(e["growth_onset"]["time"], "%.4g") << " s\n";

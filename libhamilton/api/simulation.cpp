@@ -19,13 +19,24 @@ struct Simulation::Impl {
   SimulationOptions options;
   std::unique_ptr<Scheme> scheme;
   std::unique_ptr<MetricsAccumulator> metrics;
-  std::unique_ptr<IntervalStepper> stepper;  // the same stepping as simulate()
+  std::unique_ptr<IntervalStepper> stepper;      // the same stepping as simulate()
+  std::unique_ptr<VelocityProjector> projector;  // project_velocities
+  State projected;                               // the scheme's state, v projected
   long steps = 0;
   double E0 = 0.0;
   double scale = 1.0;
 
+  // The state state() reports: the scheme's, or with v projected.
+  const State& reported() const { return projector ? projected : scheme->state(); }
+  void update_projection() {
+    if (!projector) return;
+    projected = scheme->state();
+    projected.v = projector->project(scheme->state());
+  }
+
   void restart(const State& s) {
     scheme->initialize(s);
+    update_projection();
     stepper = std::make_unique<IntervalStepper>(*scheme, options.dt, options.step_reduction);
     steps = 0;
     E0 = model.system.energy(s.q, s.v);
@@ -52,6 +63,8 @@ struct Simulation::Impl {
       throw ModelError("SimulationOptions::energy_limit must be >= 0 (0: no limit)");
     options = o;
     scheme = make_scheme(model.system, o.scheme);
+    if (o.project_velocities && model.system.constraint_count() > 0)
+      projector = std::make_unique<VelocityProjector>(model.system);
     restart(model.initial.state);
   }
 
@@ -155,6 +168,7 @@ StepResult Simulation::step(double h) {
   const long k = m.steps + 1;
   const long reductions_before = m.stepper->tally().step_reductions;
   const std::optional<Failure> f = m.stepper->advance(h, k);
+  m.update_projection();
   StepResult out;
   out.newton_iterations = m.stepper->last_newton_iterations();
   out.step_reductions = m.stepper->tally().step_reductions - reductions_before;
@@ -186,7 +200,7 @@ RunResult Simulation::run(double t_end, Observer* observer) {
   const long n = std::max(1L, std::lround((t_end - t0) / m.options.dt));
   if (observer) {
     m.metrics = std::make_unique<MetricsAccumulator>(m.model.system, m.options.energy_scale);
-    m.metrics->start(state());
+    m.metrics->start(m.scheme->state());
     observer->on_start(m.model.system, state());
   }
   RunResult out;
@@ -195,14 +209,15 @@ RunResult Simulation::run(double t_end, Observer* observer) {
     out.last = step(h);
     if (!out.last.ok()) break;
     ++out.steps;
-    if (observer) observer->on_step(state(), m.metrics->observe(state()), *m.metrics);
+    // The metrics of the scheme's own state, as simulate() keeps them.
+    if (observer) observer->on_step(state(), m.metrics->observe(m.scheme->state()), *m.metrics);
   }
   return out;
 }
 
 double Simulation::time() const { return impl_->scheme->state().t; }
 long Simulation::steps() const { return impl_->steps; }
-const State& Simulation::state() const { return impl_->scheme->state(); }
+const State& Simulation::state() const { return impl_->reported(); }
 
 ConsistencyReport Simulation::set_state(const State& s, InconsistentPolicy policy) {
   const int n = system().coordinate_count();

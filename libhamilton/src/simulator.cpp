@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
+#include "hamilton/initial_conditions.hpp"
 #include "hamilton/step_failure.hpp"
 
 namespace hamilton {
@@ -23,6 +25,9 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   if (observer) observer->on_start(system, scheme.state());
 
   IntervalStepper stepper(scheme, options.dt, options.step_reduction);
+  std::optional<VelocityProjector> projector;
+  State projected;  // what the observer sees with project_velocities
+  if (options.project_velocities && system.constraint_count() > 0) projector.emplace(system);
   const long n_steps = std::lround(options.duration / options.dt);
   const long progress_every = std::max(1L, n_steps / 100);
   for (long k = 1; k <= n_steps && !out.failure; ++k) {
@@ -32,7 +37,13 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
     if (out.failure) break;
     ++out.steps;
     const Sample sample = metrics.observe(scheme.state());
-    if (observer) observer->on_step(scheme.state(), sample, metrics);
+    if (observer && projector) {
+      projected = scheme.state();
+      projected.v = projector->project(scheme.state());
+      observer->on_step(projected, sample, metrics);
+    } else if (observer) {
+      observer->on_step(scheme.state(), sample, metrics);
+    }
     if (options.energy_limit > 0.0 && !(std::abs(sample.energy_change) <= options.energy_limit)) {
       out.failure = Failure{scheme.state().t,
                             k,

@@ -36,6 +36,10 @@ struct SimulationOptions {
   double energy_scale = 0.0;     ///< J, for relative energy changes; <= 0: |E0|
   double energy_limit = 0.0;     ///< stop with Diverged once |dE| / scale exceeds it; 0: never
   StepReduction step_reduction;  ///< halve and retry a failed step (off by default), as `run`
+  /// state() (and run()'s observers) report the velocities projected
+  /// M-orthogonally onto the velocity constraint; the scheme's own state is
+  /// untouched (`run --project-velocities`).
+  bool project_velocities = false;
 };
 
 /// The outcome of step() or of the last step of run(): Ok, or why not.
@@ -122,7 +126,9 @@ class Simulation {
   double time() const;
   /// Steps completed since construction or the last set_state().
   long steps() const;
-  /// The current state: t (s), q, v (system coordinates), lambda (multipliers).
+  /// The current state: t (s), q, v (system coordinates), lambda
+  /// (multipliers); v projected onto the velocity constraint with
+  /// options().project_velocities.
   const State& state() const;
   /// Replaces the state (t, q, v; lambda is recomputed) after making it
   /// consistent with the constraints by `policy`; restarts the scheme and

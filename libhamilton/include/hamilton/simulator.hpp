@@ -61,6 +61,9 @@ struct RunOptions {
   /// conservative system a change of the whole energy scale is divergence.
   double energy_limit = 0.0;
   StepReduction step_reduction;  ///< halve and retry failed steps (off by default)
+  /// Observers see the velocities projected M-orthogonally onto the velocity
+  /// constraint (G v + g_t = 0); the scheme's state and the metrics are untouched.
+  bool project_velocities = false;
   /// Called about every 1% of the run with the fraction done.
   std::function<void(double)> progress;
 };
