@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Reproduces docs/accuracy-cost.md: the study of the five models, written to
+# (the reference is the order-4 endpoint step extrapolated: its --reference-dt
+# sits where its error is far below the runs', above its round-off floor)
 # docs/accuracy-cost/<model>/. Run from the repo root after building
 # (cmake --build build). The five take about 2.2 minutes on the 2-core
 # machine at load ~1 (bowl 2 s ... 10-link chain 86 s, 2026-12-15); pass
@@ -20,17 +22,17 @@ models=("$@")
 [ ${#models[@]} -eq 0 ] && models=(bowl S2 S4 ur5 S3)
 for m in "${models[@]}"; do
   case $m in
-    bowl) run bowl models/bowl.yaml --dt-range 0.04,0.0003125 \
+    bowl) run bowl models/bowl.yaml --dt-range 0.04,0.0003125 --reference-dt 0.0025 \
             --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10,1e-11,1e-12 ;;
     S2) run S2_double_pendulum models/S2_double_pendulum.yaml --duration 2 \
-          --dt-range 0.01,0.000625 --reference-dt 0.0003125 \
+          --dt-range 0.01,0.000625 --reference-dt 0.00125 \
           --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10,1e-11 ;;
     S4) run S4_fourbar models/S4_fourbar.yaml --duration 2 --dt-range 0.01,0.000625 \
-          --reference-dt 0.0003125 --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10 ;;
-    ur5) run ur5 models/urdf/ur5_robot.urdf --duration 1 --dt-range 0.004,0.0005 \
+          --reference-dt 0.00125 --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10 ;;
+    ur5) run ur5 models/urdf/ur5_robot.urdf --duration 1 --dt-range 0.004,0.0005 --reference-dt 0.001 \
            --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9 ;;
     S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.005,0.000625 \
-          --reference-dt 0.00015625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
+          --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
     *) echo "unknown model '$m' (bowl S2 S3 S4 ur5)" >&2; exit 2 ;;
   esac
 done

@@ -147,12 +147,6 @@ TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {
   EXPECT_THROW(s.step(0.0), ModelError);
 }
 
-}  // namespace
-}  // namespace hamilton
-
-namespace hamilton {
-namespace {
-
 // ---- Observed orders against an independent solution ----
 
 struct Endpoint {
@@ -181,6 +175,16 @@ Endpoint run_to(const std::string& model, double t_end, double dt, const SchemeS
   return out;
 }
 
+// The independent solution: CVODE BDF at rtol 1e-13, atol 1e-15.
+SchemeSpec tight_cvode() {
+  SchemeSpec s;
+  s.name = "cvode";
+  s.cvode_method = "bdf";
+  s.rtol = 1e-13;
+  s.atol = 1e-15;
+  return s;
+}
+
 SchemeSpec endpoint_of_order(int order) {
   SchemeSpec s;
   s.order = order;
@@ -202,11 +206,7 @@ std::string order_model_label(const testing::TestParamInfo<const char*>& p) {
 TEST_P(OrderOn, Order4AgainstATightCvodeRun) {
   const std::string model = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam();
   const double T = 1.0;
-  SchemeSpec cvode;
-  cvode.name = "cvode";
-  cvode.cvode_method = "bdf";
-  cvode.rtol = 1e-13;
-  cvode.atol = 1e-15;
+  const SchemeSpec cvode = tight_cvode();
   const Endpoint reference = run_to(model, T, 0.1, cvode);
   ASSERT_TRUE(reference.ok);
   const Endpoint o8 = run_to(model, T, 2.5e-3, endpoint_of_order(8));
@@ -236,22 +236,12 @@ INSTANTIATE_TEST_SUITE_P(Models, OrderOn,
                                          "S4_fourbar.yaml", "bowl.yaml"),
                          order_model_label);
 
-}  // namespace
-}  // namespace hamilton
-
-namespace hamilton {
-namespace {
-
 // The goal: --adaptive --rtol 1e-8 on the double pendulum (order 4,
 // the adaptive default) within 1e-6 m of a tight CVODE run at 2 s; energy
 // and constraints exact at every accepted step.
 TEST(AdaptiveStep, DoublePendulumWithin1e6MetresAt2Seconds) {
   const std::string model = HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml";
-  SchemeSpec cvode;
-  cvode.name = "cvode";
-  cvode.cvode_method = "bdf";
-  cvode.rtol = 1e-13;
-  cvode.atol = 1e-15;
+  const SchemeSpec cvode = tight_cvode();
   const Endpoint reference = run_to(model, 2.0, 0.1, cvode);
   SchemeSpec adaptive;
   adaptive.adaptive = true;
@@ -271,11 +261,7 @@ TEST(AdaptiveStep, DoublePendulumWithin1e6MetresAt2Seconds) {
 // for the stiff chain's first step) is retried smaller, not fatal.
 TEST(AdaptiveStep, TighterToleranceSmallerErrorAndNewtonFailuresRetried) {
   const std::string model = HAMILTON_MODELS_DIR "/S1_pendulum.yaml";
-  SchemeSpec cvode;
-  cvode.name = "cvode";
-  cvode.cvode_method = "bdf";
-  cvode.rtol = 1e-13;
-  cvode.atol = 1e-15;
+  const SchemeSpec cvode = tight_cvode();
   const Endpoint reference = run_to(model, 1.0, 0.1, cvode);
   double last = 1.0;
   for (double rtol : {1e-5, 1e-7, 1e-9}) {
@@ -300,12 +286,6 @@ TEST(AdaptiveStep, TighterToleranceSmallerErrorAndNewtonFailuresRetried) {
   EXPECT_GT(scheme.newton_failures() + scheme.rejected_steps(), 0);
   EXPECT_DOUBLE_EQ(scheme.state().t, 0.05);
 }
-
-}  // namespace
-}  // namespace hamilton
-
-namespace hamilton {
-namespace {
 
 // --project-velocities: the reported velocities meet G v + g_t = 0 to
 // round-off, are the M-orthogonal projection (v - v_projected is M^-1 G^T x:

@@ -99,6 +99,9 @@ std::string summary_text(const nlohmann::json& j) {
   o << "scheme      " << j["scheme"].get<std::string>() << " ("
     << j["scheme_description"].get<std::string>() << "), dt " << num(j["dt"], "%g") << " s, "
     << num(j["duration"], "%g") << " s, " << j["steps"].get<long>() << " steps\n";
+  // Variable-step schemes (adaptive endpoint, SUNDIALS) take their own steps.
+  if (j["internal_steps"].get<long>() != j["steps"].get<long>())
+    o << "internal    " << j["internal_steps"].get<long>() << " steps of the integrator\n";
   if (j["completed"].get<bool>())
     o << "result      completed\n";
   else
