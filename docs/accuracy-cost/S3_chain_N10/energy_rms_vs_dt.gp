@@ -8,6 +8,6 @@ set key outside right
 set xlabel 'time step dt (s)'
 set ylabel 'rms energy change dE (relative)'
 set title 'S3_N10: rms energy change vs dt'
-schemes = 'endpoint'
-colours = '#9400d3'
+schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8'
+colours = '#9400d3 #cc79a7 #882255 #332288'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:8 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
