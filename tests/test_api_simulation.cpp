@@ -88,7 +88,9 @@ TEST(Simulation, StepReductionIsTheCommandLines) {
 
 TEST(Simulation, MisuseThrowsActionableErrors) {
   Simulation sim = Simulation::load(HAMILTON_MODELS_DIR "/S1_pendulum.yaml");
-  EXPECT_THROW(sim.step(-1.0), ModelError);
+  // A zero or non-finite step; h < 0 is a backward step (test_composition.cpp).
+  EXPECT_THROW(sim.step(0.0), ModelError);
+  EXPECT_THROW(sim.step(std::nan("")), ModelError);
   EXPECT_THROW(sim.run(sim.time()), ModelError);
   EXPECT_THROW(sim.body_state("nobody"), ModelError);
   EXPECT_THROW(sim.joint_state("nojoint"), ModelError);
