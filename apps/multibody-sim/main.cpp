@@ -29,8 +29,11 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
   cmd->add_option("--ida-form", o.ida_form,
                   "index2 (default: velocity constraint, the paper's) or ggl (stabilised: "
                   "position and velocity constraints)");
-  cmd->add_option("--rtol", o.rtol, "relative tolerance of cvode/ida (default 1e-8)");
-  cmd->add_option("--atol", o.atol, "absolute tolerance of cvode/ida (default 1e-10)");
+  cmd->add_option("--rtol", o.rtol,
+                  "relative tolerance of cvode/ida and of --adaptive (default 1e-8)");
+  cmd->add_option("--atol", o.atol,
+                  "absolute tolerance of cvode/ida (default 1e-10) and of --adaptive (default "
+                  "rtol/100)");
 }
 
 }  // namespace
@@ -73,6 +76,19 @@ int main(int argc, char** argv) {
                       "CSV of body poses, one row per step: t, then per body BODY.x, .y, .z "
                       "(m, world, body frame origin) and BODY.qw, .qx, .qy, .qz (unit "
                       "quaternion, w >= 0): MuJoCo's free-joint qpos order");
+  run_cmd
+      ->add_option("--order", run.overrides.order,
+                   "endpoint: order of the step, 2 (default; 4 with --adaptive), 4, 6 or 8 "
+                   "(symmetric compositions of endpoint steps: energy and constraints stay "
+                   "exact; on constrained models 6 and 8 observe order 4, docs/theory.md)")
+      ->check(CLI::IsMember({2, 4, 6, 8}));
+  run_cmd->add_flag("--adaptive", run.overrides.adaptive,
+                    "endpoint: adaptive step size by step doubling with --rtol/--atol; --dt is "
+                    "then the output interval");
+  run_cmd->add_flag("--project-velocities", run.project_velocities,
+                    "write the velocities projected M-orthogonally onto the velocity constraint "
+                    "(G v = 0) to --out and --joints; the scheme's state and the summary's "
+                    "metrics are untouched");
   run_cmd->add_flag("--step-reduction", run.step_reduction,
                     "halve a step whose Newton iteration fails and retry, growing back after "
                     "successes (as simulation.step_reduction in the model)");
@@ -88,9 +104,11 @@ int main(int argc, char** argv) {
   study_cmd->add_option("MODEL", study.model, "model file (.yaml or .urdf)")->required();
   study_cmd
       ->add_option("--schemes", study.schemes,
-                   "schemes to run, comma separated: endpoint, midpoint, implicit, cvode "
-                   "(Adams), cvode-bdf, ida (default: all that apply; a scheme that refuses "
-                   "the model is skipped with its reason)")
+                   "schemes to run, comma separated: endpoint, endpoint-o4, endpoint-o6, "
+                   "endpoint-o8 (composed steps of order 4, 6, 8), endpoint-adaptive (order 4, "
+                   "swept over rtol), midpoint, implicit, cvode (Adams), cvode-bdf, ida "
+                   "(default: all that apply; a scheme that refuses the model is skipped with "
+                   "its reason)")
       ->delimiter(',');
   study_cmd
       ->add_option("--dts", study.dts,
@@ -117,6 +135,10 @@ int main(int argc, char** argv) {
   study_cmd->add_option("--reference-dt", study.reference_dt,
                         "h of the reference: endpoint runs at h, h/2, h/4 (default: the smallest "
                         "step size)");
+  study_cmd
+      ->add_option("--reference-order", study.reference_order,
+                   "order of the reference's endpoint runs and extrapolation: 4 (default) or 2")
+      ->check(CLI::IsMember({2, 4}));
   study_cmd->add_option("--series-dt", study.time_series_dt,
                         "step size of the energy-vs-time plot (default: the step closest to "
                         "0.001 s)");

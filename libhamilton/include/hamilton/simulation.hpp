@@ -7,7 +7,7 @@
 // reason is the text the command line prints for the same failure
 // (step_failure.hpp). Exceptions (ModelError) are for invalid input and
 // misuse only: an unknown body or joint name, a state of the wrong size, a
-// non-positive step, a scheme that cannot run the model.
+// zero step, a scheme that cannot run the model.
 //
 // Threads: a Simulation touches no global mutable state; several may run in
 // parallel threads, each on its own Simulation (tests/test_api_threads.cpp).
@@ -36,6 +36,10 @@ struct SimulationOptions {
   double energy_scale = 0.0;     ///< J, for relative energy changes; <= 0: |E0|
   double energy_limit = 0.0;     ///< stop with Diverged once |dE| / scale exceeds it; 0: never
   StepReduction step_reduction;  ///< halve and retry a failed step (off by default), as `run`
+  /// state() (and run()'s observers) report the velocities projected
+  /// M-orthogonally onto the velocity constraint; the scheme's own state is
+  /// untouched (`run --project-velocities`).
+  bool project_velocities = false;
 };
 
 /// The outcome of step() or of the last step of run(): Ok, or why not.
@@ -106,7 +110,9 @@ class Simulation {
 
   /// Advances by options().dt seconds.
   StepResult step();
-  /// Advances by h seconds (h > 0; a Hamilton's-law step of any size). With
+  /// Advances by h seconds (a Hamilton's-law step of any size; h < 0 steps
+  /// backward, endpoint and midpoint only: the step is symmetric, so step(h)
+  /// then step(-h) returns to the state to round-off). With
   /// options().step_reduction enabled a failed step is retried in sub-steps
   /// of dt / 2^k, exactly as the command line's `run` does.
   StepResult step(double h);
@@ -120,7 +126,9 @@ class Simulation {
   double time() const;
   /// Steps completed since construction or the last set_state().
   long steps() const;
-  /// The current state: t (s), q, v (system coordinates), lambda (multipliers).
+  /// The current state: t (s), q, v (system coordinates), lambda
+  /// (multipliers); v projected onto the velocity constraint with
+  /// options().project_velocities.
   const State& state() const;
   /// Replaces the state (t, q, v; lambda is recomputed) after making it
   /// consistent with the constraints by `policy`; restarts the scheme and

@@ -1,0 +1,325 @@
+// Higher order by symmetric composition (composition.hpp, composed_scheme.hpp)
+// and the adaptive endpoint scheme (adaptive_scheme.hpp): the coefficients
+// against the order conditions and on an independent integrator, the
+// endpoint step's symmetry on every model, observed orders against a tight
+// CVODE run, exact invariants at every order and step size.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "hamilton/adaptive_scheme.hpp"
+#include "hamilton/composition.hpp"
+#include "hamilton/errors.hpp"
+#include "hamilton/simulation.hpp"
+#include "model/load_model.hpp"
+
+namespace hamilton {
+namespace {
+
+// ---- The coefficients, independently of the multibody code ----
+
+TEST(Composition, CoefficientsAreSymmetricSumToOneAndMeetTheOddMomentConditions) {
+  for (const Composition& c : compositions()) {
+    SCOPED_TRACE(std::string(c.name));
+    const auto& g = c.gamma;
+    long double sum = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+      EXPECT_EQ(g[i], g[g.size() - 1 - i]);
+      sum += g[i];
+    }
+    EXPECT_NEAR(static_cast<double>(sum), 1.0, 4e-16);
+    // Necessary conditions of a symmetric composition of order p:
+    // sum gamma^k = 0 for odd k = 3 .. p-1 (Hairer, Lubich, Wanner V.3).
+    for (int k = 3; k < c.order; k += 2) {
+      long double m = 0;
+      for (double x : g) m += std::pow(static_cast<long double>(x), k);
+      EXPECT_NEAR(static_cast<double>(m), 0.0, 1e-14) << "moment " << k;
+    }
+  }
+}
+
+// Stormer-Verlet on the pendulum q'' = -sin q in long double, composed.
+void verlet(long double& q, long double& p, long double h) {
+  p -= 0.5L * h * std::sin(q);
+  q += h * p;
+  p -= 0.5L * h * std::sin(q);
+}
+
+long double composed_error(const Composition& c, int n) {
+  long double q = 1, p = 0;
+  const long double h = 1.0L / n;
+  for (int i = 0; i < n; ++i)
+    for (double g : c.gamma) verlet(q, p, g * h);
+  // Reference: classical RK4 with 20000 steps (error ~1e-18).
+  long double Q = 1, P = 0;
+  const long double H = 1.0L / 20000;
+  for (int i = 0; i < 20000; ++i) {
+    const long double k1q = P, k1p = -std::sin(Q);
+    const long double k2q = P + 0.5L * H * k1p, k2p = -std::sin(Q + 0.5L * H * k1q);
+    const long double k3q = P + 0.5L * H * k2p, k3p = -std::sin(Q + 0.5L * H * k2q);
+    const long double k4q = P + H * k3p, k4p = -std::sin(Q + H * k3q);
+    Q += H / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    P += H / 6 * (k1p + 2 * k2p + 2 * k3p + k4p);
+  }
+  return std::abs(q - Q) + std::abs(p - P);
+}
+
+// The full order conditions (not only the moments) hold: on a non-linear
+// problem whose flows do not commute, the composed Verlet step shows its order.
+TEST(Composition, ComposedVerletShowsTheOrderOnThePendulum) {
+  for (const Composition& c : compositions()) {
+    SCOPED_TRACE(std::string(c.name));
+    const int n = c.order == 8 ? 4 : 8;
+    const double rate =
+        std::log2(static_cast<double>(composed_error(c, n) / composed_error(c, 2 * n)));
+    EXPECT_NEAR(rate, c.order, 0.3);
+  }
+}
+
+TEST(Composition, OrderChoiceAndUnknownNames) {
+  EXPECT_EQ(composition_for_order(2).gamma.size(), 1u);
+  EXPECT_EQ(composition_for_order(4).order, 4);
+  EXPECT_EQ(composition_for_order(6).order, 6);
+  EXPECT_EQ(composition_for_order(8).order, 8);
+  EXPECT_THROW(composition_for_order(3), ModelError);
+  EXPECT_THROW(composition_named("rk4"), ModelError);
+}
+
+// ---- The endpoint step is symmetric, on every model ----
+
+std::vector<std::string> every_model() {
+  std::vector<std::string> files;
+  for (const char* dir : {"", "/hard_cases", "/urdf"})
+    for (const auto& e :
+         std::filesystem::directory_iterator(HAMILTON_MODELS_DIR + std::string(dir)))
+      if (e.path().extension() == ".yaml" || e.path().extension() == ".urdf")
+        files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+class EveryModel : public testing::TestWithParam<std::string> {};
+
+// advance(h) then advance(-h) returns to the start: the step's adjoint is
+// itself, the premise of the compositions.
+TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
+  Simulation sim = Simulation::load(GetParam());
+  SimulationOptions o = sim.options();
+  o.scheme.name = "endpoint";
+  o.scheme.order = 2;
+  o.scheme.adaptive = false;
+  Simulation s(load_model(GetParam()), o);
+  const State start = s.state();
+  // The model's dt; the stiff spring chain's Newton needs a step below its
+  // 0.3 ms period (it runs with step reduction).
+  double h = o.dt;
+  while (!s.step(h).ok() && h > 1e-3 * o.dt) h /= 8;
+  ASSERT_TRUE(s.step(-h).ok());
+  // Round-off: eps |q| in the positions, amplified 2/h in v2 = 2 dq/h - v1.
+  const double q_scale = std::max(1.0, start.q.cwiseAbs().maxCoeff());
+  const double v_scale = std::max(1.0, start.v.cwiseAbs().maxCoeff()) + q_scale / h;
+  const double eps = std::numeric_limits<double>::epsilon();
+  EXPECT_LE((s.state().q - start.q).cwiseAbs().maxCoeff(), 64 * eps * q_scale);
+  EXPECT_LE((s.state().v - start.v).cwiseAbs().maxCoeff(), 64 * eps * v_scale);
+  EXPECT_NEAR(s.time(), start.t, 1e-15);
+}
+
+std::string model_label(const testing::TestParamInfo<std::string>& info) {
+  std::string n = std::filesystem::path(info.param).stem().string();
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, EveryModel, testing::ValuesIn(every_model()), model_label);
+
+TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {
+  Model m = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");
+  SimulationOptions o = Simulation::options_of(m);
+  o.scheme.name = "cvode";
+  Simulation s(std::move(m), o);
+  EXPECT_THROW(s.step(-1e-3), ModelError);
+  EXPECT_THROW(s.step(0.0), ModelError);
+}
+
+// ---- Observed orders against an independent solution ----
+
+struct Endpoint {
+  State state;
+  double max_dE = 0.0, max_g = 0.0;
+  bool ok = true;
+};
+
+// Runs `model` to t_end with the given scheme settings; the worst |dE| and
+// |g| over the steps.
+Endpoint run_to(const std::string& model, double t_end, double dt, const SchemeSpec& spec) {
+  Model m = load_model(model);
+  SimulationOptions o = Simulation::options_of(m);
+  o.scheme = spec;
+  o.dt = dt;
+  Simulation s(std::move(m), o);
+  Endpoint out;
+  const long n = std::lround(t_end / dt);
+  for (long k = 1; k <= n && out.ok; ++k) {
+    out.ok = s.step(k == n ? t_end - s.time() : dt).ok();
+    out.max_dE = std::max(out.max_dE, std::abs(s.energy_change()));
+    if (s.system().constraint_count() > 0)
+      out.max_g = std::max(out.max_g, s.position_residuals().cwiseAbs().maxCoeff());
+  }
+  out.state = s.state();
+  return out;
+}
+
+// The independent solution: CVODE BDF at rtol 1e-13, atol 1e-15.
+SchemeSpec tight_cvode() {
+  SchemeSpec s;
+  s.name = "cvode";
+  s.cvode_method = "bdf";
+  s.rtol = 1e-13;
+  s.atol = 1e-15;
+  return s;
+}
+
+SchemeSpec endpoint_of_order(int order) {
+  SchemeSpec s;
+  s.order = order;
+  return s;
+}
+
+double distance(const State& a, const State& b) { return (a.q - b.q).cwiseAbs().maxCoeff(); }
+
+class OrderOn : public testing::TestWithParam<const char*> {};
+
+std::string order_model_label(const testing::TestParamInfo<const char*>& p) {
+  const std::string n = p.param;
+  return n.substr(0, std::min(n.find('_'), n.find('.')));
+}
+
+// Order 4 between dt = 1e-2 and 5e-3, against CVODE BDF at rtol
+// 1e-13 (its own error bounded by its distance from the order-8 run, which
+// must lie far below the errors judged); the invariants exact at each.
+TEST_P(OrderOn, Order4AgainstATightCvodeRun) {
+  const std::string model = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam();
+  const double T = 1.0;
+  const SchemeSpec cvode = tight_cvode();
+  const Endpoint reference = run_to(model, T, 0.1, cvode);
+  ASSERT_TRUE(reference.ok);
+  const Endpoint o8 = run_to(model, T, 2.5e-3, endpoint_of_order(8));
+  const double reference_error = distance(o8.state, reference.state);
+  // Order 6 and 8 compositions observe order 4 on constrained models
+  // (docs/theory.md): only order 4 is held to its order here.
+  for (int order : {4}) {
+    const Endpoint coarse = run_to(model, T, 1e-2, endpoint_of_order(order));
+    const Endpoint fine = run_to(model, T, 5e-3, endpoint_of_order(order));
+    ASSERT_TRUE(coarse.ok && fine.ok);
+    const double e1 = distance(coarse.state, reference.state);
+    const double e2 = distance(fine.state, reference.state);
+    std::printf(
+        "%s order %d: error %.3e at 1e-2, %.3e at 5e-3 (rate %.2f); reference %.1e; "
+        "|dE| %.1e, |g| %.1e\n",
+        GetParam(), order, e1, e2, std::log2(e1 / e2), reference_error,
+        std::max(coarse.max_dE, fine.max_dE), std::max(coarse.max_g, fine.max_g));
+    EXPECT_LT(reference_error, 0.05 * e2) << "the reference cannot judge order " << order;
+    EXPECT_NEAR(std::log2(e1 / e2), order, 0.3) << "order " << order;
+    EXPECT_LE(std::max(coarse.max_dE, fine.max_dE), 1e-13);
+    EXPECT_LE(std::max(coarse.max_g, fine.max_g), 1e-14);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, OrderOn,
+                         testing::Values("S1_pendulum.yaml", "S2_double_pendulum.yaml",
+                                         "S4_fourbar.yaml", "bowl.yaml"),
+                         order_model_label);
+
+// The goal: --adaptive --rtol 1e-8 on the double pendulum (order 4,
+// the adaptive default) within 1e-6 m of a tight CVODE run at 2 s; energy
+// and constraints exact at every accepted step.
+TEST(AdaptiveStep, DoublePendulumWithin1e6MetresAt2Seconds) {
+  const std::string model = HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml";
+  const SchemeSpec cvode = tight_cvode();
+  const Endpoint reference = run_to(model, 2.0, 0.1, cvode);
+  SchemeSpec adaptive;
+  adaptive.adaptive = true;
+  adaptive.rtol = 1e-8;
+  const Endpoint run = run_to(model, 2.0, 0.01, adaptive);
+  ASSERT_TRUE(reference.ok && run.ok);
+  EXPECT_NEAR(run.state.t, 2.0, 0.0);  // lands on the output time
+  const double error = distance(run.state, reference.state);
+  std::printf("adaptive rtol 1e-8: error %.3e m at 2 s, |dE| %.1e, |g| %.1e\n", error, run.max_dE,
+              run.max_g);
+  EXPECT_LT(error, 1e-6);
+  EXPECT_LE(run.max_dE, 1e-13);
+  EXPECT_LE(run.max_g, 1e-14);
+}
+
+// Tighter tolerance, smaller error; a Newton failure (a step far too large
+// for the stiff chain's first step) is retried smaller, not fatal.
+TEST(AdaptiveStep, TighterToleranceSmallerErrorAndNewtonFailuresRetried) {
+  const std::string model = HAMILTON_MODELS_DIR "/S1_pendulum.yaml";
+  const SchemeSpec cvode = tight_cvode();
+  const Endpoint reference = run_to(model, 1.0, 0.1, cvode);
+  double last = 1.0;
+  for (double rtol : {1e-5, 1e-7, 1e-9}) {
+    SchemeSpec a;
+    a.adaptive = true;
+    a.rtol = rtol;
+    const Endpoint r = run_to(model, 1.0, 0.1, a);
+    ASSERT_TRUE(r.ok);
+    const double e = distance(r.state, reference.state);
+    EXPECT_LT(e, 0.5 * last) << "rtol " << rtol;
+    last = e;
+  }
+  Model stiff = load_model(HAMILTON_MODELS_DIR "/hard_cases/stiff_spring_chain.yaml");
+  AdaptiveOptions ao;
+  ao.rtol = 1e-6;
+  ao.atol = 1e-8;
+  HamiltonOptions ho;
+  ho.newton = stiff.simulation.newton;
+  AdaptiveScheme scheme(stiff.system, ho, composition_for_order(4), ao);
+  scheme.initialize(stiff.initial.state);
+  ASSERT_TRUE(scheme.advance(0.05).ok());
+  EXPECT_GT(scheme.newton_failures() + scheme.rejected_steps(), 0);
+  EXPECT_DOUBLE_EQ(scheme.state().t, 0.05);
+}
+
+// --project-velocities: the reported velocities meet G v + g_t = 0 to
+// round-off, are the M-orthogonal projection (v - v_projected is M^-1 G^T x:
+// M-orthogonal to every tangent velocity), and the scheme's state is the
+// same as without the option.
+TEST(ProjectVelocities, ReportedVelocitiesMeetTheVelocityConstraintSchemeUntouched) {
+  const std::string model = HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml";
+  SimulationOptions o = Simulation::options_of(load_model(model));
+  o.dt = 1e-2;
+  Simulation raw(load_model(model), o);
+  o.project_velocities = true;
+  Simulation projected(load_model(model), o);
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_TRUE(raw.step().ok());
+    ASSERT_TRUE(projected.step().ok());
+  }
+  EXPECT_EQ(raw.state().q, projected.state().q);  // the scheme's states agree bit for bit
+  EXPECT_GT(raw.velocity_residuals().cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LT(projected.velocity_residuals().cwiseAbs().maxCoeff(), 1e-12);
+  // M-orthogonality: dv^T M w = 0 for a tangent w (the projection of any vector).
+  const System& sys = raw.system();
+  const int n = sys.coordinate_count();
+  Matrix M = Matrix::Zero(n, n);
+  for (const auto& b : sys.bodies())
+    M.block(b->offset(), b->offset(), b->coordinate_count(), b->coordinate_count()) =
+        b->mass_matrix();
+  Matrix G(sys.constraint_count(), n);
+  sys.constraint_jacobian(raw.state().q, raw.state().t, G);
+  const Vector dv = raw.state().v - projected.state().v;
+  const Eigen::FullPivLU<Matrix> lu(G);
+  const Matrix tangent = lu.kernel();
+  EXPECT_LT((tangent.transpose() * M * dv).cwiseAbs().maxCoeff(),
+            1e-10 * (M * dv).cwiseAbs().maxCoeff() * tangent.cwiseAbs().maxCoeff() + 1e-14);
+}
+
+}  // namespace
+}  // namespace hamilton
