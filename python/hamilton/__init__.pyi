@@ -122,13 +122,17 @@ class Simulation:
                  energy_scale: float = ..., energy_limit: float = ...,
                  step_reduction: bool = ..., max_halvings: int = ...,
                  rtol: Optional[float] = ..., atol: Optional[float] = ...,
-                 cvode_method: str = ..., ida_form: str = ...) -> None: ...
+                 cvode_method: str = ..., ida_form: str = ...,
+                 order: Optional[int] = ..., adaptive: bool = ...,
+                 project_velocities: bool = ...) -> None: ...
     @staticmethod
     def load(path: _Path, *, scheme: str = ..., dt: float = ...,
              energy_scale: float = ..., energy_limit: float = ...,
              step_reduction: bool = ..., max_halvings: int = ...,
              rtol: Optional[float] = ..., atol: Optional[float] = ...,
-             cvode_method: str = ..., ida_form: str = ...) -> Simulation: ...
+             cvode_method: str = ..., ida_form: str = ...,
+                 order: Optional[int] = ..., adaptive: bool = ...,
+                 project_velocities: bool = ...) -> Simulation: ...
     def step(self, h: float = ...) -> StepResult: ...
     def run(self, t_end: float,
             observer: Optional[Union[_Observer, Callable[[State, Sample], object]]] = None
@@ -209,4 +213,6 @@ def simulate(path_or_model: Union[_Path, Model], *, dt: Optional[float] = None,
              energy_scale: float = ..., energy_limit: float = ...,
              step_reduction: bool = ..., max_halvings: int = ...,
              rtol: Optional[float] = ..., atol: Optional[float] = ...,
-             cvode_method: str = ..., ida_form: str = ...) -> Trajectory: ...
+             cvode_method: str = ..., ida_form: str = ...,
+                 order: Optional[int] = ..., adaptive: bool = ...,
+                 project_velocities: bool = ...) -> Trajectory: ...

@@ -48,7 +48,8 @@ std::vector<std::string> joint_names(const hamilton::System& system, bool with_c
 
 /// `base` with the keyword options a Python caller gave (scheme, dt,
 /// energy_scale, energy_limit, step_reduction, max_halvings, rtol, atol,
-/// cvode_method, ida_form); an unknown keyword is a TypeError.
+/// cvode_method, ida_form, order, adaptive, project_velocities); an unknown
+/// keyword is a TypeError.
 hamilton::SimulationOptions options_with(hamilton::SimulationOptions base, const py::kwargs& kw,
                                          const std::vector<std::string>& also_allowed = {});
 

@@ -98,11 +98,17 @@ hamilton::SimulationOptions options_with(hamilton::SimulationOptions o, const py
       o.scheme.cvode_method = py::cast<std::string>(value);
     } else if (key == "ida_form") {
       o.scheme.ida_form = py::cast<std::string>(value);
+    } else if (key == "order") {
+      o.scheme.order = py::cast<std::optional<int>>(value);
+    } else if (key == "adaptive") {
+      o.scheme.adaptive = py::cast<bool>(value);
+    } else if (key == "project_velocities") {
+      o.project_velocities = py::cast<bool>(value);
     } else if (std::find(also_allowed.begin(), also_allowed.end(), key) == also_allowed.end()) {
       throw py::type_error(
           "unknown option '" + key +
           "' (options: scheme, dt, energy_scale, energy_limit, step_reduction, max_halvings, "
-          "rtol, atol, cvode_method, ida_form)");
+          "rtol, atol, cvode_method, ida_form, order, adaptive, project_velocities)");
     }
   }
   return o;

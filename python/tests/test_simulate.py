@@ -86,3 +86,18 @@ def test_a_model_may_be_simulated_twice(models):
     a = hamilton.simulate(model, duration=0.1)
     b = hamilton.simulate(model, duration=0.1)   # loaded again from its file
     np.testing.assert_array_equal(a.q, b.q)
+
+
+def test_order_keyword_gives_fourth_order_with_exact_energy(models):
+    """order=4 (the composed endpoint step) against a tight CVODE BDF run: the
+    error falls by about 2^4 when dt halves, and the energy stays exact."""
+    ref = hamilton.simulate(models / "bowl.yaml", scheme="cvode", cvode_method="bdf",
+                            rtol=1e-13, atol=1e-15, dt=0.5, duration=1.0)
+    errors = []
+    for dt in (1e-2, 5e-3):
+        traj = hamilton.simulate(models / "bowl.yaml", dt=dt, duration=1.0, order=4)
+        assert traj.completed
+        assert np.max(np.abs(traj.energy_change)) < 1e-13
+        errors.append(np.max(np.abs(traj.q[-1] - ref.q[-1])))
+    observed = np.log2(errors[0] / errors[1])
+    assert 3.7 < observed < 4.3, (errors, observed)
