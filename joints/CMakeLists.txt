@@ -5,7 +5,6 @@ add_library(hamilton_joints
   point_on_surface.cpp
   surface.cpp
   polynomial_surface.cpp
-  rotation.cpp
   frame.cpp
   bilinear_constraint.cpp
   frame_joint.cpp

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "hamilton/errors.hpp"
-#include "rotation.hpp"
+#include "hamilton/rotation.hpp"
 
 namespace hamilton {
 

@@ -1,6 +1,6 @@
 #include "spherical_joint.hpp"
 
-#include "rotation.hpp"
+#include "hamilton/rotation.hpp"
 
 namespace hamilton {
 

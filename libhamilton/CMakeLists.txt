@@ -18,6 +18,7 @@ add_library(hamilton_core
   src/newton.cpp
   src/potential.cpp
   src/redundancy.cpp
+  src/rotation.cpp
   src/saddle_point_system.cpp
   src/scheme.cpp
   src/structural_pattern.cpp

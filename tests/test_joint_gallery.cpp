@@ -13,8 +13,8 @@
 #include <string>
 
 #include "hamilton/errors.hpp"
+#include "hamilton/rotation.hpp"
 #include "hamilton/simulation.hpp"
-#include "joints/rotation.hpp"
 
 namespace hamilton {
 namespace {

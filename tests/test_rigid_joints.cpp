@@ -36,6 +36,7 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/initial_conditions.hpp"
+#include "hamilton/rotation.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/cylindrical_joint.hpp"
 #include "joints/distance_joint.hpp"
@@ -44,7 +45,6 @@
 #include "joints/planar_joint.hpp"
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
-#include "joints/rotation.hpp"
 #include "joints/spherical_joint.hpp"
 #include "joints/universal_joint.hpp"
 

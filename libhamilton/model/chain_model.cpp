@@ -9,8 +9,8 @@
 #include "effects/joint_spring.hpp"
 #include "effects/spring.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/rotation.hpp"
 #include "joints/revolute_joint.hpp"
-#include "joints/rotation.hpp"
 
 namespace hamilton {
 

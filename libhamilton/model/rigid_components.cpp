@@ -9,6 +9,7 @@
 #include "bodies/rigid_body.hpp"
 #include "component_registry.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/rotation.hpp"
 #include "joints/cylindrical_joint.hpp"
 #include "joints/distance_joint.hpp"
 #include "joints/fixed_joint.hpp"
@@ -18,7 +19,6 @@
 #include "joints/planar_joint.hpp"
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
-#include "joints/rotation.hpp"
 #include "joints/spherical_joint.hpp"
 #include "joints/universal_joint.hpp"
 

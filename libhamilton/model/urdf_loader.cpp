@@ -23,12 +23,12 @@
 #include "effects/joint_damper.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/rotation.hpp"
 #include "joints/fixed_joint.hpp"
 #include "joints/joint_coupler.hpp"
 #include "joints/planar_joint.hpp"
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
-#include "joints/rotation.hpp"
 #include "urdf_visuals.hpp"
 #include "yaml_reader.hpp"  // read_model_file, closest_match, quoted_list
 

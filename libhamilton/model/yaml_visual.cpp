@@ -1,6 +1,6 @@
 #include "yaml_visual.hpp"
 
-#include "joints/rotation.hpp"
+#include "hamilton/rotation.hpp"
 #include "mesh_path.hpp"
 
 namespace hamilton {

@@ -1,4 +1,4 @@
-#include "rotation.hpp"
+#include "hamilton/rotation.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
