@@ -1,5 +1,6 @@
 # Equation libraries per body type. Each body is one header/source pair
-# implementing hamilton::Body (libhamilton/include/hamilton/body.hpp).
+# implementing hamilton::Body (libhamilton/include/hamilton/body.hpp), with its
+# model-file descriptor (HAMILTON_COMPONENT_TYPE, libhamilton/model/component_type.hpp).
 add_library(hamilton_bodies
   particle.cpp
   rigid_body.cpp
@@ -7,4 +8,6 @@ add_library(hamilton_bodies
 )
 target_include_directories(hamilton_bodies PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(hamilton_bodies PUBLIC hamilton_core PRIVATE hamilton_build_flags)
+# Each body type's model-file descriptor is written against the registry.
+target_link_libraries(hamilton_bodies PUBLIC hamilton_core
+  PRIVATE hamilton_registry hamilton_build_flags)

@@ -6,6 +6,8 @@
 
 #include "hamilton/constraint.hpp"
 #include "hamilton/errors.hpp"
+#include "model/component_type.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -224,4 +226,102 @@ Vector3 RigidBody::angular_momentum(const VectorView& q, const VectorView& v) co
   return L;
 }
 
+namespace {
+
+// The inertia tensor: {ixx, iyy, izz, ixy, ixz, iyz} (the tensor's entries,
+// as URDF gives them) or a symmetric 3x3 list.
+Matrix3 read_inertia(const YamlField& field) {
+  if (field.is_list()) return read_matrix3(field);
+  if (!field.is_map())
+    field.fail("expected {ixx, iyy, izz, ixy, ixz, iyz} or a 3x3 matrix, got " + field.describe());
+  YamlMap m = field.map();
+  const double ixx = m.required("ixx").number();
+  const double iyy = m.required("iyy").number();
+  const double izz = m.required("izz").number();
+  auto entry = [&m](const char* key) {
+    auto f = m.optional(key);
+    return f ? f->number() : 0.0;
+  };
+  const double ixy = entry("ixy"), ixz = entry("ixz"), iyz = entry("iyz");
+  m.finish();
+  Matrix3 J;
+  J << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+  return J;
+}
+
+BuiltBody build_rigid_body(YamlMap& node, const std::string& name, const BuildContext&) {
+  const double mass = node.required("mass").positive_number();  // kg
+  Vector3 c = Vector3::Zero();                                  // body frame, m
+  if (auto f = node.optional("centre_of_mass")) c = f->vector3();
+  const YamlField inertia_field = node.required("inertia");
+  Matrix3 J = read_inertia(inertia_field);  // kg m^2, in the axes below
+  // The axes the tensor is given in, as columns in body axes (a CAD tool's
+  // principal axes, say): J in body axes is R J R^T.
+  if (auto f = node.optional("inertia_axes")) {
+    const Matrix3 R = read_orientation(*f);
+    J = R * J * R.transpose();
+  }
+  InertiaReference about = InertiaReference::CentreOfMass;
+  if (auto f = node.optional("inertia_about"))
+    if (f->choice({"centre_of_mass", "body_origin"}) == "body_origin")
+      about = InertiaReference::BodyOrigin;
+
+  Pose X_WB;
+  std::vector<std::optional<FieldLocation>> p_marks(3), v_marks(3);
+  read_initial_vector3(node.required("position"), X_WB.p_WBo, p_marks);  // m, world
+  if (auto f = node.optional("orientation")) X_WB.R_WB = read_orientation(*f);
+  Vector3 v_WBo = Vector3::Zero();  // m/s, world, of the body frame origin
+  if (auto f = node.optional("velocity")) read_initial_vector3(*f, v_WBo, v_marks);
+  Vector3 w_WB = Vector3::Zero();  // rad/s, world
+  if (auto f = node.optional("angular_velocity")) w_WB = f->vector3();
+
+  auto body = std::make_unique<RigidBody>(name, mass, c, J, about);
+  body->set_initial_pose(X_WB);
+  BuiltBody out;
+  out.position = body->coordinates(X_WB);
+  out.velocity = body->rates(X_WB, v_WBo, w_WB);
+  out.position_free.resize(12);
+  out.velocity_free.resize(12);
+  // phi = p + R c and dphi/dt = v + w x R c: a free entry of the origin's
+  // position or velocity is the same entry of phi or dphi/dt.
+  for (std::size_t i = 0; i < 3; ++i) {
+    out.position_free[i] = p_marks[i];
+    out.velocity_free[i] = v_marks[i];
+  }
+  out.body = std::move(body);
+  return out;
+}
+
+}  // namespace
+
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(body, rigid_body) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary =
+      "a rigid body in directors: 12 coordinates (centre of mass, three body axes), "
+      "6 orthonormality rows";
+  t.fields = {
+      {"name", "", "", "the body's name, used by joints and effects"},
+      {"mass", "kg", "", "positive"},
+      {"inertia", "kg m^2", "", "{ixx, iyy, izz, ixy, ixz, iyz} or a 3x3 matrix"},
+      {"inertia_about", "", "centre_of_mass", "centre_of_mass or body_origin"},
+      {"inertia_axes", "rad", "body axes", "orientation of the axes the inertia is given in"},
+      {"centre_of_mass", "m", "[0, 0, 0]", "in the body frame"},
+      {"position", "m", "", "initial body frame origin in world; an entry may be 'free'"},
+      {"orientation", "rad", "identity",
+       "{rpy: [3]} | {axis_angle: {axis, angle}} | {matrix: 3x3}"},
+      {"velocity", "m/s", "[0, 0, 0]", "of the body frame origin, world; an entry may be 'free'"},
+      {"angular_velocity", "rad/s", "[0, 0, 0]", "world"},
+  };
+  t.build_body = build_rigid_body;
+  t.conformance = ConformanceFixture{
+      {true, true, 0},
+      {{"a tilted, spinning body",
+        "bodies:\n"
+        "  - {name: tested, type: rigid_body, mass: 1.3, centre_of_mass: [0.1, -0.05, 0.2],\n"
+        "     inertia: {ixx: 0.4, iyy: 0.3, izz: 0.2, ixy: 0.01}, position: [0.2, 0.1, -0.3],\n"
+        "     orientation: {rpy: [0.3, -0.7, 1.1]}, angular_velocity: [1, -2, 0.5]}\n"}}};
+  return t;
+}

@@ -9,7 +9,7 @@ include(CMakePackageConfigHelpers)
 
 set(HAMILTON_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/libhamilton)
 set(HAMILTON_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/libhamilton)
-set(hamilton_installed_targets hamilton_core hamilton_bodies hamilton_joints hamilton_effects
+set(hamilton_installed_targets hamilton_core hamilton_registry hamilton_bodies hamilton_joints hamilton_effects
   hamilton_schemes hamilton_model hamilton_api)
 
 foreach(t IN LISTS hamilton_installed_targets)
@@ -23,11 +23,12 @@ install(TARGETS multibody-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Public headers. Internal ones stay out: they include third-party headers
 # that are private dependencies (yaml-cpp, SUNDIALS, KLU) or are loader
 # internals: model/yaml_reader.hpp, model/component_registry.hpp,
-# model/*_components.hpp, schemes/sundials_support.hpp, src/*.hpp.
+# model/component_type.hpp, model/field_readers.hpp, the components' *_yaml.hpp
+# readers, schemes/sundials_support.hpp, src/*.hpp.
 install(DIRECTORY libhamilton/include/hamilton DESTINATION ${HAMILTON_INSTALL_INCLUDEDIR})
 foreach(dir bodies joints effects)
   install(DIRECTORY ${dir} DESTINATION ${HAMILTON_INSTALL_INCLUDEDIR}
-    FILES_MATCHING PATTERN "*.hpp")
+    FILES_MATCHING PATTERN "*.hpp" PATTERN "*_yaml.hpp" EXCLUDE)
 endforeach()
 install(FILES libhamilton/model/model.hpp libhamilton/model/geometry.hpp libhamilton/model/load_model.hpp
   libhamilton/model/yaml_loader.hpp libhamilton/model/urdf_loader.hpp

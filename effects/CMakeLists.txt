@@ -4,6 +4,7 @@ add_library(hamilton_effects
   applied_force.cpp
   applied_torque.cpp
   damper.cpp
+  effect_yaml.cpp
   gravity.cpp
   joint_damper.cpp
   joint_spring.cpp
@@ -16,4 +17,5 @@ add_library(hamilton_effects
 )
 target_include_directories(hamilton_effects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(hamilton_effects PUBLIC hamilton_core hamilton_joints PRIVATE hamilton_build_flags)
+target_link_libraries(hamilton_effects PUBLIC hamilton_core hamilton_joints
+  PRIVATE hamilton_registry hamilton_build_flags)

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "effect_yaml.hpp"
 #include "hamilton/body.hpp"
 #include "hamilton/errors.hpp"
 
@@ -51,3 +52,32 @@ void AppliedTorque::jacobians(const VectorView&, const VectorView&, double t, Ma
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(effect, torque) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary = "a torque of given time history on a rigid body, in world axes";
+  t.fields = {
+      {"name", "", "", "the effect's name"},
+      {"body", "", "", "a body with orientation"},
+      {"value", "N m", "", "[x, y, z] of numbers or function maps, or one function map"},
+  };
+  t.build_effect = [](YamlMap& node, const std::string& name, const BuildContext& ctx) {
+    const YamlField body_field = node.required("body");
+    const Body& body = ctx.bodies.get(body_field);
+    if (!body.has_extent())
+      body_field.fail("body '" + body.name() + "' is a " + std::string(body.type()) +
+                      ", which has no orientation; a torque needs a rigid body");
+    TimeFunction3 tau = read_load(node.required("value"));  // N m
+    std::vector<BuiltEffect> out;
+    out.push_back(
+        std::unique_ptr<Force>(std::make_unique<AppliedTorque>(name, body, std::move(tau))));
+    return out;
+  };
+  t.conformance = ConformanceFixture{
+      {},
+      {{"a ramp torque on a rigid body", std::string(kEffectCaseBodies) +
+                                             "effects:\n  - {name: tested, type: torque, body: B, "
+                                             "value: {function: ramp, slope: [1, -2, 0.5]}}\n"}}};
+  return t;
+}

@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "effect_yaml.hpp"
 #include "hamilton/errors.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -45,3 +47,34 @@ void LinearDamper::jacobians(const VectorView& q, const VectorView& v, double, M
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(effect, damper) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary =
+      "a linear damper between two body points: force -c (d . v_rel) d / |d|^2 along the line";
+  t.fields = {
+      {"name", "", "", "the effect's name"},
+      {"bodies", "", "", "[A, B]: either may be 'world'"},
+      {"point_A", "m", "[0, 0, 0]", "on A, in A's frame (world coordinates for 'world')"},
+      {"point_B", "m", "[0, 0, 0]", "on B, in B's frame"},
+      {"damping", "N s/m", "", ">= 0"},
+  };
+  t.build_effect = [](YamlMap& node, const std::string& name, const BuildContext& ctx) {
+    const Ends e = read_attachments(node, ctx);
+    PointPair ends = located(e.where, [&] { return PointPair(name, e.at[0], e.at[1]); });
+    const double c = non_negative(node.required("damping"), "N s/m");
+    std::vector<BuiltEffect> out;
+    out.push_back(std::unique_ptr<Force>(std::make_unique<LinearDamper>(name, std::move(ends), c)));
+    return out;
+  };
+  t.conformance = ConformanceFixture{
+      {},
+      {{"rigid-rigid", std::string(kEffectCaseBodies) +
+                           "effects:\n  - {name: tested, type: damper, bodies: [A, "
+                           "B], point_A: [0.1, 0, 0.2], damping: 3}\n"},
+       {"world-particle", std::string(kEffectCaseBodies) +
+                              "effects:\n  - {name: tested, type: damper, bodies: "
+                              "[world, P], point_A: [0, 0, 1], damping: 2}\n"}}};
+  return t;
+}

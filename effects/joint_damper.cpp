@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "effect_yaml.hpp"
 #include "hamilton/errors.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -42,3 +44,32 @@ void JointDamper::jacobians(const VectorView& q, const VectorView& v, double, Ma
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(effect, joint_damper) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary = "a damper on a joint coordinate's rate: generalized force -c theta_dot";
+  t.fields = {
+      {"name", "", "", "the effect's name"},
+      {"joint", "", "", "a joint with an angle or displacement coordinate"},
+      {"coordinate", "", "its only coordinate", "which, when the joint has several"},
+      {"damping", "N m s/rad or N s/m", "", ">= 0"},
+  };
+  t.build_effect = [](YamlMap& node, const std::string& name, const BuildContext& ctx) {
+    const JointTarget target = read_joint_target(node, ctx);
+    const double c = non_negative(node.required("damping"), "N m s/rad or N s/m");
+    std::vector<BuiltEffect> out;
+    out.push_back(std::unique_ptr<Force>(located(target.where, [&] {
+      return std::make_unique<JointDamper>(name, target.joint, c, target.coordinate);
+    })));
+    return out;
+  };
+  const std::string joints = kJointElementCaseModel;
+  t.conformance = ConformanceFixture{
+      {},
+      {{"on a hinge angle",
+        joints + "effects:\n  - {name: tested, type: joint_damper, joint: hinge, damping: 0.7}\n"},
+       {"on a cylindrical's angle", joints + "effects:\n  - {name: tested, type: joint_damper, "
+                                             "joint: slide, coordinate: angle, damping: 1.3}\n"}}};
+  return t;
+}

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "effect_yaml.hpp"
 #include "hamilton/errors.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -86,3 +88,41 @@ void JointSpring::discrete_gradient_derivative(const VectorView& q1, const Vecto
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(effect, joint_spring) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary =
+      "a spring on a joint coordinate, V = k (theta - theta0)^2 / 2 (an angle: wound through +-pi)";
+  t.fields = {
+      {"name", "", "", "the effect's name"},
+      {"joint", "", "", "a joint with an angle or displacement coordinate"},
+      {"coordinate", "", "its only coordinate", "which, when the joint has several"},
+      {"stiffness", "N m/rad or N/m", "", ">= 0"},
+      {"rest_position", "rad or m", "0", ""},
+  };
+  t.build_effect = [](YamlMap& node, const std::string& name, const BuildContext& ctx) {
+    const JointTarget target = read_joint_target(node, ctx);
+    const double k = non_negative(node.required("stiffness"), "N m/rad or N/m");
+    auto rest = node.optional("rest_position");
+    const double theta0 = rest ? rest->number() : 0.0;  // rad or m
+    std::vector<BuiltEffect> out;
+    out.push_back(std::unique_ptr<Potential>(located(target.where, [&] {
+      return std::make_unique<JointSpring>(name, target.joint, k, theta0, target.coordinate);
+    })));
+    return out;
+  };
+  const std::string joints = kJointElementCaseModel;
+  t.conformance = ConformanceFixture{
+      {false, false, 0, false},
+      {{"on a hinge angle", joints + "effects:\n  - {name: tested, type: joint_spring, joint: "
+                                     "hinge, stiffness: 5, rest_position: 0.4}\n"},
+       {"on a slide displacement",
+        joints + "effects:\n  - {name: tested, type: joint_spring, joint: slide, coordinate: "
+                 "displacement, stiffness: 20, rest_position: 0.1}\n"},
+       {"near-singular: at the cusp opposite the rest angle",
+        joints + "effects:\n  - {name: tested, type: joint_spring, joint: hinge, stiffness: 5, "
+                 "rest_position: 3.14159}\n",
+        1e-4}}};
+  return t;
+}

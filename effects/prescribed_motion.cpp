@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "effect_yaml.hpp"
 #include "hamilton/errors.hpp"
 #include "joints/joint_coordinates.hpp"
 
@@ -70,3 +71,37 @@ void PrescribedMotion::acceleration_bias(const VectorView& q, const VectorView& 
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, prescribed_motion) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary = "drives a joint coordinate along a time function (1 row, rheonomic)";
+  t.fields = {
+      {"name", "", "", "the joint's name"},
+      {"joint", "", "", "a joint listed before it, with an angle or displacement coordinate"},
+      {"coordinate", "", "its only coordinate", "which, when the joint has several"},
+      {"position", "rad or m", "", "a number or a scalar function map"},
+  };
+  t.build_joint = [](YamlMap& node, const std::string& name,
+                     const BuildContext& ctx) -> std::unique_ptr<Constraint> {
+    const JointTarget target = read_joint_target(node, ctx);
+    const YamlField position = node.required("position");  // rad or m
+    TimeFunction f = located(position, [&]() -> TimeFunction {
+      return position.is_map() ? read_function_map(position, false)[0]
+                               : TimeFunction(TimeFunction::Constant{position.number()});
+    });
+    return located(target.where, [&] {
+      return std::make_unique<PrescribedMotion>(name, target.joint, std::move(f),
+                                                target.coordinate);
+    });
+  };
+  const std::string joints = kJointElementCaseModel;
+  t.conformance = ConformanceFixture{
+      {false, false, 0},
+      {{"a hinge angle on a sine",
+        joints + "  - {name: tested, type: prescribed_motion, joint: hinge,\n"
+                 "     position: {function: sine, amplitude: 0.5, frequency: 0.5}}\n"},
+       {"a cylindrical's angle held", joints + "  - {name: tested, type: prescribed_motion, "
+                                               "joint: slide, coordinate: angle, position: 0}\n"}}};
+  return t;
+}

@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include "damper.hpp"
+#include "effect_yaml.hpp"
 #include "hamilton/errors.hpp"
+#include "joints/frame_yaml.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -72,3 +76,74 @@ void LinearSpring::discrete_gradient_derivative(const VectorView& q1, const Vect
 }
 
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// The spring's rest length: `rest_length`, or the initial distance of its
+// ends when the file's poses give it (rigid bodies and the world).
+double rest_length(YamlMap& node, const std::array<Attachment, 2>& at, const YamlField& where) {
+  if (auto f = node.optional("rest_length")) return non_negative(*f, "m");
+  std::optional<Vector3> x[2];
+  for (std::size_t i = 0; i < 2; ++i) {
+    x[i] = initial_world_point(at[i].body, at[i].point);
+    if (!x[i])
+      where.fail(
+          "give 'rest_length': the initial length is known only for rigid bodies and the "
+          "world, and body '" +
+          at[i].body->name() + "' is a " + std::string(at[i].body->type()));
+  }
+  return (*x[0] - *x[1]).norm();
+}
+
+std::vector<BuiltEffect> build_spring_group(YamlMap& node, const std::string& name,
+                                            const BuildContext& ctx) {
+  const Ends e = read_attachments(node, ctx);
+  PointPair ends = located(e.where, [&] { return PointPair(name, e.at[0], e.at[1]); });
+  const double k = non_negative(node.required("stiffness"), "N/m");
+  const double L0 = rest_length(node, e.at, e.where);
+  std::vector<BuiltEffect> out;
+  auto d = node.optional("damping");
+  const double c = d ? non_negative(*d, "N s/m") : 0.0;
+  if (c > 0.0) {  // damping: 0 adds no damper
+    const std::string damper = name + ".damping";
+    out.push_back(std::unique_ptr<Force>(
+        std::make_unique<LinearDamper>(damper, PointPair(damper, e.at[0], e.at[1]), c)));
+  }
+  out.insert(out.begin(), std::unique_ptr<Potential>(
+                              std::make_unique<LinearSpring>(name, std::move(ends), k, L0)));
+  return out;
+}
+
+}  // namespace
+}  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(effect, spring) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary =
+      "a linear spring between two body points, V = k (|d| - L0)^2 / 2; with damping also a damper";
+  t.fields = {
+      {"name", "", "", "the effect's name"},
+      {"bodies", "", "", "[A, B]: either may be 'world'"},
+      {"point_A", "m", "[0, 0, 0]", "on A, in A's frame (world coordinates for 'world')"},
+      {"point_B", "m", "[0, 0, 0]", "on B, in B's frame"},
+      {"stiffness", "N/m", "", ">= 0"},
+      {"rest_length", "m", "the initial length", ">= 0"},
+      {"damping", "N s/m", "0", "> 0 adds a damper NAME.damping along the same points"},
+  };
+  t.build_effect = build_spring_group;
+  const std::string effect =
+      std::string(kEffectCaseBodies) + "effects:\n  - {name: tested, type: spring, ";
+  t.conformance = ConformanceFixture{
+      {false, false, 0, false},
+      {{"rigid-rigid", effect + "bodies: [A, B], point_A: [0.1, 0, 0.2], point_B: [0, -0.1, 0.1], "
+                                "stiffness: 40, rest_length: 0.3}\n"},
+       {"world-particle",
+        effect + "bodies: [world, P], point_A: [0, 0, 1], stiffness: 12, rest_length: 0.5}\n"},
+       {"near-singular: the ends 1e-3 apart",
+        effect +
+            "bodies: [world, P], point_A: [0.351, 0.05, 0.4], stiffness: 40, rest_length: 0.2}\n",
+        1e-4}}};
+  return t;
+}

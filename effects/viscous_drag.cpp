@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "effect_yaml.hpp"
 #include "hamilton/body.hpp"
 #include "hamilton/errors.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -27,3 +29,32 @@ void ViscousDrag::jacobians(const VectorView&, const VectorView&, double, Matrix
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(effect, viscous_drag) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary = "linear drag -c v at a body point";
+  t.fields = {
+      {"name", "", "", "the effect's name"},
+      {"body", "", "", "the body"},
+      {"point", "m", "[0, 0, 0]", "in the body's frame"},
+      {"coefficient", "N s/m", "", ">= 0"},
+  };
+  t.build_effect = [](YamlMap& node, const std::string& name, const BuildContext& ctx) {
+    const Body& body = ctx.bodies.get(node.required("body"));
+    const Vector3 point = body_point(node, "point", body);  // body frame, m
+    const double c = non_negative(node.required("coefficient"), "N s/m");
+    std::vector<BuiltEffect> out;
+    out.push_back(std::unique_ptr<Force>(std::make_unique<ViscousDrag>(name, body, point, c)));
+    return out;
+  };
+  t.conformance = ConformanceFixture{
+      {},
+      {{"at a rigid body's point", std::string(kEffectCaseBodies) +
+                                       "effects:\n  - {name: tested, type: viscous_drag, body: "
+                                       "A, point: [0.2, 0, -0.1], coefficient: 0.4}\n"},
+       {"on a particle",
+        std::string(kEffectCaseBodies) +
+            "effects:\n  - {name: tested, type: viscous_drag, body: P, coefficient: 1.5}\n"}}};
+  return t;
+}

@@ -1,6 +1,7 @@
 # Equation libraries per joint type. Each joint is one header/source pair
 # implementing hamilton::Constraint (libhamilton/include/hamilton/constraint.hpp),
-# written on the bodies' point maps so that it never looks inside a body.
+# written on the bodies' point maps so that it never looks inside a body, with
+# its model-file descriptor (HAMILTON_COMPONENT_TYPE); frame_yaml reads frames.
 add_library(hamilton_joints
   point_on_surface.cpp
   surface.cpp
@@ -19,7 +20,9 @@ add_library(hamilton_joints
   joint_coupler.cpp
   fixed_joint.cpp
   distance_joint.cpp
+  frame_yaml.cpp
 )
 target_include_directories(hamilton_joints PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(hamilton_joints PUBLIC hamilton_core hamilton_bodies PRIVATE hamilton_build_flags)
+target_link_libraries(hamilton_joints PUBLIC hamilton_core hamilton_bodies
+  PRIVATE hamilton_registry hamilton_build_flags)

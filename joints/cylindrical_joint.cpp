@@ -1,5 +1,7 @@
 #include "cylindrical_joint.hpp"
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 CylindricalJoint::CylindricalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
@@ -22,3 +24,11 @@ void CylindricalJoint::joint_coordinates(const VectorView& q, const VectorView& 
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, cylindrical) {
+  using namespace hamilton;
+  return frame_joint_type<CylindricalJoint>(
+      "cylindrical",
+      "a slider that may turn about its z axis (4 rows); coordinates displacement and angle",
+      {true, true, 2}, true);
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "frame_yaml.hpp"
 #include "hamilton/errors.hpp"
 
 namespace hamilton {
@@ -30,3 +31,69 @@ DistanceJoint::DistanceJoint(std::string name, const Body* body_A, const Vector3
 }
 
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+std::unique_ptr<Constraint> build_distance(YamlMap& node, const std::string& name,
+                                           const BuildContext& ctx) {
+  const JointSides s = read_joint_sides(node, ctx);
+  Vector3 point_A = Vector3::Zero(), point_B = Vector3::Zero();  // body frames, m
+  if (auto f = node.optional("point_A")) point_A = f->vector3();
+  if (auto f = node.optional("point_B")) point_B = f->vector3();
+  double length = 0.0;  // m
+  if (auto f = node.optional("length")) {
+    length = f->positive_number();
+  } else {
+    // The initial distance, from the poses the file gave.
+    auto world_point = [&](const Body* b, const Vector3& p) {
+      const std::optional<Vector3> x = initial_world_point(b, p);
+      if (!x)
+        s.where.fail(
+            "give 'length': the initial distance is known only for rigid bodies and "
+            "the world, and body '" +
+            b->name() + "' is a " + std::string(b->type()));
+      return *x;
+    };
+    length = (world_point(s.B, point_B) - world_point(s.A, point_A)).norm();
+    if (!(length > 0.0))
+      s.where.fail(
+          "the two points coincide initially, so the default length is 0; give "
+          "'length', or use a spherical joint");
+  }
+  return std::make_unique<DistanceJoint>(name, s.A, point_A, s.B, point_B, length);
+}
+
+}  // namespace
+}  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, distance) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary = "a massless rod: two body points keep their distance (1 row)";
+  t.fields = {
+      {"name", "", "", "the joint's name"},
+      {"bodies", "", "", "[A, B]: two bodies, either may be 'world'"},
+      {"point_A", "m", "[0, 0, 0]", "on A, in A's frame (world coordinates for 'world')"},
+      {"point_B", "m", "[0, 0, 0]", "on B, in B's frame"},
+      {"length", "m", "the initial distance", "positive"},
+  };
+  t.build_joint = build_distance;
+  const std::string bodies =
+      "bodies:\n"
+      "  - {name: A, type: rigid_body, mass: 1.1, inertia: {ixx: 0.3, iyy: 0.25, izz: 0.2},\n"
+      "     position: [0.1, 0.2, 0.3], orientation: {rpy: [0.4, -0.3, 0.9]},\n"
+      "     angular_velocity: [0.3, -0.5, 0.8]}\n"
+      "  - {name: P, type: particle, mass: 0.7, position: [0.5, -0.3, 0.9], velocity: [0.1, 0.3, "
+      "0]}\n"
+      "joints:\n";
+  t.conformance = ConformanceFixture{
+      {true, true, 0},
+      {{"rigid-particle", bodies + "  - {name: tested, type: distance, bodies: [A, P], point_A: "
+                                   "[0.1, 0.2, -0.1], length: 0.9}\n"},
+       {"world-rigid", bodies + "  - {name: tested, type: distance, bodies: [world, A], point_A: "
+                                "[0.3, 0, 0.1], point_B: [0, 0.1, 0.2]}\n"},
+       {"world-particle",
+        bodies + "  - {name: tested, type: distance, bodies: [world, P], length: 0.4}\n"}}};
+  return t;
+}

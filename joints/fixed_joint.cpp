@@ -1,5 +1,7 @@
 #include "fixed_joint.hpp"
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 FixedJoint::FixedJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
@@ -10,3 +12,9 @@ FixedJoint::FixedJoint(std::string name, const Body* body_A, const FramePlacemen
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, fixed) {
+  using namespace hamilton;
+  return frame_joint_type<FixedJoint>("fixed", "a weld: the frames coincide (6 rows)",
+                                      {true, true, 0}, true, {"fixed"});
+}

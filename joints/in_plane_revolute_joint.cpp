@@ -1,5 +1,7 @@
 #include "in_plane_revolute_joint.hpp"
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 InPlaneRevolute::InPlaneRevolute(std::string name, const Body* body_A, const FramePlacement& X_AF,
@@ -10,3 +12,11 @@ InPlaneRevolute::InPlaneRevolute(std::string name, const Body* body_A, const Fra
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, in_plane_revolute) {
+  using namespace hamilton;
+  return frame_joint_type<InPlaneRevolute>("in_plane_revolute",
+                                           "a hinge about z holding only the in-plane motion (2 "
+                                           "rows), for planar loops; coordinate the angle",
+                                           {true, true, 1}, true);
+}

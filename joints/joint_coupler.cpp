@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "frame_yaml.hpp"
 #include "hamilton/body.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
@@ -186,3 +187,67 @@ void JointCoupler::acceleration_bias(const VectorView& q, const VectorView& v, d
 }
 
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// `follower` and `leader`: joints listed before this one; `ratio` (default 1)
+// and `offset` (default 0, in the follower's unit).
+std::unique_ptr<Constraint> build_coupler(YamlMap& node, const std::string& name,
+                                          const BuildContext& ctx) {
+  const YamlField follower_field = node.required("follower");
+  const Constraint& follower = ctx.bodies.joint(follower_field);
+  const int fi = read_joint_coordinate(node, "follower_coordinate", follower, follower_field);
+  const YamlField leader_field = node.required("leader");
+  const Constraint& leader = ctx.bodies.joint(leader_field);
+  const int li = read_joint_coordinate(node, "leader_coordinate", leader, leader_field);
+  auto ratio_field = node.optional("ratio");
+  const double ratio = ratio_field ? ratio_field->number() : 1.0;
+  auto offset_field = node.optional("offset");
+  const double offset = offset_field ? offset_field->number() : 0.0;  // rad or m
+  return std::make_unique<JointCoupler>(name, follower, leader, ratio, offset, fi, li);
+}
+
+}  // namespace
+}  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, coupler) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary =
+      "a gear or mimic: follower = ratio * leader + offset on two joint coordinates (1 row)";
+  t.fields = {
+      {"name", "", "", "the coupler's name"},
+      {"follower", "", "", "a joint listed before it"},
+      {"follower_coordinate", "", "its only coordinate", "which, when it has several"},
+      {"leader", "", "", "a joint listed before it"},
+      {"leader_coordinate", "", "its only coordinate", "which, when it has several"},
+      {"ratio", "", "1", "follower units per leader unit"},
+      {"offset", "rad or m", "0", "in the follower's unit"},
+  };
+  t.build_joint = build_coupler;
+  const std::string model =
+      "bodies:\n"
+      "  - {name: a, type: rigid_body, mass: 1, inertia: {ixx: 0.2, iyy: 0.3, izz: 0.4},\n"
+      "     position: [0, 0, 0], orientation: {rpy: [0.1, 0.2, 0.3]}, angular_velocity: [0, 0, "
+      "1]}\n"
+      "  - {name: b, type: rigid_body, mass: 1, inertia: {ixx: 0.3, iyy: 0.2, izz: 0.4},\n"
+      "     position: [1, 0, 0], orientation: {rpy: [-0.2, 0.1, ANGLE]}}\n"
+      "joints:\n"
+      "  - {name: ja, type: revolute, bodies: [world, a], anchor: [0, 0, 0], axis: [0, 0, 1]}\n"
+      "  - {name: jb, type: cylindrical, bodies: [world, b], anchor: [1, 0, 0], axis: [-0.2, 0.3, "
+      "1]}\n"
+      "  - {name: tested, type: coupler, follower: jb, follower_coordinate: angle, leader: ja,\n"
+      "     ratio: -0.5, offset: 0.1}\n";
+  auto with_angle = [&](const char* angle) {
+    std::string m = model;
+    m.replace(m.find("ANGLE"), 5, angle);
+    return m;
+  };
+  // Near the wrap of the follower's angle at +-pi (the coupler unwraps it).
+  t.conformance = ConformanceFixture{
+      {false, false, 0},
+      {{"a revolute leading a cylindrical's angle", with_angle("0.7")},
+       {"near-singular: the follower's angle next to pi", with_angle("3.1415"), 1e-4}}};
+  return t;
+}

@@ -1,5 +1,7 @@
 #include "planar_joint.hpp"
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 PlanarJoint::PlanarJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
@@ -23,3 +25,10 @@ void PlanarJoint::joint_coordinates(const VectorView& q, const VectorView& v, Ve
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, planar) {
+  using namespace hamilton;
+  return frame_joint_type<PlanarJoint>(
+      "planar", "M moves in the xy plane of F and turns about z (3 rows); coordinates x, y, angle",
+      {true, true, 3}, true, {"planar"});
+}

@@ -3,6 +3,8 @@
 #include "hamilton/body.hpp"
 #include "hamilton/discrete_gradient.hpp"
 #include "hamilton/errors.hpp"
+#include "model/component_registry.hpp"
+#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -76,3 +78,37 @@ void PointOnSurface::acceleration_bias(const VectorView& q, const VectorView& v,
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, point_on_surface) {
+  using namespace hamilton;
+  ComponentType t;
+  t.summary = "a body point held on a surface g(x) = 0 (1 row)";
+  t.fields = {
+      {"name", "", "", "the joint's name"},
+      {"body", "", "", "the body"},
+      {"point", "m", "[0, 0, 0]", "in the body's frame (a particle: its position)"},
+      {"surface", "", "", "a surface map with its own type: (multibody-sim types lists them)"},
+  };
+  t.build_joint = [](YamlMap& node, const std::string& name,
+                     const BuildContext& ctx) -> std::unique_ptr<Constraint> {
+    const Body& body = ctx.bodies.get(node.required("body"));
+    const Vector3 point = body_point(node, "point", body);  // body frame, m
+    auto surface = ctx.registry.build_surface(node.required("surface"), ctx);
+    return std::make_unique<PointOnSurface>(name, body, point, std::move(surface));
+  };
+  t.conformance = ConformanceFixture{
+      {true, false, 0},
+      {{"a particle in a bowl",
+        "bodies:\n  - {name: p, type: particle, mass: 1, position: [0.3, -0.2, 0.13], velocity: "
+        "[0.1, 0.5, 0]}\n"
+        "joints:\n  - {name: tested, type: point_on_surface, body: p, surface: {type: paraboloid, "
+        "a: 1}}\n"},
+       {"a rigid body's point on an elliptic bowl",
+        "bodies:\n  - {name: r, type: rigid_body, mass: 1, inertia: {ixx: 0.1, iyy: 0.2, izz: "
+        "0.25},\n"
+        "     position: [0.2, 0.1, 0.5], orientation: {rpy: [0.5, 0.2, -0.4]}, angular_velocity: "
+        "[1, 0, 0]}\n"
+        "joints:\n  - {name: tested, type: point_on_surface, body: r, point: [0.1, -0.2, 0.05],\n"
+        "     surface: {type: paraboloid, a: 0.8, b: 1.7}}\n"}}};
+  return t;
+}

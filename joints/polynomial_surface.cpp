@@ -4,6 +4,9 @@
 #include <sstream>
 
 #include "hamilton/errors.hpp"
+#include "model/component_registry.hpp"
+#include "model/field_readers.hpp"
+#include "surface_yaml.hpp"
 
 namespace hamilton {
 
@@ -102,3 +105,54 @@ Matrix3 PolynomialSurface::hessian(const Vector3& x) const {
 }
 
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// `terms: [{coefficient: c, powers: [i, j, k]}, ...]` about `centre`.
+std::shared_ptr<const Surface> build_polynomial(YamlMap& node, const BuildContext&) {
+  const Vector3 centre = vector_or(node, "centre", Vector3::Zero());  // m
+  const YamlField terms_field = node.required("terms");
+  std::vector<PolynomialSurface::Term> terms;
+  for (const YamlField& entry : terms_field.list(1)) {
+    YamlMap t = entry.map();
+    PolynomialSurface::Term term;
+    term.coefficient = t.required("coefficient").number();
+    const YamlField powers = t.required("powers");
+    const std::vector<YamlField> p = powers.list(3);
+    if (p.size() != 3) powers.fail("expected 3 powers [i, j, k] of x, y, z");
+    for (std::size_t d = 0; d < 3; ++d) {
+      const double v = p[d].number();
+      if (v != std::floor(v) || v < 0 || v > PolynomialSurface::kMaxPower) {
+        std::ostringstream s;
+        s << "a power must be an integer in [0, " << PolynomialSurface::kMaxPower << "], got "
+          << p[d].describe();
+        p[d].fail(s.str());
+      }
+      term.powers[d] = static_cast<int>(v);
+    }
+    t.finish();
+    terms.push_back(term);
+  }
+  auto length_field = node.optional("length");
+  const double length = length_field ? length_field->positive_number() : 1.0;  // m
+  return located(terms_field, [&] {
+    return std::make_shared<PolynomialSurface>(std::move(terms), centre, length);
+  });
+}
+
+}  // namespace
+}  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(surface, polynomial) {
+  using namespace hamilton;
+  return surface_type("an algebraic surface sum c x^i y^j z^k = 0 about a centre",
+                      {{"centre", "m", "[0, 0, 0]", ""},
+                       {"terms", "", "", "[{coefficient: c, powers: [i, j, k]}, ...]"},
+                       {"length", "m", "1", "the unit the terms' x, y, z are measured in"}},
+                      build_polynomial, false,
+                      "{type: polynomial, terms: [{coefficient: 1, powers: [4, 0, 0]}, "
+                      "{coefficient: 1, powers: [0, 2, 0]}, {coefficient: 1, powers: [0, 0, 2]}, "
+                      "{coefficient: -1, powers: [0, 0, 0]}]}",
+                      Vector3(0.5, 0.6, 0.5));
+}

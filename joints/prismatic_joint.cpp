@@ -1,5 +1,7 @@
 #include "prismatic_joint.hpp"
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 PrismaticJoint::PrismaticJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
@@ -16,3 +18,11 @@ void PrismaticJoint::joint_coordinates(const VectorView& q, const VectorView& v,
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, prismatic) {
+  using namespace hamilton;
+  return frame_joint_type<PrismaticJoint>(
+      "prismatic",
+      "a slider along the frames' z axis, no rotation (5 rows); coordinate the displacement",
+      {true, true, 1}, true, {"prismatic"});
+}

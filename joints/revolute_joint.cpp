@@ -1,5 +1,7 @@
 #include "revolute_joint.hpp"
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 RevoluteJoint::RevoluteJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
@@ -10,3 +12,10 @@ RevoluteJoint::RevoluteJoint(std::string name, const Body* body_A, const FramePl
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, revolute) {
+  using namespace hamilton;
+  return frame_joint_type<RevoluteJoint>(
+      "revolute", "a hinge about the frames' common z axis (5 rows); coordinate the angle",
+      {true, true, 1}, true, {"revolute", "continuous"});
+}

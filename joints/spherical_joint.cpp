@@ -1,5 +1,6 @@
 #include "spherical_joint.hpp"
 
+#include "frame_yaml.hpp"
 #include "hamilton/rotation.hpp"
 
 namespace hamilton {
@@ -40,3 +41,11 @@ void SphericalJoint::joint_coordinates(const VectorView& q, const VectorView& v,
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, spherical) {
+  using namespace hamilton;
+  return frame_joint_type<SphericalJoint>(
+      "spherical",
+      "a ball joint: frame origins coincide (3 rows); coordinates the rotation vector of M in F",
+      {true, true, 3}, false);
+}

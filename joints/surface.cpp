@@ -4,6 +4,9 @@
 #include <sstream>
 
 #include "hamilton/errors.hpp"
+#include "model/component_registry.hpp"
+#include "model/field_readers.hpp"
+#include "surface_yaml.hpp"
 
 namespace hamilton {
 
@@ -154,3 +157,142 @@ Matrix3 Torus::hessian(const Vector3& x) const {
 }
 
 }  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+std::shared_ptr<const Surface> build_paraboloid(YamlMap& node, const BuildContext&) {
+  const double a = node.required("a").number();  // 1/m
+  auto b_field = node.optional("b");
+  const double b = b_field ? b_field->number() : a;
+  return std::make_shared<Paraboloid>(a, b);
+}
+
+std::shared_ptr<const Surface> build_ellipsoid(YamlMap& node, const BuildContext&) {
+  const Vector3 centre = vector_or(node, "centre", Vector3::Zero());  // m
+  const double a = node.required("a").positive_number();              // m
+  auto b_field = node.optional("b");
+  auto c_field = node.optional("c");
+  const double b = b_field ? b_field->positive_number() : a;
+  const double c = c_field ? c_field->positive_number() : a;
+  return std::make_shared<Quadric>(Quadric::ellipsoid(centre, Vector3(a, b, c)));
+}
+
+std::shared_ptr<const Surface> build_sphere(YamlMap& node, const BuildContext&) {
+  const Vector3 centre = vector_or(node, "centre", Vector3::Zero());  // m
+  const double r = node.required("radius").positive_number();         // m
+  return std::make_shared<Quadric>(Quadric::sphere(centre, r));
+}
+
+std::shared_ptr<const Surface> build_plane(YamlMap& node, const BuildContext&) {
+  const Vector3 point = vector_or(node, "point", Vector3::Zero());  // m
+  const YamlField normal = node.required("normal");
+  const Vector3 n = normal.vector3();
+  if (n.norm() == 0.0) normal.fail("must be a non-zero vector");
+  return std::make_shared<Quadric>(Quadric::plane(point, n));
+}
+
+std::shared_ptr<const Surface> build_cylinder(YamlMap& node, const BuildContext&) {
+  const Vector3 point = vector_or(node, "point", Vector3::Zero());  // m, on the axis
+  const YamlField axis = node.required("axis");
+  const Vector3 u = axis.vector3();
+  if (u.norm() == 0.0) axis.fail("must be a non-zero vector");
+  const double r = node.required("radius").positive_number();  // m
+  return std::make_shared<Quadric>(Quadric::cylinder(point, u, r));
+}
+
+std::shared_ptr<const Surface> build_torus(YamlMap& node, const BuildContext&) {
+  const Vector3 centre = vector_or(node, "centre", Vector3::Zero());  // m
+  auto axis_field = node.optional("axis");
+  const Vector3 u = axis_field ? axis_field->vector3() : Vector3::UnitZ();
+  if (axis_field && u.norm() == 0.0) axis_field->fail("must be a non-zero vector");
+  const double R = node.required("major_radius").positive_number();  // m
+  const YamlField minor = node.required("minor_radius");
+  const double r = minor.positive_number();  // m
+  if (!(r < R)) {
+    std::ostringstream s;
+    s << "must be less than major_radius " << R
+      << " (a ring torus; horn and spindle tori have singular points), got " << minor.describe();
+    minor.fail(s.str());
+  }
+  return std::make_shared<Torus>(centre, u, R, r);
+}
+
+}  // namespace
+
+ComponentType surface_type(std::string summary, std::vector<FieldSpec> fields, SurfaceBuilder build,
+                           bool quadratic, const std::string& surface, const Vector3& near) {
+  ComponentType t;
+  t.summary = std::move(summary);
+  t.fields = std::move(fields);
+  t.build_surface = std::move(build);
+  std::ostringstream p;
+  p << "[" << near.x() << ", " << near.y() << ", " << near.z() << "]";
+  t.conformance = ConformanceFixture{
+      {quadratic, false, 0},
+      {{"a particle on it",
+        "bodies:\n  - {name: p, type: particle, mass: 1, position: " + p.str() +
+            ", velocity: [0.3, -0.2, 0.1]}\n"
+            "joints:\n  - {name: tested, type: point_on_surface, body: p, surface: " +
+            surface + "}\n"}}};
+  return t;
+}
+
+}  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(surface, paraboloid) {
+  using namespace hamilton;
+  return surface_type(
+      "z = (a x^2 + b y^2) / 2: the bowl",
+      {{"a", "1/m", "", "curvature along x"}, {"b", "1/m", "a", "curvature along y"}},
+      build_paraboloid, true, "{type: paraboloid, a: 1.2, b: 0.7}", Vector3(0.3, -0.4, 0.11));
+}
+
+HAMILTON_COMPONENT_TYPE(surface, ellipsoid) {
+  using namespace hamilton;
+  return surface_type("an ellipsoid with semi-axes a, b, c along x, y, z",
+                      {{"centre", "m", "[0, 0, 0]", ""},
+                       {"a", "m", "", "semi-axis along x"},
+                       {"b", "m", "a", "semi-axis along y"},
+                       {"c", "m", "a", "semi-axis along z"}},
+                      build_ellipsoid, true,
+                      "{type: ellipsoid, centre: [0.1, 0, 0], a: 1, b: 0.7, c: 0.5}",
+                      Vector3(0.6, 0.4, -0.3));
+}
+
+HAMILTON_COMPONENT_TYPE(surface, sphere) {
+  using namespace hamilton;
+  return surface_type(
+      "a sphere", {{"centre", "m", "[0, 0, 0]", ""}, {"radius", "m", "", "positive"}}, build_sphere,
+      true, "{type: sphere, centre: [0, 0.1, 0], radius: 0.8}", Vector3(0.4, 0.5, -0.5));
+}
+
+HAMILTON_COMPONENT_TYPE(surface, plane) {
+  using namespace hamilton;
+  return surface_type(
+      "a plane through a point with a normal",
+      {{"point", "m", "[0, 0, 0]", "on the plane"}, {"normal", "", "", "non-zero"}}, build_plane,
+      true, "{type: plane, point: [0, 0, 0.1], normal: [0.2, -0.3, 1]}", Vector3(0.3, 0.2, 0.1));
+}
+
+HAMILTON_COMPONENT_TYPE(surface, cylinder) {
+  using namespace hamilton;
+  return surface_type("a circular cylinder about an axis",
+                      {{"point", "m", "[0, 0, 0]", "on the axis"},
+                       {"axis", "", "", "non-zero"},
+                       {"radius", "m", "", "positive"}},
+                      build_cylinder, true, "{type: cylinder, axis: [0.1, 0.2, 1], radius: 0.5}",
+                      Vector3(0.5, 0.05, 0.3));
+}
+
+HAMILTON_COMPONENT_TYPE(surface, torus) {
+  using namespace hamilton;
+  return surface_type("a ring torus (not quadratic: the discrete gradient of its quartic)",
+                      {{"centre", "m", "[0, 0, 0]", ""},
+                       {"axis", "", "[0, 0, 1]", "of symmetry"},
+                       {"major_radius", "m", "", "centre to tube centre"},
+                       {"minor_radius", "m", "", "tube radius, less than major_radius"}},
+                      build_torus, false,
+                      "{type: torus, axis: [0, 0.2, 1], major_radius: 1, minor_radius: 0.3}",
+                      Vector3(1.2, 0.3, 0.1));
+}

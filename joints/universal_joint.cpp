@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "frame_yaml.hpp"
+
 namespace hamilton {
 
 namespace {
@@ -40,3 +42,11 @@ void UniversalJoint::joint_coordinates(const VectorView& q, const VectorView& v,
 }
 
 }  // namespace hamilton
+
+HAMILTON_COMPONENT_TYPE(joint, universal) {
+  using namespace hamilton;
+  return frame_joint_type<UniversalJoint>("universal",
+                                          "a Cardan joint: origins coincide, two axes stay "
+                                          "perpendicular (4 rows); coordinates two angles",
+                                          {true, true, 2}, true);
+}

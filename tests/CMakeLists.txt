@@ -20,6 +20,17 @@ include(CMakeLists_loader.cmake)
 hamilton_test(test_no_allocation test_no_allocation.cpp)
 hamilton_test(test_effects test_effects.cpp)
 hamilton_test(test_rigid_joints test_rigid_joints.cpp)
+# The conformance suite registers one test per registered component type at
+# run time; ctest lists them as Conformance/<type>, from the same collected
+# list the registry is built from (libhamilton/model/CMakeLists.txt).
+add_executable(test_conformance test_conformance.cpp)
+target_link_libraries(test_conformance PRIVATE hamilton_model GTest::gtest hamilton_build_flags)
+target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+foreach(type IN LISTS HAMILTON_COMPONENT_TYPES)
+  add_test(NAME Conformance/${type}
+    COMMAND test_conformance --gtest_filter=Conformance.${type})
+endforeach()
+gtest_discover_tests(test_conformance TEST_FILTER "ConformanceSuite.*" DISCOVERY_TIMEOUT 60)
 hamilton_test(test_redundancy test_redundancy.cpp)
 hamilton_test(test_chain_model test_chain_model.cpp)
 add_executable(test_cli test_cli.cpp)

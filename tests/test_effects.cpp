@@ -37,7 +37,6 @@
 #include "joints/polynomial_surface.hpp"
 #include "joints/surface.hpp"
 #include "model/component_registry.hpp"
-#include "model/effect_components.hpp"
 #include "model/yaml_loader.hpp"
 #include "support/counting_malloc.hpp"
 #include "support/energy_balance.hpp"
@@ -271,98 +270,6 @@ Case particles_case(const std::string& label, int count) {
   return c;
 }
 
-std::vector<Case> potential_cases() {
-  std::vector<Case> out;
-  {
-    Case c = particles_case("spring between particles, L0 = 0.7", 2);
-    c.potential = std::make_unique<LinearSpring>(
-        "s",
-        PointPair("s", {c.bodies[0].get(), Vector3::Zero()}, {c.bodies[1].get(), Vector3::Zero()}),
-        30.0, 0.7);
-    out.push_back(std::move(c));
-  }
-  {
-    Case c = particles_case("spring between particles, L0 = 0", 2);
-    c.potential = std::make_unique<LinearSpring>(
-        "s",
-        PointPair("s", {c.bodies[0].get(), Vector3::Zero()}, {c.bodies[1].get(), Vector3::Zero()}),
-        30.0, 0.0);
-    out.push_back(std::move(c));
-  }
-  {
-    Case c = particles_case("spring to a world point", 1);
-    c.potential = std::make_unique<LinearSpring>(
-        "s",
-        PointPair("s", {nullptr, Vector3(0.2, -0.4, 1.0)}, {c.bodies[0].get(), Vector3::Zero()}),
-        12.0, 0.5);
-    out.push_back(std::move(c));
-  }
-  {
-    Case c;
-    c.label = "spring between director-body points";
-    c.bodies.push_back(std::make_unique<TestDirectorBody>("r0", 1.0, Vector3(0.1, 0.2, 0.25)));
-    c.bodies.push_back(std::make_unique<Particle>("p", 1.0));
-    c.potential =
-        std::make_unique<LinearSpring>("s",
-                                       PointPair("s", {c.bodies[0].get(), Vector3(0.3, -0.1, 0.2)},
-                                                 {c.bodies[1].get(), Vector3::Zero()}),
-                                       7.0, 0.4);
-    c.size = 15;
-    out.push_back(std::move(c));
-  }
-  {
-    Case c = particles_case("gravity", 2);
-    c.potential = std::make_unique<Gravity>(
-        "g", std::vector<const Body*>{c.bodies[0].get(), c.bodies[1].get()}, Vector3(0, 0, -9.81));
-    out.push_back(std::move(c));
-  }
-  return out;
-}
-
-TEST(AllPotentials, GradientHessianAndDiscreteGradient) {
-  std::mt19937 rng(21);
-  double worst_identity = 0.0;
-  for (Case& c : potential_cases()) {
-    const Potential& p = *c.potential;
-    for (int trial = 0; trial < 20; ++trial) {
-      const Vector q1 = random_vector(rng, c.size);
-      // Large steps and small ones, where cancellation would show.
-      const Vector q2 = q1 + random_vector(rng, c.size, trial % 2 ? 0.5 : 1e-4);
-      auto V = [&](const Vector& x) { return Vector::Constant(1, p.energy(x)); };
-      auto grad = [&](const Vector& x) {
-        Vector g(c.size);
-        p.gradient(x, g);
-        return g;
-      };
-      auto dV = [&](const Vector& x) {
-        Vector g(c.size);
-        p.discrete_gradient(q1, x, g);
-        return g;
-      };
-      Matrix H(c.size, c.size);
-      p.hessian(q1, H);
-      EXPECT_LT(relative_error(grad(q1).transpose(), numeric_jacobian(V, q1, 1)), 1e-8) << c.label;
-      EXPECT_LT(relative_error(H, numeric_jacobian(grad, q1, c.size)), 1e-7) << c.label;
-      // (q2 - q1) . dV = V(q2) - V(q1), to the round-off of V: eps (|V| +
-      // |grad V| |q|), the second part from rounding q itself.
-      const double scale = std::abs(p.energy(q1)) + std::abs(p.energy(q2)) +
-                           grad(q1).norm() * (q1.norm() + q2.norm());
-      const double miss = std::abs((q2 - q1).dot(dV(q2)) - (p.energy(q2) - p.energy(q1)));
-      EXPECT_LT(miss / scale, 1e-15) << c.label;
-      worst_identity = std::max(worst_identity, miss / scale);
-      p.discrete_gradient_derivative(q1, q2, H);
-      EXPECT_LT(relative_error(H, numeric_jacobian(dV, q2, c.size, 1e-7)), 1e-7) << c.label;
-      // Symmetric in (q1, q2): the order of the step ends does not matter.
-      Vector a(c.size), b(c.size);
-      p.discrete_gradient(q1, q2, a);
-      p.discrete_gradient(q2, q1, b);
-      EXPECT_LT((a - b).norm(), 1e-13 * (1.0 + a.norm())) << c.label;
-    }
-  }
-  std::printf("[ measured ] potentials, worst discrete-gradient identity miss / scale: %.2e\n",
-              worst_identity);
-}
-
 // The spring's discrete gradient is the invariant-based one: it tends to the
 // exact gradient at q2 = q1 and acts along the mean separation.
 TEST(Spring, DiscreteGradientIsCentralAndTendsToTheGradient) {
@@ -381,7 +288,7 @@ TEST(Spring, DiscreteGradientIsCentralAndTendsToTheGradient) {
   EXPECT_LT(Vector3(dV.head(3)).cross(dm).norm(), 1e-14 * dV.norm() * dm.norm());
 }
 
-// ==================================================== conformance: every force
+// ============================================= forces (derivatives: the conformance suite)
 
 std::vector<Case> force_cases() {
   std::vector<Case> out;
@@ -449,31 +356,6 @@ std::vector<Case> force_cases() {
     out.push_back(std::move(c));
   }
   return out;
-}
-
-TEST(AllForces, JacobiansMatchFiniteDifferences) {
-  std::mt19937 rng(31);
-  for (Case& c : force_cases()) {
-    const Force& f = *c.force;
-    for (int trial = 0; trial < 10; ++trial) {
-      const Vector q = random_vector(rng, c.size), v = random_vector(rng, c.size);
-      const double t = 0.37 * trial;
-      Matrix dq(c.size, c.size), dv(c.size, c.size);
-      f.jacobians(q, v, t, dq, dv);
-      auto Qq = [&](const Vector& x) {
-        Vector out(c.size);
-        f.evaluate(x, v, t, out);
-        return out;
-      };
-      auto Qv = [&](const Vector& x) {
-        Vector out(c.size);
-        f.evaluate(q, x, t, out);
-        return out;
-      };
-      EXPECT_LT(relative_error(dq, numeric_jacobian(Qq, q, c.size)), 1e-8) << c.label;
-      EXPECT_LT(relative_error(dv, numeric_jacobian(Qv, v, c.size)), 1e-8) << c.label;
-    }
-  }
 }
 
 // A damper only removes energy: v . Q(q, v) <= 0 at any state.
@@ -550,44 +432,8 @@ std::shared_ptr<const Surface> superellipsoid(const Vector3& centre) {
       centre, 1.0);
 }
 
-struct NamedSurface {
-  std::string label;
-  std::shared_ptr<const Surface> surface;
-};
-
-std::vector<NamedSurface> all_surfaces() {
-  return {
-      {"paraboloid", std::make_shared<Paraboloid>(0.5, 0.3)},
-      {"ellipsoid", std::make_shared<Quadric>(
-                        Quadric::ellipsoid(Vector3(0.1, -0.2, 0.3), Vector3(1.2, 0.8, 1.0)))},
-      {"sphere", std::make_shared<Quadric>(Quadric::sphere(Vector3(0.5, 0.0, 0.0), 1.3))},
-      {"plane", std::make_shared<Quadric>(Quadric::plane(Vector3(0, 0, 1), Vector3(0.2, -0.1, 1)))},
-      {"cylinder", std::make_shared<Quadric>(
-                       Quadric::cylinder(Vector3(0.1, 0.0, 0.2), Vector3(1, 2, 0.5), 0.7))},
-      {"torus", std::make_shared<Torus>(Vector3(0.1, 0.2, -0.1), Vector3(0.3, 0.1, 1.0), 1.0, 0.4)},
-      {"polynomial", superellipsoid(Vector3(0.1, 0.0, -0.2))},
-  };
-}
-
-TEST(AllSurfaces, GradientAndHessianMatchFiniteDifferences) {
-  std::mt19937 rng(41);
-  for (const NamedSurface& ns : all_surfaces()) {
-    const std::string& label = ns.label;
-    const auto& s = ns.surface;
-    for (int trial = 0; trial < 10; ++trial) {
-      const Vector x = random_vector(rng, 3, 1.5);
-      auto F = [&](const Vector& y) { return Vector::Constant(1, s->value(Vector3(y))); };
-      auto grad = [&](const Vector& y) { return Vector(s->gradient(Vector3(y))); };
-      EXPECT_LT(relative_error(s->gradient(Vector3(x)).transpose(), numeric_jacobian(F, x, 1)),
-                1e-9)
-          << label;
-      EXPECT_LT(relative_error(s->hessian(Vector3(x)), numeric_jacobian(grad, x, 3)), 1e-8)
-          << label;
-    }
-  }
-}
-
-// Known points lie on each surface; quadrics say they are quadratic.
+// Known points lie on each surface (their derivatives and claims: the
+// conformance suite, tests/test_conformance.cpp).
 TEST(AllSurfaces, KnownPointsAndShapes) {
   const auto e = Quadric::ellipsoid(Vector3(1, 2, 3), Vector3(2, 3, 4));
   EXPECT_NEAR(e.value(Vector3(3, 2, 3)), 0.0, 1e-15);
@@ -605,9 +451,6 @@ TEST(AllSurfaces, KnownPointsAndShapes) {
   for (double x : {1.4, 0.6}) EXPECT_NEAR(t.value(Vector3(x, 0, 0)), 0.0, 1e-15);
   EXPECT_NEAR(t.value(Vector3(0, 1, 0.4)), 0.0, 1e-15);
   EXPECT_NEAR(t.value(Vector3(1.401, 0, 0)), 0.001 * 1.4, 1e-5);
-  for (const NamedSurface& ns : all_surfaces())
-    EXPECT_EQ(ns.surface->is_quadratic(), ns.label != "torus" && ns.label != "polynomial")
-        << ns.label;
   // A polynomial of degree 2 is a quadric: the unit sphere x^2 + y^2 + z^2 - 1.
   using T = PolynomialSurface::Term;
   const PolynomialSurface ball(
@@ -620,67 +463,6 @@ TEST(AllSurfaces, KnownPointsAndShapes) {
   EXPECT_THROW(Quadric::sphere(Vector3::Zero(), 0.0), ModelError);
   EXPECT_THROW(Quadric::plane(Vector3::Zero(), Vector3::Zero()), ModelError);
   EXPECT_THROW(Torus(Vector3::Zero(), Vector3::UnitZ(), 1.0, 1.0), ModelError);
-}
-
-// The point-on-surface row on every surface, for a particle and for a point
-// of a director body: G, sum mu d2g, the discrete-gradient identity and its
-// derivative.
-TEST(AllSurfaces, PointOnSurfaceRowDerivativesAndDiscreteGradient) {
-  std::mt19937 rng(42);
-  const Particle particle("p", 1.0);
-  const TestDirectorBody director("r", 1.0, Vector3(0.1, 0.2, 0.25));
-  for (const NamedSurface& ns : all_surfaces()) {
-    const std::string& label = ns.label;
-    const auto& s = ns.surface;
-    for (const Body* body :
-         {static_cast<const Body*>(&particle), static_cast<const Body*>(&director)}) {
-      const Vector3 point = body->has_extent() ? Vector3(0.2, -0.1, 0.3) : Vector3::Zero();
-      const PointOnSurface c("j", *body, point, s);
-      const Index n = body->coordinate_count();
-      for (int trial = 0; trial < 12; ++trial) {
-        // Step sizes 0.3, 0.03 and 1e-4. The Gonzalez correction of the torus
-        // carries a round-off of ~ eps |F terms| / |dq| (its numerator is a
-        // difference); central differences with step 1e-7 amplify it to
-        // ~ 1e-9 |F terms| / |dq|, so the tolerance on the derivative follows
-        // 1/|dq| (the formula itself is checked tightly at the large steps and
-        // in DiscreteGradient.DerivativeMatchesFiniteDifferences).
-        const double size = std::array<double, 3>{0.3, 0.03, 1e-4}[trial % 3];
-        const double fd_tolerance = std::max(1e-7, 3e-8 / size);
-        const Vector q1 = random_vector(rng, n);
-        const Vector q2 = q1 + random_vector(rng, n, size);
-        auto g = [&](const Vector& x) {
-          Vector out(1);
-          c.evaluate(x, 0.0, out);
-          return out;
-        };
-        Matrix G(1, n);
-        c.jacobian(q1, 0.0, G);
-        EXPECT_LT(relative_error(G, numeric_jacobian(g, q1, 1)), 1e-8) << label;
-        const Vector mu = Vector::Constant(1, 1.7);
-        Matrix H(n, n);
-        c.hessian_contract(q1, 0.0, mu, H);
-        auto Gmu = [&](const Vector& x) {
-          Matrix Gx(1, n);
-          c.jacobian(x, 0.0, Gx);
-          return Vector(mu[0] * Gx.row(0).transpose());
-        };
-        EXPECT_LT(relative_error(H, numeric_jacobian(Gmu, q1, n)), 1e-8) << label;
-        Matrix Gd(1, n);
-        c.discrete_gradient(q1, q2, 0.0, Gd);
-        const double scale = std::abs(g(q1)[0]) + std::abs(g(q2)[0]) + 1e-300;
-        EXPECT_LT(std::abs((Gd * (q2 - q1)).value() - (g(q2)[0] - g(q1)[0])) / scale, 1e-14)
-            << label;
-        auto Gd_mu = [&](const Vector& x) {
-          Matrix out(1, n);
-          c.discrete_gradient(q1, x, 0.0, out);
-          return Vector(mu[0] * out.row(0).transpose());
-        };
-        c.discrete_gradient_derivative(q1, q2, 0.0, mu, H);
-        EXPECT_LT(relative_error(H, numeric_jacobian(Gd_mu, q2, n, 1e-7)), fd_tolerance)
-            << label << " trial " << trial << " body " << body->name();
-      }
-    }
-  }
 }
 
 // ================================================================== physics
@@ -1142,7 +924,8 @@ TEST(EffectsYaml, ForceValueForms) {
 // double above, registered in this test's registry.
 ComponentRegistry registry_with_director() {
   ComponentRegistry r = effect_registry();
-  r.add_body("test_director", [](YamlMap& node, const std::string& name, const BuildContext&) {
+  ComponentType director;
+  director.build_body = [](YamlMap& node, const std::string& name, const BuildContext&) {
     BuiltBody out;
     out.body = std::make_unique<TestDirectorBody>(name, node.required("mass").positive_number(),
                                                   Vector3(0.1, 0.2, 0.25));
@@ -1151,7 +934,8 @@ ComponentRegistry registry_with_director() {
     out.position_free.resize(12);
     out.velocity_free.resize(12);
     return out;
-  });
+  };
+  r.add(ComponentKind::Body, "test_director", std::move(director));
   return r;
 }
 

@@ -1,12 +1,7 @@
 // The director rigid body and the standard joint library.
 //
-// 1. Conformance of EVERY joint type (Pinocchio's all-joints style): at
-//    random configurations of bodies with random orientations, the Jacobian
-//    and hessian_contract against central differences, the discrete-gradient
-//    identity Gd (q2 - q1) = g(q2) - g(q1) and its q2-derivative, the
-//    acceleration bias against v^T H v, joint-coordinate rates against the
-//    difference quotient of the coordinate; on each joint's own manifold g = 0,
-//    the joint coordinates it was placed at, and independent rows.
+// 1. Joints that need axes refuse a particle (each joint type's derivatives,
+//    discrete gradient, bias, claims and coordinates: tests/test_conformance.cpp).
 // 2. The rigid body: mass matrix against the kinetic energy from the angular
 //    velocity, point and direction maps, read-back, angular momentum, the
 //    parallel-axis shift, and refused inertias naming the body.
@@ -53,7 +48,6 @@
 #include <sstream>
 
 #include "model/component_registry.hpp"
-#include "model/rigid_components.hpp"
 #include "model/yaml_loader.hpp"
 #include "support/model_texts.hpp"
 #endif
@@ -96,14 +90,9 @@ struct X {
   Vector3 p = Vector3::Zero();
   Matrix3 R = Matrix3::Identity();
 };
-X operator*(const X& a, const X& b) { return {a.p + a.R * b.p, a.R * b.R}; }
-X inverse(const X& a) { return {-a.R.transpose() * a.p, a.R.transpose()}; }
-X of(const FramePlacement& f) { return {f.p_BF, f.R_BF}; }
 Pose pose(const X& x) { return {x.p, x.R}; }
 
-Matrix3 Rx(double a) { return rotation_from_axis_angle(Vector3::UnitX(), a); }
 Matrix3 Ry(double a) { return rotation_from_axis_angle(Vector3::UnitY(), a); }
-Matrix3 Rz(double a) { return rotation_from_axis_angle(Vector3::UnitZ(), a); }
 
 // A rigid body with a random but physical inertia: E = integral rho xi xi^T
 // positive definite gives J = tr(E) I - E, which satisfies the triangle
@@ -117,362 +106,45 @@ std::unique_ptr<RigidBody> random_body(const std::string& name, std::mt19937& rn
   return std::make_unique<RigidBody>(name, u(rng), random3(rng, 0.5), J);
 }
 
-// Body coordinates and rates of a pose moving with (v of the origin, w).
-Vector coordinates_of(const Body& b, const X& x) {
-  if (const auto* r = dynamic_cast<const RigidBody*>(&b)) return r->coordinates(pose(x));
-  return x.p;  // a particle
-}
-Vector rates_of(const Body& b, const X& x, const Vector3& v, const Vector3& w) {
-  if (const auto* r = dynamic_cast<const RigidBody*>(&b)) return r->rates(pose(x), v, w);
-  return v;
-}
-
-// ----------------------------------------------------- the joint-type table
-
-using JointFactory = std::function<std::unique_ptr<FrameJoint>(const Body*, const FramePlacement&,
-                                                               const Body*, const FramePlacement&)>;
-
-struct JointType {
-  const char* name;
-  bool needs_axes;
-  int rows;
-  int coordinates;  // with axes on both sides
-  JointFactory make;
-  // A relative pose X_FM of frame M in frame F on the joint's manifold, and
-  // the joint coordinates it has.
-  std::function<X(std::mt19937&, Vector&)> relative;
-};
-
-template <class J>
-JointFactory factory() {
-  return [](const Body* A, const FramePlacement& XA, const Body* B, const FramePlacement& XB) {
-    return std::make_unique<J>("joint", A, XA, B, XB);
-  };
-}
-
-constexpr double kDistance = 0.7;
-
-// Every joint type of the library. A new joint joins every check below by
-// getting a line here.
-std::vector<JointType> all_joint_types() {
-  std::uniform_real_distribution<double> ang(-2.5, 2.5), len(-0.8, 0.8);
-  return {
-      {"spherical", false, 3, 3, factory<SphericalJoint>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         const Vector3 theta = random3(rng, 1.5);
-         c = theta;
-         return X{Vector3::Zero(), rotation_from_axis_angle(theta, theta.norm())};
-       }},
-      {"revolute", true, 5, 1, factory<RevoluteJoint>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         c = Vector::Constant(1, ang(rng));
-         return X{Vector3::Zero(), Rz(c[0])};
-       }},
-      {"in_plane_revolute", true, 2, 1, factory<InPlaneRevolute>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         // Off the plane and tilted: only the in-plane rows hold it.
-         c = Vector::Constant(1, ang(rng));
-         return X{Vector3(0, 0, len(rng)), Rz(c[0])};
-       }},
-      {"universal", true, 4, 2, factory<UniversalJoint>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         c = Vector(2);
-         c << ang(rng), 0.6 * ang(rng);
-         return X{Vector3::Zero(), Rx(c[0]) * Ry(c[1])};
-       }},
-      {"prismatic", true, 5, 1, factory<PrismaticJoint>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         c = Vector::Constant(1, len(rng));
-         return X{Vector3(0, 0, c[0]), Matrix3::Identity()};
-       }},
-      {"cylindrical", true, 4, 2, factory<CylindricalJoint>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         c = Vector(2);
-         c << len(rng), ang(rng);
-         return X{Vector3(0, 0, c[0]), Rz(c[1])};
-       }},
-      {"planar", true, 3, 3, factory<PlanarJoint>(),
-       [=](std::mt19937& rng, Vector& c) mutable {
-         c = Vector(3);
-         c << len(rng), len(rng), ang(rng);
-         return X{Vector3(c[0], c[1], 0), Rz(c[2])};
-       }},
-      {"fixed", true, 6, 0, factory<FixedJoint>(),
-       [](std::mt19937&, Vector& c) {
-         c = Vector(0);
-         return X{};
-       }},
-      {"distance", false, 1, 0,
-       [](const Body* A, const FramePlacement& XA, const Body* B, const FramePlacement& XB) {
-         return std::make_unique<DistanceJoint>("joint", A, XA.p_BF, B, XB.p_BF, kDistance);
-       },
-       [](std::mt19937& rng, Vector& c) {
-         c = Vector(0);
-         return X{kDistance * random3(rng).normalized(), random_rotation(rng)};
-       }},
-  };
-}
-
-enum class Side { Rigid, World, Particle };
-const char* side_name(Side s) {
-  return s == Side::Rigid ? "rigid" : s == Side::World ? "world" : "particle";
-}
-
-// A joint of one type between two sides, with its bodies.
-struct JointCase {
-  std::unique_ptr<Body> A, B;  // null: the world
-  FramePlacement XA, XB;
-  std::unique_ptr<FrameJoint> joint;
-  Index n = 0;
-};
-
-JointCase make_case(const JointType& type, Side a, Side b, std::mt19937& rng) {
-  JointCase c;
-  auto make_side = [&](Side s, const char* name) -> std::unique_ptr<Body> {
-    if (s == Side::Rigid) return random_body(name, rng);
-    if (s == Side::Particle) return std::make_unique<Particle>(name, 0.7);
-    return nullptr;
-  };
-  c.A = make_side(a, "A");
-  c.B = make_side(b, "B");
-  auto frame = [&](Side s) {
-    if (s == Side::Particle) return FramePlacement{};
-    return FramePlacement{random3(rng, 0.8), random_rotation(rng)};
-  };
-  c.XA = frame(a);
-  c.XB = frame(b);
-  c.joint = type.make(c.A.get(), c.XA, c.B.get(), c.XB);
-  c.n = (c.A ? c.A->coordinate_count() : 0) + (c.B ? c.B->coordinate_count() : 0);
-  return c;
-}
-
-// The local coordinates of a case's bodies at poses XA_W, XB_W moving with
-// random velocities (tangent to the director manifold).
-void random_state(const JointCase& c, std::mt19937& rng, Vector& q, Vector& v) {
-  q.resize(c.n);
-  v.resize(c.n);
-  Index o = 0;
-  for (const Body* b : {c.A.get(), c.B.get()}) {
-    if (!b) continue;
-    const X x{random3(rng), random_rotation(rng)};
-    const Index k = b->coordinate_count();
-    q.segment(o, k) = coordinates_of(*b, x);
-    v.segment(o, k) = rates_of(*b, x, random3(rng), random3(rng, 2.0));
-    o += k;
-  }
-}
-
-std::vector<std::pair<Side, Side>> side_pairs(bool needs_axes) {
-  std::vector<std::pair<Side, Side>> p = {
-      {Side::Rigid, Side::Rigid}, {Side::World, Side::Rigid}, {Side::Rigid, Side::World}};
-  if (!needs_axes) {
-    p.push_back({Side::Rigid, Side::Particle});
-    p.push_back({Side::Particle, Side::Particle});
-    p.push_back({Side::World, Side::Particle});
-  }
-  return p;
-}
-
-// ======================================================= joint conformance
-
-TEST(JointConformance, EveryJointTypeDerivativesDiscreteGradientBiasAndRates) {
-  std::mt19937 rng(11);
-  for (const JointType& type : all_joint_types()) {
-    for (const auto& [a, b] : side_pairs(type.needs_axes)) {
-      for (int trial = 0; trial < 3; ++trial) {
-        SCOPED_TRACE(std::string(type.name) + " " + side_name(a) + "-" + side_name(b) + " trial " +
-                     std::to_string(trial));
-        const JointCase c = make_case(type, a, b, rng);
-        const Constraint& con = *c.joint;
-        const Index m = con.rows();
-        ASSERT_EQ(m, type.rows);
-        EXPECT_TRUE(con.is_quadratic());
-        EXPECT_EQ(con.type(), type.name);
-        Vector q, v;
-        random_state(c, rng, q, v);
-        auto g = [&](const Vector& x) {
-          Vector out(m);
-          con.evaluate(x, 0.0, out);
-          return out;
-        };
-        // G against central differences (exact for a quadratic g up to round-off).
-        Matrix G(m, c.n);
-        con.jacobian(q, 0.0, G);
-        EXPECT_LT(relative_error(G, numeric_jacobian(g, q, m)), 1e-8);
-        // sum mu_r d2g_r against differences of G^T mu.
-        const Vector mu = random_vector(rng, m);
-        Matrix H(c.n, c.n);
-        con.hessian_contract(q, 0.0, mu, H);
-        auto Gmu = [&](const Vector& x) {
-          Matrix Gx(m, c.n);
-          con.jacobian(x, 0.0, Gx);
-          return Vector(Gx.transpose() * mu);
-        };
-        EXPECT_LT(relative_error(H, numeric_jacobian(Gmu, q, c.n)), 1e-8);
-        EXPECT_LT((H - H.transpose()).norm(), 1e-14 * std::max(1.0, H.norm()));
-        // Discrete gradient: Gd (q2 - q1) = g(q2) - g(q1), exactly, for any q2.
-        const Vector q2 = q + random_vector(rng, c.n, 0.4);
-        Matrix Gd(m, c.n);
-        con.discrete_gradient(q, q2, 0.0, Gd);
-        const Vector dg = g(q2) - g(q);
-        EXPECT_LT((Gd * (q2 - q) - dg).cwiseAbs().maxCoeff(), 1e-13 * (1.0 + dg.norm()));
-        // Its derivative in q2.
-        Matrix Hd(c.n, c.n);
-        con.discrete_gradient_derivative(q, q2, 0.0, mu, Hd);
-        auto Gdmu = [&](const Vector& x) {
-          Matrix Gx(m, c.n);
-          con.discrete_gradient(q, x, 0.0, Gx);
-          return Vector(Gx.transpose() * mu);
-        };
-        EXPECT_LT(relative_error(Hd, numeric_jacobian(Gdmu, q2, c.n)), 1e-8);
-        // A constant Hessian (the scheme then forms it once, per row): the same
-        // at another q and t, and the discrete gradient's derivative half of it.
-        if (con.has_constant_hessian()) {
-          Matrix H2(c.n, c.n);
-          con.hessian_contract(q2, 0.7, mu, H2);
-          EXPECT_LT((H2 - H).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + H.norm()));
-          EXPECT_LT((Hd - 0.5 * H).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + H.norm()));
-        }
-        // Acceleration bias, row by row: v^T (d2g_r/dq2) v.
-        Vector bias(m);
-        con.acceleration_bias(q, v, 0.0, bias);
-        for (Index r = 0; r < m; ++r) {
-          Vector e = Vector::Zero(m);
-          e[r] = 1.0;
-          con.hessian_contract(q, 0.0, e, H);
-          EXPECT_NEAR(bias[r], v.dot(H * v), 1e-12 * (1.0 + std::abs(bias[r]))) << "row " << r;
-        }
-        // Joint coordinates: the rate is d/dt of the coordinate along v.
-        const JointCoordinates& jc = *c.joint;
-        const bool axes = a != Side::Particle && b != Side::Particle;
-        const int k = jc.joint_coordinate_count();
-        EXPECT_EQ(k, axes ? type.coordinates : 0);
-        Vector pos(k), rate(k), pos_p(k), pos_m(k), unused(k);
-        jc.joint_coordinates(q, v, pos, rate);
-        const double eps = 1e-6;
-        jc.joint_coordinates(q + eps * v, v, pos_p, unused);
-        jc.joint_coordinates(q - eps * v, v, pos_m, unused);
-        for (int i = 0; i < k; ++i) {
-          EXPECT_FALSE(jc.joint_coordinate_name(i).empty());
-          EXPECT_NEAR(rate[i], (pos_p[i] - pos_m[i]) / (2 * eps), 1e-7 * (1 + std::abs(rate[i])))
-              << jc.joint_coordinate_name(i);
-        }
-      }
-    }
-  }
-}
-
-// Placed on its own manifold, each joint satisfies g = 0, reports the joint
-// coordinates it was placed at, and its rows together with the bodies'
-// director rows are independent (no joint carries a redundant row).
-TEST(JointConformance, EveryJointTypeOnItsManifold) {
-  std::mt19937 rng(12);
-  for (const JointType& type : all_joint_types()) {
-    for (const auto& [a, b] : side_pairs(type.needs_axes)) {
-      for (int trial = 0; trial < 3; ++trial) {
-        SCOPED_TRACE(std::string(type.name) + " " + side_name(a) + "-" + side_name(b));
-        const JointCase c = make_case(type, a, b, rng);
-        Vector expected;
-        X X_FM = type.relative(rng, expected);
-        // Pose of each side in the world: A random (or the world), B from
-        // X_WB = X_WA X_AF X_FM X_BM^-1; the reverse when B is the world.
-        X X_WA, X_WB;
-        if (a == Side::Particle || b == Side::Particle) X_FM.R = Matrix3::Identity();
-        if (c.B) {
-          X_WA = c.A ? X{random3(rng), random_rotation(rng)} : X{};
-          X_WB = X_WA * of(c.XA) * X_FM * inverse(of(c.XB));
-        } else {
-          X_WA = of(c.XB) * inverse(X_FM) * inverse(of(c.XA));
-        }
-        Vector q(c.n), v(c.n);
-        Index o = 0;
-        if (c.A) {
-          q.head(c.A->coordinate_count()) = coordinates_of(*c.A, X_WA);
-          o = c.A->coordinate_count();
-        }
-        if (c.B) q.segment(o, c.B->coordinate_count()) = coordinates_of(*c.B, X_WB);
-        Vector g(c.joint->rows());
-        c.joint->evaluate(q, 0.0, g);
-        EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-14);
-        const int k = c.joint->joint_coordinate_count();
-        if (k > 0) {
-          Vector pos(k), rate(k);
-          c.joint->joint_coordinates(q, Vector::Zero(c.n), pos, rate);
-          EXPECT_LT((pos - expected).cwiseAbs().maxCoeff(), 1e-12)
-              << pos.transpose() << " vs " << expected.transpose();
-          EXPECT_LT(rate.cwiseAbs().maxCoeff(), 1e-15);
-        }
-        // Joint rows plus the director rows of its rigid bodies: full row rank.
-        Matrix G(c.joint->rows(), c.n);
-        c.joint->jacobian(q, 0.0, G);
-        Matrix all = G;
-        o = 0;
-        for (const Body* body : {c.A.get(), c.B.get()}) {
-          if (!body) continue;
-          for (const auto& internal : body->internal_constraints()) {
-            Matrix Gi = Matrix::Zero(internal->rows(), c.n);
-            internal->jacobian(q.segment(o, 12), 0.0, Gi.middleCols(o, 12));
-            Matrix stacked(all.rows() + Gi.rows(), c.n);
-            stacked << all, Gi;
-            all = stacked;
-          }
-          o += body->coordinate_count();
-        }
-        EXPECT_EQ(rank_of(all), all.rows());
-      }
-    }
-  }
-}
-
-TEST(JointConformance, PerStepKernelsDoNotAllocate) {
-  if (!kCountingMalloc) GTEST_SKIP() << "sanitizer build intercepts malloc";
-  std::mt19937 rng(13);
-  for (const JointType& type : all_joint_types()) {
-    SCOPED_TRACE(type.name);
-    const JointCase c = make_case(type, Side::Rigid, Side::Rigid, rng);
-    Vector q1, v, q2(c.n), mu = random_vector(rng, type.rows), g(type.rows), bias(type.rows);
-    random_state(c, rng, q1, v);
-    q2 = q1 + 1e-3 * v;
-    Matrix G(type.rows, c.n), H(c.n, c.n);
-    const long before = g_allocations.load();
-    c.joint->evaluate(q2, 0.0, g);
-    c.joint->jacobian(q2, 0.0, G);
-    c.joint->hessian_contract(q2, 0.0, mu, H);
-    c.joint->discrete_gradient(q1, q2, 0.0, G);
-    c.joint->discrete_gradient_derivative(q1, q2, 0.0, mu, H);
-    c.joint->acceleration_bias(q2, v, 0.0, bias);
-    EXPECT_EQ(g_allocations.load() - before, 0);
-  }
-  // The director rows too.
-  const auto body = random_body("b", rng);
-  const auto directors = body->internal_constraints();
-  const Vector q = body->coordinates({random3(rng), random_rotation(rng)});
-  Vector g(6), mu = random_vector(rng, 6);
-  Matrix G(6, 12), H(12, 12);
-  const long before = g_allocations.load();
-  directors[0]->evaluate(q, 0.0, g);
-  directors[0]->jacobian(q, 0.0, G);
-  directors[0]->discrete_gradient(q, q, 0.0, G);
-  directors[0]->discrete_gradient_derivative(q, q, 0.0, mu, H);
-  EXPECT_EQ(g_allocations.load() - before, 0);
-}
-
+// A frame joint whose conformance fixture has no particle case needs axes on
+// both sides: loading it on a particle fails, naming the joint, its type and
+// the body. (Derivatives, discrete gradients, biases, claims and joint
+// coordinates of every joint type: the conformance suite,
+// tests/test_conformance.cpp.)
 TEST(Joints, JointsNeedingAxesRefuseAParticleAndSayWhy) {
   Particle p("ball", 1.0);
-  RigidBody r("rod", 1.0, Vector3::Zero(), Matrix3::Identity());
-  for (const JointType& type : all_joint_types()) {
-    if (!type.needs_axes) continue;
+  const ComponentRegistry registry = ComponentRegistry::builtin();
+  int refusing = 0;
+  for (const ComponentType& type : registry.types()) {
+    if (type.kind != ComponentKind::Joint || !type.conformance) continue;
+    const auto& fields = type.fields;
+    if (std::none_of(fields.begin(), fields.end(),
+                     [](const FieldSpec& f) { return f.key == "frame_A"; }))
+      continue;
+    const auto& cases = type.conformance->cases;
+    if (std::any_of(cases.begin(), cases.end(), [](const ConformanceCase& c) {
+          return c.label.find("particle") != std::string::npos;
+        }))
+      continue;
+    ++refusing;
+    const std::string text =
+        "bodies:\n"
+        "  - {name: rod, type: rigid_body, mass: 1, inertia: {ixx: 1, iyy: 1, izz: 1}, position: "
+        "[0, 0, 0]}\n"
+        "  - {name: ball, type: particle, mass: 1, position: [0, 0, 0]}\n"
+        "joints:\n  - {name: joint, type: " +
+        type.name + ", bodies: [rod, ball]}\n";
     try {
-      type.make(&r, {}, &p, {});
+      load_yaml_model_from_string(text, "axes.yaml", registry);
       ADD_FAILURE() << type.name << " accepted a particle";
     } catch (const ModelError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find("joint 'joint' (" + std::string(type.name) + ")"), std::string::npos)
-          << what;
+      EXPECT_NE(what.find("joint 'joint' (" + type.name + ")"), std::string::npos) << what;
       EXPECT_NE(what.find("body 'ball'"), std::string::npos) << what;
       EXPECT_NE(what.find("no axes"), std::string::npos) << what;
     }
   }
+  EXPECT_GE(refusing, 7);  // revolute, prismatic, ... (not spherical)
   // A particle frame can only sit at the particle.
   try {
     SphericalJoint("s", nullptr, {}, &p, {Vector3(0.1, 0, 0), Matrix3::Identity()});

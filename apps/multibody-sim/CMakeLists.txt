@@ -4,6 +4,7 @@ add_library(multibody_sim_commands
   run_command.cpp
   study_command.cpp
   check_command.cpp
+  types_command.cpp
   summary_json.cpp
   gnuplot.cpp
   progress_bar.cpp
@@ -41,4 +42,5 @@ endif()
 
 add_executable(multibody-sim main.cpp)
 target_link_libraries(multibody-sim PRIVATE multibody_sim_commands CLI11::CLI11 hamilton_build_flags)
+target_compile_definitions(multibody-sim PRIVATE HAMILTON_VERSION="${PROJECT_VERSION}")
 target_link_libraries(multibody_sim_commands PUBLIC hamilton_api hamilton_viewer)

@@ -11,6 +11,7 @@
 #include "run_command.hpp"
 #include "study_command.hpp"
 #include "sweep_command.hpp"
+#include "types_command.hpp"
 
 namespace {
 
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
       "Units are SI throughout (m, kg, s, J). Exit codes: 0 success, 2 bad input, 3 simulation\n"
       "failed (the summary says where), 4 output not writable, 1 internal error."};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "multibody-sim " HAMILTON_VERSION);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
@@ -49,7 +51,7 @@ int main(int argc, char** argv) {
   msim::RunArgs run;
   auto* run_cmd = app.add_subcommand(
       "run", "simulate a model; prints a summary, optionally writes the trajectory as CSV");
-  run_cmd->add_option("MODEL", run.model, "model file (.yaml)")->required();
+  run_cmd->add_option("MODEL", run.model, "model file (.yaml, or a robot as .urdf)")->required();
   add_overrides(run_cmd, run.overrides, true);
   run_cmd->add_option("--dt", run.overrides.dt,
                       "time step in s (cvode/ida: output interval; default: the model's)");
@@ -144,7 +146,15 @@ int main(int argc, char** argv) {
   std::string check_model;
   auto* check_cmd = app.add_subcommand(
       "check", "load a model and report its bodies, joints, coordinates and constraint rows");
-  check_cmd->add_option("MODEL", check_model, "model file (.yaml)")->required();
+  check_cmd->add_option("MODEL", check_model, "model file (.yaml, or a robot as .urdf)")
+      ->required();
+
+  std::string type_name;
+  auto* types_cmd = app.add_subcommand(
+      "types",
+      "list the body, joint, effect and surface types a model file can name (type: ...), one "
+      "per line with a one-line description; with NAME, that type's fields, units and defaults");
+  types_cmd->add_option("NAME", type_name, "a type name, e.g. revolute");
 
   msim::SweepArgs sweep;
   auto* sweep_cmd = app.add_subcommand(
@@ -175,5 +185,6 @@ int main(int argc, char** argv) {
   if (*run_cmd) return msim::guarded("run", [&] { return msim::run_command(run); });
   if (*sweep_cmd) return msim::guarded("sweep", [&] { return msim::sweep_command(sweep); });
   if (*study_cmd) return msim::guarded("study", [&] { return msim::study_command(study); });
+  if (*types_cmd) return msim::guarded("types", [&] { return msim::types_command(type_name); });
   return msim::guarded("check", [&] { return msim::check_command(check_model); });
 }

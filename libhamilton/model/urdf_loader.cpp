@@ -24,11 +24,9 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/rotation.hpp"
-#include "joints/fixed_joint.hpp"
+#include "joints/frame.hpp"
 #include "joints/joint_coupler.hpp"
-#include "joints/planar_joint.hpp"
-#include "joints/prismatic_joint.hpp"
-#include "joints/revolute_joint.hpp"
+#include "model/component_registry.hpp"
 #include "urdf_visuals.hpp"
 #include "yaml_reader.hpp"  // read_model_file, closest_match, quoted_list
 
@@ -874,6 +872,12 @@ void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& sr
   v_out = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
 }
 
+// The shipped component types, built once.
+const ComponentRegistry& builtin_types() {
+  static const ComponentRegistry registry = ComponentRegistry::builtin();
+  return registry;
+}
+
 // Returns the joints built, by URDF joint name.
 std::map<std::string, const Constraint*> add_joints(const Tree& t, const Source& src,
                                                     System& system, std::set<std::string>& taken) {
@@ -885,18 +889,12 @@ std::map<std::string, const Constraint*> add_joints(const Tree& t, const Source&
     const FramePlacement X_AF{p.X_AF.p, p.X_AF.R}, X_BM{p.X_BM.p, p.X_BM.R};
     const int type = p.joint ? p.joint->type : urdf::Joint::FIXED;
     try {
-      std::unique_ptr<Constraint> c;
-      if (type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS)
-        c = std::make_unique<RevoluteJoint>(name, A, X_AF, B, X_BM);
-      else if (type == urdf::Joint::PRISMATIC)
-        c = std::make_unique<PrismaticJoint>(name, A, X_AF, B, X_BM);
-      else if (type == urdf::Joint::PLANAR)
-        c = std::make_unique<PlanarJoint>(name, A, X_AF, B, X_BM);
-      else if (type == urdf::Joint::FIXED)
-        c = std::make_unique<FixedJoint>(name, A, X_AF, B, X_BM);
-      else
+      // The registered joint type that declares this URDF type (its UrdfMapping).
+      const ComponentType* joint_type = builtin_types().urdf_joint(type_name(type));
+      if (!joint_type)
         throw ModelError(std::string("joint type '") + type_name(type) + "' is not supported");
-      const Constraint& added = system.add_constraint(std::move(c));
+      const Constraint& added =
+          system.add_constraint(joint_type->urdf->make(name, A, X_AF, B, X_BM));
       if (p.joint) built.emplace(p.joint->name, &added);
     } catch (const ModelError& e) {
       if (!p.joint) src.fail_link(t.groups[p.child].root->name, e.what());

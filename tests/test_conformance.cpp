@@ -1,0 +1,376 @@
+// The conformance suite: one test per registered component type
+// (Conformance.<type>, ctest Conformance/<type>), generated from the
+// registry, so a type joins by being registered and a registered type
+// without a fixture fails. For each case of the type's fixture (a small
+// model file in which the component is named `tested`), at the case's
+// consistent initial configuration and at random perturbations of it:
+//
+// - constraints (joints; a surface's point_on_surface; a body's own rows):
+//   G and sum mu_r d2g_r against central differences, H symmetric, the
+//   discrete-gradient identity Gd(q1, q2) (q2 - q1) = g(q2) - g(q1), Gd
+//   symmetric in (q1, q2), its q2-derivative against differences, dg/dt and
+//   the acceleration bias against differences along (v, 1) in (q, t), the
+//   claims (quadratic: Gd is the midpoint G; constant Hessian: the same at
+//   another q and t, Gd's derivative half of it), the joint coordinates'
+//   count and rates, and no allocation in the per-step kernels;
+// - potentials: dV and d2V against differences, the discrete-gradient
+//   identity and symmetry, its derivative, the quadratic / zero-Hessian claims;
+// - forces: dQ/dq and dQ/dv against differences;
+// - bodies: a symmetric positive definite mass matrix, and their own rows as
+//   constraints.
+
+#include <gtest/gtest-spi.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "hamilton/logging.hpp"
+#include "joints/joint_coordinates.hpp"
+#include "model/component_registry.hpp"
+#include "model/yaml_loader.hpp"
+#include "support/counting_malloc.hpp"
+#include "support/finite_differences.hpp"
+
+namespace hamilton {
+namespace {
+
+using testing::numeric_jacobian;
+using testing::random_vector;
+using testing::relative_error;
+
+constexpr int kRandomConfigurations = 3;
+
+// Finite-difference step and tolerance for a case: a near-singular case is
+// perturbed little and differentiated on a finer scale.
+struct Scales {
+  double eps, tol;
+};
+Scales scales_of(const ConformanceCase& c) {
+  return c.perturbation < 1e-2 ? Scales{1e-8, 1e-5} : Scales{1e-6, 1e-7};
+}
+
+// q0 and random perturbations of it.
+std::vector<Vector> configurations(const Vector& q0, double scale, std::mt19937& rng) {
+  std::vector<Vector> out = {q0};
+  if (scale > 0.0)
+    for (int k = 0; k < kRandomConfigurations; ++k)
+      out.push_back(q0 + random_vector(rng, q0.size(), scale));
+  return out;
+}
+
+double max_abs(const Matrix& a) { return a.size() ? a.cwiseAbs().maxCoeff() : 0.0; }
+
+void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
+                      const ConformanceClaims& claims, const ConformanceCase& cc,
+                      std::mt19937& rng) {
+  const Index m = con.rows();
+  const Index n = q0.size();
+  const Scales s = scales_of(cc);
+  EXPECT_EQ(con.is_quadratic(), claims.quadratic) << "the quadratic claim";
+  EXPECT_EQ(con.has_constant_hessian(), claims.constant_hessian) << "the constant-Hessian claim";
+  auto g = [&](const Vector& x, double t = 0.0) {
+    Vector out(m);
+    con.evaluate(x, t, out);
+    return out;
+  };
+  int trial = 0;
+  for (const Vector& q : configurations(q0, cc.perturbation, rng)) {
+    SCOPED_TRACE("configuration " + std::to_string(trial++));
+    Matrix G(m, n);
+    con.jacobian(q, 0.0, G);
+    EXPECT_LT(
+        relative_error(G, numeric_jacobian([&](const Vector& x) { return g(x); }, q, m, s.eps)),
+        s.tol)
+        << "G against central differences";
+    const Vector mu = random_vector(rng, m);
+    Matrix H(n, n);
+    con.hessian_contract(q, 0.0, mu, H);
+    auto Gmu = [&](const Vector& x) {
+      Matrix Gx(m, n);
+      con.jacobian(x, 0.0, Gx);
+      return Vector(Gx.transpose() * mu);
+    };
+    EXPECT_LT(relative_error(H, numeric_jacobian(Gmu, q, n, s.eps)), s.tol)
+        << "sum mu_r d2g_r against differences of G^T mu";
+    EXPECT_LE(max_abs(H - H.transpose()), 1e-14 * std::max(1.0, H.norm())) << "H symmetric";
+    // The discrete gradient: exact identity, symmetric in (q1, q2).
+    const Vector q2 = q + random_vector(rng, n, std::max(cc.perturbation, 1e-6));
+    Matrix Gd(m, n), Gd21(m, n);
+    con.discrete_gradient(q, q2, 0.0, Gd);
+    con.discrete_gradient(q2, q, 0.0, Gd21);
+    const Vector dg = g(q2) - g(q);
+    EXPECT_LE(max_abs(Gd * (q2 - q) - dg), 1e-13 * (1.0 + g(q).norm() + dg.norm()))
+        << "Gd (q2 - q1) = g(q2) - g(q1)";
+    EXPECT_LE(max_abs(Gd - Gd21), 1e-13 * (1.0 + Gd.norm())) << "Gd symmetric in (q1, q2)";
+    if (claims.quadratic) {
+      Matrix Gm(m, n);
+      con.jacobian(0.5 * (q + q2), 0.0, Gm);
+      EXPECT_LE(max_abs(Gd - Gm), 1e-13 * (1.0 + Gm.norm()))
+          << "quadratic: Gd is G at the midpoint";
+    }
+    Matrix Hd(n, n);
+    con.discrete_gradient_derivative(q, q2, 0.0, mu, Hd);
+    auto Gdmu = [&](const Vector& x) {
+      Matrix Gx(m, n);
+      con.discrete_gradient(q, x, 0.0, Gx);
+      return Vector(Gx.transpose() * mu);
+    };
+    EXPECT_LT(relative_error(Hd, numeric_jacobian(Gdmu, q2, n, s.eps)), 10 * s.tol)
+        << "the discrete gradient's q2-derivative against differences";
+    if (claims.constant_hessian) {
+      Matrix H2(n, n);
+      con.hessian_contract(q2, 0.7, mu, H2);
+      EXPECT_LE(max_abs(H2 - H), 1e-14 * (1.0 + H.norm())) << "constant Hessian";
+      EXPECT_LE(max_abs(Hd - 0.5 * H), 1e-14 * (1.0 + H.norm())) << "constant Hessian: Hd = H/2";
+    }
+    // dg/dt at fixed q, and the acceleration bias: d2/ds2 g(q + s v, t + s).
+    const double t = 0.3, h = 1e-4;
+    Vector gt(m);
+    con.time_derivative(q, t, gt);
+    EXPECT_LT(relative_error(gt, (g(q, t + s.eps) - g(q, t - s.eps)) / (2 * s.eps)), s.tol)
+        << "dg/dt";
+    const Vector v = v0 + random_vector(rng, n, cc.perturbation);
+    Vector bias(m);
+    con.acceleration_bias(q, v, t, bias);
+    const Vector d2 = (g(q + h * v, t + h) - 2 * g(q, t) + g(q - h * v, t - h)) / (h * h);
+    EXPECT_LT(relative_error(bias, d2), 1e-5) << "acceleration bias";
+  }
+  // Joint coordinates: their count, and the rates as d/dt of the coordinates
+  // along the consistent initial motion.
+  const JointCoordinates* jc = joint_coordinates_of(con);
+  const int k = jc ? jc->joint_coordinate_count() : 0;
+  EXPECT_EQ(k, cc.joint_coordinates >= 0 ? cc.joint_coordinates : claims.joint_coordinates)
+      << "joint coordinates";
+  if (k > 0) {
+    Vector pos(k), rate(k), pos_p(k), pos_m(k), unused(k);
+    jc->joint_coordinates(q0, v0, pos, rate);
+    const double e = 1e-6;
+    jc->joint_coordinates(q0 + e * v0, v0, pos_p, unused);
+    jc->joint_coordinates(q0 - e * v0, v0, pos_m, unused);
+    for (int i = 0; i < k; ++i) {
+      EXPECT_FALSE(jc->joint_coordinate_name(i).empty());
+      EXPECT_NEAR(rate[i], (pos_p[i] - pos_m[i]) / (2 * e), 1e-7 * (1 + std::abs(rate[i])))
+          << jc->joint_coordinate_name(i);
+    }
+  }
+  // The per-step kernels do not allocate.
+  if (kCountingMalloc) {
+    const Vector q2 = q0 + 1e-3 * v0, mu = random_vector(rng, m);
+    Vector gv(m), bias(m);
+    Matrix G(m, n), H(n, n);
+    const long before = g_allocations.load();
+    con.evaluate(q2, 0.0, gv);
+    con.jacobian(q2, 0.0, G);
+    con.hessian_contract(q2, 0.0, mu, H);
+    con.discrete_gradient(q0, q2, 0.0, G);
+    con.discrete_gradient_derivative(q0, q2, 0.0, mu, H);
+    con.acceleration_bias(q2, v0, 0.0, bias);
+    EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the per-step kernels";
+  }
+}
+
+void check_potential(const Potential& pot, const Vector& q0, const ConformanceClaims& claims,
+                     const ConformanceCase& cc, std::mt19937& rng) {
+  const Index n = q0.size();
+  const Scales s = scales_of(cc);
+  EXPECT_EQ(pot.is_quadratic(), claims.quadratic) << "the quadratic claim";
+  EXPECT_EQ(pot.has_zero_hessian(), claims.zero_hessian) << "the zero-Hessian claim";
+  auto V = [&](const Vector& x) { return Vector::Constant(1, pot.energy(x)); };
+  auto dV = [&](const Vector& x) {
+    Vector out(n);
+    pot.gradient(x, out);
+    return out;
+  };
+  int trial = 0;
+  for (const Vector& q : configurations(q0, cc.perturbation, rng)) {
+    SCOPED_TRACE("configuration " + std::to_string(trial++));
+    const Vector grad = dV(q);
+    EXPECT_LT(relative_error(grad.transpose(), numeric_jacobian(V, q, 1, s.eps)), s.tol) << "dV";
+    Matrix H(n, n);
+    pot.hessian(q, H);
+    EXPECT_LT(relative_error(H, numeric_jacobian(dV, q, n, s.eps)), s.tol) << "d2V";
+    EXPECT_LE(max_abs(H - H.transpose()), 1e-14 * std::max(1.0, H.norm())) << "H symmetric";
+    if (claims.zero_hessian) {
+      EXPECT_EQ(max_abs(H), 0.0) << "zero Hessian";
+    }
+    const Vector q2 = q + random_vector(rng, n, std::max(cc.perturbation, 1e-6));
+    Vector d12(n), d21(n);
+    pot.discrete_gradient(q, q2, d12);
+    pot.discrete_gradient(q2, q, d21);
+    const double dE = pot.energy(q2) - pot.energy(q);
+    EXPECT_LE(std::abs(d12.dot(q2 - q) - dE),
+              1e-13 * (1.0 + std::abs(pot.energy(q)) + std::abs(dE)))
+        << "dVd . (q2 - q1) = V(q2) - V(q1)";
+    EXPECT_LE(max_abs(d12 - d21), 1e-13 * (1.0 + d12.norm())) << "dVd symmetric in (q1, q2)";
+    if (claims.quadratic) {
+      EXPECT_LE(max_abs(d12 - dV(0.5 * (q + q2))), 1e-13 * (1.0 + d12.norm()))
+          << "quadratic: dVd is dV at the midpoint";
+    }
+    Matrix Hd(n, n);
+    pot.discrete_gradient_derivative(q, q2, Hd);
+    auto dVd = [&](const Vector& x) {
+      Vector out(n);
+      pot.discrete_gradient(q, x, out);
+      return out;
+    };
+    EXPECT_LT(relative_error(Hd, numeric_jacobian(dVd, q2, n, s.eps)), 10 * s.tol)
+        << "the discrete gradient's q2-derivative";
+  }
+}
+
+void check_force(const Force& force, const Vector& q0, const Vector& v0, const ConformanceCase& cc,
+                 std::mt19937& rng) {
+  const Index n = q0.size();
+  const Scales s = scales_of(cc);
+  const double t = 0.4;
+  for (const Vector& q : configurations(q0, cc.perturbation, rng)) {
+    const Vector v = v0 + random_vector(rng, n, cc.perturbation);
+    Matrix dq(n, n), dv(n, n);
+    force.jacobians(q, v, t, dq, dv);
+    auto Q_of_q = [&](const Vector& x) {
+      Vector out(n);
+      force.evaluate(x, v, t, out);
+      return out;
+    };
+    auto Q_of_v = [&](const Vector& x) {
+      Vector out(n);
+      force.evaluate(q, x, t, out);
+      return out;
+    };
+    EXPECT_LT(relative_error(dq, numeric_jacobian(Q_of_q, q, n, s.eps)), s.tol) << "dQ/dq";
+    EXPECT_LT(relative_error(dv, numeric_jacobian(Q_of_v, v, n, s.eps)), s.tol) << "dQ/dv";
+  }
+}
+
+// The local coordinates of an element, gathered from the whole state.
+Vector local(const Element& e, const Vector& x) {
+  Vector out(e.local_size());
+  for (int i = 0; i < e.local_size(); ++i) out[i] = x[e.dofs()[static_cast<std::size_t>(i)]];
+  return out;
+}
+
+template <class T>
+const T* named(const std::vector<std::unique_ptr<T>>& list) {
+  for (const auto& e : list)
+    if (e->name() == "tested") return e.get();
+  return nullptr;
+}
+
+// Every check of `type` on its fixture; a failure names the case.
+void check_type(const ComponentType& type, const ComponentRegistry& registry) {
+  if (!type.conformance) {
+    ADD_FAILURE() << kind_name(type.kind) << " type '" << type.name
+                  << "' is registered without a conformance fixture (ComponentType::conformance)";
+    return;
+  }
+  if (type.conformance->cases.empty())
+    ADD_FAILURE() << "the fixture of '" << type.name << "' has no cases";
+  const ConformanceClaims& claims = type.conformance->claims;
+  std::mt19937 rng(1234);
+  for (const ConformanceCase& cc : type.conformance->cases) {
+    SCOPED_TRACE(type.name + ": " + cc.label);
+    const Model model = load_yaml_model_from_string(
+        cc.model, "conformance/" + type.name + "/" + cc.label, registry);
+    const System& sys = model.system;
+    const Vector& q = model.initial.state.q;
+    const Vector& v = model.initial.state.v;
+    if (type.kind == ComponentKind::Body) {
+      const Body* body = sys.find_body("tested");
+      ASSERT_NE(body, nullptr) << "no body named 'tested'";
+      EXPECT_EQ(body->type(), type.name);
+      const Matrix& M = body->mass_matrix();
+      EXPECT_LE(max_abs(M - M.transpose()), 0.0) << "M symmetric";
+      EXPECT_EQ(Eigen::LLT<Matrix>(M).info(), Eigen::Success) << "M positive definite";
+      const Index k = body->coordinate_count();
+      for (const auto& rows : body->internal_constraints())
+        check_constraint(*rows, q.segment(body->offset(), k), v.segment(body->offset(), k), claims,
+                         cc, rng);
+      continue;
+    }
+    if (type.kind == ComponentKind::Joint || type.kind == ComponentKind::Surface) {
+      const Constraint* con = named(sys.constraints());
+      ASSERT_NE(con, nullptr) << "no joint named 'tested'";
+      if (type.kind == ComponentKind::Joint) {
+        EXPECT_EQ(con->type(), type.name);
+      }
+      check_constraint(*con, local(*con, q), local(*con, v), claims, cc, rng);
+      continue;
+    }
+    const Potential* pot = named(sys.potentials());
+    const Force* force = named(sys.forces());
+    ASSERT_TRUE(pot || force) << "no effect named 'tested'";
+    if (pot) {
+      EXPECT_EQ(pot->type(), type.name);
+      check_potential(*pot, local(*pot, q), claims, cc, rng);
+    }
+    if (force) check_force(*force, local(*force, q), local(*force, v), cc, rng);
+  }
+}
+
+class TypeConformance : public ::testing::Test {
+ public:
+  TypeConformance(const ComponentType& type, const ComponentRegistry& registry)
+      : type_(type), registry_(registry) {}
+  void TestBody() override { check_type(type_, registry_); }
+
+ private:
+  const ComponentType& type_;
+  const ComponentRegistry& registry_;
+};
+
+// The failures check_type() reports for `type`, captured (not failing this test).
+std::vector<std::string> failures_of(const ComponentType& type, const ComponentRegistry& registry) {
+  ::testing::TestPartResultArray results;
+  {
+    ::testing::ScopedFakeTestPartResultReporter capture(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
+    check_type(type, registry);
+  }
+  std::vector<std::string> out;
+  for (int i = 0; i < results.size(); ++i) out.push_back(results.GetTestPartResult(i).message());
+  return out;
+}
+
+bool any_contains(const std::vector<std::string>& messages, const std::string& part) {
+  for (const std::string& m : messages)
+    if (m.find(part) != std::string::npos) return true;
+  return false;
+}
+
+// The suite's own guard: a type registered without a fixture fails it.
+TEST(ConformanceSuite, ATypeWithoutAFixtureFails) {
+  const ComponentRegistry registry = ComponentRegistry::builtin();
+  ComponentType bare = *registry.find(ComponentKind::Joint, "revolute");
+  bare.conformance.reset();
+  const auto failures = failures_of(bare, registry);
+  ASSERT_EQ(failures.size(), 1u);
+  EXPECT_TRUE(any_contains(failures, "registered without a conformance fixture")) << failures[0];
+}
+
+// And a fixture whose claim is wrong fails it too: the torus claimed quadratic.
+TEST(ConformanceSuite, AWrongClaimFails) {
+  const ComponentRegistry registry = ComponentRegistry::builtin();
+  ComponentType wrong = *registry.find(ComponentKind::Surface, "torus");
+  wrong.conformance->claims.quadratic = true;
+  const auto failures = failures_of(wrong, registry);
+  EXPECT_TRUE(any_contains(failures, "the quadratic claim"));
+  EXPECT_TRUE(any_contains(failures, "quadratic: Gd is G at the midpoint"));
+}
+
+}  // namespace
+}  // namespace hamilton
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  // The fixtures' velocities are projected onto the constraints: not news here.
+  hamilton::logger()->set_level(spdlog::level::off);
+  static const hamilton::ComponentRegistry registry = hamilton::ComponentRegistry::builtin();
+  for (const hamilton::ComponentType& type : registry.types())
+    ::testing::RegisterTest(
+        "Conformance", type.name.c_str(), nullptr, nullptr, __FILE__, __LINE__,
+        [&type]() -> ::testing::Test* { return new hamilton::TypeConformance(type, registry); });
+  return RUN_ALL_TESTS();
+}
