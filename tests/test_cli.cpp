@@ -138,11 +138,42 @@ TEST(Cli, UnwritableOutput) {
   EXPECT_THAT(r.out, HasSubstr("/nonexistent/dir/x.csv"));
 }
 
+// A run whose first step fails (Newton): the iterations of the failed
+// attempt count in the total, the maximum and the per-step average alike,
+// so the average never exceeds the maximum.
+TEST(Cli, FailedRunIterationsAverageIsNotAboveTheMaximum) {
+  const fs::path d = scratch();
+  const Result r = sim("run " + model("hard_cases/stiff_spring_chain.yaml") +
+                       " --duration 1 -q --summary-json " + (d / "f.json").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  const auto n = read_json(d / "f.json")["newton"];
+  EXPECT_GT(n["iterations_total"].get<long>(), 0);
+  EXPECT_LE(n["iterations_per_step"].get<double>(), n["iterations_max"].get<int>());
+  EXPECT_GT(n["iterations_max"].get<int>(), 0);
+}
+
+TEST(Cli, VersionAndTypes) {
+  EXPECT_THAT(sim("--version").out, HasSubstr("multibody-sim 0."));
+  const Result all = sim("types");
+  EXPECT_EQ(all.code, 0);
+  for (const char* line : {"revolute ", "rigid_body ", "spring ", "torus "})
+    EXPECT_THAT(all.out, HasSubstr(line));
+  const Result one = sim("types spring");
+  EXPECT_EQ(one.code, 0);
+  EXPECT_THAT(one.out, HasSubstr("stiffness"));
+  EXPECT_THAT(one.out, HasSubstr("N/m"));
+  const Result bad = sim("types revolut");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.out, HasSubstr("did you mean 'revolute'"));
+}
+
 TEST(Cli, HelpExplains) {
   const Result r = sim("run --help");
   EXPECT_EQ(r.code, 0);
-  for (const char* word : {"--scheme", "--dt", "--out", "--summary-json", "endpoint", "midpoint"})
+  for (const char* word :
+       {"--scheme", "--dt", "--out", "--summary-json", "endpoint", "midpoint", ".urdf"})
     EXPECT_THAT(r.out, HasSubstr(word));
+  EXPECT_THAT(sim("check --help").out, HasSubstr(".urdf"));
 }
 
 // --joints: every joint with coordinates of its own gets a column per

@@ -857,6 +857,13 @@ TEST(EffectsYaml, SpringWithDampingIsASpringAndADamper) {
   EXPECT_LT(rec.total_work, -1e-3 * E0);
 }
 
+TEST(EffectsYaml, SpringWithZeroDampingHasNoDamper) {
+  const Model m = load(
+      "  - {name: s, type: spring, bodies: [a, b], stiffness: 50, rest_length: 1.0, damping: 0}\n");
+  EXPECT_EQ(m.system.potentials().size(), 1u);
+  EXPECT_TRUE(m.system.forces().empty());
+}
+
 // Without rest_length, a spring between rigid bodies (or the world) rests at
 // its initial length, which the file's poses give.
 TEST(EffectsYaml, SpringRestLengthDefaultsToTheInitialLength) {

@@ -302,12 +302,12 @@ int study_command(const StudyArgs& args) {
                    run.median_step_seconds,
                    run.repetitions};
       const auto& s = row.summary;
-      std::printf("%3ld/%-3ld %-9s %8g %7s %4s %9.2e %9.2e %9.2e %9.2e %9.2e %6.2f %9.3g\n", index,
-                  total, sc.label.c_str(), dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-",
-                  s.completed ? "yes" : "NO", row.error.final, row.error.max, s.energy.max_abs,
-                  s.position.max_abs, s.velocity.max_abs,
-                  s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0,
-                  row.median_step_seconds);
+      std::printf(
+          "%3ld/%-3ld %-9s %8g %7s %4s %9.2e %9.2e %9.2e %9.2e %9.2e %6.2f %9.3g\n", index, total,
+          sc.label.c_str(), dt, rtol ? fmt(*rtol, "%.0e").c_str() : "-", s.completed ? "yes" : "NO",
+          row.error.final, row.error.max, s.energy.max_abs, s.position.max_abs, s.velocity.max_abs,
+          s.step_attempts ? double(s.newton_iterations_total) / double(s.step_attempts) : 0.0,
+          row.median_step_seconds);
       if (!s.completed) std::printf("        failed: %s\n", s.failure->reason.c_str());
       std::fflush(stdout);
       rows.push_back(std::move(row));

@@ -35,8 +35,9 @@ void write_study_csv(const std::string& path, const std::string& model,
       << ',' << fmt(s.energy.final) << ',' << fmt(s.energy_projected.max_abs) << ','
       << fmt(s.position.max_abs) << ',' << fmt(s.position.rms()) << ',' << fmt(s.velocity.max_abs)
       << ',' << fmt(s.velocity.rms()) << ',' << s.newton_iterations_total << ','
-      << fmt(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0, "%.3f") << ','
-      << s.newton_iterations_max << ',' << s.internal_steps << ','
+      << fmt(s.step_attempts ? double(s.newton_iterations_total) / double(s.step_attempts) : 0.0,
+             "%.3f")
+      << ',' << s.newton_iterations_max << ',' << s.internal_steps << ','
       << fmt(r.median_step_seconds, "%.6g") << ',' << fmt(per_step * 1e6, "%.4g") << ','
       << r.repetitions << ','
       << (s.energy_growth_time ? fmt(*s.energy_growth_time, "%.6g") : std::string()) << ','

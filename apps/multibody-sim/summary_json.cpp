@@ -65,10 +65,12 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
                      {"position_max_abs", s.position.max_abs},
                      {"velocity_rms", s.velocity.rms()},
                      {"velocity_max_abs", s.velocity.max_abs}};
-  j["newton"] = {{"iterations_total", s.newton_iterations_total},
-                 {"iterations_max", s.newton_iterations_max},
-                 {"iterations_per_step",
-                  number(s.steps ? double(s.newton_iterations_total) / double(s.steps) : 0.0)}};
+  j["newton"] = {
+      {"iterations_total", s.newton_iterations_total},
+      {"iterations_max", s.newton_iterations_max},
+      {"iterations_per_step",
+       number(s.step_attempts ? double(s.newton_iterations_total) / double(s.step_attempts)
+                              : 0.0)}};
   j["step_reduction"] = {{"enabled", reduction.enabled},
                          {"max_halvings", reduction.max_halvings},
                          {"reductions", s.step_reductions},

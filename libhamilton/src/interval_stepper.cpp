@@ -48,6 +48,8 @@ std::optional<Failure> IntervalStepper::advance(double length, long interval) {
     const StepReport r = check_finite(raw, scheme_.state());
     tally_.in_scheme += clock::now() - t0;
     tally_.newton_iterations_total += r.newton_iterations;
+    tally_.newton_iterations_max = std::max(tally_.newton_iterations_max, r.newton_iterations);
+    ++tally_.step_attempts;
     last_iterations_ += r.newton_iterations;
     if (!r.ok()) {
       const bool retry = reduction_.enabled && retryable(raw.status);
@@ -66,7 +68,6 @@ std::optional<Failure> IntervalStepper::advance(double length, long interval) {
     }
     last_step_ = h;
     last_start_.swap(attempt_start_);
-    tally_.newton_iterations_max = std::max(tally_.newton_iterations_max, r.newton_iterations);
     const bool done = h == remaining;
     remaining -= h;
     if (level_ > 0) {

@@ -61,6 +61,7 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   out.smallest_step = tally.smallest_step;
   out.newton_iterations_total = tally.newton_iterations_total;
   out.newton_iterations_max = tally.newton_iterations_max;
+  out.step_attempts = tally.step_attempts;
   out.step_seconds = std::chrono::duration<double>(tally.in_scheme).count();
   out.wall_seconds = std::chrono::duration<double>(clock::now() - wall_start).count();
   return out;

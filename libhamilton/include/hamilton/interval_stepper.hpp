@@ -40,7 +40,8 @@ struct StepTally {
   long reduced_steps = 0;            ///< steps taken below dt (sub-steps of a reduced interval)
   double smallest_step = 0.0;        ///< s
   long newton_iterations_total = 0;  ///< over all steps, failed attempts included
-  int newton_iterations_max = 0;     ///< per step that succeeded
+  int newton_iterations_max = 0;     ///< in one step, failed attempts included
+  long step_attempts = 0;            ///< steps tried, failed attempts included
   std::chrono::steady_clock::duration in_scheme{0};  ///< time inside Scheme::advance()
 };
 

@@ -35,7 +35,9 @@ struct RunSummary {
   long reduced_steps = 0;            ///< steps taken below dt (sub-steps of a reduced interval)
   double smallest_step = 0.0;        ///< s
   long newton_iterations_total = 0;  ///< over all steps
-  int newton_iterations_max = 0;     ///< in one step
+  int newton_iterations_max = 0;     ///< in one step, failed attempts included
+  long step_attempts = 0;            ///< steps tried, failed attempts included (the
+                                     ///< average per step is total / step_attempts)
   double wall_seconds = 0.0;         ///< whole run including diagnostics and output
   double step_seconds = 0.0;         ///< time inside the scheme's advance() only
   /// step_seconds / steps.
