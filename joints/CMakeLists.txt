@@ -20,6 +20,7 @@ add_library(hamilton_joints
   joint_coupler.cpp
   fixed_joint.cpp
   distance_joint.cpp
+  screw_joint.cpp
   frame_yaml.cpp
 )
 target_include_directories(hamilton_joints PUBLIC
