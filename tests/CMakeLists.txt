@@ -70,3 +70,9 @@ add_subdirectory(browser)
 hamilton_test(test_geometry test_geometry.cpp)
 target_link_libraries(test_geometry PRIVATE hamilton_api hamilton_viewer)
 hamilton_test(test_screw_joint test_screw_joint.cpp)
+# The layer graph from the includes: no include points up a layer
+# (scripts/check_layers.py, docs/architecture.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+endif()
