@@ -23,7 +23,7 @@ auto block(const V& q, int k) {
 // body. Quadratic: G has rows (d_j^T at d_i, d_i^T at d_j), the Hessian of
 // row ij is the constant (I at (i, j) and (j, i)), so the midpoint gradient
 // is exact. The rows are invariant under rotations, which is why the scheme
-// conserves angular momentum (THEORY.md section 3).
+// conserves angular momentum (docs/theory.md, why energy is exact).
 class DirectorConstraint final : public Constraint {
  public:
   DirectorConstraint(std::string name, const Body& body) : Constraint(std::move(name), {&body}) {}
@@ -143,7 +143,7 @@ RigidBody::RigidBody(std::string name, double mass, const Vector3& centre_of_mas
     refuse("inertia has a zero principal moment (" + moments.str() +
            "): the body is a line of mass, its Euler tensor E = tr(J)/2 I - J has two zero "
            "eigenvalues, so the mass matrix is singular and the spin about that axis is "
-           "undetermined; give the rod a small radius: SCENES.md uses r = 0.001 m, axial "
+           "undetermined; give the rod a small radius: the benchmark scenes use r = 0.001 m, axial "
            "inertia m r^2 / 2");
   if (Jp[0] + Jp[1] - Jp[2] <= tol)
     refuse("inertia is that of a lamina, J1 + J2 = J3 (" + moments.str() +

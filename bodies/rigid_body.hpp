@@ -1,5 +1,5 @@
 #pragma once
-// A rigid body in director coordinates (THEORY.md section 4; Betsch &
+// A rigid body in director coordinates (docs/theory.md, rigid bodies in directors; Betsch &
 // Steinmann 2001): 12 coordinates
 //
 //   q = (phi, d1, d2, d3),
@@ -22,7 +22,7 @@
 // about its own axis) leaves E with two zero eigenvalues, and a lamina
 // (J1 + J2 = J3) leaves one; either makes M singular, so the spin the zero
 // directions would carry is undetermined. Give the body a small thickness
-// (SCENES.md gives rods r = 0.001 m, axial inertia m r^2 / 2).
+// (docs/theory.md, scenes gives rods r = 0.001 m, axial inertia m r^2 / 2).
 
 #include <optional>
 

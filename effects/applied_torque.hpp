@@ -10,9 +10,9 @@
 //
 //   dW = 1/2 sum_k (tau x d_k) . dd_k,   Q = 1/2 sum_k D_k^T (tau x D_k q)
 //
-// (for directors: Q = (0, tau x d1, tau x d2, tau x d3)/2, THEORY.md section
-// 4). Q is linear in q: dQ/dq = 1/2 sum_k D_k^T [tau]x D_k, dQ/dv = 0. Over a
-// step its discrete work is dq . Q(qm, tm).
+// (for directors: Q = (0, tau x d1, tau x d2, tau x d3)/2, docs/theory.md,
+// "Rigid bodies in directors"). Q is linear in q: dQ/dq = 1/2 sum_k D_k^T [tau]x D_k,
+// dQ/dv = 0. Over a step its discrete work is dq . Q(qm, tm).
 //
 // A particle has no orientation: a torque on it is refused.
 

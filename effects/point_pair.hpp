@@ -9,7 +9,7 @@
 //   d = x_A - x_B = C q + d0,   C = [B_A, -B_B],   d0 = p_A - p_B (world ends only),
 //
 // so |d|^2 is quadratic in q: the invariant on which an energy- and
-// momentum-conserving discrete gradient is built (THEORY.md section 3).
+// momentum-conserving discrete gradient is built (docs/theory.md, why energy is exact).
 
 #include <string>
 #include <vector>

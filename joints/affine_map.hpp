@@ -2,7 +2,7 @@
 // A 3-vector that is an affine function of a joint's local coordinates,
 //   a(q) = L q + c,
 // with L 3 x local_size. Every point and axis of a joint frame is one (the
-// bodies' point maps are linear, THEORY.md section 4), so every joint row
+// bodies' point maps are linear, docs/theory.md, rigid bodies in directors), so every joint row
 // built from dot products of them is at most quadratic in q.
 //
 // L has a fixed maximum of 24 columns (two rigid bodies): products with it

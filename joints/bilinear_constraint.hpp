@@ -3,7 +3,7 @@
 //
 //   g_r(q) = a_r(q) . b_r(q) - target_r,     a_r = La q + ca,  b_r = Lb q + cb,
 //
-// which is every joint of the standard library (THEORY.md section 4 table):
+// which is every joint of the standard library (docs/theory.md, rigid bodies in directors):
 // a spherical row is (p_B - p_A) . e with a constant e, a revolute axis row
 // z_A . x_B, a prismatic row (p_B - p_A) . x_A, a distance row r . r - L^2.
 // Such rows are at most quadratic, so the midpoint gradient is a discrete

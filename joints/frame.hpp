@@ -4,7 +4,7 @@
 // affine maps of the joint's local coordinates, built from the body's point
 // map, p_WF = B(p_BF) q, and direction map, e_k = D(R_BF e_k) q; on the
 // world they are constants. Joints are written on frames only, so a joint
-// never looks inside a body (STYLE.md, "What we take" 2).
+// never looks inside a body (docs/architecture.md, "The core idea").
 //
 // A body without extent (a particle) carries a frame at its position only,
 // and no axes: joints that need axes refuse it (see has_axes()).

@@ -8,7 +8,7 @@
 // joints already keep every body in its plane with its axis along the
 // normal, a spatial revolute closing the loop adds 3 rows that follow from
 // the others (the out-of-plane position row and both axis rows): a planar
-// four-bar of 4 spatial revolutes has rank 35 of 38 rows (THEORY.md 4a), and
+// four-bar of 4 spatial revolutes has rank 35 of 38 rows (docs/theory.md, closed loops), and
 // its Newton matrix is singular. This joint keeps only the 2 independent
 // rows, so the rows stay independent in any world frame. It does NOT hold
 // the bodies in the plane by itself: used alone between two free bodies it

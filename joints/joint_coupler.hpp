@@ -9,7 +9,7 @@
 // A) of two other joints, which keep their own rows.
 //
 // Why this form keeps the end-point scheme's energy exact: the scheme needs
-// Gd(q1, q2) . dq = g(q2) - g(q1) for each row (THEORY.md section 3), and
+// Gd(q1, q2) . dq = g(q2) - g(q1) for each row (docs/theory.md, why energy is exact), and
 // both ends of a step satisfy g = 0. Gd is the combination of the two
 // coordinates' discrete gradients, Gd = Gd_f - ratio Gd_l, so
 // Gd . dq = dtheta_f - ratio dtheta_l, the change of g over the step (the

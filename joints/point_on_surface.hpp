@@ -2,7 +2,7 @@
 // A body point kept on a surface: one row g = F(x(xi)) = 0, x(xi) = B q.
 // With a quadric F the row is quadratic in q, so the midpoint gradient is an
 // exact discrete gradient and the end-point scheme keeps energy exactly
-// (THEORY.md section 3). A non-quadratic F (the torus) uses the Gonzalez
+// (docs/theory.md, why energy is exact). A non-quadratic F (the torus) uses the Gonzalez
 // discrete gradient of F taken in world space at the point,
 //
 //   Gd(q1, q2) = dF(x1, x2)^T B,  dF = grad F(xm) + r (x2 - x1)  (discrete_gradient.hpp),

@@ -1,18 +1,18 @@
-# SCENES.md S4: four-bar linkage (closed loop), crank-rocker (Grashof).
+# Scene S4 (docs/theory.md): four-bar linkage (closed loop), crank-rocker (Grashof).
 # Ground pivots A = (0, 0, 0) (crank) and D = (1, 0, 0) (rocker); moving links
 # are uniform rods of 1 kg/m: crank AB a = 0.3 m, coupler BC b = 1.0 m,
 # rocker DC c = 0.8 m. Inertia: m L^2/12 transverse, m r^2/2 axial (r = 0.001 m).
 # Every rod's body frame is at its proximal end with x along the rod, so a rod
 # at absolute angle phi has orientation rpy [0, -phi, 0] and angular velocity
 # (0, -dphi/dt, 0). Hinge axes are -y: each joint angle is the relative angle
-# of SCENES.md.
+# of the scenes (docs/theory.md).
 #
 # The loop-closing joint C is an in_plane_revolute (2 rows): the other three
 # revolutes already keep all links in the x-z plane with their axes along y,
 # so a spatial revolute at C would add 3 dependent rows (rank 35 of 38,
-# THEORY.md 4a). With it the 35 rows are independent (1 degree of freedom).
+# docs/theory.md, closed loops). With it the 35 rows are independent (1 degree of freedom).
 #
-# Initial state: SCENES.md's table (crank phi_2 = 60 deg, dphi_2/dt = 2 rad/s,
+# Initial state: the scene's definition (docs/theory.md, scenes) (crank phi_2 = 60 deg, dphi_2/dt = 2 rad/s,
 # the rest solved on the open branch).
 name: S4_fourbar
 description: >-
@@ -77,5 +77,5 @@ effects:
 simulation:
   scheme: endpoint
   dt: 0.001                                       # s
-  duration: 20.0                                  # s, SCENES.md T
+  duration: 20.0                                  # s, the scene's T
   energy_scale: 16.9713                           # J, g sum m_i L_i = 9.81 (0.09 + 1.0 + 0.64)

@@ -1,10 +1,10 @@
-# SCENES.md S4, the four-bar of models/S4_fourbar.yaml, written as a URDF
+# Scene S4 (docs/theory.md), the four-bar of models/S4_fourbar.yaml, written as a URDF
 # tree (models/urdf/fourbar_tree.urdf: hinges A, B, D) plus what URDF cannot
 # say, added here: the loop-closing hinge C, the initial joint angles and
 # rates, and the run. The URDF's link names are the bodies of this file.
 #
 # Joint angles are URDF joint positions: A and D absolute (phi_2, phi_4), B
-# relative (phi_3 - phi_2). SCENES.md's initial state: phi_2 = 60 deg,
+# relative (phi_3 - phi_2). docs/theory.md, scenes's initial state: phi_2 = 60 deg,
 # dphi_2/dt = 2 rad/s, the rest on the open branch (as in S4_fourbar.yaml).
 name: S4_fourbar_urdf
 description: >-

@@ -1,6 +1,6 @@
 # The reference case of the paper: a particle sliding without friction inside
 # the circular paraboloid bowl z = a (x^2 + y^2) under gravity.
-# Sources: THEORY.md section 1 (the paper) and SCENES.md scene S5; the format
+# Sources: docs/paper-reproduction.md (the paper) and scene S5 of docs/theory.md; the format
 # is described in docs/model-format.md.
 name: bowl
 description: >-

@@ -1,4 +1,4 @@
-# The S2 double pendulum (SCENES.md) started from joint coordinates instead
+# The S2 double pendulum (docs/theory.md, scenes) started from joint coordinates instead
 # of body poses: hinge1 at -60 deg below the horizontal, hinge2 bent by
 # +45 deg, turning at 1 and -2 rad/s. The bodies' poses below are the
 # straight S2 pose, only the starting guess: the loader moves them onto the
@@ -47,4 +47,4 @@ simulation:
   scheme: endpoint
   dt: 0.001                                         # s
   duration: 5.0                                     # s
-  energy_scale: 19.62                               # J, E_s = N m g L (SCENES.md)
+  energy_scale: 19.62                               # J, E_s = N m g L (docs/theory.md, scenes)

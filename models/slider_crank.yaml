@@ -1,5 +1,5 @@
 # Slider-crank under gravity, in the x-z plane (hinge axes along y, as in the
-# SCENES.md planar scenes). Crank r = 0.2 m and connecting rod l = 0.6 m are
+# planar scenes of docs/theory.md). Crank r = 0.2 m and connecting rod l = 0.6 m are
 # uniform rods of 1 kg/m (m L^2/12 transverse, m r^2/2 axial with r = 0.001 m);
 # the slider is a 0.1 x 0.05 x 0.05 m block of 0.5 kg sliding along the world
 # x axis (prismatic joint), pinned to the rod's far end.

@@ -1,5 +1,6 @@
 // The seed paper's findings on the particle in a parabolic bowl, as
-// assertions (THEORY.md sections 1 and 3), with the bowl built in code.
+// assertions (docs/paper-reproduction.md; docs/theory.md, why energy is exact), with the bowl built
+// in code.
 
 #include <gtest/gtest.h>
 
@@ -89,7 +90,7 @@ TEST(BowlPaper, MidpointEnergyGrowsAndTheRunSaysWhen) {
   }
 }
 
-// THEORY.md section 3: with g(qm) = 0 the end-point violation alternates in
+// docs/theory.md, why energy is exact: with g(qm) = 0 the end-point violation alternates in
 // sign from step to step (the parasitic (-1)^n mode).
 class ConstraintRecorder final : public Observer {
  public:

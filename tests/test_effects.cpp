@@ -66,7 +66,7 @@ Matrix3 random_rotation(std::mt19937& rng) {
   return Eigen::AngleAxisd(axis.norm() * 2.0, axis.normalized()).toRotationMatrix();
 }
 
-// A director rigid body as a test double (THEORY.md section 4), so that the
+// A director rigid body as a test double (docs/theory.md, rigid bodies in directors), so that the
 // torque and body-point effects can be checked on a body with extent before
 // bodies/rigid_body exists: q = (phi, d1, d2, d3), x(xi) = phi + xi_k d_k,
 // mass matrix blockdiag(m I, E_11 I, E_22 I, E_33 I) for a diagonal inertia
@@ -372,7 +372,7 @@ TEST(Damper, PowerIsNeverPositive) {
   }
 }
 
-// THEORY.md section 4: Q = (0, tau x d1, tau x d2, tau x d3)/2 for directors,
+// docs/theory.md, rigid bodies in directors: Q = (0, tau x d1, tau x d2, tau x d3)/2 for directors,
 // and Q . dq = tau . dtheta for an infinitesimal rotation dd_k = dtheta x d_k.
 TEST(Torque, DirectorFormulaAndVirtualWork) {
   std::mt19937 rng(33);

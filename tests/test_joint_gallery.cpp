@@ -105,7 +105,7 @@ TEST(JointGallery, EveryJointTypeLoadsRunsAndReportsItsCoordinates) {
   const JointState a = sim.joint_state("axle_a"), b = sim.joint_state("axle_b");
   EXPECT_NEAR(std::remainder(b.position[0] + 0.5 * a.position[0], M_PI), 0.0, kTol);
   // The endpoint scheme holds the rows at step ends; their rate form only to
-  // O(dt^2) (THEORY.md: the velocity constraint is not enforced).
+  // O(dt^2) (docs/theory.md: the velocity constraint is not enforced).
   EXPECT_NEAR(b.rate[0] + 0.5 * a.rate[0], 0.0, 1e-5);
   EXPECT_NEAR(a.rate[0], sim.body_state("gear_a").angular_velocity.z(), kTol);
   // The joints with no coordinates of their own say so.

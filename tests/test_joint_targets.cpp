@@ -37,7 +37,7 @@ double energy_drift_after_1000_steps(Model model) {
 }
 
 // S2 released straight; given instead by its hinge angles and rates. Rod 1
-// at phi1 = a1, rod 2 at phi1 + a2 (the hinge axes are -y, SCENES.md).
+// at phi1 = a1, rod 2 at phi1 + a2 (the hinge axes are -y, docs/theory.md, scenes).
 TEST(JointTargets, DoublePendulumByJointAnglesAndRates) {
   Model model = load_model(HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml");
   const double a1 = -1.1, a2 = 0.7, w1 = 1.5, w2 = -2.0;

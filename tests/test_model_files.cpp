@@ -179,7 +179,7 @@ INSTANTIATE_TEST_SUITE_P(MechanismModels, ConservativeModelFile,
                            return name + (*param.param.drop ? "_undamped" : "");
                          });
 
-// The N-link chain (SCENES.md S3) from its generator at N = 4, released
+// The N-link chain (Scene S3 (docs/theory.md)) from its generator at N = 4, released
 // horizontal: its free end whips (the hard case of the falling chain, N = 10
 // for 2 s in test_hard_cases_long.cpp). N = 4 keeps 10^4 steps cheap.
 TEST(MechanismModels, FourLinkChainKeepsEnergyJointAndDirectorRowsFor1e4Steps) {

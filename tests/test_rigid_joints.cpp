@@ -6,7 +6,7 @@
 //    velocity, point and direction maps, read-back, angular momentum, the
 //    parallel-axis shift, and refused inertias naming the body.
 // 3. Physics through simulate() with the endpoint HamiltonScheme on the
-//    SCENES.md scenes built in code: S1, S2 (energy, constraints, second
+//    scenes of docs/theory.md built in code: S1, S2 (energy, constraints, second
 //    order), S4 (closed loop, also in a rotated world), a heavy top
 //    (precession) and a free T-handle (angular momentum, the flip).
 // 4. With HAMILTON_MODELS_DIR defined (the test linked to hamilton_model):
@@ -62,8 +62,8 @@ using testing::numeric_jacobian;
 using testing::random_vector;
 using testing::relative_error;
 
-constexpr double kG = 9.81;           // SCENES.md
-constexpr double kRodRadius = 0.001;  // SCENES.md nominal rod radius
+constexpr double kG = 9.81;           // docs/theory.md, scenes
+constexpr double kRodRadius = 0.001;  // docs/theory.md, scenes nominal rod radius
 constexpr double kPi = 3.14159265358979323846;
 
 // ------------------------------------------------------------------ helpers
@@ -181,7 +181,7 @@ TEST(Joints, BadJointInputIsRefused) {
 }
 
 // A planar four-bar of four spatial revolutes has 3 dependent rows (rank 35
-// of 38, THEORY.md 4a); with the loop closed by an in-plane revolute its 35
+// of 38, docs/theory.md, closed loops); with the loop closed by an in-plane revolute its 35
 // rows are independent. (Scene builders below.)
 struct Scene;
 Scene make_fourbar(const Matrix3& Q, bool spatial_closure);
@@ -310,7 +310,7 @@ TEST(RigidBody, BadInertiaIsRefusedWithTheBodysName) {
       EXPECT_NE(what.find(b.expect), std::string::npos) << what;
     }
   }
-  // The slender rod of SCENES.md is accepted (r = 0.001 m), and a triangle
+  // The slender rod of the scenes (docs/theory.md) is accepted (r = 0.001 m), and a triangle
   // equality within the relative tolerance is not mistaken for a violation.
   EXPECT_NO_THROW(RigidBody("rod", 1.0, c0, diag(0.5e-6, 1.0 / 12, 1.0 / 12)));
   EXPECT_NO_THROW(RigidBody("box", 1.0, c0, diag(1, 2, 2.9999999)));
@@ -362,7 +362,7 @@ TEST(RigidBody, DirectorRowsDerivatives) {
 
 // ================================================================ scenes
 
-// A scene as SCENES.md defines it, built in code (independent of the loader).
+// A scene as docs/theory.md, scenes defines it, built in code (independent of the loader).
 // Q rotates the whole world (positions, orientations, velocities, gravity).
 struct Scene {
   System system;
@@ -381,7 +381,7 @@ RigidBody& add_rod(System& s, const std::string& name, double m, double L) {
           .toDenseMatrix());
 }
 
-// Hinge frames: z along -y, so the joint angle is SCENES.md's relative angle.
+// Hinge frames: z along -y, so the joint angle is the scenes' relative angle (docs/theory.md).
 FramePlacement hinge_at(const Vector3& p) { return {p, frame_around_axis(Vector3(0, -1, 0))}; }
 FramePlacement world_hinge(const Matrix3& Q, const Vector3& p) {
   return {Q * p, Q * frame_around_axis(Vector3(0, -1, 0))};
@@ -432,7 +432,7 @@ Scene make_chain(int n, double m, double L, const Matrix3& Q = Matrix3::Identity
   return s;
 }
 
-// S4 with SCENES.md's table as the initial state.
+// S4 with the scene's definition (docs/theory.md, scenes) as the initial state.
 Scene make_fourbar(const Matrix3& Q, bool spatial_closure) {
   const double phi2 = 1.0471975511965976, phi3 = 0.5706129170220393, phi4 = 1.581333937590354;
   const double w2 = 2.0, w3 = -0.36054449844301845, w4 = 0.4061073795569093;
@@ -623,7 +623,7 @@ TEST(Physics, S2DoublePendulumEnergyAndConstraints) {
 TEST(Physics, S2PositionsAreSecondOrder) {
   const Scene s = make_chain(2, 1.0, 1.0);
   auto markers = [](const State& st) {
-    // The elbow and the tip (SCENES.md m0, m1): x = phi + (L/2) d1 for each rod.
+    // The elbow and the tip (docs/theory.md, scenes m0, m1): x = phi + (L/2) d1 for each rod.
     Vector out(6);
     for (int b = 0; b < 2; ++b)
       out.segment<3>(3 * b) = phi_of(st, b) + 0.5 * st.q.segment<3>(12 * b + 3);
@@ -662,7 +662,7 @@ TEST(Physics, S4WithFourSpatialRevolutesHasThreeDependentRows) {
   Matrix G(s.system.constraint_count(), s.system.coordinate_count());
   s.system.constraint_jacobian(s.initial.q, 0.0, G);
   EXPECT_EQ(G.rows(), 38);
-  EXPECT_EQ(rank_of(G), 35);  // THEORY.md 4a
+  EXPECT_EQ(rank_of(G), 35);  // docs/theory.md, closed loops
 }
 
 // The same four-bar in a rotated world (gravity, positions and axes all

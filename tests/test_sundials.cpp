@@ -1,4 +1,4 @@
-// The SUNDIALS baselines (THEORY.md section 5) on the paper's bowl: CVODE
+// The SUNDIALS baselines (docs/theory.md, baselines) on the paper's bowl: CVODE
 // in minimal coordinates and as an index-1 ODE, IDA on the index-2 DAE, all
 // at their default tolerances (rtol 1e-8, atol 1e-10), 5 s, output every 1 ms.
 //

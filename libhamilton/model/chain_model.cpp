@@ -18,11 +18,12 @@ Model make_chain_model(int links, const ChainEffects& effects) {
   if (links < 1) throw ModelError("a chain needs at least one link, got " + std::to_string(links));
   constexpr double kMass = 0.1;      // kg
   constexpr double kLength = 0.1;    // m
-  constexpr double kRadius = 0.001;  // m, SCENES.md: gives the rod an axial inertia
+  constexpr double kRadius = 0.001;  // m, docs/theory.md, scenes: gives the rod an axial inertia
   constexpr double kG = 9.81;        // m/s^2
   Model model;
   model.name = "S3_N" + std::to_string(links);
-  model.description = "SCENES.md S3: " + std::to_string(links) + "-link chain (make_chain_model)";
+  model.description =
+      "Scene S3 (docs/theory.md): " + std::to_string(links) + "-link chain (make_chain_model)";
   model.source = model.name;
 
   const double axial = kMass * kRadius * kRadius / 2.0;
@@ -82,7 +83,7 @@ Model make_chain_model(int links, const ChainEffects& effects) {
   SimulationSettings& sim = model.simulation;
   sim.scheme = "endpoint";
   sim.dt = 0.001;      // s
-  sim.duration = 5.0;  // s, SCENES.md T
+  sim.duration = 5.0;  // s, the scene's T
   // E_s = N m g L, rounded to 12 digits as the files give it.
   sim.energy_scale = std::round(links * kMass * kG * kLength * 1e12) / 1e12;
   return model;

@@ -1,5 +1,5 @@
 #pragma once
-// The N-link chain of SCENES.md S3 built in code, for any N: N uniform rods
+// The N-link chain of Scene S3 (docs/theory.md) built in code, for any N: N uniform rods
 // (m = 0.1 kg, L = 0.1 m, axial inertia m r^2 / 2 with r = 0.001 m,
 // transverse m L^2 / 12) hinged end to end, rod 1 hinged to the world at the
 // origin, all hinge axes along -y, released straight along +x at rest under
@@ -15,7 +15,7 @@ namespace hamilton {
 // Effects declared on top of the chain, so that the same chain can be compared
 // with and without each (benchmarks/bench_step.cpp BM_EffectCost).
 struct ChainEffects {
-  bool gravity = true;         // SCENES.md S3
+  bool gravity = true;         // Scene S3 (docs/theory.md)
   bool joint_springs = false;  // on every hinge: 0.01 N m/rad about the straight chain
   bool joint_dampers = false;  // on every hinge: 1e-4 N m s/rad
   bool point_springs = false;  // midpoint of rod k to midpoint of rod k+1: 10 N/m, rest L

@@ -1,5 +1,5 @@
 #pragma once
-// The ODE baseline (THEORY.md section 5): the equations of motion integrated
+// The ODE baseline (docs/theory.md, baselines): the equations of motion integrated
 // by SUNDIALS CVODE with its own variable steps and orders, stopped at each
 // output time (advance(h) integrates to state().t + h; h is the output
 // interval, not a step).

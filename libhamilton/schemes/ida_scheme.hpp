@@ -1,5 +1,5 @@
 #pragma once
-// The index-2 DAE baseline (THEORY.md section 5; the paper's Eqs. 11-16
+// The index-2 DAE baseline (docs/theory.md, baselines; the paper's Eqs. 11-16
 // with 18), integrated by SUNDIALS IDA (variable-order BDF) with its own
 // steps and stopped at each output time (h in advance(h) is the output
 // interval). Two forms:

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- The open tree of the SCENES.md S4 four-bar (libhamilton's own file, not
+<!-- The open tree of the Scene S4 (docs/theory.md) four-bar (libhamilton's own file, not
      from example-robot-data): crank AB and rocker DC hinged to the world,
      coupler BC hinged to the crank. The loop-closing hinge C cannot be
      written in URDF (a URDF is a tree); models/S4_fourbar_urdf.yaml adds it.

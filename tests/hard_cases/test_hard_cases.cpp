@@ -259,7 +259,7 @@ TEST(HardCase, FourBarThroughToggle) {
 
 TEST(HardCase, PlanarLoopOfSpatialRevolutes) {
   // S4 with a spatial revolute closing the loop: 3 of its rows repeat what
-  // the other hinges already impose (THEORY.md 4a).
+  // the other hinges already impose (docs/theory.md, closed loops).
   const std::string text =
       replaced(read_text("S4_fourbar.yaml"), "type: in_plane_revolute", "type: revolute");
   const Model m = load_yaml_model_from_string(text, "S4 spatial");

@@ -1,5 +1,5 @@
 // The falling chain of docs/stability.md: N = 10, 50, 200 thin rods
-// (SCENES.md S3) released horizontal, dt = 1e-3. Its free end whips, the
+// (Scene S3 (docs/theory.md)) released horizontal, dt = 1e-3. Its free end whips, the
 // tip speed growing sharply; engines stepping velocities blow up here at
 // this step. Label `long`: left out of the sanitizer suite.
 //
@@ -37,7 +37,7 @@ ChainResult fall(int n, double duration) {
   HamiltonScheme scheme(sys, HamiltonOptions{});
   scheme.initialize(m.initial.state);
   const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
-  const double Es = m.simulation.energy_scale;  // N m g L (SCENES.md)
+  const double Es = m.simulation.energy_scale;  // N m g L (docs/theory.md, scenes)
   Vector g(sys.constraint_count());
   SeriesFile series("chain_N" + std::to_string(n), "t,tip_speed,dE,g");
   ChainResult out;

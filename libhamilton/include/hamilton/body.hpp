@@ -7,7 +7,7 @@
 // and a body-fixed direction n maps to e(n) = D(n) q_body. A particle has
 // B = I; a director rigid body has B = [I, xi_1 I, xi_2 I, xi_3 I]. Joints and
 // effects are written on these maps ("markers"), so they never look inside a
-// body, and linear maps keep quadratic joints quadratic (THEORY.md section 4).
+// body, and linear maps keep quadratic joints quadratic (docs/theory.md, directors).
 
 #include <memory>
 #include <string>

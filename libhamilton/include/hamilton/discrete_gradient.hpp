@@ -1,6 +1,6 @@
 #pragma once
 // The Gonzalez discrete gradient of a scalar function that is not quadratic
-// (THEORY.md section 2; O. Gonzalez, "Time integration and discrete
+// (docs/theory.md, step equations; O. Gonzalez, "Time integration and discrete
 // Hamiltonian systems", J. Nonlinear Sci. 6, 1996).
 //
 // For f: R^n -> R with gradient g and Hessian H, and two points q1, q2,

@@ -1,5 +1,5 @@
 #pragma once
-// The direct solution of Hamilton's law per step (THEORY.md section 2):
+// The direct solution of Hamilton's law per step (docs/theory.md, step equations):
 //
 //   (D)  (2/h^2) M (dq - h v1) + dV(q1, q2) - Q(qm, vm, tm) + Gd(q1, q2)^T lm = 0
 //   (C)  g(q2, t2) = 0            endpoint (default)
@@ -36,7 +36,7 @@ struct HamiltonOptions {
   bool drop_redundant_rows = true;
 };
 
-/// The direct solution of Hamilton's law per step (THEORY.md sections 2-4):
+/// The direct solution of Hamilton's law per step (docs/theory.md):
 /// Newton on (dq, mu) with the constraints appended by Lagrange multipliers.
 class HamiltonScheme final : public Scheme {
  public:

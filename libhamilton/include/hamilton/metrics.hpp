@@ -1,5 +1,5 @@
 #pragma once
-// The metrics of THEORY.md section 6 (paper Eqs. 40-43), sampled at every
+// The metrics of docs/theory.md, metrics (paper Eqs. 40-43), sampled at every
 // reported state: relative energy change dE_i = (E_i - E_0) / E_s, the
 // position constraint max_r |g_r(q_i)| and the velocity constraint
 // max_r |G v + g_t|, each as rms (conventional: sqrt(sum x_i^2 / N)), norm

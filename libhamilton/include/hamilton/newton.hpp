@@ -6,7 +6,7 @@
 // increment. Once converged, one more "polish" step with the same
 // factorization takes the residual to round-off: a residual of systematic
 // sign left at a loose tolerance would accumulate in the energy
-// (THEORY.md section 3).
+// (docs/theory.md, why energy is exact).
 
 #include <string>
 
