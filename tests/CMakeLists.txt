@@ -26,6 +26,7 @@ hamilton_test(test_rigid_joints test_rigid_joints.cpp)
 add_executable(test_conformance test_conformance.cpp)
 target_link_libraries(test_conformance PRIVATE hamilton_model GTest::gtest hamilton_build_flags)
 target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_conformance PRIVATE HAMILTON_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 foreach(type IN LISTS HAMILTON_COMPONENT_TYPES)
   add_test(NAME Conformance/${type}
     COMMAND test_conformance --gtest_filter=Conformance.${type})

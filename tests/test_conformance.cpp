@@ -24,6 +24,8 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
 #include <string>
 
@@ -358,6 +360,28 @@ TEST(ConformanceSuite, AWrongClaimFails) {
   const auto failures = failures_of(wrong, registry);
   EXPECT_TRUE(any_contains(failures, "the quadratic claim"));
   EXPECT_TRUE(any_contains(failures, "quadratic: Gd is G at the midpoint"));
+}
+
+// Every registered type and each of its fields is in the model-file docs
+// (named as `key` or written as `key:`), so the docs and the descriptors
+// cannot drift apart unnoticed.
+TEST(ConformanceSuite, EveryTypeAndFieldIsDocumented) {
+  std::string docs;
+  for (const char* page : {"model-format.md", "effects.md", "rigid-bodies-and-joints.md"}) {
+    std::ifstream f(std::string(HAMILTON_DOCS_DIR) + "/" + page);
+    ASSERT_TRUE(f) << page;
+    docs.append(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  }
+  auto documented = [&](const std::string& key) {
+    return docs.find("`" + key + "`") != std::string::npos ||
+           docs.find(key + ":") != std::string::npos;
+  };
+  const ComponentRegistry registry = ComponentRegistry::builtin();
+  for (const ComponentType& t : registry.types()) {
+    EXPECT_TRUE(documented(t.name)) << kind_name(t.kind) << " type '" << t.name << "'";
+    for (const FieldSpec& f : t.fields)
+      EXPECT_TRUE(documented(f.key)) << "field '" << f.key << "' of '" << t.name << "'";
+  }
 }
 
 }  // namespace
