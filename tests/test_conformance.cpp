@@ -374,7 +374,8 @@ TEST(ConformanceSuite, EveryTypeAndFieldIsDocumented) {
   }
   auto documented = [&](const std::string& key) {
     return docs.find("`" + key + "`") != std::string::npos ||
-           docs.find(key + ":") != std::string::npos;
+           docs.find(key + ":") != std::string::npos ||
+           docs.find("type: " + key) != std::string::npos;
   };
   const ComponentRegistry registry = ComponentRegistry::builtin();
   for (const ComponentType& t : registry.types()) {

@@ -127,13 +127,18 @@ TEST(Joints, JointsNeedingAxesRefuseAParticleAndSayWhy) {
         }))
       continue;
     ++refusing;
+    // A required field beyond the frames' (a screw's pitch) gets a value.
+    std::string extra;
+    for (const FieldSpec& f : fields)
+      if (f.fallback.empty() && f.key != "name" && f.key != "bodies")
+        extra += ", " + f.key + ": 0.01";
     const std::string text =
         "bodies:\n"
         "  - {name: rod, type: rigid_body, mass: 1, inertia: {ixx: 1, iyy: 1, izz: 1}, position: "
         "[0, 0, 0]}\n"
         "  - {name: ball, type: particle, mass: 1, position: [0, 0, 0]}\n"
         "joints:\n  - {name: joint, type: " +
-        type.name + ", bodies: [rod, ball]}\n";
+        type.name + ", bodies: [rod, ball]" + extra + "}\n";
     try {
       load_yaml_model_from_string(text, "axes.yaml", registry);
       ADD_FAILURE() << type.name << " accepted a particle";
