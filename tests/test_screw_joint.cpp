@@ -46,29 +46,39 @@ struct Track final : Observer {
   }
 };
 
+// The scheme is second order: the error against the closed form falls by 4
+// when the step halves (measured: 8.2e-6, 2.1e-6, 5.1e-7 m at dt = 2, 1,
+// 0.5 ms over a descent of 0.098 m), while energy and rows stay exact.
 TEST(ScrewJoint, NutOnAVerticalScrewFollowsTheClosedForm) {
   const Model model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/screw_jack.yaml");
   const double m = 2.0, I = 0.01, p = 0.005, g = 9.81;  // the model's values
-  Track track;
-  track.pitch = p;
-  track.a = -g * m * p * p / (m * p * p + I);
-  HamiltonScheme scheme(model.system, HamiltonOptions{});
-  RunOptions o;
-  o.dt = model.simulation.dt;
-  o.duration = model.simulation.duration;
-  const RunSummary r = simulate(model.system, scheme, model.initial.state, o, &track);
-  ASSERT_TRUE(r.completed) << (r.failure ? r.failure->reason : "");
-  const double d_end = 0.5 * track.a * o.duration * o.duration;
-  std::printf(
-      "[ measured ] screw jack: d(2 s) = %.6f m (%.2f turns), max |d - a t^2/2| %.2e m, "
-      "max |theta - d/p| %.2e rad, rows %.2e, max |dE|/E %.2e\n",
-      d_end, std::abs(d_end / p) / (2 * std::numbers::pi), track.worst_d, track.worst_theta,
-      track.worst_rows, r.energy.max_abs);
-  EXPECT_GT(std::abs(d_end / p), 6 * std::numbers::pi);  // three turns and more
-  EXPECT_LT(track.worst_d, 1e-9 * std::abs(d_end));
-  EXPECT_LT(track.worst_theta, 1e-9 * std::abs(d_end / p));
-  EXPECT_LT(track.worst_rows, 1e-13);
-  EXPECT_LT(r.energy.max_abs, 1e-12);
+  const double a = -g * m * p * p / (m * p * p + I);
+  double error[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    Track track;
+    track.pitch = p;
+    track.a = a;
+    HamiltonScheme scheme(model.system, HamiltonOptions{});
+    RunOptions o;
+    o.dt = model.simulation.dt / double(1 << k);
+    o.duration = model.simulation.duration;
+    o.energy_scale = model.simulation.energy_scale;
+    const RunSummary r = simulate(model.system, scheme, model.initial.state, o, &track);
+    ASSERT_TRUE(r.completed) << (r.failure ? r.failure->reason : "");
+    const double d_end = 0.5 * a * o.duration * o.duration;
+    std::printf(
+        "[ measured ] screw jack, dt %.4g s: d(2 s) = %.6f m (%.2f turns), max |d - a t^2/2| "
+        "%.2e m, max |theta - d/p| %.2e rad, rows %.2e, max |dE|/E_s %.2e\n",
+        o.dt, d_end, std::abs(d_end / p) / (2 * std::numbers::pi), track.worst_d, track.worst_theta,
+        track.worst_rows, r.energy.max_abs);
+    EXPECT_GT(std::abs(d_end / p), 6 * std::numbers::pi);  // three turns and more
+    EXPECT_LT(track.worst_d, 5e-5 * std::abs(d_end));
+    EXPECT_LT(track.worst_theta, 5e-5 * std::abs(d_end / p));
+    EXPECT_LT(track.worst_rows, 1e-13);
+    EXPECT_LT(r.energy.max_abs, 1e-12);
+    error[k] = track.worst_d;
+  }
+  EXPECT_NEAR(error[0] / error[1], 4.0, 0.4);  // second order
 }
 
 TEST(ScrewJoint, ZeroPitchIsRefusedAtItsLine) {
