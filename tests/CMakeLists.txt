@@ -20,6 +20,18 @@ include(CMakeLists_loader.cmake)
 hamilton_test(test_no_allocation test_no_allocation.cpp)
 hamilton_test(test_effects test_effects.cpp)
 hamilton_test(test_rigid_joints test_rigid_joints.cpp)
+# The conformance suite registers one test per registered component type at
+# run time; ctest lists them as Conformance/<type>, from the same collected
+# list the registry is built from (libhamilton/model/CMakeLists.txt).
+add_executable(test_conformance test_conformance.cpp)
+target_link_libraries(test_conformance PRIVATE hamilton_model GTest::gtest hamilton_build_flags)
+target_include_directories(test_conformance PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_conformance PRIVATE HAMILTON_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+foreach(type IN LISTS HAMILTON_COMPONENT_TYPES)
+  add_test(NAME Conformance/${type}
+    COMMAND test_conformance --gtest_filter=Conformance.${type})
+endforeach()
+gtest_discover_tests(test_conformance TEST_FILTER "ConformanceSuite.*" DISCOVERY_TIMEOUT 60)
 hamilton_test(test_redundancy test_redundancy.cpp)
 hamilton_test(test_chain_model test_chain_model.cpp)
 hamilton_test(test_composition test_composition.cpp)
@@ -60,3 +72,10 @@ target_link_libraries(test_joint_gallery PRIVATE hamilton_api)
 add_subdirectory(browser)
 hamilton_test(test_geometry test_geometry.cpp)
 target_link_libraries(test_geometry PRIVATE hamilton_api hamilton_viewer)
+hamilton_test(test_screw_joint test_screw_joint.cpp)
+# The layer graph from the includes: no include points up a layer
+# (scripts/check_layers.py, docs/architecture.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+endif()
