@@ -4,6 +4,7 @@ add_library(hamilton_core
   src/body.cpp
   src/constraint.cpp
   src/csv_writer.cpp
+  src/output_file.cpp
   src/discrete_gradient.cpp
   src/element.cpp
   src/errors.cpp

@@ -2,6 +2,7 @@ add_library(multibody_sim_commands
   exit_codes.cpp
   run_setup.cpp
   run_command.cpp
+  interrupt.cpp
   study_command.cpp
   check_command.cpp
   summary_json.cpp

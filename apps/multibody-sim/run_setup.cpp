@@ -1,7 +1,5 @@
 #include "run_setup.hpp"
 
-#include <cmath>
-
 #include "hamilton/errors.hpp"
 
 namespace msim {
@@ -21,10 +19,16 @@ hamilton::RunOptions run_options(const hamilton::Model& model, const Overrides& 
   hamilton::RunOptions r;
   r.dt = o.dt.value_or(model.simulation.dt);
   r.duration = o.duration.value_or(model.simulation.duration);
-  if (!(std::isfinite(r.dt) && r.dt > 0.0))
-    throw hamilton::ModelError("--dt must be a positive number of seconds");
-  if (!(std::isfinite(r.duration) && r.duration > 0.0))
-    throw hamilton::ModelError("--duration must be a positive number of seconds");
+  try {
+    hamilton::step_count(r.dt, r.duration);
+  } catch (const hamilton::ModelError& e) {
+    // The model's own values were checked when it was read: an option is at fault.
+    const char* options = o.dt && o.duration ? "--dt, --duration: "
+                          : o.dt             ? "--dt (with the model's duration): "
+                          : o.duration       ? "--duration (with the model's dt): "
+                                             : "simulation: ";
+    throw hamilton::ModelError(model.source + ": " + options + e.what());
+  }
   r.energy_scale = model.simulation.energy_scale;
   // A conservative system whose energy changed by its whole scale has diverged.
   const bool conservative = model.system.forces().empty();

@@ -23,7 +23,8 @@ struct Overrides {
 };
 
 hamilton::SchemeSpec scheme_spec(const hamilton::Model& model, const Overrides& o);
-// Throws ModelError for a non-positive dt or duration.
+// Throws ModelError naming the model and the options for a dt and duration
+// that do not make a run (hamilton::step_count).
 hamilton::RunOptions run_options(const hamilton::Model& model, const Overrides& o);
 
 }  // namespace msim

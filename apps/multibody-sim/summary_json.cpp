@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -102,7 +101,8 @@ std::string summary_text(const nlohmann::json& j) {
   if (j["completed"].get<bool>())
     o << "result      completed\n";
   else
-    o << "result      FAILED: " << j["failure"]["reason"].get<std::string>() << "\n";
+    o << "result      " << (j["failure"]["status"] == "interrupted" ? "INTERRUPTED" : "FAILED")
+      << ": " << j["failure"]["reason"].get<std::string>() << "\n";
   const auto& e = j["energy"];
   o << "energy      max |dE| " << num(e["max_abs"], "%.3e") << ", rms " << num(e["rms"], "%.3e")
     << " (relative to " << num(e["scale"], "%.6g") << " J); projected onto the velocity "
@@ -129,16 +129,13 @@ std::string summary_text(const nlohmann::json& j) {
 }
 
 void write_json(const nlohmann::json& j, const std::string& path) {
-  const std::string text = j.dump(2) + "\n";
-  if (path == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
-    return;
-  }
-  std::ofstream f(path);
-  if (!f) throw hamilton::OutputError(path + ": cannot write the JSON summary");
-  f << text;
-  if (!f) throw hamilton::OutputError(path + ": write failed");
+  hamilton::OutputFile file(path, "the JSON summary");
+  write_json(j, file);
+}
+
+void write_json(const nlohmann::json& j, hamilton::OutputFile& file) {
+  file.write(j.dump(2) + "\n");
+  file.close();
 }
 
 }  // namespace msim

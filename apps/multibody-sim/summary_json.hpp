@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "hamilton/output_file.hpp"
 #include "hamilton/simulator.hpp"
 #include "model/model.hpp"
 
@@ -14,7 +15,8 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
                             const std::string& scheme_description, const hamilton::RunSummary& s,
                             const hamilton::StepReduction& reduction = {});
 std::string summary_text(const nlohmann::json& summary);
-// Writes to `path`, or stdout for "-"; throws OutputError.
+// Writes to `path`, or stdout for "-", and closes it; throws OutputError.
 void write_json(const nlohmann::json& j, const std::string& path);
+void write_json(const nlohmann::json& j, hamilton::OutputFile& file);
 
 }  // namespace msim

@@ -1,22 +1,11 @@
 #include "hamilton/joint_csv_writer.hpp"
 
-#include <cerrno>
-#include <cstring>
-
 #include "hamilton/errors.hpp"
 #include "joints/joint_coordinates.hpp"
 
 namespace hamilton {
 
-JointCsvWriter::JointCsvWriter(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_)
-    throw OutputError("cannot write joint coordinates to '" + path + "': " + std::strerror(errno));
-}
-
-JointCsvWriter::~JointCsvWriter() {
-  if (file_) std::fclose(file_);
-}
+JointCsvWriter::JointCsvWriter(const std::string& path) : file_(path, "the joint coordinates") {}
 
 void JointCsvWriter::on_start(const System& system, const State& s0) {
   system_ = &system;
@@ -33,7 +22,7 @@ void JointCsvWriter::on_start(const System& system, const State& s0) {
     }
   }
   if (joints_.empty()) throw ModelError("joint coordinates: no joint of the model has any");
-  std::fprintf(file_, "%s%s\n", header.c_str(), rates.c_str());
+  file_.write(header + rates + "\n");
   write_row(s0);
 }
 
@@ -66,7 +55,7 @@ void JointCsvWriter::write_row(const State& s) {
   }
   line_ += rates_;
   line_ += '\n';
-  std::fputs(line_.c_str(), file_);
+  file_.write(line_);
 }
 
 }  // namespace hamilton

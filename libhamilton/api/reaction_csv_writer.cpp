@@ -1,24 +1,19 @@
 #include "hamilton/reaction_csv_writer.hpp"
 
-#include <cerrno>
-#include <cstring>
-
 #include "hamilton/errors.hpp"
 #include "hamilton/reaction_forces.hpp"
 
 namespace hamilton {
 
-ReactionCsvWriter::ReactionCsvWriter(const std::string& path, const Scheme& scheme)
-    : path_(path), step_multipliers_(multipliers_of_step(scheme)) {
+namespace {
+bool checked_multipliers_of_step(const Scheme& scheme) {
   require_multipliers(scheme);
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_)
-    throw OutputError("cannot write reaction forces to '" + path + "': " + std::strerror(errno));
+  return multipliers_of_step(scheme);
 }
+}  // namespace
 
-ReactionCsvWriter::~ReactionCsvWriter() {
-  if (file_) std::fclose(file_);
-}
+ReactionCsvWriter::ReactionCsvWriter(const std::string& path, const Scheme& scheme)
+    : step_multipliers_(checked_multipliers_of_step(scheme)), file_(path, "the reaction forces") {}
 
 void ReactionCsvWriter::on_start(const System& system, const State& s0) {
   system_ = &system;
@@ -30,7 +25,7 @@ void ReactionCsvWriter::on_start(const System& system, const State& s0) {
   // reaction_forces.hpp (docs/cli.md).
   for (const auto& r : joint_reactions(system, s0.q, s0.q, s0.t, 0.0, s0.lambda))
     for (const char* c : {"Fx", "Fy", "Fz", "Tx", "Ty", "Tz"}) header += "," + r.joint + "." + c;
-  std::fprintf(file_, "%s\n", header.c_str());
+  file_.write(header + "\n");
   write_row(s0, 0.0);
   q_before_ = s0.q;
   t_before_ = s0.t;
@@ -55,7 +50,7 @@ void ReactionCsvWriter::write_row(const State& s, double h) {
         line_ += buf;
       }
   line_ += '\n';
-  std::fputs(line_.c_str(), file_);
+  file_.write(line_);
 }
 
 }  // namespace hamilton

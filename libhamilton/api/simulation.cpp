@@ -176,7 +176,14 @@ RunResult Simulation::run(double t_end, Observer* observer) {
       << " s";
     throw ModelError(s.str());
   }
-  const long n = std::max(1L, std::lround((t_end - t0) / m.options.dt));
+  // A span shorter than dt is one short step; the count is checked as a run's.
+  const double span = t_end - t0;
+  long n = 1;
+  try {
+    if (span > m.options.dt) n = step_count(m.options.dt, span);
+  } catch (const ModelError& e) {
+    throw ModelError(std::string("Simulation::run(t_end): ") + e.what());
+  }
   if (observer) {
     m.metrics = std::make_unique<MetricsAccumulator>(m.model.system, m.options.energy_scale);
     m.metrics->start(state());
@@ -184,8 +191,13 @@ RunResult Simulation::run(double t_end, Observer* observer) {
   }
   RunResult out;
   for (long i = 1; i <= n; ++i) {
-    const double h = i == n ? t_end - time() : m.options.dt;
-    out.last = step(h);
+    if (m.options.cancel && m.options.cancel->load(std::memory_order_relaxed)) {
+      out.last = StepResult{};
+      out.last.status = StepStatus::Interrupted;
+      out.last.reason = describe_interruption(time(), m.steps + 1);
+      break;
+    }
+    out.last = step(step_end_time(t0, m.options.dt, span, i, n) - time());
     if (!out.last.ok()) break;
     ++out.steps;
     if (observer) observer->on_step(state(), m.metrics->observe(state()), *m.metrics);

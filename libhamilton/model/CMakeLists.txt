@@ -5,10 +5,12 @@ add_library(hamilton_model
   component_registry.cpp
   effect_components.cpp
   load_model.cpp
+  magnitude_limits.cpp
   mesh_path.cpp
   rigid_components.cpp
   urdf_loader.cpp
   urdf_visuals.cpp
+  utf8.cpp
   yaml_include.cpp
   yaml_joint_targets.cpp
   yaml_loader.cpp

@@ -29,7 +29,9 @@
 #include "joints/prismatic_joint.hpp"
 #include "joints/revolute_joint.hpp"
 #include "joints/rotation.hpp"
+#include "magnitude_limits.hpp"
 #include "urdf_visuals.hpp"
+#include "utf8.hpp"
 #include "yaml_reader.hpp"  // read_model_file, closest_match, quoted_list
 
 namespace hamilton {
@@ -134,35 +136,45 @@ std::string attribute(const TiXmlElement* e, const char* key) {
 // announces, so a truncated sequence at the end makes it read past the
 // string (found by fuzz/fuzz_urdf_loader): only valid UTF-8 is passed on.
 void check_utf8(const std::string& xml, const std::string& file) {
+  const std::size_t bad = invalid_utf8_offset(xml);
+  if (bad == std::string::npos) return;
   int line = 1, column = 1;
-  for (std::size_t i = 0; i < xml.size();) {
+  for (std::size_t i = 0; i < bad; ++i) {
     const auto c = static_cast<unsigned char>(xml[i]);
-    const std::size_t length = c < 0x80           ? 1
-                               : (c >> 5) == 0x6  ? 2
-                               : (c >> 4) == 0xE  ? 3
-                               : (c >> 3) == 0x1E ? 4
-                                                  : 0;
-    bool valid = length > 0 && i + length <= xml.size();
-    for (std::size_t k = 1; valid && k < length; ++k)
-      valid = (static_cast<unsigned char>(xml[i + k]) >> 6) == 0x2;
-    if (!valid) {
-      std::ostringstream s;
-      s << "not valid UTF-8 (byte 0x" << std::hex << int(c) << "): a URDF is UTF-8 text";
-      throw ModelFileError(file, line, column, "", s.str());
-    }
     if (c == '\n') {
       ++line;
       column = 1;
-    } else {
-      ++column;
+    } else if ((c >> 6) != 0x2) {
+      ++column;  // a character, not the continuation of one
     }
-    i += length;
   }
+  std::ostringstream s;
+  s << "not valid UTF-8 (byte 0x" << std::hex << int(static_cast<unsigned char>(xml[bad]))
+    << " at byte offset " << std::dec << bad << "): a URDF is UTF-8 text";
+  throw ModelFileError(file, line, column, "", s.str());
 }
 
 // TinyXML knows the line and column of a syntax error, which urdfdom drops.
+// A document type declaration may define entities, whose expansion
+// TinyXML does not do (and a loader should not: "billion laughs"); URDF
+// has no use for either, so both are refused where they start.
+void refuse_declarations(const std::string& xml, const std::string& file) {
+  for (const char* what : {"<!DOCTYPE", "<!ENTITY"}) {
+    const std::size_t at = xml.find(what);
+    if (at == std::string::npos) continue;
+    const int line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
+    const std::size_t line_start = xml.rfind('\n', at);
+    const int column =
+        static_cast<int>(at - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+    throw ModelFileError(
+        file, line, column, "",
+        std::string(what + 2) + " declarations are not accepted in a URDF (no DTDs, no entities)");
+  }
+}
+
 XmlRobot read_xml(const std::string& xml, const std::string& file) {
   check_utf8(xml, file);
+  refuse_declarations(xml, file);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -432,9 +444,14 @@ LinkMass link_mass(const urdf::Link& link, const Source& src) {
     src.fail_link(link.name, s.str());
   }
   if (in.mass == 0.0) return out;  // a frame: whatever inertia it states carries no mass
+  if (const auto problem = magnitude_problem(in.mass, true))
+    src.fail_link(link.name, "mass " + *problem);
   Matrix3 J_I;
   J_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   if (!J_I.allFinite()) src.fail_link(link.name, "inertia entries must be finite");
+  for (const double x : J_I.reshaped())
+    if (const auto problem = magnitude_problem(x, false))
+      src.fail_link(link.name, "inertia entry " + *problem);
   const Transform X_LI = to_transform(in.origin);
   out.m = in.mass;
   out.c = X_LI.p;

@@ -24,6 +24,8 @@ std::string resolve(const YamlField& field, const std::string& model_source) {
   const std::filesystem::path given(field.string());
   const std::filesystem::path path =
       given.is_absolute() ? given : std::filesystem::path(model_source).parent_path() / given;
+  if (const auto why = not_a_regular_file(path.string()))
+    field.fail("'" + path.string() + "' cannot be included: " + *why + ", not a URDF file");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     field.fail("no URDF file '" + path.string() + "'" +

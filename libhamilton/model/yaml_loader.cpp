@@ -10,6 +10,8 @@
 #include "component_registry.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/simulator.hpp"
+#include "utf8.hpp"
 #include "yaml_include.hpp"
 #include "yaml_joint_targets.hpp"
 #include "yaml_reader.hpp"
@@ -23,8 +25,20 @@ using FreeMarks = std::vector<std::optional<FieldLocation>>;
 
 // Names label output columns ("particle.x") and failure reports, and must be
 // unique across bodies, joints and effects (System::finalize).
+// A string that will be printed and written to CSV headers: UTF-8.
+std::string utf8_string(const YamlField& field) {
+  std::string text = field.string();
+  if (const std::size_t bad = invalid_utf8_offset(text); bad != std::string::npos) {
+    std::ostringstream s;
+    s << "not valid UTF-8: byte " << bad << " (0x" << std::hex
+      << int(static_cast<unsigned char>(text[bad])) << ") of the name";
+    field.fail(s.str());
+  }
+  return text;
+}
+
 std::string component_name(const YamlField& field) {
-  std::string name = field.string();
+  std::string name = utf8_string(field);
   for (const char c : name) {
     if (std::isspace(static_cast<unsigned char>(c)) || c == ',' || c == '.' || c == '"')
       field.fail("'" + name +
@@ -75,11 +89,8 @@ SimulationSettings read_simulation(const YamlField& field,
   if (dt) s.dt = dt->positive_number();
   const auto duration = m.optional("duration");
   if (duration) s.duration = duration->positive_number();
-  if (s.dt > s.duration) {
-    std::ostringstream msg;
-    msg << "the step dt = " << s.dt << " s is longer than the duration " << s.duration << " s";
-    (dt ? *dt : *duration).fail(msg.str());
-  }
+  // The step count has to be formable (at least 1, not beyond kMaxSteps).
+  located(dt ? *dt : duration ? *duration : field, [&] { step_count(s.dt, s.duration); });
   if (auto f = m.optional("energy_scale")) s.energy_scale = f->positive_number();
   if (auto f = m.optional("initial_conditions")) {
     s.initial_conditions = f->choice({"project", "refuse"}) == "refuse"
@@ -217,7 +228,7 @@ Model build_model(const YamlField& root, const std::string& source,
   Model model;
   model.source = source;
   if (auto f = top.optional("name"))
-    model.name = f->string();
+    model.name = utf8_string(*f);
   else
     model.name = std::filesystem::path(source).stem().string();
   if (auto f = top.optional("description")) model.description = f->string();

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <system_error>
 
 #include "hamilton/errors.hpp"
+#include "magnitude_limits.hpp"
 
 namespace hamilton {
 
@@ -91,12 +93,14 @@ double YamlField::number() const {
   if (!node_.IsScalar() || is_quoted() || !YAML::convert<double>::decode(node_, value))
     fail("expected a number, got " + describe());
   if (!std::isfinite(value)) fail("must be a finite number, got " + describe());
+  if (const auto problem = magnitude_problem(value, false)) fail(*problem);
   return value;
 }
 
 double YamlField::positive_number() const {
   const double value = number();
   if (!(value > 0.0)) fail("must be positive, got " + describe());
+  if (const auto problem = magnitude_problem(value, true)) fail(*problem);
   return value;
 }
 
@@ -182,6 +186,12 @@ YamlMap::YamlMap(YamlField self) : self_(std::move(self)) {
           "keys must be plain names");
     }
     const std::string name = key.Scalar();
+    // yaml-cpp reads a merge key as a plain key named "<<": it would be an
+    // "unknown key", and the fields it was to bring in "missing".
+    if (name == "<<" && key.Tag() != "!")
+      FieldLocation{self_.file(), mark.line + 1, mark.column + 1, self_.path()}.fail(
+          "YAML merge keys ('<<: *anchor') are not supported; write the fields out (an alias "
+          "'*anchor' may stand for a whole value)");
     if (const Entry* first = find(name)) {
       std::ostringstream s;
       s << "duplicate key (first given at line " << first->key_node.Mark().line + 1 << ")";
@@ -264,13 +274,17 @@ void YamlMap::finish() const {
 
 namespace {
 
-// Where each document of a stream starts and whether it holds a node.
-// yaml-cpp 0.7's LoadAll never ends on a stray ',' outside any collection
-// (it yields empty documents without consuming it, forever, found by
-// fuzz/fuzz_yaml_loader), so the documents are counted through the event
-// parser first, stopping at the second one.
+// Where each document of a stream starts and whether it holds a node, and
+// how many nodes the first one holds with every alias expanded (what the
+// loader will walk). yaml-cpp 0.7's LoadAll never ends on a stray ','
+// outside any collection (it yields empty documents without consuming it,
+// forever, found by fuzz/fuzz_yaml_loader), so the documents are counted
+// through the event parser first, stopping at the second one; and a
+// document too large to hold is refused here, by this streaming pass, before
+// yaml-cpp builds its tree (hundreds of bytes per node).
 class DocumentCounter final : public YAML::EventHandler {
  public:
+  explicit DocumentCounter(std::string file) : file_(std::move(file)) {}
   struct Document {
     YAML::Mark start;       // of the document, or of its first node once there is one
     bool has_node = false;  // other than the null of an empty document
@@ -279,28 +293,64 @@ class DocumentCounter final : public YAML::EventHandler {
 
   void OnDocumentStart(const YAML::Mark& mark) override { documents.push_back({mark, false}); }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, 1); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    node(mark);
+    const auto it = anchored_.find(anchor);
+    add(mark, it == anchored_.end() ? 1 : it->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                 const std::string&) override {
     node(mark);
+    leaf(mark, anchor, 1);
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
     node(mark);
+    open_.push_back({anchor, expanded_});
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
     node(mark);
+    open_.push_back({anchor, expanded_});
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { close(); }
 
  private:
   void node(const YAML::Mark& mark) {
     if (documents.empty() || documents.back().has_node) return;
     documents.back() = {mark, true};
   }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, std::uint64_t size) {
+    if (anchor) anchored_[anchor] = size;
+    add(mark, size);
+  }
+  void close() {
+    if (open_.empty()) return;
+    const Open o = open_.back();
+    open_.pop_back();
+    add(YAML::Mark::null_mark(), 1);  // the collection itself
+    if (o.anchor) anchored_[o.anchor] = expanded_ - o.before;
+  }
+  void add(const YAML::Mark& mark, std::uint64_t size) {
+    expanded_ += size;
+    if (expanded_ <= kMaxYamlNodes) return;
+    std::ostringstream s;
+    s << "the document holds more than " << kMaxYamlNodes
+      << " YAML nodes (values, keys, lists and maps; an alias counts as what it stands for), "
+         "the most a model file may have";
+    throw ModelFileError(file_, mark.is_null() ? 0 : mark.line + 1,
+                         mark.is_null() ? 0 : mark.column + 1, "", s.str());
+  }
+  struct Open {
+    YAML::anchor_t anchor;
+    std::uint64_t before;  // nodes before this collection started
+  };
+  std::string file_;
+  std::vector<Open> open_;
+  std::map<YAML::anchor_t, std::uint64_t> anchored_;
+  std::uint64_t expanded_ = 0;
 };
 
 [[noreturn]] void fail_at(const std::string& file, const YAML::Mark& mark,
@@ -316,7 +366,7 @@ YamlField parse_yaml(const std::string& text, const std::string& file) {
     {
       std::istringstream in(text);
       YAML::Parser parser(in);
-      DocumentCounter counter;
+      DocumentCounter counter(file);
       while (counter.documents.size() < 2 && parser.HandleNextDocument(counter)) {
       }
       if (counter.documents.size() > 1) {
@@ -336,10 +386,29 @@ YamlField parse_yaml(const std::string& text, const std::string& file) {
   }
 }
 
-std::string read_model_file(const std::string& path) {
+std::optional<std::string> not_a_regular_file(const std::string& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ModelFileError(path, 0, 0, "", "cannot read model file (it is a directory)");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st) || fs::is_regular_file(st)) return std::nullopt;
+  if (fs::is_directory(st)) return "it is a directory";
+  if (fs::is_character_file(st) || fs::is_block_file(st)) return "it is a device";
+  if (fs::is_fifo(st)) return "it is a pipe";
+  return "it is not a regular file";
+}
+
+std::string read_model_file(const std::string& path) {
+  // A device or a pipe may never end (/dev/zero): only regular files are read.
+  if (const auto why = not_a_regular_file(path))
+    throw ModelFileError(path, 0, 0, "", "cannot read model file (" + *why + ")");
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxModelFileBytes) {
+    std::ostringstream s;
+    s << "cannot read model file: it has " << size << " bytes, more than the "
+      << kMaxModelFileBytes / (1024 * 1024) << " MiB a model file may have";
+    throw ModelFileError(path, 0, 0, "", s.str());
+  }
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -14,6 +14,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,8 +56,8 @@ class YamlField {
   // "a list", "a map", "nothing", "the string \"1\"", "'abc'": for "got ..." in messages.
   std::string describe() const;
 
-  double number() const;  // finite
-  double positive_number() const;
+  double number() const;  // finite, at most kLargestMagnitude in size (magnitude_limits.hpp)
+  double positive_number() const;  // > 0, at least kSmallestPositive
   int positive_integer() const;
   bool boolean() const;
   std::string string() const;  // a scalar that is not empty
@@ -113,11 +114,20 @@ class YamlMap {
   std::vector<std::string> known_;
 };
 
+// The most YAML nodes a model document may hold, aliases expanded
+// (docs/model-format.md: yaml-cpp's tree takes some 100-200 bytes a node).
+inline constexpr std::uint64_t kMaxYamlNodes = 2'000'000;
 // Parses a whole document; a syntax error becomes a ModelFileError at the
-// parser's line and column.
+// parser's line and column; a larger document one at the node past the limit.
 YamlField parse_yaml(const std::string& text, const std::string& file);
-// The contents of a model file; "FILE: cannot read model file (reason)" otherwise.
+// The largest model file read (YAML or URDF), bytes (docs/model-format.md).
+inline constexpr std::uintmax_t kMaxModelFileBytes = 16u * 1024 * 1024;
+// The contents of a model file; "FILE: cannot read model file (reason)" otherwise
+// (not a regular file, larger than kMaxModelFileBytes, unreadable).
 std::string read_model_file(const std::string& path);
+// "it is a directory" (a device, a pipe, ...) when `path` exists and is not a
+// regular file; nothing otherwise.
+std::optional<std::string> not_a_regular_file(const std::string& path);
 
 // Optimal-string-alignment edit distance (insertions, deletions,
 // substitutions, adjacent transpositions).

@@ -1,10 +1,5 @@
 #include "hamilton/csv_writer.hpp"
 
-#include <cerrno>
-#include <cstring>
-
-#include "hamilton/errors.hpp"
-
 namespace hamilton {
 
 namespace {
@@ -15,15 +10,8 @@ void append_number(std::string& line, double x) {
 }
 }  // namespace
 
-CsvWriter::CsvWriter(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_)
-    throw OutputError(path + ": cannot write the CSV output (" + std::strerror(errno) + ")");
+CsvWriter::CsvWriter(const std::string& path) : file_(path, "the CSV trajectory") {
   line_.reserve(4096);
-}
-
-CsvWriter::~CsvWriter() {
-  if (file_) std::fclose(file_);
 }
 
 void CsvWriter::on_start(const System& system, const State& s0) {
@@ -47,7 +35,7 @@ void CsvWriter::on_start(const System& system, const State& s0) {
     header.append(",g_max_abs,gdot_max_abs");
   }
   header.push_back('\n');
-  std::fputs(header.c_str(), file_);
+  file_.write(header);
   // The initial state is the first row, with zero changes by definition.
   Sample s;
   s.energy = system.energy(s0.q, s0.v);
@@ -83,7 +71,7 @@ void CsvWriter::write_row(const State& s, const Sample& sample, const Vector& g,
     append_number(line_, sample.velocity_error);
   }
   line_.push_back('\n');
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+  file_.write(line_);
 }
 
 }  // namespace hamilton

@@ -10,6 +10,7 @@ const char* to_string(StepStatus s) {
     case StepStatus::Singular: return "singular matrix";
     case StepStatus::NonFinite: return "non-finite values";
     case StepStatus::SolverError: return "integrator error";
+    case StepStatus::Interrupted: return "interrupted";
   }
   return "unknown";
 }

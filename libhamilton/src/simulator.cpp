@@ -3,10 +3,34 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
+#include "hamilton/errors.hpp"
 #include "hamilton/step_failure.hpp"
 
 namespace hamilton {
+
+long step_count(double dt, double duration) {
+  std::ostringstream why;
+  why.precision(6);
+  if (!(std::isfinite(dt) && dt > 0.0))
+    why << "the step dt must be a positive finite number of seconds, got " << dt;
+  else if (!(std::isfinite(duration) && duration > 0.0))
+    why << "the duration must be a positive finite number of seconds, got " << duration;
+  else if (dt > duration)
+    why << "the step dt = " << dt << " s is longer than the duration " << duration << " s";
+  if (!why.str().empty()) throw ModelError(why.str());
+  const double ratio = duration / dt;
+  const double whole = std::round(ratio);
+  const double steps = std::abs(ratio - whole) <= 1e-9 * whole ? whole : std::ceil(ratio);
+  if (!(steps <= static_cast<double>(kMaxSteps))) {
+    why << "duration " << duration << " s / dt " << dt << " s = " << ratio
+        << " steps is more than a run can take (at most 2^50 = " << double(kMaxSteps)
+        << ", so that every step time is distinct)";
+    throw ModelError(why.str());
+  }
+  return std::max(1L, static_cast<long>(steps));
+}
 
 RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
                     const RunOptions& options, Observer* observer) {
@@ -23,11 +47,23 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   if (observer) observer->on_start(system, scheme.state());
 
   IntervalStepper stepper(scheme, options.dt, options.step_reduction);
-  const long n_steps = std::lround(options.duration / options.dt);
+  const long n_steps = step_count(options.dt, options.duration);
   const long progress_every = std::max(1L, n_steps / 100);
+  const double t0 = scheme.state().t;
   for (long k = 1; k <= n_steps && !out.failure; ++k) {
-    // The last step lands on the duration exactly.
-    const double length = (k == n_steps) ? options.duration - scheme.state().t : options.dt;
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+      out.failure = Failure{scheme.state().t,
+                            k,
+                            StepStatus::Interrupted,
+                            describe_interruption(scheme.state().t, k),
+                            {},
+                            {},
+                            0.0};
+      break;
+    }
+    // Each step ends on its place of the grid, the last on the duration.
+    const double length =
+        step_end_time(t0, options.dt, options.duration, k, n_steps) - scheme.state().t;
     out.failure = stepper.advance(length, k);
     if (out.failure) break;
     ++out.steps;

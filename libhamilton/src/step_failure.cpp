@@ -28,4 +28,11 @@ std::string describe_energy_divergence(double energy_change, double limit, doubl
   return s.str();
 }
 
+std::string describe_interruption(double t, long step, const std::string& cause) {
+  std::ostringstream s;
+  s << "interrupted" << (cause.empty() ? "" : " by ") << cause << " at t = " << t
+    << " s, before step " << step << " (" << step - 1 << " steps done)";
+  return s.str();
+}
+
 }  // namespace hamilton

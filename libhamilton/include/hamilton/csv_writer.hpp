@@ -3,12 +3,13 @@
 //   t, every coordinate, every rate, E, dE, then the signed position and
 //   velocity constraint values (one column per row for up to 12 rows, else
 //   their max |.|).
-// Rows are written whole, so a run that stops early leaves a valid file.
+// Rows are written whole, so a run that stops early leaves a valid file;
+// every write is checked (OutputError naming the file).
 // Units: s, m (or 1 for directors), m/s, J, relative, constraint units.
 
-#include <cstdio>
 #include <string>
 
+#include "hamilton/output_file.hpp"
 #include "hamilton/simulator.hpp"
 
 namespace hamilton {
@@ -17,19 +18,20 @@ class CsvWriter final : public Observer {
  public:
   /// Throws OutputError naming the path when it cannot be opened.
   explicit CsvWriter(const std::string& path);
-  ~CsvWriter() override;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   void on_start(const System& system, const State& s0) override;
   void on_step(const State& s, const Sample& sample, const MetricsAccumulator& m) override;
 
+  /// Flushes and closes; throws OutputError when the file could not be written.
+  void close() { file_.close(); }
+
   static constexpr int kMaxConstraintColumns = 12;
 
  private:
   void write_row(const State& s, const Sample& sample, const Vector& g, const Vector& gv);
-  std::string path_;
-  std::FILE* file_ = nullptr;
+  OutputFile file_;
   bool per_row_ = true;
   std::string line_;
 };

@@ -9,9 +9,9 @@
 // ended at t (taken as in the step equations); for CVODE and IDA it is the
 // multiplier at t. Multiplier-free schemes (implicit) are refused.
 
-#include <cstdio>
 #include <string>
 
+#include "hamilton/output_file.hpp"
 #include "hamilton/scheme.hpp"
 #include "hamilton/simulator.hpp"
 
@@ -22,18 +22,18 @@ class ReactionCsvWriter final : public Observer {
   /// Throws OutputError naming the path when it cannot be opened, and
   /// ModelError for a scheme without multipliers or a model without joints.
   ReactionCsvWriter(const std::string& path, const Scheme& scheme);
-  ~ReactionCsvWriter() override;
   ReactionCsvWriter(const ReactionCsvWriter&) = delete;
   ReactionCsvWriter& operator=(const ReactionCsvWriter&) = delete;
 
   void on_start(const System& system, const State& s0) override;
   void on_step(const State& s, const Sample& sample, const MetricsAccumulator& m) override;
+  /// Flushes and closes; throws OutputError when the file could not be written.
+  void close() { file_.close(); }
 
  private:
   void write_row(const State& s, double h);
-  std::string path_;
-  std::FILE* file_ = nullptr;
   bool step_multipliers_;  ///< Hamilton's law: lambda belongs to the step just taken
+  OutputFile file_;        ///< opened after the scheme is checked
   const System* system_ = nullptr;
   Vector q_before_;
   double t_before_ = 0.0;

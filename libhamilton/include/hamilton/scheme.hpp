@@ -13,7 +13,8 @@
 namespace hamilton {
 
 /// How a step ended: Ok, or the kind of failure.
-enum class StepStatus { Ok, NotConverged, Diverged, Singular, NonFinite, SolverError };
+/// Interrupted: the run was asked to stop (RunOptions::cancel), not a numerical failure.
+enum class StepStatus { Ok, NotConverged, Diverged, Singular, NonFinite, SolverError, Interrupted };
 /// "ok", "not converged", ... as printed in reasons and summaries.
 const char* to_string(StepStatus s);
 

@@ -13,6 +13,7 @@
 // parallel threads, each on its own Simulation (tests/test_api_threads.cpp).
 // One Simulation is not to be used from two threads at once.
 
+#include <atomic>
 #include <map>
 #include <memory>
 #include <optional>
@@ -36,6 +37,10 @@ struct SimulationOptions {
   double energy_scale = 0.0;     ///< J, for relative energy changes; <= 0: |E0|
   double energy_limit = 0.0;     ///< stop with Diverged once |dE| / scale exceeds it; 0: never
   StepReduction step_reduction;  ///< halve and retry a failed step (off by default), as `run`
+  /// When set (from any thread: an atomic load before every step), run()
+  /// stops before its next step with status Interrupted. Not owned; the
+  /// host keeps it alive and clears it before the next run().
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The outcome of step() or of the last step of run(): Ok, or why not.
@@ -111,7 +116,8 @@ class Simulation {
   /// of dt / 2^k, exactly as the command line's `run` does.
   StepResult step(double h);
   /// Steps of options().dt until time() == t_end (s; the last step is
-  /// shortened to land on it), stopping at the first failed step. With an
+  /// shortened to land on it; the times from the step index), stopping at
+  /// the first failed step or when options().cancel is set. With an
   /// observer: on_start() first, then on_step() after every step, with
   /// metrics accumulated over this run (a CsvWriter writes a trajectory).
   RunResult run(double t_end, Observer* observer = nullptr);

@@ -6,6 +6,7 @@
 // IntervalStepper (step reduction there); output and metrics stay on the dt
 // grid (docs/stability.md).
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -63,7 +64,28 @@ struct RunOptions {
   StepReduction step_reduction;  ///< halve and retry failed steps (off by default)
   /// Called about every 1% of the run with the fraction done.
   std::function<void(double)> progress;
+  /// When set (from any thread, or a signal handler: it is lock-free), the
+  /// run stops before its next step with status Interrupted; the steps done
+  /// are in the summary and were all given to the observer. Not owned.
+  const std::atomic<bool>* cancel = nullptr;
 };
+
+/// The most steps a run may have: every step time t0 + k dt stays distinct.
+inline constexpr long kMaxSteps = 1L << 50;
+
+/// The number of dt steps covering `duration` (s): ceil(duration / dt), a
+/// ratio within 1e-9 of a whole number counting as whole; when dt does not
+/// divide the duration, the last step is shortened to land on it. Throws
+/// ModelError, the reason naming dt and duration with their values, unless
+/// both are finite and positive, dt <= duration and the count is at most
+/// kMaxSteps. Callers say where the values came from.
+long step_count(double dt, double duration);
+
+/// s, the end of step k of n from t0: t0 + k dt, the last one t0 + duration.
+/// From the index, so that a long run's times do not drift by round-off.
+inline double step_end_time(double t0, double dt, double duration, long k, long n) {
+  return k == n ? t0 + duration : t0 + static_cast<double>(k) * dt;
+}
 
 /// Runs `scheme` on `system` from the consistent state s0 for options.duration.
 /// A numerical failure ends the run and is reported in the summary, not thrown.

@@ -23,4 +23,9 @@ StepReport check_finite(const StepReport& report, const State& after);
 /// of the step) in step `step`.
 std::string describe_energy_divergence(double energy_change, double limit, double t, long step);
 
+/// The one-line reason for a run stopped by its cancel flag at time t (s)
+/// before step `step` (1-based; the steps before it are done); `cause`,
+/// when given, says by what ("SIGINT").
+std::string describe_interruption(double t, long step, const std::string& cause = {});
+
 }  // namespace hamilton
