@@ -4,8 +4,11 @@
 // bit, the trajectories of the same runs done one after the other. Built
 // and run under ThreadSanitizer by scripts/ci/tsan.sh.
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstring>
 #include <string>
 #include <thread>
@@ -69,6 +72,61 @@ TEST(Threads, FourParallelSimulationsMatchSequentialRunsBitForBit) {
     EXPECT_TRUE(bitwise_equal(sequential[i], parallel[i]))
         << cases[i].file << " (" << cases[i].scheme << ") differs between threads and sequence";
   }
+}
+
+}  // namespace
+}  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// A host cancels a long run from another thread through the cancel flag
+// (SimulationOptions::cancel): run() ends before a step, with status
+// Interrupted, every step it took whole (the time is on the dt grid), and a
+// second run() after clearing the flag goes on from there.
+TEST(Threads, CancelFlagSetFromAnotherThreadStopsRunAtAStepBoundary) {
+  std::atomic<bool> cancel{false};
+  Model model = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");
+  SimulationOptions o = Simulation::options_of(model);
+  o.cancel = &cancel;
+  Simulation sim(std::move(model), o);
+  std::thread host([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancel.store(true);
+  });
+  const RunResult r = sim.run(1e6);  // 10^9 steps: only the flag ends it
+  host.join();
+  EXPECT_EQ(r.last.status, StepStatus::Interrupted);
+  EXPECT_THAT(r.last.reason, ::testing::HasSubstr("interrupted at t = "));
+  EXPECT_GT(r.steps, 0);
+  EXPECT_EQ(sim.steps(), r.steps);
+  EXPECT_EQ(sim.time(), static_cast<double>(r.steps) * 1e-3);  // from the index
+  cancel = false;
+  const RunResult more = sim.run(sim.time() + 0.01);
+  EXPECT_TRUE(more.completed()) << more.last.reason;
+  EXPECT_EQ(more.steps, 10);
+}
+
+// The same through simulate() (RunOptions::cancel), as the command line uses it.
+TEST(Threads, CancelFlagStopsSimulate) {
+  std::atomic<bool> cancel{false};
+  Model model = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");
+  std::unique_ptr<Scheme> scheme = make_scheme(model.system, SchemeSpec{});
+  RunOptions o;
+  o.dt = 1e-3;
+  o.duration = 1e6;
+  o.cancel = &cancel;
+  std::thread host([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    cancel.store(true);
+  });
+  const RunSummary s = simulate(model.system, *scheme, model.initial.state, o);
+  host.join();
+  ASSERT_TRUE(s.failure.has_value());
+  EXPECT_FALSE(s.completed);
+  EXPECT_EQ(s.failure->status, StepStatus::Interrupted);
+  EXPECT_EQ(s.failure->step, s.steps + 1);
+  EXPECT_EQ(scheme->state().t, static_cast<double>(s.steps) * 1e-3);
 }
 
 }  // namespace

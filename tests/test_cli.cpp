@@ -4,7 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -337,3 +340,136 @@ TEST(Cli, LargeStepFailsClearlyOrIsReduced) {
   EXPECT_EQ(m.code, 0) << m.out;
   EXPECT_THAT(m.out, HasSubstr("\"max_halvings\": 6"));
 }
+
+// ------------------------------------------------ interrupts, full disks
+
+namespace interrupts {
+
+// Starts multibody-sim with `args` as a real child process (stdout and
+// stderr to `log`); returns its pid.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
+    if (f) dup2(fileno(stdout), fileno(stderr));
+    std::vector<char*> argv{const_cast<char*>(MULTIBODY_SIM)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(MULTIBODY_SIM, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits until `file` holds at least `bytes` (the run is under way).
+void wait_for_output(const fs::path& file, std::uintmax_t bytes) {
+  for (int i = 0; i < 20000; ++i) {  // 20 s at most: a failure, not a hang
+    std::error_code ec;
+    if (fs::file_size(file, ec) >= bytes && !ec) return;
+    usleep(1000);
+  }
+  ADD_FAILURE() << file << " did not grow";
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream f(p);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(f, line);) out.push_back(line);
+  return out;
+}
+
+class Signals : public ::testing::TestWithParam<int> {};
+
+// A 10^6-step run (bowl, 1000 s at dt 1 ms) stopped by SIGINT, SIGTERM or
+// SIGHUP: exit 128 + signal, every CSV row whole (the file ends with a
+// newline, every row has the header's columns), and the summary says it
+// was interrupted, by which signal, where; its step count matches the rows.
+TEST_P(Signals, EndTheRunAtAStepBoundaryWithEverythingWritten) {
+  const int sig = GetParam();
+  const fs::path d = scratch() / ("signal_" + std::to_string(sig));
+  fs::create_directories(d);
+  const pid_t pid = spawn({"run", model("bowl.yaml"), "--duration", "1000", "--out",
+                           (d / "run.csv").string(), "--summary-json", (d / "run.json").string(),
+                           "--reactions", (d / "reactions.csv").string(), "-q"},
+                          d / "log.txt");
+  wait_for_output(d / "run.csv", 200'000);  // past stdio's buffer: rows are being written
+  kill(pid, sig);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+
+  const std::vector<std::string> rows = lines_of(d / "run.csv");
+  ASSERT_GT(rows.size(), 2u);
+  const auto columns = [](const std::string& s) { return std::count(s.begin(), s.end(), ','); };
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    ASSERT_EQ(columns(rows[i]), columns(rows[0])) << "row " << i << ": " << rows[i];
+  std::ifstream raw(d / "run.csv", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(raw)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.back(), '\n');
+
+  const nlohmann::json j = read_json(d / "run.json");
+  EXPECT_FALSE(j["completed"].get<bool>());
+  EXPECT_EQ(j["failure"]["status"], "interrupted");
+  const std::string name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP";
+  EXPECT_THAT(j["failure"]["reason"].get<std::string>(), HasSubstr("interrupted by " + name));
+  const long steps = j["steps"].get<long>();
+  EXPECT_EQ(static_cast<long>(rows.size()), steps + 2);  // header, initial state, one per step
+  EXPECT_EQ(j["failure"]["step"].get<long>(), steps + 1);
+  // Header, one "# JOINT on BODY" line, the initial state, one row per step.
+  EXPECT_EQ(static_cast<long>(lines_of(d / "reactions.csv").size()), steps + 3)
+      << "every writer stopped at the same step";
+  EXPECT_TRUE(j["output_error"].is_null());
+  EXPECT_THAT(lines_of(d / "log.txt").back(), HasSubstr("stopped: interrupted by " + name));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cli, Signals, ::testing::Values(SIGINT, SIGTERM, SIGHUP));
+
+// A full disk (/dev/full) for any output: exit 4 with a line naming the
+// file, and the summary still written, saying what failed.
+TEST(Cli, FullDiskIsExitFourNamingTheFileAfterTheSummary) {
+  const fs::path d = scratch();
+  for (const char* option : {"--out", "--reactions", "--joints"}) {
+    const std::string m =
+        std::string(option) == "--joints" ? model("S1_pendulum.yaml") : model("bowl.yaml");
+    const fs::path json = d / (std::string(option + 2) + "_full.json");
+    const Result r = sim("run " + m + " --duration 1 " + option + " /dev/full --summary-json " +
+                         json.string() + " -q");
+    EXPECT_EQ(r.code, 4) << option << ": " << r.out;
+    EXPECT_THAT(r.out, HasSubstr("/dev/full: writing the")) << option;
+    EXPECT_THAT(r.out, HasSubstr("(No space left on device)")) << option;
+    const nlohmann::json j = read_json(json);
+    EXPECT_THAT(j["output_error"].get<std::string>(), HasSubstr("/dev/full")) << option;
+    EXPECT_FALSE(j["completed"].get<bool>()) << option << ": the run stopped at the failed write";
+  }
+  const Result r = sim("run " + model("bowl.yaml") + " --summary-json /dev/full -q");
+  EXPECT_EQ(r.code, 4);
+  EXPECT_THAT(r.out, HasSubstr("/dev/full: writing the JSON summary failed"));
+}
+
+// The summary's path is opened before the first step: a bad one fails at
+// once, before a long run, and no simulation output is printed.
+TEST(Cli, SummaryPathIsCheckedBeforeTheRun) {
+  const Result r = sim("run " + model("bowl.yaml") +
+                       " --duration 100000 --summary-json /nonexistent/dir/s.json");
+  EXPECT_EQ(r.code, 4);
+  EXPECT_THAT(r.out, HasSubstr("/nonexistent/dir/s.json: cannot write the JSON summary"));
+  EXPECT_THAT(r.out, Not(HasSubstr("result")));
+}
+
+// dt and duration from the command line are checked like the model's.
+TEST(Cli, StepCountsThatCannotBeFormedAreRefusedNamingTheOption) {
+  const std::string m = model("bowl.yaml");
+  for (const auto& [args, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"--dt 10 --duration 1", "--dt, --duration: the step dt = 10 s is longer"},
+           {"--dt 1e-20 --duration 1", "--dt, --duration: duration 1 s / dt 1e-20 s"},
+           {"--duration 1e19", "--duration (with the model's dt): duration 1e+19 s"},
+           {"--dt 1e-310", "--dt (with the model's duration): duration 5 s / dt 1e-310 s"},
+           {"--dt -1", "--dt (with the model's duration): the step dt must be a positive"}}) {
+    const Result r = sim("run " + m + " -q " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_THAT(r.out, HasSubstr(m + ": " + reason)) << args;
+  }
+}
+
+}  // namespace interrupts

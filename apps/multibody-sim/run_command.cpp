@@ -64,9 +64,7 @@ void close_checked(File* file, std::optional<std::string>& error) {
   }
 }
 
-}  // namespace
-
-int run_command(const RunArgs& args) {
+int run(const RunArgs& args) {
   hamilton::Model model = hamilton::load_model(args.model);
   const hamilton::SchemeSpec spec = scheme_spec(model, args.overrides);
   hamilton::RunOptions options = run_options(model, args.overrides);
@@ -152,6 +150,22 @@ int run_command(const RunArgs& args) {
     return signal ? 128 + signal : kSimulationFailed;
   }
   return kSuccess;
+}
+
+}  // namespace
+
+int run_command(const RunArgs& args) {
+  try {
+    return run(args);
+  } catch (const hamilton::ModelFileError&) {
+    throw;
+  } catch (const hamilton::ModelError& e) {
+    // A model error found by an option or an output (--joints on a model
+    // without joint coordinates) names the model like the loader's do.
+    const std::string what = e.what();
+    if (what.compare(0, args.model.size(), args.model) == 0) throw;
+    throw hamilton::ModelError(args.model + ": " + what);
+  }
 }
 
 }  // namespace msim

@@ -98,9 +98,21 @@ BuiltEffect build_gravity(YamlMap& node, const std::string& name, const BuildCon
 
 // -------------------------------------------------------------- BodyLookup
 
+namespace {
+// At most 20 of them: an error line about a model of 100,000 bodies stays a line.
+std::string some_of(const std::vector<std::string>& names) {
+  if (names.size() <= 20) return quoted_list(names);
+  const std::vector<std::string> first(names.begin(), names.begin() + 20);
+  return quoted_list(first) + " and " + std::to_string(names.size() - 20) + " more";
+}
+}  // namespace
+
 const Body& BodyLookup::get(const YamlField& name) const {
   const std::string wanted = name.string();
-  if (const Body* b = system_.find_body(wanted)) return *b;
+  const auto& bodies = system_.bodies();
+  for (; bodies_indexed_ < bodies.size(); ++bodies_indexed_)
+    body_index_.emplace(bodies[bodies_indexed_]->name(), bodies[bodies_indexed_].get());
+  if (const auto it = body_index_.find(wanted); it != body_index_.end()) return *it->second;
   if (const auto it = missing_.find(wanted); it != missing_.end()) name.fail(it->second);
   std::vector<std::string> known;
   for (const auto& b : system_.bodies()) known.push_back(b->name());
@@ -108,7 +120,7 @@ const Body& BodyLookup::get(const YamlField& name) const {
   reason.append(wanted).append("'");
   if (const auto hint = closest_match(wanted, known))
     reason.append("; did you mean '").append(*hint).append("'?");
-  reason.append(" (known bodies: ").append(quoted_list(known)).append(")");
+  reason.append(" (known bodies: ").append(some_of(known)).append(")");
   name.fail(reason);
 }
 
@@ -120,17 +132,18 @@ std::vector<const Body*> BodyLookup::all() const {
 
 const Constraint& BodyLookup::joint(const YamlField& name) const {
   const std::string wanted = name.string();
+  const auto& joints = system_.constraints();
+  for (; joints_indexed_ < joints.size(); ++joints_indexed_)
+    joint_index_.emplace(joints[joints_indexed_]->name(), joints[joints_indexed_].get());
+  if (const auto it = joint_index_.find(wanted); it != joint_index_.end()) return *it->second;
   std::vector<std::string> known;
-  for (const auto& c : system_.constraints()) {
-    if (c->name() == wanted) return *c;
-    known.push_back(c->name());
-  }
+  for (const auto& c : joints) known.push_back(c->name());
   std::string reason = "unknown joint '";
   reason.append(wanted).append("'");
   if (const auto hint = closest_match(wanted, known))
     reason.append("; did you mean '").append(*hint).append("'?");
   reason.append(known.empty() ? std::string(" (no joints are listed before it)")
-                              : " (joints listed before it: " + quoted_list(known) + ")");
+                              : " (joints listed before it: " + some_of(known) + ")");
   name.fail(reason);
 }
 

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -62,6 +63,11 @@ class BodyLookup {
  private:
   const System& system_;
   std::map<std::string, std::string> missing_;
+  // Names of the bodies and joints added so far, extended on each lookup:
+  // a model of n joints loads in O(n), not O(n^2).
+  mutable std::unordered_map<std::string, const Body*> body_index_;
+  mutable std::unordered_map<std::string, const Constraint*> joint_index_;
+  mutable std::size_t bodies_indexed_ = 0, joints_indexed_ = 0;
 };
 
 // What every builder may use besides its own node.

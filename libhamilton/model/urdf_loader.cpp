@@ -950,8 +950,8 @@ Model build(const std::string& xml, const std::string& file, const UrdfOptions& 
   if (r.position_moved > 1e-9 || r.velocity_moved > 1e-9)
     logger()->warn(
         "{}: initial conditions moved onto the constraints: positions by up to {:.3g} m, "
-        "velocities by up to {:.3g} m/s",
-        file, r.position_moved, r.velocity_moved);
+        "velocities by up to {:.3g} m/s{}",
+        file, r.position_moved, r.velocity_moved, r.where_moved());
   if (options.gravity)
     model.simulation.energy_scale =
         gravity_energy_scale(model.system, model.initial.state, options.g, robot.root_origin);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 
 #include "component_registry.hpp"
 #include "hamilton/errors.hpp"
@@ -53,30 +54,43 @@ class NameTable {
   // `owner` is the component's path ("bodies[0]"); `where` is reported on a clash.
   void claim(const std::string& name, const std::string& owner, const YamlField& where,
              bool defaulted) {
-    for (const Use& u : uses_) {
-      if (u.name != name) continue;
-      std::ostringstream s;
-      s << "duplicate name '" << name << "' (already used by " << u.owner;
-      if (u.line > 0) s << " at line " << u.line;
-      s << ")";
-      if (defaulted) s << "; an effect without a name is named after its type, so give it a name";
-      where.fail(s.str());
-    }
-    uses_.push_back({name, owner, where.location().line});
+    const auto [it, added] = uses_.try_emplace(name, Use{owner, where.location().line});
+    if (added) return;
+    std::ostringstream s;
+    s << "duplicate name '" << name << "' (already used by " << it->second.owner;
+    if (it->second.line > 0) s << " at line " << it->second.line;
+    s << ")";
+    if (defaulted) s << "; an effect without a name is named after its type, so give it a name";
+    where.fail(s.str());
   }
   // A name taken by something outside this file (an included robot's link).
   void reserve(const std::string& name, const std::string& owner) {
-    uses_.push_back({name, owner, 0});
+    uses_.try_emplace(name, Use{owner, 0});
   }
 
  private:
   struct Use {
-    std::string name;
     std::string owner;
     int line;
   };
-  std::vector<Use> uses_;
+  std::unordered_map<std::string, Use> uses_;  // by name: O(1) per claim, loading stays linear
 };
+
+// The most bodies, joints or effects a model file may list (each), so that
+// loading stays under 1 GB: a rigid body with its joint takes about 80 kB
+// while the model is loaded and made consistent (docs/model-format.md).
+constexpr std::size_t kMaxComponents = 10'000;
+
+// The entries of `bodies:`, `joints:` or `effects:`, refused beyond the limit.
+std::vector<YamlField> component_list(const YamlField& list, std::size_t min_size) {
+  if (list.is_list() && list.node().size() > kMaxComponents) {
+    std::ostringstream s;
+    s << "lists " << list.node().size() << " entries, more than the " << kMaxComponents
+      << " a model file may have";
+    list.fail(s.str());
+  }
+  return list.list(min_size);
+}
 
 // The `simulation:` block. `policy_at` receives where initial_conditions was set.
 SimulationSettings read_simulation(const YamlField& field,
@@ -259,7 +273,7 @@ Model build_model(const YamlField& root, const std::string& source,
   const auto bodies_field = include ? top.optional("bodies") : top.required("bodies");
   const YamlField bodies = bodies_field ? *bodies_field : *include;
   for (const YamlField& entry :
-       bodies_field ? bodies.list(include ? 0 : 1) : std::vector<YamlField>{}) {
+       bodies_field ? component_list(bodies, include ? 0 : 1) : std::vector<YamlField>{}) {
     YamlMap node = entry.map();
     const YamlField name_field = node.required("name");
     const std::string name = component_name(name_field);
@@ -277,7 +291,7 @@ Model build_model(const YamlField& root, const std::string& source,
 
   const auto joints = top.optional("joints");
   if (joints) {
-    for (const YamlField& entry : joints->list()) {
+    for (const YamlField& entry : component_list(*joints, 0)) {
       YamlMap node = entry.map();
       const YamlField name_field = node.required("name");
       const std::string name = component_name(name_field);
@@ -287,7 +301,7 @@ Model build_model(const YamlField& root, const std::string& source,
   }
 
   if (auto effects = top.optional("effects")) {
-    for (const YamlField& entry : effects->list()) {
+    for (const YamlField& entry : component_list(*effects, 0)) {
       YamlMap node = entry.map();
       const YamlField type_field = node.required("type");
       const auto name_field = node.optional("name");
@@ -355,8 +369,8 @@ Model build_model(const YamlField& root, const std::string& source,
     }
     logger()->warn(
         "{}: initial conditions moved onto the constraints: positions by up to {:.3g} m, "
-        "velocities by up to {:.3g} m/s",
-        source, r.position_moved, r.velocity_moved);
+        "velocities by up to {:.3g} m/s{}",
+        source, r.position_moved, r.velocity_moved, r.where_moved());
   }
   return model;
 }

@@ -284,7 +284,8 @@ namespace {
 // yaml-cpp builds its tree (hundreds of bytes per node).
 class DocumentCounter final : public YAML::EventHandler {
  public:
-  explicit DocumentCounter(std::string file) : file_(std::move(file)) {}
+  DocumentCounter(const std::string& text, std::string file)
+      : text_(text), file_(std::move(file)) {}
   struct Document {
     YAML::Mark start;       // of the document, or of its first node once there is one
     bool has_node = false;  // other than the null of an empty document
@@ -299,9 +300,10 @@ class DocumentCounter final : public YAML::EventHandler {
     const auto it = anchored_.find(anchor);
     add(mark, it == anchored_.end() ? 1 : it->second);
   }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string&) override {
     node(mark);
+    if (tag == "!") check_closed(mark);
     leaf(mark, anchor, 1);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
@@ -343,10 +345,33 @@ class DocumentCounter final : public YAML::EventHandler {
     throw ModelFileError(file_, mark.is_null() ? 0 : mark.line + 1,
                          mark.is_null() ? 0 : mark.column + 1, "", s.str());
   }
+  // yaml-cpp ends a quoted scalar that is never closed at the end of the
+  // file without a word, and the loader would then miss every field after
+  // the quote: that is a syntax error at the quote.
+  void check_closed(const YAML::Mark& mark) const {
+    if (mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text_.size()) return;
+    const char quote = text_[static_cast<std::size_t>(mark.pos)];
+    if (quote != '"' && quote != '\'') return;
+    for (std::size_t i = static_cast<std::size_t>(mark.pos) + 1; i < text_.size(); ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;  // an escape: the next character is not the end
+      } else if (text_[i] == quote) {
+        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;  // '' is a quote inside a single-quoted string
+          continue;
+        }
+        return;
+      }
+    }
+    throw ModelFileError(file_, mark.line + 1, mark.column + 1, "",
+                         std::string("YAML syntax error: the string quoted with ") + quote +
+                             " here is never closed (it runs to the end of the file)");
+  }
   struct Open {
     YAML::anchor_t anchor;
     std::uint64_t before;  // nodes before this collection started
   };
+  const std::string& text_;
   std::string file_;
   std::vector<Open> open_;
   std::map<YAML::anchor_t, std::uint64_t> anchored_;
@@ -366,7 +391,7 @@ YamlField parse_yaml(const std::string& text, const std::string& file) {
     {
       std::istringstream in(text);
       YAML::Parser parser(in);
-      DocumentCounter counter(file);
+      DocumentCounter counter(text, file);
       while (counter.documents.size() < 2 && parser.HandleNextDocument(counter)) {
       }
       if (counter.documents.size() > 1) {

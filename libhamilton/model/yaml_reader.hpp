@@ -116,7 +116,7 @@ class YamlMap {
 
 // The most YAML nodes a model document may hold, aliases expanded
 // (docs/model-format.md: yaml-cpp's tree takes some 100-200 bytes a node).
-inline constexpr std::uint64_t kMaxYamlNodes = 2'000'000;
+inline constexpr std::uint64_t kMaxYamlNodes = 1'000'000;
 // Parses a whole document; a syntax error becomes a ModelFileError at the
 // parser's line and column; a larger document one at the node past the limit.
 YamlField parse_yaml(const std::string& text, const std::string& file);

@@ -183,6 +183,7 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
                    std::find(init.position_free.begin(), init.position_free.end(), true) ==
                        init.position_free.end();
   report.position_residual_before = all_given ? max_abs(g.head(m)) : 0.0;
+  const std::string worst_given_position = g.size() ? worst_constraint(system, held_q.rows, g) : "";
   Correction positions(system, active, init.position_free, held_q.rows);
   bool done = false;
   for (int it = 0; s.q.allFinite(); ++it) {
@@ -220,6 +221,8 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
                      std::find(init.velocity_free.begin(), init.velocity_free.end(), true) ==
                          init.velocity_free.end();
   report.velocity_residual_before = all_v_given ? max_abs(gv.head(m)) : 0.0;
+  const std::string worst_given_velocity =
+      gv.size() ? worst_constraint(system, held_v.rows, gv) : "";
   if (!velocities.compute(-gv, dx)) {
     if (!held_v.rows.empty())
       throw ModelError(held_v.targets +
@@ -231,17 +234,35 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
   }
   s.v += dx;
 
+  int most_q = -1, most_v = -1;
   for (int i = 0; i < n; ++i) {
     const bool qf = !init.position_free.empty() && init.position_free[static_cast<std::size_t>(i)];
     const bool vf = !init.velocity_free.empty() && init.velocity_free[static_cast<std::size_t>(i)];
-    if (!qf) report.position_moved = std::max(report.position_moved, std::abs(s.q[i] - q_given[i]));
-    if (!vf) report.velocity_moved = std::max(report.velocity_moved, std::abs(s.v[i] - v_given[i]));
+    if (!qf && std::abs(s.q[i] - q_given[i]) > report.position_moved) {
+      report.position_moved = std::abs(s.q[i] - q_given[i]);
+      most_q = i;
+    }
+    if (!vf && std::abs(s.v[i] - v_given[i]) > report.velocity_moved) {
+      report.velocity_moved = std::abs(s.v[i] - v_given[i]);
+      most_v = i;
+    }
   }
   // Round-off of an already consistent state is not a move.
   const double q_scale = max_abs(q_given) + 1.0;
   const double v_scale = max_abs(v_given) + 1.0;
   if (report.position_moved <= 1e-14 * q_scale) report.position_moved = 0.0;
   if (report.velocity_moved <= 1e-14 * v_scale) report.velocity_moved = 0.0;
+  if (report.moved_given_values()) {
+    const std::vector<std::string> names = system.coordinate_names();
+    if (report.position_moved > 0.0) {
+      report.most_moved_position = names[static_cast<std::size_t>(most_q)];
+      report.worst_row = worst_given_position;
+    }
+    if (report.velocity_moved > 0.0) {
+      report.most_moved_velocity = names[static_cast<std::size_t>(most_v)] + "_dot";
+      if (report.worst_row.empty()) report.worst_row = worst_given_velocity;
+    }
+  }
   if (policy == InconsistentPolicy::Refuse && report.moved_given_values()) {
     std::ostringstream msg;
     msg << "initial conditions violate the constraints (position by "
@@ -250,6 +271,16 @@ ConsistencyReport make_consistent(const System& system, InitialState& init,
     throw ModelError(msg.str());
   }
   return report;
+}
+
+std::string ConsistencyReport::where_moved() const {
+  if (!moved_given_values()) return {};
+  std::string out = "; most: ";
+  if (!most_moved_position.empty()) out += "'" + most_moved_position + "'";
+  if (!most_moved_velocity.empty())
+    out += (most_moved_position.empty() ? "'" : ", '") + most_moved_velocity + "'";
+  if (!worst_row.empty()) out += "; most violated as given: " + worst_row;
+  return out;
 }
 
 VelocityProjector::VelocityProjector(const System& system) : system_(system) {}

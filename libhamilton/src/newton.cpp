@@ -143,7 +143,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     // A residual at round-off cannot improve: the increment then is noise.
     const bool at_roundoff = res <= 64 * std::numeric_limits<double>::epsilon();
     if (res <= options.residual_tolerance && (inc <= options.increment_tolerance || at_roundoff)) {
-      if (options.polish) {
+      // The polish is a linear solve too: it stays within max_iterations.
+      if (options.polish && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.
         evaluate(problem, nullptr, y, timed);
         linear_solve(J, timed);

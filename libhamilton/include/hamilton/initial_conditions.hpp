@@ -30,8 +30,14 @@ struct ConsistencyReport {
   double position_moved = 0.0;            ///< max |dq| over coordinates that were given
   double velocity_moved = 0.0;            ///< max |dv| over rates that were given
   int iterations = 0;                     ///< Newton iterations of the position projection
+  /// When given values moved: the row most violated as given ("joint 'j'
+  /// (row)"), and the coordinate and the rate that moved most ("link.x").
+  std::string worst_row, most_moved_position, most_moved_velocity;
   /// True when a given coordinate or rate had to move.
   bool moved_given_values() const { return position_moved > 0.0 || velocity_moved > 0.0; }
+  /// "; most: 'link.x', 'link.x_dot'; most violated as given: joint 'j' (row)",
+  /// for the warnings that say values moved (empty when none did).
+  std::string where_moved() const;
 };
 
 /// A constraint held, beside the system's own, only while a state is made
