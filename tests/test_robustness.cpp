@@ -232,6 +232,20 @@ TEST(HostileFiles, ModelAndIncludeThatAreNotRegularFiles) {
               HasSubstr("'/dev/zero' cannot be included: it is a device"));
 }
 
+// A warning that given values moved says which coordinate moved most and
+// which row was most violated (z = 0.7 m given where the bowl has 0.5 m).
+TEST(HostileFiles, MovedInitialConditionsNameTheCoordinateAndTheRow) {
+  std::string text = particle("1");
+  text +=
+      "joints:\n  - name: bowl\n    type: point_on_surface\n    body: p\n"
+      "    surface: {type: paraboloid, a: 0.5}\n";
+  const std::string moved = text.replace(text.find("[0, 0, 0]"), 9, "[1, 0, 0.7]");
+  const Model m = load_yaml_model_from_string(moved, "moved.yaml");
+  EXPECT_EQ(m.consistency.most_moved_position, "p.z");
+  EXPECT_THAT(m.consistency.worst_row, HasSubstr("joint 'bowl'"));
+  EXPECT_THAT(m.consistency.where_moved(), HasSubstr("most: 'p.z'"));
+}
+
 // ----------------------------------------------------------- size limits
 
 TEST(SizeLimits, FileLargerThanTheLimitIsRefusedBeforeReading) {

@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
       "multibody-sim: multibody dynamics by the direct solution of Hamilton's law, with\n"
       "constraints appended by Lagrange multipliers and enforced at the end of each step.\n"
       "Units are SI throughout (m, kg, s, J). Exit codes: 0 success, 2 bad input, 3 simulation\n"
-      "failed (the summary says where), 4 output not writable, 1 internal error."};
+      "failed (the summary says where), 4 output not writable, 1 internal error; 128 + N: run\n"
+      "stopped by signal N (130 Ctrl-C, 143 SIGTERM) at a step boundary, outputs and summary "
+      "written."};
   app.require_subcommand(1);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error or off")
