@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -130,6 +132,22 @@ TEST(StepCount, YamlRefusesAtTheField) {
               HasSubstr("simulation.dt: duration 1e+14 s / dt 1e-14 s = 1e+28 steps is more"));
   EXPECT_THAT(error_of(base + "simulation: {dt: 1e-300, duration: 1}\n"),
               HasSubstr("simulation.dt: 1e-300 is below the smallest positive magnitude"));
+}
+
+// The polish is a linear solve like the others: a step never reports more
+// than max_iterations (the bowl converges in 2 solves plus the polish).
+TEST(StepCount, NewtonIterationsStayWithinTheCap) {
+  Model model = load_model(kBowl);
+  for (const int cap : {2, 3, 25}) {
+    SchemeSpec spec;
+    spec.newton.max_iterations = cap;
+    std::unique_ptr<Scheme> scheme = make_scheme(model.system, spec);
+    RunOptions o;
+    o.duration = 0.1;
+    const RunSummary s = simulate(model.system, *scheme, model.initial.state, o);
+    ASSERT_TRUE(s.completed) << cap << ": " << s.failure->reason;
+    EXPECT_EQ(s.newton_iterations_max, std::min(cap, 3)) << cap;
+  }
 }
 
 // ------------------------------------------------------- checked writes
