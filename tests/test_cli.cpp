@@ -425,6 +425,26 @@ TEST_P(Signals, EndTheRunAtAStepBoundaryWithEverythingWritten) {
 
 INSTANTIATE_TEST_SUITE_P(Cli, Signals, ::testing::Values(SIGINT, SIGTERM, SIGHUP));
 
+// A second signal ends the process at once. Both are delivered while the
+// process is stopped (SIGSTOP), so the second surely comes before the run
+// could end by the first: the process dies of it.
+TEST(Cli, SecondSignalEndsTheProcessAtOnce) {
+  const fs::path d = scratch() / "second_signal";
+  fs::create_directories(d);
+  const pid_t pid =
+      spawn({"run", model("bowl.yaml"), "--duration", "1000", "--out", (d / "run.csv").string()},
+            d / "log.txt");
+  wait_for_output(d / "run.csv", 200'000);
+  kill(pid, SIGSTOP);
+  kill(pid, SIGINT);
+  kill(pid, SIGTERM);
+  kill(pid, SIGCONT);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exited with " << WEXITSTATUS(status);
+  EXPECT_TRUE(WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM) << WTERMSIG(status);
+}
+
 // A full disk (/dev/full) for any output: exit 4 with a line naming the
 // file, and the summary still written, saying what failed.
 TEST(Cli, FullDiskIsExitFourNamingTheFileAfterTheSummary) {
