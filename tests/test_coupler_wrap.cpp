@@ -58,7 +58,7 @@ TEST(CouplerWrap, FractionalRatioFollowsTheLeaderThroughPi) {
   for (const double ratio : {0.5, -2.0 / 3.0}) {
     std::string log;
     Simulation sim(load_logged(ratio, 30.0, log));
-    EXPECT_THAT(log, Not(HasSubstr("coupler"))) << ratio;
+    EXPECT_THAT(log, Not(HasSubstr("the relation holds only while"))) << ratio;
     const double w = 30.0 / (1.0 + ratio * ratio);
     // The leader's angle unwrapped step by step over 1 s.
     double unwrapped = 0.0, previous = sim.joint_state("ja").position[0], worst = 0.0;

@@ -1350,7 +1350,8 @@ TEST(UrdfErrors, UnknownLinkOfAJointIsNamedAtTheJoint) {
 TEST(UrdfErrors, InvalidUtf8IsRefusedWhereItIs) {
   const std::string msg = error_of("<robot name=\"r\">\n<link name=\"a\xF0");
   std::cout << "[ message ] " << msg << "\n";
-  EXPECT_EQ(msg, "bad.urdf:2:14: not valid UTF-8 (byte 0xf0): a URDF is UTF-8 text");
+  EXPECT_EQ(msg,
+            "bad.urdf:2:14: not valid UTF-8 (byte 0xf0 at byte offset 30): a URDF is UTF-8 text");
 }
 
 }  // namespace
