@@ -416,8 +416,8 @@ TEST_P(Signals, EndTheRunAtAStepBoundaryWithEverythingWritten) {
   const long steps = j["steps"].get<long>();
   EXPECT_EQ(static_cast<long>(rows.size()), steps + 2);  // header, initial state, one per step
   EXPECT_EQ(j["failure"]["step"].get<long>(), steps + 1);
-  // Header, one "# JOINT on BODY" line, the initial state, one row per step.
-  EXPECT_EQ(static_cast<long>(lines_of(d / "reactions.csv").size()), steps + 3)
+  // Header, the initial state, one row per step.
+  EXPECT_EQ(static_cast<long>(lines_of(d / "reactions.csv").size()), steps + 2)
       << "every writer stopped at the same step";
   EXPECT_TRUE(j["output_error"].is_null());
   EXPECT_THAT(lines_of(d / "log.txt").back(), HasSubstr("stopped: interrupted by " + name));
