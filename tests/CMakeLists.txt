@@ -73,6 +73,7 @@ add_subdirectory(browser)
 hamilton_test(test_geometry test_geometry.cpp)
 target_link_libraries(test_geometry PRIVATE hamilton_api hamilton_viewer)
 hamilton_test(test_screw_joint test_screw_joint.cpp)
+hamilton_test(test_robustness test_robustness.cpp)
 # The layer graph from the includes: no include points up a layer
 # (scripts/check_layers.py, docs/architecture.md).
 find_package(Python3 COMPONENTS Interpreter)

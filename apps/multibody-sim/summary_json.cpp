@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -107,7 +106,8 @@ std::string summary_text(const nlohmann::json& j) {
   if (j["completed"].get<bool>())
     o << "result      completed\n";
   else
-    o << "result      FAILED: " << j["failure"]["reason"].get<std::string>() << "\n";
+    o << "result      " << (j["failure"]["status"] == "interrupted" ? "INTERRUPTED" : "FAILED")
+      << ": " << j["failure"]["reason"].get<std::string>() << "\n";
   const auto& e = j["energy"];
   const auto& ep = j["energy_projected"]["max_abs"];
   // The discrete energy is exact; the physical one (v projected onto the
@@ -146,16 +146,13 @@ std::string summary_text(const nlohmann::json& j) {
 }
 
 void write_json(const nlohmann::json& j, const std::string& path) {
-  const std::string text = j.dump(2) + "\n";
-  if (path == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    std::fflush(stdout);
-    return;
-  }
-  std::ofstream f(path);
-  if (!f) throw hamilton::OutputError(path + ": cannot write the JSON summary");
-  f << text;
-  if (!f) throw hamilton::OutputError(path + ": write failed");
+  hamilton::OutputFile file(path, "the JSON summary");
+  write_json(j, file);
+}
+
+void write_json(const nlohmann::json& j, hamilton::OutputFile& file) {
+  file.write(j.dump(2) + "\n");
+  file.close();
 }
 
 }  // namespace msim

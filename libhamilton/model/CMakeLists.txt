@@ -54,9 +54,11 @@ add_library(hamilton_model
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_component_types.cpp
   chain_model.cpp
   load_model.cpp
+  magnitude_limits.cpp
   mesh_path.cpp
   urdf_loader.cpp
   urdf_visuals.cpp
+  utf8.cpp
   yaml_include.cpp
   yaml_joint_targets.cpp
   yaml_loader.cpp

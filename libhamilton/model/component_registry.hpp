@@ -15,6 +15,8 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "component_type.hpp"
@@ -44,6 +46,11 @@ class BodyLookup {
  private:
   const System& system_;
   std::map<std::string, std::string> missing_;
+  // Names of the bodies and joints added so far, extended on each lookup:
+  // a model of n joints loads in O(n), not O(n^2).
+  mutable std::unordered_map<std::string, const Body*> body_index_;
+  mutable std::unordered_map<std::string, const Constraint*> joint_index_;
+  mutable std::size_t bodies_indexed_ = 0, joints_indexed_ = 0;
 };
 
 class ComponentRegistry {
