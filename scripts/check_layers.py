@@ -22,7 +22,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 # compiled in libhamilton/api (docs/architecture.md): they are the api layer.
 API_HEADERS = {"simulation", "reaction_forces", "input_load", "reaction_csv_writer",
                "joint_csv_writer", "observer_chain"}
-REGISTRY = {"component_registry", "component_type", "field_readers", "yaml_reader",
+REGISTRY = {"component_registry", "component_type", "field_readers", "magnitude_limits", "yaml_reader",
             "builtin_component_types"}
 RANK = {"core": 0, "registry": 1, "bodies": 2, "joints": 3, "effects": 4, "schemes": 5,
         "model": 5, "api": 6, "apps": 7}

@@ -4,6 +4,7 @@
 add_library(hamilton_registry
   component_registry.cpp
   field_readers.cpp
+  magnitude_limits.cpp
   yaml_reader.cpp
 )
 target_include_directories(hamilton_registry PUBLIC
@@ -54,7 +55,6 @@ add_library(hamilton_model
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_component_types.cpp
   chain_model.cpp
   load_model.cpp
-  magnitude_limits.cpp
   mesh_path.cpp
   urdf_loader.cpp
   urdf_visuals.cpp

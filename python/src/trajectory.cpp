@@ -135,7 +135,8 @@ py::dict simulate(const py::object& path_or_model, const py::object& joints_aske
 
   const auto joints = names_asked(joints_asked, joint_names(sim->system(), true));
   const auto bodies = names_asked(bodies_asked, body_names(sim->system()));
-  const long rows = std::max(1L, std::lround(duration / sim->options().dt)) + 1;
+  // Throws ModelError naming dt and duration when they cannot form a run.
+  const long rows = hamilton::step_count(sim->options().dt, duration) + 1;
   Recorder rec(*sim, joints, bodies, rows);
 
   hamilton::RunResult result;

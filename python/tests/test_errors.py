@@ -51,8 +51,8 @@ def test_misuse_is_a_model_error(models):
         sim.body_state("ball")
     with pytest.raises(hamilton.ModelError, match="no joint named 'hinge'"):
         sim.reaction("hinge")
-    with pytest.raises(ValueError, match="positive"):
-        sim.step(-1.0)
+    with pytest.raises(ValueError, match="non-zero"):
+        sim.step(0.0)
     with pytest.raises(hamilton.ModelError, match="no joint coordinates"):
         sim.joint_state("bowl")
     with pytest.raises(TypeError, match="unknown option 'dtt'"):

@@ -8,15 +8,21 @@ import hamilton
 
 
 def stepped(sim, duration):
-    """The run simulate() does, one step() at a time: steps of dt, the last
-    one landing on t_end (as Simulation::run does)."""
-    t_end = sim.time() + duration
+    """The run simulate() does, one step() at a time: step i ends at
+    t0 + i dt, from the index (not by adding dt), the last one landing on
+    t_end (as Simulation::run does)."""
+    t0 = sim.time()
     n = max(1, round(duration / sim.dt))
     rows = [sim.state]
     for i in range(1, n + 1):
-        assert sim.step(t_end - sim.time() if i == n else sim.dt).ok
+        assert sim.step(step_end(t0, sim.dt, duration, i, n) - sim.time()).ok
         rows.append(sim.state)
     return rows
+
+
+def step_end(t0, dt, duration, i, n):
+    """Where step i of n ends (Simulation::run's step_end_time)."""
+    return t0 + duration if i == n else t0 + i * dt
 
 
 def test_bowl_arrays_equal_step_by_step(models):
@@ -49,7 +55,7 @@ def test_joints_and_bodies_on_request(models):
     positions, rates, poses = {j: [] for j in joints}, {j: [] for j in joints}, []
     for k in range(n):
         if k:
-            assert sim.step(0.2 - sim.time() if k == n - 1 else sim.dt).ok
+            assert sim.step(step_end(0.0, sim.dt, 0.2, k, n - 1) - sim.time()).ok
         for j in joints:
             js = sim.joint_state(j)
             positions[j].append(js.position.copy())
