@@ -6,6 +6,7 @@
 
 #include "exit_codes.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/initial_conditions.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/simulator.hpp"
 #include "model/load_model.hpp"
@@ -25,13 +26,14 @@ Residuals initial_residuals(const hamilton::System& sys, const hamilton::State& 
   Residuals r;
   const int m = sys.constraint_count();
   if (m == 0) return r;
-  hamilton::Vector g(m), g_t(m);
-  hamilton::Matrix G(m, sys.coordinate_count());
+  hamilton::Vector g(m);
   sys.constraints(s.q, s.t, g);
-  sys.constraint_jacobian(s.q, s.t, G);
-  sys.constraint_time_derivative(s.q, s.t, g_t);
   r.position = g.cwiseAbs().maxCoeff();
-  r.velocity = (G * s.v + g_t).cwiseAbs().maxCoeff();
+  // G v + g_t on the sparse path the run's metrics use: a dense G of a
+  // 10,000-link chain would not fit in memory.
+  hamilton::VelocityProjector projector(sys);
+  projector.project(s);
+  r.velocity = projector.velocity_residual().cwiseAbs().maxCoeff();
   return r;
 }
 

@@ -302,14 +302,15 @@ const Vector& VelocityProjector::project(const State& s) {
     zero_ = Vector::Zero(n);
   }
   kkt_->set_configuration(s.q, s.t);
+  // The residual first: it is defined (and reported) where the projection is not.
+  system_.constraint_time_derivative(s.q, s.t, g_t_);
+  kkt_->jacobian_times(s.v, residual_);
+  residual_ += g_t_;
   if (kkt_->factorize() != FactorStatus::Ok) {
     // A configuration where the constraints lost rank: no tangent space to project on.
     projected_.setConstant(std::numeric_limits<double>::quiet_NaN());
     return projected_;
   }
-  system_.constraint_time_derivative(s.q, s.t, g_t_);
-  kkt_->jacobian_times(s.v, residual_);
-  residual_ += g_t_;
   kkt_->solve(zero_, -residual_, dv_, y_);
   projected_ += dv_;
   return projected_;
