@@ -70,7 +70,7 @@ class Writer {
          << "    <flag contact=\"disable\" energy=\"enable\"/>\n"
          << "  </option>\n"
          << "  <worldbody>\n";
-    write_children(nullptr, 2);
+    write_children(nullptr, 2, out_);
     out_ << "  </worldbody>\n";
     if (!scene_.closures.empty()) {
       out_ << "  <equality>\n";
@@ -152,7 +152,13 @@ class Writer {
     return g;
   }
 
-  void write_children(const Body* parent, int depth) {
+  // MuJoCo's XML parser (tinyxml2) refuses elements nested more than 100
+  // deep, a chain of 100 bodies. An <include>d file is parsed as a document
+  // of its own and its elements inserted where the include stands, so a
+  // deeper subtree goes to a file of its own.
+  static constexpr int kMaxDepth = 64;
+
+  void write_children(const Body* parent, int depth, std::ostream& out) {
     const State& s = model_.initial.state;
     const Pose X_WP = pose_of(parent, s.q);
     for (const Edge& e : edges_[parent]) {
@@ -162,27 +168,40 @@ class Writer {
       const Vector3 p_PC = X_WP.R_WB.transpose() * (X_WC.p_WBo - X_WP.p_WBo);
       const Eigen::Quaterniond quat(R_PC);
       const std::string pad(2 * depth, ' ');
-      out_ << pad << "<body name=\"" << xml_name(child.name()) << "\" pos=\"" << vec(p_PC)
-           << "\" quat=\"" << quat.w() << ' ' << quat.x() << ' ' << quat.y() << ' ' << quat.z()
-           << "\">\n";
+      out << pad << "<body name=\"" << xml_name(child.name()) << "\" pos=\"" << vec(p_PC)
+          << "\" quat=\"" << quat.w() << ' ' << quat.x() << ' ' << quat.y() << ' ' << quat.z()
+          << "\">\n";
       const Matrix3& J = child.inertia();
-      out_ << pad << "  <inertial pos=\"" << vec(child.centre_of_mass()) << "\" mass=\""
-           << child.mass() << "\" fullinertia=\"" << J(0, 0) << ' ' << J(1, 1) << ' ' << J(2, 2)
-           << ' ' << J(0, 1) << ' ' << J(0, 2) << ' ' << J(1, 2) << "\"/>\n";
+      out << pad << "  <inertial pos=\"" << vec(child.centre_of_mass()) << "\" mass=\""
+          << child.mass() << "\" fullinertia=\"" << J(0, 0) << ' ' << J(1, 1) << ' ' << J(2, 2)
+          << ' ' << J(0, 1) << ' ' << J(0, 2) << ' ' << J(1, 2) << "\"/>\n";
       if (dynamic_cast<const HingeJoint*>(e.joint)) {
         // The hinge sits at the child's joint frame; its axis is that frame's
         // z, reversed when the child holds frame F (B turns about +z_F).
         const FramePlacement& X =
             (e.child_is_B ? e.joint->frame_B() : e.joint->frame_A()).placement();
         const Vector3 axis = (e.child_is_B ? 1.0 : -1.0) * X.R_BF.col(2);
-        out_ << pad << "  <joint name=\"" << xml_name(e.joint->name()) << "\" type=\"hinge\" pos=\""
-             << vec(X.p_BF) << "\" axis=\"" << vec(axis) << "\"/>\n";
+        out << pad << "  <joint name=\"" << xml_name(e.joint->name()) << "\" type=\"hinge\" pos=\""
+            << vec(X.p_BF) << "\" axis=\"" << vec(axis) << "\"/>\n";
         const Vector3 axis_W = X_WC.R_WB * axis;
         scene_.qvel0.push_back(
             axis_W.dot(angular_velocity_of(e.child, s) - angular_velocity_of(parent, s)));
       }
-      write_children(e.child, depth + 1);
-      out_ << pad << "</body>\n";
+      if (depth + 1 < kMaxDepth) {
+        write_children(e.child, depth + 1, out);
+      } else if (!edges_[e.child].empty()) {
+        const std::string file = "part" + std::to_string(scene_.includes.size() + 1) + ".xml";
+        scene_.includes.emplace_back(file, std::string());
+        const std::size_t slot = scene_.includes.size() - 1;
+        std::ostringstream part;
+        part.precision(17);
+        part << "<mujoco>\n";
+        write_children(e.child, 1, part);
+        part << "</mujoco>\n";
+        scene_.includes[slot].second = part.str();
+        out << pad << "  <include file=\"" << file << "\"/>\n";
+      }
+      out << pad << "</body>\n";
     }
   }
 

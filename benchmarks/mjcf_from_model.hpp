@@ -11,6 +11,7 @@
 // than gravity) is refused with a one-line reason naming the element.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bodies/rigid_body.hpp"
@@ -38,6 +39,9 @@ struct MjcfOptions {
 
 struct MjcfScene {
   std::string xml;
+  /// Files the xml includes (name, content): subtrees nested deeper than
+  /// MuJoCo's XML parser accepts.
+  std::vector<std::pair<std::string, std::string>> includes;
   /// Initial joint rates (rad/s) in MuJoCo's qvel order (the hinges in
   /// the order they are written).
   std::vector<double> qvel0;

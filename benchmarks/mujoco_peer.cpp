@@ -226,7 +226,7 @@ struct Row {
   double hl_us = 0, rk4_us = 0, euler_us = 0, ratio_rk4 = 0, ratio_euler = 0;
   Accuracy hl, rk4, euler;
   double deviation = 0, hl_error = 0, rk4_error = 0;
-  bool loops = false, same = false;
+  bool loops = false, same = false;  // same: the deviation is what the engines' errors allow
   double duration = 0;
 };
 
@@ -317,7 +317,7 @@ void print_table(const std::vector<Row>& rows) {
   std::cout
       << "| scene | libhamilton endpoint | MuJoCo RK4 | ratio | MuJoCo Euler | ratio "
          "| energy drift libhamilton / RK4 / Euler | loop opening (m) libhamilton / RK4 / Euler "
-         "| centres of mass at 1 s: libhamilton - RK4 (m) | own error estimates libhamilton / RK4 "
+         "| centres of mass at 1 s, libhamilton - RK4 (m) | own error estimates libhamilton / RK4 "
          "(m) |\n"
       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Row& r : rows) {
@@ -330,8 +330,11 @@ void print_table(const std::vector<Row>& rows) {
                 << sci(r.euler.opening);
     else
       std::cout << "(no loop)";
-    std::cout << " | " << sci(r.deviation) << (r.same ? "" : " (differ)") << " | "
-              << sci(r.hl_error) << " / " << sci(r.rk4_error) << " |\n";
+    // With a loop, MuJoCo's soft closure moves the mechanism off libhamilton's
+    // by up to its opening: a model difference, not an integration error.
+    const char* verdict = r.same ? "" : r.loops ? " (MuJoCo's loop is soft)" : " (DIFFER)";
+    std::cout << " | " << sci(r.deviation) << verdict << " | " << sci(r.hl_error) << " / "
+              << sci(r.rk4_error) << " |\n";
   }
 }
 
@@ -406,7 +409,8 @@ int main(int argc, char** argv) {
   }
   std::cout << "MuJoCo " << mj_versionString() << ", dt = 1 ms, CPU time per step, medians of "
             << opt.rounds << " interleaved rounds; load average before: " << load_before
-            << ", after: " << load_average() << "\n\n";
+            << ", after: " << load_average() << "; positions compared at t = " << opt.compare_at
+            << " s or the run's end\n\n";
   print_table(rows);
   bool same = true;
   for (const Row& r : rows) same = same && (r.same || r.loops);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -21,10 +22,12 @@ Vector3 vector_of(const mjtNum* v) { return Vector3(v[0], v[1], v[2]); }
 
 void expect_close(double mujoco, double hamilton, double scale, double tolerance,
                   const std::string& what) {
-  if (std::abs(mujoco - hamilton) > tolerance * scale)
-    throw std::runtime_error(what + ": MuJoCo " + std::to_string(mujoco) + ", libhamilton " +
-                             std::to_string(hamilton) + " (differ by " +
-                             std::to_string(std::abs(mujoco - hamilton)) + ")");
+  if (std::abs(mujoco - hamilton) > tolerance * scale) {
+    char line[200];
+    std::snprintf(line, sizeof line, ": MuJoCo compiled %.17g, libhamilton has %.17g", mujoco,
+                  hamilton);
+    throw std::runtime_error(what + line);
+  }
 }
 
 }  // namespace
@@ -35,9 +38,13 @@ MujocoScene::MujocoScene(const Model& model, const MjcfOptions& options)
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* file = "scene.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(scene_.xml.size())) != 0)
-    throw std::runtime_error(model.source + ": MuJoCo's virtual file system is full");
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], scene_.xml.data(), scene_.xml.size());
+  auto add = [&](const std::string& name, const std::string& text) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(text.size())) != 0)
+      throw std::runtime_error(model.source + ": MuJoCo's virtual file system is full");
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), name.c_str())], text.data(), text.size());
+  };
+  add(file, scene_.xml);
+  for (const auto& [name, text] : scene_.includes) add(name, text);
   char error[1000] = "";
   m_ = mj_loadXML(file, vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
