@@ -313,18 +313,24 @@ Row run_scene(const SceneSpec& spec, const Options& opt) {
   return row;
 }
 
-void print_table(const std::vector<Row>& rows) {
-  std::cout
-      << "| scene | libhamilton endpoint | MuJoCo RK4 | ratio | MuJoCo Euler | ratio "
-         "| energy drift libhamilton / RK4 / Euler | loop opening (m) libhamilton / RK4 / Euler "
-         "| centres of mass at 1 s, libhamilton - RK4 (m) | own error estimates libhamilton / RK4 "
-         "(m) |\n"
-      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const Row& r : rows) {
+// Two tables with one row per scene: time per step, then what each engine's
+// motion is worth.
+void print_tables(const std::vector<Row>& rows) {
+  std::cout << "| scene | libhamilton endpoint | MuJoCo RK4 | libhamilton / RK4 | MuJoCo Euler "
+               "| libhamilton / Euler |\n"
+            << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const Row& r : rows)
     std::cout << "| " << r.label << " | " << time_us(r.hl_us) << " | " << time_us(r.rk4_us) << " | "
               << fixed(r.ratio_rk4, 2) << " | " << time_us(r.euler_us) << " | "
-              << fixed(r.ratio_euler, 2) << " | " << sci(r.hl.drift) << " / " << sci(r.rk4.drift)
-              << " / " << sci(r.euler.drift) << " (" << r.duration << " s) | ";
+              << fixed(r.ratio_euler, 2) << " |\n";
+  std::cout << "\n| scene | run | energy drift: libhamilton / RK4 / Euler "
+               "| loop opening (m): libhamilton / RK4 / Euler "
+               "| centres of mass at 1 s, libhamilton - RK4 (m) "
+               "| own error estimates: libhamilton / RK4 (m) |\n"
+            << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const Row& r : rows) {
+    std::cout << "| " << r.label << " | " << r.duration << " s | " << sci(r.hl.drift) << " / "
+              << sci(r.rk4.drift) << " / " << sci(r.euler.drift) << " | ";
     if (r.loops)
       std::cout << sci(r.hl.opening) << " / " << sci(r.rk4.opening) << " / "
                 << sci(r.euler.opening);
@@ -411,7 +417,7 @@ int main(int argc, char** argv) {
             << opt.rounds << " interleaved rounds; load average before: " << load_before
             << ", after: " << load_average() << "; positions compared at t = " << opt.compare_at
             << " s or the run's end\n\n";
-  print_table(rows);
+  print_tables(rows);
   bool same = true;
   for (const Row& r : rows) same = same && (r.same || r.loops);
   if (!same) std::cerr << "mujoco_peer: the engines' motions differ (see the table)\n";
