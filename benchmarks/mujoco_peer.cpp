@@ -89,11 +89,12 @@ double median(std::vector<double> x) {
 
 // --- the two engines behind one small interface --------------------------
 
-// libhamilton's endpoint step with default options (bench_step's BM_Endpoint).
+// libhamilton's endpoint step; default options are bench_step's BM_Endpoint
+// (another formulation is another HamiltonOptions).
 class HamiltonRun {
  public:
-  HamiltonRun(const Model& model, double h)
-      : model_(model), scheme_(model.system, hamilton::HamiltonOptions{}), h_(h) {
+  HamiltonRun(const Model& model, double h, const hamilton::HamiltonOptions& options = {})
+      : model_(model), scheme_(model.system, options), h_(h) {
     restart();
   }
   void restart() { scheme_.initialize(model_.initial.state); }
@@ -371,6 +372,9 @@ bool selected(const SceneSpec& s, const std::string& only) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // MuJoCo prints its warnings (e.g. an unstable simulation) on stdout; keep
+  // them off the table.
+  mju_user_warning = [](const char* message) { std::cerr << "MuJoCo: " << message << "\n"; };
   Options opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
