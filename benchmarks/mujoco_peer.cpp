@@ -42,9 +42,10 @@ using hamilton::bench::MjcfOptions;
 using hamilton::bench::MujocoScene;
 
 struct SceneSpec {
-  const char* label;
-  const char* file;           // under the models directory
-  double loop_time_constant;  // s, MuJoCo's solref of the loop closures
+  std::string label;
+  std::string file;                  // under the models directory, or as given (--model)
+  double loop_time_constant = 0.02;  // s, MuJoCo's solref of the loop closures
+  bool as_given = false;             // file is a path of its own
 };
 
 // The four-bar twice: MuJoCo's default loop stiffness and the stiffest it
@@ -61,9 +62,10 @@ const SceneSpec kScenes[] = {
 
 struct Options {
   std::string models = HAMILTON_MODELS_DIR;
-  std::string only;         // comma-separated substrings of the labels; empty: all
-  double duration = 0.0;    // s; <= 0: the model's
-  double compare_at = 1.0;  // s
+  std::string only;                // comma-separated substrings of the labels; empty: all
+  std::vector<std::string> files;  // --model: these instead of the scenes
+  double duration = 0.0;           // s; <= 0: the model's
+  double compare_at = 1.0;         // s
   int rounds = 7;
   double batch_seconds = 0.1;
 };
@@ -250,7 +252,8 @@ std::string time_us(double us) {
 Row run_scene(const SceneSpec& spec, const Options& opt) {
   Row row;
   row.label = spec.label;
-  const Model model = hamilton::load_model(opt.models + "/" + spec.file);
+  const Model model =
+      hamilton::load_model(spec.as_given ? spec.file : opt.models + "/" + spec.file);
   const double h = model.simulation.dt;
   const double T = opt.duration > 0 ? opt.duration : model.simulation.duration;
   row.duration = T;
@@ -346,12 +349,13 @@ void print_tables(const std::vector<Row>& rows) {
 }
 
 void usage() {
-  std::cout << "usage: mujoco_peer [--scenes A,B] [--duration S] [--rounds N] "
+  std::cout << "usage: mujoco_peer [--scenes A,B] [--model FILE]... [--duration S] [--rounds N] "
                "[--batch-seconds S] [--models DIR]\n"
                "  libhamilton's endpoint step against MuJoCo RK4 and Euler on the same scenes,\n"
                "  one run, interleaved (docs/performance.md). Scenes:";
   for (const SceneSpec& s : kScenes) std::cout << "\n    " << s.label << "  (" << s.file << ")";
   std::cout << "\n  --scenes     substrings of the labels or file names (default: all)\n"
+               "  --model      a model file of your own instead of the scenes (repeatable)\n"
                "  --duration   s, the accuracy run and the timing's restart period "
                "(default: the model's)\n"
                "  --rounds     interleaved timing rounds (default 7)\n"
@@ -363,8 +367,8 @@ bool selected(const SceneSpec& s, const std::string& only) {
   if (only.empty()) return true;
   std::stringstream list(only);
   for (std::string item; std::getline(list, item, ',');)
-    if (!item.empty() && (std::string(s.label).find(item) != std::string::npos ||
-                          std::string(s.file).find(item) != std::string::npos))
+    if (!item.empty() &&
+        (s.label.find(item) != std::string::npos || s.file.find(item) != std::string::npos))
       return true;
   return false;
 }
@@ -397,6 +401,8 @@ int main(int argc, char** argv) {
         opt.rounds = std::max(1, std::stoi(value()));
       } else if (a == "--batch-seconds") {
         opt.batch_seconds = std::stod(value());
+      } else if (a == "--model") {
+        opt.files.push_back(value());
       } else if (a == "--models") {
         opt.models = value();
       } else {
@@ -411,13 +417,16 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   const std::string load_before = load_average();
   try {
-    for (const SceneSpec& s : kScenes)
-      if (selected(s, opt.only)) rows.push_back(run_scene(s, opt));
+    for (const std::string& f : opt.files) rows.push_back(run_scene({f, f, 0.02, true}, opt));
+    if (opt.files.empty())
+      for (const SceneSpec& s : kScenes)
+        if (selected(s, opt.only)) rows.push_back(run_scene(s, opt));
   } catch (const std::exception& e) {
     std::cerr << "mujoco_peer: " << e.what() << "\n";
     return 1;
   }
-  std::cout << "MuJoCo " << mj_versionString() << ", dt = 1 ms, CPU time per step, medians of "
+  std::cout << "MuJoCo " << mj_versionString()
+            << ", the models' dt (1 ms in all the scenes), CPU time per step, medians of "
             << opt.rounds << " interleaved rounds; load average before: " << load_before
             << ", after: " << load_average() << "; positions compared at t = " << opt.compare_at
             << " s or the run's end\n\n";

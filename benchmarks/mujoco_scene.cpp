@@ -30,10 +30,19 @@ void expect_close(double mujoco, double hamilton, double scale, double tolerance
   }
 }
 
+// The MJCF, its errors naming the model file.
+MjcfScene translate(const Model& model, const MjcfOptions& options) {
+  try {
+    return mjcf_from_model(model, options);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(model.source + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 MujocoScene::MujocoScene(const Model& model, const MjcfOptions& options)
-    : scene_(mjcf_from_model(model, options)) {
+    : scene_(translate(model, options)) {
   // From memory: MuJoCo reads a virtual file (mjVFS is ~2 MB: on the heap).
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -92,6 +101,14 @@ double MujocoScene::loop_opening() const {
 }
 
 void MujocoScene::check_same_parameters(const Model& model, double tolerance) {
+  try {
+    compare(model, tolerance);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(model.source + ": MuJoCo's model is not libhamilton's: " + e.what());
+  }
+}
+
+void MujocoScene::compare(const Model& model, double tolerance) {
   reset();
   mj_forward(m_, d_);
   const State& s = model.initial.state;

@@ -42,6 +42,8 @@ class MujocoScene {
   void check_same_parameters(const Model& model, double tolerance);
 
  private:
+  void compare(const Model& model, double tolerance);
+
   MjcfScene scene_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
