@@ -88,9 +88,9 @@ class Writer {
   }
 
  private:
-  // Breadth-first from the world over the joints in declaration order: the
-  // first joint that reaches a body carries it; a hinge between two bodies
-  // already reached closes a loop.
+  // From the world outwards, sweeping the joints in declaration order until
+  // a sweep reaches no new body: the first joint that reaches a body carries
+  // it; a hinge between two bodies already reached closes a loop.
   void span_tree() {
     const System& sys = model_.system;
     for (const auto& b : sys.bodies()) rigid(*b);

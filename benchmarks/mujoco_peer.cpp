@@ -15,7 +15,7 @@
 //             interleaved in rounds whose order alternates; medians of the
 //             rounds and the median of the per-round ratios.
 //
-// Prints a markdown table (stdout) and progress (stderr).
+// Prints two markdown tables (stdout) and progress (stderr).
 
 #include <time.h>
 
@@ -36,7 +36,6 @@
 namespace {
 
 using hamilton::Model;
-using hamilton::Vector;
 using hamilton::Vector3;
 using hamilton::bench::MjcfOptions;
 using hamilton::bench::MujocoScene;
@@ -136,7 +135,7 @@ class MujocoRun {
   MujocoScene& scene() { return scene_; }
   void restart() { scene_.reset(); }
   void step() { mj_step(scene_.model(), scene_.data()); }
-  double time() const { return const_cast<MujocoScene&>(scene_).data()->time; }
+  double time() const { return scene_.data()->time; }
   void set_energy(bool on) {
     int& flags = scene_.model()->opt.enableflags;
     flags = on ? (flags | mjENBL_ENERGY) : (flags & ~mjENBL_ENERGY);

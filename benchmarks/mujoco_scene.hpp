@@ -25,6 +25,7 @@ class MujocoScene {
 
   mjModel* model() { return m_; }
   mjData* data() { return d_; }
+  const mjData* data() const { return d_; }
   const MjcfScene& mjcf() const { return scene_; }
 
   /// qpos = 0 (the initial configuration), qvel = the initial rates, t = 0.
