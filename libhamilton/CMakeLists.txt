@@ -9,6 +9,7 @@ add_library(hamilton_core
   src/element.cpp
   src/errors.cpp
   src/hamilton_scheme.cpp
+  src/step_assembler.cpp
   src/composition.cpp
   src/composed_scheme.cpp
   src/adaptive_scheme.cpp

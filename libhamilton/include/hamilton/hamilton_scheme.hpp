@@ -15,17 +15,13 @@
 #include <memory>
 #include <vector>
 
+#include "hamilton/constraint_placement.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/scheme.hpp"
 
 namespace hamilton {
-
-/// Where a step enforces the position constraints: at its end (exact at
-/// every step end, energy conserved) or at its midpoint (the paper's
-/// failing variant, kept for comparison).
-enum class ConstraintPlacement { EndPoint, MidPoint };
 
 /// Options of the Hamilton's-law direct solution.
 struct HamiltonOptions {
@@ -88,7 +84,6 @@ class HamiltonScheme final : public Scheme {
   Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
   Vector y_;
   std::unique_ptr<Problem> problem_;
-  int constraint_row(int y_index) const;
   std::unique_ptr<JacobianMatrix> J_;
   NewtonSolver newton_{0};
   RedundancyReport redundancy_;

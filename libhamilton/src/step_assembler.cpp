@@ -1,0 +1,284 @@
+#include "step_assembler.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "unknown_blocks.hpp"
+
+namespace hamilton {
+
+StepAssembler::StepAssembler(const System& system, ConstraintPlacement placement,
+                             const std::vector<bool>& active)
+    : sys_(system),
+      placement_(placement),
+      n_(system.coordinate_count()),
+      m_(system.constraint_count()),
+      q2_(n_),
+      qm_(n_),
+      vm_(n_),
+      y_row_(static_cast<std::size_t>(m_), -1) {
+  int next = n_;
+  for (int r = 0; r < m_; ++r)
+    if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
+  size_ = next;
+  for (const auto& b : system.bodies()) {
+    mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
+    mass_masks_.push_back(nonzero_mask(b->mass_matrix()));
+  }
+  for (const auto& c : system.constraints()) constraint_patterns_.push_back(constraint_pattern(*c));
+}
+
+int StepAssembler::constraint_row(int y_index) const {
+  for (int r = 0; r < m_; ++r)
+    if (y_row(r) == y_index) return r;
+  return -1;
+}
+
+std::vector<std::pair<int, int>> StepAssembler::pattern() const {
+  std::vector<std::pair<int, int>> e;
+  for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
+    const auto& b = *sys_.bodies()[i];
+    auto idx = index_range(b.offset(), b.coordinate_count());
+    add_block_pattern(e, idx, idx, mass_masks_[i]);
+  }
+  for (const auto& p : sys_.potentials())
+    if (!p->has_zero_hessian()) add_block_pattern(e, p->dofs(), p->dofs());
+  for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
+  for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
+    const auto& con = *sys_.constraints()[c];
+    const ConstraintPattern& cp = constraint_patterns_[c];
+    auto rows = y_rows(sys_.row_offset(c), con.rows());
+    add_block_pattern(e, con.dofs(), rows, transposed_mask(cp.G, con.rows(), con.local_size()));
+    add_block_pattern(e, rows, con.dofs(), cp.G);
+    add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
+  }
+  return e;
+}
+
+std::vector<int> StepAssembler::blocks() const { return unknown_blocks(sys_, y_row_, size_); }
+
+void StepAssembler::bind(const JacobianMatrix& J) {
+  bodies_.clear();
+  for (std::size_t i = 0; i < sys_.bodies().size(); ++i) {
+    const Body* b = sys_.bodies()[i].get();
+    auto idx = index_range(b->offset(), b->coordinate_count());
+    BodyWork w{b, make_block_slots(J, idx, idx, mass_masks_[i]), {}};
+    for (const BlockSlots::Entry& e : w.slots.entries) w.mass.push_back(b->mass_matrix()(e.i, e.j));
+    bodies_.push_back(std::move(w));
+  }
+  potentials_.clear();
+  for (const auto& p : sys_.potentials()) {
+    const int k = p->local_size();
+    scratch_.reserve_vectors(k);
+    PotentialWork w{p.get(), {}};
+    // No Hessian storage for a zero Hessian: gravity spans every body, and
+    // k x k would be 115 GB for a 10000-link chain.
+    if (!p->has_zero_hessian()) {
+      scratch_.reserve_square(k);
+      w.slots = make_block_slots(J, p->dofs(), p->dofs());
+    }
+    potentials_.push_back(std::move(w));
+  }
+  forces_.clear();
+  for (const auto& f : sys_.forces()) {
+    const int k = f->local_size();
+    scratch_.reserve_vectors(k);
+    scratch_.reserve_square(k);
+    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
+  }
+  constraints_.clear();
+  for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
+    const auto& con = *sys_.constraints()[c];
+    const int k = con.local_size();
+    const int r = con.rows();
+    scratch_.reserve_vectors(std::max(k, r));
+    scratch_.reserve_rows(r * k);
+    // A constant Hessian is contracted from its non-zeros: no dense k x k per iteration.
+    if (!con.has_constant_hessian()) scratch_.reserve_square(k);
+    auto rows = y_rows(sys_.row_offset(c), r);
+    const ConstraintPattern& cp = constraint_patterns_[c];
+    constraints_.push_back({&con,
+                            rows,
+                            make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
+                            make_block_slots(J, rows, con.dofs(), cp.G),
+                            make_block_slots(J, con.dofs(), con.dofs(), cp.H),
+                            {}});
+    if (con.has_constant_hessian())
+      constraints_.back().constant_hessian =
+          constant_hessian_terms(con, constraints_.back().H_slots);
+  }
+}
+
+void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector& v1) {
+  t1_ = t1;
+  h_ = h;
+  q1_ = &q1;
+  v1_ = &v1;
+}
+
+void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) {
+  const Vector& q1 = *q1_;
+  const Vector& v1 = *v1_;
+  const double h = h_;
+  const double c = 0.5 * h * h;  // the rows are (h^2/2) times the force balance
+  const double tm = t1_ + 0.5 * h;
+  const double t2 = t1_ + h;
+  const auto dq = y.head(n_);
+  q2_ = q1 + dq;
+  if (!forces_.empty()) {  // only forces are evaluated at the midpoint state
+    qm_ = q1 + 0.5 * dq;
+    vm_ = dq / h;
+  }
+  R.setZero();
+  S.setZero();
+  double* values = J ? J->values() : nullptr;
+
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const BodyWork& bw = bodies_[b];
+    if (b + 1 < bodies_.size()) bodies_[b + 1].prefetch();
+    // M (dq - h v1) over the mass block's non-zeros (row-major, as the
+    // slots list them): a rigid body's 12 of 144.
+    const int o = bw.body->offset();
+    const auto& entries = bw.slots.entries;
+    std::size_t e = 0;
+    while (e < entries.size()) {
+      const int i = entries[e].i;
+      double r = 0.0, s = 0.0;
+      for (; e < entries.size() && entries[e].i == i; ++e) {
+        const int j = o + entries[e].j;
+        const double m = bw.mass[e];
+        r += m * (dq[j] - h * v1[j]);
+        s += std::abs(m) * (std::abs(dq[j]) + std::abs(h * v1[j]));  // h < 0 in compositions
+      }
+      R[o + i] += r;
+      S[o + i] += s;
+    }
+    if (values)
+      for (std::size_t k = 0; k < entries.size(); ++k) values[entries[k].slot] += bw.mass[k];
+  }
+
+  Scratch& w = scratch_;
+  for (const auto& pw : potentials_) {
+    const int k = pw.p->local_size();
+    auto q1l = w.vector(w.a, k), q2l = w.vector(w.b, k), dV = w.vector(w.c, k);
+    gather(*pw.p, q1, q1l);
+    gather(*pw.p, q2_, q2l);
+    pw.p->discrete_gradient(q1l, q2l, dV);
+    scatter_add(pw.p->dofs(), dV, c, R, S);
+    if (values && !pw.p->has_zero_hessian()) {
+      auto H = w.matrix(w.square, k, k);
+      pw.p->discrete_gradient_derivative(q1l, q2l, H);
+      pw.slots.add(values, H, c);
+    }
+  }
+
+  for (const auto& fw : forces_) {
+    const int k = fw.f->local_size();
+    auto qml = w.vector(w.a, k), vml = w.vector(w.b, k), Q = w.vector(w.c, k);
+    gather(*fw.f, qm_, qml);
+    gather(*fw.f, vm_, vml);
+    fw.f->evaluate(qml, vml, tm, Q);
+    scatter_add(fw.f->dofs(), Q, -c, R, S);
+    if (values) {
+      auto dQ_dq = w.matrix(w.square, k, k), dQ_dv = w.matrix(w.square2, k, k);
+      fw.f->jacobians(qml, vml, tm, dQ_dq, dQ_dv);
+      // d Q(qm, vm)/d dq = dQ/dq / 2 + dQ/dv / h
+      fw.slots.add(values, dQ_dq, -0.5 * c);
+      fw.slots.add(values, dQ_dv, -c / h);
+    }
+  }
+
+  for (std::size_t ci = 0; ci < constraints_.size(); ++ci) {
+    const ConstraintWork& cw = constraints_[ci];
+    if (ci + 1 < constraints_.size()) constraints_[ci + 1].prefetch();
+    const Constraint& con = *cw.c;
+    const int r = con.rows();
+    const int k = con.local_size();
+    auto q1l = w.vector(w.a, k), q2l = w.vector(w.b, k), qml = w.vector(w.c, k);
+    auto mu = w.vector(w.d, r), g = w.vector(w.e, r);
+    auto Gd = w.matrix(w.rows, r, k), G = w.matrix(w.rows2, r, k);
+    gather(con, q1, q1l);
+    gather(con, q2_, q2l);
+    for (int i = 0; i < r; ++i) {
+      const int yr = cw.y_rows[static_cast<std::size_t>(i)];
+      mu[i] = yr >= 0 ? y[yr] : 0.0;
+    }
+    con.discrete_gradient(q1l, q2l, tm, Gd);
+    const auto& dofs = con.dofs();
+    for (std::size_t j = 0; j < dofs.size(); ++j) {
+      double f = 0.0, s = 0.0;
+      for (int i = 0; i < r; ++i) {
+        f += Gd(i, static_cast<Index>(j)) * mu[i];
+        s += std::abs(Gd(i, static_cast<Index>(j)) * mu[i]);
+      }
+      R[dofs[j]] += f;
+      S[dofs[j]] += s;
+    }
+    // The constraint rows, at the step end or at the midpoint.
+    const bool end = placement_ == ConstraintPlacement::EndPoint;
+    if (!end) qml = 0.5 * (q1l + q2l);
+    const VectorView qc = end ? q2l : qml;
+    const double tc = end ? t2 : tm;
+    con.evaluate(qc, tc, g);
+    con.jacobian(qc, tc, G);
+    for (int i = 0; i < r; ++i) {
+      const int yr = cw.y_rows[static_cast<std::size_t>(i)];
+      if (yr < 0) continue;
+      R[yr] = g[i];
+      double s = std::abs(g[i]);
+      for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);
+      S[yr] = s;
+    }
+    if (values) {
+      cw.GdT_slots.add_transposed(values, Gd, 1.0);
+      cw.G_slots.add(values, G, end ? 1.0 : 0.5);
+      if (con.has_constant_hessian()) {
+        cw.constant_hessian.add(values, mu);
+      } else {
+        auto H = w.matrix(w.square, k, k);
+        con.discrete_gradient_derivative(q1l, q2l, tm, mu, H);
+        cw.H_slots.add(values, H, 1.0);
+      }
+    }
+  }
+}
+
+void StepAssembler::scatter_add(const std::vector<int>& dofs, const VectorView& local, double scale,
+                                Vector& R, Vector& S) {
+  for (std::size_t k = 0; k < dofs.size(); ++k) {
+    const double x = scale * local[static_cast<Index>(k)];
+    R[dofs[k]] += x;
+    S[dofs[k]] += std::abs(x);
+  }
+}
+
+std::vector<int> StepAssembler::y_rows(int first_row, int count) const {
+  std::vector<int> v(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) v[static_cast<std::size_t>(i)] = y_row(first_row + i);
+  return v;
+}
+
+StepAssembler::ConstantHessian StepAssembler::constant_hessian_terms(const Constraint& con,
+                                                                     const BlockSlots& slots) {
+  const int k = con.local_size();
+  const int r = con.rows();
+  std::vector<Matrix> rows(static_cast<std::size_t>(r), Matrix(k, k));
+  const Vector q = Vector::Zero(k);  // any q: the Hessian does not depend on it
+  Vector unit = Vector::Zero(r);
+  for (int i = 0; i < r; ++i) {
+    unit.setZero();
+    unit[i] = 1.0;
+    con.hessian_contract(q, 0.0, unit, rows[static_cast<std::size_t>(i)]);
+  }
+  ConstantHessian h;
+  for (const BlockSlots::Entry& e : slots.entries) {
+    for (int i = 0; i < r; ++i)
+      if (const double v = rows[static_cast<std::size_t>(i)](e.i, e.j); v != 0.0)
+        h.terms.push_back({i, v});
+    h.entries.push_back({e.slot, static_cast<int>(h.terms.size())});
+  }
+  return h;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,177 @@
+#pragma once
+// The step equations of Hamilton's law, assembled component by component
+// (internal header; docs/theory.md, step equations):
+//
+//   (D)  (2/h^2) M (dq - h v1) + dV(q1, q2) - Q(qm, vm, tm) + Gd(q1, q2)^T lm = 0
+//   (C)  g(q2, t2) = 0   or   g(qm, tm) = 0     (ConstraintPlacement)
+//
+// scaled by h^2/2, at unknowns y = (dq, mu), dq = q2 - q1, mu = (h^2/2) lm,
+// one entry of mu per constraint row that takes part (dropped redundant rows
+// have none). The assembler owns what every scheme of these equations needs:
+// the Newton matrix's sparsity pattern (structural zeros left out), the slots
+// each component's local blocks scatter into, and the per-component
+// evaluation; the constant Hessians of quadratic constraints are formed once.
+// The endpoint and midpoint schemes drive it through Newton; a step on other
+// unknowns can evaluate it at any (q1, v1, q2, mu, t1, h) and map the result.
+//
+// Use: construct, build a JacobianMatrix of size() on pattern() (and blocks()
+// for block storage), bind() it once; then per step set_step(), and
+// evaluate() as often as needed. Nothing after bind() allocates.
+
+#include <utility>
+#include <vector>
+
+#include "hamilton/constraint_placement.hpp"
+#include "hamilton/jacobian_matrix.hpp"
+#include "hamilton/prefetch.hpp"
+#include "hamilton/system.hpp"
+#include "structural_pattern.hpp"
+
+namespace hamilton {
+
+class StepAssembler {
+ public:
+  /// active[r]: global constraint row r takes part (false: a dropped redundant
+  /// row, no unknown, no equation). `system` must outlive the assembler.
+  StepAssembler(const System& system, ConstraintPlacement placement,
+                const std::vector<bool>& active);
+
+  /// Unknowns: n coordinates' dq, then one mu per active row.
+  int size() const { return size_; }
+  /// Position in y of global constraint row r, or -1 when it is not active.
+  int y_row(int r) const { return y_row_[static_cast<std::size_t>(r)]; }
+  /// The global constraint row of unknown y_index, or -1 (a coordinate).
+  int constraint_row(int y_index) const;
+  /// The largest diagonal mass entry (the scale of mu per unit of dq).
+  double mass_scale() const { return mass_scale_; }
+
+  /// The (row, column) entries the Newton matrix may hold; before the matrix exists.
+  std::vector<std::pair<int, int>> pattern() const;
+  /// The block of each unknown (unknown_blocks.hpp), for Storage::Block.
+  std::vector<int> blocks() const;
+  /// Finds every component's slots in J (built on pattern()); once.
+  void bind(const JacobianMatrix& J);
+
+  /// The step from (t1, q1, v1) with step h; q1 and v1 are read, not copied,
+  /// and must stay alive and unchanged while evaluate() is called.
+  void set_step(double t1, double h, const Vector& q1, const Vector& v1);
+  /// R: residual at y; S: the magnitude of each row's terms (|R_i| <= S_i, for
+  /// Newton's row-scaled test); with J (the bound matrix), adds dR/dy to
+  /// J->values(), which the caller zeroes first.
+  void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J);
+
+ private:
+  static void scatter_add(const std::vector<int>& dofs, const VectorView& local, double scale,
+                          Vector& R, Vector& S);
+  std::vector<int> y_rows(int first_row, int count) const;
+
+  struct BodyWork {
+    const Body* body;
+    BlockSlots slots;          // the mass block's non-zeros
+    std::vector<double> mass;  // M at each of them
+    void prefetch() const {
+      hamilton::prefetch(slots.entries);
+      hamilton::prefetch(mass);
+    }
+  };
+  struct PotentialWork {
+    const Potential* p;
+    BlockSlots slots;
+  };
+  struct ForceWork {
+    const Force* f;
+    BlockSlots slots;
+  };
+  // The local vectors and blocks of one component's evaluation, shared by
+  // every component in turn and sized for the largest: they stay in L1. One
+  // set per component (a joint's ~2 kB, spread over the heap) was written
+  // cold on every iteration of a long chain, its largest cost growing with N.
+  struct Scratch {
+    std::vector<double> a, b, c, d, e;  // local vectors
+    std::vector<double> rows, rows2;    // rows x local blocks
+    std::vector<double> square, square2;
+    static void reserve(std::vector<double>& v, int size) {
+      if (static_cast<int>(v.size()) < size) v.resize(static_cast<std::size_t>(size));
+    }
+    void reserve_vectors(int size) {
+      for (auto* v : {&a, &b, &c, &d, &e}) reserve(*v, size);
+    }
+    void reserve_rows(int size) {
+      reserve(rows, size);
+      reserve(rows2, size);
+    }
+    void reserve_square(int k) {
+      reserve(square, k * k);
+      reserve(square2, k * k);
+    }
+    static Eigen::Map<Vector> vector(std::vector<double>& v, int size) { return {v.data(), size}; }
+    static Eigen::Map<Matrix> matrix(std::vector<double>& v, int rows, int cols) {
+      return {v.data(), rows, cols};
+    }
+  };
+
+  // d/d dq of Gd^T mu for a constraint whose Hessians are constant
+  // (Constraint::has_constant_hessian()): half of sum_r mu_r d2g_r/dq2, per
+  // matrix entry, from the rows' non-zero Hessian terms. Sums in row order as
+  // hessian_contract() does, so the values are the dense path's bit for bit.
+  struct ConstantHessian {
+    struct Term {
+      int row;
+      double value;  // d2g_row/dq2 at the entry
+    };
+    struct Entry {
+      int slot;
+      int terms_end;  // this entry's terms end here (they start where the last one's end)
+    };
+    std::vector<Entry> entries;
+    std::vector<Term> terms;
+    void add(double* values, const VectorView& mu) const {
+      std::size_t t = 0;
+      for (const Entry& e : entries) {
+        double sum = 0.0;
+        for (; t < static_cast<std::size_t>(e.terms_end); ++t)
+          sum += mu[terms[t].row] * terms[t].value;
+        values[e.slot] += 0.5 * sum;
+      }
+    }
+  };
+  // The constant Hessian of each row, formed once, at the entries the matrix holds.
+  static ConstantHessian constant_hessian_terms(const Constraint& con, const BlockSlots& slots);
+
+  struct ConstraintWork {
+    const Constraint* c;
+    std::vector<int> y_rows;  // position in y of each row, -1 if dropped
+    BlockSlots GdT_slots, G_slots, H_slots;
+    ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
+    void prefetch() const {            // what evaluate() reads of it
+      hamilton::prefetch(y_rows);
+      hamilton::prefetch(c->dofs());
+      hamilton::prefetch(GdT_slots.entries);
+      hamilton::prefetch(G_slots.entries);
+      hamilton::prefetch(constant_hessian.entries);  // empty unless constant
+      hamilton::prefetch(constant_hessian.terms);
+      c->prefetch_data();
+    }
+  };
+
+  const System& sys_;
+  ConstraintPlacement placement_;
+  int n_, m_;
+  double mass_scale_ = 0.0;  // largest diagonal mass entry
+  double t1_ = 0.0, h_ = 0.0;
+  const Vector* q1_ = nullptr;
+  const Vector* v1_ = nullptr;
+  Vector q2_, qm_, vm_;
+  std::vector<BodyWork> bodies_;
+  std::vector<PotentialWork> potentials_;
+  std::vector<ForceWork> forces_;
+  std::vector<ConstraintWork> constraints_;
+  Scratch scratch_;
+  std::vector<int> y_row_;
+  int size_ = 0;
+  // Structural zeros of the blocks, left out of the matrix.
+  std::vector<BlockMask> mass_masks_;
+  std::vector<ConstraintPattern> constraint_patterns_;
+};
+
+}  // namespace hamilton
