@@ -6,11 +6,11 @@
 
 namespace hamilton {
 
-SurfaceParticle::SurfaceParticle(double mass, std::shared_ptr<const Surface> surface)
+SurfaceParticle::SurfaceParticle(double mass, std::shared_ptr<const GraphSurface> surface)
     : mass_(mass), surface_(std::move(surface)) {
   if (!(std::isfinite(mass) && mass > 0.0))
     throw ModelError("surface particle: mass must be positive and finite");
-  if (!surface_ || !surface_->is_graph() || !surface_->is_quadratic())
+  if (!surface_ || !surface_->is_quadratic())
     throw ModelError("surface particle: the surface must be a quadric graph z = f(x, y)");
   hess_ = surface_->graph(0.0, 0.0).hess;
 }

@@ -9,7 +9,8 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "joints/surface.hpp"
+#include "hamilton/graph_surface.hpp"
+#include "hamilton/types.hpp"
 
 namespace hamilton {
 
@@ -19,7 +20,7 @@ class SurfaceParticle {
   using Mat2 = Eigen::Matrix2d;
 
   /// Throws ModelError unless mass > 0 and the surface is a quadric graph.
-  SurfaceParticle(double mass, std::shared_ptr<const Surface> surface);
+  SurfaceParticle(double mass, std::shared_ptr<const GraphSurface> surface);
 
   double mass() const { return mass_; }
   /// Inverse mass matrix W(x) = M(x)^-1 = (I - s n n^T) / m, s = 1 / (1 + n.n).
@@ -38,7 +39,7 @@ class SurfaceParticle {
 
  private:
   double mass_;
-  std::shared_ptr<const Surface> surface_;
+  std::shared_ptr<const GraphSurface> surface_;
   Mat2 hess_;  ///< constant for a quadric
 };
 

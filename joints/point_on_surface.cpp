@@ -16,6 +16,7 @@ PointOnSurface::PointOnSurface(std::string name, const Body& body, const Vector3
   if (B_.cols() > 12)
     throw ModelError("joint '" + this->name() + "': body has too many coordinates");
   if (!surface_) throw ModelError("joint '" + this->name() + "': no surface given");
+  capability_ = {&body, surface_->as_graph()};
 }
 
 std::string PointOnSurface::row_label(int) const { return "on " + surface_->describe(); }

@@ -41,6 +41,8 @@ class PointOnSurface final : public Constraint {
                                     const VectorView& mu, MatrixOut H) const override;
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
+  /// Declares the body and the surface's graph form, for the baselines.
+  const ParticleOnSurface* particle_on_surface() const override { return &capability_; }
 
  private:
   /// 3 x local_size, at most 12 columns (a rigid body): fixed storage, so
@@ -48,6 +50,7 @@ class PointOnSurface final : public Constraint {
   using PointMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12>;
   PointMap B_;  ///< x = B q
   std::shared_ptr<const Surface> surface_;
+  ParticleOnSurface capability_;
 };
 
 }  // namespace hamilton

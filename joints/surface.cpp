@@ -53,7 +53,7 @@ Matrix3 Paraboloid::hessian(const Vector3&) const {
   return H;
 }
 
-Surface::Graph Paraboloid::graph(double x, double y) const {
+GraphSurface::Graph Paraboloid::graph(double x, double y) const {
   Graph g;
   g.f = a_ * x * x + b_ * y * y;
   g.grad = {2 * a_ * x, 2 * b_ * y};

@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "hamilton/graph_surface.hpp"
 #include "hamilton/types.hpp"
 
 namespace hamilton {
@@ -40,20 +41,13 @@ class Surface {
   /// point steps below cbrt(eps) times it. Unused for quadrics.
   virtual double length_scale() const { return 1.0; }
 
-  /// Graph form z = f(x, y), when the surface has one: F(x) = z - f(x, y).
-  struct Graph {
-    double f;
-    Eigen::Vector2d grad;  ///< df/d(x, y)
-    Eigen::Matrix2d hess;  ///< d2f/d(x, y)2
-  };
-  /// True when the surface is a graph z = f(x, y) (the implicit scheme needs one).
-  virtual bool is_graph() const { return false; }
-  /// f and its derivatives at (x, y) (m), when is_graph().
-  virtual Graph graph(double, double) const { return {}; }
+  /// Its graph form z = f(x, y), F(x) = z - f(x, y), when it has one (the
+  /// minimal-coordinate baselines need one); nullptr otherwise.
+  virtual const GraphSurface* as_graph() const { return nullptr; }
 };
 
 /// z = a x^2 + b y^2 (a = b: the paper's circular bowl), vertex at the origin.
-class Paraboloid final : public Surface {
+class Paraboloid final : public Surface, public GraphSurface {
  public:
   Paraboloid(double a, double b) : a_(a), b_(b) {}
   double a() const { return a_; }
@@ -68,7 +62,7 @@ class Paraboloid final : public Surface {
   }
   Matrix3 hessian(const Vector3&) const override;
   bool is_quadratic() const override { return true; }
-  bool is_graph() const override { return true; }
+  const GraphSurface* as_graph() const override { return this; }
   Graph graph(double x, double y) const override;
 
  private:

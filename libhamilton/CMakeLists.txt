@@ -5,6 +5,7 @@ add_library(hamilton_core
   src/constraint.cpp
   src/csv_writer.cpp
   src/output_file.cpp
+  src/particle_on_surface.cpp
   src/discrete_gradient.cpp
   src/element.cpp
   src/errors.cpp

@@ -26,12 +26,8 @@ REGISTRY = {"component_registry", "component_type", "field_readers", "magnitude_
             "builtin_component_types"}
 RANK = {"core": 0, "registry": 1, "bodies": 2, "joints": 3, "effects": 4, "schemes": 5,
         "model": 5, "api": 6, "apps": 7}
-# Known upward edges, each with the reason it is still there.
-KNOWN = {
-    ("bodies/surface_particle.hpp", "joints/surface.hpp"):
-        "SurfaceParticle (minimal coordinates of the implicit scheme) is not a Body of the "
-        "model files and belongs with that scheme",
-}
+# Known upward edges, each with the reason it is still there (none today).
+KNOWN = {}
 
 
 def layer(path):

@@ -17,7 +17,7 @@ std::array<int, 3> grid_counts(const Vector3& extent, int cells) {
   return n;
 }
 
-TriangleMesh height_field(const Surface& s, const Vector3& lo, const Vector3& hi, int cells) {
+TriangleMesh height_field(const GraphSurface& s, const Vector3& lo, const Vector3& hi, int cells) {
   const std::array<int, 3> n = grid_counts(hi - lo, cells);
   const int nx = n[0], ny = n[1];
   TriangleMesh m;
@@ -123,7 +123,8 @@ TriangleMesh march(const Surface& s, const Vector3& lo, const Vector3& hi, int c
 }  // namespace
 
 TriangleMesh mesh_surface(const Surface& surface, const Vector3& lo, const Vector3& hi, int cells) {
-  return surface.is_graph() ? height_field(surface, lo, hi, cells) : march(surface, lo, hi, cells);
+  if (const GraphSurface* graph = surface.as_graph()) return height_field(*graph, lo, hi, cells);
+  return march(surface, lo, hi, cells);
 }
 
 }  // namespace hamilton::viewer

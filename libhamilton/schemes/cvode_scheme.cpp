@@ -11,10 +11,11 @@
 #include <stdexcept>
 
 #include "hamilton/errors.hpp"
+#include "hamilton/graph_surface.hpp"
 #include "hamilton/logging.hpp"
+#include "hamilton/particle_on_surface.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/system_evaluator.hpp"
-#include "joints/point_on_surface.hpp"
 #include "sundials_support.hpp"
 
 namespace hamilton {
@@ -24,11 +25,6 @@ namespace {
 using ConstMap = Eigen::Map<const Vector>;
 using Map = Eigen::Map<Vector>;
 using Vec2 = Eigen::Vector2d;
-
-const PointOnSurface* single_point_on_surface(const System& system) {
-  if (system.constraints().size() != 1) return nullptr;
-  return dynamic_cast<const PointOnSurface*>(system.constraints().front().get());
-}
 
 }  // namespace
 
@@ -49,7 +45,7 @@ class CvodeScheme::Ode {
 // Paper Eqs. 4-7: (x, y, u, v) of one particle on a graph surface z = f(x, y).
 class CvodeScheme::MinimalOde final : public CvodeScheme::Ode {
  public:
-  MinimalOde(const System& system, const Surface& surface)
+  MinimalOde(const System& system, const GraphSurface& surface)
       : surface_(surface), evaluator_(system), mass_(system.bodies().front()->mass()), G_(1, 3) {}
 
   int size() const override { return 4; }
@@ -99,10 +95,10 @@ class CvodeScheme::MinimalOde final : public CvodeScheme::Ode {
     return r - n * (n.dot(r) / (1.0 + n.squaredNorm()));
   }
 
-  const Surface& surface_;
+  const GraphSurface& surface_;
   SystemEvaluator evaluator_;
   double mass_;
-  Surface::Graph graph_;
+  GraphSurface::Graph graph_;
   Vector q_ = Vector::Zero(3), v_ = Vector::Zero(3), f_ = Vector::Zero(3);
   Matrix G_;
 };
@@ -292,10 +288,9 @@ bool CvodeScheme::minimal_form_applies(const System& system, std::string* why_no
       !body.point_map(Vector3::Zero()).isIdentity(0.0) ||
       !body.mass_matrix().isApprox(m * Matrix::Identity(3, 3), 0.0))
     return fail("the minimal form needs a particle (Cartesian x, y, z and mass matrix m I)");
-  const PointOnSurface* joint = single_point_on_surface(system);
+  const ParticleOnSurface* joint = single_particle_on_surface(system);
   if (!joint) return fail("the minimal form needs exactly one point_on_surface joint");
-  if (!joint->surface().is_graph())
-    return fail("the minimal form needs a surface of the form z = f(x, y)");
+  if (!joint->graph) return fail("the minimal form needs a surface of the form z = f(x, y)");
   if (!system.forces().empty())
     return fail("the minimal form supports potentials only (the paper's conservative ODE)");
   return true;
@@ -315,7 +310,7 @@ CvodeScheme::CvodeScheme(const System& system, CvodeOptions options)
   if (options.form == CvodeOptions::Form::Auto)
     options_.form = minimal ? CvodeOptions::Form::Minimal : CvodeOptions::Form::Index1;
   if (options_.form == CvodeOptions::Form::Minimal)
-    ode_ = std::make_unique<MinimalOde>(system, single_point_on_surface(system)->surface());
+    ode_ = std::make_unique<MinimalOde>(system, *single_particle_on_surface(system)->graph);
   else
     ode_ = std::make_unique<Index1Ode>(system);
   integrator_ = std::make_unique<Integrator>(*ode_, options_);

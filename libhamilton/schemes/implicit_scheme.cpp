@@ -1,18 +1,10 @@
 #include "implicit_scheme.hpp"
 
 #include "hamilton/errors.hpp"
-#include "joints/point_on_surface.hpp"
+#include "hamilton/graph_surface.hpp"
+#include "hamilton/particle_on_surface.hpp"
 
 namespace hamilton {
-
-namespace {
-
-const PointOnSurface* graph_constraint(const System& system) {
-  if (system.constraints().size() != 1) return nullptr;
-  return dynamic_cast<const PointOnSurface*>(system.constraints().front().get());
-}
-
-}  // namespace
 
 bool ImplicitScheme::applies(const System& system, std::string* why_not) {
   auto fail = [why_not](const char* why) {
@@ -21,9 +13,9 @@ bool ImplicitScheme::applies(const System& system, std::string* why_not) {
   };
   if (system.bodies().size() != 1 || system.bodies().front()->type() != "particle")
     return fail("the implicit scheme needs exactly one particle");
-  const PointOnSurface* c = graph_constraint(system);
+  const ParticleOnSurface* c = single_particle_on_surface(system);
   if (!c) return fail("the implicit scheme needs exactly one point_on_surface joint");
-  if (!c->surface().is_graph() || !c->surface().is_quadratic())
+  if (!c->graph || !c->graph->is_quadratic())
     return fail("the implicit scheme needs a quadric surface of the form z = f(x, y)");
   if (!system.forces().empty())
     return fail("the implicit scheme supports conservative effects only");
@@ -122,11 +114,10 @@ ImplicitScheme::ImplicitScheme(const System& system, NewtonOptions newton)
     : system_(system), newton_options_(newton), newton_(4), y_(4) {
   std::string why;
   if (!applies(system, &why)) throw ModelError(why);
-  const PointOnSurface* c = graph_constraint(system);
+  const ParticleOnSurface* c = single_particle_on_surface(system);
   // Share the joint's surface without owning it: the system outlives the scheme.
   particle_ = std::make_unique<SurfaceParticle>(
-      system.bodies().front()->mass(),
-      std::shared_ptr<const Surface>(std::shared_ptr<void>(), &c->surface()));
+      c->body->mass(), std::shared_ptr<const GraphSurface>(std::shared_ptr<void>(), c->graph));
   problem_ = std::make_unique<Problem>(system, *particle_);
   std::vector<std::pair<int, int>> all;
   for (int r = 0; r < 4; ++r)

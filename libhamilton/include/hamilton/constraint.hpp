@@ -16,6 +16,7 @@
 #include <string>
 
 #include "hamilton/element.hpp"
+#include "hamilton/particle_on_surface.hpp"
 
 namespace hamilton {
 
@@ -58,6 +59,9 @@ class Constraint : public Element {
   /// the step calls it for the next constraint while evaluating one. No-op
   /// by default.
   virtual void prefetch_data() const {}
+  /// The capability "one body's point held on a surface" (particle_on_surface.hpp),
+  /// or nullptr (the default): what the minimal-coordinate baselines look for.
+  virtual const ParticleOnSurface* particle_on_surface() const { return nullptr; }
 
   /// dg/dt at fixed q (per s; prescribed motion), zero by default.
   virtual void time_derivative(const VectorView& q, double t, VectorOut g_t) const;
