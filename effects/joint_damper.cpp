@@ -64,6 +64,9 @@ HAMILTON_COMPONENT_TYPE(effect, joint_damper) {
     })));
     return out;
   };
+  t.urdf_damping = UrdfDamping{[](const std::string& name, const Constraint& joint, double c) {
+    return std::make_unique<JointDamper>(name, joint, c);
+  }};
   const std::string joints = kJointElementCaseModel;
   t.conformance = ConformanceFixture{
       {},

@@ -226,6 +226,10 @@ HAMILTON_COMPONENT_TYPE(joint, coupler) {
       {"offset", "rad or m", "0", "in the follower's unit"},
   };
   t.build_joint = build_coupler;
+  t.urdf_mimic = UrdfMimic{[](const std::string& name, const Constraint& follower,
+                              const Constraint& leader, double multiplier, double offset) {
+    return std::make_unique<JointCoupler>(name, follower, leader, multiplier, offset);
+  }};
   const std::string model =
       "bodies:\n"
       "  - {name: a, type: rigid_body, mass: 1, inertia: {ixx: 0.2, iyy: 0.3, izz: 0.4},\n"

@@ -55,6 +55,8 @@ int types_command(const std::string& name) {
         list += (list.empty() ? "<joint type=\"" : ", <joint type=\"") + u + "\">";
       std::printf("  URDF: %s loads as this type\n", list.c_str());
     }
+    if (t->urdf_mimic) std::printf("  URDF: <mimic> loads as this type\n");
+    if (t->urdf_damping) std::printf("  URDF: <dynamics damping> loads as this type\n");
   }
   return kSuccess;
 }

@@ -96,6 +96,18 @@ const ComponentType* ComponentRegistry::urdf_joint(const std::string& urdf_type)
   return nullptr;
 }
 
+const ComponentType* ComponentRegistry::urdf_mimic() const {
+  for (const ComponentType& t : types_)
+    if (t.kind == ComponentKind::Joint && t.urdf_mimic) return &t;
+  return nullptr;
+}
+
+const ComponentType* ComponentRegistry::urdf_damping() const {
+  for (const ComponentType& t : types_)
+    if (t.kind == ComponentKind::Effect && t.urdf_damping) return &t;
+  return nullptr;
+}
+
 const ComponentType& ComponentRegistry::find(ComponentKind kind, const YamlField& type) const {
   const std::string wanted = type.string();
   if (const ComponentType* t = find(kind, wanted)) return *t;

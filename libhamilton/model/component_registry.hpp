@@ -70,6 +70,9 @@ class ComponentRegistry {
   const ComponentType* find(ComponentKind kind, const std::string& name) const;
   // The joint type URDF's <joint type="urdf_type"> maps to, or nullptr.
   const ComponentType* urdf_joint(const std::string& urdf_type) const;
+  // The types that build URDF's <mimic> and <dynamics damping>, or nullptr.
+  const ComponentType* urdf_mimic() const;
+  const ComponentType* urdf_damping() const;
 
   // Each reads `type:` from `node`, runs its builder and then rejects the
   // keys the builder did not read.

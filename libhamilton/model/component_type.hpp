@@ -89,6 +89,22 @@ struct UrdfMapping {
       make;
 };
 
+// What URDF writes inside a <joint> element, on that joint's one coordinate,
+// rather than as a joint of its own: <mimic joint multiplier offset> (a
+// constraint) and <dynamics damping> (a force). The URDF loader builds each
+// through the registered type that declares it.
+struct UrdfMimic {
+  std::function<std::unique_ptr<Constraint>(const std::string& name, const Constraint& follower,
+                                            const Constraint& leader, double multiplier,
+                                            double offset)>
+      make;
+};
+struct UrdfDamping {
+  std::function<std::unique_ptr<Force>(const std::string& name, const Constraint& joint,
+                                       double damping)>
+      make;  // damping in N m s/rad or N s/m
+};
+
 // The conformance suite's input (tests/test_conformance.cpp). Each case is a
 // small model file in which the component under test is named `tested` (a
 // body type: the body; a surface type: a point_on_surface joint on it); the
@@ -125,6 +141,8 @@ struct ComponentType {
   EffectBuilder build_effect;
   SurfaceBuilder build_surface;
   std::optional<UrdfMapping> urdf;
+  std::optional<UrdfMimic> urdf_mimic;      // a joint type: builds URDF's <mimic>
+  std::optional<UrdfDamping> urdf_damping;  // an effect type: builds <dynamics damping>
   std::optional<ConformanceFixture> conformance;
 };
 

@@ -20,12 +20,10 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
-#include "effects/joint_damper.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/rotation.hpp"
 #include "joints/frame.hpp"
-#include "joints/joint_coupler.hpp"
 #include "magnitude_limits.hpp"
 #include "model/component_registry.hpp"
 #include "urdf_visuals.hpp"
@@ -803,9 +801,16 @@ UrdfOptions with_mimic_values(const urdf::ModelInterface& model, UrdfOptions o) 
   return o;
 }
 
+// The shipped component types, built once.
+const ComponentRegistry& builtin_types() {
+  static const ComponentRegistry registry = ComponentRegistry::builtin();
+  return registry;
+}
+
 // <mimic> becomes a coupler joint (one row: follower = multiplier leader +
 // offset) and <dynamics damping> a joint damper (with options.joint_damping),
-// on the joints the model built. In the file's order.
+// on the joints the model built, each through the registered type that
+// declares it (ComponentType::urdf_mimic, urdf_damping). In the file's order.
 void add_joint_elements(const urdf::ModelInterface& model, const XmlRobot& xml, const Source& src,
                         const std::map<std::string, const Constraint*>& built,
                         const UrdfOptions& options, System& system, std::set<std::string>& taken) {
@@ -829,14 +834,19 @@ void add_joint_elements(const urdf::ModelInterface& model, const XmlRobot& xml, 
                                 : std::string("is a ") + type_name(l->second->type) +
                                       " joint without a single coordinate to follow"));
         }
+        const ComponentType* coupler = builtin_types().urdf_mimic();
+        if (!coupler) throw ModelError("<mimic> is not supported: no joint type builds it");
         const std::string name = unique_name(taken, j.name + "_mimic", "_", src, "coupler");
-        system.add_constraint(std::make_unique<JointCoupler>(name, *self->second, *leader->second,
-                                                             j.mimic->multiplier, j.mimic->offset));
+        system.add_constraint(coupler->urdf_mimic->make(name, *self->second, *leader->second,
+                                                        j.mimic->multiplier, j.mimic->offset));
       }
       if (options.joint_damping && j.dynamics && j.dynamics->damping != 0.0 && is_one_dof(j.type) &&
           self != built.end()) {
+        const ComponentType* damper = builtin_types().urdf_damping();
+        if (!damper)
+          throw ModelError("<dynamics damping> is not supported: no effect type builds it");
         const std::string name = unique_name(taken, j.name + "_damping", "_", src, "damper");
-        system.add_force(std::make_unique<JointDamper>(name, *self->second, j.dynamics->damping));
+        system.add_force(damper->urdf_damping->make(name, *self->second, j.dynamics->damping));
       }
     } catch (const ModelError& e) {
       src.fail_joint(j.name, e.what());
@@ -887,12 +897,6 @@ void add_bodies(Tree& t, const std::vector<std::size_t>& order, const Source& sr
   }
   q_out = Eigen::Map<const Vector>(q0.data(), static_cast<Index>(q0.size()));
   v_out = Eigen::Map<const Vector>(v0.data(), static_cast<Index>(v0.size()));
-}
-
-// The shipped component types, built once.
-const ComponentRegistry& builtin_types() {
-  static const ComponentRegistry registry = ComponentRegistry::builtin();
-  return registry;
 }
 
 // Returns the joints built, by URDF joint name.
