@@ -27,7 +27,7 @@ bodies:
     position: [1.0, 0.0, 0.0]
     visual:
       - {type: capsule, radius: 0.025, length: 1.0, position: [0.5, 0, 0], axis: [1, 0, 0], colour: [0.3, 0.65, 0.3]}
-      - {type: mesh, file: meshes/hex_prism.obj, scale: 1.0, position: [1.0, 0, 0], rpy: [1.5707963267948966, 0, 0], colour: [0.6, 0.6, 0.65, 0.9]}
+      - {type: mesh, file: meshes/hex_prism.obj, scale: 1.0, position: [1.0, 0, 0], orientation: {rpy: [1.5707963267948966, 0, 0]}, colour: [0.6, 0.6, 0.65, 0.9]}
 
 joints:
   - name: shoulder

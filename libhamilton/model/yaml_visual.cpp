@@ -1,6 +1,6 @@
 #include "yaml_visual.hpp"
 
-#include "hamilton/rotation.hpp"
+#include "field_readers.hpp"
 #include "mesh_path.hpp"
 
 namespace hamilton {
@@ -55,18 +55,7 @@ Visual read_visual(const YamlField& entry, const std::string& model_source) {
     v.mesh_file = resolve_mesh_path(v.mesh_name, model_source);
   }
   if (auto f = m.optional("position")) v.p_BV = f->vector3();  // m, body frame
-  auto rpy = m.optional("rpy");
-  auto axis = m.optional("axis");
-  if (rpy && axis) axis->fail("give either 'rpy' or 'axis' (the visual's z axis), not both");
-  if (rpy) {
-    const Vector3 a = rpy->vector3();  // rad
-    v.R_BV = rotation_from_rpy(a[0], a[1], a[2]);
-  }
-  if (axis) {
-    const Vector3 a = axis->vector3();
-    if (!(a.norm() > 0.0)) axis->fail("an axis must be a nonzero vector");
-    v.R_BV = frame_around_axis(a);
-  }
+  v.R_BV = read_frame_orientation(m);  // `orientation:` or `axis:` (z), as every frame
   if (auto f = m.optional("colour")) v.colour = read_colour(*f);
   m.finish();
   return v;
