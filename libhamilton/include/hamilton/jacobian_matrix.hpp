@@ -24,16 +24,14 @@ namespace hamilton {
 
 enum class Storage { Dense, Sparse, Block };
 
-/// Systems with at most this many unknowns use the dense path by default.
-/// Measured (docs/performance.md, BM_ChainStorage / BM_ModelStorage): with the
-/// structural zeros left out, KLU is already 1.45x faster at 23 unknowns (one
-/// rigid link) and level with dense LU at 4 (the bowl).
+/// Systems with at most this many unknowns use the dense path by default:
+/// dense LU is level with KLU only for particle models; from one rigid link
+/// on, KLU wins (docs/performance.md, "Dense against sparse").
 inline constexpr int kDefaultDenseLimit = 10;
-/// From this many unknowns on the block factorization beats KLU by default
-/// (docs/performance.md, BM_ModelStorage / BM_ChainStorage, re-measured after
-/// it began storing only the blocks' non-zero corners: 1.2-1.5x on the
-/// Panda's 232; the chains gain from 92, but the UR5's 162 is still 1.11x
-/// faster on KLU, which keeps the sparsity inside its full-inertia blocks).
+/// From this many unknowns on the block factorization serves by default:
+/// below it, a tree of full-inertia links (the UR5) keeps sparsity inside its
+/// blocks that KLU uses and a dense block LU gives up (docs/performance.md,
+/// "The block factorization").
 inline constexpr int kDefaultBlockMinimum = 200;
 
 /// The factorization a user may force (NewtonOptions::linear_solver, YAML
