@@ -10,44 +10,6 @@
 
 namespace hamilton {
 
-// The step equations as Newton solves them: the assembler's residual and
-// Jacobian, and the increments that count as zero.
-class HamiltonScheme::Problem final : public NewtonProblem {
- public:
-  Problem(const System& system, ConstraintPlacement placement, const std::vector<bool>& active)
-      : assembler(system, placement, active) {}
-
-  void set_step(double t1, double h, const Vector& q1, const Vector& v1) {
-    q1_ = &q1;
-    assembler.set_step(t1, h, q1, v1);
-  }
-
-  void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) override {
-    assembler.evaluate(y, R, S, J);
-  }
-
-  void increment_floor(const Vector& y, Vector& floor) override {
-    // Increments are judged against the step itself, and against the
-    // round-off of positions: q2 = q1 + dq cannot resolve |dq| changes below
-    // eps |q1|, and mu (~ M dq) inherits that absolute noise.
-    const Index n = q1_->size();
-    const double q_scale = q1_->cwiseAbs().maxCoeff();
-    const double dq_scale = y.head(n).cwiseAbs().maxCoeff();
-    const double tiny = std::numeric_limits<double>::min();
-    floor.head(n).setConstant(1e-6 * dq_scale + 1e-5 * q_scale + tiny);
-    const Index m = assembler.size() - n;  // multipliers of the rows kept
-    if (m > 0) {
-      const double mu_scale = y.tail(m).cwiseAbs().maxCoeff();
-      floor.tail(m).setConstant(1e-6 * mu_scale + 1e-5 * assembler.mass_scale() * q_scale + tiny);
-    }
-  }
-
-  StepAssembler assembler;
-
- private:
-  const Vector* q1_ = nullptr;
-};
-
 HamiltonScheme::HamiltonScheme(const System& system, HamiltonOptions options)
     : system_(system), options_(options) {
   if (!system.finalized()) throw std::logic_error("HamiltonScheme: System not finalized");
@@ -88,14 +50,14 @@ void HamiltonScheme::initialize(const State& s0) {
   std::vector<bool> active(static_cast<std::size_t>(m), true);
   for (int r : redundancy_.dependent_rows) active[static_cast<std::size_t>(r)] = false;
   log_dropped_rows(std::string(name()).c_str(), redundancy_, m);
-  problem_ = std::make_unique<Problem>(system_, options_.placement, active);
-  const int size = problem_->assembler.size();
+  assembler_ = std::make_unique<StepAssembler>(system_, options_.placement, active);
+  const int size = assembler_->size();
   const Storage storage = choose_storage(options_.newton.linear_solver, size, options_.dense_limit);
   J_ = std::make_unique<JacobianMatrix>(
-      size, problem_->assembler.pattern(), storage,
-      storage == Storage::Block ? problem_->assembler.blocks() : std::vector<int>{});
+      size, assembler_->pattern(), storage,
+      storage == Storage::Block ? assembler_->blocks() : std::vector<int>{});
   J_->set_refinement(false);  // Newton iterates on the step's true residual
-  problem_->assembler.bind(*J_);
+  assembler_->bind(*J_);
   newton_.reset_profile();
   y_ = Vector::Zero(size);
   state_ = s0;
@@ -104,16 +66,15 @@ void HamiltonScheme::initialize(const State& s0) {
 }
 
 StepReport HamiltonScheme::advance(double h) {
-  if (!problem_) throw std::logic_error("HamiltonScheme::advance(): call initialize() first");
+  if (!assembler_) throw std::logic_error("HamiltonScheme::advance(): call initialize() first");
   const int n = system_.coordinate_count();
   const int m = system_.constraint_count();
   // Predictor: a Taylor step with the last acceleration; the last multipliers.
   y_.head(n) = h * state_.v + (0.5 * h * h) * accel_;
   for (int r = 0; r < m; ++r)
-    if (const int yr = problem_->assembler.y_row(r); yr >= 0)
-      y_[yr] = (0.5 * h * h) * state_.lambda[r];
-  problem_->set_step(state_.t, h, state_.q, state_.v);
-  const NewtonResult nr = newton_.solve(*problem_, *J_, y_, options_.newton);
+    if (const int yr = assembler_->y_row(r); yr >= 0) y_[yr] = (0.5 * h * h) * state_.lambda[r];
+  assembler_->set_step(state_.t, h, state_.q, state_.v);
+  const NewtonResult nr = newton_.solve(*assembler_, *J_, y_, options_.newton);
   StepReport report;
   report.newton_iterations = nr.iterations;
   if (nr.status != NewtonStatus::Converged) {
@@ -126,10 +87,9 @@ StepReport HamiltonScheme::advance(double h) {
     report.reason = to_string(nr.status);
     report.worst_residual = nr.residual;
     if (nr.worst_row >= 0)
-      report.worst =
-          nr.worst_row < n
-              ? system_.coordinate_origin(nr.worst_row)
-              : system_.constraint_origin(problem_->assembler.constraint_row(nr.worst_row));
+      report.worst = nr.worst_row < n
+                         ? system_.coordinate_origin(nr.worst_row)
+                         : system_.constraint_origin(assembler_->constraint_row(nr.worst_row));
     return report;
   }
   const auto dq = y_.head(n);
@@ -140,7 +100,7 @@ StepReport HamiltonScheme::advance(double h) {
   }
   state_.q += dq;
   for (int r = 0; r < m; ++r) {
-    const int yr = problem_->assembler.y_row(r);
+    const int yr = assembler_->y_row(r);
     state_.lambda[r] = yr >= 0 ? (2.0 / (h * h)) * y_[yr] : 0.0;
   }
   state_.t += h;
@@ -161,18 +121,18 @@ void HamiltonScheme::restore(const Checkpoint& c) {
 }
 
 int HamiltonScheme::unknown_count() const {
-  if (!problem_) throw std::logic_error("HamiltonScheme: call initialize() first");
-  return problem_->assembler.size();
+  if (!assembler_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  return assembler_->size();
 }
 
 void HamiltonScheme::step_equations(const State& s1, double h, const Vector& y, Vector& R,
                                     Matrix* J) {
-  if (!problem_) throw std::logic_error("HamiltonScheme::step_equations(): initialize() first");
+  if (!assembler_) throw std::logic_error("HamiltonScheme::step_equations(): initialize() first");
   Vector S(y.size());
   R.resize(y.size());
-  problem_->set_step(s1.t, h, s1.q, s1.v);
+  assembler_->set_step(s1.t, h, s1.q, s1.v);
   J_->set_zero();
-  problem_->evaluate(y, R, S, J ? J_.get() : nullptr);
+  assembler_->evaluate(y, R, S, J ? J_.get() : nullptr);
   if (J) *J = J_->to_dense();
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "unknown_blocks.hpp"
 
@@ -115,6 +116,31 @@ void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector
   h_ = h;
   q1_ = &q1;
   v1_ = &v1;
+}
+
+void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
+  // Increments are judged against the step itself, and against the
+  // round-off of positions: q2 = q1 + dq cannot resolve |dq| changes below
+  // eps |q1|, and mu (~ M dq) inherits that absolute noise.
+  const double q_scale = q1_->cwiseAbs().maxCoeff();
+  const double dq_scale = y.head(n_).cwiseAbs().maxCoeff();
+  const double tiny = std::numeric_limits<double>::min();
+  floor.head(n_).setConstant(1e-6 * dq_scale + 1e-5 * q_scale + tiny);
+  const Index m = size_ - n_;  // multipliers of the rows kept
+  if (m > 0) {
+    const double mu_scale = y.tail(m).cwiseAbs().maxCoeff();
+    floor.tail(m).setConstant(1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny);
+  }
+}
+
+// Inline: evaluate() calls it per component (as a function defined in its class was).
+inline void StepAssembler::scatter_add(const std::vector<int>& dofs, const VectorView& local,
+                                       double scale, Vector& R, Vector& S) {
+  for (std::size_t k = 0; k < dofs.size(); ++k) {
+    const double x = scale * local[static_cast<Index>(k)];
+    R[dofs[k]] += x;
+    S[dofs[k]] += std::abs(x);
+  }
 }
 
 void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) {
@@ -241,15 +267,6 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
         cw.H_slots.add(values, H, 1.0);
       }
     }
-  }
-}
-
-void StepAssembler::scatter_add(const std::vector<int>& dofs, const VectorView& local, double scale,
-                                Vector& R, Vector& S) {
-  for (std::size_t k = 0; k < dofs.size(); ++k) {
-    const double x = scale * local[static_cast<Index>(k)];
-    R[dofs[k]] += x;
-    S[dofs[k]] += std::abs(x);
   }
 }
 

@@ -16,20 +16,23 @@
 //
 // Use: construct, build a JacobianMatrix of size() on pattern() (and blocks()
 // for block storage), bind() it once; then per step set_step(), and
-// evaluate() as often as needed. Nothing after bind() allocates.
+// evaluate() as often as needed (it is the NewtonProblem a NewtonSolver
+// solves, with the increment floor of these unknowns). Nothing after bind()
+// allocates.
 
 #include <utility>
 #include <vector>
 
 #include "hamilton/constraint_placement.hpp"
 #include "hamilton/jacobian_matrix.hpp"
+#include "hamilton/newton.hpp"
 #include "hamilton/prefetch.hpp"
 #include "hamilton/system.hpp"
 #include "structural_pattern.hpp"
 
 namespace hamilton {
 
-class StepAssembler {
+class StepAssembler final : public NewtonProblem {
  public:
   /// active[r]: global constraint row r takes part (false: a dropped redundant
   /// row, no unknown, no equation). `system` must outlive the assembler.
@@ -58,7 +61,10 @@ class StepAssembler {
   /// R: residual at y; S: the magnitude of each row's terms (|R_i| <= S_i, for
   /// Newton's row-scaled test); with J (the bound matrix), adds dR/dy to
   /// J->values(), which the caller zeroes first.
-  void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J);
+  void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) override;
+  /// Increments of dq below the step's and the positions' round-off, and of
+  /// mu below what that round-off gives, count as zero.
+  void increment_floor(const Vector& y, Vector& floor) override;
 
  private:
   static void scatter_add(const std::vector<int>& dofs, const VectorView& local, double scale,

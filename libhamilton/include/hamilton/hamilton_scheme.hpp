@@ -77,13 +77,12 @@ class HamiltonScheme final : public Scheme {
   void step_equations(const State& s1, double h, const Vector& y, Vector& R, Matrix* J);
 
  private:
-  class Problem;
   const System& system_;
   HamiltonOptions options_;
   State state_;
   Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
   Vector y_;
-  std::unique_ptr<Problem> problem_;
+  std::unique_ptr<class StepAssembler> assembler_;  ///< the step equations (internal)
   std::unique_ptr<JacobianMatrix> J_;
   NewtonSolver newton_{0};
   RedundancyReport redundancy_;
