@@ -82,4 +82,6 @@ hamilton_test(test_robustness test_robustness.cpp)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME Layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py)
+  # Every file README.md and docs/ name exists (scripts/check_doc_paths.py).
+  add_test(NAME DocPaths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_doc_paths.py)
 endif()
