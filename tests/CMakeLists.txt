@@ -1,10 +1,16 @@
 include(GoogleTest)
 
+# What several tests need: a scratch directory, a command line run
+# (tests/support/).
+add_library(hamilton_test_support STATIC support/temp_directory.cpp support/run_command.cpp)
+target_include_directories(hamilton_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hamilton_test_support PRIVATE hamilton_build_flags)
+
 # One executable per area; every test links the whole library.
 function(hamilton_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hamilton_model hamilton_schemes GTest::gmock
-    GTest::gtest_main hamilton_build_flags)
+    GTest::gtest_main hamilton_test_support hamilton_build_flags)
   target_compile_definitions(${name} PRIVATE HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   # Suites named *Long carry the label `long` (too slow under the sanitizers).
@@ -38,7 +44,7 @@ hamilton_test(test_composition test_composition.cpp)
 target_link_libraries(test_composition PRIVATE hamilton_api)
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main
-  hamilton_build_flags)
+  hamilton_test_support hamilton_build_flags)
 target_compile_definitions(test_cli PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibody-sim>"
   MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(test_cli multibody-sim)

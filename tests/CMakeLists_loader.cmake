@@ -3,7 +3,7 @@
 include(GoogleTest)
 add_executable(test_yaml_loader ${CMAKE_CURRENT_LIST_DIR}/test_yaml_loader.cpp)
 target_link_libraries(test_yaml_loader
-  PRIVATE hamilton_model GTest::gmock GTest::gtest_main hamilton_build_flags)
+  PRIVATE hamilton_model GTest::gmock GTest::gtest_main hamilton_test_support hamilton_build_flags)
 target_compile_definitions(test_yaml_loader
   PRIVATE HAMILTON_MODELS_DIR="${CMAKE_CURRENT_LIST_DIR}/../models")
 gtest_discover_tests(test_yaml_loader DISCOVERY_TIMEOUT 60)

@@ -6,7 +6,7 @@
 # Release) has the label `long`, as the other suites' *Long tests.
 add_executable(test_sweep ${CMAKE_CURRENT_LIST_DIR}/test_sweep.cpp)
 target_link_libraries(test_sweep PRIVATE nlohmann_json::nlohmann_json GTest::gmock
-  GTest::gtest_main hamilton_build_flags)
+  GTest::gtest_main hamilton_test_support hamilton_build_flags)
 target_compile_definitions(test_sweep PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibody-sim>"
   MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 add_dependencies(test_sweep multibody-sim)

@@ -5,7 +5,8 @@
 include(GoogleTest)
 add_executable(test_urdf ${CMAKE_CURRENT_LIST_DIR}/test_urdf.cpp)
 target_link_libraries(test_urdf
-  PRIVATE hamilton_model hamilton_schemes GTest::gtest_main GTest::gmock hamilton_build_flags)
+  PRIVATE hamilton_model hamilton_schemes GTest::gtest_main GTest::gmock hamilton_test_support
+  hamilton_build_flags)
 target_compile_definitions(test_urdf PRIVATE URDF_DIR="${PROJECT_SOURCE_DIR}/models/urdf")
 gtest_discover_tests(test_urdf TEST_FILTER "-UrdfLong.*" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(test_urdf TEST_FILTER "UrdfLong.*" DISCOVERY_TIMEOUT 60

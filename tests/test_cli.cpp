@@ -16,34 +16,23 @@
 #include <string>
 #include <vector>
 
+#include "support/run_command.hpp"
+#include "support/temp_directory.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using hamilton::testing::TempDirectory;
+using Result = hamilton::testing::CommandResult;
 
 Result sim(const std::string& args) {
-  const std::string cmd = std::string(MULTIBODY_SIM) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return hamilton::testing::run_command(std::string(MULTIBODY_SIM) + " " + args);
 }
 
 std::string model(const char* name) { return std::string(MODELS_DIR) + "/" + name; }
-
-fs::path scratch() {
-  const fs::path d = fs::temp_directory_path() / ("msim_test_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d;
-}
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream f(p);
@@ -51,7 +40,7 @@ nlohmann::json read_json(const fs::path& p) {
 }
 
 TEST(Cli, RunBowlWritesSummaryAndCsv) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   const Result r = sim("run " + model("bowl.yaml") + " --out " + (d / "b.csv").string() +
                        " --summary-json " + (d / "b.json").string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -86,7 +75,7 @@ TEST(Cli, SummaryToStdout) {
 }
 
 TEST(Cli, MidpointFailureIsReportedWithItsTime) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   const Result r = sim("run " + model("bowl.yaml") + " --scheme midpoint --out " +
                        (d / "m.csv").string() + " --summary-json " + (d / "m.json").string());
   EXPECT_EQ(r.code, 3) << r.out;
@@ -110,10 +99,10 @@ TEST(Cli, MidpointFailureIsReportedWithItsTime) {
 }
 
 TEST(Cli, BadModelGivesOneLineWithFileLineField) {
-  const fs::path d = scratch();
-  const fs::path bad = d / "bad.yaml";
-  std::ofstream(bad) << "bodies:\n  - name: p\n    type: particle\n    mass: -1\n"
-                        "    position: [0, 0, 0]\n";
+  const TempDirectory d("cli");
+  const fs::path bad = d.write("bad.yaml",
+                               "bodies:\n  - name: p\n    type: particle\n    mass: -1\n"
+                               "    position: [0, 0, 0]\n");
   const Result r = sim("run " + bad.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.out, HasSubstr(bad.string() + ":4:"));
@@ -145,7 +134,7 @@ TEST(Cli, UnwritableOutput) {
 // attempt count in the total, the maximum and the per-step average alike,
 // so the average never exceeds the maximum.
 TEST(Cli, FailedRunIterationsAverageIsNotAboveTheMaximum) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   const Result r = sim("run " + model("hard_cases/stiff_spring_chain.yaml") +
                        " --duration 1 -q --summary-json " + (d / "f.json").string());
   EXPECT_EQ(r.code, 3) << r.out;
@@ -182,7 +171,7 @@ TEST(Cli, HelpExplains) {
 // --joints: every joint with coordinates of its own gets a column per
 // coordinate and one per rate; the first row is the file's initial state.
 TEST(Cli, JointCoordinatesCsv) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   const Result r = sim("run " + model("joint_gallery.yaml") + " --duration 0.01 -q --joints " +
                        (d / "j.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -229,7 +218,8 @@ TEST(Cli, CheckReportsTheModel) {
 }
 
 TEST(Cli, QuickStudyWritesTableAndPlots) {
-  const fs::path d = scratch() / "study";
+  const TempDirectory scratch("cli");
+  const fs::path d = scratch / "study";
   const Result r = sim("study " + model("bowl.yaml") +
                        " --quick --schemes endpoint,implicit,cvode " + "--out-dir " + d.string());
   ASSERT_EQ(r.code, 0) << r.out;
@@ -260,13 +250,15 @@ TEST(Cli, CheckReportsAUrdfWithYamlAdditions) {
 }
 
 TEST(Cli, CheckFailsOnAModelWhoseFirstStepFails) {
-  const fs::path f = scratch() / "one_iteration.yaml";
-  std::ofstream(f) << "bodies:\n  - {name: p, type: particle, mass: 1, position: [1, 0, free], "
-                      "velocity: [0, 1, free]}\n"
-                      "joints:\n  - {name: bowl, type: point_on_surface, body: p, surface: "
-                      "{type: paraboloid, a: 0.5}}\n"
-                      "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n"
-                      "simulation: {newton: {max_iterations: 1, polish: false}}\n";
+  const TempDirectory d("cli");
+  const fs::path f =
+      d.write("one_iteration.yaml",
+              "bodies:\n  - {name: p, type: particle, mass: 1, position: [1, 0, free], "
+              "velocity: [0, 1, free]}\n"
+              "joints:\n  - {name: bowl, type: point_on_surface, body: p, surface: "
+              "{type: paraboloid, a: 0.5}}\n"
+              "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n"
+              "simulation: {newton: {max_iterations: 1, polish: false}}\n");
   const Result r = sim("check " + f.string());
   EXPECT_EQ(r.code, 3) << r.out;
   EXPECT_THAT(r.out, HasSubstr("first step   endpoint, dt 0.001 s: FAILED"));
@@ -274,9 +266,10 @@ TEST(Cli, CheckFailsOnAModelWhoseFirstStepFails) {
 }
 
 TEST(Cli, CheckRefusesASchemeThatDoesNotApply) {
-  const fs::path f = scratch() / "implicit_pendulum.yaml";
-  std::ofstream(f) << "include:\n  urdf: " << model("urdf/double_pendulum.urdf")
-                   << "\nsimulation: {scheme: implicit}\n";
+  const TempDirectory d("cli");
+  const fs::path f =
+      d.write("implicit_pendulum.yaml", "include:\n  urdf: " + model("urdf/double_pendulum.urdf") +
+                                            "\nsimulation: {scheme: implicit}\n");
   const Result r = sim("check " + f.string());
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_THAT(r.out, HasSubstr("implicit"));
@@ -286,7 +279,7 @@ TEST(Cli, CheckRefusesASchemeThatDoesNotApply) {
 // once, exit 4), the page written whole; the study's chosen run writes one,
 // a pair it does not run is refused before any run.
 TEST(Cli, PlayerPageAndPoses) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   const Result bad = sim("run " + model("bowl.yaml") + " --html /nonexistent/dir/p.html");
   EXPECT_EQ(bad.code, 4) << bad.out;
   EXPECT_THAT(bad.out, HasSubstr("/nonexistent/dir/p.html"));
@@ -325,7 +318,7 @@ TEST(Cli, PlayerPageAndPoses) {
 // far whole and exit 3; with --step-reduction (or the model's
 // simulation.step_reduction) it completes and counts every halving.
 TEST(Cli, LargeStepFailsClearlyOrIsReduced) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   const std::string base = "run " + model("S1_pendulum.yaml") + " --dt 0.5 --duration 5";
   const Result fail =
       sim(base + " --out " + (d / "f.csv").string() + " --summary-json " + (d / "f.json").string());
@@ -365,7 +358,7 @@ TEST(Cli, LargeStepFailsClearlyOrIsReduced) {
   std::string yaml = text.str();
   yaml.replace(yaml.find("simulation:\n"), 12,
                "simulation:\n  step_reduction: {max_halvings: 6, grow_after: 2}\n");
-  std::ofstream(d / "s1_reduced.yaml") << yaml;
+  d.write("s1_reduced.yaml", yaml);
   const Result m =
       sim("run " + (d / "s1_reduced.yaml").string() + " --dt 0.5 --duration 5 -q --summary-json -");
   EXPECT_EQ(m.code, 0) << m.out;
@@ -417,8 +410,7 @@ class Signals : public ::testing::TestWithParam<int> {};
 // was interrupted, by which signal, where; its step count matches the rows.
 TEST_P(Signals, EndTheRunAtAStepBoundaryWithEverythingWritten) {
   const int sig = GetParam();
-  const fs::path d = scratch() / ("signal_" + std::to_string(sig));
-  fs::create_directories(d);
+  const TempDirectory d("cli_signal_" + std::to_string(sig));
   const pid_t pid = spawn({"run", model("bowl.yaml"), "--duration", "1000", "--out",
                            (d / "run.csv").string(), "--summary-json", (d / "run.json").string(),
                            "--reactions", (d / "reactions.csv").string(), "-q"},
@@ -460,8 +452,7 @@ INSTANTIATE_TEST_SUITE_P(Cli, Signals, ::testing::Values(SIGINT, SIGTERM, SIGHUP
 // process is stopped (SIGSTOP), so the second surely comes before the run
 // could end by the first: the process dies of it.
 TEST(Cli, SecondSignalEndsTheProcessAtOnce) {
-  const fs::path d = scratch() / "second_signal";
-  fs::create_directories(d);
+  const TempDirectory d("cli_second_signal");
   const pid_t pid =
       spawn({"run", model("bowl.yaml"), "--duration", "1000", "--out", (d / "run.csv").string()},
             d / "log.txt");
@@ -479,7 +470,7 @@ TEST(Cli, SecondSignalEndsTheProcessAtOnce) {
 // A full disk (/dev/full) for any output: exit 4 with a line naming the
 // file, and the summary still written, saying what failed.
 TEST(Cli, FullDiskIsExitFourNamingTheFileAfterTheSummary) {
-  const fs::path d = scratch();
+  const TempDirectory d("cli");
   for (const char* option : {"--out", "--reactions", "--joints"}) {
     const std::string m =
         std::string(option) == "--joints" ? model("S1_pendulum.yaml") : model("bowl.yaml");

@@ -24,6 +24,7 @@
 #include "model/yaml_loader.hpp"
 #include "player_page.hpp"
 #include "schemes/scheme_factory.hpp"
+#include "support/temp_directory.hpp"
 #include "surface_mesh.hpp"
 
 namespace hamilton {
@@ -37,13 +38,6 @@ std::string read_all(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hamilton_geometry_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
 }
 
 TEST(YamlVisuals, EveryPrimitiveAndBothMeshFilesAreRead) {
@@ -162,7 +156,8 @@ TEST(UrdfVisuals, EveryVisualIsKeptAndMissingMeshesArePlaceholders) {
 // package:// and relative names are found next to the URDF; a box keeps its
 // origin, composed with the link's place in a merged body.
 TEST(UrdfVisuals, PackageAndRelativeMeshesAndMergedLinks) {
-  const std::string dir = temp_dir("urdf");
+  const testing::TempDirectory scratch("geometry_urdf");
+  const std::string dir = scratch.path().string();
   fs::create_directories(dir + "/my_robot/meshes");
   fs::copy_file(kModels + "/meshes/pyramid.stl", dir + "/my_robot/meshes/p.stl");
   const std::string urdf = R"(<robot name="r">
@@ -180,8 +175,7 @@ TEST(UrdfVisuals, PackageAndRelativeMeshesAndMergedLinks) {
     <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
   <joint name="weld" type="fixed"><parent link="arm"/><child link="tip"/><origin xyz="0 0 1"/></joint>
 </robot>)";
-  std::ofstream(dir + "/r.urdf") << urdf;
-  const Model m = load_urdf_model(dir + "/r.urdf");
+  const Model m = load_urdf_model(scratch.write("r.urdf", urdf).string());
   const auto& arm = m.geometry.visuals.at("arm");  // tip merged into arm
   ASSERT_EQ(arm.size(), 3u);
   EXPECT_EQ(fs::path(arm[0].mesh_file), fs::path(dir + "/my_robot/meshes/p.stl"));
@@ -266,7 +260,8 @@ joints:
 TEST(PoseCsv, PositionAndQuaternionOfEveryBody) {
   const Model m = load_model(kModels + "/S4_fourbar.yaml");
   auto scheme = make_scheme(m.system, SchemeSpec{});
-  const std::string path = temp_dir("poses") + "/poses.csv";
+  const testing::TempDirectory dir("geometry_poses");
+  const std::string path = (dir / "poses.csv").string();
   RunOptions o;
   o.duration = 0.05;
   {
@@ -318,7 +313,8 @@ bodies:
 )";
   const Model m = load_yaml_model_from_string(yaml, "evil.yaml");
   auto scheme = make_scheme(m.system, SchemeSpec{});
-  const std::string path = temp_dir("page") + "/evil.html";
+  const testing::TempDirectory dir("geometry_page");
+  const std::string path = (dir / "evil.html").string();
   RunOptions o;
   o.duration = 0.5;
   o.dt = 0.01;

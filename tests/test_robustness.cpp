@@ -22,6 +22,7 @@
 #include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
+#include "support/temp_directory.hpp"
 
 namespace hamilton {
 namespace {
@@ -55,13 +56,6 @@ std::string particle(const std::string& mass, const std::string& gravity = "-9.8
   return "bodies:\n  - name: " + name + "\n    type: particle\n    mass: " + mass +
          "\n    position: [0, 0, 0]\neffects:\n  - type: gravity\n    acceleration: [0, 0, " +
          gravity + "]\n";
-}
-
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("hamilton_robust_" + name);
-  std::filesystem::remove_all(d);
-  std::filesystem::create_directories(d);
-  return d;
 }
 
 // ------------------------------------------------------------ step counts
@@ -217,35 +211,36 @@ TEST(HostileFiles, InvalidUtf8InANameIsRefusedWithItsByte) {
 }
 
 TEST(HostileFiles, DtdsAndEntitiesInAUrdfAreRefusedWithTheLine) {
-  const auto d = temp_dir("dtd");
-  std::ofstream(d / "e.urdf") << "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [\n"
-                                 "  <!ENTITY m \"1\">\n]>\n<robot name=\"r\"><link name=\"a\"/>"
-                                 "</robot>\n";
+  const testing::TempDirectory d("robust_dtd");
+  d.write("e.urdf",
+          "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [\n"
+          "  <!ENTITY m \"1\">\n]>\n<robot name=\"r\"><link name=\"a\"/>"
+          "</robot>\n");
   EXPECT_THAT(file_error_of((d / "e.urdf").string()),
               HasSubstr("e.urdf:2:1: DOCTYPE declarations are not accepted in a URDF"));
 }
 
 TEST(HostileFiles, UrdfMassOutOfRangeIsRefusedAtTheLink) {
-  const auto d = temp_dir("urdf_mass");
-  std::ofstream(d / "m.urdf")
-      << "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"arm\"><inertial><mass "
-         "value=\"1e-320\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" "
-         "iyz=\"0\"/></inertial></link>\n  <joint name=\"j\" type=\"continuous\"><parent "
-         "link=\"base\"/><child link=\"arm\"/></joint>\n</robot>\n";
+  const testing::TempDirectory d("robust_urdf_mass");
+  d.write("m.urdf",
+          "<robot name=\"r\">\n  <link name=\"base\"/>\n  <link name=\"arm\"><inertial><mass "
+          "value=\"1e-320\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" "
+          "iyz=\"0\"/></inertial></link>\n  <joint name=\"j\" type=\"continuous\"><parent "
+          "link=\"base\"/><child link=\"arm\"/></joint>\n</robot>\n");
   EXPECT_THAT(file_error_of((d / "m.urdf").string()),
               HasSubstr("m.urdf:3:3: link 'arm': mass 9.99989e-321 is below the smallest"));
 }
 
 TEST(HostileFiles, ModelAndIncludeThatAreNotRegularFiles) {
-  const auto d = temp_dir("special");
+  const testing::TempDirectory d("robust_special");
   std::filesystem::create_directories(d / "robot.urdf");
   EXPECT_THAT(file_error_of((d / "robot.urdf").string()),
               HasSubstr("cannot read model file (it is a directory)"));
-  std::ofstream(d / "dir.yaml") << "include:\n  urdf: robot.urdf\n";
+  d.write("dir.yaml", "include:\n  urdf: robot.urdf\n");
   EXPECT_THAT(file_error_of((d / "dir.yaml").string()),
               HasSubstr("dir.yaml:2:9: include.urdf: '" + (d / "robot.urdf").string() +
                         "' cannot be included: it is a directory, not a URDF file"));
-  std::ofstream(d / "dev.yaml") << "include:\n  urdf: /dev/zero\n";
+  d.write("dev.yaml", "include:\n  urdf: /dev/zero\n");
   EXPECT_THAT(file_error_of((d / "dev.yaml").string()),
               HasSubstr("'/dev/zero' cannot be included: it is a device"));
 }
@@ -267,9 +262,8 @@ TEST(HostileFiles, MovedInitialConditionsNameTheCoordinateAndTheRow) {
 // ----------------------------------------------------------- size limits
 
 TEST(SizeLimits, FileLargerThanTheLimitIsRefusedBeforeReading) {
-  const auto d = temp_dir("size");
-  const auto path = d / "big.yaml";
-  std::ofstream(path) << "bodies:\n";
+  const testing::TempDirectory d("robust_size");
+  const auto path = d.write("big.yaml", "bodies:\n");
   std::filesystem::resize_file(path, 17u * 1024 * 1024);  // sparse: no 17 MB written
   EXPECT_THAT(file_error_of(path.string()),
               HasSubstr("has 17825792 bytes, more than the 16 MiB a model file may have"));

@@ -23,35 +23,22 @@
 #include <thread>
 #include <vector>
 
+#include "support/run_command.hpp"
+#include "support/temp_directory.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using hamilton::testing::TempDirectory;
+using Result = hamilton::testing::CommandResult;
 
-Result shell(const std::string& cmd) {
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+Result sim(const std::string& args) {
+  return hamilton::testing::run_command(std::string(MULTIBODY_SIM) + " " + args);
 }
-
-Result sim(const std::string& args) { return shell(std::string(MULTIBODY_SIM) + " " + args); }
 
 std::string model(const char* name) { return std::string(MODELS_DIR) + "/" + name; }
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("msim_sweep_" + std::to_string(getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 std::string read(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -59,8 +46,6 @@ std::string read(const fs::path& p) {
   s << f.rdbuf();
   return s.str();
 }
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 // The table as rows of cells, keyed by column name.
 std::vector<std::map<std::string, std::string>> table(const fs::path& p) {
@@ -120,8 +105,8 @@ std::string bowl_sweep(const std::string& extra = "") {
 }
 
 TEST(Sweep, ParametersReachTheModel) {
-  const fs::path d = scratch("reach");
-  write(d / "s.yaml", bowl_sweep());
+  const TempDirectory d("sweep_reach");
+  d.write("s.yaml", bowl_sweep());
   const Result r = sim("sweep " + (d / "s.yaml").string() + " --out " + (d / "r.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("6 runs"));
@@ -149,8 +134,8 @@ TEST(Sweep, ParametersReachTheModel) {
 }
 
 TEST(Sweep, EachRunsTrajectoryEndsWhereItsRowSays) {
-  const fs::path d = scratch("trajectories");
-  write(d / "s.yaml", bowl_sweep("  trajectories: runs\n"));
+  const TempDirectory d("sweep_trajectories");
+  d.write("s.yaml", bowl_sweep("  trajectories: runs\n"));
   ASSERT_EQ(sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string()).code,
             0);
   const auto rows = table(d / "r.csv");
@@ -166,20 +151,20 @@ TEST(Sweep, EachRunsTrajectoryEndsWhereItsRowSays) {
 TEST(Sweep, AnInlineModelFallsAsItShould) {
   // A free particle under gravity g from rest: z(1 s) = -g / 2 (the step
   // equations are exact for a constant force), for each swept g.
-  const fs::path d = scratch("inline");
-  write(d / "s.yaml",
-        "model:\n"
-        "  bodies:\n"
-        "    - {name: p, type: particle, mass: 2.0, position: [0, 0, 0], velocity: [0, 0, 0]}\n"
-        "  effects:\n"
-        "    - {type: gravity, acceleration: [0, 0, -9.81]}\n"
-        "  simulation: {dt: 0.01, duration: 1.0}\n"
-        "parameters:\n"
-        "  - {path: 'effects[gravity].acceleration[2]', values: [-1.0, -9.81, -24.79]}\n"
-        "record:\n"
-        "  quantities:\n"
-        "    - {name: z, body: p, position: z}\n"
-        "    - {name: vz, body: p, velocity: z}\n");
+  const TempDirectory d("sweep_inline");
+  d.write("s.yaml",
+          "model:\n"
+          "  bodies:\n"
+          "    - {name: p, type: particle, mass: 2.0, position: [0, 0, 0], velocity: [0, 0, 0]}\n"
+          "  effects:\n"
+          "    - {type: gravity, acceleration: [0, 0, -9.81]}\n"
+          "  simulation: {dt: 0.01, duration: 1.0}\n"
+          "parameters:\n"
+          "  - {path: 'effects[gravity].acceleration[2]', values: [-1.0, -9.81, -24.79]}\n"
+          "record:\n"
+          "  quantities:\n"
+          "    - {name: z, body: p, position: z}\n"
+          "    - {name: vz, body: p, velocity: z}\n");
   const Result r = sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto rows = table(d / "r.csv");
@@ -190,9 +175,9 @@ TEST(Sweep, AnInlineModelFallsAsItShould) {
     EXPECT_NEAR(std::stod(row.at("vz")), -g, 1e-12 * g) << g;
   }
   // An error in the inline model names the sweep file and the field in it.
-  write(d / "bad.yaml",
-        "model:\n  bodies:\n    - {name: p, type: particle, mass: 2.0, position: [0, 0, 0]}\n"
-        "parameters:\n  - {path: 'bodies[p].mass', values: [1.0, 0.0]}\n");
+  d.write("bad.yaml",
+          "model:\n  bodies:\n    - {name: p, type: particle, mass: 2.0, position: [0, 0, 0]}\n"
+          "parameters:\n  - {path: 'bodies[p].mass', values: [1.0, 0.0]}\n");
   const Result bad =
       sim("sweep " + (d / "bad.yaml").string() + " --out " + (d / "bad.csv").string());
   EXPECT_EQ(bad.code, 2) << bad.out;
@@ -203,8 +188,8 @@ TEST(Sweep, AnInlineModelFallsAsItShould) {
 TEST(Sweep, RowsAgreeWithRunOfTheSameModel) {
   // The sweep steps through the API's Simulation, `run` through simulate():
   // the same model must give the same metrics.
-  const fs::path d = scratch("agree");
-  write(d / "s.yaml", bowl_sweep());
+  const TempDirectory d("sweep_agree");
+  d.write("s.yaml", bowl_sweep());
   ASSERT_EQ(sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string()).code,
             0);
   const auto row = table(d / "r.csv")[3];  // a = 0.5 (the model's own), dt = 0.001
@@ -223,23 +208,23 @@ TEST(Sweep, ReactionPeakAndJointAngleAgreeWithRunOutputs) {
   // The four-bar from a held crank angle and rate: the sweep's peak |F| at
   // joint A and final rocker angle against `run --reactions` / `--joints`
   // of the same model file with the same `initial:` (12 digits there).
-  const fs::path d = scratch("reaction");
+  const TempDirectory d("sweep_reaction");
   std::ifstream src(model("S4_fourbar.yaml"));
   std::stringstream text;
   text << src.rdbuf()
        << "initial:\n  joint_positions: {A: 1.0471975511965976}\n"
           "  joint_velocities: {A: 4.0}\n";
-  write(d / "m.yaml", text.str());
-  write(d / "s.yaml",
-        "model: m.yaml\n"
-        "set: {initial.joint_positions.A: 1.0471975511965976,\n"
-        "      simulation.duration: 1.0}\n"
-        "parameters:\n"
-        "  - {path: initial.joint_velocities.A, values: [1.0, 4.0]}\n"
-        "record:\n"
-        "  quantities:\n"
-        "    - {name: peak, reaction: A, force: magnitude, at: max}\n"
-        "    - {name: rocker, joint: D}\n");
+  d.write("m.yaml", text.str());
+  d.write("s.yaml",
+          "model: m.yaml\n"
+          "set: {initial.joint_positions.A: 1.0471975511965976,\n"
+          "      simulation.duration: 1.0}\n"
+          "parameters:\n"
+          "  - {path: initial.joint_velocities.A, values: [1.0, 4.0]}\n"
+          "record:\n"
+          "  quantities:\n"
+          "    - {name: peak, reaction: A, force: magnitude, at: max}\n"
+          "    - {name: rocker, joint: D}\n");
   ASSERT_EQ(sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string()).code,
             0);
   const auto row = table(d / "r.csv")[1];
@@ -266,8 +251,8 @@ TEST(Sweep, ReactionPeakAndJointAngleAgreeWithRunOutputs) {
 }
 
 TEST(Sweep, AnyNumberOfThreadsWritesTheSameTable) {
-  const fs::path d = scratch("threads");
-  write(d / "s.yaml", bowl_sweep());
+  const TempDirectory d("sweep_threads");
+  d.write("s.yaml", bowl_sweep());
   for (const char* t : {"1", "3"}) {
     const Result r = sim("sweep " + (d / "s.yaml").string() + " --threads " + t + " --out " +
                          (d / (std::string("t") + t + ".csv")).string());
@@ -277,7 +262,7 @@ TEST(Sweep, AnyNumberOfThreadsWritesTheSameTable) {
 }
 
 TEST(Sweep, RandomSamplesAreSeededAndInBounds) {
-  const fs::path d = scratch("random");
+  const TempDirectory d("sweep_random");
   auto sweep = [&](int seed) {
     return "model: " + model("bowl.yaml") +
            "\nset: {simulation.duration: 0.01}\n"
@@ -290,7 +275,7 @@ TEST(Sweep, RandomSamplesAreSeededAndInBounds) {
            "      - {path: 'bodies[particle].mass', uniform: [0.5, 2.0]}\n"
            "      - {path: 'effects[gravity].acceleration[2]', log_uniform: [-20, -1]}\n";
   };
-  write(d / "a.yaml", sweep(1));
+  d.write("a.yaml", sweep(1));
   const Result bad = sim("sweep " + (d / "a.yaml").string() + " --out " + (d / "bad.csv").string());
   EXPECT_EQ(bad.code, 2) << bad.out;  // a log interval must be above 0
   EXPECT_THAT(bad.out, HasSubstr("above 0"));
@@ -300,8 +285,8 @@ TEST(Sweep, RandomSamplesAreSeededAndInBounds) {
     s += "  - path: effects[gravity].acceleration[0]\n    values: [0.0]\n";
     return s;
   };
-  write(d / "a.yaml", fixed(1));
-  write(d / "b.yaml", fixed(2));
+  d.write("a.yaml", fixed(1));
+  d.write("b.yaml", fixed(2));
   for (const char* f : {"a", "b"})
     ASSERT_EQ(sim("sweep " + (d / (std::string(f) + ".yaml")).string() + " -q --out " +
                   (d / (std::string(f) + "1.csv")).string())
@@ -329,10 +314,10 @@ TEST(Sweep, RandomSamplesAreSeededAndInBounds) {
 }
 
 TEST(Sweep, BadParametersAreErrorsBeforeAnyRun) {
-  const fs::path d = scratch("errors");
+  const TempDirectory d("sweep_errors");
   auto expect_error = [&](const std::string& parameters, const std::vector<std::string>& says) {
-    write(d / "s.yaml", "model: " + model("double_pendulum_by_joint_angles.yaml") +
-                            "\nparameters:\n" + parameters);
+    d.write("s.yaml", "model: " + model("double_pendulum_by_joint_angles.yaml") +
+                          "\nparameters:\n" + parameters);
     const Result r = sim("sweep " + (d / "s.yaml").string() + " --out " + (d / "r.csv").string());
     EXPECT_EQ(r.code, 2) << r.out;
     for (const std::string& s : says) EXPECT_THAT(r.out, HasSubstr(s));
@@ -362,11 +347,11 @@ TEST(Sweep, BadParametersAreErrorsBeforeAnyRun) {
 TEST(Sweep, ACombinationOnlyRunningFindsIsAFailedRow) {
   // dt = 0.5 s and a 0.4 s duration are each fine with the other's first
   // value; together the model is invalid: that run's row says why.
-  const fs::path d = scratch("combination");
-  write(d / "s.yaml", "model: " + model("bowl.yaml") +
-                          "\nparameters:\n"
-                          "  - {path: simulation.dt, values: [0.001, 0.5]}\n"
-                          "  - {path: simulation.duration, values: [1.0, 0.4]}\n");
+  const TempDirectory d("sweep_combination");
+  d.write("s.yaml", "model: " + model("bowl.yaml") +
+                        "\nparameters:\n"
+                        "  - {path: simulation.dt, values: [0.001, 0.5]}\n"
+                        "  - {path: simulation.duration, values: [1.0, 0.4]}\n");
   const Result r = sim("sweep " + (d / "s.yaml").string() + " --out " + (d / "r.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_THAT(r.out, HasSubstr("1 failed"));
@@ -381,11 +366,11 @@ TEST(Sweep, ACombinationOnlyRunningFindsIsAFailedRow) {
 TEST(Sweep, AFailedRunIsARowWithItsReason) {
   // The midpoint scheme's energy on the bowl diverges at about 4.2 s (the
   // paper's finding): 2 s complete, 5 s do not.
-  const fs::path d = scratch("failed");
-  write(d / "s.yaml", "model: " + model("bowl.yaml") +
-                          "\nset: {simulation.scheme: midpoint}\n"
-                          "parameters:\n"
-                          "  - {path: simulation.duration, values: [2.0, 5.0]}\n");
+  const TempDirectory d("sweep_failed");
+  d.write("s.yaml", "model: " + model("bowl.yaml") +
+                        "\nset: {simulation.scheme: midpoint}\n"
+                        "parameters:\n"
+                        "  - {path: simulation.duration, values: [2.0, 5.0]}\n");
   const Result r = sim("sweep " + (d / "s.yaml").string() + " --out " + (d / "r.csv").string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto rows = table(d / "r.csv");
@@ -397,8 +382,8 @@ TEST(Sweep, AFailedRunIsARowWithItsReason) {
 }
 
 TEST(Sweep, ExistingTableIsRefusedUnlessResumedOrOverwritten) {
-  const fs::path d = scratch("existing");
-  write(d / "s.yaml", bowl_sweep());
+  const TempDirectory d("sweep_existing");
+  d.write("s.yaml", bowl_sweep());
   const std::string base =
       "sweep " + (d / "s.yaml").string() + " -q --out " + (d / "r.csv").string();
   ASSERT_EQ(sim(base).code, 0);
@@ -407,7 +392,7 @@ TEST(Sweep, ExistingTableIsRefusedUnlessResumedOrOverwritten) {
   EXPECT_THAT(again.out, HasSubstr("--resume continues it"));
   EXPECT_EQ(sim(base + " --overwrite").code, 0);
   // A table of another sweep is not resumed.
-  write(d / "other.yaml", bowl_sweep("    - {name: vx, body: particle, velocity: x}\n"));
+  d.write("other.yaml", bowl_sweep("    - {name: vx, body: particle, velocity: x}\n"));
   const Result other =
       sim("sweep " + (d / "other.yaml").string() + " --resume --out " + (d / "r.csv").string());
   EXPECT_EQ(other.code, 2);
@@ -428,8 +413,8 @@ std::string pendulum_sweep() {
 }
 
 TEST(SweepLong, ResumeAfterAKilledSweepGivesTheSameTable) {
-  const fs::path d = scratch("resume");
-  write(d / "s.yaml", pendulum_sweep());
+  const TempDirectory d("sweep_resume");
+  d.write("s.yaml", pendulum_sweep());
   const std::string out = (d / "r.csv").string();
   ASSERT_EQ(sim("sweep " + (d / "s.yaml").string() + " -q --out " + (d / "full.csv").string()).code,
             0);
@@ -460,7 +445,7 @@ TEST(SweepLong, ResumeAfterAKilledSweepGivesTheSameTable) {
   EXPECT_EQ(read(out), full);
 
   // A row torn by the kill (no line end) is dropped and run again.
-  write(d / "torn.csv", full.substr(0, full.find('\n', full.size() / 2) + 20));
+  d.write("torn.csv", full.substr(0, full.find('\n', full.size() / 2) + 20));
   ASSERT_EQ(
       sim("sweep " + (d / "s.yaml").string() + " -q --resume --out " + (d / "torn.csv").string())
           .code,
@@ -470,12 +455,13 @@ TEST(SweepLong, ResumeAfterAKilledSweepGivesTheSameTable) {
 
 #ifdef MPIEXEC
 TEST(SweepMpi, TwoProcessesWriteTheSameTableAsThreads) {
-  const fs::path d = scratch("mpi");
+  const TempDirectory d("sweep_mpi");
   const std::string sweep = std::string(MODELS_DIR) + "/sweeps/double_pendulum_angles.yaml";
   const Result a = sim("sweep " + sweep + " -q --out " + (d / "a.csv").string());
   ASSERT_EQ(a.code, 0) << a.out;
-  const Result b = shell(std::string(MPIEXEC) + " " + MPIEXEC_FLAGS + " -n 2 " + MULTIBODY_SIM +
-                         " sweep " + sweep + " --out " + (d / "b.csv").string());
+  const Result b = hamilton::testing::run_command(std::string(MPIEXEC) + " " + MPIEXEC_FLAGS +
+                                                  " -n 2 " + MULTIBODY_SIM + " sweep " + sweep +
+                                                  " --out " + (d / "b.csv").string());
   ASSERT_EQ(b.code, 0) << b.out;
   EXPECT_THAT(b.out, HasSubstr("2 MPI processes"));
   EXPECT_GE(data_rows(d / "a.csv"), 16);

@@ -43,6 +43,7 @@
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
+#include "support/temp_directory.hpp"
 
 namespace hamilton {
 namespace {
@@ -103,30 +104,6 @@ class LogCapture {
 
  private:
   std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> sink_;
-};
-
-// A scratch directory for bad files, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    path_ = std::filesystem::temp_directory_path() / ("hamilton_urdf_" + std::to_string(stamp));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string p = (path_ / name).string();
-    std::ofstream(p) << text;
-    return p;
-  }
-
- private:
-  std::filesystem::path path_;
 };
 
 const RigidBody& rigid(const System& s, const std::string& name) {
@@ -756,7 +733,7 @@ std::string robot(const std::vector<std::string>& lines) {
 // Loads `text` from a file in a scratch directory; the error must be one
 // line starting with the file's path. Nothing may reach stdout or stderr.
 std::string error_of(const std::string& text, const std::string& name = "bad.urdf") {
-  const TempDir dir;
+  const testing::TempDirectory dir("urdf");
   const std::string path = dir.write(name, text);
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
@@ -1023,7 +1000,7 @@ TEST(UrdfInclude, YamlElementsNameTheUrdfsJoints) {
 // Loads a YAML model that includes `urdf`, both written to a scratch
 // directory; the message, one line, with the directory shown as "DIR".
 std::string include_error_of(const std::string& yaml, const std::string& urdf = "") {
-  const TempDir dir;
+  const testing::TempDirectory dir("urdf");
   const std::string path = dir.write("model.yaml", yaml);
   if (!urdf.empty()) dir.write("robot.urdf", urdf);
   std::string message = "(loaded)";

@@ -20,6 +20,7 @@
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
 #include "model/yaml_loader.hpp"
+#include "support/temp_directory.hpp"
 
 namespace hamilton {
 namespace {
@@ -71,13 +72,6 @@ std::string error_of(const std::string& text) {
   }
   ADD_FAILURE() << "expected a ModelFileError for:\n" << text;
   return "";
-}
-
-std::filesystem::path fresh_temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("hamilton_loader_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 // ------------------------------------------------------------ good models
@@ -240,9 +234,8 @@ TEST(YamlLoader, LoadModelDispatchesOnTheExtension) {
 // ------------------------------------------------------------- file access
 
 TEST(YamlLoaderFiles, ErrorInARealFileNamesItsPathAndLine) {
-  const auto dir = fresh_temp_dir("real_file");
-  const std::string path = (dir / "heavy.yaml").string();
-  std::ofstream(path) << with_line(4, "    mass: heavy");
+  const testing::TempDirectory dir("loader_real_file");
+  const std::string path = dir.write("heavy.yaml", with_line(4, "    mass: heavy")).string();
   try {
     load_model(path);
     FAIL() << "bad mass accepted";
@@ -253,11 +246,10 @@ TEST(YamlLoaderFiles, ErrorInARealFileNamesItsPathAndLine) {
     EXPECT_EQ(e.column(), 11);
     EXPECT_EQ(e.field(), "bodies[0].mass");
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(YamlLoaderFiles, MissingFileSaysItCannotBeRead) {
-  const auto dir = fresh_temp_dir("missing");
+  const testing::TempDirectory dir("loader_missing");
   const std::string path = (dir / "nowhere.yaml").string();
   try {
     load_yaml_model(path);
@@ -265,7 +257,6 @@ TEST(YamlLoaderFiles, MissingFileSaysItCannotBeRead) {
   } catch (const ModelFileError& e) {
     EXPECT_EQ(std::string(e.what()), path + ": cannot read model file (No such file or directory)");
   }
-  std::filesystem::remove_all(dir);
 }
 
 // -------------------------------------------------------------- bad input
