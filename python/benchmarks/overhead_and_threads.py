@@ -3,8 +3,9 @@
 
 1. overhead: hamilton.simulate() of a long run against the same run by the
    command line (`multibody-sim run -q --summary-json -`, its wall_seconds:
-   the run with its metrics, without process start and loading), and against
-   a Python loop of sim.step();
+   the run with its metrics, without process start and loading), the same
+   with the trajectory written (`--out`, the data simulate() returns), and
+   against a Python loop of sim.step();
 2. threads: two simulate() calls in two Python threads against one alone,
    two one after the other, and two in two processes (no GIL at all: what
    the machine gives two runs at once).
@@ -21,6 +22,7 @@ import concurrent.futures
 import json
 import pathlib
 import subprocess
+import tempfile
 import threading
 import time
 
@@ -29,10 +31,12 @@ import hamilton
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
 
-def cli_seconds(cli, model, duration):
+def cli_seconds(cli, model, duration, csv=None):
+    """wall_seconds of `multibody-sim run`; with csv, writing the trajectory
+    there (--out: t, q, v and the metrics per step, what simulate() returns)."""
     out = subprocess.run([cli, "--log-level", "warn", "run", str(model), "-q", "--duration",
-                          str(duration), "--summary-json", "-"], capture_output=True, text=True,
-                         check=True).stdout
+                          str(duration), "--summary-json", "-"] + (["--out", csv] if csv else []),
+                         capture_output=True, text=True, check=True).stdout
     return json.loads(out)["wall_seconds"]
 
 
@@ -82,10 +86,12 @@ def main():
     hamilton.set_log_level("error")   # not the URDF's joint-limit warning per load
     bowl, ur5 = REPO / "models/bowl.yaml", REPO / "models/urdf/ur5_robot.urdf"
 
+    csv = str(pathlib.Path(tempfile.mkdtemp()) / "trajectory.csv")
     for model, duration in ((bowl, 100.0), (ur5, 2.0)):
-        cli, run, call, loop = [], [], [], []
+        cli, cli_out, run, call, loop = [], [], [], [], []
         for _ in range(args.repeat):
             cli.append(cli_seconds(args.cli, model, duration))
+            cli_out.append(cli_seconds(args.cli, model, duration, csv))
             r, c = simulate_seconds(model, duration)
             run.append(r)
             call.append(c)
@@ -93,6 +99,8 @@ def main():
         steps = round(duration / 1e-3)
         print(f"{model.name}, {steps} steps (min of {args.repeat}, interleaved):")
         print(f"  multibody-sim run (wall_seconds)     {min(cli):8.4f} s")
+        print(f"  multibody-sim run --out (CSV)        {min(cli_out):8.4f} s  "
+              f"({min(cli_out) / min(cli):.3f} x; the trajectory written)")
         print(f"  simulate(): the C++ run, recording  {min(run):8.4f} s  "
               f"({min(run) / min(cli):.3f} x the CLI)")
         print(f"  simulate(): the whole call          {min(call):8.4f} s  "
