@@ -11,7 +11,7 @@ set_tests_properties(study_quick_bowl PROPERTIES
   FIXTURES_REQUIRED study_quick_clean FIXTURES_SETUP study_quick)
 
 add_executable(test_study ${CMAKE_CURRENT_LIST_DIR}/test_study.cpp)
-target_link_libraries(test_study PRIVATE GTest::gtest_main hamilton_build_flags)
+target_link_libraries(test_study PRIVATE GTest::gtest_main hamilton_test_support hamilton_build_flags)
 target_compile_definitions(test_study PRIVATE MULTIBODY_SIM="$<TARGET_FILE:multibody-sim>"
   MODELS_DIR="${PROJECT_SOURCE_DIR}/models" STUDY_QUICK_DIR="${study_quick_dir}")
 add_dependencies(test_study multibody-sim)

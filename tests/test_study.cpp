@@ -8,17 +8,18 @@
 // - the midpoint variant diverges near t = 4.2 s for every dt (the paper).
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "support/run_command.hpp"
+#include "support/temp_directory.hpp"
 
 namespace {
 
@@ -185,21 +186,14 @@ TEST(Study, RunsIdaWithTheDependentRowsLeftOut) {
   const auto at = text.find("type: in_plane_revolute");
   ASSERT_NE(at, std::string::npos);
   text.replace(at, std::string("type: in_plane_revolute").size(), "type: revolute");
-  const fs::path dir =
-      fs::temp_directory_path() / ("msim_study_refuse_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const fs::path model = dir / "fourbar_redundant.yaml";
-  std::ofstream(model) << text;
-  const std::string cmd = std::string(MULTIBODY_SIM) + " --log-level warn study " + model.string() +
-                          " --dts 0.01,0.005 --reference-dt 0.005 --duration 0.05 --schemes "
-                          "endpoint,ida --rtols 1e-6,1e-8 --no-plots --out-dir " +
-                          (dir / "out").string() + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int status = pclose(p);
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << out;
+  const hamilton::testing::TempDirectory dir("study_ida");
+  const fs::path model = dir.write("fourbar_redundant.yaml", text);
+  const auto [code, out] = hamilton::testing::run_command(
+      std::string(MULTIBODY_SIM) + " --log-level warn study " + model.string() +
+      " --dts 0.01,0.005 --reference-dt 0.005 --duration 0.05 --schemes "
+      "endpoint,ida --rtols 1e-6,1e-8 --no-plots --out-dir " +
+      (dir / "out").string());
+  EXPECT_EQ(code, 0) << out;
   EXPECT_EQ(out.find("skipped ida"), std::string::npos) << out;
   const auto rows = read_csv(dir / "out" / "study.csv");
   ASSERT_EQ(rows.size(), 4u);  // two endpoint runs, two IDA runs
@@ -209,7 +203,6 @@ TEST(Study, RunsIdaWithTheDependentRowsLeftOut) {
       EXPECT_LT(std::stod(r.at("position_max_abs")), 1e-6);
     }
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace
