@@ -41,6 +41,7 @@
 #include "support/counting_malloc.hpp"
 #include "support/energy_balance.hpp"
 #include "support/finite_differences.hpp"
+#include "support/model_error.hpp"
 
 namespace hamilton {
 namespace {
@@ -798,18 +799,8 @@ Model load(const std::string& effects) {
                                      effect_registry());
 }
 
-std::string error_of(const std::string& text, const ComponentRegistry& registry) {
-  try {
-    load_yaml_model_from_string(text, "bad.yaml", registry);
-  } catch (const ModelFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ModelFileError for:\n" << text;
-  return "";
-}
-
 std::string error_of(const std::string& effects) {
-  return error_of(std::string(kTwoParticles) + effects, effect_registry());
+  return testing::error_of(std::string(kTwoParticles) + effects, effect_registry());
 }
 
 TEST(EffectsYaml, SpringAndDamperBuildAndRun) {
@@ -1095,7 +1086,7 @@ TEST(EffectsYaml, OtherBadInputs) {
       "joints:\n"
       "  - {name: on, type: point_on_surface, body: p,\n"
       "     surface: {type: torus, major_radius: 1.0, minor_radius: 1.5}}\n";
-  EXPECT_THAT(error_of(torus, effect_registry()),
+  EXPECT_THAT(testing::error_of(torus, effect_registry()),
               StartsWith("bad.yaml:5:62: joints[0].surface.minor_radius: must be less than "
                          "major_radius 1"));
 }

@@ -21,6 +21,7 @@
 #include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
+#include "support/model_error.hpp"
 #include "support/temp_directory.hpp"
 
 namespace hamilton {
@@ -30,15 +31,7 @@ using ::testing::HasSubstr;
 
 const std::string kBowl = HAMILTON_MODELS_DIR "/bowl.yaml";
 
-std::string error_of(const std::string& text) {
-  try {
-    load_yaml_model_from_string(text, "bad.yaml");
-  } catch (const ModelFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ModelFileError for:\n" << text;
-  return "";
-}
+using testing::error_of;
 
 std::string file_error_of(const std::string& path) {
   try {

@@ -13,6 +13,7 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/simulation.hpp"
 #include "model/yaml_loader.hpp"
+#include "support/model_error.hpp"
 #include "support/model_texts.hpp"
 
 namespace hamilton {
@@ -25,15 +26,7 @@ using ::testing::StartsWith;
 // The rod and ball (support/model_texts.hpp), then its initial block.
 const std::string kBase = std::string(testing::kRodAndBall) + "initial:\n";
 
-std::string error_of(const std::string& initial) {
-  try {
-    load_yaml_model_from_string(kBase + initial, "bad.yaml");
-  } catch (const ModelFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ModelFileError for:\n" << initial;
-  return "";
-}
+std::string error_of(const std::string& initial) { return testing::error_of(kBase + initial); }
 
 TEST(YamlJointTargets, StateIsAtTheGivenJointCoordinates) {
   const double angle = 2.9, rate = -1.5;

@@ -20,6 +20,7 @@
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
 #include "model/yaml_loader.hpp"
+#include "support/model_error.hpp"
 #include "support/temp_directory.hpp"
 
 namespace hamilton {
@@ -63,16 +64,7 @@ std::string with_line(int n, const std::string& text) {
 
 std::string with_appended(const std::string& text) { return std::string(kBase) + text; }
 
-// The message of the ModelFileError that loading `text` must throw.
-std::string error_of(const std::string& text) {
-  try {
-    load_yaml_model_from_string(text, "bad.yaml");
-  } catch (const ModelFileError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ModelFileError for:\n" << text;
-  return "";
-}
+using testing::error_of;
 
 // ------------------------------------------------------------ good models
 
