@@ -13,7 +13,9 @@ endmacro()
 hamilton_require(Eigen3 libeigen3-dev 3.3)
 hamilton_require(yaml-cpp libyaml-cpp-dev)
 hamilton_require(spdlog libspdlog-dev)
-hamilton_require(SUNDIALS libsundials-dev COMPONENTS cvode ida nvecserial sunmatrixdense sunlinsoldense sunnonlinsolfixedpoint)
+hamilton_require(SUNDIALS libsundials-dev COMPONENTS cvode ida nvecserial sunmatrixdense sunlinsoldense
+  sunnonlinsolfixedpoint
+  sunmatrixsparse sunlinsolklu)
 hamilton_require(CLI11 libcli11-dev)
 
 include(${CMAKE_CURRENT_LIST_DIR}/SuiteSparseKLU.cmake)

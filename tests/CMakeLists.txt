@@ -36,6 +36,7 @@ hamilton_test(test_redundancy test_redundancy.cpp)
 hamilton_test(test_chain_model test_chain_model.cpp)
 hamilton_test(test_composition test_composition.cpp)
 target_link_libraries(test_composition PRIVATE hamilton_api)
+hamilton_test(test_sparse_baselines test_sparse_baselines.cpp)
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gmock GTest::gtest_main
   hamilton_build_flags)

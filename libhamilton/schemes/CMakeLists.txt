@@ -5,6 +5,8 @@ add_library(hamilton_schemes
   cvode_scheme.cpp
   ida_scheme.cpp
   sundials_support.cpp
+  sundials_sparse.cpp
+  sparse_derivatives.cpp
   scheme_factory.cpp
 )
 target_include_directories(hamilton_schemes PUBLIC
@@ -16,4 +18,5 @@ target_link_libraries(hamilton_schemes
 target_link_libraries(hamilton_schemes PRIVATE
   SUNDIALS::cvode_shared SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-  SUNDIALS::sunnonlinsolfixedpoint_shared)
+  SUNDIALS::sunnonlinsolfixedpoint_shared
+  SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared SuiteSparse::KLU)

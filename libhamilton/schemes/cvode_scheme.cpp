@@ -7,7 +7,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include <Eigen/LU>
+#include <limits>
 #include <stdexcept>
 
 #include "hamilton/errors.hpp"
@@ -15,6 +15,8 @@
 #include "hamilton/redundancy.hpp"
 #include "hamilton/system_evaluator.hpp"
 #include "joints/point_on_surface.hpp"
+#include "src/saddle_point_system.hpp"
+#include "sundials_sparse.hpp"
 #include "sundials_support.hpp"
 
 namespace hamilton {
@@ -44,6 +46,15 @@ class CvodeScheme::Ode {
   virtual void unpack(double t, const double* y, State& s) = 0;
   virtual void check_initial_state(const State&) {}
   virtual std::size_t dropped_rows() const { return 0; }
+  // BDF's Newton matrix I - gamma J of its own (sparse); false: SUNDIALS'
+  // dense one with a difference-quotient Jacobian serves (small forms).
+  virtual bool has_newton_matrix() const { return false; }
+  // Forms and factorizes I - gamma J at (t, y), with J of the last call when
+  // reuse is set: 0, or 1 (recoverable).
+  virtual int newton_setup(double, const double*, double, bool, SUNContext) { return 1; }
+  // x = (I - gamma J)^-1 b with the last setup's matrix, scaled by
+  // 2 / (1 + gamma / gamma_setup) for the gamma of now: 0, or 1 (recoverable).
+  virtual int newton_solve(const double*, double, double*) { return 1; }
 };
 
 // Paper Eqs. 4-7: (x, y, u, v) of one particle on a graph surface z = f(x, y).
@@ -107,21 +118,37 @@ class CvodeScheme::MinimalOde final : public CvodeScheme::Ode {
   Matrix G_;
 };
 
-// y = (q, v); a from [M G^T; G 0] [a; lambda] = [f; -bias].
+// y = (q, v); a from [M G^T; G 0] [a; lambda] = [f; -bias], solved by the
+// sparse saddle-point path of the set-up (saddle_point_system.hpp): O(n) per
+// right-hand side on a chain, where a dense LU was O(n^3).
+//
+// BDF's Newton matrix I - gamma J, J = [0 I; da/dq da/dv], is dense on a
+// chain (a depends on every q through lambda), but it need not be formed.
+// Differentiating K [a; lambda] = [f; -bias] at fixed (a, lambda) gives
+// d[a; lambda] = K^-1 (B_q dq + B_v dv), with B = d/d(q, v) of
+// phi = [f - G^T lambda; -bias - G a] (sparse: each component touches its
+// own coordinates). With w = K^-1 (B_q dq + B_v dv) the system
+//   dq - gamma dv = b1,  dv - gamma w_a = b2
+// condenses to one sparse matrix of K's size (docs/theory.md, baselines):
+//   (K - gamma C [I 0]) w = B_q (b1 + gamma b2) + B_v b2,  C = gamma B_q + B_v,
+// then dv = b2 + gamma w_a, dq = b1 + gamma dv. SUNDIALS' KLU factorizes it.
 class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
  public:
   explicit Index1Ode(const System& system)
       : system_(system),
         evaluator_(system),
+        derivatives_(system),
         n_(system.coordinate_count()),
         m_(system.constraint_count()),
-        K_(Matrix::Zero(n_ + m_, n_ + m_)),
-        G_(m_, n_),
+        f_(n_),
+        bias_(m_),
+        a_(n_),
+        lambda_(m_),
         rhs_(n_ + m_),
-        solution_(n_ + m_),
-        lu_(n_ + m_) {
-    K_.topLeftCorner(n_, n_) = system.mass_matrix();
-  }
+        w_(n_ + m_),
+        B_(n_ + m_, 2 * n_),
+        K_(n_ + m_, n_ + m_),
+        A_(n_ + m_, n_ + m_) {}
 
   int size() const override { return 2 * n_; }
 
@@ -133,61 +160,119 @@ class CvodeScheme::Index1Ode final : public CvodeScheme::Ode {
   int rhs(double t, const double* y, double* ydot) override {
     const ConstMap yv(y, 2 * n_);
     Map rates(ydot, 2 * n_);
-    solve(t, yv.head(n_), yv.tail(n_));
+    if (!solve(t, yv.head(n_), yv.tail(n_))) return 1;
     rates.head(n_) = yv.tail(n_);
-    rates.tail(n_) = solution_.head(n_);
-    return solution_.allFinite() ? 0 : 1;
+    rates.tail(n_) = a_;
+    return a_.allFinite() ? 0 : 1;
   }
 
   void unpack(double t, const double* y, State& s) override {
     const ConstMap yv(y, 2 * n_);
     s.q = yv.head(n_);
     s.v = yv.tail(n_);
-    solve(t, s.q, s.v);
-    s.lambda = solution_.tail(m_);
+    if (!solve(t, s.q, s.v)) {
+      a_.setConstant(std::numeric_limits<double>::quiet_NaN());
+      lambda_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    }
+    s.lambda = lambda_;
   }
 
-  // Partial pivoting keeps the right-hand side free of allocations but needs
-  // a nonsingular matrix. Dependent rows (a closed loop of spatial joints)
-  // are found at the initial state and left out as the endpoint scheme does:
-  // each becomes the row lambda_r = 0, which changes nothing else because
-  // its condition is implied by the rows kept. Anything still singular is
-  // refused with a clear reason.
+  // Dependent rows (a closed loop of spatial joints) are found at the
+  // initial state and left out as the endpoint scheme does: each becomes the
+  // row lambda_r = 0, which changes nothing else because its condition is
+  // implied by the rows kept. Anything still singular is refused with a
+  // clear reason.
   void check_initial_state(const State& s0) override {
     const RedundancyReport redundancy = find_redundant_rows(system_, s0);
     dropped_ = redundancy.dependent_rows;
     log_dropped_rows("cvode", redundancy, m_);
     require_regular_saddle_point("CVODE index-1 form", system_, s0, dropped_);
+    std::vector<bool> active(std::size_t(m_), true);
+    for (const int r : dropped_) active[std::size_t(r)] = false;
+    kkt_ = std::make_unique<SaddlePointSystem>(system_, active);
+    derivatives_.set_skipped_rows(dropped_);
+    // The rows left out fix the Newton matrix's pattern: start it afresh.
+    B_ = SparseAssembly(n_ + m_, 2 * n_);
+    K_ = SparseAssembly(n_ + m_, n_ + m_);
+    A_ = SparseAssembly(n_ + m_, n_ + m_);
+    klu_.reset();
   }
 
-  /// Rows left out, for description().
   std::size_t dropped_rows() const override { return dropped_.size(); }
 
- private:
-  void solve(double t, const VectorView& q, const VectorView& v) {
-    evaluator_.constraint_jacobian(q, t, G_);
-    K_.bottomLeftCorner(m_, n_) = G_;
-    K_.topRightCorner(n_, m_) = G_.transpose();
-    evaluator_.applied_force(q, v, t, rhs_.head(n_));
-    evaluator_.acceleration_bias(q, v, t, rhs_.tail(m_));
-    rhs_.tail(m_) *= -1.0;
-    for (const int r : dropped_) {
-      K_.row(n_ + r).setZero();
-      K_.col(n_ + r).setZero();
-      K_(n_ + r, n_ + r) = 1.0;
-      rhs_[n_ + r] = 0.0;
+  bool has_newton_matrix() const override { return true; }
+
+  int newton_setup(double t, const double* y, double gamma, bool reuse,
+                   SUNContext context) override {
+    if (!reuse || !klu_) {
+      const ConstMap yv(y, 2 * n_);
+      const auto q = yv.head(n_), v = yv.tail(n_);
+      if (!solve(t, q, v) || !a_.allFinite()) return 1;
+      B_.begin();
+      derivatives_.applied_force(q, v, t, B_, 0, 0, 1.0, n_, 1.0);
+      derivatives_.transpose_product_derivative(q, t, lambda_, B_, 0, 0, -1.0);
+      derivatives_.acceleration_rows_derivative(q, v, a_, t, B_, n_, 0, -1.0, n_, -1.0);
+      B_.finish();
+      K_.begin();
+      derivatives_.mass(K_, 0, 0, 1.0);
+      derivatives_.jacobian(q, t, true, K_, 0, n_, 1.0);
+      derivatives_.jacobian(q, t, false, K_, n_, 0, 1.0);
+      for (const int r : dropped_) K_.add(n_ + r, n_ + r, 1.0);
+      K_.finish();
     }
-    lu_.compute(K_);
-    solution_ = lu_.solve(rhs_);
+    A_.begin();
+    K_.for_each([&](int row, int col, double value) { A_.add(row, col, value); });
+    B_.for_each([&](int row, int col, double value) {
+      if (col < n_)
+        A_.add(row, col, -gamma * gamma * value);
+      else
+        A_.add(row, col - n_, -gamma * value);
+    });
+    A_.finish();
+    gamma_ = gamma;
+    if (!klu_) klu_ = std::make_unique<SundialsKlu>(A_, context);
+    return klu_->factorize(A_) == 0 ? 0 : 1;
+  }
+
+  int newton_solve(const double* b, double gamma_now, double* x) override {
+    const ConstMap b1(b, n_), b2(b + n_, n_);
+    Map dq(x, n_), dv(x + n_, n_);
+    // B [b1 + gamma b2; b2], with dq and dv as scratch for the stacked vector.
+    dq = b1 + gamma_ * b2;
+    dv = b2;
+    rhs_.setZero();
+    B_.multiply_add(ConstMap(x, 2 * n_), 1.0, rhs_);
+    if (!klu_ || klu_->solve(rhs_.data(), w_.data()) != 0 || !w_.allFinite()) return 1;
+    dv = b2 + gamma_ * w_.head(n_);
+    dq = b1 + gamma_ * dv;
+    if (gamma_now > 0.0 && gamma_now != gamma_) {
+      Map(x, 2 * n_) *= 2.0 / (1.0 + gamma_now / gamma_);
+    }
+    return 0;
+  }
+
+ private:
+  // a and lambda at (t, q, v); false when the matrix is singular there.
+  bool solve(double t, const VectorView& q, const VectorView& v) {
+    kkt_->set_configuration(q, t);
+    if (kkt_->factorize() != FactorStatus::Ok) return false;
+    evaluator_.applied_force(q, v, t, f_);
+    evaluator_.acceleration_bias(q, v, t, bias_);
+    bias_ *= -1.0;
+    kkt_->solve(f_, bias_, a_, lambda_);
+    return true;
   }
 
   const System& system_;
   SystemEvaluator evaluator_;
+  ComponentDerivatives derivatives_;
   int n_, m_;
-  Matrix K_, G_;
-  Vector rhs_, solution_;
-  Eigen::PartialPivLU<Matrix> lu_;
+  Vector f_, bias_, a_, lambda_, rhs_, w_;
+  std::unique_ptr<SaddlePointSystem> kkt_;
   std::vector<int> dropped_;  // dependent rows, left out (lambda = 0)
+  SparseAssembly B_, K_, A_;  // B = dphi/d(q, v); A from K and B
+  double gamma_ = 0.0;
+  std::unique_ptr<SundialsKlu> klu_;
 };
 
 // Owns the SUNDIALS objects; they all hang off one context per scheme, so
@@ -202,6 +287,8 @@ class CvodeScheme::Integrator {
       nonlinear_solver_ = SUNNonlinSol_FixedPoint(y_, 0, context_);
       if (!nonlinear_solver_)
         throw std::runtime_error("CVODE: cannot create the fixed-point solver");
+    } else if (ode.has_newton_matrix()) {
+      linear_solver_ = embedded_newton_solver();
     } else {
       matrix_ = SUNDenseMatrix(ode.size(), ode.size(), context_);
       linear_solver_ = matrix_ ? SUNLinSol_Dense(y_, matrix_, context_) : nullptr;
@@ -239,6 +326,9 @@ class CvodeScheme::Integrator {
       check(CVodeSetNonlinearSolver(memory_, nonlinear_solver_), "CVodeSetNonlinearSolver");
     else
       check(CVodeSetLinearSolver(memory_, linear_solver_, matrix_), "CVodeSetLinearSolver");
+    if (linear_solver_ && !matrix_)
+      check(CVodeSetPreconditioner(memory_, &Integrator::newton_setup, nullptr),
+            "CVodeSetPreconditioner");
   }
 
   bool started() const { return memory_ != nullptr; }
@@ -260,6 +350,65 @@ class CvodeScheme::Integrator {
   }
 
  private:
+  // A linear solver of SUNDIALS' matrix-free kind whose solve is exact: the
+  // ODE form holds and factorizes its own sparse Newton matrix. CVODE hands
+  // its state, gamma and whether the Jacobian may be reused only to a
+  // preconditioner set-up, so that is where the matrix is formed; the
+  // solver's setup calls it (a "matrix-embedded" solver would get no setup
+  // call at all), its solve solves exactly and, as CVODE does for its direct
+  // solvers, scales the correction when gamma has moved since the set-up.
+  SUNLinearSolver embedded_newton_solver() {
+    SUNLinearSolver solver = SUNLinSolNewEmpty(context_);
+    if (!solver) throw std::runtime_error("CVODE: cannot create the sparse Newton solver");
+    solver->content = this;
+    solver->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_ITERATIVE; };
+    // Products with the Newton matrix are not needed: the solve is exact.
+    solver->ops->setatimes = [](SUNLinearSolver, void*, SUNATimesFn) { return int(SUNLS_SUCCESS); };
+    solver->ops->setpreconditioner = [](SUNLinearSolver s, void* data, SUNPSetupFn setup,
+                                        SUNPSolveFn) {
+      auto* self = static_cast<Integrator*>(s->content);
+      self->newton_setup_data_ = data;
+      self->newton_setup_ = setup;
+      return int(SUNLS_SUCCESS);
+    };
+    solver->ops->setup = [](SUNLinearSolver s, SUNMatrix) {
+      auto* self = static_cast<Integrator*>(s->content);
+      if (!self->newton_setup_) return int(SUNLS_PSET_FAIL_UNREC);
+      const int flag = self->newton_setup_(self->newton_setup_data_);
+      return flag == 0  ? int(SUNLS_SUCCESS)
+             : flag > 0 ? int(SUNLS_PSET_FAIL_REC)
+                        : int(SUNLS_PSET_FAIL_UNREC);
+    };
+    solver->ops->solve = [](SUNLinearSolver s, SUNMatrix, N_Vector x, N_Vector b, sunrealtype) {
+      auto* self = static_cast<Integrator*>(s->content);
+      sunrealtype gamma = 0.0;
+      CVodeGetCurrentGamma(self->memory_, &gamma);
+      const int flag = guarded_callback(self->messages_, "Newton solve", [&] {
+        return self->ode_.newton_solve(N_VGetArrayPointer(b), gamma, N_VGetArrayPointer(x));
+      });
+      return flag == 0  ? int(SUNLS_SUCCESS)
+             : flag > 0 ? int(SUNLS_PACKAGE_FAIL_REC)
+                        : int(SUNLS_PACKAGE_FAIL_UNREC);
+    };
+    solver->ops->free = [](SUNLinearSolver s) {
+      s->content = nullptr;
+      SUNLinSolFreeEmpty(s);
+      return int(SUNLS_SUCCESS);
+    };
+    return solver;
+  }
+
+  // I - gamma J at CVODE's (t, y); jok: the Jacobian of the last call may be reused.
+  static int newton_setup(sunrealtype t, N_Vector y, N_Vector, sunbooleantype jok,
+                          sunbooleantype* jcur, sunrealtype gamma, void* user_data) {
+    auto* self = static_cast<Integrator*>(user_data);
+    return guarded_callback(self->messages_, "Newton matrix", [&] {
+      const bool reuse = jok == SUNTRUE;
+      *jcur = reuse ? SUNFALSE : SUNTRUE;
+      return self->ode_.newton_setup(t, N_VGetArrayPointer(y), gamma, reuse, self->context_);
+    });
+  }
+
   static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) {
     auto* self = static_cast<Integrator*>(user_data);
     return guarded_callback(self->messages_, "right-hand side", [&] {
@@ -278,6 +427,8 @@ class CvodeScheme::Integrator {
   SUNNonlinearSolver nonlinear_solver_ = nullptr;
   void* memory_ = nullptr;
   SundialsMessages messages_{CV_WARNING};
+  SUNPSetupFn newton_setup_ = nullptr;  // CVODE's, which calls newton_setup()
+  void* newton_setup_data_ = nullptr;
 };
 
 bool CvodeScheme::minimal_form_applies(const System& system, std::string* why_not) {
@@ -326,8 +477,11 @@ CvodeScheme::~CvodeScheme() = default;
 std::string CvodeScheme::description() const {
   const bool adams = options_.method == CvodeOptions::Method::Adams;
   const bool minimal = options_.form == CvodeOptions::Form::Minimal;
-  return std::string("CVODE ") + (adams ? "Adams (fixed point)" : "BDF (Newton, dense)") + ", " +
-         (minimal ? "minimal coordinates" : "index-1 ODE") + ", rtol " +
+  return std::string("CVODE ") +
+         (adams     ? "Adams (fixed point)"
+          : minimal ? "BDF (Newton, dense)"
+                    : "BDF (Newton, sparse KLU)") +
+         ", " + (minimal ? "minimal coordinates" : "index-1 ODE") + ", rtol " +
          format_number(options_.rtol) + ", atol " + format_number(options_.atol) +
          (ode_->dropped_rows()
               ? ", " + std::to_string(ode_->dropped_rows()) + " redundant rows dropped"

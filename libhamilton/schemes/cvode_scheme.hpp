@@ -19,8 +19,12 @@
 // Auto picks Minimal where it applies, otherwise Index1.
 //
 // Adams uses the fixed-point nonlinear solver (as LSODE's nonstiff Adams
-// option, the paper's choice); BDF uses Newton with the dense direct linear
-// solver and a difference-quotient Jacobian.
+// option, the paper's choice); BDF uses Newton. In the index-1 form the
+// right-hand side solves the saddle-point system sparsely and BDF's Newton
+// matrix is condensed to one sparse matrix of its size, factorized by
+// SUNDIALS' KLU (cvode_scheme.cpp, docs/theory.md, baselines): O(n) per
+// step on a chain. The minimal form (4 unknowns) keeps the dense direct
+// solver with a difference-quotient Jacobian.
 //
 // Defaults: rtol = 1e-8 and atol = 1e-10 (one absolute tolerance for every
 // component, m or m/s), at most 1e5 internal steps per output interval.

@@ -3,8 +3,6 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 #include <stdexcept>
 #include <vector>
@@ -14,6 +12,7 @@
 #include "hamilton/logging.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/system_evaluator.hpp"
+#include "sundials_sparse.hpp"
 #include "sundials_support.hpp"
 
 namespace hamilton {
@@ -25,25 +24,30 @@ using Map = Eigen::Map<Vector>;
 
 }  // namespace
 
-// F(t, Y, Y') for Y = (q, v, Lambda[, Mu]) (ida_scheme.hpp).
+// F(t, Y, Y') for Y = (q, v, Lambda[, Mu]) (ida_scheme.hpp), and its Newton
+// matrix dF/dY + c_j dF/dY', both assembled component by component
+// (sparse_derivatives.hpp): O(n) per evaluation on a chain.
 class IdaScheme::Residual {
  public:
   Residual(const System& system, IdaOptions::Form form)
-      : evaluator_(system),
-        mass_(system.mass_matrix()),
+      : system_(system),
+        evaluator_(system),
+        derivatives_(system),
         n_(system.coordinate_count()),
         m_(system.constraint_count()),
         ggl_(form == IdaOptions::Form::Ggl),
         f_(n_),
-        g_(m_),
-        g_t_(m_),
-        G_(m_, n_) {}
+        jacobian_(size(), size()) {}
 
   int size() const { return 2 * n_ + (ggl_ ? 2 * m_ : m_); }
   int coordinates() const { return n_; }
   int constraints() const { return m_; }
   bool ggl() const { return ggl_; }
-  void set_dropped(std::vector<int> rows) { dropped_ = std::move(rows); }
+  void set_dropped(std::vector<int> rows) {
+    dropped_ = std::move(rows);
+    derivatives_.set_skipped_rows(dropped_);
+    jacobian_ = SparseAssembly(size(), size());
+  }
   std::size_t dropped() const { return dropped_.size(); }
 
   // 0 on success, 1 when the values are not finite (IDA retries a smaller step).
@@ -53,24 +57,17 @@ class IdaScheme::Residual {
     const auto q = Y.head(n_), v = Y.segment(n_, n_);
     const auto lambda = Yp.segment(2 * n_, m_);
     evaluator_.applied_force(q, v, t, f_);
-    evaluator_.constraint_jacobian(q, t, G_);
-    evaluator_.constraint_time_derivative(q, t, g_t_);
-    if (ggl_) evaluator_.constraints(q, t, g_);
-    for (const int k : dropped_) {
-      G_.row(k).setZero();
-      g_t_[k] = 0.0;
-      g_[k] = 0.0;
-    }
     R.head(n_) = Yp.head(n_) - v;
-    if (ggl_) R.head(n_).noalias() += G_.transpose() * Yp.tail(m_);
+    if (ggl_) derivatives_.transpose_times(q, t, Yp.tail(m_), R.head(n_));
     auto momentum = R.segment(n_, n_);
-    momentum.noalias() = mass_ * Yp.segment(n_, n_);
+    for (const auto& body : system_.bodies()) {
+      const int o = body->offset(), k = body->coordinate_count();
+      momentum.segment(o, k).noalias() = body->mass_matrix() * Yp.segment(n_ + o, k);
+    }
     momentum -= f_;
-    momentum.noalias() += G_.transpose() * lambda;
-    auto velocity_constraint = R.segment(2 * n_, m_);
-    velocity_constraint.noalias() = G_ * v;
-    velocity_constraint += g_t_;
-    if (ggl_) R.tail(m_) = g_;
+    derivatives_.transpose_times(q, t, lambda, momentum);
+    derivatives_.velocity_rows(q, v, t, R.segment(2 * n_, m_));
+    if (ggl_) evaluator_.constraints(q, t, R.tail(m_));
     // A dependent row's multipliers are zero.
     for (const int k : dropped_) {
       R[2 * n_ + k] = Y[2 * n_ + k];
@@ -79,14 +76,50 @@ class IdaScheme::Residual {
     return R.allFinite() ? 0 : 1;
   }
 
+  // dF/dY + c_j dF/dY' at (t, Y, Y'), into jacobian() (its pattern is fixed
+  // by the first call).
+  void newton_matrix(double t, double cj, const double* y, const double* yp) {
+    const ConstMap Y(y, size()), Yp(yp, size());
+    const auto q = Y.head(n_), v = Y.segment(n_, n_);
+    const auto lambda = Yp.segment(2 * n_, m_);
+    SparseAssembly& J = jacobian_;
+    const int mu_col = 2 * n_ + m_;
+    J.begin();
+    // R1 = q' - v [+ G^T mu'].
+    for (int i = 0; i < n_; ++i) {
+      J.add(i, i, cj);
+      J.add(i, n_ + i, -1.0);
+    }
+    if (ggl_) {
+      derivatives_.transpose_product_derivative(q, t, Yp.tail(m_), J, 0, 0, 1.0);
+      derivatives_.jacobian(q, t, true, J, 0, mu_col, cj);
+    }
+    // R2 = M v' - f + G^T lambda.
+    derivatives_.mass(J, n_, n_, cj);
+    derivatives_.applied_force(q, v, t, J, n_, 0, -1.0, n_, -1.0);
+    derivatives_.transpose_product_derivative(q, t, lambda, J, n_, 0, 1.0);
+    derivatives_.jacobian(q, t, true, J, n_, 2 * n_, cj);
+    // R3 = G v + g_t [, R4 = g].
+    derivatives_.velocity_rows_derivative(q, v, t, J, 2 * n_, 0, 1.0);
+    derivatives_.jacobian(q, t, false, J, 2 * n_, n_, 1.0);
+    if (ggl_) derivatives_.jacobian(q, t, false, J, mu_col, 0, 1.0);
+    for (const int k : dropped_) {
+      J.add(2 * n_ + k, 2 * n_ + k, 1.0);
+      if (ggl_) J.add(mu_col + k, mu_col + k, 1.0);
+    }
+    J.finish();
+  }
+  const SparseAssembly& jacobian() const { return jacobian_; }
+
  private:
+  const System& system_;
   SystemEvaluator evaluator_;
-  Matrix mass_;
+  ComponentDerivatives derivatives_;
   int n_, m_;
   bool ggl_;
-  Vector f_, g_, g_t_;
-  Matrix G_;
+  Vector f_;
   std::vector<int> dropped_;
+  SparseAssembly jacobian_;
 };
 
 // Owns the SUNDIALS objects; they all hang off one context per scheme, so
@@ -100,9 +133,7 @@ class IdaScheme::Integrator {
     y_ = N_VNew_Serial(size, context_);
     yp_ = y_ ? N_VNew_Serial(size, context_) : nullptr;
     id_ = yp_ ? N_VNew_Serial(size, context_) : nullptr;
-    matrix_ = id_ ? SUNDenseMatrix(size, size, context_) : nullptr;
-    linear_solver_ = matrix_ ? SUNLinSol_Dense(y_, matrix_, context_) : nullptr;
-    if (!linear_solver_) throw std::runtime_error("IDA: cannot allocate vectors and solver");
+    if (!id_) throw std::runtime_error("IDA: cannot allocate vectors");
     // q and v are differential; the integrated multipliers stay out of the error test.
     Map id(N_VGetArrayPointer(id_), size);
     id.setZero();
@@ -110,9 +141,7 @@ class IdaScheme::Integrator {
   }
 
   ~Integrator() {
-    IDAFree(&memory_);
-    if (linear_solver_) SUNLinSolFree(linear_solver_);
-    if (matrix_) SUNMatDestroy(matrix_);
+    release_solver();
     for (N_Vector v : {id_, yp_, y_})
       if (v) N_VDestroy(v);
     SUNContext_Free(&context_);
@@ -131,10 +160,13 @@ class IdaScheme::Integrator {
     Yp.head(n) = s0.v;
     Yp.segment(n, n) = a;
     Yp.segment(2 * n, residual_.constraints()) = lambda;
-    if (memory_) {
-      check(IDAReInit(memory_, s0.t, y_, yp_), "IDAReInit");
-      return;
-    }
+    // The Newton matrix's pattern (it may change with the rows left out)
+    // fixes the KLU solver's: a new start makes a new solver.
+    release_solver();
+    residual_.newton_matrix(s0.t, 1.0, N_VGetArrayPointer(y_), N_VGetArrayPointer(yp_));
+    matrix_ = make_sparse_matrix(residual_.jacobian(), context_);
+    linear_solver_ = SUNLinSol_KLU(y_, matrix_, context_);
+    if (!linear_solver_) throw std::runtime_error("IDA: cannot create the KLU solver");
     memory_ = IDACreate(context_);
     if (!memory_) throw std::runtime_error("IDA: IDACreate failed");
     check(IDAInit(memory_, &Integrator::residual, s0.t, y_, yp_), "IDAInit");
@@ -146,6 +178,7 @@ class IdaScheme::Integrator {
     check(IDASetId(memory_, id_), "IDASetId");
     check(IDASetSuppressAlg(memory_, SUNTRUE), "IDASetSuppressAlg");
     check(IDASetLinearSolver(memory_, linear_solver_, matrix_), "IDASetLinearSolver");
+    check(IDASetJacFn(memory_, &Integrator::jacobian), "IDASetJacFn");
   }
 
   bool started() const { return memory_ != nullptr; }
@@ -172,6 +205,25 @@ class IdaScheme::Integrator {
       return self->residual_.evaluate(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
                                       N_VGetArrayPointer(r));
     });
+  }
+
+  static int jacobian(sunrealtype t, sunrealtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix J,
+                      void* user_data, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Integrator*>(user_data);
+    return guarded_callback(self->messages_, "Newton matrix", [&] {
+      self->residual_.newton_matrix(t, cj, N_VGetArrayPointer(y), N_VGetArrayPointer(yp));
+      copy_to_sparse_matrix(self->residual_.jacobian(), J);
+      return 0;
+    });
+  }
+
+  void release_solver() {
+    IDAFree(&memory_);
+    memory_ = nullptr;
+    if (linear_solver_) SUNLinSolFree(linear_solver_);
+    if (matrix_) SUNMatDestroy(matrix_);
+    linear_solver_ = nullptr;
+    matrix_ = nullptr;
   }
 
   static void check(int flag, const char* call) { check_sundials_flag("IDA", flag, call); }

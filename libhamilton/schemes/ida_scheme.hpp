@@ -30,7 +30,8 @@
 // the endpoint scheme and CVODE do: each becomes Lambda_r = 0 (and Mu_r = 0),
 // its condition implied by the rows kept; they are logged and counted in
 // description(). A matrix [M G^T; G 0] still singular without them is
-// refused. Dense direct linear solver, difference-quotient Jacobian.
+// refused. Newton matrix dF/dY + c_j dF/dY' assembled sparse, component by
+// component (sparse_derivatives.hpp), and factorized by SUNDIALS' KLU.
 // state().lambda is IDA's Lambda' at the output time (interpolated, like q and v).
 //
 // Defaults are the CVODE baseline's, so that the two compare at equal

@@ -6,8 +6,14 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "src/saddle_point_system.hpp"
 
 namespace hamilton {
+
+namespace {
+// Up to this many unknowns the regularity check is a dense rank.
+constexpr int kDenseRankLimit = 300;
+}  // namespace
 
 void check_sundials_flag(const char* solver, int flag, const char* call) {
   if (flag < 0)
@@ -52,6 +58,22 @@ void require_regular_saddle_point(const std::string& who, const System& system, 
                                   const std::vector<int>& dropped) {
   const int n = system.coordinate_count();
   const int m = system.constraint_count();
+  const std::string reason =
+      who + ": the matrix [M G^T; G 0] is singular at t = " + format_number(s.t) + " s (";
+  const std::string advice = std::to_string(dropped.size()) +
+                             " dependent rows left out): M must be positive definite on the "
+                             "null space of the constraint rows";
+  // Small systems: a dense rank, which the message can name. Large ones:
+  // the sparse factorization of the set-up (O(n) on a chain; a dense LU of
+  // the 200-rod chain's 4,600 unknowns took minutes).
+  if (n + m > kDenseRankLimit) {
+    std::vector<bool> active(std::size_t(m), true);
+    for (const int r : dropped) active[std::size_t(r)] = false;
+    SaddlePointSystem kkt(system, active);
+    kkt.set_configuration(s.q, s.t);
+    if (kkt.factorize() == FactorStatus::Ok) return;
+    throw ModelError(reason + advice);
+  }
   Matrix G(m, n);
   system.constraint_jacobian(s.q, s.t, G);
   Matrix K = Matrix::Zero(n + m, n + m);
@@ -65,11 +87,8 @@ void require_regular_saddle_point(const std::string& who, const System& system, 
   }
   const Eigen::FullPivLU<Matrix> lu(K);
   if (lu.rank() == n + m) return;
-  throw ModelError(who + ": the matrix [M G^T; G 0] is singular at t = " + format_number(s.t) +
-                   " s (rank " + std::to_string(lu.rank()) + " of " + std::to_string(n + m) + ", " +
-                   std::to_string(dropped.size()) +
-                   " dependent rows left out): M must be positive definite on the null space "
-                   "of the constraint rows");
+  throw ModelError(reason + "rank " + std::to_string(lu.rank()) + " of " + std::to_string(n + m) +
+                   ", " + advice);
 }
 
 }  // namespace hamilton
