@@ -5,7 +5,7 @@
 # docs/accuracy-cost/<model>/. Run from the repo root after building
 # (cmake --build build). The five take about 2.2 minutes on the 2-core
 # machine at load ~1 (bowl 2 s ... 10-link chain 86 s, 2026-12-15); pass
-# model names (bowl S2 S3 S4 ur5) to run only some.
+# model names (bowl S2 S3 S3_50 S4 ur5) to run only some.
 set -euo pipefail
 sim=${MULTIBODY_SIM:-build/apps/multibody-sim/multibody-sim}
 out=docs/accuracy-cost
@@ -19,7 +19,7 @@ run() {
   echo "== $name took $((SECONDS - t0)) s"
 }
 models=("$@")
-[ ${#models[@]} -eq 0 ] && models=(bowl S2 S4 ur5 S3)
+[ ${#models[@]} -eq 0 ] && models=(bowl S2 S4 ur5 S3 S3_50)
 for m in "${models[@]}"; do
   case $m in
     bowl) run bowl models/bowl.yaml --dt-range 0.04,0.0003125 --reference-dt 0.0025 \
@@ -33,6 +33,8 @@ for m in "${models[@]}"; do
            --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9 ;;
     S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.005,0.000625 \
           --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
-    *) echo "unknown model '$m' (bowl S2 S3 S4 ur5)" >&2; exit 2 ;;
+    S3_50) run S3_chain_N50 models/S3_chain_N50.yaml --duration 1 --dt-range 0.005,0.000625 \
+          --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
+    *) echo "unknown model '$m' (bowl S2 S3 S3_50 S4 ur5)" >&2; exit 2 ;;
   esac
 done

@@ -175,13 +175,16 @@ Endpoint run_to(const std::string& model, double t_end, double dt, const SchemeS
   return out;
 }
 
-// The independent solution: CVODE BDF at rtol 1e-13, atol 1e-15.
+// The independent solution: CVODE Adams at rtol 3e-16, atol 1e-18 (the
+// index-1 ODE; the bowl: the constraint-eliminated minimal coordinates).
+// Adams reaches 3.4e-14 (S2) .. 1.3e-15 (bowl) of the order-8 run there;
+// BDF at rtol 1e-13 only 1.4e-11, too coarse to judge order 6.
 SchemeSpec tight_cvode() {
   SchemeSpec s;
   s.name = "cvode";
-  s.cvode_method = "bdf";
-  s.rtol = 1e-13;
-  s.atol = 1e-15;
+  s.cvode_method = "adams";
+  s.rtol = 3e-16;
+  s.atol = 1e-18;
   return s;
 }
 
@@ -193,36 +196,44 @@ SchemeSpec endpoint_of_order(int order) {
 
 double distance(const State& a, const State& b) { return (a.q - b.q).cwiseAbs().maxCoeff(); }
 
-class OrderOn : public testing::TestWithParam<const char*> {};
+// A model and the step pair at which order 6 is judged: dt = 1e-2 and 5e-3
+// where its error there lies above round-off; on S1 and the bowl order 6 is
+// at 8e-14 and 2.6e-15 already at dt = 1e-2 / 5e-3 (round-off of 1 s of
+// steps), so it is judged at larger steps (docs/theory.md).
+struct OrderCase {
+  const char* file;
+  double order6_dt;  // and order6_dt / 2
+};
 
-std::string order_model_label(const testing::TestParamInfo<const char*>& p) {
-  const std::string n = p.param;
+class OrderOn : public testing::TestWithParam<OrderCase> {};
+
+std::string order_model_label(const testing::TestParamInfo<OrderCase>& p) {
+  const std::string n = p.param.file;
   return n.substr(0, std::min(n.find('_'), n.find('.')));
 }
 
-// Order 4 between dt = 1e-2 and 5e-3, against CVODE BDF at rtol
-// 1e-13 (its own error bounded by its distance from the order-8 run, which
-// must lie far below the errors judged); the invariants exact at each.
-TEST_P(OrderOn, Order4AgainstATightCvodeRun) {
-  const std::string model = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam();
+// Orders 4 (dt = 1e-2, 5e-3) and 6 against the tight CVODE run (its own
+// error bounded by its distance from the order-8 run, which must lie far
+// below the errors judged); the invariants exact at each.
+TEST_P(OrderOn, Orders4And6AgainstATightCvodeRun) {
+  const std::string model = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam().file;
   const double T = 1.0;
   const SchemeSpec cvode = tight_cvode();
   const Endpoint reference = run_to(model, T, 0.1, cvode);
   ASSERT_TRUE(reference.ok);
   const Endpoint o8 = run_to(model, T, 2.5e-3, endpoint_of_order(8));
   const double reference_error = distance(o8.state, reference.state);
-  // Order 6 and 8 compositions observe order 4 on constrained models
-  // (docs/theory.md): only order 4 is held to its order here.
-  for (int order : {4}) {
-    const Endpoint coarse = run_to(model, T, 1e-2, endpoint_of_order(order));
-    const Endpoint fine = run_to(model, T, 5e-3, endpoint_of_order(order));
+  for (int order : {4, 6}) {
+    const double dt = order == 4 ? 1e-2 : GetParam().order6_dt;
+    const Endpoint coarse = run_to(model, T, dt, endpoint_of_order(order));
+    const Endpoint fine = run_to(model, T, dt / 2, endpoint_of_order(order));
     ASSERT_TRUE(coarse.ok && fine.ok);
     const double e1 = distance(coarse.state, reference.state);
     const double e2 = distance(fine.state, reference.state);
     std::printf(
-        "%s order %d: error %.3e at 1e-2, %.3e at 5e-3 (rate %.2f); reference %.1e; "
+        "%s order %d: error %.3e at %g, %.3e at %g (rate %.2f); reference %.1e; "
         "|dE| %.1e, |g| %.1e\n",
-        GetParam(), order, e1, e2, std::log2(e1 / e2), reference_error,
+        GetParam().file, order, e1, dt, e2, dt / 2, std::log2(e1 / e2), reference_error,
         std::max(coarse.max_dE, fine.max_dE), std::max(coarse.max_g, fine.max_g));
     EXPECT_LT(reference_error, 0.05 * e2) << "the reference cannot judge order " << order;
     EXPECT_NEAR(std::log2(e1 / e2), order, 0.3) << "order " << order;
@@ -232,8 +243,10 @@ TEST_P(OrderOn, Order4AgainstATightCvodeRun) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, OrderOn,
-                         testing::Values("S1_pendulum.yaml", "S2_double_pendulum.yaml",
-                                         "S4_fourbar.yaml", "bowl.yaml"),
+                         testing::Values(OrderCase{"S1_pendulum.yaml", 0.08},
+                                         OrderCase{"S2_double_pendulum.yaml", 1e-2},
+                                         OrderCase{"S4_fourbar.yaml", 1e-2},
+                                         OrderCase{"bowl.yaml", 0.04}),
                          order_model_label);
 
 // The goal: --adaptive --rtol 1e-8 on the double pendulum (order 4,

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
       ->add_option("--order", run.overrides.order,
                    "endpoint: order of the step, 2 (default; 4 with --adaptive), 4, 6 or 8 "
                    "(symmetric compositions of endpoint steps: energy and constraints stay "
-                   "exact; on constrained models 6 and 8 observe order 4, docs/theory.md)")
+                   "exact; docs/theory.md)")
       ->check(CLI::IsMember({2, 4, 6, 8}));
   run_cmd->add_flag("--adaptive", run.overrides.adaptive,
                     "endpoint: adaptive step size by step doubling with --rtol/--atol; --dt is "

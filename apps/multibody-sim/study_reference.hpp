@@ -27,7 +27,7 @@ struct Reference {
 
 // Throws ModelError when the endpoint scheme fails on the model (no
 // reference, no study).
-// `order`: of the endpoint runs (2 or 4; 6 and 8 observe 4 on constrained models).
+// `order`: of the endpoint runs (2, 4, 6 or 8).
 Reference endpoint_reference(const hamilton::Model& model, const Overrides& overrides, double h,
                              double sample_dt, int order, bool progress);
 
