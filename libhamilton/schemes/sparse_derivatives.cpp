@@ -152,15 +152,23 @@ void ComponentDerivatives::applied_force(const VectorView& q, const VectorView& 
   }
 }
 
+Eigen::Block<Matrix> ComponentDerivatives::local_jacobian(std::size_t i, const VectorView& q,
+                                                          double t) {
+  const Constraint& con = *system_.constraints()[i];
+  Local& b = constraints_[i];
+  gather(con, q, b.q);
+  auto G = b.block.topRows(con.rows());
+  con.jacobian(b.q, t, G);
+  return G;
+}
+
 void ComponentDerivatives::jacobian(const VectorView& q, double t, bool transposed,
                                     SparseAssembly& out, int row0, int col0, double scale) {
   for (std::size_t i = 0; i < constraints_.size(); ++i) {
     const Constraint& con = *system_.constraints()[i];
     Local& b = constraints_[i];
     const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    gather(con, q, b.q);
-    auto G = b.block.topRows(rows);
-    con.jacobian(b.q, t, G);
+    const auto G = local_jacobian(i, q, t);
     const auto& d = con.dofs();
     for (int r = 0; r < rows; ++r) {
       if (skip_[std::size_t(r0 + r)]) continue;
@@ -267,9 +275,7 @@ void ComponentDerivatives::transpose_times(const VectorView& q, double t, const 
     const Constraint& con = *system_.constraints()[i];
     Local& b = constraints_[i];
     const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    gather(con, q, b.q);
-    auto G = b.block.topRows(rows);
-    con.jacobian(b.q, t, G);
+    const auto G = local_jacobian(i, q, t);
     for (int r = 0; r < rows; ++r) b.mu[r] = skip_[std::size_t(r0 + r)] ? 0.0 : x[r0 + r];
     b.out.head(L).noalias() = G.transpose() * b.mu;
     const auto& d = con.dofs();

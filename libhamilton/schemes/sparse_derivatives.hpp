@@ -98,6 +98,8 @@ class ComponentDerivatives {
     Vector q, v, a, mu, out, out2;
     Matrix block, block2;
   };
+  // Constraint i's G at q (q gathered into its buffers' q), in its buffers.
+  Eigen::Block<Matrix> local_jacobian(std::size_t i, const VectorView& q, double t);
   const System& system_;
   std::vector<char> skip_;  // per constraint row
   std::vector<Local> potentials_, forces_, constraints_;
