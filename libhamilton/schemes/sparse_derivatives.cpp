@@ -166,7 +166,6 @@ void ComponentDerivatives::jacobian(const VectorView& q, double t, bool transpos
                                     SparseAssembly& out, int row0, int col0, double scale) {
   for (std::size_t i = 0; i < constraints_.size(); ++i) {
     const Constraint& con = *system_.constraints()[i];
-    Local& b = constraints_[i];
     const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
     const auto G = local_jacobian(i, q, t);
     const auto& d = con.dofs();
