@@ -6,6 +6,7 @@
 
 #include "hamilton/constraint.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/rotation.hpp"
 #include "model/component_type.hpp"
 #include "model/field_readers.hpp"
 
@@ -182,6 +183,18 @@ std::vector<std::unique_ptr<Constraint>> RigidBody::internal_constraints() const
   std::vector<std::unique_ptr<Constraint>> out;
   out.push_back(std::make_unique<DirectorConstraint>(name() + ".directors", *this));
   return out;
+}
+
+void RigidBody::null_space_block(const VectorView& q, MatrixOut T) const {
+  T.setZero();
+  T.topLeftCorner<3, 3>().setIdentity();
+  for (int k = 1; k <= 3; ++k) T.block<3, 3>(3 * k, 3) = -cross_matrix(block(q, k));
+}
+
+void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
+                          VectorOut dq) const {
+  dq.segment<3>(0) = dx;
+  for (int k = 1; k <= 3; ++k) dq.segment<3>(3 * k) = dQ * block(q, k);
 }
 
 Vector RigidBody::coordinates(const Pose& X_WB) const {

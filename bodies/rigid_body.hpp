@@ -27,6 +27,7 @@
 #include <optional>
 
 #include "hamilton/body.hpp"
+#include "hamilton/null_space.hpp"
 
 namespace hamilton {
 
@@ -42,7 +43,7 @@ struct Pose {
   Matrix3 R_WB = Matrix3::Identity();  ///< columns: body axes in world
 };
 
-class RigidBody final : public Body {
+class RigidBody final : public Body, public MovableBody {
  public:
   /// mass (kg), centre of mass c = p_BoBcm_B (m, body frame), inertia tensor
   /// (kg m^2, body axes, symmetric, off-diagonal entries allowed) about the
@@ -73,6 +74,16 @@ class RigidBody final : public Body {
   /// One constraint "<name>.directors" with 6 rows d_i . d_j - delta_ij
   /// (i <= j: 11, 12, 13, 22, 23, 33), quadratic, exact Hessians.
   std::vector<std::unique_ptr<Constraint>> internal_constraints() const override;
+
+  /// --- the reduced step's piece (null_space.hpp; docs/theory.md, reduced unknowns)
+  int twist_count() const override { return 6; }
+  /// T(q) = [I 0; 0 -[d1]x; 0 -[d2]x; 0 -[d3]x]: dd_k/dt = w x d_k. Each row
+  /// d_i . d_j's rate is w . (d_j x d_i + d_i x d_j) = 0 for ANY directors,
+  /// so G_int(q) T(q) = 0 at a midpoint too.
+  void null_space_block(const VectorView& q, MatrixOut T) const override;
+  /// dq = (dx, dQ d1, dQ d2, dQ d3).
+  void increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
+                 VectorOut dq) const override;
 
   const Matrix3& inertia() const { return J_; }  // about the centre of mass, body axes
   const Matrix3& euler_tensor() const { return E_; }

@@ -1,14 +1,26 @@
 #include "fixed_joint.hpp"
 
 #include "frame_yaml.hpp"
+#include "hamilton/null_space.hpp"
 
 namespace hamilton {
 
 FixedJoint::FixedJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                        const Body* body_B, const FramePlacement& X_BM)
-    : FrameJoint(std::move(name), "fixed", body_A, X_AF, body_B, X_BM, true) {
+    : FrameJoint(std::move(name), "fixed", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_point_rows();
   add_lock_rows();
+}
+
+void FixedJoint::relative_twist(const VectorView&, MatrixOut, MatrixOut U_w, MatrixOut) const {
+  U_w.setZero();
+}
+
+void FixedJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView&,
+                                 Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel.setZero();
+  ds = -separation().value(q);
 }
 
 }  // namespace hamilton

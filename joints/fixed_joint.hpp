@@ -6,15 +6,25 @@
 // No joint coordinates.
 
 #include "frame_joint.hpp"
+#include "frame_tree_joint.hpp"
 
 namespace hamilton {
 
-class FixedJoint final : public FrameJoint {
+class FixedJoint final : public FrameJoint, public FrameTreeJoint {
  public:
   FixedJoint(std::string name, const Body* body_A, const FramePlacement& X_AF, const Body* body_B,
              const FramePlacement& X_BM);
 
   std::string_view type() const override { return "fixed"; }
+
+  // The reduced step's piece (frame_tree_joint.hpp; docs/theory.md, reduced unknowns).
+  int tree_coordinate_count() const override { return 0; }
+  /// S, U empty: the lock rows leave no relative rotation, the point rows no slide.
+  void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                      MatrixOut U_nu) const override;
+  /// dR_rel = 0, ds = -s(q): p_M = p_F.
+  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                       Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 0; }
   std::string joint_coordinate_name(int) const override { return {}; }
   void joint_coordinates(const VectorView&, const VectorView&, VectorOut,

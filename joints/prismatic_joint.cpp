@@ -1,12 +1,16 @@
 #include "prismatic_joint.hpp"
 
+#include <Eigen/Geometry>
+
 #include "frame_yaml.hpp"
+#include "hamilton/null_space.hpp"
 
 namespace hamilton {
 
 PrismaticJoint::PrismaticJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                                const Body* body_B, const FramePlacement& X_BM)
-    : FrameJoint(std::move(name), "prismatic", body_A, X_AF, body_B, X_BM, true) {
+    : FrameJoint(std::move(name), "prismatic", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_lock_rows();
   add_offset_row(0);
   add_offset_row(1);
@@ -15,6 +19,29 @@ PrismaticJoint::PrismaticJoint(std::string name, const Body* body_A, const Frame
 void PrismaticJoint::joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                                        VectorOut rate) const {
   offset_along(state_A(q, v), state_B(q, v), 2, position[0], rate[0]);
+}
+
+void PrismaticJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                                    MatrixOut U_nu) const {
+  const Vector3 x = frame_A().axis(0).value(q), y = frame_A().axis(1).value(q),
+                z = frame_A().axis(2).value(q);
+  const Vector3 s = separation().value(q);
+  const double det = x.dot(y.cross(z));
+  const Vector3 x_dual = y.cross(z) / det, y_dual = z.cross(x) / det;
+  S.setZero();
+  // d/dt (s . x_F) = (dp_M - dp_F) . x_F + w_A . (x_F x s) = 0, and the same for y_F.
+  U_w = -x_dual * x.cross(s).transpose() - y_dual * y.cross(s).transpose();
+  U_nu.col(0) = x.cross(y);
+}
+
+void PrismaticJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                                     Matrix3& dR_rel, Vector3& ds) const {
+  // s_new = (sigma + nu) Q_A z_F with sigma = s . z_F: ds = s_new - s, in increments.
+  const Vector3 z = frame_A().axis(2).value(q);
+  const Vector3 s = separation().value(q);
+  const double sigma = s.dot(z);
+  dR_rel.setZero();
+  ds = (sigma * z - s) + nu[0] * z + (sigma + nu[0]) * (dQ_A * z);
 }
 
 }  // namespace hamilton

@@ -1,14 +1,29 @@
 #include "revolute_joint.hpp"
 
 #include "frame_yaml.hpp"
+#include "hamilton/null_space.hpp"
 
 namespace hamilton {
 
 RevoluteJoint::RevoluteJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                              const Body* body_B, const FramePlacement& X_BM)
-    : HingeJoint(std::move(name), "revolute", body_A, X_AF, body_B, X_BM, true) {
+    : HingeJoint(std::move(name), "revolute", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_point_rows();
   add_axis_rows();
+}
+
+void RevoluteJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                                   MatrixOut U_nu) const {
+  S.col(0) = frame_A().axis(2).value(q);
+  U_w.setZero();
+  U_nu.setZero();
+}
+
+void RevoluteJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
+                                    Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel = rotation_increment_about(frame_A().axis(2).value(q).normalized(), nu[0]);
+  ds = -separation().value(q);
 }
 
 }  // namespace hamilton

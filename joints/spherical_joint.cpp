@@ -1,13 +1,15 @@
 #include "spherical_joint.hpp"
 
 #include "frame_yaml.hpp"
+#include "hamilton/null_space.hpp"
 #include "hamilton/rotation.hpp"
 
 namespace hamilton {
 
 SphericalJoint::SphericalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                                const Body* body_B, const FramePlacement& X_BM)
-    : FrameJoint(std::move(name), "spherical", body_A, X_AF, body_B, X_BM, false) {
+    : FrameJoint(std::move(name), "spherical", body_A, X_AF, body_B, X_BM, false),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_point_rows();
 }
 
@@ -38,6 +40,19 @@ void SphericalJoint::joint_coordinates(const VectorView& q, const VectorView& v,
   const Vector3 theta = rotation_vector(R);
   position = theta;
   rate = rotation_vector_rate_map(theta) * w;
+}
+
+void SphericalJoint::relative_twist(const VectorView&, MatrixOut S, MatrixOut U_w,
+                                    MatrixOut U_nu) const {
+  S.setIdentity();
+  U_w.setZero();
+  U_nu.setZero();
+}
+
+void SphericalJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
+                                     Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel = rotation_exp_increment(nu.head<3>());
+  ds = -separation().value(q);
 }
 
 }  // namespace hamilton

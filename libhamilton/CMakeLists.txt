@@ -32,6 +32,8 @@ add_library(hamilton_core
   src/simulator.cpp
   src/step_failure.cpp
   src/system.cpp
+  src/null_space.cpp
+  src/reduced_scheme.cpp
   src/kinematic_loops.cpp
 )
 target_include_directories(hamilton_core PUBLIC

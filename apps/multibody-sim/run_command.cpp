@@ -66,7 +66,8 @@ void close_checked(File* file, std::optional<std::string>& error) {
 
 int run(const RunArgs& args) {
   hamilton::Model model = hamilton::load_model(args.model);
-  const hamilton::SchemeSpec spec = scheme_spec(model, args.overrides);
+  hamilton::SchemeSpec spec = scheme_spec(model, args.overrides);
+  spec.multipliers = !args.reactions.empty();  // the reduced step recovers them only then
   hamilton::RunOptions options = run_options(model, args.overrides);
   std::unique_ptr<hamilton::Scheme> scheme = hamilton::make_scheme(model.system, spec);
   options.progress = progress_bar(!args.quiet);

@@ -14,6 +14,7 @@ hamilton::SchemeSpec scheme_spec(const hamilton::Model& model, const Overrides& 
   spec.atol = o.atol ? o.atol : model.simulation.atol;
   spec.order = o.order ? o.order : model.simulation.order;
   spec.adaptive = o.adaptive || model.simulation.adaptive;
+  spec.formulation = o.formulation.value_or(model.simulation.formulation);
   return spec;
 }
 

@@ -22,6 +22,7 @@ struct Overrides {
   std::optional<double> atol;
   std::optional<int> order;
   bool adaptive = false;  // on, or the model's simulation.adaptive
+  std::optional<std::string> formulation;
 };
 
 hamilton::SchemeSpec scheme_spec(const hamilton::Model& model, const Overrides& o);

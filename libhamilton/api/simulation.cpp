@@ -139,6 +139,7 @@ SimulationOptions Simulation::options_of(const Model& model) {
   o.scheme.atol = model.simulation.atol;
   o.scheme.order = model.simulation.order;
   o.scheme.adaptive = model.simulation.adaptive;
+  o.scheme.formulation = model.simulation.formulation;
   o.dt = model.simulation.dt;
   o.energy_scale = model.simulation.energy_scale;
   o.step_reduction = model.simulation.step_reduction;

@@ -145,6 +145,8 @@ SimulationSettings read_simulation(const YamlField& field,
       f->fail("must be 2, 4, 6 or 8, got " + f->describe());
   }
   if (auto f = m.optional("adaptive")) s.adaptive = f->boolean();
+  if (auto f = m.optional("formulation"))
+    s.formulation = f->choice({"augmented", "reduced", "auto"});
   if (auto f = m.optional("step_reduction")) {
     YamlMap r = f->map();
     s.step_reduction.enabled = true;  // a step_reduction block turns it on unless it says not

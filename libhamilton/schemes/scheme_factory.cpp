@@ -5,6 +5,8 @@
 #include "hamilton/composed_scheme.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/logging.hpp"
+#include "hamilton/reduced_scheme.hpp"
 #include "ida_scheme.hpp"
 #include "implicit_scheme.hpp"
 
@@ -24,6 +26,12 @@ bool scheme_applies(const System& system, const std::string& name, std::string* 
   return false;
 }
 
+bool reduced_formulation_rule(const System& system) {
+  // Measured (docs/performance.md, reduced against augmented): the dense
+  // reduced step is ahead on small trees; long chains stay on the block path.
+  return reduced_not_applicable(system).empty() && system.bodies().size() <= 12;
+}
+
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {
   const int order = spec.order.value_or(spec.adaptive ? 4 : 2);
   const bool composed = order != 2 || !spec.composition.empty();
@@ -35,6 +43,27 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
     o.placement =
         spec.name == "endpoint" ? ConstraintPlacement::EndPoint : ConstraintPlacement::MidPoint;
     o.newton = spec.newton;
+    if (spec.formulation != "augmented" && spec.formulation != "reduced" &&
+        spec.formulation != "auto")
+      throw ModelError("unknown formulation '" + spec.formulation +
+                       "' (augmented, reduced or auto)");
+    const bool plain = spec.name == "endpoint" && !composed && !spec.adaptive;
+    if (spec.formulation == "reduced") {
+      const std::string why = plain ? reduced_not_applicable(system)
+                                    : std::string("it serves the plain endpoint step only");
+      if (why.empty()) {
+        ReducedOptions r;
+        r.newton = spec.newton;
+        r.recover_multipliers = spec.multipliers;
+        return std::make_unique<ReducedScheme>(system, r);
+      }
+      logger()->warn("formulation reduced does not apply ({}): the augmented step runs", why);
+    } else if (spec.formulation == "auto" && plain && reduced_formulation_rule(system)) {
+      ReducedOptions r;
+      r.newton = spec.newton;
+      r.recover_multipliers = spec.multipliers;
+      return std::make_unique<ReducedScheme>(system, r);
+    }
     if (!composed && !spec.adaptive) return std::make_unique<HamiltonScheme>(system, o);
     const Composition& c = spec.composition.empty() ? composition_for_order(order)
                                                     : composition_named(spec.composition);

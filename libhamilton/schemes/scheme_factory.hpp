@@ -36,7 +36,17 @@ struct SchemeSpec {
   /// endpoint: adaptive step size with rtol/atol (adaptive_scheme.hpp); dt is then
   /// the output interval.
   bool adaptive = false;
+  /// endpoint: augmented (all rows with multipliers), reduced (the tree's rows
+  /// eliminated, reduced_scheme.hpp) or auto (reduced_formulation_rule()).
+  std::string formulation = "augmented";
+  /// The reduced step recovers the eliminated rows' multipliers after each
+  /// step (reactions); a caller that reads none may turn it off.
+  bool multipliers = true;
 };
+
+/// auto: whether the reduced step runs (it applies, a plain endpoint step,
+/// and the measured rule of docs/performance.md).
+bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();
 /// False (with the reason) when the scheme cannot run this system.

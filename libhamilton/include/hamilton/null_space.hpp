@@ -1,0 +1,84 @@
+#pragma once
+// The pieces of the discrete null-space method with nodal reparametrization
+// (docs/theory.md, "Reduced unknowns"; Betsch and Leyendecker 2005/2006)
+// that bodies and joints supply, so that the reduced step
+// (reduced_scheme.hpp) never looks inside them:
+//
+// - a MovableBody moves rigidly: its motion is a twist (the velocity of its
+//   first three coordinates, the centre of mass, and an angular velocity),
+//   its null-space block maps a twist to coordinate rates at ANY q (also at
+//   a step midpoint, where directors are not orthonormal), and a finite
+//   rigid motion updates its coordinates so that its own rows keep holding;
+// - a TreeJoint, joining frame F on body A to frame M on body B, gives the
+//   null space of its rows at any local q as a relative twist in its own
+//   increments nu, and the finite relative motion that keeps its rows.
+//
+// Both are found by dynamic_cast, like JointCoordinates: a body or joint
+// that does not supply the piece keeps its rows, with multipliers.
+
+#include "hamilton/body.hpp"
+#include "hamilton/constraint.hpp"
+#include "hamilton/types.hpp"
+
+namespace hamilton {
+
+/// A body whose configuration follows a rigid motion of space.
+class MovableBody {
+ public:
+  virtual ~MovableBody() = default;
+  /// 6 (velocity, angular velocity) or 3 (a point: velocity only).
+  virtual int twist_count() const = 0;
+  /// T(q), coordinate_count() x twist_count(): dq/dt = T(q) (v, w) at any q,
+  /// with G_int(q) T(q) = 0 for the body's own rows.
+  virtual void null_space_block(const VectorView& q, MatrixOut T) const = 0;
+  /// The increment dq of the motion x -> Q x + (translation taking the
+  /// centre to centre + dx) from q, with dQ = Q - I: the centre moves by dx,
+  /// the directors by dQ d_k (Q an exact rotation, so their orthonormality
+  /// holds to round-off). Increments, not the moved q: a step's unknowns
+  /// must resolve |dq| to its own round-off, not to that of |q|.
+  virtual void increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
+                         VectorOut dq) const = 0;
+};
+
+/// A joint that can be a tree edge of the reduced step.
+class TreeJoint {
+ public:
+  virtual ~TreeJoint() = default;
+  /// Its own increments nu: revolute 1, prismatic 1, spherical 3, fixed 0.
+  virtual int tree_coordinate_count() const = 0;
+  /// Side 0 (A, frame F) or 1 (B, frame M); nullptr for the world.
+  virtual const Body* side_body(int side) const = 0;
+  /// The frames' world origins p_F, p_M at local q.
+  virtual void frame_origins(const VectorView& q, Vector3& p_F, Vector3& p_M) const = 0;
+  /// The null space of the rows' Jacobian G(q) at ANY local q (a midpoint's
+  /// directors are not orthonormal, and the rows need not hold there), as a
+  /// relative motion: w_B - w_A = S nu and dp_M/dt - dp_F/dt = U_w w_A + U_nu nu,
+  /// with dp/dt the rate of a frame origin under its body's twist. S is
+  /// 3 x k, U_w 3 x 3, U_nu 3 x k (k = tree_coordinate_count()).
+  virtual void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                              MatrixOut U_nu) const = 0;
+  /// The finite relative motion from the local q (rows holding) that keeps
+  /// the rows: with A rotated by Q_A = I + dQ_A, B is rotated by Q_A R_rel
+  /// (dR_rel = R_rel - I) and placed so that p_M - p_F changes by ds (which
+  /// also takes out the round-off the rows had at q). Its derivative at
+  /// nu = 0, dQ_A = 0 is relative_twist() at q: Newton's tangent.
+  virtual void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                               Matrix3& dR_rel, Vector3& ds) const = 0;
+};
+
+/// The tree-joint piece of a constraint, or nullptr.
+inline const TreeJoint* tree_joint_of(const Constraint& c) {
+  return dynamic_cast<const TreeJoint*>(&c);
+}
+/// The rigid-motion piece of a body, or nullptr.
+inline const MovableBody* movable_body_of(const Body& b) {
+  return dynamic_cast<const MovableBody*>(&b);
+}
+
+/// exp([theta]x) - I: the rotation by |theta| about theta (Rodrigues) less
+/// the identity, accurate to round-off of its own size.
+Matrix3 rotation_exp_increment(const Vector3& theta);
+/// exp(angle [axis]x) - I for a unit axis.
+Matrix3 rotation_increment_about(const Vector3& unit_axis, double angle);
+
+}  // namespace hamilton

@@ -1,0 +1,101 @@
+#pragma once
+// The endpoint step in reduced unknowns: the discrete null-space method with
+// nodal reparametrization (docs/theory.md, "Reduced unknowns"; Betsch and
+// Leyendecker 2005/2006). The same discrete equations as HamiltonScheme's
+// endpoint step,
+//
+//   R_D(q2) + Gd_E^T mu_E + Gd_C^T mu_C = 0,   g_E(q2) = 0,   g_C(q2) = 0,
+//
+// (R_D = M (dq - h v1) + (h^2/2)(dV - Qm)) with the rows split into the
+// eliminated ones E (every body's own rows and the joints of a spanning
+// tree) and the cut ones C (loop closures, rows that are not a tree edge).
+// The momentum rows are premultiplied by P(qm)^T, P the null-space matrix of
+// G_E at the midpoint: P^T Gd_E^T = 0 exactly (the rows are quadratic), so
+// mu_E drops out; q2 is reparametrized by the bodies' rigid motions and the
+// joints' own increments, so g_E(q2) = 0 holds by construction. Unknowns:
+// the tree's increments and mu_C. mu_E is recovered after the step, by least
+// squares from the momentum rows, only when multipliers are asked for.
+//
+// Newton updates q2 by the reparametrization from its current value (the
+// increments are those from the iterate), with the tangent P(q2) exact and
+// the dP(qm)/dq2 terms left out of the Jacobian (docs/performance.md
+// measures the iterations).
+
+#include <Eigen/Cholesky>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hamilton/jacobian_matrix.hpp"
+#include "hamilton/newton.hpp"
+#include "hamilton/scheme.hpp"
+
+namespace hamilton {
+
+/// Options of the reduced endpoint step.
+struct ReducedOptions {
+  NewtonOptions newton;  ///< the per-step Newton solve (tolerances)
+  /// Recover the eliminated rows' multipliers into State::lambda after each
+  /// step (reactions); off: they stay zero, and only the cut rows' are set.
+  bool recover_multipliers = true;
+};
+
+/// Why the reduced step does not apply to `system` (empty when it does):
+/// a body that cannot move rigidly (no MovableBody piece) or a non-quadratic
+/// eliminated row.
+std::string reduced_not_applicable(const System& system);
+
+/// The endpoint step on the reduced unknowns (tree increments, cut
+/// multipliers). Its name is "endpoint" (the same step); its description
+/// contains "reduced".
+class ReducedScheme final : public Scheme {
+ public:
+  /// `system` must outlive the scheme; throws ModelError when
+  /// reduced_not_applicable() says why.
+  ReducedScheme(const System& system, ReducedOptions options);
+  ~ReducedScheme() override;
+
+  std::string_view name() const override { return "endpoint"; }
+  std::string description() const override;
+  void initialize(const State& s0) override;
+  StepReport advance(double h) override;
+  const State& state() const override { return state_; }
+  long internal_steps() const override { return steps_; }
+
+  /// Unknowns per step: tree increments plus the cut rows kept (after initialize()).
+  int unknown_count() const;
+  /// Tree increments (after initialize()).
+  int tree_unknown_count() const;
+  /// Cut rows kept with multipliers (after initialize()).
+  int cut_row_count() const;
+  /// Newton's work since initialize().
+  const NewtonProfile& newton_profile() const { return newton_.profile(); }
+  /// Turns the recovery of the eliminated multipliers on or off.
+  void set_recover_multipliers(bool on) { options_.recover_multipliers = on; }
+
+  /// The plan's null-space matrix P(q) (n x tree unknowns) at global q, for
+  /// tests: G_E(q) P(q) = 0 at any q (after initialize()).
+  void null_space_matrix(const Vector& q, Matrix& P) const;
+  /// Updates q by the tree increments u from q (the reparametrization), for tests.
+  void reparametrize(const Vector& q, const Vector& u, Vector& out) const;
+  /// The eliminated rows' global indices (after initialize()).
+  const std::vector<int>& eliminated_rows() const;
+
+ private:
+  class Plan;
+  class Problem;
+  const System& system_;
+  ReducedOptions options_;
+  std::unique_ptr<Plan> plan_;
+  std::unique_ptr<Problem> problem_;
+  std::unique_ptr<JacobianMatrix> J_;
+  NewtonSolver newton_{0};
+  State state_;
+  Vector accel_, y_, rhs_, u_, q1_, v1_;
+  long steps_ = 0;
+  // The predictor's least squares on the tangent.
+  Matrix work_W_, work_T_, N_;
+  Eigen::LDLT<Matrix> ldlt_;
+};
+
+}  // namespace hamilton
