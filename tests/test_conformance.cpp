@@ -30,6 +30,8 @@
 #include <string>
 
 #include "hamilton/logging.hpp"
+#include "hamilton/null_space.hpp"
+#include "hamilton/reduced_scheme.hpp"
 #include "joints/joint_coordinates.hpp"
 #include "model/component_registry.hpp"
 #include "model/yaml_loader.hpp"
@@ -261,6 +263,52 @@ const T* named(const std::vector<std::unique_ptr<T>>& list) {
   return nullptr;
 }
 
+// The reduced step's pieces (null_space.hpp; docs/theory.md, reduced
+// unknowns) on the fixture's whole model, for a body or joint that supplies
+// one: the tree's reparametrization keeps every eliminated row to round-off
+// for random increments, and its null-space matrix P(q) annihilates the
+// eliminated rows' Jacobian (their discrete gradient: they are quadratic) at
+// random configurations off the constraints, as a step midpoint is.
+void check_reduction(const Model& model, const Constraint* tested, std::mt19937& rng) {
+  const System& sys = model.system;
+  if (!reduced_not_applicable(sys).empty()) return;
+  ReducedScheme scheme(sys, ReducedOptions{});
+  scheme.initialize(model.initial.state);
+  const std::vector<int>& rows = scheme.eliminated_rows();
+  // A joint on a point (particle) side is no tree edge: it stays a cut row.
+  bool rigid_sides = tested != nullptr;
+  if (tested)
+    for (int side = 0; side < 2; ++side)
+      if (const Body* b = tree_joint_of(*tested)->side_body(side))
+        rigid_sides &= movable_body_of(*b) && movable_body_of(*b)->twist_count() == 6;
+  if (rigid_sides) {
+    bool eliminated = false;
+    for (int r : rows)
+      eliminated |= r >= sys.row_offset(0) && sys.constraint_origin(r).component == tested->name();
+    EXPECT_TRUE(eliminated) << "the joint supplies a tree piece but is not a tree edge";
+  }
+  const Vector& q0 = model.initial.state.q;
+  const int n = sys.coordinate_count(), k = scheme.tree_unknown_count();
+  Vector g(sys.constraint_count()), q2(n);
+  Matrix G(sys.constraint_count(), n), P;
+  for (int trial = 0; trial < 8; ++trial) {
+    const Vector u = random_vector(rng, k, 0.5);
+    scheme.reparametrize(q0, u, q2);
+    sys.constraints(q2, 0.0, g);
+    for (int r : rows)
+      EXPECT_LE(std::abs(g[r]), 1e-14) << "reparametrized, " << sys.constraint_origin(r).component
+                                       << " " << sys.constraint_origin(r).equation;
+    // Midpoint of two reparametrized configurations: the rows do not hold there.
+    const Vector qm = 0.5 * (q2 + q0) + random_vector(rng, n, 1e-2);
+    scheme.null_space_matrix(qm, P);
+    sys.constraint_jacobian(qm, 0.0, G);
+    for (int r : rows)
+      EXPECT_LE((G.row(r) * P).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + P.cwiseAbs().maxCoeff()))
+          << "G P at a midpoint, " << sys.constraint_origin(r).component << " "
+          << sys.constraint_origin(r).equation;
+  }
+}
+
 // Every check of `type` on its fixture; a failure names the case.
 void check_type(const ComponentType& type, const ComponentRegistry& registry) {
   if (!type.conformance) {
@@ -290,6 +338,7 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
       for (const auto& rows : body->internal_constraints())
         check_constraint(*rows, q.segment(body->offset(), k), v.segment(body->offset(), k), claims,
                          cc, rng);
+      if (movable_body_of(*body)) check_reduction(model, nullptr, rng);
       continue;
     }
     if (type.kind == ComponentKind::Joint || type.kind == ComponentKind::Surface) {
@@ -299,6 +348,7 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
         EXPECT_EQ(con->type(), type.name);
       }
       check_constraint(*con, local(*con, q), local(*con, v), claims, cc, rng);
+      if (tree_joint_of(*con)) check_reduction(model, con, rng);
       continue;
     }
     const Potential* pot = named(sys.potentials());

@@ -11,6 +11,7 @@
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/null_space.hpp"
+#include "hamilton/redundancy.hpp"
 #include "hamilton/rotation.hpp"
 
 namespace hamilton {
@@ -706,7 +707,20 @@ void ReducedScheme::initialize(const State& s0) {
     for (int r = 0; r < system_.constraints()[std::size_t(c)]->rows(); ++r)
       all_cut.push_back(system_.row_offset(std::size_t(c)) + r);
   std::vector<int> kept;
-  if (!all_cut.empty()) {
+  // The augmented step's choice of dependent rows when they all are cut rows
+  // (the same multipliers then, where a redundant loop leaves them
+  // non-unique: the Bricard linkage); else a choice on the tangent space.
+  const RedundancyReport redundant = find_redundant_rows(system_, s0);
+  std::vector<bool> is_cut(std::size_t(system_.constraint_count()), false);
+  for (int r : all_cut) is_cut[std::size_t(r)] = true;
+  bool all_in_cut = true;
+  for (int r : redundant.dependent_rows) all_in_cut &= is_cut[std::size_t(r)];
+  if (all_in_cut) {
+    std::vector<bool> dropped(is_cut.size(), false);
+    for (int r : redundant.dependent_rows) dropped[std::size_t(r)] = true;
+    for (int r : all_cut)
+      if (!dropped[std::size_t(r)]) kept.push_back(r);
+  } else if (!all_cut.empty()) {
     Matrix G(system_.constraint_count(), n), W(plan_->twist_rows(), k), T(n, k);
     system_.constraint_jacobian(s0.q, s0.t, G);
     plan_->tangent(s0.q, W, T);
@@ -719,10 +733,10 @@ void ReducedScheme::initialize(const State& s0) {
     for (Index i = 0; i < rank; ++i)
       kept.push_back(all_cut[std::size_t(qr.colsPermutation().indices()[i])]);
     std::sort(kept.begin(), kept.end());
-    if (kept.size() < all_cut.size())
-      logger()->info("reduced step: {} of {} cut rows are dependent on the tree and left out",
-                     all_cut.size() - kept.size(), all_cut.size());
   }
+  if (kept.size() < all_cut.size())
+    logger()->info("reduced step: {} of {} cut rows are dependent on the tree and left out",
+                   all_cut.size() - kept.size(), all_cut.size());
   problem_ = std::make_unique<Problem>(system_, *plan_, kept);
   const int size = problem_->size();
   std::vector<std::pair<int, int>> entries;
