@@ -11,6 +11,8 @@
 
 #include "bowl_system.hpp"
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/reduced_scheme.hpp"
+#include "model/load_model.hpp"
 #include "schemes/implicit_scheme.hpp"
 #include "support/counting_malloc.hpp"
 
@@ -89,6 +91,27 @@ TEST(NoAllocation, ImplicitSteps) {
   auto bowl = testing::make_bowl();
   ImplicitScheme scheme(bowl.system, NewtonOptions{});
   EXPECT_EQ(allocations_during_steps(scheme, bowl.initial, 1e-3, 500), 0);
+}
+
+}  // namespace
+}  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// The reduced step (a tree with a cut loop: the four-bar; a tree: the UR5;
+// the bowl's free particle with its surface row).
+TEST(NoAllocation, ReducedSteps) {
+  for (const char* file : {"/S4_fourbar.yaml", "/urdf/ur5_robot.urdf", "/bowl.yaml"}) {
+    Model m = load_model(std::string(HAMILTON_MODELS_DIR) + file);
+    for (bool multipliers : {false, true}) {
+      ReducedOptions o;
+      o.recover_multipliers = multipliers;
+      ReducedScheme scheme(m.system, o);
+      EXPECT_EQ(allocations_during_steps(scheme, m.initial.state, 1e-3, 200), 0)
+          << file << (multipliers ? " with multipliers" : "");
+    }
+  }
 }
 
 }  // namespace
