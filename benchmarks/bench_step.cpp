@@ -16,6 +16,7 @@
 #include <string>
 
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/reduced_scheme.hpp"
 #include "model/chain_model.hpp"
 #include "model/load_model.hpp"
 #include "schemes/scheme_factory.hpp"
@@ -229,6 +230,55 @@ BENCHMARK(BM_BowlMidpoint);
 BENCHMARK(BM_BowlImplicit);
 BENCHMARK(BM_BowlCvodeAdams);
 BENCHMARK(BM_BowlIda);
+
+// --- reduced against augmented unknowns (issue 15) -----------------------
+
+const char* const kFormulationModels[] = {
+    "S1_pendulum.yaml",   "S2_double_pendulum.yaml", "S4_fourbar.yaml", "S3_chain_N10.yaml",
+    "S3_chain_N200.yaml", "urdf/ur5_robot.urdf",     "urdf/panda.urdf"};
+
+// range(0): the model; range(1): 0 augmented, 1 reduced, 2 reduced with the
+// dP/dq terms dropped from Newton's matrix (no multipliers recovered into the
+// state: a run that asks for no reactions).
+void BM_Formulation(benchmark::State& st) {
+  const char* file = kFormulationModels[st.range(0)];
+  const Model& model = model_named(file);
+  hamilton::SchemeSpec spec;
+  spec.formulation = st.range(1) ? "reduced" : "augmented";
+  spec.multipliers = false;
+  st.SetLabel(std::string(file) + " " + spec.formulation + (st.range(1) == 2 ? " dropped" : ""));
+  std::unique_ptr<hamilton::Scheme> scheme;
+  if (st.range(1) == 2) {
+    hamilton::ReducedOptions o;
+    o.recover_multipliers = false;
+    o.exact_jacobian = false;
+    scheme = std::make_unique<hamilton::ReducedScheme>(model.system, o);
+  } else {
+    scheme = hamilton::make_scheme(model.system, spec);
+  }
+  scheme->initialize(model.initial.state);
+  const double h = model.simulation.dt;
+  const double t_end = model.simulation.duration;
+  long iterations = 0, steps = 0;
+  for (auto _ : st) {
+    if (scheme->state().t + h > t_end) scheme->initialize(model.initial.state);
+    const hamilton::StepReport r = scheme->advance(h);
+    if (!r.ok()) {
+      st.SkipWithError(r.reason.c_str());
+      break;
+    }
+    iterations += r.newton_iterations;
+    ++steps;
+  }
+  st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
+  if (const auto* r = dynamic_cast<const hamilton::ReducedScheme*>(scheme.get()))
+    st.counters["unknowns"] = r->unknown_count();
+  if (const auto* a = dynamic_cast<const HamiltonScheme*>(scheme.get()))
+    st.counters["unknowns"] = a->unknown_count();
+}
+BENCHMARK(BM_Formulation)
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -28,12 +28,14 @@ struct Compared {
 };
 
 // Both steps side by side over `steps` steps of h.
-Compared compare(const std::string& file, int steps, double h) {
+Compared compare(const std::string& file, int steps, double h, bool exact_jacobian = true) {
   Model m = load_model(file);
   const System& sys = m.system;
   HamiltonOptions ao;
   HamiltonScheme augmented(sys, ao);
-  ReducedScheme reduced(sys, ReducedOptions{});
+  ReducedOptions ro;
+  ro.exact_jacobian = exact_jacobian;
+  ReducedScheme reduced(sys, ro);
   augmented.initialize(m.initial.state);
   reduced.initialize(m.initial.state);
   const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
@@ -123,6 +125,22 @@ INSTANTIATE_TEST_SUITE_P(
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
       return s;
     });
+
+// Newton on the reduced rows with the dP/dq terms dropped (K alone): it
+// converges, but more slowly, and its polish leaves the step short of
+// round-off, so the energy drifts (docs/theory.md, reduced unknowns: Newton).
+TEST(ReducedNewton, DroppedTermsCostIterationsAndExactness) {
+  for (const char* file : {"/S1_pendulum.yaml", "/S2_double_pendulum.yaml", "/S4_fourbar.yaml"}) {
+    const std::string path = std::string(HAMILTON_MODELS_DIR) + file;
+    const Compared exact = compare(path, 1000, 1e-3, true);
+    const Compared dropped = compare(path, 1000, 1e-3, false);
+    std::printf("%s: iterations exact %ld, dropped %ld; dE exact %.2e, dropped %.2e\n", file,
+                exact.iterations_reduced, dropped.iterations_reduced, exact.energy_reduced,
+                dropped.energy_reduced);
+    EXPECT_LT(exact.iterations_reduced, dropped.iterations_reduced) << file;
+    EXPECT_LE(exact.energy_reduced, 1e-13) << file;
+  }
+}
 
 }  // namespace
 }  // namespace hamilton

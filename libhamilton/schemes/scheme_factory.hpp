@@ -44,8 +44,8 @@ struct SchemeSpec {
   bool multipliers = true;
 };
 
-/// auto: whether the reduced step runs (it applies, a plain endpoint step,
-/// and the measured rule of docs/performance.md).
+/// auto: whether the reduced step runs on `system` (a plain endpoint step):
+/// the measured rule of docs/performance.md (today: never).
 bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();

@@ -66,7 +66,7 @@ class ReducedScheme::Plan {
     int wrow;          // its twist's first row
   };
 
-  explicit Plan(const System& system) : sys_(system) {
+  explicit Plan(const System& system) {
     const auto& bodies = system.bodies();
     std::unordered_map<const Body*, int> body_index;
     for (std::size_t i = 0; i < bodies.size(); ++i) body_index[bodies[i].get()] = int(i);
@@ -264,7 +264,6 @@ class ReducedScheme::Plan {
   }
 
  private:
-  const System& sys_;
   std::vector<Node> nodes_;
   std::vector<int> node_of_body_;
   std::vector<int> cut_, eliminated_, eliminated_rows_;
@@ -281,13 +280,14 @@ class ReducedScheme::Plan {
 // P(qm)^T (R_D + Gd_C^T mu_C) and g_C(q2).
 class ReducedScheme::Problem final : public NewtonProblem {
  public:
-  Problem(const System& system, const Plan& plan, std::vector<int> cut_rows)
+  Problem(const System& system, const Plan& plan, std::vector<int> cut_rows, bool exact_jacobian)
       : sys_(system),
         plan_(plan),
         n_(system.coordinate_count()),
         k_(plan.unknowns()),
         cut_rows_(std::move(cut_rows)),
-        y_of_row_(std::size_t(system.constraint_count()), -1) {
+        y_of_row_(std::size_t(system.constraint_count()), -1),
+        exact_jacobian_(exact_jacobian) {
     for (std::size_t i = 0; i < cut_rows_.size(); ++i)
       y_of_row_[std::size_t(cut_rows_[i])] = k_ + int(i);
     size_ = k_ + int(cut_rows_.size());
@@ -358,8 +358,6 @@ class ReducedScheme::Problem final : public NewtonProblem {
   }
 
   int size() const { return size_; }
-  Vector& R_scratch() { return R_rec_; }
-  Vector& S_scratch() { return S_rec_; }
   int y_of_row(int r) const { return y_of_row_[std::size_t(r)]; }
   const std::vector<int>& cut_rows() const { return cut_rows_; }
   /// The step's base configuration (the predictor's) and its increment from q1.
@@ -384,6 +382,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // q2 from y, then R_D + Gd_C^T mu (into RD_) and the cut rows; with
   // `with_rows`, the reduced rows into R, S too.
   void evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) override {
+    evaluate_rows(y, R, S, J, true);
+  }
+
+  // With `reduced` false, only q2 and R_D + Gd_C^T mu_C (RD_): what the
+  // multiplier recovery needs.
+  void evaluate_rows(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J, bool reduced) {
     const Vector& q1 = *q1_;
     const Vector& v1 = *v1_;
     const double h = h_;
@@ -452,7 +456,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     // P^T G_E^T = 0 at every q, it is P^T (K + d(Gd_E^T mu_E)/dq2) T2: the
     // eliminated rows' Hessians with the multipliers of the last step
     // (docs/theory.md, reduced unknowns: Newton).
-    if (jac)
+    if (jac && exact_jacobian_)
       for (std::size_t e = 0; e < plan_.eliminated().size(); ++e) {
         const Constraint& con = *sys_.constraints()[std::size_t(plan_.eliminated()[e])];
         const int kl = con.local_size(), r = con.rows();
@@ -465,7 +469,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         add_hessian(con.dofs(), H, c);
       }
     // The midpoint null-space matrix: the reduced rows are Tm^T (...).
-    plan_.tangent(qm_, Wm_, Tm_);
+    if (reduced) plan_.tangent(qm_, Wm_, Tm_);
     double* values = jac ? J->values() : nullptr;
     for (int ci : plan_.cut()) {
       const Constraint& con = *sys_.constraints()[std::size_t(ci)];
@@ -491,6 +495,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         RD_[dofs[std::size_t(j)]] += f;
         SD_[dofs[std::size_t(j)]] += s;
       }
+      if (!reduced) continue;
       con.evaluate(q2l, t2, g);
       con.jacobian(q2l, t2, G);
       for (int i = 0; i < r; ++i) {
@@ -518,6 +523,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         }
       }
     }
+    if (!reduced) return;
     // The reduced momentum rows and their term sizes.
     R.head(k_).noalias() = Tm_.transpose() * RD_;
     for (Index j = 0; j < k_; ++j) {
@@ -536,8 +542,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // joint's multipliers (6 + rows of the joint <= 12): least squares, exact
   // when the step converged; the joint's force on the parent is then moved
   // into the parent's rows.
-  void recover(const Vector& y) {
-    evaluate(y, R_scratch(), S_scratch(), nullptr);
+  // q2, its increment and R_D at the converged y (after the polish).
+  void finish(const Vector& y) { evaluate_rows(y, R_rec_, S_rec_, nullptr, false); }
+
+  // After finish().
+  void recover() {
     const Vector& q1 = *q1_;
     const double tm = t1_ + 0.5 * h_;
     const double c = 0.5 * h_ * h_;
@@ -566,11 +575,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
       A_.topRows(nd.coords).setZero();
       if (own >= 0) fill(own);
       if (jt >= 0) fill(jt);
-      const Small A = A_.topLeftCorner(nd.coords, cols);
-      qr_.compute(A);
-      const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> b =
-          -Racc_.segment(nd.offset, nd.coords);
-      x_ = qr_.solve(b);
+      // Normal equations: A has full column rank (independent rows).
+      const auto A = A_.topLeftCorner(nd.coords, cols);
+      N_.noalias() = A.transpose() * A;
+      x_.noalias() = -A.transpose() * Racc_.segment(nd.offset, nd.coords);
+      ldlt_.compute(N_);
+      ldlt_.solveInPlace(x_);
       int c0 = 0;
       if (own >= 0) {
         const int r = sys_.constraints()[std::size_t(plan_.eliminated()[std::size_t(own)])]->rows();
@@ -627,6 +637,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   int n_, k_, size_ = 0;
   std::vector<int> cut_rows_;
   std::vector<int> y_of_row_;
+  bool exact_jacobian_;
   double mass_scale_ = 0.0;
   double t1_ = 0.0, h_ = 0.0, increment_scale_ = 0.0;
   const Vector* q1_ = nullptr;
@@ -642,8 +653,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
   using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12>;
   Vector Racc_, R_rec_, S_rec_;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> x_;
-  Small A_;
-  Eigen::ColPivHouseholderQR<Small> qr_;
+  Small A_, N_;
+  Eigen::LDLT<Small> ldlt_;
 };
 
 ReducedScheme::ReducedScheme(const System& system, ReducedOptions options)
@@ -737,7 +748,7 @@ void ReducedScheme::initialize(const State& s0) {
   if (kept.size() < all_cut.size())
     logger()->info("reduced step: {} of {} cut rows are dependent on the tree and left out",
                    all_cut.size() - kept.size(), all_cut.size());
-  problem_ = std::make_unique<Problem>(system_, *plan_, kept);
+  problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian);
   const int size = problem_->size();
   std::vector<std::pair<int, int>> entries;
   entries.reserve(std::size_t(size) * std::size_t(size));
@@ -806,7 +817,10 @@ StepReport ReducedScheme::advance(double h) {
   }
   // The state after the polish: q2 from the final increments (evaluated,
   // and the eliminated multipliers recovered, there).
-  P.recover(y_);
+  P.finish(y_);
+  // The eliminated multipliers: the exact Jacobian of the next step needs
+  // them; the state carries them only when asked for.
+  if (options_.exact_jacobian || options_.recover_multipliers) P.recover();
   const Vector& dq = P.increment();
   state_.q = q1_ + dq;
   for (Index i = 0; i < n; ++i) {
@@ -817,8 +831,6 @@ StepReport ReducedScheme::advance(double h) {
   state_.lambda.setZero();
   for (std::size_t i = 0; i < cut.size(); ++i)
     state_.lambda[cut[i]] = (2.0 / (h * h)) * y_[k + Index(i)];
-  // The eliminated multipliers: the next step's Jacobian needs them; the
-  // state carries them only when asked for.
   if (options_.recover_multipliers) {
     const auto& rows = plan_->eliminated_rows();
     const Vector& lE = P.eliminated_multipliers();

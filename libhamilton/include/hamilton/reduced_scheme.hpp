@@ -38,6 +38,10 @@ struct ReducedOptions {
   /// Recover the eliminated rows' multipliers into State::lambda after each
   /// step (reactions); off: they stay zero, and only the cut rows' are set.
   bool recover_multipliers = true;
+  /// The exact Jacobian (the eliminated rows' Hessians at the last
+  /// multipliers, docs/theory.md); false drops the dP/dq terms (measured
+  /// there: more iterations, energy short of round-off).
+  bool exact_jacobian = true;
 };
 
 /// Why the reduced step does not apply to `system` (empty when it does):
