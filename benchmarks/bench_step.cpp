@@ -277,7 +277,7 @@ void BM_Formulation(benchmark::State& st) {
     st.counters["unknowns"] = a->unknown_count();
 }
 BENCHMARK(BM_Formulation)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0, 1}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

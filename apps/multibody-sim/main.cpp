@@ -31,7 +31,7 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
                   "endpoint step's unknowns: augmented (every row with a multiplier, the "
                   "reference), reduced (a spanning tree's rows eliminated by the discrete "
                   "null-space method, loop closures kept with multipliers; the same solution) or "
-                  "auto (today: augmented, docs/performance.md); default: the model's "
+                  "auto (reduced up to 12 bodies, measured); default: the model's "
                   "simulation.formulation, augmented")
       ->check(CLI::IsMember({"augmented", "reduced", "auto"}));
   cmd->add_option("--ida-form", o.ida_form,

@@ -26,14 +26,12 @@ bool scheme_applies(const System& system, const std::string& name, std::string* 
   return false;
 }
 
-bool reduced_formulation_rule(const System&) {
-  // Measured (docs/performance.md, BM_Formulation): the reduced step as it
-  // stands (dense, generic per-component evaluation) is 1.05-1.43x slower
-  // than the augmented one on S1, S2, S4 and the 10-rod chain, 37x on the
-  // 200-rod chain, and 1.25-1.36x faster only on the UR5 and the Panda. No
-  // property of a model separates the two groups yet, so auto stays on the
-  // augmented step everywhere.
-  return false;
+bool reduced_formulation_rule(const System& system) {
+  // Measured (docs/performance.md, BM_Formulation): the reduced step is
+  // 1.2-2.6x faster than the augmented one on S1, S2, S4, the 10-rod chain,
+  // the UR5 and the Panda (10 bodies), and 37x slower on the 200-rod chain
+  // (its dense matrices): reduced up to 12 bodies, where it applies.
+  return reduced_not_applicable(system).empty() && system.bodies().size() <= 12;
 }
 
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {

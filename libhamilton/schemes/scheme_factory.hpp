@@ -45,7 +45,7 @@ struct SchemeSpec {
 };
 
 /// auto: whether the reduced step runs on `system` (a plain endpoint step):
-/// the measured rule of docs/performance.md (today: never).
+/// the measured rule of docs/performance.md (at most 12 bodies, where it applies).
 bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();

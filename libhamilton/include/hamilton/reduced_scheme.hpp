@@ -17,9 +17,9 @@
 // squares from the momentum rows, only when multipliers are asked for.
 //
 // Newton updates q2 by the reparametrization from its current value (the
-// increments are those from the iterate), with the tangent P(q2) exact and
-// the dP(qm)/dq2 terms left out of the Jacobian (docs/performance.md
-// measures the iterations).
+// increments are those from the iterate), with the tangent P(q2) exact; the
+// dP(qm)/dq2 terms are left out of the Jacobian by default
+// (ReducedOptions::exact_jacobian; docs/performance.md measures both).
 
 #include <Eigen/Cholesky>
 #include <memory>
@@ -39,9 +39,10 @@ struct ReducedOptions {
   /// step (reactions); off: they stay zero, and only the cut rows' are set.
   bool recover_multipliers = true;
   /// The exact Jacobian (the eliminated rows' Hessians at the last
-  /// multipliers, docs/theory.md); false drops the dP/dq terms (measured
-  /// there: more iterations, energy short of round-off).
-  bool exact_jacobian = true;
+  /// multipliers, recovered every step, docs/theory.md); false (default)
+  /// drops the dP/dq terms: more iterations, the same solution, and no
+  /// recovery unless asked for, 1.1-2.6x faster per step (docs/performance.md).
+  bool exact_jacobian = false;
 };
 
 /// Why the reduced step does not apply to `system` (empty when it does):
