@@ -193,8 +193,16 @@ void RigidBody::null_space_block(const VectorView& q, MatrixOut T) const {
 
 void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
                           VectorOut dq) const {
+  // d_k' = Q (d_k + c_k), c_k = -1/2 sum_j (d_k . d_j - delta_kj) d_j: the
+  // first-order projection onto orthonormal directors takes out the
+  // round-off q carries, so it does not accumulate over steps.
   dq.segment<3>(0) = dx;
-  for (int k = 1; k <= 3; ++k) dq.segment<3>(3 * k) = dQ * block(q, k);
+  for (int k = 1; k <= 3; ++k) {
+    Vector3 c = Vector3::Zero();
+    for (int j = 1; j <= 3; ++j)
+      c -= 0.5 * (block(q, k).dot(block(q, j)) - (j == k ? 1.0 : 0.0)) * block(q, j);
+    dq.segment<3>(3 * k) = dQ * block(q, k) + c + dQ * c;
+  }
 }
 
 Vector RigidBody::coordinates(const Pose& X_WB) const {

@@ -812,7 +812,12 @@ StepReport ReducedScheme::advance(double h) {
     if (nr.worst_row >= k)
       report.worst = system_.constraint_origin(cut[std::size_t(nr.worst_row - k)]);
     else
-      report.worst = {"reduced momentum balance", "tree increment " + std::to_string(nr.worst_row)};
+      for (const auto& nd : plan_->nodes())
+        if (nr.worst_row >= nd.first && nr.worst_row < nd.first + nd.count)
+          report.worst = {nd.body->name(),
+                          "reduced momentum balance, increment " +
+                              std::to_string(nr.worst_row - nd.first) + " of " +
+                              (nd.joint ? "joint '" + nd.joint->name() + "'" : "its free motion")};
     return report;
   }
   // The state after the polish: q2 from the final increments (evaluated,

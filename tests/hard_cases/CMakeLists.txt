@@ -37,6 +37,9 @@ gtest_discover_tests(test_hard_cases TEST_PREFIX "order4." DISCOVERY_TIMEOUT 60
 gtest_discover_tests(test_hard_cases TEST_PREFIX "adaptive." DISCOVERY_TIMEOUT 60
   TEST_FILTER "${hard_cases_on_other_steps}"
   PROPERTIES LABELS long TIMEOUT 600 ENVIRONMENT HAMILTON_HARD_CASE_STEP=adaptive)
+# Every case on the reduced unknowns (simulation.formulation: reduced).
+gtest_discover_tests(test_hard_cases TEST_PREFIX "reduced." DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT HAMILTON_HARD_CASE_STEP=reduced)
 foreach(step order4 adaptive)
   gtest_discover_tests(test_hard_cases_long TEST_PREFIX "${step}." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS long TIMEOUT 600 ENVIRONMENT HAMILTON_HARD_CASE_STEP=${step})

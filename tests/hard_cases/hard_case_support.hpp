@@ -111,6 +111,7 @@ inline SchemeSpec hard_case_spec(const Model& model, const std::string& scheme) 
   if (const char* v = std::getenv("HAMILTON_HARD_CASE_STEP"); v && scheme == "endpoint") {
     if (std::string(v) == "order4") spec.order = 4;
     if (std::string(v) == "adaptive") spec.adaptive = true;
+    if (std::string(v) == "reduced") spec.formulation = "reduced";  // reduced_scheme.hpp
   }
   return spec;
 }
