@@ -6,6 +6,7 @@
 
 #include "hamilton/constraint.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/rotation.hpp"
 #include "model/component_type.hpp"
 #include "model/field_readers.hpp"
 
@@ -182,6 +183,26 @@ std::vector<std::unique_ptr<Constraint>> RigidBody::internal_constraints() const
   std::vector<std::unique_ptr<Constraint>> out;
   out.push_back(std::make_unique<DirectorConstraint>(name() + ".directors", *this));
   return out;
+}
+
+void RigidBody::null_space_block(const VectorView& q, MatrixOut T) const {
+  T.setZero();
+  T.topLeftCorner<3, 3>().setIdentity();
+  for (int k = 1; k <= 3; ++k) T.block<3, 3>(3 * k, 3) = -cross_matrix(block(q, k));
+}
+
+void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
+                          VectorOut dq) const {
+  // d_k' = Q (d_k + c_k), c_k = -1/2 sum_j (d_k . d_j - delta_kj) d_j: the
+  // first-order projection onto orthonormal directors takes out the
+  // round-off q carries, so it does not accumulate over steps.
+  dq.segment<3>(0) = dx;
+  for (int k = 1; k <= 3; ++k) {
+    Vector3 c = Vector3::Zero();
+    for (int j = 1; j <= 3; ++j)
+      c -= 0.5 * (block(q, k).dot(block(q, j)) - (j == k ? 1.0 : 0.0)) * block(q, j);
+    dq.segment<3>(3 * k) = dQ * block(q, k) + c + dQ * c;
+  }
 }
 
 Vector RigidBody::coordinates(const Pose& X_WB) const {

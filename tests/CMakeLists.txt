@@ -92,3 +92,5 @@ if(Python3_Interpreter_FOUND)
   # Every file README.md and docs/ name exists (scripts/check_doc_paths.py).
   add_test(NAME DocPaths COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_doc_paths.py)
 endif()
+hamilton_test(test_reduced_scheme test_reduced_scheme.cpp)
+target_link_libraries(test_reduced_scheme PRIVATE hamilton_api)
