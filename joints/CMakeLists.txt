@@ -22,6 +22,8 @@ add_library(hamilton_joints
   distance_joint.cpp
   screw_joint.cpp
   frame_yaml.cpp
+  plane_contact.cpp
+  joint_limit.cpp
 )
 target_include_directories(hamilton_joints PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

@@ -11,6 +11,7 @@ add_library(hamilton_core
   src/hamilton_scheme.cpp
   src/composition.cpp
   src/composed_scheme.cpp
+  src/contact_scheme.cpp
   src/adaptive_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp

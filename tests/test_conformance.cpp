@@ -294,6 +294,7 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
     }
     if (type.kind == ComponentKind::Joint || type.kind == ComponentKind::Surface) {
       const Constraint* con = named(sys.constraints());
+      if (!con) con = named(sys.unilateral_constraints());  // contacts, joint limits
       ASSERT_NE(con, nullptr) << "no joint named 'tested'";
       if (type.kind == ComponentKind::Joint) {
         EXPECT_EQ(con->type(), type.name);

@@ -75,6 +75,12 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
                          {"reductions", s.step_reductions},
                          {"reduced_steps", s.reduced_steps},
                          {"smallest_step", s.smallest_step}};
+  if (s.contacts)  // contacts and joint limits (docs/theory.md, unilateral constraints)
+    j["contacts"] = {{"impacts", s.contacts->impacts},
+                     {"rests", s.contacts->rests},
+                     {"releases", s.contacts->releases},
+                     {"impact_energy_loss", s.contacts->impact_loss},
+                     {"min_gap", number(s.contacts->min_gap)}};
   j["wall_seconds"] = s.wall_seconds;
   j["step_seconds"] = s.step_seconds;
   j["seconds_per_step"] = s.seconds_per_step();
@@ -130,6 +136,13 @@ std::string summary_text(const nlohmann::json& j) {
   const auto& c = j["constraint"];
   o << "constraint  position max " << num(c["position_max_abs"], "%.3e") << ", velocity max "
     << num(c["velocity_max_abs"], "%.3e") << "\n";
+  if (j.contains("contacts")) {
+    const auto& k = j["contacts"];
+    o << "contacts    " << k["impacts"].get<long>() << " impacts (" << k["rests"].get<long>()
+      << " came to rest), " << k["releases"].get<long>() << " releases; impacts took "
+      << num(k["impact_energy_loss"], "%.6g") << " J; smallest gap " << num(k["min_gap"], "%.3e")
+      << " m\n";
+  }
   const auto& sr = j["step_reduction"];
   if (sr["reductions"].get<long>() > 0)
     o << "reductions  " << sr["reductions"].get<long>() << " step halvings, "

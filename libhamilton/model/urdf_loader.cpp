@@ -26,6 +26,7 @@
 #include "hamilton/rotation.hpp"
 #include "joints/frame.hpp"
 #include "joints/joint_coupler.hpp"
+#include "joints/joint_limit.hpp"
 #include "magnitude_limits.hpp"
 #include "model/component_registry.hpp"
 #include "urdf_visuals.hpp"
@@ -736,6 +737,13 @@ std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
 
 // -------------------------------------------------------------- notices
 
+// A revolute or prismatic joint whose <limit> gives a range (continuous
+// joints have none; lower = upper = 0 is URDF's "not given").
+bool has_position_limits(const urdf::Joint& j) {
+  return j.limits && (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::PRISMATIC) &&
+         j.limits->lower < j.limits->upper;
+}
+
 // What the file says that the model does not do, one line each: friction
 // and limits, and damping that has no joint damper (switched off, or on a
 // joint that has no single coordinate).
@@ -754,7 +762,9 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
       s << in_quotes(name) << " (" << j->dynamics->damping << ")";
       undamped.push_back(s.str());
     }
-    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
+    if (j->limits && j->type != urdf::Joint::FIXED && j->type != urdf::Joint::CONTINUOUS &&
+        !(options.joint_limits && has_position_limits(*j)))
+      limits.push_back(in_quotes(name));
   }
   auto join = [](const std::vector<std::string>& items) {
     std::string out;
@@ -772,7 +782,9 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
                                          : "switched off",
                    join(undamped));
   if (!limits.empty())
-    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
+    logger()->info("{}: joint limits {} on: {}", src.file,
+                   options.joint_limits ? "not enforced (only revolute and prismatic ones are)"
+                                        : "switched off (include: {joint_limits: false})",
                    join(limits));
 }
 
@@ -832,6 +844,13 @@ void add_joint_elements(const urdf::ModelInterface& model, const XmlRobot& xml, 
         const std::string name = unique_name(taken, j.name + "_mimic", "_", src, "coupler");
         system.add_constraint(std::make_unique<JointCoupler>(name, *self->second, *leader->second,
                                                              j.mimic->multiplier, j.mimic->offset));
+      }
+      // A mimic joint follows its leader, whose limits bound it: its own
+      // would be rows dependent on the leader's and the coupler's.
+      if (options.joint_limits && has_position_limits(j) && !j.mimic && self != built.end()) {
+        const std::string name = unique_name(taken, joint_limit_name(j.name), "_", src, "limit");
+        system.add_constraint(std::make_unique<JointLimit>(name, *self->second, 0, j.limits->lower,
+                                                           j.limits->upper, 0.0));
       }
       if (options.joint_damping && j.dynamics && j.dynamics->damping != 0.0 && is_one_dof(j.type) &&
           self != built.end()) {

@@ -46,6 +46,9 @@ struct UrdfOptions {
   /// <dynamics damping> as joint dampers; false: the file's damping is ignored
   /// (said once, as a notice).
   bool joint_damping = true;
+  /// <limit lower upper> of revolute and prismatic joints as joint limits
+  /// (unilateral stops, restitution 0); false: ignored (said once, as a notice).
+  bool joint_limits = true;
   /// Initial positions (rad or m) and rates (rad/s or m/s) of one-degree-of-
   /// freedom joints (revolute, continuous, prismatic) by URDF joint name;
   /// every other joint starts at 0, the URDF reference pose.

@@ -54,6 +54,7 @@ IncludedRobot include_urdf(const YamlField& include, const std::string& model_so
   }
   if (auto f = m.optional("merge_fixed_joints")) o.merge_fixed_joints = f->boolean();
   if (auto f = m.optional("joint_damping")) o.joint_damping = f->boolean();
+  if (auto f = m.optional("joint_limits")) o.joint_limits = f->boolean();
   std::map<std::string, YamlField> positions_at, velocities_at;
   if (auto f = m.optional("joint_positions"))
     positions_at = read_joint_values(*f, o.joint_positions);

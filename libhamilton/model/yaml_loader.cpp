@@ -12,6 +12,8 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/simulator.hpp"
+#include "joints/joint_coordinates.hpp"
+#include "joints/joint_limit.hpp"
 #include "utf8.hpp"
 #include "yaml_include.hpp"
 #include "yaml_joint_targets.hpp"
@@ -80,6 +82,27 @@ class NameTable {
 // loading stays under 1 GB: a rigid body with its joint takes about 80 kB
 // while the model is loaded and made consistent (docs/model-format.md).
 constexpr std::size_t kMaxComponents = 10'000;
+
+// A joint's `limits: [lower, upper]`: a JointLimit on its only coordinate.
+void add_joint_limits(System& system, const Constraint& joint, const YamlField& limits,
+                      const std::optional<YamlField>& restitution) {
+  const std::vector<YamlField> range = limits.list(2);
+  if (range.size() != 2)
+    limits.fail("limits is [lower, upper] (rad for angles, m for displacements)");
+  const JointCoordinates* jc = joint_coordinates_of(joint);
+  if (!jc || jc->joint_coordinate_count() != 1)
+    limits.fail(
+        "limits: [lower, upper] applies to a joint with one coordinate (revolute, "
+        "prismatic, ...); for joint '" +
+        joint.name() + "' add a joint_limit entry naming the coordinate");
+  const double e = restitution ? restitution->number() : 0.0;
+  try {
+    system.add_constraint(std::make_unique<JointLimit>(joint_limit_name(joint.name()), joint, 0,
+                                                       range[0].number(), range[1].number(), e));
+  } catch (const ModelError& err) {
+    limits.fail(err.what());
+  }
+}
 
 // The entries of `bodies:`, `joints:` or `effects:`, refused beyond the limit.
 std::vector<YamlField> component_list(const YamlField& list, std::size_t min_size) {
@@ -302,7 +325,15 @@ Model build_model(const YamlField& root, const std::string& source,
       const YamlField name_field = node.required("name");
       const std::string name = component_name(name_field);
       names.claim(name, entry.path(), name_field, false);
-      model.system.add_constraint(registry.build_joint(node, name, ctx));
+      // `limits: [lower, upper]` (rad or m) and `limit_restitution`: stops on
+      // the joint's coordinate, a joint_limit of their own (joints/joint_limit.hpp).
+      const auto limits = node.optional("limits");
+      const auto limit_e = node.optional("limit_restitution");
+      const Constraint& joint = model.system.add_constraint(registry.build_joint(node, name, ctx));
+      if (limits)
+        add_joint_limits(model.system, joint, *limits, limit_e);
+      else if (limit_e)
+        limit_e->fail("limit_restitution without limits");
     }
   }
 

@@ -3,6 +3,7 @@
 #include "cvode_scheme.hpp"
 #include "hamilton/adaptive_scheme.hpp"
 #include "hamilton/composed_scheme.hpp"
+#include "hamilton/contact_scheme.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "ida_scheme.hpp"
@@ -27,6 +28,13 @@ bool scheme_applies(const System& system, const std::string& name, std::string* 
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {
   const int order = spec.order.value_or(spec.adaptive ? 4 : 2);
   const bool composed = order != 2 || !spec.composition.empty();
+  const bool unilateral = system.unilateral_row_count() > 0;
+  if (unilateral && (spec.name != "endpoint" || composed || spec.adaptive))
+    throw ModelError(
+        "contacts and joint limits run on the endpoint scheme of order 2 at fixed steps "
+        "(impacts are located inside its steps), not on '" +
+        spec.name + (composed ? " of order " + std::to_string(order) : std::string()) +
+        (spec.adaptive ? " adaptive" : "") + "'");
   if ((composed || spec.adaptive) && spec.name != "endpoint")
     throw ModelError("order, composition and adaptive steps apply to the endpoint scheme, not '" +
                      spec.name + "'");
@@ -35,6 +43,7 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
     o.placement =
         spec.name == "endpoint" ? ConstraintPlacement::EndPoint : ConstraintPlacement::MidPoint;
     o.newton = spec.newton;
+    if (unilateral) return std::make_unique<ContactScheme>(system, o);
     if (!composed && !spec.adaptive) return std::make_unique<HamiltonScheme>(system, o);
     const Composition& c = spec.composition.empty() ? composition_for_order(order)
                                                     : composition_named(spec.composition);

@@ -17,6 +17,10 @@ namespace hamilton {
 class HamiltonScheme::Problem final : public NewtonProblem {
  public:
   // active[r]: global constraint row r takes part (not a dropped redundant row).
+  // Unilateral rows (System::unilateral_constraints()) follow the bilateral
+  // ones as rows m_ + r; each always has an unknown, and while inactive its
+  // equation is mu = 0 instead of g = 0 (a diagonal entry the pattern holds),
+  // so switching it keeps the pattern fixed.
   Problem(const System& system, ConstraintPlacement placement, const std::vector<bool>& active)
       : sys_(system),
         placement_(placement),
@@ -25,18 +29,31 @@ class HamiltonScheme::Problem final : public NewtonProblem {
         q2_(n_),
         qm_(n_),
         vm_(n_),
-        y_row_(static_cast<std::size_t>(m_), -1) {
+        y_row_(static_cast<std::size_t>(m_ + system.unilateral_row_count()), -1),
+        inactive_(static_cast<std::size_t>(system.unilateral_row_count()), 1) {
     int next = n_;
     for (int r = 0; r < m_; ++r)
       if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
+    for (std::size_t r = static_cast<std::size_t>(m_); r < y_row_.size(); ++r) y_row_[r] = next++;
     size_ = next;
     for (const auto& b : system.bodies()) {
       mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
       mass_masks_.push_back(nonzero_mask(b->mass_matrix()));
     }
-    for (const auto& c : system.constraints())
-      constraint_patterns_.push_back(constraint_pattern(*c));
+    for (std::size_t c = 0; c < system.constraints().size(); ++c)
+      all_.push_back({system.constraints()[c].get(), system.row_offset(c), -1});
+    for (std::size_t c = 0; c < system.unilateral_constraints().size(); ++c) {
+      const int u = system.unilateral_row_offset(c);
+      all_.push_back({system.unilateral_constraints()[c].get(), m_ + u, u});
+    }
+    for (const RowBlock& rb : all_) constraint_patterns_.push_back(constraint_pattern(*rb.c));
   }
+
+  // Unilateral row r takes part as g_r = 0 (active) or as mu_r = 0.
+  void set_unilateral_active(int r, bool active) {
+    inactive_[static_cast<std::size_t>(r)] = active ? 0 : 1;
+  }
+  bool unilateral_active(int r) const { return inactive_[static_cast<std::size_t>(r)] == 0; }
 
   // Declares the pattern; called once before the matrix exists.
   std::vector<std::pair<int, int>> pattern() const {
@@ -49,19 +66,29 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     for (const auto& p : sys_.potentials())
       if (!p->has_zero_hessian()) add_block_pattern(e, p->dofs(), p->dofs());
     for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
-    for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
-      const auto& con = *sys_.constraints()[c];
+    for (std::size_t c = 0; c < all_.size(); ++c) {
+      const auto& con = *all_[c].c;
       const ConstraintPattern& cp = constraint_patterns_[c];
-      auto rows = y_rows(sys_.row_offset(c), con.rows());
+      auto rows = y_rows(all_[c].first_row, con.rows());
       add_block_pattern(e, con.dofs(), rows, transposed_mask(cp.G, con.rows(), con.local_size()));
       add_block_pattern(e, rows, con.dofs(), cp.G);
       add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
+      if (all_[c].unilateral >= 0)
+        for (int yr : rows) e.emplace_back(yr, yr);  // mu = 0 while inactive
     }
     return e;
   }
 
-  // The block of each unknown (unknown_blocks.hpp).
-  std::vector<int> blocks() const { return unknown_blocks(sys_, y_row_, size_); }
+  // The block of each unknown (unknown_blocks.hpp); a unilateral row's
+  // multiplier is a block of its own.
+  std::vector<int> blocks() const {
+    std::vector<int> b = unknown_blocks(sys_, y_row_, size_);
+    int next = 0;
+    for (int x : b) next = std::max(next, x + 1);
+    for (int& x : b)
+      if (x < 0) x = next++;
+    return b;
+  }
 
   void bind(const JacobianMatrix& J) {
     bodies_.clear();
@@ -94,22 +121,26 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
     }
     constraints_.clear();
-    for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
-      const auto& con = *sys_.constraints()[c];
+    for (std::size_t c = 0; c < all_.size(); ++c) {
+      const auto& con = *all_[c].c;
       const int k = con.local_size();
       const int r = con.rows();
       scratch_.reserve_vectors(std::max(k, r));
       scratch_.reserve_rows(r * k);
       // A constant Hessian is contracted from its non-zeros: no dense k x k per iteration.
       if (!con.has_constant_hessian()) scratch_.reserve_square(k);
-      auto rows = y_rows(sys_.row_offset(c), r);
+      auto rows = y_rows(all_[c].first_row, r);
       const ConstraintPattern& cp = constraint_patterns_[c];
       constraints_.push_back({&con,
                               rows,
                               make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                               make_block_slots(J, rows, con.dofs(), cp.G),
                               make_block_slots(J, con.dofs(), con.dofs(), cp.H),
+                              {},
+                              all_[c].unilateral,
                               {}});
+      if (all_[c].unilateral >= 0)
+        for (int yr : rows) constraints_.back().diagonal_slots.push_back(J.slot(yr, yr));
       if (con.has_constant_hessian())
         constraints_.back().constant_hessian =
             constant_hessian_terms(con, constraints_.back().H_slots);
@@ -231,6 +262,13 @@ class HamiltonScheme::Problem final : public NewtonProblem {
       for (int i = 0; i < r; ++i) {
         const int yr = cw.y_rows[static_cast<std::size_t>(i)];
         if (yr < 0) continue;
+        if (cw.unilateral >= 0 && inactive_[static_cast<std::size_t>(cw.unilateral + i)]) {
+          R[yr] = mu[i];  // an inactive unilateral row: lambda = 0
+          S[yr] = std::abs(mu[i]);
+          G.row(i).setZero();
+          if (values) values[cw.diagonal_slots[static_cast<std::size_t>(i)]] += 1.0;
+          continue;
+        }
         R[yr] = g[i];
         double s = std::abs(g[i]);
         for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);
@@ -382,6 +420,8 @@ class HamiltonScheme::Problem final : public NewtonProblem {
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     BlockSlots GdT_slots, G_slots, H_slots;
     ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
+    int unilateral;                    // first unilateral row, or -1 (bilateral)
+    std::vector<int> diagonal_slots;   // unilateral: each row's (mu, mu) entry
     void prefetch() const {            // what evaluate() reads of it
       hamilton::prefetch(y_rows);
       hamilton::prefetch(c->dofs());
@@ -406,7 +446,15 @@ class HamiltonScheme::Problem final : public NewtonProblem {
   std::vector<ForceWork> forces_;
   std::vector<ConstraintWork> constraints_;
   Scratch scratch_;
+  // A constraint and its first row: bilateral r, or m_ + unilateral row.
+  struct RowBlock {
+    const Constraint* c;
+    int first_row;
+    int unilateral;  // its first unilateral row, or -1
+  };
+  std::vector<RowBlock> all_;
   std::vector<int> y_row_;
+  std::vector<char> inactive_;  // per unilateral row
   int size_ = 0;
   // Structural zeros of the blocks, left out of the matrix.
   std::vector<BlockMask> mass_masks_;
@@ -465,7 +513,19 @@ void HamiltonScheme::initialize(const State& s0) {
   y_ = Vector::Zero(size);
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
+  unilateral_lambda_ = Vector::Zero(system_.unilateral_row_count());
   steps_ = 0;
+}
+
+void HamiltonScheme::set_unilateral_active(int row, bool active) {
+  if (!problem_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  problem_->set_unilateral_active(row, active);
+  if (!active) unilateral_lambda_[row] = 0.0;
+}
+
+bool HamiltonScheme::unilateral_active(int row) const {
+  if (!problem_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  return problem_->unilateral_active(row);
 }
 
 StepReport HamiltonScheme::advance(double h) {
@@ -476,6 +536,8 @@ StepReport HamiltonScheme::advance(double h) {
   y_.head(n) = h * state_.v + (0.5 * h * h) * accel_;
   for (int r = 0; r < m; ++r)
     if (const int yr = problem_->y_row(r); yr >= 0) y_[yr] = (0.5 * h * h) * state_.lambda[r];
+  for (Index r = 0; r < unilateral_lambda_.size(); ++r)
+    y_[problem_->y_row(m + static_cast<int>(r))] = (0.5 * h * h) * unilateral_lambda_[r];
   problem_->set_step(state_.t, h, state_.q, state_.v);
   const NewtonResult nr = newton_.solve(*problem_, *J_, y_, options_.newton);
   StepReport report;
@@ -489,9 +551,12 @@ StepReport HamiltonScheme::advance(double h) {
     }
     report.reason = to_string(nr.status);
     report.worst_residual = nr.residual;
-    if (nr.worst_row >= 0)
+    if (nr.worst_row >= 0) {
+      const int row = nr.worst_row < n ? -1 : constraint_row(nr.worst_row);
       report.worst = nr.worst_row < n ? system_.coordinate_origin(nr.worst_row)
-                                      : system_.constraint_origin(constraint_row(nr.worst_row));
+                     : row < m        ? system_.constraint_origin(row)
+                                      : system_.unilateral_origin(row - m);
+    }
     return report;
   }
   const auto dq = y_.head(n);
@@ -505,6 +570,8 @@ StepReport HamiltonScheme::advance(double h) {
     const int yr = problem_->y_row(r);
     state_.lambda[r] = yr >= 0 ? (2.0 / (h * h)) * y_[yr] : 0.0;
   }
+  for (Index r = 0; r < unilateral_lambda_.size(); ++r)
+    unilateral_lambda_[r] = (2.0 / (h * h)) * y_[problem_->y_row(m + static_cast<int>(r))];
   state_.t += h;
   ++steps_;
   return report;
@@ -513,17 +580,19 @@ StepReport HamiltonScheme::advance(double h) {
 void HamiltonScheme::save(Checkpoint& c) const {
   c.state = state_;
   c.accel = accel_;
+  c.unilateral_lambda = unilateral_lambda_;
   c.steps = steps_;
 }
 
 void HamiltonScheme::restore(const Checkpoint& c) {
   state_ = c.state;
   accel_ = c.accel;
+  unilateral_lambda_ = c.unilateral_lambda;
   steps_ = c.steps;
 }
 
 int HamiltonScheme::constraint_row(int y_index) const {
-  for (int r = 0; r < system_.constraint_count(); ++r)
+  for (int r = 0; r < system_.constraint_count() + system_.unilateral_row_count(); ++r)
     if (problem_->y_row(r) == y_index) return r;
   return -1;
 }

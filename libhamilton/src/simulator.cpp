@@ -95,6 +95,10 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   }
   out.completed = !out.failure.has_value();
   out.internal_steps = scheme.internal_steps();
+  if (const ContactTally* c = scheme.contacts()) {
+    out.contacts = *c;
+    out.contacts->events.clear();  // the summary keeps the counts; the scheme has the log
+  }
   out.energy_scale = metrics.energy_scale();
   out.initial_energy = metrics.initial_energy();
   out.energy = metrics.energy();

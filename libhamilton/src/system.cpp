@@ -17,6 +17,10 @@ Body& System::add_body(std::unique_ptr<Body> body) {
 }
 Constraint& System::add_constraint(std::unique_ptr<Constraint> c) {
   require_open();
+  if (c->is_unilateral()) {
+    unilateral_.push_back(std::move(c));
+    return *unilateral_.back();
+  }
   constraints_.push_back(std::move(c));
   return *constraints_.back();
 }
@@ -75,6 +79,15 @@ void System::finalize() {
     row_offsets_.push_back(m_);
     m_ += c->rows();
   }
+  unilateral_rows_ = 0;
+  unilateral_offsets_.clear();
+  for (auto& c : unilateral_) {
+    if (c->bodies().empty()) throw ModelError("joint '" + c->name() + "' attaches to no body");
+    unique_name("joint", c->name());
+    c->assign_dofs();
+    unilateral_offsets_.push_back(unilateral_rows_);
+    unilateral_rows_ += c->rows();
+  }
   for (auto& p : potentials_) {
     unique_name("effect", p->name());
     p->assign_dofs();
@@ -96,7 +109,29 @@ const Body* System::find_body(const std::string& name) const {
 const Constraint* System::find_constraint(const std::string& name) const {
   for (const auto& c : constraints_)
     if (c->name() == name) return c.get();
+  for (const auto& c : unilateral_)
+    if (c->name() == name) return c.get();
   return nullptr;
+}
+
+EquationOrigin System::unilateral_origin(int row) const {
+  for (std::size_t c = 0; c < unilateral_.size(); ++c) {
+    const int r0 = unilateral_offsets_[c];
+    if (row >= r0 && row < r0 + unilateral_[c]->rows())
+      return {unilateral_[c]->name(),
+              std::string(unilateral_[c]->type()) + " " + unilateral_[c]->row_label(row - r0)};
+  }
+  return {"?", "unilateral row " + std::to_string(row)};
+}
+
+void System::gaps(const VectorView& q, double t, VectorOut phi) const {
+  for (std::size_t c = 0; c < unilateral_.size(); ++c) {
+    const Constraint& con = *unilateral_[c];
+    Vector local(con.local_size()), g(con.rows());
+    gather(con, q, local);
+    con.evaluate(local, t, g);
+    phi.segment(unilateral_offsets_[c], con.rows()) = g;
+  }
 }
 
 std::vector<std::string> System::coordinate_names() const {

@@ -64,6 +64,19 @@ class Constraint : public Element {
   /// v^T (d2g/dq2) v + 2 (dG/dt) v + d2g/dt2 (per s^2): G a = -bias keeps g = 0.
   virtual void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                                  VectorOut bias) const;
+
+  /// Unilateral rows (contacts, joint limits): each row is a gap g_r(q) >= 0,
+  /// held at zero with a multiplier lambda_r >= 0 only while in contact
+  /// (docs/theory.md, unilateral constraints). The System keeps such
+  /// constraints in a list of their own (System::unilateral_constraints()),
+  /// so bilateral code never sees them. False by default.
+  virtual bool is_unilateral() const { return false; }
+  /// Unilateral row r: Newton's coefficient of restitution e in [0, 1].
+  virtual double restitution(int) const { return 0.0; }
+  /// Unilateral row r: metres per unit of the row near contact (1 for a gap
+  /// in m, 1 / (2 (r_A + r_B)) for a squared-distance gap, 1 for an angle in
+  /// rad), so that tolerances and speeds are judged in m and m/s.
+  virtual double gap_scale(int) const { return 1.0; }
 };
 
 }  // namespace hamilton

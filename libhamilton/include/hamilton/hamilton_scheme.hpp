@@ -67,6 +67,7 @@ class HamiltonScheme final : public Scheme {
   struct Checkpoint {
     State state;
     Vector accel;
+    Vector unilateral_lambda;
     long steps = 0;
   };
   void save(Checkpoint& c) const;     ///< copies the stepping state into c
@@ -74,6 +75,17 @@ class HamiltonScheme final : public Scheme {
   /// Sets the state's time (a composed step ends at t + h exactly, not at
   /// the round-off of its sub-steps' sum).
   void set_time(double t) { state_.t = t; }
+  /// Sets the velocities (an impact's jump, contact_scheme.hpp).
+  void set_velocity(const Vector& v) { state_.v = v; }
+
+  /// Unilateral rows (System::unilateral_constraints()) in the next steps:
+  /// active, the gap held at zero like any row, or inactive (the default),
+  /// its multiplier zero. The Newton matrix keeps its pattern either way.
+  void set_unilateral_active(int row, bool active);
+  bool unilateral_active(int row) const;
+  /// Their multipliers lambda of the last step (0 while inactive); the row's
+  /// force is -G^T lambda, so a contact that pushes has lambda <= 0.
+  const Vector& unilateral_lambda() const { return unilateral_lambda_; }
 
   /// The step equations from state s1 with step h at unknowns y = (dq, mu):
   /// residual R and, if J is given, the dense Jacobian dR/dy (for tests and
@@ -86,6 +98,7 @@ class HamiltonScheme final : public Scheme {
   HamiltonOptions options_;
   State state_;
   Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
+  Vector unilateral_lambda_;
   Vector y_;
   std::unique_ptr<Problem> problem_;
   int constraint_row(int y_index) const;

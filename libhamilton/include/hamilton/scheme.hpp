@@ -12,6 +12,8 @@
 
 namespace hamilton {
 
+struct ContactTally;
+
 /// How a step ended: Ok, or the kind of failure.
 /// Interrupted: the run was asked to stop (RunOptions::cancel), not a numerical failure.
 enum class StepStatus { Ok, NotConverged, Diverged, Singular, NonFinite, SolverError, Interrupted };
@@ -50,6 +52,9 @@ class Scheme {
   /// nullptr when the multipliers belong to the whole advance() or to the state.
   virtual const Vector* last_substep_start() const { return nullptr; }
   virtual double last_substep() const { return 0.0; }
+  /// What the contacts and joint limits did (impacts, releases, the
+  /// energy impacts took); nullptr for a scheme without unilateral rows.
+  virtual const ContactTally* contacts() const { return nullptr; }
 };
 
 }  // namespace hamilton

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "hamilton/contact_scheme.hpp"
 #include "hamilton/interval_stepper.hpp"
 #include "hamilton/metrics.hpp"
 #include "hamilton/scheme.hpp"
@@ -41,6 +42,9 @@ struct RunSummary {
                                      ///< average per step is total / step_attempts)
   double wall_seconds = 0.0;         ///< whole run including diagnostics and output
   double step_seconds = 0.0;         ///< time inside the scheme's advance() only
+  /// Contacts and joint limits: impacts and the energy they took (a scheme
+  /// with unilateral rows only).
+  std::optional<ContactTally> contacts;
   /// step_seconds / steps.
   double seconds_per_step() const { return steps ? step_seconds / double(steps) : 0.0; }
 };

@@ -38,6 +38,8 @@ class System {
   /// Adds a body (before finalize()); throws ModelError for a duplicate name.
   Body& add_body(std::unique_ptr<Body> body);
   /// Adds a joint (before finalize()); throws ModelError for a duplicate name.
+  /// A unilateral one (Constraint::is_unilateral()) goes to
+  /// unilateral_constraints(), not constraints().
   Constraint& add_constraint(std::unique_ptr<Constraint> constraint);
   /// Adds a conservative effect (before finalize()).
   Potential& add_potential(std::unique_ptr<Potential> potential);
@@ -66,6 +68,19 @@ class System {
   const std::vector<std::unique_ptr<Force>>& forces() const { return forces_; }
   /// First global row of constraint c.
   int row_offset(std::size_t c) const { return row_offsets_[c]; }
+  /// Contacts and joint limits (Constraint::is_unilateral()): gaps g >= 0,
+  /// numbered apart from the bilateral rows (0 .. unilateral_row_count()).
+  /// Empty for a model without them: nothing of theirs is evaluated then.
+  const std::vector<std::unique_ptr<Constraint>>& unilateral_constraints() const {
+    return unilateral_;
+  }
+  int unilateral_row_count() const { return unilateral_rows_; }
+  /// First unilateral row of unilateral constraint c.
+  int unilateral_row_offset(std::size_t c) const { return unilateral_offsets_[c]; }
+  /// The unilateral constraint and row label of unilateral row `row`.
+  EquationOrigin unilateral_origin(int row) const;
+  /// The gaps of every unilateral row at q (unilateral_row_count() values).
+  void gaps(const VectorView& q, double t, VectorOut phi) const;
   /// Bodies' own rows (directors) come first: constraints [0, internal_count()).
   std::size_t internal_constraint_count() const { return internal_count_; }
 
@@ -116,6 +131,9 @@ class System {
   std::vector<std::unique_ptr<Force>> forces_;
   std::vector<int> row_offsets_;
   std::size_t internal_count_ = 0;
+  std::vector<std::unique_ptr<Constraint>> unilateral_;
+  std::vector<int> unilateral_offsets_;
+  int unilateral_rows_ = 0;
 };
 
 /// Copies element coordinates out of a global vector: local[k] = global[dofs[k]].

@@ -1,0 +1,98 @@
+#pragma once
+// The endpoint step with unilateral rows: contacts and joint limits
+// (docs/theory.md, unilateral constraints). It wraps HamiltonScheme, whose
+// unilateral rows it switches between active (gap held at zero, lambda >= 0)
+// and inactive (lambda = 0), and adds what a one-sided row needs:
+//
+// - the active set at step ends: a row whose multiplier comes out negative is
+//   released and the step taken again;
+// - impacts located inside the step: when an inactive row's gap would end
+//   below zero, the step is re-solved from its start at sizes s found by the
+//   Illinois method on s -> phi(q2(s)) until the gap is zero to round-off;
+// - the impact law at that instant: Newton's restitution, an M-orthogonal
+//   velocity jump, applied one contact at a time (sequential impulses) until
+//   no touching row approaches; then the rest of the step.
+//
+// A system without unilateral rows is never wrapped (make_scheme), so it
+// pays nothing for this.
+
+#include <string>
+#include <vector>
+
+#include "hamilton/hamilton_scheme.hpp"
+
+namespace hamilton {
+
+/// Tolerances of the active set and the impact law.
+struct ContactOptions {
+  /// A gap within this (m, through Constraint::gap_scale) counts as touching;
+  /// an inactive row ending a step deeper than it is an impact to locate.
+  double touch_tolerance = 1e-12;
+  /// An impact approaching slower than this (m/s, or rad/s for a limit) is
+  /// plastic and the row stays in contact: no endless ever-smaller bounces.
+  double rest_speed = 1e-3;
+  /// Most impacts and releases within one step before it is a failure.
+  int max_events_per_step = 10000;
+};
+
+/// One impact: what the restitution law was given and what it did.
+struct ImpactEvent {
+  double time = 0.0;          ///< s
+  int row = -1;               ///< unilateral row (System::unilateral_origin)
+  double approach_speed = 0;  ///< -G v before, m/s (or rad/s), > 0
+  double restitution = 0;     ///< e applied (0 when it came to rest)
+  double kinetic_before = 0;  ///< J
+  double kinetic_after = 0;   ///< J
+  double predicted_loss = 0;  ///< J, (1 - e^2)/2 (G v)^2 / (G M^-1 G^T) in the constrained sense
+  bool came_to_rest = false;  ///< slower than rest_speed: plastic, row active
+};
+
+/// What the unilateral rows did over a run.
+struct ContactTally {
+  long impacts = 0;                 ///< velocity jumps applied
+  long rests = 0;                   ///< of them, plastic ones that began a resting contact
+  long releases = 0;                ///< active rows released (lambda would turn negative)
+  double impact_loss = 0.0;         ///< J, kinetic energy the impacts took (>= 0 up to round-off)
+  double min_gap = 0.0;             ///< m, the smallest gap at a step end (negative: penetration)
+  std::vector<ImpactEvent> events;  ///< the first kMaxEvents impacts
+  static constexpr std::size_t kMaxEvents = 100000;
+};
+
+class ContactScheme final : public Scheme {
+ public:
+  ContactScheme(const System& system, const HamiltonOptions& options, ContactOptions contact = {});
+
+  std::string_view name() const override { return step_.name(); }
+  std::string description() const override;
+  void initialize(const State& s0) override;
+  StepReport advance(double h) override;
+  const State& state() const override { return step_.state(); }
+  long internal_steps() const override { return step_.internal_steps(); }
+  const ContactTally* contacts() const override { return &tally_; }
+  const HamiltonScheme& step() const { return step_; }
+
+ private:
+  double gap_m(int row, const Vector& phi) const;
+  void compute_gaps(const State& s, Vector& phi) const;
+  void compute_rates(const State& s, Vector& rate) const;
+  StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
+  StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
+                           const std::vector<int>& rows);
+  void resolve_impacts();
+  void apply_impulse(int row, double e);
+
+  const System& system_;
+  HamiltonScheme step_;
+  ContactOptions options_;
+  ContactTally tally_;
+  HamiltonScheme::Checkpoint start_, best_;
+  Vector phi_, rate_;
+  std::vector<double> scale_;  // gap_scale per row
+  std::vector<double> restitution_;
+  std::vector<const Constraint*> owner_;
+  std::vector<int> local_row_;
+  std::vector<char> held_;  // per row: pressed in during this step, not released again
+  Matrix mass_;             // dense M, for the impact law
+};
+
+}  // namespace hamilton

@@ -1,0 +1,343 @@
+#include "hamilton/contact_scheme.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hamilton/errors.hpp"
+
+namespace hamilton {
+
+namespace {
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// A touching row approaches when its gap closes faster than this (m/s):
+// above the round-off of a velocity at rest, far below any real impact.
+constexpr double kApproachTolerance = 1e-12;
+}  // namespace
+
+ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
+                             ContactOptions contact)
+    : system_(system), step_(system, options), options_(contact) {
+  for (std::size_t c = 0; c < system.unilateral_constraints().size(); ++c) {
+    const Constraint* con = system.unilateral_constraints()[c].get();
+    for (int r = 0; r < con->rows(); ++r) {
+      owner_.push_back(con);
+      local_row_.push_back(r);
+      scale_.push_back(con->gap_scale(r));
+      restitution_.push_back(con->restitution(r));
+    }
+  }
+}
+
+std::string ContactScheme::description() const {
+  return step_.description() + ", " + std::to_string(scale_.size()) +
+         " unilateral rows (active set at step ends, impacts located in the step)";
+}
+
+double ContactScheme::gap_m(int row, const Vector& phi) const {
+  return phi[row] * scale_[static_cast<std::size_t>(row)];
+}
+
+void ContactScheme::compute_gaps(const State& s, Vector& phi) const { system_.gaps(s.q, s.t, phi); }
+
+void ContactScheme::compute_rates(const State& s, Vector& rate) const {
+  const auto& list = system_.unilateral_constraints();
+  for (std::size_t c = 0; c < list.size(); ++c) {
+    const Constraint& con = *list[c];
+    Vector q(con.local_size()), v(con.local_size());
+    Matrix G(con.rows(), con.local_size());
+    gather(con, s.q, q);
+    gather(con, s.v, v);
+    con.jacobian(q, s.t, G);
+    rate.segment(system_.unilateral_row_offset(c), con.rows()) = G * v;
+  }
+}
+
+void ContactScheme::initialize(const State& s0) {
+  step_.initialize(s0);
+  mass_ = system_.mass_matrix();
+  const int u = system_.unilateral_row_count();
+  phi_.resize(u);
+  rate_.resize(u);
+  compute_gaps(s0, phi_);
+  tally_ = ContactTally{};
+  tally_.min_gap = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < u; ++r) {
+    const double g = gap_m(r, phi_);
+    if (!(g >= -options_.touch_tolerance)) {
+      const EquationOrigin o = system_.unilateral_origin(r);
+      throw ModelError("joint '" + o.component + "' (" + o.equation + ") starts penetrating by " +
+                       std::to_string(-g) + " m at t = " + std::to_string(s0.t) +
+                       " s: move the bodies apart so that every gap is >= 0");
+    }
+    tally_.min_gap = std::min(tally_.min_gap, g);
+  }
+  // Every row starts inactive: a body resting on a contact presses into it
+  // in the first step and is taken into the active set there.
+  for (int r = 0; r < u; ++r) step_.set_unilateral_active(r, false);
+}
+
+StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start) {
+  const int u = system_.unilateral_row_count();
+  StepReport total;
+  for (int attempt = 0;; ++attempt) {
+    step_.restore(start);
+    StepReport r = step_.advance(h);
+    total.newton_iterations += r.newton_iterations;
+    if (!r.ok()) {
+      r.newton_iterations = total.newton_iterations;
+      return r;
+    }
+    // Release the row that pulls hardest, one at a time. The row's force is
+    // -G^T lambda (the step's sign convention): it pushes the gap open for
+    // lambda < 0 and would pull it shut for lambda > 0.
+    int worst = -1;
+    double most = 0.0;
+    for (int row = 0; row < u; ++row)
+      if (step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)] &&
+          step_.unilateral_lambda()[row] > most) {
+        most = step_.unilateral_lambda()[row];
+        worst = row;
+      }
+    if (worst < 0 || attempt >= options_.max_events_per_step) return total;
+    step_.set_unilateral_active(worst, false);
+    ++tally_.releases;
+  }
+}
+
+StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoint& start,
+                                        const std::vector<int>& rows) {
+  // f(s): the smallest gap (m) of the rows that penetrate, after a step of
+  // size s from the start: f(0) > 0 > f(h). Illinois (regula falsi with the
+  // retained end's value halved) keeps the bracket and converges
+  // superlinearly; the state kept is the last with f >= 0.
+  auto f = [&](const State& s) {
+    compute_gaps(s, phi_);
+    double m = std::numeric_limits<double>::infinity();
+    for (int r : rows) m = std::min(m, gap_m(r, phi_));
+    return m;
+  };
+  double a = 0.0, fa = f(start.state);
+  double b = h;
+  double fb = f(step_.state());
+  best_ = start;
+  const double q_scale = 1.0 + start.state.q.cwiseAbs().maxCoeff();
+  const double root_tolerance = 16.0 * kEps * q_scale;  // m: a gap at round-off
+  const double time_scale = std::abs(start.state.t) + std::abs(h);
+  StepReport total;
+  // Starting at the surface and moving away (just after a bounce): the
+  // bracket's left end is where the gap has opened, found by halving.
+  for (int it = 0; it < 60 && fa <= root_tolerance; ++it) {
+    const double s = 0.5 * b;
+    step_.restore(start);
+    StepReport r = step_.advance(s);
+    total.newton_iterations += r.newton_iterations;
+    if (!r.ok()) {
+      r.newton_iterations = total.newton_iterations;
+      return r;
+    }
+    const double fs = f(step_.state());
+    if (fs < 0.0) {
+      b = s;
+      fb = fs;
+    } else {
+      a = s;
+      fa = fs;
+      step_.save(best_);
+    }
+  }
+  int side = 0;
+  for (int it = 0; it < 200; ++it) {
+    if (fa <= root_tolerance || (b - a) <= 4.0 * kEps * time_scale) break;
+    double s = (a * fb - b * fa) / (fb - fa);
+    if (!(s > a && s < b)) s = 0.5 * (a + b);
+    step_.restore(start);
+    StepReport r = step_.advance(s);
+    total.newton_iterations += r.newton_iterations;
+    if (!r.ok()) {
+      r.newton_iterations = total.newton_iterations;
+      return r;
+    }
+    const double fs = f(step_.state());
+    if (fs >= 0.0) {
+      a = s;
+      fa = fs;
+      step_.save(best_);
+      if (side == 1) fb *= 0.5;
+      side = 1;
+    } else {
+      b = s;
+      fb = fs;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    }
+  }
+  step_.restore(best_);
+  return total;
+}
+
+void ContactScheme::apply_impulse(int row, double e) {
+  // The jump dv = -M^-1 J^T p with J v+ = -E J v- (docs/theory.md, the
+  // impact law): J the bilateral rows the step keeps, the active unilateral
+  // rows and the row hit; E = 1 on all but the row hit (their small velocity
+  // residual is mirrored, which keeps the kinetic energy exact), e on it.
+  const State& s = step_.state();
+  const int n = system_.coordinate_count();
+  const int m = system_.constraint_count();
+  std::vector<bool> keep(static_cast<std::size_t>(m), true);
+  for (int r : step_.redundancy().dependent_rows) keep[static_cast<std::size_t>(r)] = false;
+  Matrix Gb(m, n);
+  system_.constraint_jacobian(s.q, s.t, Gb);
+  std::vector<Vector> rows;
+  std::vector<double> target;  // -(1 + E_i)
+  for (int r = 0; r < m; ++r)
+    if (keep[static_cast<std::size_t>(r)]) {
+      rows.push_back(Gb.row(r).transpose());
+      target.push_back(-2.0);
+    }
+  auto unilateral_row = [&](int ur) {
+    Vector g = Vector::Zero(n);
+    const Constraint& con = *owner_[static_cast<std::size_t>(ur)];
+    Vector q(con.local_size());
+    Matrix G(con.rows(), con.local_size());
+    gather(con, s.q, q);
+    con.jacobian(q, s.t, G);
+    const int lr = local_row_[static_cast<std::size_t>(ur)];
+    for (int j = 0; j < con.local_size(); ++j)
+      g[con.dofs()[static_cast<std::size_t>(j)]] += G(lr, j);
+    return g;
+  };
+  for (int ur = 0; ur < static_cast<int>(scale_.size()); ++ur)
+    if (ur != row && step_.unilateral_active(ur)) {
+      rows.push_back(unilateral_row(ur));
+      target.push_back(-2.0);
+    }
+  const Vector gc = unilateral_row(row);
+  rows.push_back(gc);
+  target.push_back(-(1.0 + e));
+  const int k = static_cast<int>(rows.size());
+  Matrix K = Matrix::Zero(n + k, n + k);
+  K.topLeftCorner(n, n) = mass_;
+  Vector rhs = Vector::Zero(n + k);
+  for (int i = 0; i < k; ++i) {
+    const Vector& g = rows[static_cast<std::size_t>(i)];
+    K.block(n + i, 0, 1, n) = g.transpose();
+    K.block(0, n + i, n, 1) = g;
+    rhs[n + i] = target[static_cast<std::size_t>(i)] * g.dot(s.v);
+  }
+  const Eigen::FullPivLU<Matrix> lu(K);
+  const Vector x = lu.solve(rhs);
+  // The row's effective inverse mass given the others (a Schur complement):
+  // the multiplier part of K^-1 at (c, c) is -1/W.
+  Vector unit = Vector::Zero(n + k);
+  unit[n + k - 1] = 1.0;
+  const double W = -1.0 / lu.solve(unit)[n + k - 1];
+  ImpactEvent ev;
+  ev.time = s.t;
+  ev.row = row;
+  const double gv = gc.dot(s.v);
+  ev.approach_speed = -gv * scale_[static_cast<std::size_t>(row)];
+  ev.restitution = e;
+  ev.kinetic_before = system_.kinetic_energy(s.v);
+  const Vector v_plus = s.v + x.head(n);
+  ev.kinetic_after = system_.kinetic_energy(v_plus);
+  ev.predicted_loss = 0.5 * (1.0 - e * e) * gv * gv / W;
+  step_.set_velocity(v_plus);
+  ++tally_.impacts;
+  tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
+  if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
+}
+
+void ContactScheme::resolve_impacts() {
+  // Sequential impulses: the touching row that approaches fastest first,
+  // until none approaches (Newton's cradle: one ball in, one ball out).
+  const int u = system_.unilateral_row_count();
+  for (int event = 0; event < options_.max_events_per_step; ++event) {
+    compute_gaps(step_.state(), phi_);
+    compute_rates(step_.state(), rate_);
+    int hit = -1;
+    double fastest = -kApproachTolerance;
+    for (int r = 0; r < u; ++r) {
+      if (step_.unilateral_active(r) || gap_m(r, phi_) > options_.touch_tolerance) continue;
+      const double speed = rate_[r] * scale_[static_cast<std::size_t>(r)];
+      if (speed < fastest) {
+        fastest = speed;
+        hit = r;
+      }
+    }
+    if (hit < 0) return;
+    // Slower than the rest speed, or plastic: the bodies stay in contact.
+    const double e = restitution_[static_cast<std::size_t>(hit)];
+    const bool rest = -fastest < options_.rest_speed || e == 0.0;
+    apply_impulse(hit, rest ? 0.0 : e);
+    if (rest) {
+      if (!tally_.events.empty()) tally_.events.back().came_to_rest = true;
+      ++tally_.rests;
+      step_.set_unilateral_active(hit, true);
+    }
+  }
+}
+
+StepReport ContactScheme::advance(double h) {
+  const double t_end = step_.state().t + h;
+  const int u = system_.unilateral_row_count();
+  held_.assign(static_cast<std::size_t>(u), 0);
+  StepReport total;
+  for (int event = 0;; ++event) {
+    if (event > options_.max_events_per_step) {
+      total.status = StepStatus::NotConverged;
+      total.reason = "more than " + std::to_string(options_.max_events_per_step) +
+                     " impacts and contact changes in one step";
+      return total;
+    }
+    resolve_impacts();
+    const double rest = t_end - step_.state().t;
+    if (!(std::abs(rest) > 4.0 * kEps * std::abs(t_end))) break;
+    step_.save(start_);
+    StepReport r = solve_with_active_set(rest, start_);
+    total.newton_iterations += r.newton_iterations;
+    if (!r.ok()) {
+      r.newton_iterations = total.newton_iterations;
+      return r;
+    }
+    // Inactive rows that end the step penetrating: touching at its start
+    // (pressing in: they join the active set) or not (an impact inside).
+    compute_gaps(step_.state(), phi_);
+    Vector phi_start(u);
+    compute_gaps(start_.state, phi_start);
+    Vector rate_start(u);
+    compute_rates(start_.state, rate_start);
+    std::vector<int> pressing, impacting;
+    for (int row = 0; row < u; ++row) {
+      if (step_.unilateral_active(row) || gap_m(row, phi_) >= -options_.touch_tolerance) continue;
+      // Touching and not moving apart: pressing in. Moving apart (just after
+      // a bounce): it leaves and comes back inside the step, an impact.
+      const bool touching = gap_m(row, phi_start) <= options_.touch_tolerance;
+      const bool separating =
+          rate_start[row] * scale_[static_cast<std::size_t>(row)] > kApproachTolerance;
+      (touching && !separating ? pressing : impacting).push_back(row);
+    }
+    if (pressing.empty() && impacting.empty()) break;
+    if (!impacting.empty()) {
+      StepReport l = locate_impact(rest, start_, impacting);
+      total.newton_iterations += l.newton_iterations;
+      if (!l.ok()) {
+        l.newton_iterations = total.newton_iterations;
+        return l;
+      }
+      continue;  // the impact is resolved at the top, then the rest of the step
+    }
+    step_.restore(start_);
+    for (int row : pressing) {
+      step_.set_unilateral_active(row, true);
+      held_[static_cast<std::size_t>(row)] = 1;  // no release in this step: it pressed in
+    }
+  }
+  step_.set_time(t_end);
+  compute_gaps(step_.state(), phi_);
+  for (int r = 0; r < u; ++r) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
+  return total;
+}
+
+}  // namespace hamilton
