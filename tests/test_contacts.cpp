@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
 
 #include "hamilton/contact_scheme.hpp"
 #include "hamilton/simulator.hpp"
@@ -196,27 +195,6 @@ effects:
   EXPECT_GE(r.summary.contacts->impacts, 5);
   EXPECT_LT(r.max_energy_change, 1e-12);  // J
   EXPECT_GE(r.summary.contacts->min_gap, -1e-12);
-}
-
-TEST(ContactsDebug, Panda) {
-  const Model model = load_model(model_path("panda_dampers.yaml"));
-  ContactRun r = run(model, std::getenv("PANDA_T") ? std::atof(std::getenv("PANDA_T")) : 0.5, 1e-3);
-  std::map<int, int> hits, rests;
-  for (const auto& e : r.events) {
-    ++hits[e.row];
-    if (e.came_to_rest) ++rests[e.row];
-  }
-  for (auto [row, n] : hits)
-    std::printf("%s %s: %d impacts %d rests\n",
-                model.system.unilateral_origin(row).component.c_str(),
-                model.system.unilateral_origin(row).equation.c_str(), n, rests[row]);
-  for (std::size_t i = 0; i < r.events.size();
-       i += std::max<std::size_t>(1, r.events.size() / 60)) {
-    const auto& e = r.events[i];
-    std::printf("t %.9f row %d v %.3e e %.2f rest %d dT %.3e\n", e.time, e.row, e.approach_speed,
-                e.restitution, e.came_to_rest, e.kinetic_before - e.kinetic_after);
-  }
-  std::printf("releases %ld\n", r.summary.contacts->releases);
 }
 
 }  // namespace

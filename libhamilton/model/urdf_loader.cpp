@@ -782,9 +782,10 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
                                          : "switched off",
                    join(undamped));
   if (!limits.empty())
-    logger()->info("{}: joint limits {} on: {}", src.file,
-                   options.joint_limits ? "not enforced (only revolute and prismatic ones are)"
-                                        : "switched off (include: {joint_limits: false})",
+    logger()->warn("{}: joint limits are not enforced{}; the file gives them for {}", src.file,
+                   options.joint_limits
+                       ? " on these joints (only revolute and prismatic ones are)"
+                       : " (include: {joint_limits: true} enforces revolute and prismatic ones)",
                    join(limits));
 }
 

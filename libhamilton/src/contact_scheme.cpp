@@ -12,8 +12,9 @@ namespace hamilton {
 namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // A touching row approaches when its gap closes faster than this (m/s):
-// above the round-off of a velocity at rest, far below any real impact.
-constexpr double kApproachTolerance = 1e-12;
+// above the round-off of a velocity at rest (1e-11 measured on the
+// Panda's fingers), far below any real impact.
+constexpr double kApproachTolerance = 1e-9;
 }  // namespace
 
 ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
