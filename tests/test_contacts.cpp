@@ -197,5 +197,65 @@ effects:
   EXPECT_GE(r.summary.contacts->min_gap, -1e-12);
 }
 
+// Hard case: the ball starts on the ground moving into it, so the impact is
+// at t = 0, before the first step: it bounces off elastically at once.
+TEST(ContactHardCases, ImpactInTheFirstStep) {
+  const std::string text = R"(
+bodies:
+  - {name: ball, type: particle, mass: 0.5, position: [0, 0, 0.05], velocity: [0.3, 0, -2.0]}
+joints:
+  - {name: ground, type: plane_contact, body: ball, radius: 0.05, restitution: 1.0}
+effects:
+  - {type: gravity, acceleration: [0, 0, -9.81]}
+)";
+  const Model model = load_yaml_model_from_string(text, "first_step_impact.yaml");
+  const ContactRun r = run(model, 1.0, 1e-3);
+  ASSERT_TRUE(r.summary.completed);
+  ASSERT_GE(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0].time, 0.0);
+  EXPECT_NEAR(r.events[0].approach_speed, 2.0, 1e-14);
+  // Back down after 2 v / g with the same speed.
+  EXPECT_NEAR(r.events[1].time, 2 * 2.0 / 9.81, 1e-9);
+  EXPECT_NEAR(r.events[1].approach_speed, 2.0, 1e-9);
+  EXPECT_LT(r.max_energy_change, 1e-12);  // J
+}
+
+// Hard case: a stop hit at 40 rad/s with a step of 10 ms (the rod turns
+// 0.4 rad a step): the impact is still located inside the step, and the
+// angle never passes the stop.
+TEST(ContactHardCases, StopHitAtHighSpeedWithALargeStep) {
+  const std::string text = R"(
+bodies:
+  - {name: rod, type: rigid_body, mass: 1.0, centre_of_mass: [0.5, 0, 0],
+     inertia: {ixx: 5e-7, iyy: 0.0833333333333333, izz: 0.0833333333333333},
+     position: [0, 0, 0], orientation: {rpy: [0, 0, 0]}, angular_velocity: [0, 40, 0]}
+joints:
+  - {name: hinge, type: revolute, bodies: [world, rod], frame_A: {axis: [0, -1, 0]},
+     frame_B: {axis: [0, -1, 0]}, limits: [-0.5, 1.0], limit_restitution: 0.5}
+)";
+  const Model model = load_yaml_model_from_string(text, "fast_stop.yaml");
+  const auto& jl = dynamic_cast<const JointLimit&>(*model.system.find_constraint("hinge.limits"));
+  struct Track final : Observer {
+    const JointLimit* jl;
+    double lowest = 1e9, highest = -1e9;
+    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+      Vector q(jl->local_size());
+      gather(*jl, s.q, q);
+      lowest = std::min(lowest, jl->coordinate(q));
+      highest = std::max(highest, jl->coordinate(q));
+    }
+  } track;
+  track.jl = &jl;
+  const ContactRun r = run(model, 1.0, 1e-2, &track);
+  ASSERT_TRUE(r.summary.completed);
+  EXPECT_GE(r.summary.contacts->impacts, 3);
+  EXPECT_GE(track.lowest, -0.5 - 1e-12);
+  EXPECT_LE(track.highest, 1.0 + 1e-12);
+  // No gravity: each impact keeps e^2 of the kinetic energy, nothing else changes it.
+  for (const ImpactEvent& e : r.events)
+    if (!e.came_to_rest)
+      EXPECT_NEAR(e.kinetic_after, 0.25 * e.kinetic_before, 1e-9 * e.kinetic_before);
+}
+
 }  // namespace
 }  // namespace hamilton
