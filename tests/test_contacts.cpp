@@ -252,9 +252,10 @@ joints:
   EXPECT_GE(track.lowest, -0.5 - 1e-12);
   EXPECT_LE(track.highest, 1.0 + 1e-12);
   // No gravity: each impact keeps e^2 of the kinetic energy, nothing else changes it.
-  for (const ImpactEvent& e : r.events)
-    if (!e.came_to_rest)
-      EXPECT_NEAR(e.kinetic_after, 0.25 * e.kinetic_before, 1e-9 * e.kinetic_before);
+  for (const ImpactEvent& e : r.events) {
+    if (e.came_to_rest) continue;
+    EXPECT_NEAR(e.kinetic_after, 0.25 * e.kinetic_before, 1e-9 * e.kinetic_before);
+  }
 }
 
 }  // namespace

@@ -127,44 +127,41 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
   const double root_tolerance = 16.0 * kEps * q_scale;  // m: a gap at round-off
   const double time_scale = std::abs(start.state.t) + std::abs(h);
   StepReport total;
+  // One trial: the step of size s from the start; the state is kept as the
+  // bracket's left end when its gap is still open.
+  double fs = 0.0;
+  auto trial = [&](double s) {
+    step_.restore(start);
+    StepReport r = step_.advance(s);
+    total.newton_iterations += r.newton_iterations;
+    if (!r.ok()) return r;
+    fs = f(step_.state());
+    if (fs >= 0.0) step_.save(best_);
+    return r;
+  };
   // Starting at the surface and moving away (just after a bounce): the
   // bracket's left end is where the gap has opened, found by halving.
   for (int it = 0; it < 60 && fa <= root_tolerance; ++it) {
     const double s = 0.5 * b;
-    step_.restore(start);
-    StepReport r = step_.advance(s);
-    total.newton_iterations += r.newton_iterations;
-    if (!r.ok()) {
+    if (StepReport r = trial(s); !r.ok()) {
       r.newton_iterations = total.newton_iterations;
       return r;
     }
-    const double fs = f(step_.state());
-    if (fs < 0.0) {
-      b = s;
-      fb = fs;
-    } else {
-      a = s;
-      fa = fs;
-      step_.save(best_);
-    }
+    (fs < 0.0 ? b : a) = s;
+    (fs < 0.0 ? fb : fa) = fs;
   }
   int side = 0;
   for (int it = 0; it < 200; ++it) {
     if (fa <= root_tolerance || (b - a) <= 4.0 * kEps * time_scale) break;
     double s = (a * fb - b * fa) / (fb - fa);
     if (!(s > a && s < b)) s = 0.5 * (a + b);
-    step_.restore(start);
-    StepReport r = step_.advance(s);
-    total.newton_iterations += r.newton_iterations;
-    if (!r.ok()) {
+    if (StepReport r = trial(s); !r.ok()) {
       r.newton_iterations = total.newton_iterations;
       return r;
     }
-    const double fs = f(step_.state());
     if (fs >= 0.0) {
       a = s;
       fa = fs;
-      step_.save(best_);
       if (side == 1) fb *= 0.5;
       side = 1;
     } else {
