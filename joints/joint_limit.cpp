@@ -46,8 +46,6 @@ int limited_coordinate(YamlMap& node, const Constraint& joint, const YamlField& 
   f->fail("joint '" + joint.name() + "' has no coordinate '" + wanted + "' (it has " + known + ")");
 }
 
-std::string joint_limit_name(const std::string& joint) { return joint + ".limits"; }
-
 JointLimit::JointLimit(std::string name, const Constraint& joint, int coordinate, double lower,
                        double upper, double restitution)
     : Constraint(std::move(name), joint.bodies()),
@@ -142,6 +140,10 @@ HAMILTON_COMPONENT_TYPE(joint, joint_limit) {
     if (auto f = node.optional("restitution")) e = f->number();
     return std::make_unique<JointLimit>(name, joint, coordinate, lower, upper, e);
   };
+  t.coordinate_limits = CoordinateLimits{
+      [](const std::string& name, const Constraint& joint, double lower, double upper, double e) {
+        return std::make_unique<JointLimit>(name, joint, 0, lower, upper, e);
+      }};
   const std::string cases =
       "bodies:\n"
       "  - {name: A, type: rigid_body, mass: 1.1, inertia: {ixx: 0.3, iyy: 0.25, izz: 0.2},\n"

@@ -53,9 +53,6 @@ class JointLimit final : public Constraint {
   double lower_, upper_, restitution_;
 };
 
-/// The name of the limits a joint's `limits:` (or a URDF <limit>) declares: "JOINT.limits".
-std::string joint_limit_name(const std::string& joint);
-
 class YamlMap;
 class YamlField;
 /// The coordinate of `joint` a limit entry names (`coordinate: NAME`, or the

@@ -5,10 +5,12 @@ add_library(hamilton_core
   src/constraint.cpp
   src/csv_writer.cpp
   src/output_file.cpp
+  src/particle_on_surface.cpp
   src/discrete_gradient.cpp
   src/element.cpp
   src/errors.cpp
   src/hamilton_scheme.cpp
+  src/step_assembler.cpp
   src/composition.cpp
   src/composed_scheme.cpp
   src/contact_scheme.cpp

@@ -13,7 +13,6 @@
 #include "hamilton/logging.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
-#include "joints/joint_limit.hpp"
 #include "utf8.hpp"
 #include "yaml_include.hpp"
 #include "yaml_joint_targets.hpp"
@@ -83,9 +82,11 @@ class NameTable {
 // while the model is loaded and made consistent (docs/model-format.md).
 constexpr std::size_t kMaxComponents = 10'000;
 
-// A joint's `limits: [lower, upper]`: a JointLimit on its only coordinate.
+// A joint's `limits: [lower, upper]`: stops on its only coordinate, built by
+// the registered type that declares them (ComponentType::coordinate_limits).
 void add_joint_limits(System& system, const Constraint& joint, const YamlField& limits,
-                      const std::optional<YamlField>& restitution) {
+                      const std::optional<YamlField>& restitution,
+                      const ComponentRegistry& registry) {
   const std::vector<YamlField> range = limits.list(2);
   if (range.size() != 2)
     limits.fail("limits is [lower, upper] (rad for angles, m for displacements)");
@@ -96,9 +97,11 @@ void add_joint_limits(System& system, const Constraint& joint, const YamlField& 
         "prismatic, ...); for joint '" +
         joint.name() + "' add a joint_limit entry naming the coordinate");
   const double e = restitution ? restitution->number() : 0.0;
+  const ComponentType* type = registry.coordinate_limits();
+  if (!type) limits.fail("limits are not supported: no joint type builds them");
   try {
-    system.add_constraint(std::make_unique<JointLimit>(joint_limit_name(joint.name()), joint, 0,
-                                                       range[0].number(), range[1].number(), e));
+    system.add_constraint(type->coordinate_limits->make(coordinate_limits_name(joint.name()), joint,
+                                                        range[0].number(), range[1].number(), e));
   } catch (const ModelError& err) {
     limits.fail(err.what());
   }
@@ -331,7 +334,7 @@ Model build_model(const YamlField& root, const std::string& source,
       const auto limit_e = node.optional("limit_restitution");
       const Constraint& joint = model.system.add_constraint(registry.build_joint(node, name, ctx));
       if (limits)
-        add_joint_limits(model.system, joint, *limits, limit_e);
+        add_joint_limits(model.system, joint, *limits, limit_e, registry);
       else if (limit_e)
         limit_e->fail("limit_restitution without limits");
     }

@@ -15,17 +15,13 @@
 #include <memory>
 #include <vector>
 
+#include "hamilton/constraint_placement.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/scheme.hpp"
 
 namespace hamilton {
-
-/// Where a step enforces the position constraints: at its end (exact at
-/// every step end, energy conserved) or at its midpoint (the paper's
-/// failing variant, kept for comparison).
-enum class ConstraintPlacement { EndPoint, MidPoint };
 
 /// Options of the Hamilton's-law direct solution.
 struct HamiltonOptions {
@@ -93,15 +89,13 @@ class HamiltonScheme final : public Scheme {
   void step_equations(const State& s1, double h, const Vector& y, Vector& R, Matrix* J);
 
  private:
-  class Problem;
   const System& system_;
   HamiltonOptions options_;
   State state_;
   Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
   Vector unilateral_lambda_;
   Vector y_;
-  std::unique_ptr<Problem> problem_;
-  int constraint_row(int y_index) const;
+  std::unique_ptr<class StepAssembler> assembler_;  ///< the step equations (internal)
   std::unique_ptr<JacobianMatrix> J_;
   NewtonSolver newton_{0};
   RedundancyReport redundancy_;
