@@ -108,6 +108,12 @@ const ComponentType* ComponentRegistry::urdf_damping() const {
   return nullptr;
 }
 
+const ComponentType* ComponentRegistry::coordinate_limits() const {
+  for (const ComponentType& t : types_)
+    if (t.kind == ComponentKind::Joint && t.coordinate_limits) return &t;
+  return nullptr;
+}
+
 const ComponentType& ComponentRegistry::find(ComponentKind kind, const YamlField& type) const {
   const std::string wanted = type.string();
   if (const ComponentType* t = find(kind, wanted)) return *t;

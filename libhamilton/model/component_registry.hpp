@@ -73,6 +73,8 @@ class ComponentRegistry {
   // The types that build URDF's <mimic> and <dynamics damping>, or nullptr.
   const ComponentType* urdf_mimic() const;
   const ComponentType* urdf_damping() const;
+  /// The joint type that builds a joint's `limits:` / <limit>, or nullptr.
+  const ComponentType* coordinate_limits() const;
 
   // Each reads `type:` from `node`, runs its builder and then rejects the
   // keys the builder did not read.

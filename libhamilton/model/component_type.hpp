@@ -105,6 +105,17 @@ struct UrdfDamping {
       make;  // damping in N m s/rad or N s/m
 };
 
+// Stops on a joint's only coordinate, which the loaders add where a joint
+// asks for them (a YAML joint's `limits: [lower, upper]`, URDF's <limit
+// lower upper>), built through the registered type that declares it. The
+// limits of joint J are named "J.limits".
+struct CoordinateLimits {
+  std::function<std::unique_ptr<Constraint>(const std::string& name, const Constraint& joint,
+                                            double lower, double upper, double restitution)>
+      make;  // lower, upper in rad or m
+};
+inline std::string coordinate_limits_name(const std::string& joint) { return joint + ".limits"; }
+
 // The conformance suite's input (tests/test_conformance.cpp). Each case is a
 // small model file in which the component under test is named `tested` (a
 // body type: the body; a surface type: a point_on_surface joint on it); the
@@ -141,8 +152,9 @@ struct ComponentType {
   EffectBuilder build_effect;
   SurfaceBuilder build_surface;
   std::optional<UrdfMapping> urdf;
-  std::optional<UrdfMimic> urdf_mimic;      // a joint type: builds URDF's <mimic>
-  std::optional<UrdfDamping> urdf_damping;  // an effect type: builds <dynamics damping>
+  std::optional<UrdfMimic> urdf_mimic;                // a joint type: builds URDF's <mimic>
+  std::optional<UrdfDamping> urdf_damping;            // an effect type: builds <dynamics damping>
+  std::optional<CoordinateLimits> coordinate_limits;  // a joint type: `limits:` and <limit>
   std::optional<ConformanceFixture> conformance;
 };
 

@@ -734,6 +734,13 @@ std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
 
 // -------------------------------------------------------------- notices
 
+// A revolute or prismatic joint whose <limit> gives a range (continuous
+// joints have none; lower = upper = 0 is URDF's "not given").
+bool has_position_limits(const urdf::Joint& j) {
+  return j.limits && (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::PRISMATIC) &&
+         j.limits->lower < j.limits->upper;
+}
+
 // What the file says that the model does not do, one line each: friction
 // and limits, and damping that has no joint damper (switched off, or on a
 // joint that has no single coordinate).
@@ -752,7 +759,9 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
       s << in_quotes(name) << " (" << j->dynamics->damping << ")";
       undamped.push_back(s.str());
     }
-    if (j->limits && j->type != urdf::Joint::FIXED) limits.push_back(in_quotes(name));
+    if (j->limits && j->type != urdf::Joint::FIXED && j->type != urdf::Joint::CONTINUOUS &&
+        !(options.joint_limits && has_position_limits(*j)))
+      limits.push_back(in_quotes(name));
   }
   auto join = [](const std::vector<std::string>& items) {
     std::string out;
@@ -770,7 +779,10 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
                                          : "switched off",
                    join(undamped));
   if (!limits.empty())
-    logger()->warn("{}: joint limits are not enforced; the file gives them for {}", src.file,
+    logger()->warn("{}: joint limits are not enforced{}; the file gives them for {}", src.file,
+                   options.joint_limits
+                       ? " on these joints (only revolute and prismatic ones are)"
+                       : " (include: {joint_limits: true} enforces revolute and prismatic ones)",
                    join(limits));
 }
 
@@ -839,6 +851,16 @@ void add_joint_elements(const urdf::ModelInterface& model, const XmlRobot& xml, 
         const std::string name = unique_name(taken, j.name + "_mimic", "_", src, "coupler");
         system.add_constraint(coupler->urdf_mimic->make(name, *self->second, *leader->second,
                                                         j.mimic->multiplier, j.mimic->offset));
+      }
+      // A mimic joint follows its leader, whose limits bound it: its own
+      // would be rows dependent on the leader's and the coupler's.
+      if (options.joint_limits && has_position_limits(j) && !j.mimic && self != built.end()) {
+        const ComponentType* stops = builtin_types().coordinate_limits();
+        if (!stops) throw ModelError("<limit> is not supported: no joint type builds it");
+        const std::string name =
+            unique_name(taken, coordinate_limits_name(j.name), "_", src, "limit");
+        system.add_constraint(stops->coordinate_limits->make(name, *self->second, j.limits->lower,
+                                                             j.limits->upper, 0.0));
       }
       if (options.joint_damping && j.dynamics && j.dynamics->damping != 0.0 && is_one_dof(j.type) &&
           self != built.end()) {

@@ -62,7 +62,19 @@ void HamiltonScheme::initialize(const State& s0) {
   y_ = Vector::Zero(size);
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
+  unilateral_lambda_ = Vector::Zero(system_.unilateral_row_count());
   steps_ = 0;
+}
+
+void HamiltonScheme::set_unilateral_active(int row, bool active) {
+  if (!assembler_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  assembler_->set_unilateral_active(row, active);
+  if (!active) unilateral_lambda_[row] = 0.0;
+}
+
+bool HamiltonScheme::unilateral_active(int row) const {
+  if (!assembler_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  return assembler_->unilateral_active(row);
 }
 
 StepReport HamiltonScheme::advance(double h) {
@@ -73,6 +85,8 @@ StepReport HamiltonScheme::advance(double h) {
   y_.head(n) = h * state_.v + (0.5 * h * h) * accel_;
   for (int r = 0; r < m; ++r)
     if (const int yr = assembler_->y_row(r); yr >= 0) y_[yr] = (0.5 * h * h) * state_.lambda[r];
+  for (Index r = 0; r < unilateral_lambda_.size(); ++r)
+    y_[assembler_->y_row(m + static_cast<int>(r))] = (0.5 * h * h) * unilateral_lambda_[r];
   assembler_->set_step(state_.t, h, state_.q, state_.v);
   const NewtonResult nr = newton_.solve(*assembler_, *J_, y_, options_.newton);
   StepReport report;
@@ -86,10 +100,12 @@ StepReport HamiltonScheme::advance(double h) {
     }
     report.reason = to_string(nr.status);
     report.worst_residual = nr.residual;
-    if (nr.worst_row >= 0)
-      report.worst = nr.worst_row < n
-                         ? system_.coordinate_origin(nr.worst_row)
-                         : system_.constraint_origin(assembler_->constraint_row(nr.worst_row));
+    if (nr.worst_row >= 0) {
+      const int row = nr.worst_row < n ? -1 : assembler_->constraint_row(nr.worst_row);
+      report.worst = nr.worst_row < n ? system_.coordinate_origin(nr.worst_row)
+                     : row < m        ? system_.constraint_origin(row)
+                                      : system_.unilateral_origin(row - m);
+    }
     return report;
   }
   const auto dq = y_.head(n);
@@ -103,6 +119,8 @@ StepReport HamiltonScheme::advance(double h) {
     const int yr = assembler_->y_row(r);
     state_.lambda[r] = yr >= 0 ? (2.0 / (h * h)) * y_[yr] : 0.0;
   }
+  for (Index r = 0; r < unilateral_lambda_.size(); ++r)
+    unilateral_lambda_[r] = (2.0 / (h * h)) * y_[assembler_->y_row(m + static_cast<int>(r))];
   state_.t += h;
   ++steps_;
   return report;
@@ -111,12 +129,14 @@ StepReport HamiltonScheme::advance(double h) {
 void HamiltonScheme::save(Checkpoint& c) const {
   c.state = state_;
   c.accel = accel_;
+  c.unilateral_lambda = unilateral_lambda_;
   c.steps = steps_;
 }
 
 void HamiltonScheme::restore(const Checkpoint& c) {
   state_ = c.state;
   accel_ = c.accel;
+  unilateral_lambda_ = c.unilateral_lambda;
   steps_ = c.steps;
 }
 

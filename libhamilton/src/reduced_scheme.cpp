@@ -39,6 +39,9 @@ std::string reduced_not_applicable(const System& system) {
     if (!movable_body_of(*b))
       return "body '" + b->name() + "' (" + std::string(b->type()) +
              ") has no rigid-motion piece (null_space.hpp)";
+  // Contacts and limits switch rows on and off inside a step (contact_scheme.hpp).
+  if (system.unilateral_row_count() > 0)
+    return "contacts and joint limits run on the augmented step";
   for (std::size_t c = 0; c < system.internal_constraint_count(); ++c)
     if (!system.constraints()[c]->is_quadratic())
       return "the rows '" + system.constraints()[c]->name() + "' are not quadratic";

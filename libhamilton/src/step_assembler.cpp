@@ -18,20 +18,32 @@ StepAssembler::StepAssembler(const System& system, ConstraintPlacement placement
       q2_(n_),
       qm_(n_),
       vm_(n_),
-      y_row_(static_cast<std::size_t>(m_), -1) {
+      y_row_(static_cast<std::size_t>(m_ + system.unilateral_row_count()), -1),
+      inactive_(static_cast<std::size_t>(system.unilateral_row_count()), 1) {
   int next = n_;
   for (int r = 0; r < m_; ++r)
     if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
+  for (std::size_t r = static_cast<std::size_t>(m_); r < y_row_.size(); ++r) y_row_[r] = next++;
   size_ = next;
   for (const auto& b : system.bodies()) {
     mass_scale_ = std::max(mass_scale_, b->mass_matrix().diagonal().maxCoeff());
     mass_masks_.push_back(nonzero_mask(b->mass_matrix()));
   }
-  for (const auto& c : system.constraints()) constraint_patterns_.push_back(constraint_pattern(*c));
+  for (std::size_t c = 0; c < system.constraints().size(); ++c)
+    all_.push_back({system.constraints()[c].get(), system.row_offset(c), -1});
+  for (std::size_t c = 0; c < system.unilateral_constraints().size(); ++c) {
+    const int u = system.unilateral_row_offset(c);
+    all_.push_back({system.unilateral_constraints()[c].get(), m_ + u, u});
+  }
+  for (const RowBlock& rb : all_) constraint_patterns_.push_back(constraint_pattern(*rb.c));
+}
+
+void StepAssembler::set_unilateral_active(int r, bool active) {
+  inactive_[static_cast<std::size_t>(r)] = active ? 0 : 1;
 }
 
 int StepAssembler::constraint_row(int y_index) const {
-  for (int r = 0; r < m_; ++r)
+  for (int r = 0; r < static_cast<int>(y_row_.size()); ++r)
     if (y_row(r) == y_index) return r;
   return -1;
 }
@@ -46,18 +58,28 @@ std::vector<std::pair<int, int>> StepAssembler::pattern() const {
   for (const auto& p : sys_.potentials())
     if (!p->has_zero_hessian()) add_block_pattern(e, p->dofs(), p->dofs());
   for (const auto& f : sys_.forces()) add_block_pattern(e, f->dofs(), f->dofs());
-  for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
-    const auto& con = *sys_.constraints()[c];
+  for (std::size_t c = 0; c < all_.size(); ++c) {
+    const auto& con = *all_[c].c;
     const ConstraintPattern& cp = constraint_patterns_[c];
-    auto rows = y_rows(sys_.row_offset(c), con.rows());
+    auto rows = y_rows(all_[c].first_row, con.rows());
     add_block_pattern(e, con.dofs(), rows, transposed_mask(cp.G, con.rows(), con.local_size()));
     add_block_pattern(e, rows, con.dofs(), cp.G);
     add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
+    if (all_[c].unilateral >= 0)
+      for (int yr : rows) e.emplace_back(yr, yr);  // mu = 0 while inactive
   }
   return e;
 }
 
-std::vector<int> StepAssembler::blocks() const { return unknown_blocks(sys_, y_row_, size_); }
+// A unilateral row's multiplier is a block of its own.
+std::vector<int> StepAssembler::blocks() const {
+  std::vector<int> b = unknown_blocks(sys_, y_row_, size_);
+  int next = 0;
+  for (int x : b) next = std::max(next, x + 1);
+  for (int& x : b)
+    if (x < 0) x = next++;
+  return b;
+}
 
 void StepAssembler::bind(const JacobianMatrix& J) {
   bodies_.clear();
@@ -89,22 +111,26 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
   }
   constraints_.clear();
-  for (std::size_t c = 0; c < sys_.constraints().size(); ++c) {
-    const auto& con = *sys_.constraints()[c];
+  for (std::size_t c = 0; c < all_.size(); ++c) {
+    const auto& con = *all_[c].c;
     const int k = con.local_size();
     const int r = con.rows();
     scratch_.reserve_vectors(std::max(k, r));
     scratch_.reserve_rows(r * k);
     // A constant Hessian is contracted from its non-zeros: no dense k x k per iteration.
     if (!con.has_constant_hessian()) scratch_.reserve_square(k);
-    auto rows = y_rows(sys_.row_offset(c), r);
+    auto rows = y_rows(all_[c].first_row, r);
     const ConstraintPattern& cp = constraint_patterns_[c];
     constraints_.push_back({&con,
                             rows,
                             make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                             make_block_slots(J, rows, con.dofs(), cp.G),
                             make_block_slots(J, con.dofs(), con.dofs(), cp.H),
+                            {},
+                            all_[c].unilateral,
                             {}});
+    if (all_[c].unilateral >= 0)
+      for (int yr : rows) constraints_.back().diagonal_slots.push_back(J.slot(yr, yr));
     if (con.has_constant_hessian())
       constraints_.back().constant_hessian =
           constant_hessian_terms(con, constraints_.back().H_slots);
@@ -251,6 +277,13 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     for (int i = 0; i < r; ++i) {
       const int yr = cw.y_rows[static_cast<std::size_t>(i)];
       if (yr < 0) continue;
+      if (cw.unilateral >= 0 && inactive_[static_cast<std::size_t>(cw.unilateral + i)]) {
+        R[yr] = mu[i];  // an inactive unilateral row: lambda = 0
+        S[yr] = std::abs(mu[i]);
+        G.row(i).setZero();
+        if (values) values[cw.diagonal_slots[static_cast<std::size_t>(i)]] += 1.0;
+        continue;
+      }
       R[yr] = g[i];
       double s = std::abs(g[i]);
       for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);

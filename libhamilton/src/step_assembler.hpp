@@ -43,7 +43,13 @@ class StepAssembler final : public NewtonProblem {
   int size() const { return size_; }
   /// Position in y of global constraint row r, or -1 when it is not active.
   int y_row(int r) const { return y_row_[static_cast<std::size_t>(r)]; }
-  /// The global constraint row of unknown y_index, or -1 (a coordinate).
+  /// Unilateral row r (System::unilateral_constraints(), global row m + r)
+  /// takes part as g_r = 0 (active) or as mu_r = 0 (inactive, the default);
+  /// each always has an unknown and a diagonal entry, so the pattern is fixed.
+  void set_unilateral_active(int r, bool active);
+  bool unilateral_active(int r) const { return inactive_[static_cast<std::size_t>(r)] == 0; }
+  /// The global constraint row of unknown y_index (m + r for unilateral row
+  /// r), or -1 (a coordinate).
   int constraint_row(int y_index) const;
   /// The largest diagonal mass entry (the scale of mu per unit of dq).
   double mass_scale() const { return mass_scale_; }
@@ -149,6 +155,8 @@ class StepAssembler final : public NewtonProblem {
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     BlockSlots GdT_slots, G_slots, H_slots;
     ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
+    int unilateral;                    // its first unilateral row, or -1 (bilateral)
+    std::vector<int> diagonal_slots;   // unilateral: each row's (mu, mu) entry
     void prefetch() const {            // what evaluate() reads of it
       hamilton::prefetch(y_rows);
       hamilton::prefetch(c->dofs());
@@ -173,7 +181,15 @@ class StepAssembler final : public NewtonProblem {
   std::vector<ForceWork> forces_;
   std::vector<ConstraintWork> constraints_;
   Scratch scratch_;
+  // A constraint and its first global row: bilateral r, or m + unilateral row.
+  struct RowBlock {
+    const Constraint* c;
+    int first_row;
+    int unilateral;  // its first unilateral row, or -1
+  };
+  std::vector<RowBlock> all_;
   std::vector<int> y_row_;
+  std::vector<char> inactive_;  // per unilateral row
   int size_ = 0;
   // Structural zeros of the blocks, left out of the matrix.
   std::vector<BlockMask> mass_masks_;
