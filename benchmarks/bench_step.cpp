@@ -91,7 +91,7 @@ HamiltonOptions endpoint_options(bool reuse_jacobian) {
   return o;
 }
 
-// --- the per-step goals of issue 5: the endpoint scheme on every scene ----
+// --- the per-step goals: the endpoint scheme on every scene ----
 
 const char* const kModels[] = {"bowl.yaml",       "S1_pendulum.yaml",    "S2_double_pendulum.yaml",
                                "S4_fourbar.yaml", "urdf/ur5_robot.urdf", "urdf/panda.urdf"};
@@ -160,7 +160,7 @@ BENCHMARK(BM_ChainSolver)
     ->ArgsProduct({{1, 10, 100, 200, 1000, 10000}, {0, 2}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
-// --- a scene pays only for what it declares (issue 3) ---------------------
+// --- a scene pays only for what it declares ---------------------------
 
 // range(1): 0 = nothing declared, 1 = gravity (S3), 2-4 = gravity plus one
 // effect on every hinge or rod pair. Same chain, same run: the step time of
@@ -195,7 +195,7 @@ void BM_EffectCost(benchmark::State& st) {
 }
 BENCHMARK(BM_EffectCost)->ArgsProduct({{10, 100}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMicrosecond);
 
-// --- the bowl under every scheme (issue 2) --------------------------------
+// --- the bowl under every scheme --------------------------------------
 
 void step_scheme(benchmark::State& st, const char* file, const char* scheme_name) {
   const Model& model = model_named(file);
@@ -231,7 +231,7 @@ BENCHMARK(BM_BowlImplicit);
 BENCHMARK(BM_BowlCvodeAdams);
 BENCHMARK(BM_BowlIda);
 
-// --- reduced against augmented unknowns (issue 15) -----------------------
+// --- reduced against augmented unknowns ------------------------------
 
 const char* const kFormulationModels[] = {
     "S1_pendulum.yaml",   "S2_double_pendulum.yaml", "S4_fourbar.yaml", "S3_chain_N10.yaml",

@@ -1,5 +1,5 @@
 // The mechanism models of models/ (and the chain generator), each run
-// for 10^4 steps of the endpoint scheme against what it must show (issue 3):
+// for 10^4 steps of the endpoint scheme against what it must show:
 // conservative ones keep energy to < 1e-11 of their stated scale, joint rows
 // < 1e-12 and director rows < 1e-13; damped ones never gain energy and lose
 // exactly the dampers' discrete work per step.
@@ -29,7 +29,7 @@
 namespace hamilton {
 namespace {
 
-// The runs this file adds for issue 3's audit take their lengths from here.
+// The runs this file adds for the audit of every model take their lengths from here.
 // Unoptimised builds (the Debug + ASan job, about 80 times slower) run the
 // same code paths over fewer steps.
 #ifdef NDEBUG
