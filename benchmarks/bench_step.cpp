@@ -197,19 +197,16 @@ BENCHMARK(BM_EffectCost)->ArgsProduct({{10, 100}, {0, 1, 2, 3, 4}})->Unit(benchm
 
 // --- the bowl under every scheme --------------------------------------
 
-void step_scheme(benchmark::State& st, const char* file, const char* scheme_name) {
-  const Model& model = model_named(file);
-  hamilton::SchemeSpec spec;
-  spec.name = scheme_name;
-  auto scheme = hamilton::make_scheme(model.system, spec);
-  scheme->initialize(model.initial.state);
+// Steps `scheme` once per benchmark iteration, restarting at the end of the
+// model's run (the midpoint scheme diverges later); newton_per_step counted.
+void step_until_done(benchmark::State& st, const Model& model, hamilton::Scheme& scheme) {
+  scheme.initialize(model.initial.state);
   const double h = model.simulation.dt;
   long iterations = 0, steps = 0;
   const double t_end = model.simulation.duration;
   for (auto _ : st) {
-    // Stay within the model's run (the midpoint scheme diverges later).
-    if (scheme->state().t + h > t_end) scheme->initialize(model.initial.state);
-    const hamilton::StepReport r = scheme->advance(h);
+    if (scheme.state().t + h > t_end) scheme.initialize(model.initial.state);
+    const hamilton::StepReport r = scheme.advance(h);
     if (!r.ok()) {
       st.SkipWithError(r.reason.c_str());
       break;
@@ -218,6 +215,14 @@ void step_scheme(benchmark::State& st, const char* file, const char* scheme_name
     ++steps;
   }
   st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
+}
+
+void step_scheme(benchmark::State& st, const char* file, const char* scheme_name) {
+  const Model& model = model_named(file);
+  hamilton::SchemeSpec spec;
+  spec.name = scheme_name;
+  auto scheme = hamilton::make_scheme(model.system, spec);
+  step_until_done(st, model, *scheme);
 }
 
 void BM_BowlEndpoint(benchmark::State& st) { step_scheme(st, "bowl.yaml", "endpoint"); }
@@ -256,21 +261,7 @@ void BM_Formulation(benchmark::State& st) {
   } else {
     scheme = hamilton::make_scheme(model.system, spec);
   }
-  scheme->initialize(model.initial.state);
-  const double h = model.simulation.dt;
-  const double t_end = model.simulation.duration;
-  long iterations = 0, steps = 0;
-  for (auto _ : st) {
-    if (scheme->state().t + h > t_end) scheme->initialize(model.initial.state);
-    const hamilton::StepReport r = scheme->advance(h);
-    if (!r.ok()) {
-      st.SkipWithError(r.reason.c_str());
-      break;
-    }
-    iterations += r.newton_iterations;
-    ++steps;
-  }
-  st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
+  step_until_done(st, model, *scheme);
   if (const auto* r = dynamic_cast<const hamilton::ReducedScheme*>(scheme.get()))
     st.counters["unknowns"] = r->unknown_count();
   if (const auto* a = dynamic_cast<const HamiltonScheme*>(scheme.get()))

@@ -20,6 +20,25 @@ std::string model_path(const std::string& name) {
   return std::string(HAMILTON_MODELS_DIR) + "/" + name;
 }
 
+// A 1 m rod of 1 kg on a hinge about -y at the world origin, horizontal at
+// t = 0, with stops at [-0.5, 1.0] rad; `body_extra` and `limit_extra` are
+// appended to the rod's and the hinge's fields.
+std::string rod_with_stops(const std::string& body_extra, const std::string& limit_extra,
+                           bool gravity) {
+  std::string text = R"(
+bodies:
+  - {name: rod, type: rigid_body, mass: 1.0, centre_of_mass: [0.5, 0, 0],
+     inertia: {ixx: 5e-7, iyy: 0.0833333333333333, izz: 0.0833333333333333},
+     position: [0, 0, 0], orientation: {rpy: [0, 0, 0]})" +
+                     body_extra + R"(}
+joints:
+  - {name: hinge, type: revolute, bodies: [world, rod], frame_A: {axis: [0, -1, 0]},
+     frame_B: {axis: [0, -1, 0]}, limits: [-0.5, 1.0])" +
+                     limit_extra + "}\n";
+  if (gravity) text += "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n";
+  return text;
+}
+
 // The discrete energy after every step, and the largest rise of one step.
 struct EnergyTrack final : Observer {
   const System* system = nullptr;
@@ -128,17 +147,7 @@ TEST(BouncingBall, InelasticLosesWhatTheRestitutionLawSaysAndComesToRest) {
 // never passes the stop, the impact takes the kinetic energy the fall gave
 // (m g (L/2) sin 0.5), and it then rests with phi = 0 to round-off.
 TEST(JointLimits, PendulumFallsOntoItsStopAndStaysThere) {
-  std::string text = R"(
-bodies:
-  - {name: rod, type: rigid_body, mass: 1.0, centre_of_mass: [0.5, 0, 0],
-     inertia: {ixx: 5e-7, iyy: 0.0833333333333333, izz: 0.0833333333333333},
-     position: [0, 0, 0], orientation: {rpy: [0, 0, 0]}}
-joints:
-  - {name: hinge, type: revolute, bodies: [world, rod], frame_A: {axis: [0, -1, 0]},
-     frame_B: {axis: [0, -1, 0]}, limits: [-0.5, 1.0]}
-effects:
-  - {type: gravity, acceleration: [0, 0, -9.81]}
-)";
+  const std::string text = rod_with_stops("", "", true);
   const Model model = load_yaml_model_from_string(text, "pendulum_stop.yaml");
   const Constraint* limit = model.system.find_constraint("hinge.limits");
   ASSERT_NE(limit, nullptr);
@@ -178,17 +187,7 @@ effects:
 
 // The same pendulum with an elastic stop swings back up: energy at round-off.
 TEST(JointLimits, ElasticStopKeepsTheEnergy) {
-  std::string text = R"(
-bodies:
-  - {name: rod, type: rigid_body, mass: 1.0, centre_of_mass: [0.5, 0, 0],
-     inertia: {ixx: 5e-7, iyy: 0.0833333333333333, izz: 0.0833333333333333},
-     position: [0, 0, 0], orientation: {rpy: [0, 0, 0]}}
-joints:
-  - {name: hinge, type: revolute, bodies: [world, rod], frame_A: {axis: [0, -1, 0]},
-     frame_B: {axis: [0, -1, 0]}, limits: [-0.5, 1.0], limit_restitution: 1.0}
-effects:
-  - {type: gravity, acceleration: [0, 0, -9.81]}
-)";
+  const std::string text = rod_with_stops("", ", limit_restitution: 1.0", true);
   const Model model = load_yaml_model_from_string(text, "pendulum_elastic_stop.yaml");
   const ContactRun r = run(model, 5.0, 1e-3);
   ASSERT_TRUE(r.summary.completed);
@@ -224,15 +223,8 @@ effects:
 // 0.4 rad a step): the impact is still located inside the step, and the
 // angle never passes the stop.
 TEST(ContactHardCases, StopHitAtHighSpeedWithALargeStep) {
-  const std::string text = R"(
-bodies:
-  - {name: rod, type: rigid_body, mass: 1.0, centre_of_mass: [0.5, 0, 0],
-     inertia: {ixx: 5e-7, iyy: 0.0833333333333333, izz: 0.0833333333333333},
-     position: [0, 0, 0], orientation: {rpy: [0, 0, 0]}, angular_velocity: [0, 40, 0]}
-joints:
-  - {name: hinge, type: revolute, bodies: [world, rod], frame_A: {axis: [0, -1, 0]},
-     frame_B: {axis: [0, -1, 0]}, limits: [-0.5, 1.0], limit_restitution: 0.5}
-)";
+  const std::string text =
+      rod_with_stops(", angular_velocity: [0, 40, 0]", ", limit_restitution: 0.5", false);
   const Model model = load_yaml_model_from_string(text, "fast_stop.yaml");
   const auto& jl = dynamic_cast<const JointLimit&>(*model.system.find_constraint("hinge.limits"));
   struct Track final : Observer {

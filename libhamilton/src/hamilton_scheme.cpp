@@ -5,6 +5,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
+#include "newton_step_report.hpp"
 #include "saddle_point_system.hpp"
 #include "step_assembler.hpp"
 
@@ -89,17 +90,8 @@ StepReport HamiltonScheme::advance(double h) {
     y_[assembler_->y_row(m + static_cast<int>(r))] = (0.5 * h * h) * unilateral_lambda_[r];
   assembler_->set_step(state_.t, h, state_.q, state_.v);
   const NewtonResult nr = newton_.solve(*assembler_, *J_, y_, options_.newton);
-  StepReport report;
-  report.newton_iterations = nr.iterations;
-  if (nr.status != NewtonStatus::Converged) {
-    switch (nr.status) {
-      case NewtonStatus::NotConverged: report.status = StepStatus::NotConverged; break;
-      case NewtonStatus::Diverged: report.status = StepStatus::Diverged; break;
-      case NewtonStatus::Singular: report.status = StepStatus::Singular; break;
-      default: report.status = StepStatus::NonFinite; break;
-    }
-    report.reason = to_string(nr.status);
-    report.worst_residual = nr.residual;
+  StepReport report = newton_step_report(nr);
+  if (!report.ok()) {
     if (nr.worst_row >= 0) {
       const int row = nr.worst_row < n ? -1 : assembler_->constraint_row(nr.worst_row);
       report.worst = nr.worst_row < n ? system_.coordinate_origin(nr.worst_row)

@@ -13,6 +13,7 @@
 #include "hamilton/null_space.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/rotation.hpp"
+#include "newton_step_report.hpp"
 
 namespace hamilton {
 
@@ -801,17 +802,8 @@ StepReport ReducedScheme::advance(double h) {
   v1_ = state_.v;
   P.set_step(state_.t, h, q1_, v1_, u_.cwiseAbs().maxCoeff());
   const NewtonResult nr = newton_.solve(P, *J_, y_, options_.newton);
-  StepReport report;
-  report.newton_iterations = nr.iterations;
-  if (nr.status != NewtonStatus::Converged) {
-    switch (nr.status) {
-      case NewtonStatus::NotConverged: report.status = StepStatus::NotConverged; break;
-      case NewtonStatus::Diverged: report.status = StepStatus::Diverged; break;
-      case NewtonStatus::Singular: report.status = StepStatus::Singular; break;
-      default: report.status = StepStatus::NonFinite; break;
-    }
-    report.reason = to_string(nr.status);
-    report.worst_residual = nr.residual;
+  StepReport report = newton_step_report(nr);
+  if (!report.ok()) {
     if (nr.worst_row >= k)
       report.worst = system_.constraint_origin(cut[std::size_t(nr.worst_row - k)]);
     else
