@@ -2,7 +2,8 @@
 // A force f(t), given in world components, applied at a body point xi:
 // x = B(xi) q, so its generalized force is Q = B^T f(t), independent of q and
 // v (dQ/dq = dQ/dv = 0). Non-conservative: over a step the scheme evaluates
-// it at the midpoint time, and its discrete work is f(tm) . (x2 - x1).
+// it at the midpoint time, and its discrete work is f(tm) . (x2 - x1), booked
+// as supplied in the energy account (Force's default work_kind).
 
 #include "hamilton/force.hpp"
 #include "time_function.hpp"

@@ -12,7 +12,8 @@
 //
 // (for directors: Q = (0, tau x d1, tau x d2, tau x d3)/2, docs/theory.md,
 // "Rigid bodies in directors"). Q is linear in q: dQ/dq = 1/2 sum_k D_k^T [tau]x D_k,
-// dQ/dv = 0. Over a step its discrete work is dq . Q(qm, tm).
+// dQ/dv = 0. Over a step its discrete work is dq . Q(qm, tm), booked as
+// supplied in the energy account (Force's default work_kind).
 //
 // A particle has no orientation: a torque on it is refused.
 

@@ -27,6 +27,8 @@ class LinearDamper final : public Force {
   void evaluate(const VectorView& q, const VectorView& v, double t, VectorOut Q) const override;
   void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
                  MatrixOut dQ_dv) const override;
+  /// Its work (never positive) is dissipated, in the energy account.
+  WorkKind work_kind() const override { return WorkKind::Dissipation; }
 
  private:
   PointPair ends_;

@@ -15,7 +15,9 @@
 // discrete gradient is the coordinate's, with Gd . dq = dtheta = f(t2) -
 // f(t1) over a step; the multiplier therefore does the work
 // -lm (f(t2) - f(t1)) on the system: the actuator's work, which is what the
-// energy changes by besides the other non-conservative forces.
+// energy changes by besides the other non-conservative forces. The energy
+// account books it as supplied (Constraint::step_work, the row's own
+// discrete-gradient identity).
 
 #include "effects/time_function.hpp"
 #include "joints/scalar_joint_coordinate.hpp"
@@ -45,6 +47,8 @@ class PrescribedMotion final : public Constraint {
   void time_derivative(const VectorView& q, double t, VectorOut g_t) const override;
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
+  /// The drive's work -lm (theta(q2) - theta(q1)) is supplied (energy account).
+  WorkKind work_kind() const override { return WorkKind::Supply; }
 
  private:
   ScalarJointCoordinate theta_;

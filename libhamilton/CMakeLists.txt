@@ -8,6 +8,7 @@ add_library(hamilton_core
   src/particle_on_surface.cpp
   src/discrete_gradient.cpp
   src/element.cpp
+  src/energy_account.cpp
   src/errors.cpp
   src/hamilton_scheme.cpp
   src/step_assembler.cpp

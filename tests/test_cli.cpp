@@ -95,7 +95,41 @@ TEST(Cli, MidpointFailureIsReportedWithItsTime) {
     last = line;
   }
   EXPECT_EQ(rows, j["steps"].get<long>() + 1);
-  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 10);  // 11 columns: t, q, v, E, dE, g, gdot
+  // 15 columns: t, q (3), v (3), E, dE, E_minus_E0, dissipated, supplied, balance, g, gdot
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 14);
+}
+
+// A damped model: dE leaves 1e-3 within the first steps, but the energy
+// balance (E - E0 + dissipated, docs/theory.md, energy accounts) stays at
+// round-off, so the growth alarm stays silent; the CSV carries the account.
+TEST(Cli, DampedModelReportsItsEnergyBalance) {
+  const TempDirectory d("cli");
+  const Result r =
+      sim("run " + model("spring_mass_damper_chain.yaml") + " --duration 1 --dt 0.005 --out " +
+          (d / "c.csv").string() + " --summary-json " + (d / "c.json").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(r.out, HasSubstr("work        E - E0"));
+  EXPECT_THAT(r.out, Not(HasSubstr("passed")));
+  const auto j = read_json(d / "c.json");
+  EXPECT_GT(j["energy"]["max_abs"].get<double>(), 1e-3);
+  EXPECT_TRUE(j["energy"]["growth_onset"]["time"].is_null());
+  const auto& b = j["energy_balance"];
+  EXPECT_TRUE(b["exact"].get<bool>());
+  EXPECT_LT(b["max_abs"].get<double>(), 1e-13);
+  EXPECT_GT(b["dissipated"].get<double>(), 0.01);
+  EXPECT_EQ(b["supplied"].get<double>(), 0.0);
+  EXPECT_NEAR(b["change"].get<double>(), -b["dissipated"].get<double>(), 1e-12);
+  std::ifstream csv(d / "c.csv");
+  std::string header, line, last;
+  std::getline(csv, header);
+  EXPECT_THAT(header, HasSubstr(",E,dE,E_minus_E0,dissipated,supplied,balance"));
+  while (std::getline(csv, line)) last = line;
+  std::vector<double> row;
+  std::stringstream cells(last);
+  for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+  ASSERT_EQ(row.size(), 1u + 24u + 6u);  // t, 12 coordinates and 12 rates, E .. balance
+  EXPECT_NEAR(row[28], b["dissipated"].get<double>(), 1e-15);
+  EXPECT_LT(std::abs(row[30]), 1e-12);
 }
 
 TEST(Cli, BadModelGivesOneLineWithFileLineField) {

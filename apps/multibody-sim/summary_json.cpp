@@ -59,6 +59,14 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
   j["energy"]["growth_onset"] = {
       {"threshold", hamilton::MetricsAccumulator::kEnergyGrowthThreshold},
       {"time", s.energy_growth_time ? nlohmann::json(*s.energy_growth_time) : nlohmann::json()}};
+  // The energy account (docs/theory.md, energy accounts): J, and the
+  // balance relative to the scale like dE; the growth onset is judged on it.
+  j["energy_balance"] = stats(s.balance);
+  j["energy_balance"]["change"] = s.energy.final * s.energy_scale;
+  j["energy_balance"]["dissipated"] = s.work.dissipated;
+  j["energy_balance"]["supplied"] = s.work.supplied;
+  j["energy_balance"]["balance"] = s.balance.final * s.energy_scale;
+  j["energy_balance"]["exact"] = s.energy_account_exact;
   j["energy_projected"] = stats(s.energy_projected);
   j["constraint"] = {{"position_rms", s.position.rms()},
                      {"position_max_abs", s.position.max_abs},
@@ -88,6 +96,9 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
                              {"velocity_moved", model.consistency.velocity_moved}};
   j["units"] = {{"time", "s"},
                 {"energy", "relative to energy.scale (J)"},
+                {"energy_balance",
+                 "rms, max_abs, norm, final relative to energy.scale; change, "
+                 "dissipated, supplied, balance in J"},
                 {"position_constraint", "constraint units (m for surfaces)"},
                 {"velocity_constraint", "constraint units per s"}};
   sanitize(j);
@@ -130,8 +141,20 @@ std::string summary_text(const nlohmann::json& j) {
     o << "energy      max |dE| " << num(e["max_abs"], "%.3e") << ", rms " << num(e["rms"], "%.3e")
       << " (relative to " << num(e["scale"], "%.6g") << " J); projected onto the velocity "
       << "constraint: max " << num(ep, "%.3e") << "\n";
+  // Work done by non-conservative elements: the balance, which the growth
+  // onset is judged on, is what stays at round-off.
+  const auto& b = j["energy_balance"];
+  const bool works = (!b["dissipated"].is_null() && b["dissipated"].get<double>() != 0.0) ||
+                     (!b["supplied"].is_null() && b["supplied"].get<double>() != 0.0);
+  if (works)
+    o << "work        E - E0 " << num(b["change"], "%.6g") << " J, dissipated "
+      << num(b["dissipated"], "%.6g") << " J, supplied " << num(b["supplied"], "%.6g")
+      << " J; balance E - E0 + dissipated - supplied: max " << num(b["max_abs"], "%.3e")
+      << " (relative), final " << num(b["balance"], "%.3e") << " J"
+      << (b["exact"].get<bool>() ? "" : " (work estimated from the output states)") << "\n";
   if (!e["growth_onset"]["time"].is_null())
-    o << "            |dE| passed " << num(e["growth_onset"]["threshold"], "%g")
+    o << "            " << (works ? "|E - E0 + dissipated - supplied|" : "|dE|") << " passed "
+      << num(e["growth_onset"]["threshold"], "%g")
       << " at t = " << num(e["growth_onset"]["time"], "%.4g") << " s\n";
   const auto& c = j["constraint"];
   o << "constraint  position max " << num(c["position_max_abs"], "%.3e") << ", velocity max "

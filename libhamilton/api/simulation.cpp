@@ -180,7 +180,7 @@ StepResult Simulation::step(double h) {
   }
   m.steps = k;
   if (m.options.energy_limit > 0.0) {
-    const double dE = std::abs(energy_change());
+    const double dE = std::abs(energy_balance());
     if (!(dE <= m.options.energy_limit)) {
       out.status = StepStatus::Diverged;
       out.reason = describe_energy_divergence(dE, m.options.energy_limit, time(), k);
@@ -208,7 +208,7 @@ RunResult Simulation::run(double t_end, Observer* observer) {
   }
   if (observer) {
     m.metrics = std::make_unique<MetricsAccumulator>(m.model.system, m.options.energy_scale);
-    m.metrics->start(m.scheme->state());
+    m.metrics->start(m.scheme->state(), m.scheme->energy_account());
     observer->on_start(m.model.system, state());
   }
   RunResult out;
@@ -223,7 +223,9 @@ RunResult Simulation::run(double t_end, Observer* observer) {
     if (!out.last.ok()) break;
     ++out.steps;
     // The metrics of the scheme's own state, as simulate() keeps them.
-    if (observer) observer->on_step(state(), m.metrics->observe(m.scheme->state()), *m.metrics);
+    if (observer)
+      observer->on_step(state(), m.metrics->observe(m.scheme->state(), m.scheme->energy_account()),
+                        *m.metrics);
   }
   return out;
 }
@@ -248,6 +250,17 @@ ConsistencyReport Simulation::set_state(const State& s, InconsistentPolicy polic
 double Simulation::energy() const { return system().energy(state().q, state().v); }
 double Simulation::initial_energy() const { return impl_->E0; }
 double Simulation::energy_change() const { return (energy() - impl_->E0) / impl_->scale; }
+
+EnergyAccount Simulation::work() const {
+  const EnergyAccount* a = impl_->scheme->energy_account();
+  return a ? *a : EnergyAccount{};
+}
+
+double Simulation::energy_balance() const {
+  const State& s = impl_->scheme->state();
+  const EnergyAccount w = work();
+  return (system().energy(s.q, s.v) - impl_->E0 + w.dissipated - w.supplied) / impl_->scale;
+}
 
 Vector Simulation::position_residuals() const {
   Vector g(system().constraint_count());

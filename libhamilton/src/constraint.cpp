@@ -48,3 +48,19 @@ void Constraint::acceleration_bias(const VectorView& q, const VectorView& v, dou
 }
 
 }  // namespace hamilton
+
+namespace hamilton {
+
+double Constraint::step_work(const VectorView& q1, const VectorView& q2, double t1, double h,
+                             const VectorView& lm, VectorOut scratch) const {
+  // -lm . Gd dq with Gd dq = g(q2, tm) - g(q1, tm), the identity the step's
+  // discrete gradient (evaluated at tm) satisfies.
+  const int r = rows();
+  const double tm = t1 + 0.5 * h;
+  auto g1 = scratch.head(r), g2 = scratch.segment(r, r);
+  evaluate(q1, tm, g1);
+  evaluate(q2, tm, g2);
+  return -lm.dot(g2 - g1);
+}
+
+}  // namespace hamilton

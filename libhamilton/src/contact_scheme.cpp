@@ -244,6 +244,7 @@ void ContactScheme::apply_impulse(int row, double e) {
   step_.set_velocity(v_plus);
   ++tally_.impacts;
   tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
+  step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);  // the energy account's share
   if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
 }
 

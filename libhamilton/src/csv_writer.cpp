@@ -21,7 +21,7 @@ void CsvWriter::on_start(const System& system, const State& s0) {
   const auto names = system.coordinate_names();
   for (const auto& n : names) header.append(",").append(n);
   for (const auto& n : names) header.append(",").append(n).append("_dot");
-  header.append(",E,dE");
+  header.append(",E,dE,E_minus_E0,dissipated,supplied,balance");
   if (per_row_) {
     for (int r = 0; r < m; ++r) {
       const EquationOrigin o = system.constraint_origin(r);
@@ -38,7 +38,7 @@ void CsvWriter::on_start(const System& system, const State& s0) {
   file_.write(header);
   // The initial state is the first row, with zero changes by definition.
   Sample s;
-  s.energy = system.energy(s0.q, s0.v);
+  s.energy = E0_ = system.energy(s0.q, s0.v);
   Vector g(m);
   system.constraints(s0.q, s0.t, g);
   // G v + g_t as the metrics measure it, by the sparse projector: a dense
@@ -63,6 +63,12 @@ void CsvWriter::write_row(const State& s, const Sample& sample, const Vector& g,
   for (Index i = 0; i < s.v.size(); ++i) append_number(line_, s.v[i]);
   append_number(line_, sample.energy);
   append_number(line_, sample.energy_change);
+  // The energy account in J (docs/theory.md, energy accounts).
+  const double change = sample.energy - E0_;
+  append_number(line_, change);
+  append_number(line_, sample.dissipated);
+  append_number(line_, sample.supplied);
+  append_number(line_, change + sample.dissipated - sample.supplied);
   if (per_row_) {
     for (Index r = 0; r < g.size(); ++r) append_number(line_, g[r]);
     for (Index r = 0; r < gv.size(); ++r) append_number(line_, gv[r]);

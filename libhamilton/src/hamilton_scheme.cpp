@@ -64,6 +64,8 @@ void HamiltonScheme::initialize(const State& s0) {
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
   unilateral_lambda_ = Vector::Zero(system_.unilateral_row_count());
+  account_ = {};
+  meter_ = StepWorkMeter(system_);  // here: forces may be added after finalize()
   steps_ = 0;
 }
 
@@ -101,18 +103,21 @@ StepReport HamiltonScheme::advance(double h) {
     return report;
   }
   const auto dq = y_.head(n);
-  for (Index i = 0; i < n; ++i) {
-    const double v2 = 2.0 * dq[i] / h - state_.v[i];
-    accel_[i] = (v2 - state_.v[i]) / h;
-    state_.v[i] = v2;
-  }
-  state_.q += dq;
   for (int r = 0; r < m; ++r) {
     const int yr = assembler_->y_row(r);
     state_.lambda[r] = yr >= 0 ? (2.0 / (h * h)) * y_[yr] : 0.0;
   }
   for (Index r = 0; r < unilateral_lambda_.size(); ++r)
     unilateral_lambda_[r] = (2.0 / (h * h)) * y_[assembler_->y_row(m + static_cast<int>(r))];
+  // The work of the step's non-conservative terms, from its start q1.
+  if (!meter_.empty())
+    meter_.add_step(state_.q, dq, state_.t, h, state_.lambda, unilateral_lambda_, account_);
+  for (Index i = 0; i < n; ++i) {
+    const double v2 = 2.0 * dq[i] / h - state_.v[i];
+    accel_[i] = (v2 - state_.v[i]) / h;
+    state_.v[i] = v2;
+  }
+  state_.q += dq;
   state_.t += h;
   ++steps_;
   return report;
@@ -122,6 +127,7 @@ void HamiltonScheme::save(Checkpoint& c) const {
   c.state = state_;
   c.accel = accel_;
   c.unilateral_lambda = unilateral_lambda_;
+  c.account = account_;
   c.steps = steps_;
 }
 
@@ -129,6 +135,7 @@ void HamiltonScheme::restore(const Checkpoint& c) {
   state_ = c.state;
   accel_ = c.accel;
   unilateral_lambda_ = c.unilateral_lambda;
+  account_ = c.account;
   steps_ = c.steps;
 }
 

@@ -23,8 +23,14 @@ MetricsAccumulator::MetricsAccumulator(const System& system, double energy_scale
       g_(system.constraint_count()),
       gv_(system.constraint_count()) {}
 
-void MetricsAccumulator::start(const State& s0) {
+void MetricsAccumulator::start(const State& s0, const EnergyAccount* account) {
   E0_ = system_.energy(s0.q, s0.v);
+  account0_ = account ? *account : EnergyAccount{};
+  work_ = {};
+  if (!account) {
+    meter_ = StepWorkMeter(system_);
+    last_ = s0;
+  }
   E0p_ = system_.energy(s0.q, projector_.project(s0));
   scale_ = requested_scale_;
   if (!(scale_ > 0.0)) {
@@ -36,7 +42,7 @@ void MetricsAccumulator::start(const State& s0) {
       scale_ = 1.0;
     }
   }
-  energy_ = energy_projected_ = position_ = velocity_ = {};
+  energy_ = energy_projected_ = position_ = velocity_ = balance_ = {};
   first_exceed_.reset();
 }
 
@@ -54,14 +60,27 @@ Sample MetricsAccumulator::measure(const State& s) {
   return out;
 }
 
-Sample MetricsAccumulator::observe(const State& s) {
-  const Sample out = measure(s);
+Sample MetricsAccumulator::observe(const State& s, const EnergyAccount* account) {
+  Sample out = measure(s);
+  if (account) {
+    work_.dissipated = account->dissipated - account0_.dissipated;
+    work_.supplied = account->supplied - account0_.supplied;
+  } else if (!meter_.empty()) {
+    // The interval since the last sample as one step (exact for one plain
+    // endpoint step per sample, an estimate for other schemes).
+    dq_ = s.q - last_.q;
+    meter_.add_step(last_.q, dq_, last_.t, s.t - last_.t, s.lambda, Vector(), work_);
+    last_ = s;
+  }
+  out.dissipated = work_.dissipated;
+  out.supplied = work_.supplied;
+  out.balance = (out.energy - E0_ + work_.dissipated - work_.supplied) / scale_;
   energy_.add(out.energy_change);
   energy_projected_.add(out.energy_projected_change);
   position_.add(out.position_error);
   velocity_.add(out.velocity_error);
-  if (!first_exceed_ && !(std::abs(out.energy_change) <= kEnergyGrowthThreshold))
-    first_exceed_ = s.t;
+  balance_.add(out.balance);
+  if (!first_exceed_ && !(std::abs(out.balance) <= kEnergyGrowthThreshold)) first_exceed_ = s.t;
   return out;
 }
 

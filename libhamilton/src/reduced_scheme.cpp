@@ -773,6 +773,8 @@ void ReducedScheme::initialize(const State& s0) {
     Vector& lE = problem_->eliminated_multipliers();
     for (std::size_t i = 0; i < rows.size(); ++i) lE[Index(i)] = state_.lambda[rows[i]];
   }
+  account_ = {};
+  meter_ = StepWorkMeter(system_);
   steps_ = 0;
   logger()->debug("reduced step: {} bodies, {} free roots, {} tree increments, {} cut rows",
                   system_.bodies().size(), plan_->free_roots(), k, kept.size());
@@ -836,6 +838,10 @@ StepReport ReducedScheme::advance(double h) {
     const Vector& lE = P.eliminated_multipliers();
     for (std::size_t i = 0; i < rows.size(); ++i) state_.lambda[rows[i]] = lE[Index(i)];
   }
+  // The work of the step's non-conservative terms: the augmented step's
+  // (the same equations); a working row is a cut row, whose multiplier is set.
+  if (!meter_.empty())
+    meter_.add_step(q1_, dq, state_.t, h, state_.lambda, no_unilateral_, account_);
   state_.t += h;
   ++steps_;
   return report;

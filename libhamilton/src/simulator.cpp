@@ -44,8 +44,8 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   out.duration = options.duration;
 
   MetricsAccumulator metrics(system, options.energy_scale);
-  metrics.start(s0);
   scheme.initialize(s0);
+  metrics.start(s0, scheme.energy_account());
   if (observer) observer->on_start(system, scheme.state());
 
   IntervalStepper stepper(scheme, options.dt, options.step_reduction);
@@ -72,7 +72,7 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
     out.failure = stepper.advance(length, k);
     if (out.failure) break;
     ++out.steps;
-    const Sample sample = metrics.observe(scheme.state());
+    const Sample sample = metrics.observe(scheme.state(), scheme.energy_account());
     if (observer && projector) {
       projected = scheme.state();
       projected.v = projector->project(scheme.state());
@@ -80,11 +80,11 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
     } else if (observer) {
       observer->on_step(scheme.state(), sample, metrics);
     }
-    if (options.energy_limit > 0.0 && !(std::abs(sample.energy_change) <= options.energy_limit)) {
+    if (options.energy_limit > 0.0 && !(std::abs(sample.balance) <= options.energy_limit)) {
       out.failure = Failure{scheme.state().t,
                             k,
                             StepStatus::Diverged,
-                            describe_energy_divergence(std::abs(sample.energy_change),
+                            describe_energy_divergence(std::abs(sample.balance),
                                                        options.energy_limit, scheme.state().t, k),
                             {},
                             {},
@@ -105,6 +105,9 @@ RunSummary simulate(const System& system, Scheme& scheme, const State& s0,
   out.energy_projected = metrics.energy_projected();
   out.position = metrics.position();
   out.velocity = metrics.velocity();
+  out.balance = metrics.balance();
+  out.work = metrics.work();
+  out.energy_account_exact = scheme.energy_account() != nullptr;
   out.energy_growth_time = metrics.first_exceed_time();
   const StepTally& tally = stepper.tally();
   out.step_reductions = tally.step_reductions;

@@ -122,6 +122,9 @@ restarts the scheme and the energy reference. A ConsistencyReport.)doc")
            "J, at construction or the last set_state().")
       .def("energy_change", &hamilton::Simulation::energy_change,
            "(E - E0) / energy scale: the relative energy change.")
+      .def("energy_balance", &hamilton::Simulation::energy_balance,
+           "(E - E0 + dissipated - supplied) / energy scale since the last restart: the "
+           "energy no work accounts for (round-off for the endpoint schemes).")
       .def("position_residuals", &hamilton::Simulation::position_residuals,
            "g(q, t) per constraint row (numpy; m for point rows).")
       .def("velocity_residuals", &hamilton::Simulation::velocity_residuals,

@@ -175,7 +175,13 @@ centre of mass, world axes. Force N, torque N m about `point`.)doc")
       .def_readonly("energy_projected_change", &hamilton::Sample::energy_projected_change,
                     "the same with v projected onto the velocity constraint")
       .def_readonly("position_error", &hamilton::Sample::position_error, "max |g|")
-      .def_readonly("velocity_error", &hamilton::Sample::velocity_error, "max |G v + g_t|");
+      .def_readonly("velocity_error", &hamilton::Sample::velocity_error, "max |G v + g_t|")
+      .def_readonly("dissipated", &hamilton::Sample::dissipated,
+                    "J since the start, taken out by dampers, drag, friction, impacts")
+      .def_readonly("supplied", &hamilton::Sample::supplied,
+                    "J since the start, the work of loads and drives")
+      .def_readonly("balance", &hamilton::Sample::balance,
+                    "(E - E0 + dissipated - supplied) / energy scale: round-off for endpoint");
 }
 
 }  // namespace hamilton_python

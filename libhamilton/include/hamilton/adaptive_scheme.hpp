@@ -34,6 +34,7 @@ class AdaptiveScheme final : public Scheme {
   StepReport advance(double h) override;
   const State& state() const override { return inner_.state(); }
   long internal_steps() const override { return accepted_; }
+  const EnergyAccount* energy_account() const override { return inner_.energy_account(); }
   const Vector* last_substep_start() const override { return inner_.last_substep_start(); }
   double last_substep() const override { return inner_.last_substep(); }
 

@@ -25,6 +25,7 @@ class ComposedScheme final : public Scheme {
   StepReport advance(double h) override;
   const State& state() const override { return step_.state(); }
   long internal_steps() const override { return steps_; }
+  const EnergyAccount* energy_account() const override { return step_.energy_account(); }
   const Vector* last_substep_start() const override { return &substep_start_; }
   double last_substep() const override { return last_substep_; }
 

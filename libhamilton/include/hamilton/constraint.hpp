@@ -16,6 +16,7 @@
 #include <string>
 
 #include "hamilton/element.hpp"
+#include "hamilton/energy_account.hpp"
 #include "hamilton/particle_on_surface.hpp"
 
 namespace hamilton {
@@ -68,6 +69,18 @@ class Constraint : public Element {
   /// v^T (d2g/dq2) v + 2 (dG/dt) v + d2g/dt2 (per s^2): G a = -bias keeps g = 0.
   virtual void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                                  VectorOut bias) const;
+
+  /// The work its multipliers lm (one per row) do on the system over a step
+  /// from q1 at t1 to q2 at t1 + h (J; docs/theory.md, energy accounts):
+  /// -lm . Gd (q2 - q1) = -lm . (g(q2, tm) - g(q1, tm)) by the discrete
+  /// gradient's identity at the time tm = t1 + h/2 the step evaluates Gd at.
+  /// `scratch` holds 2 rows() values. Booked only when work_kind() is not None.
+  virtual double step_work(const VectorView& q1, const VectorView& q2, double t1, double h,
+                           const VectorView& lm, VectorOut scratch) const;
+  /// How step_work() is booked: None by default, since a row without time in
+  /// it does no work (g(q2) - g(q1) = 0 when it holds at both step ends);
+  /// Supply for a drive (prescribed motion), Dissipation for friction rows.
+  virtual WorkKind work_kind() const { return WorkKind::None; }
 
   /// Unilateral rows (contacts, joint limits): each row is a gap g_r(q) >= 0,
   /// held at zero with a multiplier lambda_r >= 0 only while in contact

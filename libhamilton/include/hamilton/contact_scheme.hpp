@@ -68,6 +68,7 @@ class ContactScheme final : public Scheme {
   StepReport advance(double h) override;
   const State& state() const override { return step_.state(); }
   long internal_steps() const override { return step_.internal_steps(); }
+  const EnergyAccount* energy_account() const override { return step_.energy_account(); }
   const ContactTally* contacts() const override { return &tally_; }
   const HamiltonScheme& step() const { return step_; }
 

@@ -1,11 +1,12 @@
 #pragma once
 // An Observer that writes one CSV row per reported state:
-//   t, every coordinate, every rate, E, dE, then the signed position and
-//   velocity constraint values (one column per row for up to 12 rows, else
-//   their max |.|).
+//   t, every coordinate, every rate, E, dE, the energy account (E - E0,
+//   dissipated, supplied, balance = E - E0 + dissipated - supplied, all J),
+//   then the signed position and velocity constraint values (one column per
+//   row for up to 12 rows, else their max |.|).
 // Rows are written whole, so a run that stops early leaves a valid file;
 // every write is checked (OutputError naming the file).
-// Units: s, m (or 1 for directors), m/s, J, relative, constraint units.
+// Units: s, m (or 1 for directors), m/s, J, relative, J, constraint units.
 
 #include <string>
 
@@ -33,6 +34,7 @@ class CsvWriter final : public Observer {
   void write_row(const State& s, const Sample& sample, const Vector& g, const Vector& gv);
   OutputFile file_;
   bool per_row_ = true;
+  double E0_ = 0.0;  // J, the initial state's energy
   std::string line_;
 };
 

@@ -1,9 +1,11 @@
 #pragma once
 // Non-conservative effects: a generalized force Q(q, v, t) (dampers, applied
 // loads). The step equations evaluate it at the step midpoint, so its discrete
-// work over a step is (q2 - q1) . Q(qm, vm, tm).
+// work over a step is (q2 - q1) . Q(qm, vm, tm): step_work(), which the
+// energy account (energy_account.hpp) books by work_kind().
 
 #include "hamilton/element.hpp"
+#include "hamilton/energy_account.hpp"
 
 namespace hamilton {
 
@@ -18,6 +20,19 @@ class Force : public Element {
   /// dQ/dq and dQ/dv, local_size() square each.
   virtual void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
                          MatrixOut dQ_dv) const = 0;
+
+  /// Its work over a step as the step equations apply it (J; docs/theory.md,
+  /// energy accounts): dq . Q(qm, vm, tm), qm the step's midpoint, vm = dq / h,
+  /// tm its mid-time. A force that entered the step otherwise overrides it.
+  /// `Q` is scratch of local_size() values.
+  virtual double step_work(const VectorView& dq, const VectorView& qm, const VectorView& vm,
+                           double tm, VectorOut Q) const {
+    evaluate(qm, vm, tm, Q);
+    return dq.dot(Q);
+  }
+  /// How its work is booked: Supply (a load, the default: work of either
+  /// sign) or Dissipation (dampers, drag, friction: never positive).
+  virtual WorkKind work_kind() const { return WorkKind::Supply; }
 };
 
 }  // namespace hamilton

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "hamilton/constraint_placement.hpp"
+#include "hamilton/energy_account.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/redundancy.hpp"
@@ -46,6 +47,7 @@ class HamiltonScheme final : public Scheme {
   StepReport advance(double h) override;
   const State& state() const override { return state_; }
   long internal_steps() const override { return steps_; }
+  const EnergyAccount* energy_account() const override { return &account_; }
   Storage storage() const;  ///< the Newton matrix's storage chosen for this system
 
   /// What initialize() found: the rows left out of the step equations.
@@ -64,6 +66,7 @@ class HamiltonScheme final : public Scheme {
     State state;
     Vector accel;
     Vector unilateral_lambda;
+    EnergyAccount account;
     long steps = 0;
   };
   void save(Checkpoint& c) const;     ///< copies the stepping state into c
@@ -73,6 +76,9 @@ class HamiltonScheme final : public Scheme {
   void set_time(double t) { state_.t = t; }
   /// Sets the velocities (an impact's jump, contact_scheme.hpp).
   void set_velocity(const Vector& v) { state_.v = v; }
+  /// Books J of energy taken out outside the step equations (an impact's
+  /// loss, contact_scheme.hpp) as dissipated.
+  void add_dissipation(double joules) { account_.dissipated += joules; }
 
   /// Unilateral rows (System::unilateral_constraints()) in the next steps:
   /// active, the gap held at zero like any row, or inactive (the default),
@@ -94,6 +100,8 @@ class HamiltonScheme final : public Scheme {
   State state_;
   Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
   Vector unilateral_lambda_;
+  EnergyAccount account_;  ///< work of the non-conservative elements since initialize()
+  StepWorkMeter meter_;
   Vector y_;
   std::unique_ptr<class StepAssembler> assembler_;  ///< the step equations (internal)
   std::unique_ptr<JacobianMatrix> J_;

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "hamilton/energy_account.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/scheme.hpp"
@@ -66,6 +67,7 @@ class ReducedScheme final : public Scheme {
   StepReport advance(double h) override;
   const State& state() const override { return state_; }
   long internal_steps() const override { return steps_; }
+  const EnergyAccount* energy_account() const override { return &account_; }
 
   /// Unknowns per step: tree increments plus the cut rows kept (after initialize()).
   int unknown_count() const;
@@ -96,7 +98,9 @@ class ReducedScheme final : public Scheme {
   std::unique_ptr<JacobianMatrix> J_;
   NewtonSolver newton_{0};
   State state_;
-  Vector accel_, y_, rhs_, u_, q1_, v1_;
+  EnergyAccount account_;  // work of the non-conservative elements since initialize()
+  StepWorkMeter meter_;
+  Vector accel_, y_, rhs_, u_, q1_, v1_, no_unilateral_;
   long steps_ = 0;
   // The predictor's least squares on the tangent.
   Matrix work_W_, work_T_, N_;

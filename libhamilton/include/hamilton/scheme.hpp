@@ -13,6 +13,7 @@
 namespace hamilton {
 
 struct ContactTally;
+struct EnergyAccount;
 
 /// How a step ended: Ok, or the kind of failure.
 /// Interrupted: the run was asked to stop (RunOptions::cancel), not a numerical failure.
@@ -55,6 +56,10 @@ class Scheme {
   /// What the contacts and joint limits did (impacts, releases, the
   /// energy impacts took); nullptr for a scheme without unilateral rows.
   virtual const ContactTally* contacts() const { return nullptr; }
+  /// The work of the non-conservative elements since initialize(), as the
+  /// step equations apply it (energy_account.hpp); nullptr for a scheme
+  /// that keeps none (the baselines: the metrics then estimate it).
+  virtual const EnergyAccount* energy_account() const { return nullptr; }
 };
 
 }  // namespace hamilton

@@ -149,6 +149,14 @@ class Simulation {
   double initial_energy() const;
   /// (E - E0) / energy scale: the relative energy change.
   double energy_change() const;
+  /// J since construction or the last set_state(): the work the
+  /// non-conservative elements did as the steps apply it, dissipated and
+  /// supplied by loads and drives (docs/theory.md, energy accounts); zeros
+  /// for a scheme that keeps no account (implicit, cvode, ida).
+  EnergyAccount work() const;
+  /// (E - E0 + dissipated - supplied) / energy scale of the scheme's own
+  /// state: zero to round-off for the endpoint schemes, whatever the model.
+  double energy_balance() const;
   /// g(q, t) per constraint row, in the rows' units (m for point rows).
   Vector position_residuals() const;
   /// G v + g_t per row (m/s for point rows).

@@ -32,7 +32,14 @@ struct RunSummary {
   /// Relative energy change, the same with v projected, max |g| (m) and
   /// max |G v + g_t| (m/s), over the reported states.
   SeriesStats energy, energy_projected, position, velocity;
-  std::optional<double> energy_growth_time;  ///< first |dE| > 1e-3
+  /// The relative energy balance (E - E0 + dissipated - supplied) / scale
+  /// over the reported states (docs/theory.md, energy accounts).
+  SeriesStats balance;
+  EnergyAccount work;  ///< J over the run: dissipated, and supplied by loads and drives
+  /// The work is the scheme's own (Scheme::energy_account()), so the balance
+  /// is exact; false: estimated from the reported states (the baselines).
+  bool energy_account_exact = false;
+  std::optional<double> energy_growth_time;  ///< first |balance| > 1e-3
   long step_reductions = 0;                  ///< halvings after a failed step (each logged)
   long reduced_steps = 0;            ///< steps taken below dt (sub-steps of a reduced interval)
   double smallest_step = 0.0;        ///< s
@@ -64,8 +71,9 @@ struct RunOptions {
   double dt = 1e-3;           ///< s, the step (output interval for SUNDIALS)
   double duration = 1.0;      ///< s
   double energy_scale = 0.0;  ///< <= 0: |E_0|
-  /// Stop with status Diverged once |dE| exceeds this (0: never). For a
-  /// conservative system a change of the whole energy scale is divergence.
+  /// Stop with status Diverged once the relative |balance| (|dE| for a
+  /// conservative system) exceeds this (0: never): an energy change by the
+  /// whole scale that no work accounts for is divergence.
   double energy_limit = 0.0;
   StepReduction step_reduction;  ///< halve and retry failed steps (off by default)
   /// Observers see the velocities projected M-orthogonally onto the velocity
