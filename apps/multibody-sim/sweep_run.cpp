@@ -137,6 +137,8 @@ RunRow SweepRunner::run(long id) const {
         x = m->energy().final;
       else if (m && c == "energy_projected_max")
         x = m->energy_projected().max_abs;
+      else if (m && c == "balance_max")
+        x = m->balance().max_abs;
       else if (m && c == "position_max")
         x = m->position().max_abs;
       else if (m && c == "velocity_max")

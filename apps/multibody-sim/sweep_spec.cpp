@@ -218,7 +218,7 @@ const std::vector<std::string>& summary_columns() {
   static const std::vector<std::string> names = {
       "steps",        "end_time",     "energy_max",           "energy_rms",       "energy_final",
       "position_max", "velocity_max", "energy_projected_max", "seconds_per_step", "load_seconds",
-      "run_seconds"};
+      "run_seconds",  "balance_max"};
   return names;
 }
 

@@ -188,7 +188,8 @@ void HtmlPlayer::on_start(const System& system, const State& s0) {
 void HtmlPlayer::on_step(const State& s, const Sample& sample, const MetricsAccumulator&) {
   ++steps_;
   ++since_frame_;
-  energy_peak_ = std::max(energy_peak_, std::abs(sample.energy_change));
+  // The balance: dE with the work of dampers, loads and impacts accounted for.
+  energy_peak_ = std::max(energy_peak_, std::abs(sample.balance));
   constraint_peak_ = std::max(constraint_peak_, sample.position_error);
   for (SurfaceUse& u : surfaces_) u.box.extend(body_pose(u.joint->body(), s.q).position);
   if (since_frame_ >= stride_) add_frame(s);

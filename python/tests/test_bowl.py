@@ -71,3 +71,20 @@ def test_energy_is_exact_at_any_step_size(models):
     sim = hamilton.Simulation.load(models / "bowl.yaml", dt=0.05)
     assert sim.run(5.0).completed
     assert abs(sim.energy_change()) < 1e-13
+
+
+def test_damped_chain_energy_account(models):
+    # Dampers take energy out; the account books it, and E - E0 + dissipated
+    # stays at round-off at every step (docs/theory.md, energy accounts).
+    sim = hamilton.Simulation.load(models / "spring_mass_damper_chain.yaml")
+    worst = {"balance": 0.0, "dissipated": 0.0}
+
+    def observer(state, sample):
+        worst["balance"] = max(worst["balance"], abs(sample.balance))
+        worst["dissipated"] = sample.dissipated
+        assert sample.supplied == 0.0
+
+    assert sim.run(0.5, observer).completed
+    assert worst["dissipated"] > 0.1                  # J, of a 24.5 J scale
+    assert abs(sim.energy_change()) > 1e-3            # dE alone says little
+    assert worst["balance"] < 1e-13 and abs(sim.energy_balance()) < 1e-13

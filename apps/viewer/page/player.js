@@ -220,7 +220,7 @@ function start() {
 
   const plotT = data.series.t;
   const plots = [
-    new Plot(document.getElementById('plot-energy'), '|dE| / E scale, largest since the previous frame', 'relative', plotT, data.series.energy, '#1f5fa8'),
+    new Plot(document.getElementById('plot-energy'), '|E - E0 + dissipated - supplied| / E scale (|dE| when nothing works), largest since the previous frame', 'relative', plotT, data.series.energy, '#1f5fa8'),
     new Plot(document.getElementById('plot-constraint'), 'largest constraint residual |g|', 'm', plotT, data.series.constraint, '#2a8a3a'),
   ];
 
