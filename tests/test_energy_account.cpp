@@ -210,9 +210,12 @@ TEST(EnergyAccount, InelasticBallLosesWhatRestitutionSays) {
   ASSERT_GT(tally.impacts, 20);
   ASSERT_EQ(tally.rests, 1);  // at rest by 1.82 s
   double restitution_law = 0.0;
-  for (const ImpactEvent& ev : tally.events)
-    restitution_law +=
-        0.5 * (1.0 - ev.restitution * ev.restitution) * 0.5 * ev.approach_speed * ev.approach_speed;
+  for (const ImpactEvent& ev : tally.events) {
+    const double loss = 0.5 * (1.0 - ev.restitution * ev.restitution) * 0.5 * ev.approach_speed *
+                        ev.approach_speed;  // (1 - e^2)/2 m v^2, m = 0.5 kg
+    EXPECT_NEAR(ev.kinetic_before - ev.kinetic_after, loss, 1e-14) << "impact at t = " << ev.time;
+    restitution_law += loss;
+  }
   std::printf("%ld impacts: dissipated %.15f J, restitution law %.15f J, balance %.2e J\n",
               tally.impacts, s.work.dissipated, restitution_law, track.worst_balance);
   EXPECT_NEAR(s.work.dissipated, restitution_law, 1e-12);
