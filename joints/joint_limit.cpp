@@ -123,7 +123,8 @@ HAMILTON_COMPONENT_TYPE(joint, joint_limit) {
       "one-coordinate joint is the short form";
   t.fields = {
       {"name", "", "", "the limit's name"},
-      {"joint", "", "", "a joint listed before (revolute, prismatic, cylindrical, planar, ...)"},
+      {"joint", "", "",
+       "a joint listed before (revolute, prismatic, screw, cylindrical, universal, planar)"},
       {"coordinate", "", "its only one", "which of the joint's coordinates, by name"},
       {"lower", "rad or m", "", "the lower stop"},
       {"upper", "rad or m", "", "the upper stop (an angle's range under 2 pi)"},
@@ -157,6 +158,20 @@ HAMILTON_COMPONENT_TYPE(joint, joint_limit) {
       "0.1, 1]}\n"
       "  - {name: slide, type: cylindrical, bodies: [A, B], anchor: [0.4, 0, 0.4], axis: [1, 0.3, "
       "-0.2]}\n";
+  // A screw and a universal joint, turned away from their zero angles.
+  const std::string turning =
+      "bodies:\n"
+      "  - {name: C, type: rigid_body, mass: 0.9, inertia: {ixx: 0.2, iyy: 0.3, izz: 0.25},\n"
+      "     position: [-0.4, 0.3, 0.2], orientation: {rpy: [0.3, 0.2, -0.5]},\n"
+      "     angular_velocity: [0.6, -0.4, 0.3]}\n"
+      "  - {name: D, type: rigid_body, mass: 1.2, inertia: {ixx: 0.1, iyy: 0.1, izz: 0.15},\n"
+      "     position: [0.2, -0.5, 0.1], orientation: {rpy: [0, 0, 1.1]},\n"
+      "     angular_velocity: [0, 0, 1.5]}\n"
+      "joints:\n"
+      "  - {name: cross, type: universal, bodies: [world, C],\n"
+      "     frame_A: {position: [-0.4, 0.3, 0.2], orientation: {rpy: [0.5, -0.2, 0.1]}}}\n"
+      "  - {name: nut, type: screw, bodies: [world, D], frame_A: {position: [0.2, -0.5, 0.045]}, "
+      "pitch: 0.05}\n";
   t.conformance = ConformanceFixture{
       {false, false, 0},
       {{"a hinge's angle",
@@ -165,6 +180,17 @@ HAMILTON_COMPONENT_TYPE(joint, joint_limit) {
         cases + "  - {name: tested, type: joint_limit, joint: hinge, lower: 0.5, upper: 4.0}\n"},
        {"a cylindrical joint's displacement",
         cases + "  - {name: tested, type: joint_limit, joint: slide, coordinate: displacement, "
-                "lower: -0.3, upper: 0.4}\n"}}};
+                "lower: -0.3, upper: 0.4}\n"},
+       {"a cylindrical joint's angle",
+        cases + "  - {name: tested, type: joint_limit, joint: slide, coordinate: angle, lower: "
+                "-2.0, upper: 1.5}\n"},
+       {"a screw joint's angle",
+        turning + "  - {name: tested, type: joint_limit, joint: nut, lower: -0.5, upper: 3.5}\n"},
+       {"a universal joint's first angle",
+        turning + "  - {name: tested, type: joint_limit, joint: cross, coordinate: angle_x, lower: "
+                  "-1.0, upper: 0.8}\n"},
+       {"a universal joint's second angle",
+        turning + "  - {name: tested, type: joint_limit, joint: cross, coordinate: angle_y, lower: "
+                  "-0.3, upper: 1.2}\n"}}};
   return t;
 }

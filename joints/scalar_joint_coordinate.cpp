@@ -28,8 +28,8 @@ const FrameJoint& frame_joint_with(const Constraint& joint, int index, JointCoor
       s << "angle or displacement coordinate '" << fj->joint_coordinate_name(index) << "'";
     else
       s << "joint coordinate " << index;
-    s << " that an element can act on; revolute, in_plane_revolute, prismatic, cylindrical and "
-         "planar joints have them";
+    s << " that an element can act on; revolute, in_plane_revolute, prismatic, cylindrical, "
+         "planar, screw and universal joints have them";
     throw ModelError(s.str());
   }
   form = *f;
@@ -69,8 +69,8 @@ ScalarJointCoordinate::ScalarJointCoordinate(const Frame& F, const Frame& M,
                                              JointCoordinateForm form)
     : kind_(form.kind), size_(F.origin().local_size()) {
   if (kind_ == JointCoordinateKind::Angle) {
-    c_ = bilinear(M.axis(0), F.axis(0));
-    s_ = bilinear(M.axis(0), F.axis(1));
+    c_ = bilinear(M.axis(form.cos_M), F.axis(form.cos_F));
+    s_ = bilinear(M.axis(form.sin_M), F.axis(form.sin_F));
   } else {
     c_ = bilinear(M.origin() - F.origin(), F.axis(form.axis));
   }

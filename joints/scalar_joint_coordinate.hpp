@@ -43,6 +43,10 @@ enum class JointCoordinateKind { Angle, Displacement };
 struct JointCoordinateForm {
   JointCoordinateKind kind;
   int axis = 2;  ///< for a displacement: along e_axis(F)
+  /// For an angle: atan2(e_sin_M(M) . e_sin_F(F), e_cos_M(M) . e_cos_F(F)),
+  /// by default x_M's angle about z_F; other axes give, e.g., a universal
+  /// joint's two angles (universal_joint.hpp).
+  int cos_F = 0, cos_M = 0, sin_F = 1, sin_M = 0;
 };
 
 class ScalarJointCoordinate {
@@ -53,8 +57,8 @@ class ScalarJointCoordinate {
 
   /// Coordinate `index` of `joint` (joint_coordinate_name(index) names it).
   /// Throws ModelError naming the joint when it has no such coordinate of
-  /// these two forms (revolute, in-plane revolute, prismatic, cylindrical and
-  /// planar joints have them; spherical and universal joints do not).
+  /// these two forms (revolute, in-plane revolute, prismatic, cylindrical,
+  /// planar, screw and universal joints have them; spherical joints do not).
   ScalarJointCoordinate(const Constraint& joint, int index);
   /// The same for the element `owner` names (e.g. "effect 'k1'"): the
   /// joint's ModelError comes back prefixed with it.
@@ -94,7 +98,7 @@ class ScalarJointCoordinate {
 
   JointCoordinateKind kind_;
   Index size_;
-  Bilinear c_;  ///< x_M . x_F (angle) or the displacement itself
+  Bilinear c_;  ///< x_M . x_F (angle; JointCoordinateForm) or the displacement itself
   Bilinear s_;  ///< x_M . y_F (angle only)
 };
 

@@ -20,6 +20,11 @@ class UniversalJoint final : public FrameJoint {
   std::string_view type() const override { return "universal"; }
   int joint_coordinate_count() const override { return 2; }
   std::string joint_coordinate_name(int i) const override;
+  // angle_x = atan2(y_B . z_A, y_B . y_A), angle_y = atan2(z_B . x_A, x_B . x_A).
+  std::optional<JointCoordinateForm> coordinate_form(int i) const override {
+    if (i == 0) return JointCoordinateForm{JointCoordinateKind::Angle, 2, 1, 1, 2, 1};
+    return JointCoordinateForm{JointCoordinateKind::Angle, 2, 0, 0, 0, 2};
+  }
   void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                          VectorOut rate) const override;
 };
