@@ -20,6 +20,7 @@ add_library(hamilton_joints
   joint_coupler.cpp
   fixed_joint.cpp
   distance_joint.cpp
+  sphere_contact.cpp
   screw_joint.cpp
   frame_yaml.cpp
   plane_contact.cpp

@@ -250,5 +250,148 @@ TEST(ContactHardCases, StopHitAtHighSpeedWithALargeStep) {
   }
 }
 
+// The Panda falls from its ready pose under gravity with the dampers and the
+// URDF limits its model file declares (limits are on by default): the elbow
+// and joints 1, 3, 5 and 7 reach their stops. At every step end each joint
+// is inside its URDF range to 1e-9 rad, no step gains energy (the dampers
+// and the dead-stop impacts only take it: docs/theory.md, the impact law)
+// and no impact gains kinetic energy.
+void expect_panda_held_by_its_limits(double duration) {
+  const Model model = load_model(model_path("panda_dampers.yaml"));
+  std::vector<const JointLimit*> limits;
+  for (const auto& c : model.system.unilateral_constraints())
+    if (const auto* jl = dynamic_cast<const JointLimit*>(c.get())) limits.push_back(jl);
+  ASSERT_EQ(limits.size(), 8u);  // panda_joint1 .. 7 and one finger (the other mimics it)
+  struct Track final : Observer {
+    std::vector<const JointLimit*> limits;
+    double worst = 0.0;  // rad, the largest excursion past a stop
+    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+      for (const JointLimit* jl : limits) {
+        Vector q(jl->local_size());
+        gather(*jl, s.q, q);
+        const double x = jl->coordinate(q);
+        worst = std::max({worst, jl->lower() - x, x - jl->upper()});
+      }
+    }
+  } track;
+  track.limits = limits;
+  const ContactRun r = run(model, duration, 1e-3, &track);
+  ASSERT_TRUE(r.summary.completed);
+  EXPECT_LE(track.worst, 1e-9);  // rad
+  EXPECT_GE(r.summary.contacts->impacts, 4);
+  EXPECT_LE(r.largest_rise, 0.0);  // J (measured: every step loses >= 2.3e-9 J)
+  for (const ImpactEvent& e : r.events)
+    EXPECT_LE(e.kinetic_after, e.kinetic_before + 1e-14 * (1.0 + e.kinetic_before))
+        << "impact at t = " << e.time;
+}
+
+TEST(PandaLimits, HeldForOneAndAHalfSeconds) { expect_panda_held_by_its_limits(1.5); }
+TEST(PandaLimitsLong, HeldForThreeSeconds) { expect_panda_held_by_its_limits(3.0); }
+
+// Newton's cradle as shipped (models/newtons_cradle.yaml): the released ball
+// meets the row at the bottom with v = sqrt(2 g L (1 - cos 0.3)); each
+// collision of the row is four sequential elastic impacts at one instant,
+// each passing v on (docs/theory.md, simultaneous impacts), after which the
+// balls left behind are still and the one at the far end carries v; the
+// discrete energy stays at round-off over the run.
+TEST(NewtonsCradle, TheLastBallLeavesWithTheFirstBallsVelocity) {
+  const Model model = load_model(model_path("newtons_cradle.yaml"));
+  const double g = 9.81, L = 0.3, m = 0.1;
+  const double v = std::sqrt(2 * g * L * (1 - std::cos(0.3)));  // m/s at the bottom
+  struct Track final : Observer {
+    const System* system = nullptr;
+    const ContactTally* tally = nullptr;
+    long seen = 0;  // impacts before this step
+    int collisions = 0;
+    double still = 0.0;  // m/s, the largest horizontal speed of the balls left behind
+    void on_start(const System& s, const State&) override { system = &s; }
+    void on_step(const State& x, const Sample&, const MetricsAccumulator&) override {
+      if (tally->impacts == seen) return;
+      seen = tally->impacts;
+      // Just after a collision: the balls it left behind are still. Which
+      // end moves on alternates: ball 5 after odd collisions, ball 1 after even.
+      ++collisions;
+      const int moving = collisions % 2 ? 4 : 0;
+      for (int b = 0; b < 5; ++b)
+        if (b != moving) still = std::max(still, std::abs(x.v[3 * b]));
+    }
+  } track;
+  SchemeSpec spec;
+  auto scheme = make_scheme(model.system, spec);
+  track.tally = scheme->contacts();
+  EnergyTrack energy;
+  energy.next = &track;
+  RunOptions o;
+  o.dt = model.simulation.dt;
+  o.duration = model.simulation.duration;
+  const RunSummary summary = simulate(model.system, *scheme, model.initial.state, o, &energy);
+  ASSERT_TRUE(summary.completed) << (summary.failure ? summary.failure->reason : "");
+  const auto& events = scheme->contacts()->events;
+  ASSERT_EQ(events.size() % 4, 0u);
+  ASSERT_GE(events.size(), 32u);  // 9 collisions in 5 s (a half period is 0.55 s)
+  EXPECT_EQ(summary.contacts->impacts, long(events.size()));
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    const ImpactEvent& e = events[k];
+    EXPECT_EQ(e.time, events[k - k % 4].time) << "impact " << k;   // four at one instant
+    EXPECT_NEAR(e.approach_speed, v, 1e-6 * v) << "impact " << k;  // the exchange passes v on
+    EXPECT_NEAR(e.kinetic_after, e.kinetic_before, 1e-16) << "impact " << k;  // J
+    EXPECT_FALSE(e.came_to_rest);
+  }
+  // The rows hit run left to right, then right to left.
+  EXPECT_EQ(events[0].row, 0);
+  EXPECT_EQ(events[3].row, 3);
+  EXPECT_EQ(events[4].row, 3);
+  EXPECT_EQ(events[7].row, 0);
+  EXPECT_EQ(track.collisions, int(events.size() / 4));
+  // Still along the row; what is left of their velocity is the step's O(h^2)
+  // defect along the strings, which the impact law carries through.
+  EXPECT_LT(track.still, 1e-12);                        // m/s
+  EXPECT_LT(energy.largest_change, 1e-12 * m * g * L);  // J: round-off of the run
+  EXPECT_GE(summary.contacts->min_gap, -1e-12);
+}
+
+// Hard case, many simultaneous contacts: a row of ten touching balls (free,
+// no gravity) hit at both ends at once by two balls at +-v. The sequential
+// rule passes each impulse through the row; in the end the two outer balls
+// leave with -v and +v and the row is still, with the momentum (zero) and
+// the kinetic energy exact at every step.
+TEST(ContactHardCases, ARowOfTenHitAtBothEndsAtOnce) {
+  const double r = 0.05, v = 0.7;
+  std::string text = "bodies:\n";
+  const int n = 12;  // the outer two and the ten of the row
+  for (int i = 0; i < n; ++i) {
+    const double x = i == 0 ? -0.1 : i == n - 1 ? 2 * r * (n - 1) + 0.1 : 2 * r * i;
+    const double vx = i == 0 ? v : i == n - 1 ? -v : 0.0;
+    text += "  - {name: b" + std::to_string(i) + ", type: particle, mass: 0.2, position: [" +
+            std::to_string(x) + ", 0, 0], velocity: [" + std::to_string(vx) + ", 0, 0]}\n";
+  }
+  text += "joints:\n";
+  for (int i = 0; i + 1 < n; ++i)
+    text += "  - {name: c" + std::to_string(i) + ", type: sphere_contact, bodies: [b" +
+            std::to_string(i) + ", b" + std::to_string(i + 1) +
+            "], radius_A: 0.05, radius_B: 0.05, restitution: 1}\n";
+  const Model model = load_yaml_model_from_string(text, "row_of_ten.yaml");
+  struct Track final : Observer {
+    double worst_momentum = 0.0;
+    void on_step(const State& x, const Sample&, const MetricsAccumulator&) override {
+      double p = 0.0;
+      for (int i = 0; i < 12; ++i) p += 0.2 * x.v[3 * i];
+      worst_momentum = std::max(worst_momentum, std::abs(p));
+    }
+  } track;
+  const ContactRun run_ = run(model, 0.5, 1e-3, &track);
+  ASSERT_TRUE(run_.summary.completed);
+  // Both balls arrive at t = 0.1 / v. The left impulse runs through the row
+  // (10 impacts), the last ball and the right one exchange +-v (1), and the
+  // returning impulse runs back out (10).
+  ASSERT_EQ(run_.events.size(), 21u);
+  for (const ImpactEvent& e : run_.events) EXPECT_NEAR(e.time, 0.1 / v, 1e-12);
+  EXPECT_LT(track.worst_momentum, 1e-15);          // kg m/s
+  EXPECT_LT(run_.max_energy_change, 1e-15);        // J of 0.098 J
+  EXPECT_NEAR(run_.end.v[0], -v, 1e-14);           // the left ball leaves at -v
+  EXPECT_NEAR(run_.end.v[3 * (n - 1)], v, 1e-14);  // the right one at +v
+  for (int i = 1; i + 1 < n; ++i) EXPECT_NEAR(run_.end.v[3 * i], 0.0, 1e-14) << "ball " << i;
+}
+
 }  // namespace
 }  // namespace hamilton

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -736,9 +737,13 @@ std::string unique_name(std::set<std::string>& taken, const std::string& wanted,
 
 // A revolute or prismatic joint whose <limit> gives a range (continuous
 // joints have none; lower = upper = 0 is URDF's "not given").
+// A revolute's stops act on its angle within one turn (joint_limit.hpp), so
+// a range of 2 pi or more (the UR5's +-2 pi) has none to enforce.
 bool has_position_limits(const urdf::Joint& j) {
-  return j.limits && (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::PRISMATIC) &&
-         j.limits->lower < j.limits->upper;
+  if (!j.limits || !(j.limits->lower < j.limits->upper)) return false;
+  if (j.type == urdf::Joint::PRISMATIC) return true;
+  return j.type == urdf::Joint::REVOLUTE &&
+         j.limits->upper - j.limits->lower < 2.0 * std::numbers::pi;
 }
 
 // What the file says that the model does not do, one line each: friction
@@ -781,8 +786,8 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
   if (!limits.empty())
     logger()->warn("{}: joint limits are not enforced{}; the file gives them for {}", src.file,
                    options.joint_limits
-                       ? " on these joints (only revolute and prismatic ones are)"
-                       : " (include: {joint_limits: true} enforces revolute and prismatic ones)",
+                       ? " on these joints (only revolute ranges under 2 pi and prismatic ones are)"
+                       : " (switched off: include: {joint_limits: false})",
                    join(limits));
 }
 

@@ -48,9 +48,8 @@ struct UrdfOptions {
   bool joint_damping = true;
   /// <limit lower upper> of revolute and prismatic joints as joint limits
   /// (unilateral stops, restitution 0); false: ignored (said once, as a
-  /// notice). Off by default for now: the Panda under gravity does not yet
-  /// run through its stops for long (docs/urdf.md).
-  bool joint_limits = false;
+  /// notice).
+  bool joint_limits = true;
   /// Initial positions (rad or m) and rates (rad/s or m/s) of one-degree-of-
   /// freedom joints (revolute, continuous, prismatic) by URDF joint name;
   /// every other joint starts at 0, the URDF reference pose.

@@ -1,6 +1,5 @@
 #include "hamilton/contact_scheme.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,8 +22,6 @@ ContactScheme::ContactScheme(const System& system, const HamiltonOptions& option
   for (std::size_t c = 0; c < system.unilateral_constraints().size(); ++c) {
     const Constraint* con = system.unilateral_constraints()[c].get();
     for (int r = 0; r < con->rows(); ++r) {
-      owner_.push_back(con);
-      local_row_.push_back(r);
       scale_.push_back(con->gap_scale(r));
       restitution_.push_back(con->restitution(r));
     }
@@ -42,22 +39,51 @@ double ContactScheme::gap_m(int row, const Vector& phi) const {
 
 void ContactScheme::compute_gaps(const State& s, Vector& phi) const { system_.gaps(s.q, s.t, phi); }
 
-void ContactScheme::compute_rates(const State& s, Vector& rate) const {
+Matrix ContactScheme::unilateral_jacobian(const State& s) const {
   const auto& list = system_.unilateral_constraints();
+  Matrix J = Matrix::Zero(system_.unilateral_row_count(), system_.coordinate_count());
   for (std::size_t c = 0; c < list.size(); ++c) {
     const Constraint& con = *list[c];
-    Vector q(con.local_size()), v(con.local_size());
+    Vector q(con.local_size());
     Matrix G(con.rows(), con.local_size());
     gather(con, s.q, q);
-    gather(con, s.v, v);
     con.jacobian(q, s.t, G);
-    rate.segment(system_.unilateral_row_offset(c), con.rows()) = G * v;
+    const int offset = system_.unilateral_row_offset(c);
+    for (int j = 0; j < con.local_size(); ++j)
+      J.block(offset, con.dofs()[static_cast<std::size_t>(j)], con.rows(), 1) += G.col(j);
   }
+  return J;
+}
+
+Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral) const {
+  const int n = system_.coordinate_count();
+  const int m = system_.constraint_count();
+  Matrix Gb(m, n);
+  system_.constraint_jacobian(s.q, s.t, Gb);
+  std::vector<bool> keep(static_cast<std::size_t>(m), true);
+  for (int r : step_.redundancy().dependent_rows) keep[static_cast<std::size_t>(r)] = false;
+  int k = 0;
+  for (int r = 0; r < m; ++r) k += keep[static_cast<std::size_t>(r)] ? 1 : 0;
+  for (int r = 0; r < unilateral.rows(); ++r) k += step_.unilateral_active(r) ? 1 : 0;
+  Matrix H(k, n);
+  int i = 0;
+  for (int r = 0; r < m; ++r)
+    if (keep[static_cast<std::size_t>(r)]) H.row(i++) = Gb.row(r);
+  for (int r = 0; r < unilateral.rows(); ++r)
+    if (step_.unilateral_active(r)) H.row(i++) = unilateral.row(r);
+  return H;
+}
+
+void ContactScheme::compute_rates(const State& s, Vector& rate) const {
+  // The rates of v's part tangent to the held rows: the endpoint step's
+  // velocity defect is no approach (docs/theory.md, the impact law).
+  const Matrix Gu = unilateral_jacobian(s);
+  rate = Gu * ImpactLaw(mass_, held_rows(s, Gu)).tangential(s.v);
 }
 
 void ContactScheme::initialize(const State& s0) {
   step_.initialize(s0);
-  mass_ = system_.mass_matrix();
+  mass_ = FactoredMass(system_.mass_matrix());
   const int u = system_.unilateral_row_count();
   phi_.resize(u);
   rate_.resize(u);
@@ -175,73 +201,19 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
   return total;
 }
 
-void ContactScheme::apply_impulse(int row, double e) {
-  // The jump dv = -M^-1 J^T p with J v+ = -E J v- (docs/theory.md, the
-  // impact law): J the bilateral rows the step keeps, the active unilateral
-  // rows and the row hit; E = 1 on all but the row hit (their small velocity
-  // residual is mirrored, which keeps the kinetic energy exact), e on it.
+void ContactScheme::apply_impulse(const ImpactLaw& law, const Vector& v_tangential, int row,
+                                  const Vector& gradient, double e) {
   const State& s = step_.state();
-  const int n = system_.coordinate_count();
-  const int m = system_.constraint_count();
-  std::vector<bool> keep(static_cast<std::size_t>(m), true);
-  for (int r : step_.redundancy().dependent_rows) keep[static_cast<std::size_t>(r)] = false;
-  Matrix Gb(m, n);
-  system_.constraint_jacobian(s.q, s.t, Gb);
-  std::vector<Vector> rows;
-  std::vector<double> target;  // -(1 + E_i)
-  for (int r = 0; r < m; ++r)
-    if (keep[static_cast<std::size_t>(r)]) {
-      rows.push_back(Gb.row(r).transpose());
-      target.push_back(-2.0);
-    }
-  auto unilateral_row = [&](int ur) {
-    Vector g = Vector::Zero(n);
-    const Constraint& con = *owner_[static_cast<std::size_t>(ur)];
-    Vector q(con.local_size());
-    Matrix G(con.rows(), con.local_size());
-    gather(con, s.q, q);
-    con.jacobian(q, s.t, G);
-    const int lr = local_row_[static_cast<std::size_t>(ur)];
-    for (int j = 0; j < con.local_size(); ++j)
-      g[con.dofs()[static_cast<std::size_t>(j)]] += G(lr, j);
-    return g;
-  };
-  for (int ur = 0; ur < static_cast<int>(scale_.size()); ++ur)
-    if (ur != row && step_.unilateral_active(ur)) {
-      rows.push_back(unilateral_row(ur));
-      target.push_back(-2.0);
-    }
-  const Vector gc = unilateral_row(row);
-  rows.push_back(gc);
-  target.push_back(-(1.0 + e));
-  const int k = static_cast<int>(rows.size());
-  Matrix K = Matrix::Zero(n + k, n + k);
-  K.topLeftCorner(n, n) = mass_;
-  Vector rhs = Vector::Zero(n + k);
-  for (int i = 0; i < k; ++i) {
-    const Vector& g = rows[static_cast<std::size_t>(i)];
-    K.block(n + i, 0, 1, n) = g.transpose();
-    K.block(0, n + i, n, 1) = g;
-    rhs[n + i] = target[static_cast<std::size_t>(i)] * g.dot(s.v);
-  }
-  const Eigen::FullPivLU<Matrix> lu(K);
-  const Vector x = lu.solve(rhs);
-  // The row's effective inverse mass given the others (a Schur complement):
-  // the multiplier part of K^-1 at (c, c) is -1/W.
-  Vector unit = Vector::Zero(n + k);
-  unit[n + k - 1] = 1.0;
-  const double W = -1.0 / lu.solve(unit)[n + k - 1];
+  const ImpactJump jump = law.jump(s.v, v_tangential, gradient, e);
   ImpactEvent ev;
   ev.time = s.t;
   ev.row = row;
-  const double gv = gc.dot(s.v);
-  ev.approach_speed = -gv * scale_[static_cast<std::size_t>(row)];
+  ev.approach_speed = -jump.approach * scale_[static_cast<std::size_t>(row)];
   ev.restitution = e;
   ev.kinetic_before = system_.kinetic_energy(s.v);
-  const Vector v_plus = s.v + x.head(n);
-  ev.kinetic_after = system_.kinetic_energy(v_plus);
-  ev.predicted_loss = 0.5 * (1.0 - e * e) * gv * gv / W;
-  step_.set_velocity(v_plus);
+  ev.kinetic_after = system_.kinetic_energy(jump.v_plus);
+  ev.predicted_loss = jump.loss;
+  step_.set_velocity(jump.v_plus);
   ++tally_.impacts;
   tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
   step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);  // the energy account's share
@@ -253,8 +225,16 @@ void ContactScheme::resolve_impacts() {
   // until none approaches (Newton's cradle: one ball in, one ball out).
   const int u = system_.unilateral_row_count();
   for (int event = 0; event < options_.max_events_per_step; ++event) {
-    compute_gaps(step_.state(), phi_);
-    compute_rates(step_.state(), rate_);
+    const State& s = step_.state();
+    compute_gaps(s, phi_);
+    bool touching = false;
+    for (int r = 0; r < u && !touching; ++r)
+      touching = !step_.unilateral_active(r) && gap_m(r, phi_) <= options_.touch_tolerance;
+    if (!touching) return;
+    const Matrix Gu = unilateral_jacobian(s);
+    const ImpactLaw law(mass_, held_rows(s, Gu));
+    const Vector v_tangential = law.tangential(s.v);
+    rate_ = Gu * v_tangential;
     int hit = -1;
     double fastest = -kApproachTolerance;
     for (int r = 0; r < u; ++r) {
@@ -269,7 +249,7 @@ void ContactScheme::resolve_impacts() {
     // Slower than the rest speed, or plastic: the bodies stay in contact.
     const double e = restitution_[static_cast<std::size_t>(hit)];
     const bool rest = -fastest < options_.rest_speed || e == 0.0;
-    apply_impulse(hit, rest ? 0.0 : e);
+    apply_impulse(law, v_tangential, hit, Gu.row(hit).transpose(), rest ? 0.0 : e);
     if (rest) {
       if (!tally_.events.empty()) tally_.events.back().came_to_rest = true;
       ++tally_.rests;

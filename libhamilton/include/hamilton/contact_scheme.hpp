@@ -10,8 +10,9 @@
 //   below zero, the step is re-solved from its start at sizes s found by the
 //   Illinois method on s -> phi(q2(s)) until the gap is zero to round-off;
 // - the impact law at that instant: Newton's restitution, an M-orthogonal
-//   velocity jump, applied one contact at a time (sequential impulses) until
-//   no touching row approaches; then the rest of the step.
+//   velocity jump inside the held rows' velocity space (impact_law.hpp),
+//   applied one contact at a time (sequential impulses) until no touching
+//   row approaches; then the rest of the step.
 //
 // A system without unilateral rows is never wrapped (make_scheme), so it
 // pays nothing for this.
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/impact_law.hpp"
 
 namespace hamilton {
 
@@ -39,11 +41,11 @@ struct ContactOptions {
 struct ImpactEvent {
   double time = 0.0;          ///< s
   int row = -1;               ///< unilateral row (System::unilateral_origin)
-  double approach_speed = 0;  ///< -G v before, m/s (or rad/s), > 0
+  double approach_speed = 0;  ///< -g v_T before (impact_law.hpp), m/s (or rad/s), > 0
   double restitution = 0;     ///< e applied (0 when it came to rest)
   double kinetic_before = 0;  ///< J
   double kinetic_after = 0;   ///< J
-  double predicted_loss = 0;  ///< J, (1 - e^2)/2 (G v)^2 / (G M^-1 G^T) in the constrained sense
+  double predicted_loss = 0;  ///< J, (1 - e^2)/2 (g v_T)^2 / W (impact_law.hpp)
   bool came_to_rest = false;  ///< slower than rest_speed: plastic, row active
 };
 
@@ -75,12 +77,15 @@ class ContactScheme final : public Scheme {
  private:
   double gap_m(int row, const Vector& phi) const;
   void compute_gaps(const State& s, Vector& phi) const;
+  Matrix unilateral_jacobian(const State& s) const;
+  Matrix held_rows(const State& s, const Matrix& unilateral_jacobian) const;
   void compute_rates(const State& s, Vector& rate) const;
   StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
   StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
                            const std::vector<int>& rows);
   void resolve_impacts();
-  void apply_impulse(int row, double e);
+  void apply_impulse(const ImpactLaw& law, const Vector& v_tangential, int row,
+                     const Vector& gradient, double e);
 
   const System& system_;
   HamiltonScheme step_;
@@ -90,10 +95,8 @@ class ContactScheme final : public Scheme {
   Vector phi_, rate_;
   std::vector<double> scale_;  // gap_scale per row
   std::vector<double> restitution_;
-  std::vector<const Constraint*> owner_;
-  std::vector<int> local_row_;
   std::vector<char> held_;  // per row: pressed in during this step, not released again
-  Matrix mass_;             // dense M, for the impact law
+  FactoredMass mass_;       // M, for the impact law
 };
 
 }  // namespace hamilton

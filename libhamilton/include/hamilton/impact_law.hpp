@@ -1,0 +1,66 @@
+#pragma once
+// The velocity jump of an impact (docs/theory.md, the impact law).
+//
+// At the impact instant q is fixed. The velocity v- splits M-orthogonally
+// into its part v_T in the held rows' velocity space {H v = 0} (H: the
+// bilateral rows the step keeps and the active unilateral rows) and the
+// rest w, the endpoint step's O(h^2) velocity-constraint defect:
+//
+//   v- = v_T + w,   w = M^-1 H^T (H M^-1 H^T)^-1 H v-,   v_T^T M w = 0.
+//
+// The jump acts on v_T alone: the M-orthogonal projection, inside {H v = 0},
+// onto Newton's restitution condition g v+ = -e g v_T of the row hit,
+//
+//   v+ = v- - (1 + e) beta u,   beta = g v_T,   u = P_H M^-1 g^T / W,
+//   W = g P_H M^-1 g^T   (the row's effective inverse mass given H),
+//
+// so H dv = 0 (the defect w is carried through unchanged, never mirrored or
+// pushed into the row hit) and, exactly, T+ - T- = -(1 - e^2) beta^2 / (2 W).
+
+#include <Eigen/Cholesky>
+
+#include "hamilton/types.hpp"
+
+namespace hamilton {
+
+/// One impact's velocity jump and what it did.
+struct ImpactJump {
+  Vector v_plus;
+  double approach = 0.0;      ///< beta = g v_T (< 0: approaching)
+  double inverse_mass = 0.0;  ///< W
+  double loss = 0.0;          ///< (1 - e^2) beta^2 / (2 W), J
+};
+
+/// The constant mass matrix, factorized once for every impact.
+struct FactoredMass {
+  FactoredMass() = default;
+  explicit FactoredMass(const Matrix& mass);
+  Eigen::LLT<Matrix> llt;
+  double norm_inf = 0.0;  ///< |M|_inf
+};
+
+class ImpactLaw {
+ public:
+  /// held: the rows kept at zero velocity (k x n, k may be 0; dependent
+  /// rows are allowed). `mass` must outlive the law.
+  ImpactLaw(const FactoredMass& mass, Matrix held);
+
+  /// v_T: v's M-orthogonal projection onto {held v = 0}.
+  Vector tangential(const Vector& v) const;
+  /// The jump of a row with gradient g (n) and restitution e in [0, 1] from
+  /// v- (whose tangential part is v_T, as tangential() gives it). A row whose
+  /// rate the held rows already fix (W at round-off) gets no jump.
+  ImpactJump jump(const Vector& v_minus, const Vector& v_T, const Vector& g, double e) const;
+
+ private:
+  // P_H x = x - M^-1 H^T (H M^-1 H^T)^-1 H x for x = M^-1 f: the Schur
+  // complement (k x k) instead of the saddle-point matrix ((n + k)^2).
+  Vector project(const Vector& x) const;
+
+  const FactoredMass& mass_;
+  Matrix held_;
+  Matrix minv_ht_;             // M^-1 H^T
+  Eigen::LDLT<Matrix> schur_;  // H M^-1 H^T, semidefinite for dependent rows
+};
+
+}  // namespace hamilton

@@ -1,0 +1,42 @@
+#include "hamilton/impact_law.hpp"
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace hamilton {
+
+FactoredMass::FactoredMass(const Matrix& mass)
+    : llt(mass), norm_inf(mass.cwiseAbs().rowwise().sum().maxCoeff()) {}
+
+ImpactLaw::ImpactLaw(const FactoredMass& mass, Matrix held) : mass_(mass), held_(std::move(held)) {
+  minv_ht_ = mass.llt.solve(held_.transpose());
+  schur_.compute(held_ * minv_ht_);
+}
+
+Vector ImpactLaw::project(const Vector& x) const {
+  if (held_.rows() == 0) return x;
+  return x - minv_ht_ * schur_.solve(held_ * x);
+}
+
+Vector ImpactLaw::tangential(const Vector& v) const { return project(v); }
+
+ImpactJump ImpactLaw::jump(const Vector& v_minus, const Vector& v_T, const Vector& g,
+                           double e) const {
+  const Vector x = project(mass_.llt.solve(g));  // P_H M^-1 g^T
+  ImpactJump j;
+  j.inverse_mass = g.dot(x);
+  j.approach = g.dot(v_T);
+  // g M^-1 g^T >= |g|^2 / |M|_inf: W far below it is round-off of zero.
+  const double free_scale = g.squaredNorm() / mass_.norm_inf;
+  if (!(j.inverse_mass > 1e3 * std::numeric_limits<double>::epsilon() * free_scale)) {
+    j.v_plus = v_minus;
+    j.approach = 0.0;
+    return j;
+  }
+  j.v_plus = v_minus - ((1.0 + e) * j.approach / j.inverse_mass) * x;
+  j.loss = 0.5 * (1.0 - e * e) * j.approach * j.approach / j.inverse_mass;
+  return j;
+}
+
+}  // namespace hamilton
