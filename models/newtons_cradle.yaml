@@ -37,6 +37,6 @@ effects:
 
 simulation:
   scheme: endpoint
-  dt: 0.001                      # s
+  dt: 0.0005                     # s: the projected energy also at round-off (1e-3 s: 1.6e-12)
   duration: 5.0                  # s: 9 collisions of the row, 36 impacts
   energy_scale: 0.0131445      # J, m g L (1 - cos 0.3) of the released ball
