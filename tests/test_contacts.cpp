@@ -8,6 +8,7 @@
 
 #include "hamilton/contact_scheme.hpp"
 #include "hamilton/simulator.hpp"
+#include "joints/joint_coordinates.hpp"
 #include "joints/joint_limit.hpp"
 #include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
@@ -250,14 +251,14 @@ TEST(ContactHardCases, StopHitAtHighSpeedWithALargeStep) {
   }
 }
 
-// The Panda falls from its ready pose under gravity with the dampers and the
-// URDF limits its model file declares (limits are on by default): the elbow
+// The Panda falls from its ready pose under gravity with its dampers and its
+// URDF limits (models/panda_limits.yaml): the elbow
 // and joints 1, 3, 5 and 7 reach their stops. At every step end each joint
 // is inside its URDF range to 1e-9 rad, no step gains energy (the dampers
 // and the dead-stop impacts only take it: docs/theory.md, the impact law)
 // and no impact gains kinetic energy.
 void expect_panda_held_by_its_limits(double duration) {
-  const Model model = load_model(model_path("panda_dampers.yaml"));
+  const Model model = load_model(model_path("panda_limits.yaml"));
   std::vector<const JointLimit*> limits;
   for (const auto& c : model.system.unilateral_constraints())
     if (const auto* jl = dynamic_cast<const JointLimit*>(c.get())) limits.push_back(jl);
@@ -391,6 +392,53 @@ TEST(ContactHardCases, ARowOfTenHitAtBothEndsAtOnce) {
   EXPECT_NEAR(run_.end.v[0], -v, 1e-14);           // the left ball leaves at -v
   EXPECT_NEAR(run_.end.v[3 * (n - 1)], v, 1e-14);  // the right one at +v
   for (int i = 1; i + 1 < n; ++i) EXPECT_NEAR(run_.end.v[3 * i], 0.0, 1e-14) << "ball " << i;
+}
+
+// A universal joint's first angle against its stops: a bar hung from the
+// world by a Hooke joint, swinging about both axes under gravity, with
+// angle_x held in [-0.2, 0.25] rad (e = 0.5). The limit's angle is the one
+// the joint itself reports (joint_coordinates), and it never leaves the range.
+TEST(JointLimits, UniversalJointAngleStaysInsideItsStops) {
+  const std::string text = R"(
+bodies:
+  - {name: bar, type: rigid_body, mass: 1.0, centre_of_mass: [0, 0, -0.4],
+     inertia: {ixx: 0.05, iyy: 0.05, izz: 0.002}, position: [0, 0, 1],
+     angular_velocity: [2.0, 1.5, 0]}
+joints:
+  - {name: cross, type: universal, bodies: [world, bar], frame_A: {position: [0, 0, 1]}}
+  - {name: stop, type: joint_limit, joint: cross, coordinate: angle_x, lower: -0.2, upper: 0.25,
+     restitution: 0.5}
+effects:
+  - {type: gravity, acceleration: [0, 0, -9.81]}
+)";
+  const Model model = load_yaml_model_from_string(text, "universal_stop.yaml");
+  const auto& jl = dynamic_cast<const JointLimit&>(*model.system.find_constraint("stop"));
+  const Constraint& cross = *model.system.find_constraint("cross");
+  struct Track final : Observer {
+    const JointLimit* jl;
+    const Constraint* cross;
+    double lowest = 1e9, highest = -1e9, mismatch = 0.0;
+    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+      Vector q(jl->local_size()), v(jl->local_size());
+      gather(*jl, s.q, q);
+      gather(*jl, s.v, v);
+      const double a = jl->coordinate(q);
+      Vector position(2), rate(2);
+      joint_coordinates_at(*cross, *joint_coordinates_of(*cross), s.q, s.v, position, rate);
+      mismatch = std::max(mismatch, std::abs(a - position[0]));
+      lowest = std::min(lowest, a);
+      highest = std::max(highest, a);
+    }
+  } track;
+  track.jl = &jl;
+  track.cross = &cross;
+  const ContactRun r = run(model, 2.0, 1e-3, &track);
+  ASSERT_TRUE(r.summary.completed);
+  EXPECT_GE(r.summary.contacts->impacts, 2);
+  EXPECT_GE(track.lowest, -0.2 - 1e-12);
+  EXPECT_LE(track.highest, 0.25 + 1e-12);
+  EXPECT_LT(track.mismatch, 1e-14);  // rad
+  EXPECT_LE(r.largest_rise, 1e-14);  // J: impacts only take energy
 }
 
 }  // namespace

@@ -645,10 +645,12 @@ struct ArmRun {
 
 // The Panda starts in its "ready" pose, inside its limits (its zero pose is
 // outside joint 4's); the UR5 in its zero pose (the arm stretched
-// horizontally), both at rest.
+// horizontally), both at rest. Conservative: no dampers, and no stops (a
+// dead stop takes energy; the Panda with them is tests/test_contacts.cpp).
 UrdfOptions arm_options(const std::string& file) {
   UrdfOptions o;
   o.joint_damping = false;  // gravity only
+  o.joint_limits = false;
   if (file == "panda.urdf")
     o.joint_positions = {{"panda_joint2", -0.785},
                          {"panda_joint4", -2.356},

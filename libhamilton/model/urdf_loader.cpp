@@ -787,7 +787,7 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
     logger()->warn("{}: joint limits are not enforced{}; the file gives them for {}", src.file,
                    options.joint_limits
                        ? " on these joints (only revolute ranges under 2 pi and prismatic ones are)"
-                       : " (switched off: include: {joint_limits: false})",
+                       : " (include: {joint_limits: true} enforces revolute and prismatic ones)",
                    join(limits));
 }
 

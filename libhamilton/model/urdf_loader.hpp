@@ -48,8 +48,10 @@ struct UrdfOptions {
   bool joint_damping = true;
   /// <limit lower upper> of revolute and prismatic joints as joint limits
   /// (unilateral stops, restitution 0); false: ignored (said once, as a
-  /// notice).
-  bool joint_limits = true;
+  /// notice). Off by default for now: with them a URDF robot runs only on
+  /// the endpoint step of order 2 (not midpoint, CVODE, IDA or reduced),
+  /// which several suites still pin (docs/urdf.md).
+  bool joint_limits = false;
   /// Initial positions (rad or m) and rates (rad/s or m/s) of one-degree-of-
   /// freedom joints (revolute, continuous, prismatic) by URDF joint name;
   /// every other joint starts at 0, the URDF reference pose.
