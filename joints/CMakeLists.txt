@@ -23,6 +23,7 @@ add_library(hamilton_joints
   screw_joint.cpp
   frame_yaml.cpp
   plane_contact.cpp
+  surface_contact.cpp
   joint_limit.cpp
 )
 target_include_directories(hamilton_joints PUBLIC

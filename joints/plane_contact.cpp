@@ -1,5 +1,6 @@
 #include "plane_contact.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "hamilton/errors.hpp"
@@ -10,8 +11,8 @@ namespace hamilton {
 
 PlaneContact::PlaneContact(std::string name, const Body& body, const Vector3& centre_B,
                            double radius, const Vector3& plane_point, const Vector3& normal,
-                           double restitution)
-    : Constraint(std::move(name), {&body}), restitution_(restitution) {
+                           double restitution, double friction)
+    : Constraint(std::move(name), {&body}), restitution_(restitution), friction_(friction) {
   if (!(normal.norm() > 0.0))
     throw ModelError("joint '" + this->name() + "' (plane_contact): the normal is zero");
   if (!(radius >= 0.0))
@@ -20,18 +21,39 @@ PlaneContact::PlaneContact(std::string name, const Body& body, const Vector3& ce
     throw ModelError("joint '" + this->name() +
                      "' (plane_contact): restitution must be in [0, 1] (got " +
                      std::to_string(restitution) + ")");
+  if (!(friction >= 0.0))
+    throw ModelError("joint '" + this->name() + "' (plane_contact): friction must be >= 0");
+  if (friction > 0.0 && radius > 0.0 && body.coordinate_count() > 3)
+    throw ModelError("joint '" + this->name() +
+                     "' (plane_contact): friction on a rotating body needs radius 0 (a point "
+                     "of the body); a sphere's rolling contact is not modelled");
   const Vector3 n = normal.normalized();
-  gradient_ = (n.transpose() * body.point_map(centre_B)).transpose();
+  // Two unit tangents: t_1 from the world axis least aligned with n.
+  Eigen::Index least = 0;
+  n.cwiseAbs().minCoeff(&least);
+  const Vector3 axis = Vector3::Unit(least);
+  const Vector3 t1 = (axis - axis.dot(n) * n).normalized();
+  const Vector3 t2 = n.cross(t1);
+  const Matrix B = body.point_map(centre_B);
+  gradient_.resize(rows(), B.cols());
+  gradient_.row(0) = n.transpose() * B;
+  if (friction > 0.0) {
+    gradient_.row(1) = t1.transpose() * B;
+    gradient_.row(2) = t2.transpose() * B;
+  }
   offset_ = -n.dot(plane_point) - radius;
 }
 
-void PlaneContact::evaluate(const VectorView& q, double, VectorOut g) const {
-  g[0] = gradient_.dot(q) + offset_;
+std::string PlaneContact::row_label(int r) const {
+  return r == 0 ? "gap to the plane" : r == 1 ? "tangent 1 (friction)" : "tangent 2 (friction)";
 }
 
-void PlaneContact::jacobian(const VectorView&, double, MatrixOut G) const {
-  G.row(0) = gradient_.transpose();
+void PlaneContact::evaluate(const VectorView& q, double, VectorOut g) const {
+  g = gradient_ * q;
+  g[0] += offset_;
 }
+
+void PlaneContact::jacobian(const VectorView&, double, MatrixOut G) const { G = gradient_; }
 
 void PlaneContact::hessian_contract(const VectorView&, double, const VectorView&,
                                     MatrixOut H) const {
@@ -56,6 +78,10 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
       {"restitution", "", "0",
        "Newton's coefficient e in [0, 1]: the normal velocity after an impact is -e times that "
        "before (1: elastic, energy kept exactly; 0: plastic)"},
+      {"friction", "", "0",
+       "Coulomb's coefficient mu >= 0 (sticking while the tangential force is within mu times "
+       "the normal force, sliding against mu times it otherwise; adds two tangential rows; at a "
+       "point, radius 0, of a rotating body)"},
   };
   t.build_joint = [](YamlMap& node, const std::string& name,
                      const BuildContext& ctx) -> std::unique_ptr<Constraint> {
@@ -77,7 +103,16 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
       e = f->number();
       if (!(e >= 0.0 && e <= 1.0)) f->fail("restitution must be in [0, 1]");
     }
-    return std::make_unique<PlaneContact>(name, body, point, radius, plane_point, normal, e);
+    double mu = 0.0;
+    if (auto f = node.optional("friction")) {
+      mu = f->number();
+      if (!(mu >= 0.0)) f->fail("friction must be >= 0");
+      if (mu > 0.0 && radius > 0.0 && body.coordinate_count() > 3)
+        f->fail(
+            "friction on a rotating body needs radius 0 (a point of the body): a sphere's "
+            "rolling contact is not modelled");
+    }
+    return std::make_unique<PlaneContact>(name, body, point, radius, plane_point, normal, e, mu);
   };
   t.conformance = ConformanceFixture{
       {true, true, 0},
@@ -93,6 +128,14 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
         "[1, 0, 0]}\n"
         "joints:\n  - {name: tested, type: plane_contact, body: r, point: [0.1, -0.2, 0.05], "
         "radius: 0.05,\n"
+        "     plane_point: [0, 0, -0.2], normal: [0.1, -0.3, 1]}\n"},
+       {"a rigid body's corner with friction on a tilted plane",
+        "bodies:\n  - {name: r, type: rigid_body, mass: 1, inertia: {ixx: 0.1, iyy: 0.2, izz: "
+        "0.25},\n"
+        "     position: [0.2, 0.1, 0.5], orientation: {rpy: [0.5, 0.2, -0.4]}, angular_velocity: "
+        "[1, 0, 0]}\n"
+        "joints:\n  - {name: tested, type: plane_contact, body: r, point: [0.1, -0.2, 0.05], "
+        "friction: 0.4,\n"
         "     plane_point: [0, 0, -0.2], normal: [0.1, -0.3, 1]}\n"}}};
   return t;
 }

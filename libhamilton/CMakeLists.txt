@@ -15,6 +15,7 @@ add_library(hamilton_core
   src/composition.cpp
   src/composed_scheme.cpp
   src/contact_scheme.cpp
+  src/coulomb_friction.cpp
   src/adaptive_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp

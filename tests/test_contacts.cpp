@@ -6,12 +6,9 @@
 
 #include <cmath>
 
-#include "hamilton/contact_scheme.hpp"
-#include "hamilton/simulator.hpp"
 #include "joints/joint_limit.hpp"
-#include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
-#include "schemes/scheme_factory.hpp"
+#include "support/contact_run.hpp"
 
 namespace hamilton {
 namespace {
@@ -39,49 +36,8 @@ joints:
   return text;
 }
 
-// The discrete energy after every step, and the largest rise of one step.
-struct EnergyTrack final : Observer {
-  const System* system = nullptr;
-  Observer* next = nullptr;
-  double last = 0.0, largest_rise = -1e300, initial = 0.0, largest_change = 0.0;
-  void on_start(const System& s, const State& x) override {
-    system = &s;
-    last = initial = s.energy(x.q, x.v);
-    if (next) next->on_start(s, x);
-  }
-  void on_step(const State& x, const Sample& sample, const MetricsAccumulator& m) override {
-    const double e = system->energy(x.q, x.v);
-    largest_rise = std::max(largest_rise, e - last);
-    largest_change = std::max(largest_change, std::abs(e - initial));
-    last = e;
-    if (next) next->on_step(x, sample, m);
-  }
-};
-
-struct ContactRun {
-  RunSummary summary;
-  double max_energy_change = 0.0;  // J, max |E - E0| over the step ends
-  double largest_rise = 0.0;       // J, the largest energy gain of one step
-  std::vector<ImpactEvent> events;
-  State end;
-};
-
-ContactRun run(const Model& model, double duration, double dt, Observer* observer = nullptr) {
-  SchemeSpec spec;
-  auto scheme = make_scheme(model.system, spec);
-  RunOptions o;
-  o.dt = dt;
-  o.duration = duration;
-  ContactRun r;
-  EnergyTrack energy;
-  energy.next = observer;
-  r.summary = simulate(model.system, *scheme, model.initial.state, o, &energy);
-  r.max_energy_change = energy.largest_change;
-  r.largest_rise = energy.largest_rise;
-  r.events = scheme->contacts()->events;
-  r.end = scheme->state();
-  return r;
-}
+using testing::ContactRun;
+using testing::run;
 
 // e = 1: each impact is located to round-off inside its step (free flight
 // under constant gravity is integrated exactly by the endpoint step, so the

@@ -88,6 +88,9 @@ nlohmann::json summary_json(const hamilton::Model& model, const std::string& mod
                      {"rests", s.contacts->rests},
                      {"releases", s.contacts->releases},
                      {"impact_energy_loss", s.contacts->impact_loss},
+                     {"friction_work", s.contacts->friction_work},
+                     {"friction_slides", s.contacts->slides},
+                     {"friction_sticks", s.contacts->sticks},
                      {"min_gap", number(s.contacts->min_gap)}};
   j["wall_seconds"] = s.wall_seconds;
   j["step_seconds"] = s.step_seconds;
@@ -165,6 +168,11 @@ std::string summary_text(const nlohmann::json& j) {
       << " came to rest), " << k["releases"].get<long>() << " releases; impacts took "
       << num(k["impact_energy_loss"], "%.6g") << " J; smallest gap " << num(k["min_gap"], "%.3e")
       << " m\n";
+    if (k.contains("friction_work") &&
+        (k["friction_slides"].get<long>() > 0 || k["friction_work"].get<double>() != 0.0))
+      o << "friction    took " << num(k["friction_work"], "%.6g") << " J; "
+        << k["friction_slides"].get<long>() << " stick-to-slide and "
+        << k["friction_sticks"].get<long>() << " slide-to-stick switches\n";
   }
   const auto& sr = j["step_reduction"];
   if (sr["reductions"].get<long>() > 0)

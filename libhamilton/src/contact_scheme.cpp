@@ -19,7 +19,9 @@ constexpr double kApproachTolerance = 1e-9;
 
 ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
                              ContactOptions contact)
-    : system_(system), step_(system, options), options_(contact) {
+    : system_(system), step_(system, options), friction_(system), options_(contact) {
+  if (!friction_.empty() && options.placement != ConstraintPlacement::EndPoint)
+    throw ModelError("Coulomb friction needs the constraints at the step end (scheme endpoint)");
   for (std::size_t c = 0; c < system.unilateral_constraints().size(); ++c) {
     const Constraint* con = system.unilateral_constraints()[c].get();
     for (int r = 0; r < con->rows(); ++r) {
@@ -65,6 +67,7 @@ void ContactScheme::initialize(const State& s0) {
   tally_ = ContactTally{};
   tally_.min_gap = std::numeric_limits<double>::infinity();
   for (int r = 0; r < u; ++r) {
+    if (!is_gap(r)) continue;
     const double g = gap_m(r, phi_);
     if (!(g >= -options_.touch_tolerance)) {
       const EquationOrigin o = system_.unilateral_origin(r);
@@ -84,9 +87,12 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
   StepReport total;
   for (int attempt = 0;; ++attempt) {
     step_.restore(start);
+    friction_.follow_gaps(step_);
     StepReport r = step_.advance(h);
     total.newton_iterations += r.newton_iterations;
     if (!r.ok()) {
+      if (friction_.stick_after_failure(step_, tally_.sticks))
+        continue;  // a sliding contact that stops
       r.newton_iterations = total.newton_iterations;
       return r;
     }
@@ -96,12 +102,16 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
     int worst = -1;
     double most = 0.0;
     for (int row = 0; row < u; ++row)
-      if (step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)] &&
+      if (is_gap(row) && step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)] &&
           step_.unilateral_lambda()[row] > most) {
         most = step_.unilateral_lambda()[row];
         worst = row;
       }
-    if (worst < 0 || attempt >= options_.max_events_per_step) return total;
+    if (attempt >= options_.max_events_per_step) return total;
+    if (worst < 0) {  // the gaps settled: friction's modes (coulomb_friction.hpp)
+      if (!friction_.switch_modes(step_, start.state, tally_.slides, tally_.sticks)) return total;
+      continue;
+    }
     step_.set_unilateral_active(worst, false);
     ++tally_.releases;
   }
@@ -176,6 +186,32 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
 }
 
 void ContactScheme::apply_impulse(int row, double e) {
+  const ImpactEvent ev = velocity_jump(row, e);
+  ++tally_.impacts;
+  tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
+  step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);  // the energy account's share
+  if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
+}
+
+void ContactScheme::stop_held_tangents() {
+  // A contact that starts sticking holds g_t(q2) = g_t(q1), so the endpoint
+  // step mirrors its tangential velocity (v2 = 2 dq/h - v1: -v1 along the
+  // tangents) instead of stopping it. A plastic tangential impulse (the
+  // impact law with e = 0 on each tangent) takes that velocity; its loss is
+  // friction's work (docs/theory.md, Coulomb friction).
+  compute_rates(step_.state(), rate_);
+  for (int r = 0; r < static_cast<int>(scale_.size()); ++r) {
+    if (is_gap(r) || step_.unilateral_mode(r) != UnilateralMode::Held ||
+        !(std::abs(rate_[r]) > kApproachTolerance))
+      continue;
+    const ImpactEvent ev = velocity_jump(r, 0.0);
+    tally_.friction_work += ev.kinetic_before - ev.kinetic_after;
+    step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);
+    compute_rates(step_.state(), rate_);
+  }
+}
+
+ImpactEvent ContactScheme::velocity_jump(int row, double e) {
   // The jump dv = -M^-1 J^T p with J v+ = -E J v- (docs/theory.md, the
   // impact law): J the bilateral rows the step keeps, the active unilateral
   // rows and the row hit; E = 1 on all but the row hit (their small velocity
@@ -207,7 +243,8 @@ void ContactScheme::apply_impulse(int row, double e) {
     return g;
   };
   for (int ur = 0; ur < static_cast<int>(scale_.size()); ++ur)
-    if (ur != row && step_.unilateral_active(ur)) {
+    if (ur != row && step_.unilateral_active(ur) &&
+        step_.unilateral_mode(ur) != UnilateralMode::Sliding) {
       rows.push_back(unilateral_row(ur));
       target.push_back(-2.0);
     }
@@ -242,10 +279,7 @@ void ContactScheme::apply_impulse(int row, double e) {
   ev.kinetic_after = system_.kinetic_energy(v_plus);
   ev.predicted_loss = 0.5 * (1.0 - e * e) * gv * gv / W;
   step_.set_velocity(v_plus);
-  ++tally_.impacts;
-  tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
-  step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);  // the energy account's share
-  if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
+  return ev;
 }
 
 void ContactScheme::resolve_impacts() {
@@ -258,7 +292,8 @@ void ContactScheme::resolve_impacts() {
     int hit = -1;
     double fastest = -kApproachTolerance;
     for (int r = 0; r < u; ++r) {
-      if (step_.unilateral_active(r) || gap_m(r, phi_) > options_.touch_tolerance) continue;
+      if (!is_gap(r) || step_.unilateral_active(r) || gap_m(r, phi_) > options_.touch_tolerance)
+        continue;
       const double speed = rate_[r] * scale_[static_cast<std::size_t>(r)];
       if (speed < fastest) {
         fastest = speed;
@@ -282,6 +317,7 @@ StepReport ContactScheme::advance(double h) {
   const double t_end = step_.state().t + h;
   const int u = system_.unilateral_row_count();
   held_.assign(static_cast<std::size_t>(u), 0);
+  friction_.begin_step();
   StepReport total;
   for (int event = 0;; ++event) {
     if (event > options_.max_events_per_step) {
@@ -309,7 +345,9 @@ StepReport ContactScheme::advance(double h) {
     compute_rates(start_.state, rate_start);
     std::vector<int> pressing, impacting;
     for (int row = 0; row < u; ++row) {
-      if (step_.unilateral_active(row) || gap_m(row, phi_) >= -options_.touch_tolerance) continue;
+      if (!is_gap(row) || step_.unilateral_active(row) ||
+          gap_m(row, phi_) >= -options_.touch_tolerance)
+        continue;
       // Touching and not moving apart: pressing in. Moving apart (just after
       // a bounce): it leaves and comes back inside the step, an impact.
       const bool touching = gap_m(row, phi_start) <= options_.touch_tolerance;
@@ -317,7 +355,11 @@ StepReport ContactScheme::advance(double h) {
           rate_start[row] * scale_[static_cast<std::size_t>(row)] > kApproachTolerance;
       (touching && !separating ? pressing : impacting).push_back(row);
     }
-    if (pressing.empty() && impacting.empty()) break;
+    if (pressing.empty() && impacting.empty()) {
+      tally_.friction_work += friction_.dissipated_work(step_, start_.state);
+      stop_held_tangents();
+      break;
+    }
     if (!impacting.empty()) {
       StepReport l = locate_impact(rest, start_, impacting);
       total.newton_iterations += l.newton_iterations;
@@ -325,6 +367,8 @@ StepReport ContactScheme::advance(double h) {
         l.newton_iterations = total.newton_iterations;
         return l;
       }
+      tally_.friction_work += friction_.dissipated_work(step_, start_.state);
+      stop_held_tangents();
       continue;  // the impact is resolved at the top, then the rest of the step
     }
     step_.restore(start_);
@@ -335,7 +379,8 @@ StepReport ContactScheme::advance(double h) {
   }
   step_.set_time(t_end);
   compute_gaps(step_.state(), phi_);
-  for (int r = 0; r < u; ++r) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
+  for (int r = 0; r < u; ++r)
+    if (is_gap(r)) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
   return total;
 }
 

@@ -70,9 +70,18 @@ void HamiltonScheme::initialize(const State& s0) {
 }
 
 void HamiltonScheme::set_unilateral_active(int row, bool active) {
+  set_unilateral_mode(row, active ? UnilateralMode::Active : UnilateralMode::Inactive);
+}
+
+void HamiltonScheme::set_unilateral_mode(int row, UnilateralMode mode) {
   if (!assembler_) throw std::logic_error("HamiltonScheme: call initialize() first");
-  assembler_->set_unilateral_active(row, active);
-  if (!active) unilateral_lambda_[row] = 0.0;
+  assembler_->set_unilateral_mode(row, mode);
+  if (mode == UnilateralMode::Inactive) unilateral_lambda_[row] = 0.0;
+}
+
+UnilateralMode HamiltonScheme::unilateral_mode(int row) const {
+  if (!assembler_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  return assembler_->mode(row);
 }
 
 bool HamiltonScheme::unilateral_active(int row) const {

@@ -19,7 +19,7 @@ StepAssembler::StepAssembler(const System& system, ConstraintPlacement placement
       qm_(n_),
       vm_(n_),
       y_row_(static_cast<std::size_t>(m_ + system.unilateral_row_count()), -1),
-      inactive_(static_cast<std::size_t>(system.unilateral_row_count()), 1) {
+      mode_(static_cast<std::size_t>(system.unilateral_row_count()), UnilateralMode::Inactive) {
   int next = n_;
   for (int r = 0; r < m_; ++r)
     if (active[static_cast<std::size_t>(r)]) y_row_[static_cast<std::size_t>(r)] = next++;
@@ -35,11 +35,18 @@ StepAssembler::StepAssembler(const System& system, ConstraintPlacement placement
     const int u = system.unilateral_row_offset(c);
     all_.push_back({system.unilateral_constraints()[c].get(), m_ + u, u});
   }
-  for (const RowBlock& rb : all_) constraint_patterns_.push_back(constraint_pattern(*rb.c));
-}
-
-void StepAssembler::set_unilateral_active(int r, bool active) {
-  inactive_[static_cast<std::size_t>(r)] = active ? 0 : 1;
+  for (const RowBlock& rb : all_) {
+    constraint_patterns_.push_back(constraint_pattern(*rb.c));
+    // A sliding contact's tangential rows mix both tangents' Jacobians.
+    BlockMask& G = constraint_patterns_.back().G;
+    const auto k = static_cast<std::size_t>(rb.c->local_size());
+    if (rb.unilateral >= 0 && rb.c->friction_coefficient() > 0.0 && !G.empty())
+      for (std::size_t j = 0; j < k; ++j) {
+        const bool any = G[k + j] || G[2 * k + j];
+        G[k + j] = any;
+        G[2 * k + j] = any;
+      }
+  }
 }
 
 int StepAssembler::constraint_row(int y_index) const {
@@ -67,6 +74,8 @@ std::vector<std::pair<int, int>> StepAssembler::pattern() const {
     add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
     if (all_[c].unilateral >= 0)
       for (int yr : rows) e.emplace_back(yr, yr);  // mu = 0 while inactive
+    if (all_[c].unilateral >= 0 && con.friction_coefficient() > 0.0)
+      for (int k = 1; k <= 2; ++k) e.emplace_back(rows[k], rows[0]);  // sliding: mu_t(mu_n)
   }
   return e;
 }
@@ -131,6 +140,12 @@ void StepAssembler::bind(const JacobianMatrix& J) {
                             {}});
     if (all_[c].unilateral >= 0)
       for (int yr : rows) constraints_.back().diagonal_slots.push_back(J.slot(yr, yr));
+    if (all_[c].unilateral >= 0 && con.friction_coefficient() > 0.0) {
+      constraints_.back().friction = con.friction_coefficient();
+      for (int t = 1; t <= 2; ++t)
+        constraints_.back().friction_slots[t - 1] =
+            J.slot(rows[static_cast<std::size_t>(t)], rows[0]);
+    }
     if (con.has_constant_hessian())
       constraints_.back().constant_hessian =
           constant_hessian_terms(con, constraints_.back().H_slots);
@@ -277,7 +292,8 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     for (int i = 0; i < r; ++i) {
       const int yr = cw.y_rows[static_cast<std::size_t>(i)];
       if (yr < 0) continue;
-      if (cw.unilateral >= 0 && inactive_[static_cast<std::size_t>(cw.unilateral + i)]) {
+      if (cw.unilateral >= 0 &&
+          mode_[static_cast<std::size_t>(cw.unilateral + i)] == UnilateralMode::Inactive) {
         R[yr] = mu[i];  // an inactive unilateral row: lambda = 0
         S[yr] = std::abs(mu[i]);
         G.row(i).setZero();
@@ -289,6 +305,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
       for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);
       S[yr] = s;
     }
+    if (cw.friction > 0.0) friction_rows(cw, q1l, g, mu, values, G, R, S);
     if (values) {
       cw.GdT_slots.add_transposed(values, Gd, 1.0);
       cw.G_slots.add(values, G, end ? 1.0 : 0.5);
@@ -300,6 +317,46 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
         cw.H_slots.add(values, H, 1.0);
       }
     }
+  }
+}
+
+void StepAssembler::friction_rows(const ConstraintWork& cw, const VectorView& q1l,
+                                  const VectorView& g, const VectorView& mu, double* values,
+                                  MatrixOut G, Vector& R, Vector& S) {
+  // Rows 1 and 2 of a frictional contact (hamilton/coulomb_friction.hpp):
+  // both held or both sliding; inactive ones were handled with the gaps.
+  const UnilateralMode mode = mode_[static_cast<std::size_t>(cw.unilateral + 1)];
+  if (mode != UnilateralMode::Held && mode != UnilateralMode::Sliding) return;
+  auto g1 = scratch_.vector(scratch_.f, cw.c->rows());
+  cw.c->evaluate(q1l, t1_, g1);
+  const double s[2] = {g[1] - g1[1], g[2] - g1[2]};
+  const int yt[2] = {cw.y_rows[1], cw.y_rows[2]};
+  if (mode == UnilateralMode::Held) {  // no slip: g_t(q2) - g_t(q1) = 0, Jacobian G(q2)
+    for (int k = 0; k < 2; ++k) {
+      R[yt[k]] = s[k];
+      S[yt[k]] += std::abs(g1[k + 1]);
+    }
+    return;
+  }
+  // Sliding: mu_t + mu_f mu_n s/|s|_eps = 0 (mu = (h^2/2) lambda for all three).
+  const double norm = std::sqrt(s[0] * s[0] + s[1] * s[1] + kSlipSmoothing * kSlipSmoothing);
+  const double mu_f = cw.friction, mu_n = mu[0];
+  for (int k = 0; k < 2; ++k) {
+    const double law = mu_f * mu_n * s[k] / norm;
+    R[yt[k]] = mu[k + 1] + law;
+    S[yt[k]] = std::abs(mu[k + 1]) + std::abs(law);
+  }
+  if (!values) return;
+  // d/d dq: mu_f mu_n (I/|s| - s s^T/|s|^3) dG_t; d/d mu_n: mu_f s/|s|; d/d mu_t: 1.
+  const double a = mu_f * mu_n / norm, b = a / (norm * norm);
+  for (Index j = 0; j < G.cols(); ++j) {
+    const double x1 = G(1, j), x2 = G(2, j);
+    G(1, j) = (a - b * s[0] * s[0]) * x1 - b * s[0] * s[1] * x2;
+    G(2, j) = -b * s[1] * s[0] * x1 + (a - b * s[1] * s[1]) * x2;
+  }
+  for (int k = 0; k < 2; ++k) {
+    values[cw.friction_slots[k]] += mu_f * s[k] / norm;
+    values[cw.diagonal_slots[static_cast<std::size_t>(k + 1)]] += 1.0;
   }
 }
 

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "hamilton/constraint_placement.hpp"
+#include "hamilton/coulomb_friction.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/prefetch.hpp"
@@ -46,8 +47,16 @@ class StepAssembler final : public NewtonProblem {
   /// Unilateral row r (System::unilateral_constraints(), global row m + r)
   /// takes part as g_r = 0 (active) or as mu_r = 0 (inactive, the default);
   /// each always has an unknown and a diagonal entry, so the pattern is fixed.
-  void set_unilateral_active(int r, bool active);
-  bool unilateral_active(int r) const { return inactive_[static_cast<std::size_t>(r)] == 0; }
+  void set_unilateral_active(int r, bool active) {
+    set_unilateral_mode(r, active ? UnilateralMode::Active : UnilateralMode::Inactive);
+  }
+  bool unilateral_active(int r) const { return mode(r) != UnilateralMode::Inactive; }
+  /// The four modes of coulomb_friction.hpp (Held and Sliding: a frictional
+  /// contact's tangential rows).
+  void set_unilateral_mode(int r, UnilateralMode mode) {
+    mode_[static_cast<std::size_t>(r)] = mode;
+  }
+  UnilateralMode mode(int r) const { return mode_[static_cast<std::size_t>(r)]; }
   /// The global constraint row of unknown y_index (m + r for unilateral row
   /// r), or -1 (a coordinate).
   int constraint_row(int y_index) const;
@@ -99,14 +108,14 @@ class StepAssembler final : public NewtonProblem {
   // set per component (a joint's ~2 kB, spread over the heap) was written
   // cold on every iteration of a long chain, its largest cost growing with N.
   struct Scratch {
-    std::vector<double> a, b, c, d, e;  // local vectors
-    std::vector<double> rows, rows2;    // rows x local blocks
+    std::vector<double> a, b, c, d, e, f;  // local vectors
+    std::vector<double> rows, rows2;       // rows x local blocks
     std::vector<double> square, square2;
     static void reserve(std::vector<double>& v, int size) {
       if (static_cast<int>(v.size()) < size) v.resize(static_cast<std::size_t>(size));
     }
     void reserve_vectors(int size) {
-      for (auto* v : {&a, &b, &c, &d, &e}) reserve(*v, size);
+      for (auto* v : {&a, &b, &c, &d, &e, &f}) reserve(*v, size);
     }
     void reserve_rows(int size) {
       reserve(rows, size);
@@ -157,6 +166,8 @@ class StepAssembler final : public NewtonProblem {
     ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
     int unilateral;                    // its first unilateral row, or -1 (bilateral)
     std::vector<int> diagonal_slots;   // unilateral: each row's (mu, mu) entry
+    double friction = 0.0;             // Coulomb's mu: rows [gap, t_1, t_2]
+    int friction_slots[2] = {-1, -1};  // (t_k, gap) entries of the sliding law
     void prefetch() const {            // what evaluate() reads of it
       hamilton::prefetch(y_rows);
       hamilton::prefetch(c->dofs());
@@ -189,7 +200,11 @@ class StepAssembler final : public NewtonProblem {
   };
   std::vector<RowBlock> all_;
   std::vector<int> y_row_;
-  std::vector<char> inactive_;  // per unilateral row
+  std::vector<UnilateralMode> mode_;  // per unilateral row
+  // The tangential rows' residuals and Jacobian rows (held or sliding);
+  // rows: the constraint's rows, R/S/G as in evaluate().
+  void friction_rows(const ConstraintWork& cw, const VectorView& q1l, const VectorView& g,
+                     const VectorView& mu, double* values, MatrixOut G, Vector& R, Vector& S);
   int size_ = 0;
   // Structural zeros of the blocks, left out of the matrix.
   std::vector<BlockMask> mass_masks_;

@@ -94,6 +94,12 @@ class Constraint : public Element {
   /// in m, 1 / (2 (r_A + r_B)) for a squared-distance gap, 1 for an angle in
   /// rad), so that tolerances and speeds are judged in m and m/s.
   virtual double gap_scale(int) const { return 1.0; }
+  /// Coulomb's coefficient of a frictional contact, 0 (frictionless, the
+  /// default) otherwise. When > 0 the rows are [gap, t_1, t_2]: rows 1 and 2
+  /// are the contact point's coordinates along two tangents of the contact
+  /// (m), which the step holds (sticking) or lets slip against the friction
+  /// force (sliding; hamilton/coulomb_friction.hpp).
+  virtual double friction_coefficient() const { return 0.0; }
 };
 
 }  // namespace hamilton

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "hamilton/coulomb_friction.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 
 namespace hamilton {
@@ -53,6 +54,8 @@ struct ContactTally {
   long rests = 0;                   ///< of them, plastic ones that began a resting contact
   long releases = 0;                ///< active rows released (lambda would turn negative)
   double impact_loss = 0.0;         ///< J, kinetic energy the impacts took (>= 0 up to round-off)
+  double friction_work = 0.0;       ///< J, work Coulomb friction took (>= 0; coulomb_friction.hpp)
+  long slides = 0, sticks = 0;      ///< friction mode switches: stick -> slide, slide -> stick
   double min_gap = 0.0;             ///< m, the smallest gap at a step end (negative: penetration)
   std::vector<ImpactEvent> events;  ///< the first kMaxEvents impacts
   static constexpr std::size_t kMaxEvents = 100000;
@@ -81,9 +84,13 @@ class ContactScheme final : public Scheme {
                            const std::vector<int>& rows);
   void resolve_impacts();
   void apply_impulse(int row, double e);
+  ImpactEvent velocity_jump(int row, double e);  // apply_impulse without the tally
+  void stop_held_tangents();
+  bool is_gap(int row) const { return !friction_.is_tangent(row); }
 
   const System& system_;
   HamiltonScheme step_;
+  CoulombFriction friction_;  // the frictional contacts' tangential rows
   ContactOptions options_;
   ContactTally tally_;
   HamiltonScheme::Checkpoint start_, best_;

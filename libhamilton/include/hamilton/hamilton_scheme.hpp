@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "hamilton/constraint_placement.hpp"
+#include "hamilton/coulomb_friction.hpp"
 #include "hamilton/energy_account.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
@@ -85,6 +86,10 @@ class HamiltonScheme final : public Scheme {
   /// its multiplier zero. The Newton matrix keeps its pattern either way.
   void set_unilateral_active(int row, bool active);
   bool unilateral_active(int row) const;
+  /// The same with the frictional modes (hamilton/coulomb_friction.hpp);
+  /// set_unilateral_active(row, a) is Active or Inactive.
+  void set_unilateral_mode(int row, UnilateralMode mode);
+  UnilateralMode unilateral_mode(int row) const;
   /// Their multipliers lambda of the last step (0 while inactive); the row's
   /// force is -G^T lambda, so a contact that pushes has lambda <= 0.
   const Vector& unilateral_lambda() const { return unilateral_lambda_; }
