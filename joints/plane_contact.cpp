@@ -3,9 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "contact_yaml.hpp"
 #include "hamilton/errors.hpp"
-#include "model/component_registry.hpp"
-#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -49,7 +48,7 @@ std::string PlaneContact::row_label(int r) const {
 }
 
 void PlaneContact::evaluate(const VectorView& q, double, VectorOut g) const {
-  g = gradient_ * q;
+  g.noalias() = gradient_ * q;
   g[0] += offset_;
 }
 
@@ -67,7 +66,8 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
   ComponentType t;
   t.summary =
       "a sphere (or point) on a body that cannot pass a plane fixed in the world: a "
-      "unilateral gap, frictionless, with Newton restitution at impacts (1 row)";
+      "unilateral gap with Newton restitution at impacts (1 row), and optionally Coulomb "
+      "friction (2 tangential rows more)";
   t.fields = {
       {"name", "", "", "the contact's name"},
       {"body", "", "", "the body carrying the sphere"},
@@ -75,9 +75,7 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
       {"radius", "m", "0", "the sphere's radius (0: a point)"},
       {"plane_point", "m", "[0, 0, 0]", "a point of the plane, world"},
       {"normal", "", "[0, 0, 1]", "the plane's normal, towards the side the sphere stays on"},
-      {"restitution", "", "0",
-       "Newton's coefficient e in [0, 1]: the normal velocity after an impact is -e times that "
-       "before (1: elastic, energy kept exactly; 0: plastic)"},
+      restitution_field(),
       {"friction", "", "0",
        "Coulomb's coefficient mu >= 0 (sticking while the tangential force is within mu times "
        "the normal force, sliding against mu times it otherwise; adds two tangential rows; at a "
@@ -98,11 +96,7 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
       normal = f->vector3();
       if (!(normal.norm() > 0.0)) f->fail("the normal must not be zero");
     }
-    double e = 0.0;
-    if (auto f = node.optional("restitution")) {
-      e = f->number();
-      if (!(e >= 0.0 && e <= 1.0)) f->fail("restitution must be in [0, 1]");
-    }
+    const double e = read_restitution(node);
     double mu = 0.0;
     if (auto f = node.optional("friction")) {
       mu = f->number();

@@ -39,7 +39,7 @@ class PlaneContact final : public Constraint {
   bool has_constant_hessian() const override { return true; }
   void acceleration_bias(const VectorView&, const VectorView&, double,
                          VectorOut bias) const override {
-    bias[0] = 0.0;  // linear in q
+    bias.setZero();  // every row linear in q
   }
   bool is_unilateral() const override { return true; }
   double restitution(int) const override { return restitution_; }

@@ -1,8 +1,7 @@
 #include "surface_contact.hpp"
 
+#include "contact_yaml.hpp"
 #include "hamilton/errors.hpp"
-#include "model/component_registry.hpp"
-#include "model/field_readers.hpp"
 
 namespace hamilton {
 
@@ -37,7 +36,8 @@ void SurfaceContact::jacobian(const VectorView& q, double t, MatrixOut G) const 
 
 void SurfaceContact::hessian_contract(const VectorView& q, double t, const VectorView& mu,
                                       MatrixOut H) const {
-  on_.hessian_contract(q, t, side_ * mu, H);
+  on_.hessian_contract(q, t, mu, H);  // linear in mu: the side scales it
+  H *= side_;
 }
 
 void SurfaceContact::discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
@@ -49,7 +49,8 @@ void SurfaceContact::discrete_gradient(const VectorView& q1, const VectorView& q
 void SurfaceContact::discrete_gradient_derivative(const VectorView& q1, const VectorView& q2,
                                                   double t, const VectorView& mu,
                                                   MatrixOut H) const {
-  on_.discrete_gradient_derivative(q1, q2, t, side_ * mu, H);
+  on_.discrete_gradient_derivative(q1, q2, t, mu, H);
+  H *= side_;
 }
 
 void SurfaceContact::acceleration_bias(const VectorView& q, const VectorView& v, double t,
@@ -73,9 +74,7 @@ HAMILTON_COMPONENT_TYPE(joint, surface_contact) {
       {"surface", "", "", "a surface map with its own type: (multibody-sim types lists them)"},
       {"side", "", "1",
        "1: the point stays where the surface's F >= 0 (inside the bowl z >= f), -1: where F <= 0"},
-      {"restitution", "", "0",
-       "Newton's coefficient e in [0, 1]: the normal velocity after an impact is -e times that "
-       "before (1: elastic, energy kept exactly; 0: plastic)"},
+      restitution_field(),
   };
   t.build_joint = [](YamlMap& node, const std::string& name,
                      const BuildContext& ctx) -> std::unique_ptr<Constraint> {
@@ -87,11 +86,7 @@ HAMILTON_COMPONENT_TYPE(joint, surface_contact) {
       side = f->number();
       if (side != 1.0 && side != -1.0) f->fail("side must be 1 or -1");
     }
-    double e = 0.0;
-    if (auto f = node.optional("restitution")) {
-      e = f->number();
-      if (!(e >= 0.0 && e <= 1.0)) f->fail("restitution must be in [0, 1]");
-    }
+    const double e = read_restitution(node);
     return std::make_unique<SurfaceContact>(name, body, point, std::move(surface), side, e);
   };
   t.conformance = ConformanceFixture{

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <string>
 
+#include "hamilton/hamilton_scheme.hpp"
 #include "model/yaml_loader.hpp"
 #include "support/contact_run.hpp"
+#include "support/finite_differences.hpp"
 
 namespace hamilton {
 namespace {
@@ -134,6 +136,36 @@ TEST(Friction, BlockThrownUpASteepInclineComesBackDown) {
     EXPECT_NEAR(r.end.v.dot(in.up()), -down * (T - t_stop), h * down) << "h = " << h;
   }
   EXPECT_GT(std::abs(error[0] / error[1]), 3.0);  // first order at the turn
+}
+
+// The step's Newton matrix with a contact sticking and sliding against
+// central differences of its residual: a rigid body's corner on a tilted
+// plane, the slip in a general direction (both tangents mixed), at random
+// unknowns (the sliding law's d lambda_t / d lambda_n entries included).
+TEST(Friction, StepJacobianMatchesFiniteDifferencesWhileStickingAndSliding) {
+  const Model model = load_yaml_model_from_string(
+      "bodies:\n  - {name: r, type: rigid_body, mass: 1.5, inertia: {ixx: 0.1, iyy: 0.2, izz: "
+      "0.25},\n     position: [0.2, 0.1, 0.5], orientation: {rpy: [0.5, 0.2, -0.4]}, velocity: "
+      "[0.3, -0.7, 0.1], angular_velocity: [1, 0, 0.5]}\n"
+      "joints:\n  - {name: c, type: plane_contact, body: r, point: [0.1, -0.2, 0.05], friction: "
+      "0.4,\n     plane_point: [0, 0, -0.2], normal: [0.1, -0.3, 1]}\n"
+      "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n",
+      "corner.yaml");
+  HamiltonScheme scheme(model.system, HamiltonOptions{});
+  scheme.initialize(model.initial.state);
+  std::mt19937 rng(7);
+  const double h = 1e-2;
+  const int n = model.system.coordinate_count();
+  for (UnilateralMode mode : {UnilateralMode::Held, UnilateralMode::Sliding}) {
+    scheme.set_unilateral_mode(0, UnilateralMode::Active);
+    scheme.set_unilateral_mode(1, mode);
+    scheme.set_unilateral_mode(2, mode);
+    Vector y = testing::random_vector(rng, scheme.unknown_count(), 1e-3);
+    y.head(n) += h * model.initial.state.v;
+    y[y.size() - 3] = -0.5 * h * h * 9.81;  // mu_n: pushing
+    EXPECT_LT(testing::step_jacobian_error(scheme, model.initial.state, h, y, 1e-7), 1e-6)
+        << (mode == UnilateralMode::Held ? "sticking" : "sliding");
+  }
 }
 
 }  // namespace
