@@ -338,9 +338,11 @@ void StepAssembler::friction_rows(const ConstraintWork& cw, const VectorView& q1
     }
     return;
   }
-  // Sliding: mu_t + mu_f mu_n s/|s|_eps = 0 (mu = (h^2/2) lambda for all three).
+  // Sliding: mu_t + mu_f mu_n s/|s|_eps = 0 (mu = (h^2/2) lambda for all three),
+  // with the direction of the slip's velocity s/h: a step taken backward
+  // (h < 0) retraces the forward one, so the step stays its own adjoint.
   const double norm = std::sqrt(s[0] * s[0] + s[1] * s[1] + kSlipSmoothing * kSlipSmoothing);
-  const double mu_f = cw.friction, mu_n = mu[0];
+  const double mu_f = h_ > 0.0 ? cw.friction : -cw.friction, mu_n = mu[0];
   for (int k = 0; k < 2; ++k) {
     const double law = mu_f * mu_n * s[k] / norm;
     R[yt[k]] = mu[k + 1] + law;
