@@ -16,6 +16,7 @@ add_library(hamilton_core
   src/composed_scheme.cpp
   src/contact_scheme.cpp
   src/impact_law.cpp
+  src/coulomb_friction.cpp
   src/adaptive_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp

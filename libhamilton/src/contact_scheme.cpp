@@ -18,7 +18,9 @@ constexpr double kApproachTolerance = 1e-9;
 
 ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
                              ContactOptions contact)
-    : system_(system), step_(system, options), options_(contact) {
+    : system_(system), step_(system, options), friction_(system), options_(contact) {
+  if (!friction_.empty() && options.placement != ConstraintPlacement::EndPoint)
+    throw ModelError("Coulomb friction needs the constraints at the step end (scheme endpoint)");
   for (std::size_t c = 0; c < system.unilateral_constraints().size(); ++c) {
     const Constraint* con = system.unilateral_constraints()[c].get();
     for (int r = 0; r < con->rows(); ++r) {
@@ -55,7 +57,7 @@ Matrix ContactScheme::unilateral_jacobian(const State& s) const {
   return J;
 }
 
-Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral) const {
+Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral, int except) const {
   const int n = system_.coordinate_count();
   const int m = system_.constraint_count();
   Matrix Gb(m, n);
@@ -64,13 +66,19 @@ Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral) const 
   for (int r : step_.redundancy().dependent_rows) keep[static_cast<std::size_t>(r)] = false;
   int k = 0;
   for (int r = 0; r < m; ++r) k += keep[static_cast<std::size_t>(r)] ? 1 : 0;
-  for (int r = 0; r < unilateral.rows(); ++r) k += step_.unilateral_active(r) ? 1 : 0;
+  // Active unilateral rows are held, but not a sliding tangent (friction is
+  // a force there) nor the row `except` (the one whose jump is asked for).
+  auto held = [&](int r) {
+    return r != except && step_.unilateral_active(r) &&
+           step_.unilateral_mode(r) != UnilateralMode::Sliding;
+  };
+  for (int r = 0; r < unilateral.rows(); ++r) k += held(r) ? 1 : 0;
   Matrix H(k, n);
   int i = 0;
   for (int r = 0; r < m; ++r)
     if (keep[static_cast<std::size_t>(r)]) H.row(i++) = Gb.row(r);
   for (int r = 0; r < unilateral.rows(); ++r)
-    if (step_.unilateral_active(r)) H.row(i++) = unilateral.row(r);
+    if (held(r)) H.row(i++) = unilateral.row(r);
   return H;
 }
 
@@ -91,6 +99,7 @@ void ContactScheme::initialize(const State& s0) {
   tally_ = ContactTally{};
   tally_.min_gap = std::numeric_limits<double>::infinity();
   for (int r = 0; r < u; ++r) {
+    if (!is_gap(r)) continue;
     const double g = gap_m(r, phi_);
     if (!(g >= -options_.touch_tolerance)) {
       const EquationOrigin o = system_.unilateral_origin(r);
@@ -110,9 +119,12 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
   StepReport total;
   for (int attempt = 0;; ++attempt) {
     step_.restore(start);
+    friction_.follow_gaps(step_);
     StepReport r = step_.advance(h);
     total.newton_iterations += r.newton_iterations;
     if (!r.ok()) {
+      if (friction_.stick_after_failure(step_, tally_.sticks))
+        continue;  // a sliding contact that stops
       r.newton_iterations = total.newton_iterations;
       return r;
     }
@@ -122,12 +134,16 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
     int worst = -1;
     double most = 0.0;
     for (int row = 0; row < u; ++row)
-      if (step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)] &&
+      if (is_gap(row) && step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)] &&
           step_.unilateral_lambda()[row] > most) {
         most = step_.unilateral_lambda()[row];
         worst = row;
       }
-    if (worst < 0 || attempt >= options_.max_events_per_step) return total;
+    if (attempt >= options_.max_events_per_step) return total;
+    if (worst < 0) {  // the gaps settled: friction's modes (coulomb_friction.hpp)
+      if (!friction_.switch_modes(step_, start.state, tally_.slides, tally_.sticks)) return total;
+      continue;
+    }
     step_.set_unilateral_active(worst, false);
     ++tally_.releases;
   }
@@ -203,6 +219,35 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
 
 void ContactScheme::apply_impulse(const ImpactLaw& law, const Vector& v_tangential, int row,
                                   const Vector& gradient, double e) {
+  const ImpactEvent ev = velocity_jump(law, v_tangential, row, gradient, e);
+  ++tally_.impacts;
+  tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
+  step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);  // the energy account's share
+  if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
+}
+
+void ContactScheme::stop_held_tangents() {
+  // A contact that starts sticking holds g_t(q2) = g_t(q1), so the endpoint
+  // step mirrors its tangential velocity (v2 = 2 dq/h - v1: -v1 along the
+  // tangents) instead of stopping it. A plastic tangential impulse (the
+  // impact law with e = 0 on each tangent, the other held rows kept) takes
+  // that velocity; its loss is friction's work (docs/theory.md, Coulomb
+  // friction).
+  for (int r = 0; r < static_cast<int>(scale_.size()); ++r) {
+    if (is_gap(r) || step_.unilateral_mode(r) != UnilateralMode::Held) continue;
+    const State& s = step_.state();
+    const Matrix Gu = unilateral_jacobian(s);
+    const ImpactLaw law(mass_, held_rows(s, Gu, r));
+    const Vector v_tangential = law.tangential(s.v);
+    if (!(std::abs(Gu.row(r).dot(v_tangential)) > kApproachTolerance)) continue;
+    const ImpactEvent ev = velocity_jump(law, v_tangential, r, Gu.row(r).transpose(), 0.0);
+    tally_.friction_work += ev.kinetic_before - ev.kinetic_after;
+    step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);
+  }
+}
+
+ImpactEvent ContactScheme::velocity_jump(const ImpactLaw& law, const Vector& v_tangential, int row,
+                                         const Vector& gradient, double e) {
   const State& s = step_.state();
   const ImpactJump jump = law.jump(s.v, v_tangential, gradient, e);
   ImpactEvent ev;
@@ -214,10 +259,7 @@ void ContactScheme::apply_impulse(const ImpactLaw& law, const Vector& v_tangenti
   ev.kinetic_after = system_.kinetic_energy(jump.v_plus);
   ev.predicted_loss = jump.loss;
   step_.set_velocity(jump.v_plus);
-  ++tally_.impacts;
-  tally_.impact_loss += ev.kinetic_before - ev.kinetic_after;
-  step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);  // the energy account's share
-  if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
+  return ev;
 }
 
 void ContactScheme::resolve_impacts() {
@@ -229,7 +271,8 @@ void ContactScheme::resolve_impacts() {
     compute_gaps(s, phi_);
     bool touching = false;
     for (int r = 0; r < u && !touching; ++r)
-      touching = !step_.unilateral_active(r) && gap_m(r, phi_) <= options_.touch_tolerance;
+      touching =
+          is_gap(r) && !step_.unilateral_active(r) && gap_m(r, phi_) <= options_.touch_tolerance;
     if (!touching) return;
     const Matrix Gu = unilateral_jacobian(s);
     const ImpactLaw law(mass_, held_rows(s, Gu));
@@ -238,7 +281,8 @@ void ContactScheme::resolve_impacts() {
     int hit = -1;
     double fastest = -kApproachTolerance;
     for (int r = 0; r < u; ++r) {
-      if (step_.unilateral_active(r) || gap_m(r, phi_) > options_.touch_tolerance) continue;
+      if (!is_gap(r) || step_.unilateral_active(r) || gap_m(r, phi_) > options_.touch_tolerance)
+        continue;
       const double speed = rate_[r] * scale_[static_cast<std::size_t>(r)];
       if (speed < fastest) {
         fastest = speed;
@@ -262,6 +306,7 @@ StepReport ContactScheme::advance(double h) {
   const double t_end = step_.state().t + h;
   const int u = system_.unilateral_row_count();
   held_.assign(static_cast<std::size_t>(u), 0);
+  friction_.begin_step();
   StepReport total;
   for (int event = 0;; ++event) {
     if (event > options_.max_events_per_step) {
@@ -289,7 +334,9 @@ StepReport ContactScheme::advance(double h) {
     compute_rates(start_.state, rate_start);
     std::vector<int> pressing, impacting;
     for (int row = 0; row < u; ++row) {
-      if (step_.unilateral_active(row) || gap_m(row, phi_) >= -options_.touch_tolerance) continue;
+      if (!is_gap(row) || step_.unilateral_active(row) ||
+          gap_m(row, phi_) >= -options_.touch_tolerance)
+        continue;
       // Touching and not moving apart: pressing in. Moving apart (just after
       // a bounce): it leaves and comes back inside the step, an impact.
       const bool touching = gap_m(row, phi_start) <= options_.touch_tolerance;
@@ -297,7 +344,11 @@ StepReport ContactScheme::advance(double h) {
           rate_start[row] * scale_[static_cast<std::size_t>(row)] > kApproachTolerance;
       (touching && !separating ? pressing : impacting).push_back(row);
     }
-    if (pressing.empty() && impacting.empty()) break;
+    if (pressing.empty() && impacting.empty()) {
+      tally_.friction_work += friction_.dissipated_work(step_, start_.state);
+      stop_held_tangents();
+      break;
+    }
     if (!impacting.empty()) {
       StepReport l = locate_impact(rest, start_, impacting);
       total.newton_iterations += l.newton_iterations;
@@ -305,6 +356,8 @@ StepReport ContactScheme::advance(double h) {
         l.newton_iterations = total.newton_iterations;
         return l;
       }
+      tally_.friction_work += friction_.dissipated_work(step_, start_.state);
+      stop_held_tangents();
       continue;  // the impact is resolved at the top, then the rest of the step
     }
     step_.restore(start_);
@@ -315,7 +368,8 @@ StepReport ContactScheme::advance(double h) {
   }
   step_.set_time(t_end);
   compute_gaps(step_.state(), phi_);
-  for (int r = 0; r < u; ++r) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
+  for (int r = 0; r < u; ++r)
+    if (is_gap(r)) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
   return total;
 }
 

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "hamilton/coulomb_friction.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/impact_law.hpp"
 
@@ -55,6 +56,8 @@ struct ContactTally {
   long rests = 0;                   ///< of them, plastic ones that began a resting contact
   long releases = 0;                ///< active rows released (lambda would turn negative)
   double impact_loss = 0.0;         ///< J, kinetic energy the impacts took (>= 0 up to round-off)
+  double friction_work = 0.0;       ///< J, work Coulomb friction took (>= 0; coulomb_friction.hpp)
+  long slides = 0, sticks = 0;      ///< friction mode switches: stick -> slide, slide -> stick
   double min_gap = 0.0;             ///< m, the smallest gap at a step end (negative: penetration)
   std::vector<ImpactEvent> events;  ///< the first kMaxEvents impacts
   static constexpr std::size_t kMaxEvents = 100000;
@@ -78,7 +81,7 @@ class ContactScheme final : public Scheme {
   double gap_m(int row, const Vector& phi) const;
   void compute_gaps(const State& s, Vector& phi) const;
   Matrix unilateral_jacobian(const State& s) const;
-  Matrix held_rows(const State& s, const Matrix& unilateral_jacobian) const;
+  Matrix held_rows(const State& s, const Matrix& unilateral_jacobian, int except = -1) const;
   void compute_rates(const State& s, Vector& rate) const;
   StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
   StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
@@ -86,9 +89,15 @@ class ContactScheme final : public Scheme {
   void resolve_impacts();
   void apply_impulse(const ImpactLaw& law, const Vector& v_tangential, int row,
                      const Vector& gradient, double e);
+  // apply_impulse without the tally
+  ImpactEvent velocity_jump(const ImpactLaw& law, const Vector& v_tangential, int row,
+                            const Vector& gradient, double e);
+  void stop_held_tangents();
+  bool is_gap(int row) const { return !friction_.is_tangent(row); }
 
   const System& system_;
   HamiltonScheme step_;
+  CoulombFriction friction_;  // the frictional contacts' tangential rows
   ContactOptions options_;
   ContactTally tally_;
   HamiltonScheme::Checkpoint start_, best_;
