@@ -6,10 +6,27 @@ namespace hamilton {
 
 CylindricalJoint::CylindricalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                                    const Body* body_B, const FramePlacement& X_BM)
-    : FrameJoint(std::move(name), "cylindrical", body_A, X_AF, body_B, X_BM, true) {
+    : FrameJoint(std::move(name), "cylindrical", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_axis_rows();
   add_offset_row(0);
   add_offset_row(1);
+}
+
+void CylindricalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                                      MatrixOut U_nu) const {
+  S.col(0).setZero();
+  S.col(1) = frame_A().axis(2).value(q);
+  U_w = common_rotation_of(frame_separation(q));
+  U_nu.col(0) = frame_A().axis(0).value(q).cross(frame_A().axis(1).value(q));
+  U_nu.col(1).setZero();
+}
+
+void CylindricalJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A,
+                                       const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
+  const Vector3 z = frame_A().axis(2).value(q);
+  dR_rel = rotation_increment_about(z.normalized(), nu[1]);
+  ds = slide_along(z, frame_separation(q), dQ_A, nu[0]);
 }
 
 std::string CylindricalJoint::joint_coordinate_name(int i) const {
@@ -30,5 +47,5 @@ HAMILTON_COMPONENT_TYPE(joint, cylindrical) {
   return frame_joint_type<CylindricalJoint>(
       "cylindrical",
       "a slider that may turn about its z axis (4 rows); coordinates displacement and angle",
-      {true, true, 2}, true);
+      {true, true, 2, false, true}, true);
 }

@@ -6,15 +6,27 @@
 // Joint coordinates "displacement" = (p_B - p_A) . z_A and "angle" about z_A.
 
 #include "frame_joint.hpp"
+#include "frame_tree_joint.hpp"
 
 namespace hamilton {
 
-class CylindricalJoint final : public FrameJoint {
+class CylindricalJoint final : public FrameJoint, public FrameTreeJoint {
  public:
   CylindricalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                    const Body* body_B, const FramePlacement& X_BM);
 
   std::string_view type() const override { return "cylindrical"; }
+
+  // The reduced step's piece (frame_tree_joint.hpp; docs/theory.md, reduced
+  // unknowns); increments (displacement, angle) as the joint coordinates.
+  int tree_coordinate_count() const override { return 2; }
+  /// S = [0, z_F] (the axis rows, as the revolute's); U_w = -[s]x,
+  /// U_nu = [x_F x y_F, 0] (the offset rows, as the prismatic's).
+  void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                      MatrixOut U_nu) const override;
+  /// R_rel = exp(nu_1 [z_F]x), s_new = (s . z_F + nu_0) Q_A z_F.
+  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                       Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 2; }
   std::string joint_coordinate_name(int i) const override;
   std::optional<JointCoordinateForm> coordinate_form(int i) const override {

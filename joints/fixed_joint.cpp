@@ -28,5 +28,5 @@ void FixedJoint::relative_motion(const VectorView& q, const Matrix3&, const Vect
 HAMILTON_COMPONENT_TYPE(joint, fixed) {
   using namespace hamilton;
   return frame_joint_type<FixedJoint>("fixed", "a weld: the frames coincide (6 rows)",
-                                      {true, true, 0}, true, {"fixed"});
+                                      {true, true, 0, false, true}, true, {"fixed"});
 }

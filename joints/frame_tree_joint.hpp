@@ -1,10 +1,14 @@
 #pragma once
 // The tree-joint piece (hamilton/null_space.hpp) common to frame joints: the
-// bodies on either side and the frames' origins. Each joint type adds its own
-// null-space block and relative motion (docs/theory.md, reduced unknowns).
+// bodies on either side and the frames' origins, and the motions the joints
+// share. Each joint type adds its own null-space block and relative motion
+// (docs/theory.md, reduced unknowns).
+
+#include <Eigen/Geometry>
 
 #include "frame.hpp"
 #include "hamilton/null_space.hpp"
+#include "hamilton/rotation.hpp"
 
 namespace hamilton {
 
@@ -19,6 +23,23 @@ class FrameTreeJoint : public TreeJoint {
  protected:
   /// F and M: the joint's frames (members of the joint, which outlive this).
   FrameTreeJoint(const Frame& F, const Frame& M) : F_(F), M_(M) {}
+
+  /// s = p_M - p_F at local q.
+  Vector3 frame_separation(const VectorView& q) const {
+    return M_.origin().value(q) - F_.origin().value(q);
+  }
+  /// -[s]x: the rate of s when both frames turn with w_A. Rows that are dot
+  /// products of s and F's axes keep their value under that common rotation
+  /// at ANY q (orthonormal or not), so it is their U_w.
+  static Matrix3 common_rotation_of(const Vector3& s) { return -cross_matrix(s); }
+  /// ds of the finite slide that puts M's origin on F's rotated z axis at
+  /// (s . z_F + d): s_new = (s . z_F + d) Q_A z_F, in increments (it also
+  /// takes out the round-off of the rows s . x_F, s . y_F at q).
+  static Vector3 slide_along(const Vector3& z, const Vector3& s, const Matrix3& dQ_A, double d) {
+    const double sigma = s.dot(z);
+    return (sigma * z - s) + d * z + (sigma + d) * (dQ_A * z);
+  }
+
   const Frame& F_;
   const Frame& M_;
 };

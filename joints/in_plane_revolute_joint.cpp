@@ -6,9 +6,25 @@ namespace hamilton {
 
 InPlaneRevolute::InPlaneRevolute(std::string name, const Body* body_A, const FramePlacement& X_AF,
                                  const Body* body_B, const FramePlacement& X_BM)
-    : HingeJoint(std::move(name), "in_plane_revolute", body_A, X_AF, body_B, X_BM, true) {
+    : HingeJoint(std::move(name), "in_plane_revolute", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_offset_row(0);
   add_offset_row(1);
+}
+
+void InPlaneRevolute::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                                     MatrixOut U_nu) const {
+  S.leftCols(3).setIdentity();
+  S.col(3).setZero();
+  U_w = common_rotation_of(frame_separation(q));
+  U_nu.leftCols(3).setZero();
+  U_nu.col(3) = frame_A().axis(0).value(q).cross(frame_A().axis(1).value(q));
+}
+
+void InPlaneRevolute::relative_motion(const VectorView& q, const Matrix3& dQ_A,
+                                      const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel = rotation_exp_increment(nu.head<3>());
+  ds = slide_along(frame_A().axis(2).value(q), frame_separation(q), dQ_A, nu[3]);
 }
 
 }  // namespace hamilton
@@ -18,5 +34,5 @@ HAMILTON_COMPONENT_TYPE(joint, in_plane_revolute) {
   return frame_joint_type<InPlaneRevolute>("in_plane_revolute",
                                            "a hinge about z holding only the in-plane motion (2 "
                                            "rows), for planar loops; coordinate the angle",
-                                           {true, true, 1}, true);
+                                           {true, true, 1, false, true}, true);
 }

@@ -15,16 +15,29 @@
 // would let them separate along z_A and tilt. Joint coordinate "angle" as
 // for RevoluteJoint.
 
+#include "frame_tree_joint.hpp"
 #include "hinge_joint.hpp"
 
 namespace hamilton {
 
-class InPlaneRevolute final : public HingeJoint {
+class InPlaneRevolute final : public HingeJoint, public FrameTreeJoint {
  public:
   InPlaneRevolute(std::string name, const Body* body_A, const FramePlacement& X_AF,
                   const Body* body_B, const FramePlacement& X_BM);
 
   std::string_view type() const override { return "in_plane_revolute"; }
+
+  // The reduced step's piece (frame_tree_joint.hpp; docs/theory.md, reduced
+  // unknowns), for the rare tree where it is an edge (it usually closes a
+  // loop, as a cut joint): increments (a relative rotation vector, the slide
+  // along z_F), as a spherical joint on a prismatic's axis.
+  int tree_coordinate_count() const override { return 4; }
+  /// S = [I, 0]; U_w = -[s]x, U_nu = [0, x_F x y_F].
+  void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                      MatrixOut U_nu) const override;
+  /// R_rel = exp([nu_0..2]x), s_new = (s . z_F + nu_3) Q_A z_F.
+  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                       Matrix3& dR_rel, Vector3& ds) const override;
 };
 
 }  // namespace hamilton

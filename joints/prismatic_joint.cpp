@@ -36,12 +36,8 @@ void PrismaticJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut 
 
 void PrismaticJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
                                      Matrix3& dR_rel, Vector3& ds) const {
-  // s_new = (sigma + nu) Q_A z_F with sigma = s . z_F: ds = s_new - s, in increments.
-  const Vector3 z = frame_A().axis(2).value(q);
-  const Vector3 s = separation().value(q);
-  const double sigma = s.dot(z);
   dR_rel.setZero();
-  ds = (sigma * z - s) + nu[0] * z + (sigma + nu[0]) * (dQ_A * z);
+  ds = slide_along(frame_A().axis(2).value(q), frame_separation(q), dQ_A, nu[0]);
 }
 
 }  // namespace hamilton
@@ -51,5 +47,5 @@ HAMILTON_COMPONENT_TYPE(joint, prismatic) {
   return frame_joint_type<PrismaticJoint>(
       "prismatic",
       "a slider along the frames' z axis, no rotation (5 rows); coordinate the displacement",
-      {true, true, 1}, true, {"prismatic"});
+      {true, true, 1, false, true}, true, {"prismatic"});
 }

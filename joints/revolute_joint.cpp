@@ -32,5 +32,5 @@ HAMILTON_COMPONENT_TYPE(joint, revolute) {
   using namespace hamilton;
   return frame_joint_type<RevoluteJoint>(
       "revolute", "a hinge about the frames' common z axis (5 rows); coordinate the angle",
-      {true, true, 1}, true, {"revolute", "continuous"});
+      {true, true, 1, false, true}, true, {"revolute", "continuous"});
 }

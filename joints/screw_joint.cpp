@@ -1,6 +1,7 @@
 #include "screw_joint.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "frame_yaml.hpp"
@@ -12,7 +13,9 @@ namespace hamilton {
 
 ScrewJoint::ScrewJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                        const Body* body_B, const FramePlacement& X_BM, double pitch)
-    : FrameJoint(std::move(name), "screw", body_A, X_AF, body_B, X_BM, true), pitch_(pitch) {
+    : FrameJoint(std::move(name), "screw", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()),
+      pitch_(pitch) {
   if (!std::isfinite(pitch) || pitch == 0.0) {
     std::ostringstream s;
     s << "joint '" << this->name()
@@ -141,6 +144,45 @@ void ScrewJoint::acceleration_bias(const VectorView& q, const VectorView& v, dou
   bias[m0] = b;
 }
 
+void ScrewJoint::twist_normal_to(const VectorView& q, const Vector3& grad, MatrixOut S,
+                                 MatrixOut U_w, MatrixOut U_nu) const {
+  const Vector3 x = frame_A().axis(0).value(q), y = frame_A().axis(1).value(q),
+                z = frame_A().axis(2).value(q), x_M = frame_B().axis(0).value(q);
+  const Vector3 slide = x.cross(y);
+  // A common rotation keeps (c, s, u); a relative turn w_B - w_A = z_F
+  // moves c = x_M . x_F and s = x_M . y_F by z_F . (x_M x x_F) and
+  // z_F . (x_M x y_F); a slide along x_F x y_F moves u by (x_F x y_F) . z_F / pitch.
+  const double by_turn = grad[0] * z.dot(x_M.cross(x)) + grad[1] * z.dot(x_M.cross(y));
+  const double by_slide = grad[2] * slide.dot(z) / pitch_;
+  S.col(0) = z;
+  U_w = common_rotation_of(frame_separation(q));
+  U_nu.col(0) = (-by_turn / by_slide) * slide;
+}
+
+void ScrewJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                                MatrixOut U_nu) const {
+  twist_normal_to(q, f_gradient(invariants(q, nullptr)), S, U_w, U_nu);
+}
+
+void ScrewJoint::discrete_relative_twist(const VectorView& q1, const VectorView& q2, MatrixOut S,
+                                         MatrixOut U_w, MatrixOut U_nu) const {
+  const ScalarJointCoordinate::LocalVector qm = 0.5 * (q1 + q2);
+  const Vector3 pi1 = invariants(q1, nullptr), pi2 = invariants(q2, nullptr);
+  Vector3 dG;
+  gonzalez_discrete_gradient(pi1, pi2, 1.0, f(pi1), f(pi2), f_gradient(0.5 * (pi1 + pi2)), dG);
+  twist_normal_to(qm, dG, S, U_w, U_nu);
+}
+
+void ScrewJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                                 Matrix3& dR_rel, Vector3& ds) const {
+  const Vector3 z = frame_A().axis(2).value(q);
+  const Vector3 pi = invariants(q, nullptr);
+  // The helix holds where u - theta is a multiple of pi: the offset from the nearest one.
+  const double e = std::remainder(pi[2] - std::atan2(pi[1], pi[0]), std::numbers::pi);
+  dR_rel = rotation_increment_about(z.normalized(), nu[0]);
+  ds = slide_along(z, frame_separation(q), dQ_A, pitch_ * (nu[0] - e));
+}
+
 void ScrewJoint::joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
                                    VectorOut rate) const {
   angle_about_z(state_A(q, v), state_B(q, v), position[0], rate[0]);
@@ -162,8 +204,8 @@ HAMILTON_COMPONENT_TYPE(joint, screw) {
     const double pitch = node.required("pitch").number();  // m/rad
     return std::make_unique<ScrewJoint>(name, f.A, f.X_AF, f.B, f.X_BM, pitch);
   };
-  t.conformance =
-      ConformanceFixture{{false, false, 1}, frame_joint_cases("screw", true, ", pitch: 0.05")};
+  t.conformance = ConformanceFixture{{false, false, 1, false, true},
+                                     frame_joint_cases("screw", true, ", pitch: 0.05")};
   // Half a turn round: the helix row through theta = pi.
   t.conformance->cases.push_back(
       {"near theta = pi",

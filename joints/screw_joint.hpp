@@ -23,10 +23,11 @@
 #include <array>
 
 #include "frame_joint.hpp"
+#include "frame_tree_joint.hpp"
 
 namespace hamilton {
 
-class ScrewJoint final : public FrameJoint {
+class ScrewJoint final : public FrameJoint, public FrameTreeJoint {
  public:
   /// pitch: m/rad, finite and non-zero (ModelError naming the joint otherwise).
   ScrewJoint(std::string name, const Body* body_A, const FramePlacement& X_AF, const Body* body_B,
@@ -48,6 +49,24 @@ class ScrewJoint final : public FrameJoint {
                                     const VectorView& mu, MatrixOut H) const override;
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
+
+  // The reduced step's piece (frame_tree_joint.hpp; docs/theory.md, reduced
+  // unknowns): one increment, the angle; the slide follows it.
+  int tree_coordinate_count() const override { return 1; }
+  /// The cylindrical's motions (turn about z_F, slide along x_F x y_F, U_w =
+  /// -[s]x) combined so that the helix row's gradient annihilates them:
+  /// S = z_F, U_nu = k (x_F x y_F), k = pitch where the rows hold.
+  void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                      MatrixOut U_nu) const override;
+  /// R_rel = exp(nu [z_F]x), s_new = (s . z_F + pitch (nu - e)) Q_A z_F, e
+  /// the helix row's round-off at q (u - theta off its multiple of pi).
+  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                       Matrix3& dR_rel, Vector3& ds) const override;
+  /// The helix row is not quadratic: its discrete gradient's null space is
+  /// relative_twist()'s with the Gonzalez gradient in (c, s, u) at the midpoint.
+  bool has_discrete_twist() const override { return true; }
+  void discrete_relative_twist(const VectorView& q1, const VectorView& q2, MatrixOut S,
+                               MatrixOut U_w, MatrixOut U_nu) const override;
 
   int joint_coordinate_count() const override { return 1; }
   std::string joint_coordinate_name(int) const override { return "angle"; }
@@ -72,6 +91,9 @@ class ScrewJoint final : public FrameJoint {
   double f(const Vector3& pi) const;
   Vector3 f_gradient(const Vector3& pi) const;
   Matrix3 f_hessian(const Vector3& pi) const;
+  /// The tree piece's twist at q whose rate of pi is normal to `grad` (in pi space).
+  void twist_normal_to(const VectorView& q, const Vector3& grad, MatrixOut S, MatrixOut U_w,
+                       MatrixOut U_nu) const;
 
   std::array<Invariant, 3> pi_;
   double pitch_;

@@ -62,5 +62,5 @@ HAMILTON_COMPONENT_TYPE(joint, spherical) {
   return frame_joint_type<SphericalJoint>(
       "spherical",
       "a ball joint: frame origins coincide (3 rows); coordinates the rotation vector of M in F",
-      {true, true, 3}, false);
+      {true, true, 3, false, true}, false);
 }

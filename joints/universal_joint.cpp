@@ -22,9 +22,26 @@ void dot_angle(const Vector3& a, const Vector3& a_dot, const Vector3& b, const V
 
 UniversalJoint::UniversalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                                const Body* body_B, const FramePlacement& X_BM)
-    : FrameJoint(std::move(name), "universal", body_A, X_AF, body_B, X_BM, true) {
+    : FrameJoint(std::move(name), "universal", body_A, X_AF, body_B, X_BM, true),
+      FrameTreeJoint(frame_A(), frame_B()) {
   add_point_rows();
   add_row(frame_A().axis(0), frame_B().axis(1), 0.0, "cross, x_A . y_B");
+}
+
+void UniversalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                                    MatrixOut U_nu) const {
+  S.col(0) = frame_A().axis(0).value(q);
+  S.col(1) = frame_B().axis(1).value(q);
+  U_w.setZero();
+  U_nu.setZero();
+}
+
+void UniversalJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
+                                     Matrix3& dR_rel, Vector3& ds) const {
+  const Matrix3 dX = rotation_increment_about(frame_A().axis(0).value(q).normalized(), nu[0]);
+  const Matrix3 dY = rotation_increment_about(frame_B().axis(1).value(q).normalized(), nu[1]);
+  dR_rel = dX + dY + dX * dY;
+  ds = -frame_separation(q);
 }
 
 std::string UniversalJoint::joint_coordinate_name(int i) const {
@@ -48,5 +65,5 @@ HAMILTON_COMPONENT_TYPE(joint, universal) {
   return frame_joint_type<UniversalJoint>("universal",
                                           "a Cardan joint: origins coincide, two axes stay "
                                           "perpendicular (4 rows); coordinates two angles",
-                                          {true, true, 2}, true);
+                                          {true, true, 2, false, true}, true);
 }

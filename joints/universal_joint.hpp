@@ -9,15 +9,25 @@
 // "angle_y" = b = atan2(x_A . z_B, x_A . x_B).
 
 #include "frame_joint.hpp"
+#include "frame_tree_joint.hpp"
 
 namespace hamilton {
 
-class UniversalJoint final : public FrameJoint {
+class UniversalJoint final : public FrameJoint, public FrameTreeJoint {
  public:
   UniversalJoint(std::string name, const Body* body_A, const FramePlacement& X_AF,
                  const Body* body_B, const FramePlacement& X_BM);
 
   std::string_view type() const override { return "universal"; }
+
+  // The reduced step's piece (frame_tree_joint.hpp; docs/theory.md, reduced unknowns).
+  int tree_coordinate_count() const override { return 2; }
+  /// S = [x_F, y_M], U = 0: the cross row's rate is -(w_B - w_A) . (x_F x y_M).
+  void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
+                      MatrixOut U_nu) const override;
+  /// R_rel = exp(nu_x [x_F]x) exp(nu_y [y_M]x), ds = -s(q): R_FM -> Rx(nu_x) R_FM Ry(nu_y).
+  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                       Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 2; }
   std::string joint_coordinate_name(int i) const override;
   void joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,

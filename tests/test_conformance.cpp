@@ -32,6 +32,8 @@
 #include "hamilton/logging.hpp"
 #include "hamilton/null_space.hpp"
 #include "hamilton/reduced_scheme.hpp"
+#include "hamilton/rotation.hpp"
+#include "hamilton/system.hpp"
 #include "joints/joint_coordinates.hpp"
 #include "model/component_registry.hpp"
 #include "model/yaml_loader.hpp"
@@ -263,12 +265,63 @@ const T* named(const std::vector<std::unique_ptr<T>>& list) {
   return nullptr;
 }
 
+// A joint's tree piece on its own (null_space.hpp) at local q, where its
+// rows hold: relative_motion's derivative at nu = 0, dQ_A = 0 (central
+// differences) is relative_twist(): [S nu]x for dR_rel, U_nu nu + U_w w for
+// ds, and dR_rel does not move with dQ_A.
+void check_tree_piece(const TreeJoint& tj, const Vector& q) {
+  const int k = tj.tree_coordinate_count();
+  Matrix S(3, k), U_nu(3, k), U_w(3, 3);
+  tj.relative_twist(q, S, U_w, U_nu);
+  const double e = 1e-6, tol = 1e-8;
+  Matrix3 dR_p, dR_m;
+  Vector3 ds_p, ds_m;
+  const Matrix3 none = Matrix3::Zero();
+  for (int i = 0; i < k; ++i) {
+    const Vector nu = Vector::Unit(k, i) * e;
+    tj.relative_motion(q, none, nu, dR_p, ds_p);
+    tj.relative_motion(q, none, -nu, dR_m, ds_m);
+    EXPECT_LE(max_abs((dR_p - dR_m) / (2 * e) - cross_matrix(S.col(i))), tol * (1 + S.norm()))
+        << "d R_rel / d nu_" << i << " against [S]x";
+    EXPECT_LE(max_abs((ds_p - ds_m) / (2 * e) - U_nu.col(i)), tol * (1 + U_nu.norm()))
+        << "d ds / d nu_" << i << " against U_nu";
+  }
+  const Vector nu0 = Vector::Zero(k);
+  for (int j = 0; j < 3; ++j) {
+    const Vector3 w = Vector3::Unit(j) * e;
+    tj.relative_motion(q, rotation_exp_increment(w), nu0, dR_p, ds_p);
+    tj.relative_motion(q, rotation_exp_increment(-w), nu0, dR_m, ds_m);
+    EXPECT_LE(max_abs((ds_p - ds_m) / (2 * e) - U_w.col(j)), tol * (1 + U_w.norm()))
+        << "d ds / d w_A" << j << " against U_w";
+    EXPECT_LE(max_abs((dR_p - dR_m) / (2 * e)), tol) << "d R_rel / d w_A" << j;
+  }
+}
+
+// Every row's discrete gradient Gd(q1, q2), rows x coordinates.
+Matrix discrete_gradient(const System& sys, const Vector& q1, const Vector& q2) {
+  Matrix Gd = Matrix::Zero(sys.constraint_count(), sys.coordinate_count());
+  for (std::size_t c = 0; c < sys.constraints().size(); ++c) {
+    const Constraint& con = *sys.constraints()[c];
+    Vector a(con.local_size()), b(con.local_size());
+    gather(con, q1, a);
+    gather(con, q2, b);
+    Matrix local_Gd(con.rows(), con.local_size());
+    con.discrete_gradient(a, b, 0.0, local_Gd);
+    for (int j = 0; j < con.local_size(); ++j)
+      Gd.block(sys.row_offset(c), con.dofs()[std::size_t(j)], con.rows(), 1) = local_Gd.col(j);
+  }
+  return Gd;
+}
+
 // The reduced step's pieces (null_space.hpp; docs/theory.md, reduced
 // unknowns) on the fixture's whole model, for a body or joint that supplies
 // one: the tree's reparametrization keeps every eliminated row to round-off
-// for random increments, and its null-space matrix P(q) annihilates the
-// eliminated rows' Jacobian (their discrete gradient: they are quadratic) at
-// random configurations off the constraints, as a step midpoint is.
+// for random increments, its derivative at zero increments is the
+// null-space matrix P(q0) (central differences), P(q) annihilates the
+// eliminated rows' Jacobian at random configurations off the constraints,
+// as a step midpoint is, and the step's null-space matrix between two
+// reparametrized ends annihilates their discrete gradient (the same thing
+// for quadratic rows; the screw's helix is not).
 void check_reduction(const Model& model, const Constraint* tested, std::mt19937& rng) {
   const System& sys = model.system;
   if (!reduced_not_applicable(sys).empty()) return;
@@ -306,6 +359,26 @@ void check_reduction(const Model& model, const Constraint* tested, std::mt19937&
       EXPECT_LE((G.row(r) * P).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + P.cwiseAbs().maxCoeff()))
           << "G P at a midpoint, " << sys.constraint_origin(r).component << " "
           << sys.constraint_origin(r).equation;
+    // Two step ends on the constraints: Gd(q1, q2) P_d(q1, q2) = 0.
+    Vector q1(n);
+    scheme.reparametrize(q0, random_vector(rng, k, 0.5), q1);
+    scheme.discrete_null_space_matrix(q1, q2, P);
+    const Matrix Gd = discrete_gradient(sys, q1, q2);
+    for (int r : rows)
+      EXPECT_LE((Gd.row(r) * P).cwiseAbs().maxCoeff(), 1e-14 * (1.0 + P.cwiseAbs().maxCoeff()))
+          << "Gd P between step ends, " << sys.constraint_origin(r).component << " "
+          << sys.constraint_origin(r).equation;
+  }
+  // The reparametrization's tangent at q0 is P(q0).
+  scheme.null_space_matrix(q0, P);
+  const double e = 1e-6;
+  Vector q_p(n), q_m(n);
+  for (int i = 0; i < k; ++i) {
+    scheme.reparametrize(q0, Vector::Unit(k, i) * e, q_p);
+    scheme.reparametrize(q0, Vector::Unit(k, i) * -e, q_m);
+    EXPECT_LE(((q_p - q_m) / (2 * e) - P.col(i)).cwiseAbs().maxCoeff(),
+              1e-8 * (1.0 + P.cwiseAbs().maxCoeff()))
+        << "d q / d u_" << i << " against P(q0)";
   }
 }
 
@@ -349,7 +422,12 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
         EXPECT_EQ(con->type(), type.name);
       }
       check_constraint(*con, local(*con, q), local(*con, v), claims, cc, rng);
-      if (tree_joint_of(*con)) check_reduction(model, con, rng);
+      const TreeJoint* tj = tree_joint_of(*con);
+      EXPECT_EQ(tj != nullptr, claims.tree_piece) << "the tree-piece claim (TreeJoint)";
+      if (tj) {
+        check_tree_piece(*tj, local(*con, q));
+        check_reduction(model, con, rng);
+      }
       continue;
     }
     const Potential* pot = named(sys.potentials());

@@ -134,6 +134,7 @@ struct ConformanceClaims {
   bool constant_hessian = false;  // d2g (or d2V) independent of q and t
   int joint_coordinates = 0;      // joint coordinates it reports (JointCoordinates)
   bool zero_hessian = false;      // a potential whose Hessian is zero (gravity)
+  bool tree_piece = false;        // a joint that can be a tree edge of the reduced step (TreeJoint)
 };
 
 struct ConformanceFixture {

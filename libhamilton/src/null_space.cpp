@@ -1,10 +1,16 @@
 #include "hamilton/null_space.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "hamilton/rotation.hpp"
 
 namespace hamilton {
+
+void TreeJoint::discrete_relative_twist(const VectorView&, const VectorView&, MatrixOut, MatrixOut,
+                                        MatrixOut) const {
+  throw std::logic_error("TreeJoint::discrete_relative_twist(): the joint's rows are quadratic");
+}
 
 Matrix3 rotation_increment_about(const Vector3& unit_axis, double angle) {
   const Matrix3 K = cross_matrix(unit_axis);

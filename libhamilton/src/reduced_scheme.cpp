@@ -20,11 +20,12 @@ namespace hamilton {
 namespace {
 
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
-// its discrete gradient is G(qm), which P(qm) annihilates), and joins rigid
-// bodies (twist 6) or the world.
+// its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
+// null space of its discrete gradient, and joins rigid bodies (twist 6) or
+// the world.
 bool tree_eligible(const Constraint& c) {
   const TreeJoint* tj = tree_joint_of(c);
-  if (!tj || !c.is_quadratic()) return false;
+  if (!tj || !(c.is_quadratic() || tj->has_discrete_twist())) return false;
   for (int side = 0; side < 2; ++side)
     if (const Body* b = tj->side_body(side)) {
       const MovableBody* mb = movable_body_of(*b);
@@ -66,6 +67,7 @@ class ReducedScheme::Plan {
     const Constraint* joint;  // the tree edge to the parent; nullptr for a free root
     const TreeJoint* tj;
     bool child_is_B;   // the node's body is side B of its joint
+    bool discrete;     // the joint's rows are not quadratic (discrete_relative_twist)
     int first, count;  // its own unknowns
     int wrow;          // its twist's first row
   };
@@ -93,6 +95,7 @@ class ReducedScheme::Plan {
       nd.joint = joint;
       nd.tj = joint ? tree_joint_of(*joint) : nullptr;
       nd.child_is_B = child_is_B;
+      nd.discrete = joint && !joint->is_quadratic();
       nd.first = k_;
       nd.count = joint ? nd.tj->tree_coordinate_count() : nd.twist;
       nd.wrow = twist_rows_;
@@ -139,6 +142,7 @@ class ReducedScheme::Plan {
     for (const auto& c : cons) max_local = std::max(max_local, c->local_size());
     ql_.resize(max_local);
     ql2_.resize(max_local);
+    ql3_.resize(max_local);
     zero_ = Vector::Zero(max_local);
     int max_coords = 1, max_k = 1;
     for (const Node& nd : nodes_) {
@@ -211,8 +215,11 @@ class ReducedScheme::Plan {
   }
 
   // W (twist rows x k): every body's twist from the increments' rates; T
-  // (n x k) = blockdiag(T_body(q)) W: the null-space matrix at q.
-  void tangent(const Vector& q, Matrix& W, Matrix& T) const {
+  // (n x k) = blockdiag(T_body(q)) W: the null-space matrix at q. With the
+  // step ends q1, q2 (q their midpoint), that of the discrete gradient: a
+  // joint whose rows are not quadratic then gives its discrete null space.
+  void tangent(const Vector& q, Matrix& W, Matrix& T, const Vector* q1 = nullptr,
+               const Vector* q2 = nullptr) const {
     W.setZero();
     T.setZero();
     for (const Node& nd : nodes_) {
@@ -228,7 +235,14 @@ class ReducedScheme::Plan {
         auto S = S_.leftCols(nd.count);
         auto Unu = Unu_.leftCols(nd.count);
         Matrix3 Uw;
-        nd.tj->relative_twist(ql, S, Uw, Unu);
+        if (nd.discrete && q1) {
+          auto q1l = ql2_.head(kl), q2l = ql3_.head(kl);
+          gather(joint, *q1, q1l);
+          gather(joint, *q2, q2l);
+          nd.tj->discrete_relative_twist(q1l, q2l, S, Uw, Unu);
+        } else {
+          nd.tj->relative_twist(ql, S, Uw, Unu);
+        }
         Vector3 pF, pM;
         nd.tj->frame_origins(ql, pF, pM);
         const Vector3 c_child = q.segment<3>(nd.offset);
@@ -274,7 +288,7 @@ class ReducedScheme::Plan {
   int k_ = 0, twist_rows_ = 0;
   // Workspace (the maps are const, their scratch is not: one scheme, one thread).
   mutable std::vector<Matrix3> dQ_;
-  mutable Vector ql_, ql2_;
+  mutable Vector ql_, ql2_, ql3_;
   Vector zero_;
   mutable Matrix Tb_, S_, Unu_;
 };
@@ -473,7 +487,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         add_hessian(con.dofs(), H, c);
       }
     // The midpoint null-space matrix: the reduced rows are Tm^T (...).
-    if (reduced) plan_.tangent(qm_, Wm_, Tm_);
+    if (reduced) plan_.tangent(qm_, Wm_, Tm_, &q1, &q2_);
     double* values = jac ? J->values() : nullptr;
     for (int ci : plan_.cut()) {
       const Constraint& con = *sys_.constraints()[std::size_t(ci)];
@@ -702,6 +716,14 @@ void ReducedScheme::null_space_matrix(const Vector& q, Matrix& P) const {
   Matrix W(plan_->twist_rows(), plan_->unknowns());
   P.resize(system_.coordinate_count(), plan_->unknowns());
   plan_->tangent(q, W, P);
+}
+
+void ReducedScheme::discrete_null_space_matrix(const Vector& q1, const Vector& q2,
+                                               Matrix& P) const {
+  if (!plan_) throw std::logic_error("ReducedScheme: call initialize() first");
+  Matrix W(plan_->twist_rows(), plan_->unknowns());
+  P.resize(system_.coordinate_count(), plan_->unknowns());
+  plan_->tangent(0.5 * (q1 + q2), W, P, &q1, &q2);
 }
 
 void ReducedScheme::reparametrize(const Vector& q, const Vector& u, Vector& out) const {

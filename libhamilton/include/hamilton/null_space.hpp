@@ -64,6 +64,17 @@ class TreeJoint {
   /// nu = 0, dQ_A = 0 is relative_twist() at q: Newton's tangent.
   virtual void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
                                Matrix3& dR_rel, Vector3& ds) const = 0;
+  /// True when the rows are not quadratic and the joint supplies
+  /// discrete_relative_twist(): quadratic rows have the discrete gradient
+  /// Gd(q1, q2) = G(qm), so relative_twist(qm) annihilates it; other rows
+  /// (the screw's helix) need the pair.
+  virtual bool has_discrete_twist() const { return false; }
+  /// The null space of the rows' discrete gradient Gd(q1, q2), in the form
+  /// of relative_twist() with the frames and twists at qm = (q1 + q2) / 2:
+  /// what the step's momentum rows are premultiplied with. Called only when
+  /// has_discrete_twist().
+  virtual void discrete_relative_twist(const VectorView& q1, const VectorView& q2, MatrixOut S,
+                                       MatrixOut U_w, MatrixOut U_nu) const;
 };
 
 /// The tree-joint piece of a constraint, or nullptr.

@@ -10,7 +10,9 @@
 // eliminated ones E (every body's own rows and the joints of a spanning
 // tree) and the cut ones C (loop closures, rows that are not a tree edge).
 // The momentum rows are premultiplied by P(qm)^T, P the null-space matrix of
-// G_E at the midpoint: P^T Gd_E^T = 0 exactly (the rows are quadratic), so
+// G_E at the midpoint: P^T Gd_E^T = 0 exactly (quadratic rows have
+// Gd = G(qm); a joint with other rows, the screw, supplies the null space of
+// its discrete gradient), so
 // mu_E drops out; q2 is reparametrized by the bodies' rigid motions and the
 // joints' own increments, so g_E(q2) = 0 holds by construction. Unknowns:
 // the tree's increments and mu_C. mu_E is recovered after the step, by least
@@ -83,6 +85,10 @@ class ReducedScheme final : public Scheme {
   /// The plan's null-space matrix P(q) (n x tree unknowns) at global q, for
   /// tests: G_E(q) P(q) = 0 at any q (after initialize()).
   void null_space_matrix(const Vector& q, Matrix& P) const;
+  /// The step's null-space matrix between step ends q1 and q2, for tests:
+  /// Gd_E(q1, q2) P = 0 (null_space_matrix() at the midpoint where every
+  /// eliminated row is quadratic).
+  void discrete_null_space_matrix(const Vector& q1, const Vector& q2, Matrix& P) const;
   /// Updates q by the tree increments u from q (the reparametrization), for tests.
   void reparametrize(const Vector& q, const Vector& u, Vector& out) const;
   /// The eliminated rows' global indices (after initialize()).
