@@ -221,6 +221,7 @@ void step_scheme(benchmark::State& st, const char* file, const char* scheme_name
   const Model& model = model_named(file);
   hamilton::SchemeSpec spec;
   spec.name = scheme_name;
+  spec.formulation = "augmented";  // the schemes side by side, not the auto choice
   auto scheme = hamilton::make_scheme(model.system, spec);
   step_until_done(st, model, *scheme);
 }

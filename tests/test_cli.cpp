@@ -74,6 +74,32 @@ TEST(Cli, SummaryToStdout) {
   EXPECT_EQ(j["steps"].get<long>(), 100);
 }
 
+// The endpoint step's unknowns: auto (the default) runs the reduced step on
+// a small tree and the summary says so; where it cannot (contacts, a
+// composed step) auto falls back without a word, and an explicit reduced
+// warns why.
+TEST(Cli, FormulationAutoByDefaultAndItsFallbacks) {
+  const std::string pendulum = "run " + model("S2_double_pendulum.yaml") + " --duration 0.05";
+  auto description = [](const Result& r) {
+    return nlohmann::json::parse(r.out)["scheme_description"].get<std::string>();
+  };
+  Result r = sim(pendulum + " --summary-json -");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(description(r), HasSubstr("reduced"));
+  r = sim(pendulum + " --formulation augmented --summary-json -");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_THAT(description(r), Not(HasSubstr("reduced")));
+  for (const std::string& quiet :
+       {"run " + model("bouncing_ball.yaml") + " --duration 0.05 -q", pendulum + " --order 4 -q"}) {
+    r = sim(quiet);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, Not(HasSubstr("[warning]"))) << quiet;
+    r = sim(quiet + " --formulation reduced");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_THAT(r.out, HasSubstr("[warning] formulation reduced does not apply")) << quiet;
+  }
+}
+
 TEST(Cli, MidpointFailureIsReportedWithItsTime) {
   const TempDirectory d("cli");
   const Result r = sim("run " + model("bowl.yaml") + " --scheme midpoint --out " +

@@ -23,12 +23,27 @@ namespace {
 struct Compared {
   double q = 0, v = 0, energy_augmented = 0, energy_reduced = 0, energy = 0, g = 0;
   double force = 0, torque = 0, force_size = 0, torque_size = 0;  // reactions: errors, sizes
-  double size = 0;  // the model's size: max |q| over the run
+  double step_force = 0, step_torque = 0;  // reactions of steps from the same state: errors
+  double size = 0;                         // the model's size: max |q| over the run
   long iterations_augmented = 0, iterations_reduced = 0;
 };
 
-// Both steps side by side over `steps` steps of h.
-Compared compare(const std::string& file, int steps, double h, bool exact_jacobian = true) {
+// The largest differences of two sets of joint reactions into (force, torque), and their sizes.
+void compare_reactions(const std::vector<JointReaction>& a, const std::vector<JointReaction>& b,
+                       double& force, double& torque, double& force_size, double& torque_size) {
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    force_size = std::max(force_size, a[j].force_world.norm());
+    torque_size = std::max(torque_size, a[j].torque_world.norm());
+    force = std::max(force, (a[j].force_world - b[j].force_world).norm());
+    torque = std::max(torque, (a[j].torque_world - b[j].torque_world).norm());
+  }
+}
+
+// Both steps side by side over `steps` steps of h; every `probe_every`
+// steps, also a fresh reduced step from the augmented run's state, whose
+// reactions are compared with the augmented step's from that same state.
+Compared compare(const std::string& file, int steps, double h,
+                 bool exact_jacobian = ReducedOptions{}.exact_jacobian, int probe_every = 100) {
   Model m = load_model(file);
   const System& sys = m.system;
   HamiltonOptions ao;
@@ -43,7 +58,14 @@ Compared compare(const std::string& file, int steps, double h, bool exact_jacobi
   Compared c;
   Vector g(sys.constraint_count());
   Vector qa = m.initial.state.q, qr = qa;  // each step's start
+  const bool joints = sys.constraints().size() > sys.internal_constraint_count();
   for (int k = 0; k < steps; ++k) {
+    std::unique_ptr<ReducedScheme> probe;
+    if (joints && probe_every > 0 && k % probe_every == probe_every / 2) {
+      probe = std::make_unique<ReducedScheme>(sys, ro);
+      probe->initialize(augmented.state());
+      EXPECT_TRUE(probe->advance(h).ok()) << file << " probe at step " << k;
+    }
     const StepReport ra = augmented.advance(h);
     const StepReport rr = reduced.advance(h);
     EXPECT_TRUE(ra.ok()) << file << " step " << k << ": " << ra.reason;
@@ -61,14 +83,14 @@ Compared compare(const std::string& file, int steps, double h, bool exact_jacobi
     sys.constraints(r.q, r.t, g);
     if (g.size() > 0) c.g = std::max(c.g, g.cwiseAbs().maxCoeff());
     c.energy = std::max(c.energy, std::abs(sys.energy(a.q, a.v) - sys.energy(r.q, r.v)) / scale);
-    if (sys.constraints().size() > sys.internal_constraint_count()) {
+    if (joints) {
       const auto ja = joint_reactions(sys, qa, a.q, a.t, h, a.lambda);
-      const auto jr = joint_reactions(sys, qr, r.q, r.t, h, r.lambda);
-      for (std::size_t j = 0; j < ja.size(); ++j) {
-        c.force_size = std::max(c.force_size, ja[j].force_world.norm());
-        c.torque_size = std::max(c.torque_size, ja[j].torque_world.norm());
-        c.force = std::max(c.force, (ja[j].force_world - jr[j].force_world).norm());
-        c.torque = std::max(c.torque, (ja[j].torque_world - jr[j].torque_world).norm());
+      compare_reactions(ja, joint_reactions(sys, qr, r.q, r.t, h, r.lambda), c.force, c.torque,
+                        c.force_size, c.torque_size);
+      if (probe) {
+        const State& p = probe->state();
+        compare_reactions(ja, joint_reactions(sys, qa, p.q, p.t, h, p.lambda), c.step_force,
+                          c.step_torque, c.force_size, c.torque_size);
       }
     }
     qa = a.q;
@@ -77,34 +99,61 @@ Compared compare(const std::string& file, int steps, double h, bool exact_jacobi
   return c;
 }
 
+// Every model of models/ with bilateral rows only (the bouncing balls' contacts
+// run on the augmented contact step under any formulation: FallsBack below).
 class ReducedMatchesAugmented : public ::testing::TestWithParam<std::string> {};
+// The long chains (their dense reduced matrices make them slow): label `long`.
+class ReducedMatchesAugmentedLong : public ReducedMatchesAugmented {};
 
-TEST_P(ReducedMatchesAugmented, OverOneSecond) {
-  const std::string file = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam();
+void expect_match(const std::string& model) {
+  const std::string file = std::string(HAMILTON_MODELS_DIR) + "/" + model;
   const Compared c = compare(file, 1000, 1e-3);
-  RecordProperty("iterations_augmented", std::to_string(c.iterations_augmented));
-  RecordProperty("iterations_reduced", std::to_string(c.iterations_reduced));
+  ::testing::Test::RecordProperty("iterations_augmented", std::to_string(c.iterations_augmented));
+  ::testing::Test::RecordProperty("iterations_reduced", std::to_string(c.iterations_reduced));
   EXPECT_LE(c.q, 1e-10 * c.size) << "trajectory";
-  EXPECT_LE(c.energy, 1e-13) << "energy, reduced against augmented";
+  // The stiff spring chain's energy, exact per step, carries 9e-12 of
+  // accumulated round-off on the augmented step too (its hard case allows 1e-10).
+  const double energy_bound = model.find("stiff_spring") != std::string::npos ? 1e-10 : 1e-13;
+  EXPECT_LE(c.energy, energy_bound) << "energy, reduced against augmented";
   if (c.energy_augmented < 1e-12) {  // conservative: the reduced step conserves it too
     EXPECT_LE(c.energy_reduced, 1e-13) << "energy";
   }
   EXPECT_LE(c.g, 1e-14) << "position constraints";
-  // Reactions: 1e-8 of the largest (measured: 4e-10 to 2.6e-9, the
-  // augmented step's own multipliers being converged to its Newton
-  // increment tolerance, 1e-9). The toggle parallelogram passes a
-  // configuration where its loop's rows turn dependent: the multipliers are
-  // ill-conditioned there (8e-6 apart), not compared.
-  if (GetParam().find("toggle") == std::string::npos) {
-    EXPECT_LE(c.force, 1e-8 * c.force_size) << "reaction forces";
-    EXPECT_LE(c.torque, 1e-8 * std::max(c.torque_size, c.force_size * c.size))
-        << "reaction torques";
+  // Reactions. The step's: a reduced step from the augmented run's state
+  // gives the augmented step's reactions to 1e-9 of the largest. Along the
+  // two runs they are 1e-8 apart, and so are two augmented runs (dense LU
+  // against KLU: 5e-10 to 4e-9): round-off of q (eps |q| per step) enters
+  // dq through the constraints, v2 = 2 dq / h - v1 carries it with gain 2/h
+  // in a mode that flips sign each step and is never damped, and
+  // lambda = 2 mu / h^2 sees that velocity as 2 M dv / h. Newton's
+  // tolerances do not move it (1e-13 on both steps: the same). One step
+  // measured: 2e-12 to 6e-11 of the largest. The toggle parallelogram passes
+  // a configuration where its loop's rows turn dependent: its multipliers
+  // are ill-conditioned there (1e-5 apart along the runs), compared one step only.
+  const double torque_size = std::max(c.torque_size, c.force_size * c.size);
+  EXPECT_LE(c.step_force, 1e-9 * c.force_size) << "reaction forces, one step";
+  EXPECT_LE(c.step_torque, 1e-9 * torque_size) << "reaction torques, one step";
+  if (model.find("toggle") == std::string::npos) {
+    EXPECT_LE(c.force, 1e-8 * c.force_size) << "reaction forces, along the runs";
+    EXPECT_LE(c.torque, 1e-8 * torque_size) << "reaction torques, along the runs";
   }
   std::printf(
       "%s: |dq| %.2e (size %.2f), |dv| %.2e, dE %.2e (augmented %.2e, apart %.2e), "
-      "|g| %.2e, reactions %.2e / %.2e N, %.2e / %.2e N m, iterations %ld / %ld\n",
-      GetParam().c_str(), c.q, c.size, c.v, c.energy_reduced, c.energy_augmented, c.energy, c.g,
-      c.force, c.force_size, c.torque, c.torque_size, c.iterations_reduced, c.iterations_augmented);
+      "|g| %.2e, reactions %.2e / %.2e N, %.2e / %.2e N m (one step: %.2e N, %.2e N m), "
+      "iterations %ld / %ld\n",
+      model.c_str(), c.q, c.size, c.v, c.energy_reduced, c.energy_augmented, c.energy, c.g, c.force,
+      c.force_size, c.torque, c.torque_size, c.step_force, c.step_torque, c.iterations_reduced,
+      c.iterations_augmented);
+}
+
+TEST_P(ReducedMatchesAugmented, OverOneSecond) { expect_match(GetParam()); }
+TEST_P(ReducedMatchesAugmentedLong, OverOneSecond) { expect_match(GetParam()); }
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& p) {
+  std::string s = p.param;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return s;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -118,13 +167,11 @@ INSTANTIATE_TEST_SUITE_P(
                       "ur5_with_additions.yaml", "panda_dampers.yaml", "urdf/ur5_robot.urdf",
                       "urdf/panda.urdf", "urdf/double_pendulum.urdf", "urdf/fourbar_tree.urdf",
                       "hard_cases/toggle_parallelogram.yaml", "hard_cases/sleeping_top.yaml",
-                      "hard_cases/mass_ratio_chain.yaml"),
-    [](const auto& p) {
-      std::string s = p.param;
-      for (char& ch : s)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return s;
-    });
+                      "hard_cases/mass_ratio_chain.yaml", "hard_cases/stiff_spring_chain.yaml",
+                      "visual_primitives.yaml"),
+    test_name);
+INSTANTIATE_TEST_SUITE_P(Models, ReducedMatchesAugmentedLong,
+                         ::testing::Values("S3_chain_N50.yaml", "S3_chain_N200.yaml"), test_name);
 
 // Newton on the reduced rows with the dP/dq terms dropped (K alone): it
 // converges, but more slowly, and its polish leaves the step short of

@@ -22,13 +22,13 @@ struct SimulationSettings {
   double energy_scale = 0.0;        ///< J; <= 0: |E0|
   InconsistentPolicy initial_conditions = InconsistentPolicy::Project;  ///< project | refuse
   NewtonOptions newton;  ///< the `newton:` block (tolerances, linear solver, modified Newton)
-  std::string cvode_method = "adams";     ///< adams | bdf
-  std::string ida_form = "index2";        ///< index2 | ggl
-  std::optional<double> rtol, atol;       ///< cvode, ida, adaptive endpoint; unset: defaults
-  StepReduction step_reduction;           ///< halve and retry a failed step; off by default
-  std::optional<int> order;               ///< endpoint: 2, 4, 6 or 8; unset: 2 (adaptive: 4)
-  bool adaptive = false;                  ///< endpoint: adaptive step size (rtol, atol)
-  std::string formulation = "augmented";  ///< endpoint: augmented | reduced | auto
+  std::string cvode_method = "adams";  ///< adams | bdf
+  std::string ida_form = "index2";     ///< index2 | ggl
+  std::optional<double> rtol, atol;    ///< cvode, ida, adaptive endpoint; unset: defaults
+  StepReduction step_reduction;        ///< halve and retry a failed step; off by default
+  std::optional<int> order;            ///< endpoint: 2, 4, 6 or 8; unset: 2 (adaptive: 4)
+  bool adaptive = false;               ///< endpoint: adaptive step size (rtol, atol)
+  std::string formulation = "auto";    ///< endpoint: auto | augmented | reduced
 };
 
 /// A loaded (or built) model: the system, its consistent initial state, its settings.

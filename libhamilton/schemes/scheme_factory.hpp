@@ -36,9 +36,11 @@ struct SchemeSpec {
   /// endpoint: adaptive step size with rtol/atol (adaptive_scheme.hpp); dt is then
   /// the output interval.
   bool adaptive = false;
-  /// endpoint: augmented (all rows with multipliers), reduced (the tree's rows
-  /// eliminated, reduced_scheme.hpp) or auto (reduced_formulation_rule()).
-  std::string formulation = "augmented";
+  /// endpoint: auto (the default: reduced_formulation_rule() on a plain
+  /// step, else augmented, silently), augmented (all rows with multipliers)
+  /// or reduced (the tree's rows eliminated, reduced_scheme.hpp; a warning
+  /// when it does not apply).
+  std::string formulation = "auto";
   /// The reduced step recovers the eliminated rows' multipliers after each
   /// step (reactions); a caller that reads none may turn it off.
   bool multipliers = true;

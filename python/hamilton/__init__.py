@@ -118,7 +118,7 @@ def simulate(path_or_model: Union[str, "os.PathLike[str]", Model], *,
     dt (s) and scheme default to the model's ``simulation:`` block; the other
     keyword options are those of Simulation (energy_scale, energy_limit,
     step_reduction, max_halvings, rtol, atol, cvode_method, ida_form, order,
-    adaptive, project_velocities).
+    adaptive, formulation, project_velocities).
     joints=True records every joint that has coordinates (or give names);
     bodies=True records every body's pose (or give names)."""
     if dt is not None:

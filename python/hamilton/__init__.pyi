@@ -127,7 +127,7 @@ class Simulation:
                  rtol: Optional[float] = ..., atol: Optional[float] = ...,
                  cvode_method: str = ..., ida_form: str = ...,
                  order: Optional[int] = ..., adaptive: bool = ...,
-                 project_velocities: bool = ...) -> None: ...
+                 formulation: str = ..., project_velocities: bool = ...) -> None: ...
     @staticmethod
     def load(path: _Path, *, scheme: str = ..., dt: float = ...,
              energy_scale: float = ..., energy_limit: float = ...,
@@ -135,7 +135,7 @@ class Simulation:
              rtol: Optional[float] = ..., atol: Optional[float] = ...,
              cvode_method: str = ..., ida_form: str = ...,
                  order: Optional[int] = ..., adaptive: bool = ...,
-                 project_velocities: bool = ...) -> Simulation: ...
+                 formulation: str = ..., project_velocities: bool = ...) -> Simulation: ...
     def step(self, h: float = ...) -> StepResult: ...
     def run(self, t_end: float,
             observer: Optional[Union[_Observer, Callable[[State, Sample], object]]] = None
@@ -219,4 +219,4 @@ def simulate(path_or_model: Union[_Path, Model], *, dt: Optional[float] = None,
              rtol: Optional[float] = ..., atol: Optional[float] = ...,
              cvode_method: str = ..., ida_form: str = ...,
                  order: Optional[int] = ..., adaptive: bool = ...,
-                 project_velocities: bool = ...) -> Trajectory: ...
+                 formulation: str = ..., project_velocities: bool = ...) -> Trajectory: ...

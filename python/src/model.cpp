@@ -102,13 +102,16 @@ hamilton::SimulationOptions options_with(hamilton::SimulationOptions o, const py
       o.scheme.order = py::cast<std::optional<int>>(value);
     } else if (key == "adaptive") {
       o.scheme.adaptive = py::cast<bool>(value);
+    } else if (key == "formulation") {
+      o.scheme.formulation = py::cast<std::string>(value);
     } else if (key == "project_velocities") {
       o.project_velocities = py::cast<bool>(value);
     } else if (std::find(also_allowed.begin(), also_allowed.end(), key) == also_allowed.end()) {
       throw py::type_error(
           "unknown option '" + key +
           "' (options: scheme, dt, energy_scale, energy_limit, step_reduction, max_halvings, "
-          "rtol, atol, cvode_method, ida_form, order, adaptive, project_velocities)");
+          "rtol, atol, cvode_method, ida_form, order, adaptive, formulation, "
+          "project_velocities)");
     }
   }
   return o;

@@ -66,7 +66,7 @@ Options (keywords, default: the model's `simulation:` block): scheme
 (J), energy_limit (relative; 0: none), step_reduction (bool), max_halvings,
 rtol, atol, cvode_method ('adams', 'bdf'), ida_form ('index2', 'ggl'),
 order (endpoint: 2, 4, 6 or 8), adaptive (endpoint: bool, with rtol/atol),
-project_velocities (bool).)doc")
+formulation (endpoint: 'auto', 'augmented', 'reduced'), project_velocities (bool).)doc")
       .def(
           py::init([](ModelSlot& model, const py::kwargs& kw) { return simulation_of(model, kw); }),
           py::arg("model"), "A Simulation of a loaded Model, with keyword options.")

@@ -94,6 +94,24 @@ def test_a_model_may_be_simulated_twice(models):
     np.testing.assert_array_equal(a.q, b.q)
 
 
+def test_formulation_keyword_picks_the_step_and_keeps_the_solution(models):
+    """formulation= as on the command line: the double pendulum on the
+    reduced step (the default, auto, picks it on a small tree) and on the
+    augmented one: the same trajectory and multipliers, different unknowns."""
+    path = models / "S2_double_pendulum.yaml"
+    runs = {f: hamilton.simulate(path, duration=0.2, formulation=f)
+            for f in ("augmented", "reduced")}
+    assert "reduced" in hamilton.Simulation.load(path).scheme_description
+    assert "reduced" not in hamilton.Simulation.load(
+        path, formulation="augmented").scheme_description
+    a, r = runs["augmented"], runs["reduced"]
+    assert a.completed and r.completed
+    assert np.max(np.abs(a.q - r.q)) < 1e-12
+    assert np.max(np.abs(a.lam[1:] - r.lam[1:])) < 1e-6 * np.max(np.abs(a.lam[1:]))
+    with pytest.raises(hamilton.ModelError, match="formulation"):
+        hamilton.simulate(path, duration=0.01, formulation="minimal")
+
+
 def test_order_keyword_gives_fourth_order_with_exact_energy(models):
     """order=4 (the composed endpoint step) against a tight CVODE BDF run: the
     error falls by about 2^4 when dt halves, and the energy stays exact."""

@@ -102,11 +102,14 @@ struct Outcome {
 };
 
 // Runs `model` with its own settings and the given scheme, dt and duration.
-// The scheme of a case. HAMILTON_HARD_CASE_STEP=order4 | adaptive: the same
-// cases on the composed 4th-order step, or adaptive (CMakeLists.txt here).
+// The scheme of a case: the augmented endpoint step (pinned: the default,
+// auto, would pick the reduced one on small trees). HAMILTON_HARD_CASE_STEP=
+// order4 | adaptive | reduced: the same cases on the composed 4th-order
+// step, adaptive, or on the reduced unknowns (CMakeLists.txt here).
 inline SchemeSpec hard_case_spec(const Model& model, const std::string& scheme) {
   SchemeSpec spec;
   spec.name = scheme;
+  spec.formulation = "augmented";
   spec.newton = model.simulation.newton;
   if (const char* v = std::getenv("HAMILTON_HARD_CASE_STEP"); v && scheme == "endpoint") {
     if (std::string(v) == "order4") spec.order = 4;
