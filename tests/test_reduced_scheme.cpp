@@ -7,14 +7,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/null_space.hpp"
 #include "hamilton/reaction_forces.hpp"
 #include "hamilton/reduced_scheme.hpp"
 #include "model/load_model.hpp"
+#include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 
 namespace hamilton {
@@ -102,12 +106,21 @@ Compared compare(const std::string& file, int steps, double h,
 // Every model of models/ with bilateral rows only (the bouncing balls' contacts
 // run on the augmented contact step under any formulation: FallsBack below).
 class ReducedMatchesAugmented : public ::testing::TestWithParam<std::string> {};
-// The long chains (their dense reduced matrices make them slow): label `long`.
+// The long chains, label `long`: their dense reduced matrices make a step
+// of the 200-rod chain 30x the augmented one's, so 0.1 s here (0.01 s for
+// the 200-rod chain) and the whole
+// second with HAMILTON_STABILITY_FULL=1 (as the hard cases' full lengths).
 class ReducedMatchesAugmentedLong : public ReducedMatchesAugmented {};
 
-void expect_match(const std::string& model) {
+int long_steps(const std::string& model) {
+  const char* v = std::getenv("HAMILTON_STABILITY_FULL");
+  if (v && std::string(v) == "1") return 1000;
+  return model.find("N200") != std::string::npos ? 10 : 100;
+}
+
+void expect_match(const std::string& model, int steps = 1000) {
   const std::string file = std::string(HAMILTON_MODELS_DIR) + "/" + model;
-  const Compared c = compare(file, 1000, 1e-3);
+  const Compared c = compare(file, steps, 1e-3);
   ::testing::Test::RecordProperty("iterations_augmented", std::to_string(c.iterations_augmented));
   ::testing::Test::RecordProperty("iterations_reduced", std::to_string(c.iterations_reduced));
   EXPECT_LE(c.q, 1e-10 * c.size) << "trajectory";
@@ -121,8 +134,8 @@ void expect_match(const std::string& model) {
   EXPECT_LE(c.g, 1e-14) << "position constraints";
   // Reactions. The step's: a reduced step from the augmented run's state
   // gives the augmented step's reactions to 1e-9 of the largest. Along the
-  // two runs they are 1e-8 apart, and so are two augmented runs (dense LU
-  // against KLU: 5e-10 to 4e-9): round-off of q (eps |q| per step) enters
+  // two runs they are up to 2e-9 apart, and so are two augmented runs (dense
+  // LU against KLU: 4e-10 to 1.3e-9), so 1e-8 there: round-off of q (eps |q| per step) enters
   // dq through the constraints, v2 = 2 dq / h - v1 carries it with gain 2/h
   // in a mode that flips sign each step and is never damped, and
   // lambda = 2 mu / h^2 sees that velocity as 2 M dv / h. Newton's
@@ -147,7 +160,9 @@ void expect_match(const std::string& model) {
 }
 
 TEST_P(ReducedMatchesAugmented, OverOneSecond) { expect_match(GetParam()); }
-TEST_P(ReducedMatchesAugmentedLong, OverOneSecond) { expect_match(GetParam()); }
+TEST_P(ReducedMatchesAugmentedLong, OverATenthOfASecond) {
+  expect_match(GetParam(), long_steps(GetParam()));
+}
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& p) {
   std::string s = p.param;
@@ -186,6 +201,24 @@ TEST(ReducedNewton, DroppedTermsCostIterationsAndExactness) {
                 dropped.energy_reduced);
     EXPECT_LT(exact.iterations_reduced, dropped.iterations_reduced) << file;
     EXPECT_LE(exact.energy_reduced, 1e-13) << file;
+  }
+}
+
+// A robot at rest without gravity: every term of the step is round-off.
+TEST(ReducedNewton, AtRestWithoutGravity) {
+  const Model m =
+      load_yaml_model_from_string("include:\n  urdf: urdf/ur5_robot.urdf\n  gravity: false\n",
+                                  std::string(HAMILTON_MODELS_DIR) + "/inline.yaml");
+  for (bool exact : {false, true}) {
+    ReducedOptions ro;
+    ro.exact_jacobian = exact;
+    ReducedScheme reduced(m.system, ro);
+    reduced.initialize(m.initial.state);
+    for (int k = 0; k < 100; ++k) {
+      const StepReport r = reduced.advance(1e-3);
+      ASSERT_TRUE(r.ok()) << "exact " << exact << ", step " << k << ": " << r.reason;
+    }
+    EXPECT_LT((reduced.state().q - m.initial.state.q).cwiseAbs().maxCoeff(), 1e-14);
   }
 }
 

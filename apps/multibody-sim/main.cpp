@@ -27,12 +27,13 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
                   "stop as diverged once |dE| exceeds this relative change (default 1 for "
                   "conservative models, off otherwise; 0 turns it off)");
   cmd->add_option("--cvode-method", o.cvode_method, "adams (default) or bdf");
-  cmd->add_option("--formulation", o.formulation,
-                  "endpoint step's unknowns: auto (reduced where it applies up to 12 bodies, "
-                  "measured, else augmented), augmented (every row with a multiplier, the "
-                  "reference) or reduced (a spanning tree's rows eliminated by the discrete "
-                  "null-space method, loop closures kept with multipliers; the same solution); "
-                  "default: the model's simulation.formulation, auto")
+  cmd->add_option(
+         "--formulation", o.formulation,
+         "endpoint step's unknowns: auto (reduced where it applies up to 12 bodies with "
+         "a rigid body, measured, else augmented), augmented (every row with a multiplier, the "
+         "reference) or reduced (a spanning tree's rows eliminated by the discrete "
+         "null-space method, loop closures kept with multipliers; the same solution); "
+         "default: the model's simulation.formulation, auto")
       ->check(CLI::IsMember({"augmented", "reduced", "auto"}));
   cmd->add_option("--ida-form", o.ida_form,
                   "index2 (default: velocity constraint, the paper's) or ggl (stabilised: "

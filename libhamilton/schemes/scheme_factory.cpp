@@ -31,8 +31,12 @@ bool reduced_formulation_rule(const System& system) {
   // Measured (docs/performance.md, BM_Formulation): the reduced step is
   // 1.2-2.6x faster than the augmented one on S1, S2, S4, the 10-rod chain,
   // the UR5 and the Panda (10 bodies), and 37x slower on the 200-rod chain
-  // (its dense matrices): reduced up to 12 bodies, where it applies.
-  return reduced_not_applicable(system).empty() && system.bodies().size() <= 12;
+  // (its dense matrices): reduced up to 12 bodies, where it applies. It
+  // eliminates only bodies' own rows and the tree joints between rigid
+  // bodies, so on particles alone (the bowl: 4 unknowns either way) it is
+  // the same system with more work per step (1.2-3x slower, measured): augmented there.
+  return reduced_not_applicable(system).empty() && system.bodies().size() <= 12 &&
+         system.internal_constraint_count() > 0;
 }
 
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {

@@ -47,7 +47,8 @@ struct SchemeSpec {
 };
 
 /// auto: whether the reduced step runs on `system` (a plain endpoint step):
-/// the measured rule of docs/performance.md (at most 12 bodies, where it applies).
+/// the measured rule of docs/performance.md (at most 12 bodies, where it
+/// applies, and a rigid body's own rows to eliminate).
 bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();

@@ -141,8 +141,13 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     for (Index i = 0; i < y.size(); ++i)
       inc = std::max(inc, std::abs(dy_[i]) / (std::abs(y[i]) + floor_[i]));
     // A residual at round-off cannot improve: the increment then is noise.
-    const bool at_roundoff = res <= 64 * std::numeric_limits<double>::epsilon();
-    if (res <= options.residual_tolerance && (inc <= options.increment_tolerance || at_roundoff)) {
+    // Round-off of each row's own terms, or of the largest row's (a row whose
+    // terms are all far below it, as a robot at rest without gravity has,
+    // cannot cancel below that).
+    const double eps64 = 64 * std::numeric_limits<double>::epsilon();
+    const bool at_roundoff = res <= eps64 || R_.cwiseAbs().maxCoeff() <= eps64 * S_.maxCoeff();
+    if ((res <= options.residual_tolerance || at_roundoff) &&
+        (inc <= options.increment_tolerance || at_roundoff)) {
       // The polish is a linear solve too: it stays within max_iterations.
       if (options.polish && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.
