@@ -15,6 +15,8 @@
 #include "hamilton/adaptive_scheme.hpp"
 #include "hamilton/composition.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/reduced_scheme.hpp"
 #include "hamilton/simulation.hpp"
 #include "model/load_model.hpp"
 
@@ -129,6 +131,42 @@ TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
   EXPECT_NEAR(s.time(), start.t, 1e-15);
 }
 
+// The same on the reduced endpoint step (reduced_scheme.hpp), plain and as
+// the unequal, partly backward sub-steps of the order-4 composition, where
+// it applies (up to 12 bodies: the 50- and 200-rod chains' reduced matrices
+// are dense, docs/performance.md).
+TEST_P(EveryModel, ReducedStepAndComposedStepsForwardThenBackReturnToTheState) {
+  Model model = load_model(GetParam());
+  if (!reduced_not_applicable(model.system).empty() || model.system.bodies().size() > 12)
+    GTEST_SKIP() << "the reduced step does not serve this model";
+  for (const int order : {2, 4}) {
+    SCOPED_TRACE("order " + std::to_string(order));
+    SimulationOptions o = Simulation::options_of(model);
+    o.scheme.name = "endpoint";
+    o.scheme.order = order;
+    o.scheme.adaptive = false;
+    o.scheme.formulation = "reduced";
+    Simulation s(load_model(GetParam()), o);
+    ASSERT_NE(s.scheme().description().find("reduced"), std::string::npos)
+        << s.scheme().description();
+    const State start = s.state();
+    double h = o.dt;
+    while (!s.step(h).ok() && h > 1e-3 * o.dt) h /= 8;
+    ASSERT_TRUE(s.step(-h).ok());
+    // As above, the amplification 2/|h_sub| of the shortest sub-step's
+    // (0.28 h for order 4).
+    double shortest = 1.0;
+    for (const double g : composition_for_order(order).gamma)
+      shortest = std::min(shortest, std::abs(g));
+    const double q_scale = std::max(1.0, start.q.cwiseAbs().maxCoeff());
+    const double v_scale = std::max(1.0, start.v.cwiseAbs().maxCoeff()) + q_scale / (shortest * h);
+    const double eps = std::numeric_limits<double>::epsilon();
+    EXPECT_LE((s.state().q - start.q).cwiseAbs().maxCoeff(), 64 * eps * q_scale);
+    EXPECT_LE((s.state().v - start.v).cwiseAbs().maxCoeff(), 64 * eps * v_scale);
+    EXPECT_NEAR(s.time(), start.t, 1e-15);
+  }
+}
+
 std::string model_label(const testing::TestParamInfo<std::string>& info) {
   std::string n = std::filesystem::path(info.param).stem().string();
   for (char& ch : n)
@@ -188,9 +226,10 @@ SchemeSpec tight_cvode() {
   return s;
 }
 
-SchemeSpec endpoint_of_order(int order) {
+SchemeSpec endpoint_of_order(int order, const std::string& formulation = "augmented") {
   SchemeSpec s;
   s.order = order;
+  s.formulation = formulation;
   return s;
 }
 
@@ -214,7 +253,8 @@ std::string order_model_label(const testing::TestParamInfo<OrderCase>& p) {
 
 // Orders 4 (dt = 1e-2, 5e-3) and 6 against the tight CVODE run (its own
 // error bounded by its distance from the order-8 run, which must lie far
-// below the errors judged); the invariants exact at each.
+// below the errors judged); the invariants exact at each. Order 4 also
+// composing the reduced endpoint step, where it applies.
 TEST_P(OrderOn, Orders4And6AgainstATightCvodeRun) {
   const std::string model = std::string(HAMILTON_MODELS_DIR) + "/" + GetParam().file;
   const double T = 1.0;
@@ -223,18 +263,20 @@ TEST_P(OrderOn, Orders4And6AgainstATightCvodeRun) {
   ASSERT_TRUE(reference.ok);
   const Endpoint o8 = run_to(model, T, 2.5e-3, endpoint_of_order(8));
   const double reference_error = distance(o8.state, reference.state);
-  for (int order : {4, 6}) {
+  std::vector<std::pair<int, std::string>> runs = {{4, "augmented"}, {6, "augmented"}};
+  if (reduced_not_applicable(load_model(model).system).empty()) runs.emplace_back(4, "reduced");
+  for (const auto& [order, formulation] : runs) {
     const double dt = order == 4 ? 1e-2 : GetParam().order6_dt;
-    const Endpoint coarse = run_to(model, T, dt, endpoint_of_order(order));
-    const Endpoint fine = run_to(model, T, dt / 2, endpoint_of_order(order));
+    const Endpoint coarse = run_to(model, T, dt, endpoint_of_order(order, formulation));
+    const Endpoint fine = run_to(model, T, dt / 2, endpoint_of_order(order, formulation));
     ASSERT_TRUE(coarse.ok && fine.ok);
     const double e1 = distance(coarse.state, reference.state);
     const double e2 = distance(fine.state, reference.state);
     std::printf(
-        "%s order %d: error %.3e at %g, %.3e at %g (rate %.2f); reference %.1e; "
+        "%s order %d (%s): error %.3e at %g, %.3e at %g (rate %.2f); reference %.1e; "
         "|dE| %.1e, |g| %.1e\n",
-        GetParam().file, order, e1, dt, e2, dt / 2, std::log2(e1 / e2), reference_error,
-        std::max(coarse.max_dE, fine.max_dE), std::max(coarse.max_g, fine.max_g));
+        GetParam().file, order, formulation.c_str(), e1, dt, e2, dt / 2, std::log2(e1 / e2),
+        reference_error, std::max(coarse.max_dE, fine.max_dE), std::max(coarse.max_g, fine.max_g));
     EXPECT_LT(reference_error, 0.05 * e2) << "the reference cannot judge order " << order;
     EXPECT_NEAR(std::log2(e1 / e2), order, 0.3) << "order " << order;
     EXPECT_LE(std::max(coarse.max_dE, fine.max_dE), 1e-13);
@@ -252,22 +294,27 @@ INSTANTIATE_TEST_SUITE_P(Models, OrderOn,
 // The goal: --adaptive --rtol 1e-8 on the double pendulum (order 4,
 // the adaptive default) within 1e-6 m of a tight CVODE run at 2 s; energy
 // and constraints exact at every accepted step.
+// On the augmented and on the reduced endpoint step.
 TEST(AdaptiveStep, DoublePendulumWithin1e6MetresAt2Seconds) {
   const std::string model = HAMILTON_MODELS_DIR "/S2_double_pendulum.yaml";
   const SchemeSpec cvode = tight_cvode();
   const Endpoint reference = run_to(model, 2.0, 0.1, cvode);
-  SchemeSpec adaptive;
-  adaptive.adaptive = true;
-  adaptive.rtol = 1e-8;
-  const Endpoint run = run_to(model, 2.0, 0.01, adaptive);
-  ASSERT_TRUE(reference.ok && run.ok);
-  EXPECT_NEAR(run.state.t, 2.0, 0.0);  // lands on the output time
-  const double error = distance(run.state, reference.state);
-  std::printf("adaptive rtol 1e-8: error %.3e m at 2 s, |dE| %.1e, |g| %.1e\n", error, run.max_dE,
-              run.max_g);
-  EXPECT_LT(error, 1e-6);
-  EXPECT_LE(run.max_dE, 1e-13);
-  EXPECT_LE(run.max_g, 1e-14);
+  ASSERT_TRUE(reference.ok);
+  for (const char* formulation : {"augmented", "reduced"}) {
+    SchemeSpec adaptive;
+    adaptive.adaptive = true;
+    adaptive.rtol = 1e-8;
+    adaptive.formulation = formulation;
+    const Endpoint run = run_to(model, 2.0, 0.01, adaptive);
+    ASSERT_TRUE(run.ok) << formulation;
+    EXPECT_NEAR(run.state.t, 2.0, 0.0);  // lands on the output time
+    const double error = distance(run.state, reference.state);
+    std::printf("adaptive rtol 1e-8 (%s): error %.3e m at 2 s, |dE| %.1e, |g| %.1e\n", formulation,
+                error, run.max_dE, run.max_g);
+    EXPECT_LT(error, 1e-6) << formulation;
+    EXPECT_LE(run.max_dE, 1e-13) << formulation;
+    EXPECT_LE(run.max_g, 1e-14) << formulation;
+  }
 }
 
 // Tighter tolerance, smaller error; a Newton failure (a step far too large
@@ -293,7 +340,8 @@ TEST(AdaptiveStep, TighterToleranceSmallerErrorAndNewtonFailuresRetried) {
   ao.atol = 1e-8;
   HamiltonOptions ho;
   ho.newton = stiff.simulation.newton;
-  AdaptiveScheme scheme(stiff.system, ho, composition_for_order(4), ao);
+  AdaptiveScheme scheme(std::make_unique<HamiltonScheme>(stiff.system, ho),
+                        composition_for_order(4), ao);
   scheme.initialize(stiff.initial.state);
   ASSERT_TRUE(scheme.advance(0.05).ok());
   EXPECT_GT(scheme.newton_failures() + scheme.rejected_steps(), 0);

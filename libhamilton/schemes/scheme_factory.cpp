@@ -57,32 +57,34 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
         spec.formulation != "auto")
       throw ModelError("unknown formulation '" + spec.formulation +
                        "' (augmented, reduced or auto)");
-    const bool plain = spec.name == "endpoint" && !composed && !spec.adaptive;
-    if (spec.formulation == "reduced") {
-      const std::string why = plain ? reduced_not_applicable(system)
-                                    : std::string("it serves the plain endpoint step only");
-      if (why.empty()) {
+    // The endpoint step itself, or the one each sub-step of a composed or
+    // adaptive step takes: reduced where asked for and applicable.
+    std::unique_ptr<EndpointStep> step;
+    if (spec.formulation != "augmented") {
+      const std::string why =
+          spec.name == "endpoint"
+              ? reduced_not_applicable(system)
+              : std::string("it reduces the endpoint step, not the midpoint one");
+      if (spec.formulation == "reduced" && !why.empty())
+        logger()->warn("formulation reduced does not apply ({}): the augmented step runs", why);
+      if (why.empty() && (spec.formulation == "reduced" || reduced_formulation_rule(system))) {
         ReducedOptions r;
         r.newton = spec.newton;
         r.recover_multipliers = spec.multipliers;
-        return std::make_unique<ReducedScheme>(system, r);
+        step = std::make_unique<ReducedScheme>(system, r);
       }
-      logger()->warn("formulation reduced does not apply ({}): the augmented step runs", why);
-    } else if (spec.formulation == "auto" && plain && reduced_formulation_rule(system)) {
-      ReducedOptions r;
-      r.newton = spec.newton;
-      r.recover_multipliers = spec.multipliers;
-      return std::make_unique<ReducedScheme>(system, r);
     }
+    // (reduced_not_applicable() refuses unilateral rows: no step yet then)
     if (unilateral) return std::make_unique<ContactScheme>(system, o);
-    if (!composed && !spec.adaptive) return std::make_unique<HamiltonScheme>(system, o);
+    if (!step) step = std::make_unique<HamiltonScheme>(system, o);
+    if (!composed && !spec.adaptive) return step;
     const Composition& c = spec.composition.empty() ? composition_for_order(order)
                                                     : composition_named(spec.composition);
-    if (!spec.adaptive) return std::make_unique<ComposedScheme>(system, o, c);
+    if (!spec.adaptive) return std::make_unique<ComposedScheme>(std::move(step), c);
     AdaptiveOptions a;
     if (spec.rtol) a.rtol = *spec.rtol;
     a.atol = spec.atol ? *spec.atol : a.rtol / 100.0;
-    return std::make_unique<AdaptiveScheme>(system, o, c, a);
+    return std::make_unique<AdaptiveScheme>(std::move(step), c, a);
   }
   if (spec.name == "implicit") return std::make_unique<ImplicitScheme>(system, spec.newton);
   if (spec.name == "cvode") {

@@ -36,16 +36,18 @@ struct SchemeSpec {
   /// endpoint: adaptive step size with rtol/atol (adaptive_scheme.hpp); dt is then
   /// the output interval.
   bool adaptive = false;
-  /// endpoint: augmented (all rows with multipliers), reduced (the tree's rows
-  /// eliminated, reduced_scheme.hpp) or auto (reduced_formulation_rule()).
+  /// endpoint (any order, adaptive too): augmented (all rows with
+  /// multipliers), reduced (the tree's rows eliminated, reduced_scheme.hpp)
+  /// or auto (reduced_formulation_rule()).
   std::string formulation = "augmented";
   /// The reduced step recovers the eliminated rows' multipliers after each
   /// step (reactions); a caller that reads none may turn it off.
   bool multipliers = true;
 };
 
-/// auto: whether the reduced step runs on `system` (a plain endpoint step):
-/// the measured rule of docs/performance.md (at most 12 bodies, where it applies).
+/// auto: whether the reduced step runs on `system` (the endpoint step, plain
+/// or as the sub-steps of a composed or adaptive one): the measured rule of
+/// docs/performance.md (at most 12 bodies, where it applies).
 bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();

@@ -8,9 +8,9 @@
 
 namespace hamilton {
 
-AdaptiveScheme::AdaptiveScheme(const System& system, const HamiltonOptions& options,
-                               const Composition& composition, const AdaptiveOptions& adaptive)
-    : inner_(system, options, composition), options_(adaptive) {
+AdaptiveScheme::AdaptiveScheme(std::unique_ptr<EndpointStep> step, const Composition& composition,
+                               const AdaptiveOptions& adaptive)
+    : inner_(std::move(step), composition), options_(adaptive) {
   if (!(adaptive.rtol > 0.0) || !(adaptive.atol >= 0.0) || !std::isfinite(adaptive.rtol) ||
       !std::isfinite(adaptive.atol))
     throw ModelError("adaptive endpoint scheme: rtol must be > 0 and atol >= 0");

@@ -135,7 +135,7 @@ StepReport HamiltonScheme::advance(double h) {
 void HamiltonScheme::save(Checkpoint& c) const {
   c.state = state_;
   c.accel = accel_;
-  c.unilateral_lambda = unilateral_lambda_;
+  c.carried = unilateral_lambda_;
   c.account = account_;
   c.steps = steps_;
 }
@@ -143,7 +143,7 @@ void HamiltonScheme::save(Checkpoint& c) const {
 void HamiltonScheme::restore(const Checkpoint& c) {
   state_ = c.state;
   accel_ = c.accel;
-  unilateral_lambda_ = c.unilateral_lambda;
+  unilateral_lambda_ = c.carried;
   account_ = c.account;
   steps_ = c.steps;
 }

@@ -847,4 +847,22 @@ StepReport ReducedScheme::advance(double h) {
   return report;
 }
 
+void ReducedScheme::save(StepCheckpoint& c) const {
+  if (!problem_) throw std::logic_error("ReducedScheme::save(): call initialize() first");
+  c.state = state_;
+  c.accel = accel_;
+  c.carried = problem_->eliminated_multipliers();
+  c.account = account_;
+  c.steps = steps_;
+}
+
+void ReducedScheme::restore(const StepCheckpoint& c) {
+  if (!problem_) throw std::logic_error("ReducedScheme::restore(): call initialize() first");
+  state_ = c.state;
+  accel_ = c.accel;
+  problem_->eliminated_multipliers() = c.carried;
+  account_ = c.account;
+  steps_ = c.steps;
+}
+
 }  // namespace hamilton

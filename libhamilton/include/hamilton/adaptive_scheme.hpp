@@ -21,12 +21,12 @@ struct AdaptiveOptions {
   double initial_step = 0;  ///< s; 0: the first advance()'s length
 };
 
-/// The endpoint scheme (any order) with step-doubling error control.
+/// The endpoint scheme (any order, any endpoint step) with step-doubling error control.
 class AdaptiveScheme final : public Scheme {
  public:
-  /// `system` must outlive the scheme.
-  AdaptiveScheme(const System& system, const HamiltonOptions& options,
-                 const Composition& composition, const AdaptiveOptions& adaptive);
+  /// `step` is the endpoint step (augmented or reduced) the composition takes.
+  AdaptiveScheme(std::unique_ptr<EndpointStep> step, const Composition& composition,
+                 const AdaptiveOptions& adaptive);
 
   std::string_view name() const override { return inner_.name(); }
   std::string description() const override;
@@ -49,7 +49,7 @@ class AdaptiveScheme final : public Scheme {
   double error_norm(const State& halves) const;
   ComposedScheme inner_;
   AdaptiveOptions options_;
-  HamiltonScheme::Checkpoint start_;
+  StepCheckpoint start_;
   Vector q_whole_;  // the whole step's positions
   double h_ = 0.0;  // next step size (magnitude)
   double previous_error_ = 1.0;

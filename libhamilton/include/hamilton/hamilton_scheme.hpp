@@ -17,11 +17,11 @@
 
 #include "hamilton/constraint_placement.hpp"
 #include "hamilton/coulomb_friction.hpp"
+#include "hamilton/endpoint_step.hpp"
 #include "hamilton/energy_account.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/redundancy.hpp"
-#include "hamilton/scheme.hpp"
 
 namespace hamilton {
 
@@ -36,7 +36,7 @@ struct HamiltonOptions {
 
 /// The direct solution of Hamilton's law per step (docs/theory.md):
 /// Newton on (dq, mu) with the constraints appended by Lagrange multipliers.
-class HamiltonScheme final : public Scheme {
+class HamiltonScheme final : public EndpointStep {
  public:
   /// `system` must outlive the scheme.
   HamiltonScheme(const System& system, HamiltonOptions options);
@@ -60,21 +60,12 @@ class HamiltonScheme final : public Scheme {
   /// Newton's work since initialize() (timed with options.newton.profile).
   const NewtonProfile& newton_profile() const { return newton_.profile(); }
 
-  /// What advance() changes: the state and the predictor's acceleration, so
-  /// that a composed or adaptive step can undo its sub-steps (same sizes after
-  /// the first save: no allocation).
-  struct Checkpoint {
-    State state;
-    Vector accel;
-    Vector unilateral_lambda;
-    EnergyAccount account;
-    long steps = 0;
-  };
-  void save(Checkpoint& c) const;     ///< copies the stepping state into c
-  void restore(const Checkpoint& c);  ///< returns to a state saved by save()
-  /// Sets the state's time (a composed step ends at t + h exactly, not at
-  /// the round-off of its sub-steps' sum).
-  void set_time(double t) { state_.t = t; }
+  /// What advance() changes (endpoint_step.hpp; its `carried` multipliers
+  /// are the unilateral rows').
+  using Checkpoint = StepCheckpoint;
+  void save(Checkpoint& c) const override;
+  void restore(const Checkpoint& c) override;
+  void set_time(double t) override { state_.t = t; }
   /// Sets the velocities (an impact's jump, contact_scheme.hpp).
   void set_velocity(const Vector& v) { state_.v = v; }
   /// Books J of energy taken out outside the step equations (an impact's

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "hamilton/endpoint_step.hpp"
 #include "hamilton/energy_account.hpp"
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
@@ -54,7 +55,7 @@ std::string reduced_not_applicable(const System& system);
 /// The endpoint step on the reduced unknowns (tree increments, cut
 /// multipliers). Its name is "endpoint" (the same step); its description
 /// contains "reduced".
-class ReducedScheme final : public Scheme {
+class ReducedScheme final : public EndpointStep {
  public:
   /// `system` must outlive the scheme; throws ModelError when
   /// reduced_not_applicable() says why.
@@ -68,6 +69,11 @@ class ReducedScheme final : public Scheme {
   const State& state() const override { return state_; }
   long internal_steps() const override { return steps_; }
   const EnergyAccount* energy_account() const override { return &account_; }
+  /// For composed and adaptive steps (endpoint_step.hpp; `carried` holds the
+  /// eliminated rows' multipliers, the exact Jacobian's estimate).
+  void save(StepCheckpoint& c) const override;
+  void restore(const StepCheckpoint& c) override;
+  void set_time(double t) override { state_.t = t; }
 
   /// Unknowns per step: tree increments plus the cut rows kept (after initialize()).
   int unknown_count() const;
