@@ -117,7 +117,10 @@ int main(int argc, char** argv) {
       ->add_option("--schemes", study.schemes,
                    "schemes to run, comma separated: endpoint, endpoint-o4, endpoint-o6, "
                    "endpoint-o8 (composed steps of order 4, 6, 8), endpoint-adaptive (order 4, "
-                   "swept over rtol), midpoint, implicit, cvode (Adams), cvode-bdf, ida "
+                   "swept over rtol), the same on the reduced step (endpoint-reduced, "
+                   "endpoint-o4-reduced, ..., endpoint-adaptive-reduced; by default where "
+                   "--formulation auto would choose it), midpoint, implicit, cvode (Adams), "
+                   "cvode-bdf, ida "
                    "(default: all that apply; a scheme that refuses the model is skipped with "
                    "its reason)")
       ->delimiter(',');

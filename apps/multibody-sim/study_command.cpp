@@ -14,6 +14,7 @@
 #include "hamilton/errors.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/observer_chain.hpp"
+#include "hamilton/reduced_scheme.hpp"
 #include "html_player.hpp"
 #include "model/load_model.hpp"
 #include "progress_bar.hpp"
@@ -44,23 +45,32 @@ class EnergyTrace final : public hamilton::Observer {
 };
 
 // A scheme as the study labels it: cvode appears twice, Adams and BDF; the
-// endpoint scheme at each order and adaptive (order 4, its default).
+// endpoint scheme at each order and adaptive (order 4, its default), each
+// also on the reduced step (`-reduced`, where the reduced step serves the
+// model: reduced_formulation_rule()).
 struct StudyScheme {
   std::string label;
   std::string name;
   std::optional<std::string> cvode_method;
   std::optional<int> order = std::nullopt;
   bool adaptive = false;
+  std::optional<std::string> formulation = std::nullopt;
   bool variable_step() const { return name == "cvode" || name == "ida" || adaptive; }
 };
 
 const std::vector<StudyScheme>& study_schemes() {
+  static const std::string reduced = "reduced";
   static const std::vector<StudyScheme> all = {
       {"endpoint", "endpoint", {}},
       {"endpoint-o4", "endpoint", {}, 4},
       {"endpoint-o6", "endpoint", {}, 6},
       {"endpoint-o8", "endpoint", {}, 8},
       {"endpoint-adaptive", "endpoint", {}, std::nullopt, true},
+      {"endpoint-reduced", "endpoint", {}, std::nullopt, false, reduced},
+      {"endpoint-o4-reduced", "endpoint", {}, 4, false, reduced},
+      {"endpoint-o6-reduced", "endpoint", {}, 6, false, reduced},
+      {"endpoint-o8-reduced", "endpoint", {}, 8, false, reduced},
+      {"endpoint-adaptive-reduced", "endpoint", {}, std::nullopt, true, reduced},
       {"midpoint", "midpoint", {}},
       {"implicit", "implicit", {}},
       {"cvode", "cvode", "adams"},
@@ -197,7 +207,10 @@ int study_command(const StudyArgs& args) {
         std::find(args.schemes.begin(), args.schemes.end(), candidate.label) != args.schemes.end();
     if (!args.schemes.empty() && !asked) continue;
     std::string why;
-    if (!hamilton::scheme_applies(model.system, candidate.name, &why)) {
+    if (candidate.formulation && (why = hamilton::reduced_not_applicable(model.system)).empty() &&
+        !asked && !hamilton::reduced_formulation_rule(model.system))
+      why = "the reduced step serves trees of up to 12 bodies (docs/performance.md)";
+    if (!why.empty() || !hamilton::scheme_applies(model.system, candidate.name, &why)) {
       if (asked) throw hamilton::ModelError("--schemes: " + why);
       report.line("skipped %s: %s", candidate.label.c_str(), why.c_str());
       continue;
@@ -281,6 +294,9 @@ int study_command(const StudyArgs& args) {
       if (sc.cvode_method) o.cvode_method = sc.cvode_method;
       o.order = sc.order;
       o.adaptive = sc.adaptive;
+      // The endpoint rows run augmented unless --formulation says otherwise
+      // (the -reduced rows are the reduced step's).
+      o.formulation = sc.formulation ? sc.formulation : o.formulation.value_or("augmented");
       if (rtol) {
         o.rtol = *rtol;
         o.atol = *rtol / 100.0;

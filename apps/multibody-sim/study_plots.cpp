@@ -62,11 +62,21 @@ void write_blocks(const std::string& path, const std::vector<Block>& bs) {
 // The same colour for a scheme in every plot, whichever schemes ran.
 std::string colour(const std::string& scheme) {
   static const std::vector<std::pair<std::string, std::string>> colours = {
-      {"endpoint", "#9400d3"},          {"endpoint-o4", "#cc79a7"},
-      {"endpoint-o6", "#882255"},       {"endpoint-o8", "#332288"},
-      {"endpoint-adaptive", "#117733"}, {"midpoint", "#009e73"},
-      {"implicit", "#56b4e9"},          {"cvode", "#e69f00"},
-      {"cvode-bdf", "#0072b2"},         {"ida", "#d55e00"}};
+      {"endpoint", "#9400d3"},
+      {"endpoint-o4", "#cc79a7"},
+      {"endpoint-o6", "#882255"},
+      {"endpoint-o8", "#332288"},
+      {"endpoint-adaptive", "#117733"},
+      {"endpoint-reduced", "#c77dff"},
+      {"endpoint-o4-reduced", "#f4a6cf"},
+      {"endpoint-o6-reduced", "#c06080"},
+      {"endpoint-o8-reduced", "#7f73c9"},
+      {"endpoint-adaptive-reduced", "#66c2a5"},
+      {"midpoint", "#009e73"},
+      {"implicit", "#56b4e9"},
+      {"cvode", "#e69f00"},
+      {"cvode-bdf", "#0072b2"},
+      {"ida", "#d55e00"}};
   for (const auto& [name, c] : colours)
     if (name == scheme) return c;
   return "#000000";
