@@ -152,152 +152,137 @@ void ComponentDerivatives::applied_force(const VectorView& q, const VectorView& 
   }
 }
 
-Eigen::Block<Matrix> ComponentDerivatives::local_jacobian(std::size_t i, const VectorView& q,
-                                                          double t) {
-  const Constraint& con = *system_.constraints()[i];
-  Local& b = constraints_[i];
-  gather(con, q, b.q);
-  auto G = b.block.topRows(con.rows());
-  con.jacobian(b.q, t, G);
-  return G;
+// One constraint as every function over the constraints sees it: its
+// buffers with q (and v, a where given) gathered, its rows, local size,
+// first row, coordinates, and which of its rows are left out.
+struct ComponentDerivatives::ConstraintAt {
+  const Constraint& con;
+  Local& b;
+  int rows, L, r0;
+  const std::vector<int>& dofs;
+  const char* skip;  // per row of this constraint
+  bool skipped(int r) const { return skip[r] != 0; }
+  // G at the gathered q, in the buffers.
+  Eigen::Block<Matrix> jacobian(double t) {
+    auto G = b.block.topRows(rows);
+    con.jacobian(b.q, t, G);
+    return G;
+  }
+  // Adds d value/dx by central differences, x the local q or v buffer and
+  // rows_at(value) the rows at the buffers' current values.
+  template <class RowsAt>
+  void add_differences(Vector& x, RowsAt&& rows_at, SparseAssembly& out, int row0, int col0,
+                       double scale) {
+    for (int c = 0; c < L; ++c) {
+      const double x0 = x[c], h = difference_step(x0);
+      x[c] = x0 + h;
+      rows_at(b.out.head(rows));
+      x[c] = x0 - h;
+      rows_at(b.out2.head(rows));
+      x[c] = x0;
+      for (int r = 0; r < rows; ++r)
+        if (!skipped(r))
+          out.add(row0 + r0 + r, col0 + dofs[std::size_t(c)],
+                  scale * (b.out[r] - b.out2[r]) / (2.0 * h));
+    }
+  }
+};
+
+template <class F>
+void ComponentDerivatives::for_each_constraint(const VectorView& q, const VectorView* v,
+                                               const VectorView* a, F&& visit) {
+  for (std::size_t i = 0; i < constraints_.size(); ++i) {
+    const Constraint& con = *system_.constraints()[i];
+    Local& b = constraints_[i];
+    gather(con, q, b.q);
+    if (v) gather(con, *v, b.v);
+    if (a) gather(con, *a, b.a);
+    const int r0 = system_.row_offset(i);
+    ConstraintAt c{con, b, con.rows(), con.local_size(), r0, con.dofs(), &skip_[std::size_t(r0)]};
+    visit(c);
+  }
 }
 
 void ComponentDerivatives::jacobian(const VectorView& q, double t, bool transposed,
                                     SparseAssembly& out, int row0, int col0, double scale) {
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint& con = *system_.constraints()[i];
-    const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    const auto G = local_jacobian(i, q, t);
-    const auto& d = con.dofs();
-    for (int r = 0; r < rows; ++r) {
-      if (skip_[std::size_t(r0 + r)]) continue;
-      for (int c = 0; c < L; ++c) {
+  for_each_constraint(q, nullptr, nullptr, [&](ConstraintAt& c) {
+    const auto G = c.jacobian(t);
+    for (int r = 0; r < c.rows; ++r) {
+      if (c.skipped(r)) continue;
+      for (int k = 0; k < c.L; ++k) {
         if (transposed)
-          out.add(row0 + d[std::size_t(c)], col0 + r0 + r, scale * G(r, c));
+          out.add(row0 + c.dofs[std::size_t(k)], col0 + c.r0 + r, scale * G(r, k));
         else
-          out.add(row0 + r0 + r, col0 + d[std::size_t(c)], scale * G(r, c));
+          out.add(row0 + c.r0 + r, col0 + c.dofs[std::size_t(k)], scale * G(r, k));
       }
     }
-  }
+  });
 }
 
 void ComponentDerivatives::transpose_product_derivative(const VectorView& q, double t,
                                                         const VectorView& mu, SparseAssembly& out,
                                                         int row0, int col0, double scale) {
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint& con = *system_.constraints()[i];
-    Local& b = constraints_[i];
-    const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    gather(con, q, b.q);
-    for (int r = 0; r < rows; ++r) b.mu[r] = skip_[std::size_t(r0 + r)] ? 0.0 : mu[r0 + r];
-    con.hessian_contract(b.q, t, b.mu, b.block2);
-    const auto& d = con.dofs();
-    for (int c = 0; c < L; ++c)
-      for (int r = 0; r < L; ++r)
-        out.add(row0 + d[std::size_t(r)], col0 + d[std::size_t(c)], scale * b.block2(r, c));
-  }
+  for_each_constraint(q, nullptr, nullptr, [&](ConstraintAt& c) {
+    Local& b = c.b;
+    for (int r = 0; r < c.rows; ++r) b.mu[r] = c.skipped(r) ? 0.0 : mu[c.r0 + r];
+    c.con.hessian_contract(b.q, t, b.mu, b.block2);
+    for (int k = 0; k < c.L; ++k)
+      for (int r = 0; r < c.L; ++r)
+        out.add(row0 + c.dofs[std::size_t(r)], col0 + c.dofs[std::size_t(k)],
+                scale * b.block2(r, k));
+  });
 }
 
 void ComponentDerivatives::acceleration_rows_derivative(const VectorView& q, const VectorView& v,
                                                         const VectorView& a, double t,
                                                         SparseAssembly& out, int row0, int col_q,
                                                         double scale_q, int col_v, double scale_v) {
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint& con = *system_.constraints()[i];
-    Local& b = constraints_[i];
-    const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    gather(con, q, b.q);
-    gather(con, v, b.v);
-    gather(con, a, b.a);
-    auto G = b.block.topRows(rows);
+  for_each_constraint(q, &v, &a, [&](ConstraintAt& c) {
+    Local& b = c.b;
     // bias(q, v) + G(q) a at the perturbed local coordinates, into `value`.
     auto rows_at = [&](VectorOut value) {
-      con.acceleration_bias(b.q, b.v, t, value);
-      con.jacobian(b.q, t, G);
-      value.noalias() += G * b.a;
+      c.con.acceleration_bias(b.q, b.v, t, value);
+      value.noalias() += c.jacobian(t) * b.a;
     };
-    const auto& d = con.dofs();
-    for (int wrt = 0; wrt < 2; ++wrt) {
-      Vector& x = wrt == 0 ? b.q : b.v;
-      const int col0 = wrt == 0 ? col_q : col_v;
-      const double scale = wrt == 0 ? scale_q : scale_v;
-      for (int c = 0; c < L; ++c) {
-        const double x0 = x[c], h = difference_step(x0);
-        x[c] = x0 + h;
-        rows_at(b.out.head(rows));
-        x[c] = x0 - h;
-        rows_at(b.out2.head(rows));
-        x[c] = x0;
-        for (int r = 0; r < rows; ++r)
-          if (!skip_[std::size_t(r0 + r)])
-            out.add(row0 + r0 + r, col0 + d[std::size_t(c)],
-                    scale * (b.out[r] - b.out2[r]) / (2.0 * h));
-      }
-    }
-  }
+    c.add_differences(b.q, rows_at, out, row0, col_q, scale_q);
+    c.add_differences(b.v, rows_at, out, row0, col_v, scale_v);
+  });
 }
 
 void ComponentDerivatives::velocity_rows_derivative(const VectorView& q, const VectorView& v,
                                                     double t, SparseAssembly& out, int row0,
                                                     int col0, double scale) {
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint& con = *system_.constraints()[i];
-    Local& b = constraints_[i];
-    const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    gather(con, q, b.q);
-    gather(con, v, b.v);
-    auto G = b.block.topRows(rows);
+  for_each_constraint(q, &v, nullptr, [&](ConstraintAt& c) {
+    Local& b = c.b;
     auto rows_at = [&](VectorOut value) {
-      con.time_derivative(b.q, t, value);
-      con.jacobian(b.q, t, G);
-      value.noalias() += G * b.v;
+      c.con.time_derivative(b.q, t, value);
+      value.noalias() += c.jacobian(t) * b.v;
     };
-    const auto& d = con.dofs();
-    for (int c = 0; c < L; ++c) {
-      const double x0 = b.q[c], h = difference_step(x0);
-      b.q[c] = x0 + h;
-      rows_at(b.out.head(rows));
-      b.q[c] = x0 - h;
-      rows_at(b.out2.head(rows));
-      b.q[c] = x0;
-      for (int r = 0; r < rows; ++r)
-        if (!skip_[std::size_t(r0 + r)])
-          out.add(row0 + r0 + r, col0 + d[std::size_t(c)],
-                  scale * (b.out[r] - b.out2[r]) / (2.0 * h));
-    }
-  }
+    c.add_differences(b.q, rows_at, out, row0, col0, scale);
+  });
 }
 
 void ComponentDerivatives::transpose_times(const VectorView& q, double t, const VectorView& x,
                                            VectorOut out_n) {
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint& con = *system_.constraints()[i];
-    Local& b = constraints_[i];
-    const int rows = con.rows(), L = con.local_size(), r0 = system_.row_offset(i);
-    const auto G = local_jacobian(i, q, t);
-    for (int r = 0; r < rows; ++r) b.mu[r] = skip_[std::size_t(r0 + r)] ? 0.0 : x[r0 + r];
-    b.out.head(L).noalias() = G.transpose() * b.mu;
-    const auto& d = con.dofs();
-    for (int c = 0; c < L; ++c) out_n[d[std::size_t(c)]] += b.out[c];
-  }
+  for_each_constraint(q, nullptr, nullptr, [&](ConstraintAt& c) {
+    Local& b = c.b;
+    const auto G = c.jacobian(t);
+    for (int r = 0; r < c.rows; ++r) b.mu[r] = c.skipped(r) ? 0.0 : x[c.r0 + r];
+    b.out.head(c.L).noalias() = G.transpose() * b.mu;
+    for (int k = 0; k < c.L; ++k) out_n[c.dofs[std::size_t(k)]] += b.out[k];
+  });
 }
 
 void ComponentDerivatives::velocity_rows(const VectorView& q, const VectorView& v, double t,
                                          VectorOut out_m) {
-  for (std::size_t i = 0; i < constraints_.size(); ++i) {
-    const Constraint& con = *system_.constraints()[i];
-    Local& b = constraints_[i];
-    const int rows = con.rows(), r0 = system_.row_offset(i);
-    gather(con, q, b.q);
-    gather(con, v, b.v);
-    auto G = b.block.topRows(rows);
-    con.jacobian(b.q, t, G);
-    auto value = out_m.segment(r0, rows);
-    con.time_derivative(b.q, t, value);
-    value.noalias() += G * b.v;
-    for (int r = 0; r < rows; ++r)
-      if (skip_[std::size_t(r0 + r)]) value[r] = 0.0;
-  }
+  for_each_constraint(q, &v, nullptr, [&](ConstraintAt& c) {
+    const auto G = c.jacobian(t);
+    auto value = out_m.segment(c.r0, c.rows);
+    c.con.time_derivative(c.b.q, t, value);
+    value.noalias() += G * c.b.v;
+    for (int r = 0; r < c.rows; ++r)
+      if (c.skipped(r)) value[r] = 0.0;
+  });
 }
 
 }  // namespace hamilton

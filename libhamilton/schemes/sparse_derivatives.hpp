@@ -98,8 +98,12 @@ class ComponentDerivatives {
     Vector q, v, a, mu, out, out2;
     Matrix block, block2;
   };
-  // Constraint i's G at q (q gathered into its buffers' q), in its buffers.
-  Eigen::Block<Matrix> local_jacobian(std::size_t i, const VectorView& q, double t);
+  // visit(ConstraintAt&) for every constraint, q (and v, a where not null)
+  // gathered into its buffers (sparse_derivatives.cpp).
+  struct ConstraintAt;
+  template <class F>
+  void for_each_constraint(const VectorView& q, const VectorView* v, const VectorView* a,
+                           F&& visit);
   const System& system_;
   std::vector<char> skip_;  // per constraint row
   std::vector<Local> potentials_, forces_, constraints_;
