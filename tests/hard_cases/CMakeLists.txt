@@ -23,16 +23,14 @@ if(HAMILTON_STABILITY_FULL)
 endif()
 
 # The same cases on the composed 4th-order step and on the adaptive step
-# (HAMILTON_HARD_CASE_STEP, hard_case_support.hpp). Order 4 in the suite (12 s),
+# (HAMILTON_HARD_CASE_STEP, hard_case_support.hpp). Order 4 in the suite (3 s),
 # the falling chains and every adaptive case (rtol 1e-8 resolves the fast
-# modes: 20-100 s each) under the label `long`. The stiff spring chain is
-# left out of the adaptive set: resolving its 0.35 ms period over 10 s takes
-# ~1e6 steps (96 s), and the energy, exact per step, then carries 3e-10 of
-# accumulated round-off, above the case's 1e-10 bound for its 1000 steps.
+# modes) under the label `long`. The adaptive stiff spring chain runs 1 s
+# (2.4e4 steps), its energy bound growing with the square root of the steps.
 set(hard_cases_on_other_steps
-  "HardCase.FourBarThroughToggle:HardCase.MassRatio1e6:HardCase.ChaoticDoublePendulum")
+  "HardCase.FourBarThroughToggle:HardCase.MassRatio1e6:HardCase.ChaoticDoublePendulum:HardCase.StiffSpringChain")
 gtest_discover_tests(test_hard_cases TEST_PREFIX "order4." DISCOVERY_TIMEOUT 60
-  TEST_FILTER "${hard_cases_on_other_steps}:HardCase.StiffSpringChain"
+  TEST_FILTER "${hard_cases_on_other_steps}"
   PROPERTIES ENVIRONMENT HAMILTON_HARD_CASE_STEP=order4)
 gtest_discover_tests(test_hard_cases TEST_PREFIX "adaptive." DISCOVERY_TIMEOUT 60
   TEST_FILTER "${hard_cases_on_other_steps}"

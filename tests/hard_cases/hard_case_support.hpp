@@ -101,6 +101,12 @@ struct Outcome {
   std::string description;
 };
 
+// The variant: "", order4, adaptive or reduced.
+inline std::string hard_case_step() {
+  const char* v = std::getenv("HAMILTON_HARD_CASE_STEP");
+  return v ? v : "";
+}
+
 // Runs `model` with its own settings and the given scheme, dt and duration.
 // The scheme of a case. HAMILTON_HARD_CASE_STEP=order4 | adaptive: the same
 // cases on the composed 4th-order step, or adaptive (CMakeLists.txt here).
@@ -108,10 +114,10 @@ inline SchemeSpec hard_case_spec(const Model& model, const std::string& scheme) 
   SchemeSpec spec;
   spec.name = scheme;
   spec.newton = model.simulation.newton;
-  if (const char* v = std::getenv("HAMILTON_HARD_CASE_STEP"); v && scheme == "endpoint") {
-    if (std::string(v) == "order4") spec.order = 4;
-    if (std::string(v) == "adaptive") spec.adaptive = true;
-    if (std::string(v) == "reduced") spec.formulation = "reduced";  // reduced_scheme.hpp
+  if (const std::string v = hard_case_step(); scheme == "endpoint") {
+    if (v == "order4") spec.order = 4;
+    if (v == "adaptive") spec.adaptive = true;
+    if (v == "reduced") spec.formulation = "reduced";  // reduced_scheme.hpp
   }
   return spec;
 }
@@ -119,8 +125,7 @@ inline SchemeSpec hard_case_spec(const Model& model, const std::string& scheme) 
 // Newton solves in one endpoint step of the variant: 1, the composition's 5
 // sub-steps, or 3 x 5 for an adaptive step (whole and two halves).
 inline int newton_solves_per_step() {
-  const char* v = std::getenv("HAMILTON_HARD_CASE_STEP");
-  const std::string step = v ? v : "";
+  const std::string step = hard_case_step();
   return step == "order4" ? 5 : step == "adaptive" ? 15 : 1;
 }
 

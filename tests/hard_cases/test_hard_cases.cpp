@@ -152,7 +152,10 @@ TEST(HardCase, StiffSpringChain) {
     return Vector(0.5 * mass *
                   (b.array().square() + modes.eigenvalues().array() * a.array().square()));
   };
-  const double T = run_length(10.0, 100.0);
+  // The adaptive step (rtol 1e-8) resolves the 0.35 ms period, about 2.4e4
+  // steps per simulated second: its CI run is 1 s.
+  const bool adaptive = hard_case_step() == "adaptive";
+  const double T = adaptive ? run_length(1.0, 100.0) : run_length(10.0, 100.0);
   const double w_max = std::sqrt(modes.eigenvalues().maxCoeff());
   report("stiff chain", "fastest_period_s", 2 * M_PI / w_max);
   report("stiff chain", "dt_over_fastest_period", 0.01 * w_max / (2 * M_PI));
@@ -175,12 +178,17 @@ TEST(HardCase, StiffSpringChain) {
   on.enabled = true;
   const Outcome r = run(m, "endpoint", 0.01, T, &last, on);
   ASSERT_TRUE(r.summary.completed) << failure_reason(r.summary);
-  EXPECT_LT(r.summary.energy.max_abs, 1e-10);
+  // Each step conserves the energy to round-off, which accumulates as a
+  // random walk: 1e-10 for the fixed step's 1000 steps, growing as the
+  // square root of the steps taken (the adaptive step's 2.4e4 per second).
+  const double steps = double(std::max(r.summary.steps, r.summary.internal_steps));
+  EXPECT_LT(r.summary.energy.max_abs, 1e-10 * std::sqrt(std::max(1.0, steps / 1000.0)));
   const Vector E0 = modal_energies(m.initial.state);
   const Vector E1 = modal_energies(last.s);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(E1[i], E0[i], 1e-9 * E0.sum()) << "mode " << i;
   report("stiff chain", "max_dE", r.summary.energy.max_abs);
   report("stiff chain", "step_reductions", double(r.summary.step_reductions));
+  report("stiff chain", "steps", steps);
   report("stiff chain", "fast_mode_energy_change_rel", std::abs(E1[2] - E0[2]) / E0.sum());
 }
 
