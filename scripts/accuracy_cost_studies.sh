@@ -3,9 +3,9 @@
 # (the reference is the order-4 endpoint step extrapolated: its --reference-dt
 # sits where its error is far below the runs', above its round-off floor)
 # docs/accuracy-cost/<model>/. Run from the repo root after building
-# (cmake --build build). The five take about 2.2 minutes on the 2-core
-# machine at load ~1 (bowl 2 s ... 10-link chain 86 s, 2026-12-15); pass
-# model names (bowl S2 S3 S3_50 S4 ur5) to run only some.
+# (cmake --build build). All six take about 30 minutes on the 2-core
+# machine at load ~12 (bowl 2 min ... 50-rod chain 15 min, 2026-12-18);
+# pass model names (bowl S2 S3 S3_50 S4 ur5) to run only some.
 set -euo pipefail
 sim=${MULTIBODY_SIM:-build/apps/multibody-sim/multibody-sim}
 out=docs/accuracy-cost
@@ -33,8 +33,11 @@ for m in "${models[@]}"; do
            --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9 ;;
     S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.005,0.000625 \
           --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
-    S3_50) run S3_chain_N50 models/S3_chain_N50.yaml --duration 1 --dt-range 0.005,0.000625 \
-          --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
+    # The 50-rod chain (3.3 ms per endpoint step): three step sizes, and
+    # midpoint left out (it diverges on the chains, docs/accuracy-cost.md).
+    S3_50) run S3_chain_N50 models/S3_chain_N50.yaml --duration 1 --dt-range 0.005,0.00125 \
+          --reference-dt 0.00125 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 \
+          --schemes endpoint,endpoint-o4,endpoint-o6,endpoint-o8,endpoint-adaptive,cvode,cvode-bdf,ida ;;
     *) echo "unknown model '$m' (bowl S2 S3 S3_50 S4 ur5)" >&2; exit 2 ;;
   esac
 done

@@ -19,7 +19,7 @@ schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 midpoint'
 colours = '#9400d3 #cc79a7 #882255 #332288 #009e73'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:5 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i), a * (x / h0) with lines dt 2 lw 2 lc 'gray40' title 'order 1 (through midpoint)', a * (x / h0)**2 with lines dt 3 lw 2 lc 'black' title 'order 2'
 set ylabel 'max |G v| (velocity constraint)'
-a = 6.572968e-05; h0 = 5.000000e-04
+a = 6.572973e-05; h0 = 5.000000e-04
 schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 midpoint'
 colours = '#9400d3 #cc79a7 #882255 #332288 #009e73'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:7 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i), a * (x / h0) with lines dt 2 lw 2 lc 'gray40' title 'order 1 (through endpoint)', a * (x / h0)**2 with lines dt 3 lw 2 lc 'black' title 'order 2'
