@@ -6,7 +6,7 @@ add_test(NAME study_quick_bowl_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${study_
 set_tests_properties(study_quick_bowl_clean PROPERTIES FIXTURES_SETUP study_quick_clean)
 add_test(NAME study_quick_bowl COMMAND multibody-sim --log-level warn study
   ${PROJECT_SOURCE_DIR}/models/bowl.yaml --quick --out-dir ${study_quick_dir}
-  --schemes endpoint,endpoint-o4,endpoint-adaptive,midpoint,implicit,cvode,cvode-bdf,ida)
+  --schemes endpoint,endpoint-o4,endpoint-o4-reduced,endpoint-adaptive,midpoint,implicit,cvode,cvode-bdf,ida)
 set_tests_properties(study_quick_bowl PROPERTIES
   FIXTURES_REQUIRED study_quick_clean FIXTURES_SETUP study_quick)
 

@@ -75,9 +75,9 @@ std::vector<Row> StudyQuick::rows_;
 
 TEST_F(StudyQuick, WritesTableSummaryAndPlots) {
   ASSERT_TRUE(fs::exists(dir_ / "study.csv")) << dir_;
-  // 4 step sizes for endpoint, endpoint-o4, midpoint, implicit; 3 tolerances
-  // for endpoint-adaptive, cvode, cvode-bdf, ida.
-  EXPECT_EQ(rows_.size(), 4u * 4u + 4u * 3u);
+  // 4 step sizes for endpoint, endpoint-o4, endpoint-o4-reduced, midpoint,
+  // implicit; 3 tolerances for endpoint-adaptive, cvode, cvode-bdf, ida.
+  EXPECT_EQ(rows_.size(), 5u * 4u + 4u * 3u);
   EXPECT_TRUE(fs::exists(dir_ / "study_summary.txt"));
   if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
   for (const char* png : {"wp_trajectory.png", "wp_energy.png", "wp_constraint.png",
@@ -100,6 +100,22 @@ TEST_F(StudyQuick, EndpointOrder4IsFourthOrderWithExactEnergyAndConstraint) {
       EXPECT_LT(num(r, "energy_max_abs"), 1e-13) << scheme;
       EXPECT_LT(num(r, "position_max_abs"), 1e-14) << scheme;
     }
+}
+
+// The reduced rows solve the same discrete equations by other unknowns: the
+// same trajectory errors (to the Newton tolerance), the invariants exact.
+TEST_F(StudyQuick, ReducedOrder4RowsMatchTheAugmentedOnes) {
+  const auto augmented = of("endpoint-o4");
+  const auto reduced = of("endpoint-o4-reduced");
+  ASSERT_EQ(reduced.size(), augmented.size());
+  for (std::size_t i = 0; i < reduced.size(); ++i) {
+    EXPECT_EQ(reduced[i].at("completed"), "true");
+    EXPECT_NEAR(num(reduced[i], "traj_err_final"), num(augmented[i], "traj_err_final"),
+                1e-3 * num(augmented[i], "traj_err_final") + 1e-12)
+        << "dt " << reduced[i].at("dt");
+    EXPECT_LT(num(reduced[i], "energy_max_abs"), 1e-13);
+    EXPECT_LT(num(reduced[i], "position_max_abs"), 1e-14);
+  }
 }
 
 TEST_F(StudyQuick, EndpointIsSecondOrderWithExactEnergyAndConstraint) {
