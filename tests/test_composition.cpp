@@ -107,6 +107,25 @@ std::vector<std::string> every_model() {
 
 class EveryModel : public testing::TestWithParam<std::string> {};
 
+// Steps s forward by the model's dt, then back by the same: it must return
+// to its start to round-off: eps |q| in the positions, amplified 2/|h_sub|
+// in v2 = 2 dq/h_sub - v1 for the shortest sub-step h_sub = shortest * h.
+void expect_forward_then_back_returns(Simulation& s, double shortest) {
+  const State start = s.state();
+  // The model's dt; the stiff spring chain's Newton needs a step below its
+  // 0.3 ms period (it runs with step reduction).
+  const double dt = s.options().dt;
+  double h = dt;
+  while (!s.step(h).ok() && h > 1e-3 * dt) h /= 8;
+  ASSERT_TRUE(s.step(-h).ok());
+  const double q_scale = std::max(1.0, start.q.cwiseAbs().maxCoeff());
+  const double v_scale = std::max(1.0, start.v.cwiseAbs().maxCoeff()) + q_scale / (shortest * h);
+  const double eps = std::numeric_limits<double>::epsilon();
+  EXPECT_LE((s.state().q - start.q).cwiseAbs().maxCoeff(), 64 * eps * q_scale);
+  EXPECT_LE((s.state().v - start.v).cwiseAbs().maxCoeff(), 64 * eps * v_scale);
+  EXPECT_NEAR(s.time(), start.t, 1e-15);
+}
+
 // advance(h) then advance(-h) returns to the start: the step's adjoint is
 // itself, the premise of the compositions.
 TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
@@ -116,19 +135,7 @@ TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
   o.scheme.order = 2;
   o.scheme.adaptive = false;
   Simulation s(load_model(GetParam()), o);
-  const State start = s.state();
-  // The model's dt; the stiff spring chain's Newton needs a step below its
-  // 0.3 ms period (it runs with step reduction).
-  double h = o.dt;
-  while (!s.step(h).ok() && h > 1e-3 * o.dt) h /= 8;
-  ASSERT_TRUE(s.step(-h).ok());
-  // Round-off: eps |q| in the positions, amplified 2/h in v2 = 2 dq/h - v1.
-  const double q_scale = std::max(1.0, start.q.cwiseAbs().maxCoeff());
-  const double v_scale = std::max(1.0, start.v.cwiseAbs().maxCoeff()) + q_scale / h;
-  const double eps = std::numeric_limits<double>::epsilon();
-  EXPECT_LE((s.state().q - start.q).cwiseAbs().maxCoeff(), 64 * eps * q_scale);
-  EXPECT_LE((s.state().v - start.v).cwiseAbs().maxCoeff(), 64 * eps * v_scale);
-  EXPECT_NEAR(s.time(), start.t, 1e-15);
+  expect_forward_then_back_returns(s, 1.0);
 }
 
 // The same on the reduced endpoint step (reduced_scheme.hpp), plain and as
@@ -149,21 +156,10 @@ TEST_P(EveryModel, ReducedStepAndComposedStepsForwardThenBackReturnToTheState) {
     Simulation s(load_model(GetParam()), o);
     ASSERT_NE(s.scheme().description().find("reduced"), std::string::npos)
         << s.scheme().description();
-    const State start = s.state();
-    double h = o.dt;
-    while (!s.step(h).ok() && h > 1e-3 * o.dt) h /= 8;
-    ASSERT_TRUE(s.step(-h).ok());
-    // As above, the amplification 2/|h_sub| of the shortest sub-step's
-    // (0.28 h for order 4).
-    double shortest = 1.0;
+    double shortest = 1.0;  // 0.28 for order 4
     for (const double g : composition_for_order(order).gamma)
       shortest = std::min(shortest, std::abs(g));
-    const double q_scale = std::max(1.0, start.q.cwiseAbs().maxCoeff());
-    const double v_scale = std::max(1.0, start.v.cwiseAbs().maxCoeff()) + q_scale / (shortest * h);
-    const double eps = std::numeric_limits<double>::epsilon();
-    EXPECT_LE((s.state().q - start.q).cwiseAbs().maxCoeff(), 64 * eps * q_scale);
-    EXPECT_LE((s.state().v - start.v).cwiseAbs().maxCoeff(), 64 * eps * v_scale);
-    EXPECT_NEAR(s.time(), start.t, 1e-15);
+    expect_forward_then_back_returns(s, shortest);
   }
 }
 
