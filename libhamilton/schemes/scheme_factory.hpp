@@ -36,19 +36,20 @@ struct SchemeSpec {
   /// endpoint: adaptive step size with rtol/atol (adaptive_scheme.hpp); dt is then
   /// the output interval.
   bool adaptive = false;
-  /// endpoint: auto (the default: reduced_formulation_rule() on a plain
-  /// step, else augmented, silently), augmented (all rows with multipliers)
-  /// or reduced (the tree's rows eliminated, reduced_scheme.hpp; a warning
-  /// when it does not apply).
+  /// endpoint (any order, adaptive too): auto (the default:
+  /// reduced_formulation_rule(), else augmented, silently), augmented (all
+  /// rows with multipliers) or reduced (the tree's rows eliminated,
+  /// reduced_scheme.hpp; a warning when it does not apply).
   std::string formulation = "auto";
   /// The reduced step recovers the eliminated rows' multipliers after each
   /// step (reactions); a caller that reads none may turn it off.
   bool multipliers = true;
 };
 
-/// auto: whether the reduced step runs on `system` (a plain endpoint step):
-/// the measured rule of docs/performance.md (at most 12 bodies, where it
-/// applies, and a rigid body's own rows to eliminate).
+/// auto: whether the reduced step runs on `system` (the endpoint step, plain
+/// or as the sub-steps of a composed or adaptive one): the measured rule of
+/// docs/performance.md (at most 12 bodies, where it applies, and a rigid
+/// body's own rows to eliminate).
 bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();
