@@ -7,7 +7,7 @@
 namespace hamilton {
 
 CoulombFriction::CoulombFriction(const System& system)
-    : system_(system), tangent_(static_cast<std::size_t>(system.unilateral_row_count()), 0) {
+    : tangent_(static_cast<std::size_t>(system.unilateral_row_count()), 0) {
   const auto& list = system.unilateral_constraints();
   for (std::size_t c = 0; c < list.size(); ++c) {
     const Constraint& con = *list[c];

@@ -73,7 +73,6 @@ class CoulombFriction {
     int to_slide = 1, to_stick = 1;  // switches left in this step
   };
   void slip(const Contact& c, const State& start, const State& end, double s[2]) const;
-  const System& system_;
   std::vector<Contact> contacts_;
   std::vector<char> tangent_;
 };
