@@ -75,8 +75,8 @@ TEST(Cli, SummaryToStdout) {
 }
 
 // The endpoint step's unknowns: auto (the default) runs the reduced step on
-// a small tree and the summary says so; where it cannot (contacts, a
-// composed step) auto falls back without a word, and an explicit reduced
+// a small tree and the summary says so; where it cannot (contacts, the
+// midpoint scheme) auto falls back without a word, and an explicit reduced
 // warns why.
 TEST(Cli, FormulationAutoByDefaultAndItsFallbacks) {
   const std::string pendulum = "run " + model("S2_double_pendulum.yaml") + " --duration 0.05";
@@ -89,8 +89,8 @@ TEST(Cli, FormulationAutoByDefaultAndItsFallbacks) {
   r = sim(pendulum + " --formulation augmented --summary-json -");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_THAT(description(r), Not(HasSubstr("reduced")));
-  for (const std::string& quiet :
-       {"run " + model("bouncing_ball.yaml") + " --duration 0.05 -q", pendulum + " --order 4 -q"}) {
+  for (const std::string& quiet : {"run " + model("bouncing_ball.yaml") + " --duration 0.05 -q",
+                                   pendulum + " --scheme midpoint -q"}) {
     r = sim(quiet);
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_THAT(r.out, Not(HasSubstr("[warning]"))) << quiet;
