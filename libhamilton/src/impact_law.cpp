@@ -10,6 +10,9 @@ FactoredMass::FactoredMass(const Matrix& mass)
     : llt(mass), norm_inf(mass.cwiseAbs().rowwise().sum().maxCoeff()) {}
 
 ImpactLaw::ImpactLaw(const FactoredMass& mass, Matrix held) : mass_(mass), held_(std::move(held)) {
+  // No held rows (a free body): nothing to project on, and Eigen's
+  // triangular solve must not see an empty right-hand side.
+  if (held_.rows() == 0) return;
   minv_ht_ = mass.llt.solve(held_.transpose());
   schur_.compute(held_ * minv_ht_);
 }
