@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "contact_yaml.hpp"
 #include "frame_yaml.hpp"
 #include "hamilton/errors.hpp"
 
@@ -53,12 +54,8 @@ std::unique_ptr<Constraint> build_sphere_contact(YamlMap& node, const std::strin
   };
   const double r_A = radius("radius_A"), r_B = radius("radius_B");
   if (!(r_A + r_B > 0.0)) s.where.fail("give 'radius_A' or 'radius_B' (m): both are 0");
-  double e = 0.0;
-  if (auto f = node.optional("restitution")) {
-    e = f->number();
-    if (!(e >= 0.0 && e <= 1.0)) f->fail("restitution must be in [0, 1]");
-  }
-  return std::make_unique<SphereContact>(name, s.A, point_A, r_A, s.B, point_B, r_B, e);
+  return std::make_unique<SphereContact>(name, s.A, point_A, r_A, s.B, point_B, r_B,
+                                         read_restitution(node));
 }
 
 }  // namespace
@@ -78,9 +75,7 @@ HAMILTON_COMPONENT_TYPE(joint, sphere_contact) {
       {"point_B", "m", "[0, 0, 0]", "the centre of B's sphere, in B's frame"},
       {"radius_A", "m", "0", "A's sphere (0: a point)"},
       {"radius_B", "m", "0", "B's sphere (0: a point); radius_A + radius_B > 0"},
-      {"restitution", "", "0",
-       "Newton's coefficient e in [0, 1]: the normal relative velocity after an impact is -e "
-       "times that before (1: elastic, energy kept exactly; 0: plastic)"},
+      restitution_field(),
   };
   t.build_joint = build_sphere_contact;
   const std::string bodies =
