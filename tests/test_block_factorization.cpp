@@ -56,7 +56,9 @@ NewtonMatrix newton_matrix(const Model& model, unsigned seed) {
   int next = n;
   for (int r = 0; r < model.system.constraint_count(); ++r)
     if (!dropped.count(r)) y_row[static_cast<std::size_t>(r)] = next++;
-  EXPECT_EQ(next, size);
+  // The unilateral rows' multipliers follow (contacts, joint limits): each a
+  // block of its own, which unknown_blocks() gives what no row claims.
+  EXPECT_EQ(next + model.system.unilateral_row_count(), size);
   out.blocks = unknown_blocks(model.system, y_row, size);
   return out;
 }
@@ -169,6 +171,19 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ModelMatrices,
                                            "spatial_fourbar.yaml", "slider_crank.yaml", "bowl.yaml",
                                            "bowl_rigid_body.yaml", "panda_dampers.yaml"),
                          test_name);
+
+// A block map with an unknown left out (-1) is refused with its reason; it
+// indexed the per-block tables out of range (the Panda with its URDF limits,
+// whose limit rows' multipliers the map had left out, crashed here).
+TEST(BlockFactorization, UnknownWithoutABlockIsRefused) {
+  const NewtonMatrix m = newton_matrix(model_for("panda_dampers.yaml"), 1);
+  ASSERT_GT(model_for("panda_dampers.yaml").system.unilateral_row_count(), 0);
+  for (int b : m.blocks) EXPECT_GE(b, 0);
+  std::vector<int> blocks = m.blocks;
+  blocks.back() = -1;
+  EXPECT_THROW(JacobianMatrix(int(m.dense.rows()), m.entries, Storage::Block, blocks),
+               std::logic_error);
+}
 
 // The block factorization's symbolic analysis of m's pattern (the diagonal
 // always included, as JacobianMatrix does).

@@ -5,6 +5,7 @@
 #include <limits>
 #include <set>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 namespace hamilton {
@@ -99,6 +100,13 @@ BlockFactorization::BlockFactorization(int size, const int* col_starts, const in
     : col_starts_(col_starts), row_indices_(row_indices) {
   if (static_cast<int>(block_of.size()) != size)
     throw std::logic_error("BlockFactorization: one block per unknown expected");
+  // An unknown without a block (-1: a row the caller's map left out) would
+  // index every per-block table out of range.
+  for (int i = 0; i < size; ++i)
+    if (block_of[static_cast<std::size_t>(i)] < 0)
+      throw std::logic_error("BlockFactorization: unknown " + std::to_string(i) +
+                             " has no block (block " +
+                             std::to_string(block_of[static_cast<std::size_t>(i)]) + ")");
   const int blocks = size == 0 ? 0 : 1 + *std::max_element(block_of.begin(), block_of.end());
   const auto ublocks = static_cast<std::size_t>(blocks);
   size_of_.assign(ublocks, 0);

@@ -80,15 +80,8 @@ std::vector<std::pair<int, int>> StepAssembler::pattern() const {
   return e;
 }
 
-// A unilateral row's multiplier is a block of its own.
-std::vector<int> StepAssembler::blocks() const {
-  std::vector<int> b = unknown_blocks(sys_, y_row_, size_);
-  int next = 0;
-  for (int x : b) next = std::max(next, x + 1);
-  for (int& x : b)
-    if (x < 0) x = next++;
-  return b;
-}
+// A unilateral row's multiplier is a block of its own (unknown_blocks.hpp).
+std::vector<int> StepAssembler::blocks() const { return unknown_blocks(sys_, y_row_, size_); }
 
 void StepAssembler::bind(const JacobianMatrix& J) {
   bodies_.clear();

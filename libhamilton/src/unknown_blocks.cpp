@@ -33,6 +33,10 @@ std::vector<int> unknown_blocks(const System& system, const std::vector<int>& y_
     }
     if (own < 0 && any) ++next;
   }
+  // What no body or constraint row claims (a unilateral row's multiplier)
+  // is a block of its own.
+  for (int& b : block)
+    if (b < 0) b = next++;
   return block;
 }
 
