@@ -15,6 +15,7 @@ add_library(hamilton_core
   src/composition.cpp
   src/composed_scheme.cpp
   src/contact_scheme.cpp
+  src/unilateral_guard.cpp
   src/impact_law.cpp
   src/coulomb_friction.cpp
   src/adaptive_scheme.cpp

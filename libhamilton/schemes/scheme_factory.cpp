@@ -8,6 +8,7 @@
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/logging.hpp"
 #include "hamilton/reduced_scheme.hpp"
+#include "hamilton/unilateral_guard.hpp"
 #include "ida_scheme.hpp"
 #include "implicit_scheme.hpp"
 
@@ -43,15 +44,18 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
   const int order = spec.order.value_or(spec.adaptive ? 4 : 2);
   const bool composed = order != 2 || !spec.composition.empty();
   const bool unilateral = system.unilateral_row_count() > 0;
-  if (unilateral && (spec.name != "endpoint" || composed || spec.adaptive))
-    throw ModelError(
-        "contacts and joint limits run on the endpoint scheme of order 2 at fixed steps "
-        "(impacts are located inside its steps), not on '" +
-        spec.name + (composed ? " of order " + std::to_string(order) : std::string()) +
-        (spec.adaptive ? " adaptive" : "") + "'");
   if ((composed || spec.adaptive) && spec.name != "endpoint")
     throw ModelError("order, composition and adaptive steps apply to the endpoint scheme, not '" +
                      spec.name + "'");
+  // A scheme that cannot hold contacts and joint limits runs until one is
+  // reached (unilateral_guard.hpp).
+  const auto guarded = [&](std::unique_ptr<Scheme> s,
+                           const std::string& why) -> std::unique_ptr<Scheme> {
+    if (!unilateral) return s;
+    return std::make_unique<UnilateralGuard>(system, std::move(s),
+                                             "the " + spec.name + " scheme" + why);
+  };
+  const std::string baseline = " (a baseline without unilateral rows)";
   if (spec.name == "endpoint" || spec.name == "midpoint") {
     HamiltonOptions o;
     o.placement =
@@ -61,6 +65,19 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
         spec.formulation != "auto")
       throw ModelError("unknown formulation '" + spec.formulation +
                        "' (augmented, reduced or auto)");
+    // Contacts and joint limits: the endpoint step of order 2 holds them
+    // (the contact scheme, over the augmented step: the reduced one has no
+    // switchable unilateral rows, and refuses them, so composed and adaptive
+    // steps take augmented sub-steps too); every other scheme runs until one
+    // is reached (unilateral_guard.hpp).
+    if (unilateral && spec.name == "endpoint" && !composed && !spec.adaptive) {
+      if (spec.formulation == "reduced")
+        logger()->warn(
+            "formulation reduced does not apply (contacts and joint limits run on the augmented "
+            "step): the augmented step runs");
+      return std::make_unique<ContactScheme>(system, o);
+    }
+
     // The endpoint step itself, or the one each sub-step of a composed or
     // adaptive step takes: reduced where asked for and applicable.
     std::unique_ptr<EndpointStep> step;
@@ -78,19 +95,23 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
         step = std::make_unique<ReducedScheme>(system, r);
       }
     }
-    // (reduced_not_applicable() refuses unilateral rows: no step yet then)
-    if (unilateral) return std::make_unique<ContactScheme>(system, o);
     if (!step) step = std::make_unique<HamiltonScheme>(system, o);
-    if (!composed && !spec.adaptive) return step;
+    if (!composed && !spec.adaptive)
+      return guarded(std::move(step), " (the active set runs on the endpoint step)");
     const Composition& c = spec.composition.empty() ? composition_for_order(order)
                                                     : composition_named(spec.composition);
-    if (!spec.adaptive) return std::make_unique<ComposedScheme>(std::move(step), c);
+    const std::string sub_steps =
+        (spec.adaptive ? std::string(", adaptive,") : " of order " + std::to_string(order)) +
+        " (its sub-steps locate no impacts)";
+    if (!spec.adaptive)
+      return guarded(std::make_unique<ComposedScheme>(std::move(step), c), sub_steps);
     AdaptiveOptions a;
     if (spec.rtol) a.rtol = *spec.rtol;
     a.atol = spec.atol ? *spec.atol : a.rtol / 100.0;
-    return std::make_unique<AdaptiveScheme>(std::move(step), c, a);
+    return guarded(std::make_unique<AdaptiveScheme>(std::move(step), c, a), sub_steps);
   }
-  if (spec.name == "implicit") return std::make_unique<ImplicitScheme>(system, spec.newton);
+  if (spec.name == "implicit")
+    return guarded(std::make_unique<ImplicitScheme>(system, spec.newton), baseline);
   if (spec.name == "cvode") {
     CvodeOptions o;
     if (spec.cvode_method == "bdf")
@@ -99,7 +120,7 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
       throw ModelError("unknown CVODE method '" + spec.cvode_method + "' (adams or bdf)");
     if (spec.rtol) o.rtol = *spec.rtol;
     if (spec.atol) o.atol = *spec.atol;
-    return std::make_unique<CvodeScheme>(system, o);
+    return guarded(std::make_unique<CvodeScheme>(system, o), baseline);
   }
   if (spec.name == "ida") {
     IdaOptions o;
@@ -109,7 +130,7 @@ std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec
       throw ModelError("unknown IDA form '" + spec.ida_form + "' (index2 or ggl)");
     if (spec.rtol) o.rtol = *spec.rtol;
     if (spec.atol) o.atol = *spec.atol;
-    return std::make_unique<IdaScheme>(system, o);
+    return guarded(std::make_unique<IdaScheme>(system, o), baseline);
   }
   std::string list;
   for (const auto& n : scheme_names()) list += (list.empty() ? "" : ", ") + n;

@@ -9,6 +9,11 @@
 //   implicit  minimal coordinates, constraint substituted (surface particle)
 //   cvode     ODE baseline (SUNDIALS CVODE, Adams or BDF)
 //   ida       index-2 DAE baseline (SUNDIALS IDA)
+//
+// Contacts and joint limits are held by the endpoint step of order 2 (the
+// contact scheme over the augmented step); every other scheme, and the
+// composed and adaptive endpoint steps, run a system that has them until
+// one is reached, and stop there with its name (unilateral_guard.hpp).
 
 #include <memory>
 #include <optional>

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "hamilton/errors.hpp"
+#include "hamilton/unilateral_guard.hpp"
 
 namespace hamilton {
 
@@ -32,7 +33,8 @@ ContactScheme::ContactScheme(const System& system, const HamiltonOptions& option
 
 std::string ContactScheme::description() const {
   return step_.description() + ", " + std::to_string(scale_.size()) +
-         " unilateral rows (active set at step ends, impacts located in the step)";
+         " unilateral rows (active set at step ends, impacts located in the step; on the "
+         "augmented step: the reduced one has no unilateral rows to switch)";
 }
 
 double ContactScheme::gap_m(int row, const Vector& phi) const {
@@ -90,6 +92,7 @@ void ContactScheme::compute_rates(const State& s, Vector& rate) const {
 }
 
 void ContactScheme::initialize(const State& s0) {
+  check_unilateral_start(system_, s0, options_.touch_tolerance);
   step_.initialize(s0);
   mass_ = FactoredMass(system_.mass_matrix());
   const int u = system_.unilateral_row_count();
@@ -98,17 +101,8 @@ void ContactScheme::initialize(const State& s0) {
   compute_gaps(s0, phi_);
   tally_ = ContactTally{};
   tally_.min_gap = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < u; ++r) {
-    if (!is_gap(r)) continue;
-    const double g = gap_m(r, phi_);
-    if (!(g >= -options_.touch_tolerance)) {
-      const EquationOrigin o = system_.unilateral_origin(r);
-      throw ModelError("joint '" + o.component + "' (" + o.equation + ") starts penetrating by " +
-                       std::to_string(-g) + " m at t = " + std::to_string(s0.t) +
-                       " s: move the bodies apart so that every gap is >= 0");
-    }
-    tally_.min_gap = std::min(tally_.min_gap, g);
-  }
+  for (int r = 0; r < u; ++r)
+    if (is_gap(r)) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
   // Every row starts inactive: a body resting on a contact presses into it
   // in the first step and is taken into the active set there.
   for (int r = 0; r < u; ++r) step_.set_unilateral_active(r, false);

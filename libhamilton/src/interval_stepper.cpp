@@ -19,9 +19,12 @@ Failure make_failure(const StepReport& r, double t, long step) {
 }
 
 // A SUNDIALS failure comes from its own step control: halving the output
-// interval would not change it. Newton failures of a fixed step do depend
-// on the step size, and leave the scheme's state as it was.
-bool retryable(StepStatus s) { return s != StepStatus::SolverError && s != StepStatus::Ok; }
+// interval would not change it, nor would it keep a scheme that cannot hold
+// a contact from reaching it. Newton failures of a fixed step do depend on
+// the step size, and leave the scheme's state as it was.
+bool retryable(StepStatus s) {
+  return s != StepStatus::SolverError && s != StepStatus::ContactReached && s != StepStatus::Ok;
+}
 
 }  // namespace
 

@@ -11,6 +11,7 @@ const char* to_string(StepStatus s) {
     case StepStatus::NonFinite: return "non-finite values";
     case StepStatus::SolverError: return "integrator error";
     case StepStatus::Interrupted: return "interrupted";
+    case StepStatus::ContactReached: return "contact or joint limit reached";
   }
   return "unknown";
 }

@@ -38,6 +38,7 @@ void bind_values(py::module_& m) {
       .value("Singular", hamilton::StepStatus::Singular)
       .value("NonFinite", hamilton::StepStatus::NonFinite)
       .value("SolverError", hamilton::StepStatus::SolverError)
+      .value("ContactReached", hamilton::StepStatus::ContactReached)
       .def("__str__", [](hamilton::StepStatus s) { return hamilton::to_string(s); });
 
   py::class_<hamilton::State> state(m, "State", R"doc(

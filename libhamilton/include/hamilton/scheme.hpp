@@ -17,7 +17,18 @@ struct EnergyAccount;
 
 /// How a step ended: Ok, or the kind of failure.
 /// Interrupted: the run was asked to stop (RunOptions::cancel), not a numerical failure.
-enum class StepStatus { Ok, NotConverged, Diverged, Singular, NonFinite, SolverError, Interrupted };
+/// ContactReached: a contact or joint limit the scheme cannot hold was
+/// reached (unilateral_guard.hpp).
+enum class StepStatus {
+  Ok,
+  NotConverged,
+  Diverged,
+  Singular,
+  NonFinite,
+  SolverError,
+  Interrupted,
+  ContactReached
+};
 /// "ok", "not converged", ... as printed in reasons and summaries.
 const char* to_string(StepStatus s);
 
