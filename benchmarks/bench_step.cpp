@@ -19,6 +19,7 @@
 #include "hamilton/reduced_scheme.hpp"
 #include "model/chain_model.hpp"
 #include "model/load_model.hpp"
+#include "model/urdf_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 
 namespace {
@@ -32,11 +33,19 @@ const Model& model_named(const std::string& name) {
   static std::map<std::string, std::unique_ptr<Model>> cache;
   auto& slot = cache[name];
   if (!slot) {
-    if (name.rfind("chain", 0) == 0)
+    if (name.rfind("chain", 0) == 0) {
       slot = std::make_unique<Model>(hamilton::make_chain_model(std::stoi(name.substr(5))));
-    else
+    } else if (name.ends_with(".urdf")) {
+      // The robots from their reference pose, which the Panda's joint 4
+      // limits exclude: their step costs without the stops.
+      hamilton::UrdfOptions o;
+      o.joint_limits = false;
+      slot = std::make_unique<Model>(
+          hamilton::load_urdf_model(std::string(HAMILTON_MODELS_DIR) + "/" + name, o));
+    } else {
       slot = std::make_unique<Model>(
           hamilton::load_model(std::string(HAMILTON_MODELS_DIR) + "/" + name));
+    }
   }
   return *slot;
 }

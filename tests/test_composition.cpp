@@ -19,6 +19,7 @@
 #include "hamilton/reduced_scheme.hpp"
 #include "hamilton/simulation.hpp"
 #include "model/load_model.hpp"
+#include "model/urdf_loader.hpp"
 
 namespace hamilton {
 namespace {
@@ -107,6 +108,16 @@ std::vector<std::string> every_model() {
 
 class EveryModel : public testing::TestWithParam<std::string> {};
 
+// The model of a file; a bare URDF robot without its joint limits: the
+// Panda's reference pose is outside joint 4's range, which a run refuses
+// (docs/urdf.md), and these tests are of the step, from the file's pose.
+Model model_of_file(const std::string& path) {
+  if (std::filesystem::path(path).extension() != ".urdf") return load_model(path);
+  UrdfOptions o;
+  o.joint_limits = false;
+  return load_urdf_model(path, o);
+}
+
 // Steps s forward by the model's dt, then back by the same: it must return
 // to its start to round-off: eps |q| in the positions, amplified 2/|h_sub|
 // in v2 = 2 dq/h_sub - v1 for the shortest sub-step h_sub = shortest * h.
@@ -129,12 +140,11 @@ void expect_forward_then_back_returns(Simulation& s, double shortest) {
 // advance(h) then advance(-h) returns to the start: the step's adjoint is
 // itself, the premise of the compositions.
 TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
-  Simulation sim = Simulation::load(GetParam());
-  SimulationOptions o = sim.options();
+  SimulationOptions o = Simulation::options_of(model_of_file(GetParam()));
   o.scheme.name = "endpoint";
   o.scheme.order = 2;
   o.scheme.adaptive = false;
-  Simulation s(load_model(GetParam()), o);
+  Simulation s(model_of_file(GetParam()), o);
   expect_forward_then_back_returns(s, 1.0);
 }
 
@@ -143,7 +153,7 @@ TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
 // it applies (up to 12 bodies: the 50- and 200-rod chains' reduced matrices
 // are dense, docs/performance.md).
 TEST_P(EveryModel, ReducedStepAndComposedStepsForwardThenBackReturnToTheState) {
-  Model model = load_model(GetParam());
+  Model model = model_of_file(GetParam());
   if (!reduced_not_applicable(model.system).empty() || model.system.bodies().size() > 12)
     GTEST_SKIP() << "the reduced step does not serve this model";
   for (const int order : {2, 4}) {
@@ -153,7 +163,7 @@ TEST_P(EveryModel, ReducedStepAndComposedStepsForwardThenBackReturnToTheState) {
     o.scheme.order = order;
     o.scheme.adaptive = false;
     o.scheme.formulation = "reduced";
-    Simulation s(load_model(GetParam()), o);
+    Simulation s(model_of_file(GetParam()), o);
     ASSERT_NE(s.scheme().description().find("reduced"), std::string::npos)
         << s.scheme().description();
     double shortest = 1.0;  // 0.28 for order 4

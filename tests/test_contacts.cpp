@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "hamilton/contact_scheme.hpp"
+#include "hamilton/errors.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
 #include "joints/joint_limit.hpp"
@@ -211,20 +212,30 @@ TEST(ContactHardCases, StopHitAtHighSpeedWithALargeStep) {
 }
 
 // The Panda falls from its ready pose under gravity with its dampers and its
-// URDF limits (models/panda_limits.yaml): the elbow
-// and joints 1, 3, 5 and 7 reach their stops. At every step end each joint
-// is inside its URDF range to 1e-9 rad, no step gains energy (the dampers
-// and the dead-stop impacts only take it: docs/theory.md, the impact law)
-// and no impact gains kinetic energy.
+// URDF limits, on by default (models/panda_dampers.yaml): the elbow and
+// joints 1, 3, 5 and 7 reach their stops. At every step end each joint is
+// inside its URDF range to 1e-9 rad, no step gains energy (the dampers and
+// the dead-stop impacts only take it: docs/theory.md, the impact law), the
+// energy account's balance E - E0 + dissipated stays at round-off (what the
+// energy lost went to is accounted, step by step) and no impact gains
+// kinetic energy.
 void expect_panda_held_by_its_limits(double duration) {
-  const Model model = load_model(model_path("panda_limits.yaml"));
+  const Model model = load_model(model_path("panda_dampers.yaml"));
   std::vector<const JointLimit*> limits;
   for (const auto& c : model.system.unilateral_constraints())
     if (const auto* jl = dynamic_cast<const JointLimit*>(c.get())) limits.push_back(jl);
   ASSERT_EQ(limits.size(), 8u);  // panda_joint1 .. 7 and one finger (the other mimics it)
   struct Track final : Observer {
     std::vector<const JointLimit*> limits;
-    double worst = 0.0;  // rad, the largest excursion past a stop
+    const Scheme* scheme = nullptr;
+    const System* system = nullptr;
+    double e0 = 0.0;
+    double worst = 0.0;          // rad, the largest excursion past a stop
+    double worst_balance = 0.0;  // J, the largest |E - E0 + dissipated - supplied|
+    void on_start(const System& s, const State& x) override {
+      system = &s;
+      e0 = s.energy(x.q, x.v);
+    }
     void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
       for (const JointLimit* jl : limits) {
         Vector q(jl->local_size());
@@ -232,21 +243,34 @@ void expect_panda_held_by_its_limits(double duration) {
         const double x = jl->coordinate(q);
         worst = std::max({worst, jl->lower() - x, x - jl->upper()});
       }
+      const EnergyAccount& a = *scheme->energy_account();
+      worst_balance = std::max(worst_balance,
+                               std::abs(system->energy(s.q, s.v) - e0 + a.dissipated - a.supplied));
     }
   } track;
   track.limits = limits;
-  const ContactRun r = run(model, duration, 1e-3, &track);
-  ASSERT_TRUE(r.summary.completed);
+  auto scheme = make_scheme(model.system, SchemeSpec{});
+  ASSERT_NE(scheme->contacts(), nullptr);
+  track.scheme = scheme.get();
+  EnergyTrack energy;
+  energy.next = &track;
+  RunOptions o;
+  o.dt = model.simulation.dt;
+  o.duration = duration;
+  const RunSummary summary = simulate(model.system, *scheme, model.initial.state, o, &energy);
+  ASSERT_TRUE(summary.completed) << (summary.failure ? summary.failure->reason : "");
   EXPECT_LE(track.worst, 1e-9);  // rad
-  EXPECT_GE(r.summary.contacts->impacts, 4);
-  EXPECT_LE(r.largest_rise, 0.0);  // J (measured: every step loses >= 2.3e-9 J)
-  for (const ImpactEvent& e : r.events)
+  EXPECT_GE(summary.contacts->impacts, 4);
+  EXPECT_LE(energy.largest_rise, 0.0);    // J (measured: every step loses >= 2.3e-9 J)
+  EXPECT_LT(track.worst_balance, 1e-12);  // J, of a 126 J energy scale
+  EXPECT_GT(scheme->energy_account()->dissipated, 0.0);
+  for (const ImpactEvent& e : scheme->contacts()->events)
     EXPECT_LE(e.kinetic_after, e.kinetic_before + 1e-14 * (1.0 + e.kinetic_before))
         << "impact at t = " << e.time;
 }
 
-TEST(PandaLimits, HeldForOneAndAHalfSeconds) { expect_panda_held_by_its_limits(1.5); }
-TEST(PandaLimitsLong, HeldForThreeSeconds) { expect_panda_held_by_its_limits(3.0); }
+TEST(PandaDampers, HeldByItsLimitsForOneAndAHalfSeconds) { expect_panda_held_by_its_limits(1.5); }
+TEST(PandaDampersLong, HeldByItsLimitsForThreeSeconds) { expect_panda_held_by_its_limits(3.0); }
 
 // Newton's cradle as shipped (models/newtons_cradle.yaml): the released ball
 // meets the row at the bottom with v = sqrt(2 g L (1 - cos 0.3)); each
@@ -398,6 +422,91 @@ effects:
   EXPECT_LE(track.highest, 0.25 + 1e-12);
   EXPECT_LT(track.mismatch, 1e-14);  // rad
   EXPECT_LE(r.largest_rise, 1e-14);  // J: impacts only take energy
+}
+
+// The schemes that cannot hold a stop (CVODE, IDA, midpoint, the composed
+// endpoint step) run the pendulum with stops until it reaches one: up to
+// there the stops exert no force, so the run is the same as without them,
+// and it ends at the first step end past the stop, where the endpoint step
+// (which locates the impact inside its step) has its first impact, with a
+// reason naming the stop and the switch.
+TEST(JointLimits, SchemesThatCannotHoldAStopRunUntilTheyReachIt) {
+  const Model with = load_yaml_model_from_string(rod_with_stops("", "", true), "stops.yaml");
+  const double dt = 1e-3;
+  const double impact = run(with, 1.5, dt).events.at(0).time;  // s, the endpoint step's
+  for (const char* name : {"cvode", "ida", "midpoint", "endpoint order 4"}) {
+    SCOPED_TRACE(name);
+    SchemeSpec spec;
+    spec.name = std::string(name).substr(0, std::string(name).find(' '));
+    if (std::string(name).find("order") != std::string::npos) spec.order = 4;
+    auto scheme = make_scheme(with.system, spec);
+    EXPECT_NE(scheme->description().find("stops when a contact or joint limit is reached"),
+              std::string::npos)
+        << scheme->description();
+    RunOptions o;
+    o.dt = dt;
+    o.duration = 1.5;
+    const RunSummary r = simulate(with.system, *scheme, with.initial.state, o);
+    ASSERT_FALSE(r.completed);
+    ASSERT_TRUE(r.failure.has_value());
+    EXPECT_EQ(r.failure->status, StepStatus::ContactReached);
+    EXPECT_EQ(
+        r.failure->reason.find("'hinge.limits' (lower limit -0.5 rad of 'hinge') reached: the " +
+                               spec.name + " scheme"),
+        0u)
+        << r.failure->reason;
+    EXPECT_NE(r.failure->reason.find("include: {joint_limits: false}"), std::string::npos);
+    // The step that passes the stop, which starts at the failure's time (the
+    // baselines' errors are far below the 1.6 mrad the rod turns in a step).
+    EXPECT_LT(r.failure->time, impact) << r.failure->reason;
+    EXPECT_GE(r.failure->time + dt, impact) << r.failure->reason;
+  }
+}
+
+// Before the stop is reached a guarded run is the run without the stops:
+// the same states, bit for bit (the rows are not among the baseline's
+// equations, and the guard only reads the gaps).
+TEST(JointLimits, AGuardedRunIsTheRunWithoutTheStopsUntilOneIsReached) {
+  const Model with = load_yaml_model_from_string(rod_with_stops("", "", true), "stops.yaml");
+  std::string free = rod_with_stops("", "", true);
+  free.replace(free.find(", limits: [-0.5, 1.0]"), std::string(", limits: [-0.5, 1.0]").size(), "");
+  const Model without = load_yaml_model_from_string(free, "no_stops.yaml");
+  ASSERT_EQ(without.system.unilateral_row_count(), 0);
+  SchemeSpec spec;
+  spec.name = "cvode";
+  auto guarded = make_scheme(with.system, spec);
+  auto plain = make_scheme(without.system, spec);
+  guarded->initialize(with.initial.state);
+  plain->initialize(without.initial.state);
+  for (int k = 0; k < 100; ++k) {  // 0.1 s: the rod has turned 0.05 rad of the 0.5 to its stop
+    ASSERT_TRUE(guarded->advance(1e-3).ok());
+    ASSERT_TRUE(plain->advance(1e-3).ok());
+  }
+  EXPECT_EQ(guarded->state().q, plain->state().q);
+  EXPECT_EQ(guarded->state().v, plain->state().v);
+}
+
+// A start outside a stop is refused by every scheme, with the stop and the switch.
+TEST(JointLimits, AStartOutsideAStopIsRefused) {
+  std::string text = rod_with_stops("", "", true);
+  text.replace(text.find("rpy: [0, 0, 0]"), 14,
+               "rpy: [0, 0.7, 0]");  // 0.7 rad below the horizontal
+  const Model model = load_yaml_model_from_string(text, "outside.yaml");
+  for (const char* name : {"endpoint", "cvode"}) {
+    SchemeSpec spec;
+    spec.name = name;
+    auto scheme = make_scheme(model.system, spec);
+    try {
+      scheme->initialize(model.initial.state);
+      ADD_FAILURE() << name << ": a start 0.2 rad past the stop was accepted";
+    } catch (const ModelError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("'hinge.limits': the lower limit -0.5 rad of 'hinge' is violated by 0.2"),
+                std::string::npos)
+          << what;
+      EXPECT_NE(what.find("include: {joint_limits: false}"), std::string::npos) << what;
+    }
+  }
 }
 
 }  // namespace

@@ -37,6 +37,7 @@
 #include "hamilton/simulator.hpp"
 #include "joints/fixed_joint.hpp"
 #include "joints/joint_coordinates.hpp"
+#include "joints/joint_limit.hpp"
 #include "joints/revolute_joint.hpp"
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
@@ -177,7 +178,14 @@ TEST_P(UrdfRobots, LoadWithTheFilesMassIntoTheExpectedBodiesAndJoints) {
     EXPECT_THAT(log.text(), HasSubstr("merged " + std::to_string(c.merged) + " fixed joints"));
   else
     EXPECT_THAT(log.text(), Not(HasSubstr("merged")));
-  EXPECT_THAT(log.text(), HasSubstr("joint limits are not enforced"));
+  // Limits are on by default: the Panda's are all enforced (7 arm joints
+  // and the leading finger), the UR5's ranges of a turn or more cannot be
+  // (said once), the double pendulum's 0 .. 0 give none.
+  EXPECT_EQ(s.unilateral_constraints().size(), std::string(c.file) == "panda.urdf" ? 8u : 0u);
+  if (std::string(c.file) == "ur5_robot.urdf")
+    EXPECT_THAT(log.text(), HasSubstr("joint limits are not enforced on 'elbow_joint', "));
+  else
+    EXPECT_THAT(log.text(), Not(HasSubstr("joint limits")));
   EXPECT_THAT(log.text(), Not(HasSubstr("urdfdom:")));  // nothing of urdfdom's own
 }
 
@@ -1159,6 +1167,8 @@ std::string chain_yaml() {
     else
       s << "    frame_A: {position: [" << numbers(j.xyz, ", ") << "], axis: ["
         << numbers(j.axis, ", ") << "]}\n    frame_B: {axis: [" << numbers(j.axis, ", ") << "]}\n";
+    // The URDF's <limit> of its prismatic joint (the continuous ones have none).
+    if (j.type == "prismatic") s << "    limits: [-1, 1]\n";
   }
   s << "effects:\n  - type: gravity\n    acceleration: [0, 0, -9.81]\n";
   return s.str();
@@ -1171,6 +1181,8 @@ TEST(UrdfAndYaml, TheSameChainGivesTheSameTrajectory) {
   const Model yaml = load_yaml_model_from_string(chain_yaml(), "chain.yaml");
   ASSERT_EQ(urdf.system.coordinate_count(), yaml.system.coordinate_count());
   ASSERT_EQ(urdf.system.constraint_count(), yaml.system.constraint_count());
+  ASSERT_EQ(urdf.system.unilateral_row_count(), 2);  // the slider's stops, from both files
+  ASSERT_EQ(yaml.system.unilateral_row_count(), 2);
   EXPECT_LT((urdf.initial.state.q - yaml.initial.state.q).cwiseAbs().maxCoeff(), 1e-15);
   const double T = 1.0;
   const Trajectory a = run_model(urdf, T), b = run_model(yaml, T);
@@ -1219,6 +1231,56 @@ TEST(Urdf, MimicIsACouplerAndDampingAJointDamper) {
   EXPECT_NEAR(qd2, 0.01, 1e-15);
 }
 
+// <limit lower upper> are joint limits by default: the Panda gets a stop
+// pair on each of its 7 arm joints and on the leading finger (the other
+// follows it through the mimic coupler), at the file's numbers; a YAML
+// include's `joint_limits: false` switches them off, said once.
+TEST(Urdf, LimitsAreOnByDefaultAndSwitchedOffOnce) {
+  const Model on = load_urdf_model(urdf_file("panda.urdf"));
+  ASSERT_EQ(on.system.unilateral_constraints().size(), 8u);
+  const auto* elbow =
+      dynamic_cast<const JointLimit*>(on.system.find_constraint("panda_joint4.limits"));
+  ASSERT_NE(elbow, nullptr);
+  EXPECT_EQ(elbow->lower(), -3.0718);  // rad, panda.urdf line 124
+  EXPECT_EQ(elbow->upper(), -0.0698);
+  EXPECT_EQ(on.system.find_constraint("panda_finger_joint2.limits"), nullptr);
+  LogCapture log;
+  const std::string yaml =
+      "include: {urdf: urdf/panda.urdf, joint_limits: false, joint_positions: {panda_joint4: "
+      "-2.356}}\n";
+  const Model off = load_yaml_model_from_string(yaml, models_file("inline.yaml"));
+  EXPECT_TRUE(off.system.unilateral_constraints().empty());
+  const std::string text = log.text();
+  const std::string notice = "joint limits switched off (joint_limits: false) on: ";
+  ASSERT_THAT(text, HasSubstr(notice + "'panda_finger_joint1', "));
+  EXPECT_EQ(text.find(notice), text.rfind(notice));  // once
+}
+
+// The Panda's zero pose (the URDF reference) is outside joint 4's range
+// (-3.0718 .. -0.0698 rad). A stop cannot start violated: every scheme
+// refuses the run with one line naming the joint, the limit and the two
+// ways out; the models start in the ready pose instead.
+TEST(Urdf, AZeroPoseOutsideALimitIsRefusedNamingTheJoint) {
+  const Model m = load_urdf_model(urdf_file("panda.urdf"));
+  for (const char* name : {"endpoint", "cvode"}) {
+    SchemeSpec spec;
+    spec.name = name;
+    auto scheme = make_scheme(m.system, spec);
+    try {
+      scheme->initialize(m.initial.state);
+      ADD_FAILURE() << name << ": the zero pose was accepted";
+    } catch (const ModelError& e) {
+      const std::string what = e.what();
+      std::cout << "[ message ] " << what << "\n";
+      EXPECT_THAT(what, StartsWith("'panda_joint4.limits': the upper limit -0.0698 rad of "
+                                   "'panda_joint4' is violated by 0.0698 at t = 0 s"));
+      EXPECT_THAT(what, HasSubstr("joint_positions"));
+      EXPECT_THAT(what, HasSubstr("include: {joint_limits: false}"));
+      EXPECT_EQ(what.find('\n'), std::string::npos);
+    }
+  }
+}
+
 TEST(Urdf, DampingOffAndFrictionAreNoticedOnce) {
   LogCapture log;
   UrdfOptions o;
@@ -1261,9 +1323,14 @@ struct DampedRun {
 
 // models/panda_dampers.yaml (the Panda in its "ready" pose, released at rest
 // under gravity, its file's dampers on), with its one line
-// `joint_damping: true` as it is or turned to false.
+// `joint_damping: true` as it is or turned to false, and its limits off:
+// this is about the dampers' work (dead stops take energy too; the Panda
+// with its limits is tests/test_contacts.cpp, PandaDampers).
 DampedRun run_panda_with_dampers(bool on, double T) {
   std::string yaml = read_text(models_file("panda_dampers.yaml"));
+  const std::string limits = "joint_limits: true";
+  EXPECT_NE(yaml.find(limits), std::string::npos);
+  yaml.replace(yaml.find(limits), limits.size(), "joint_limits: false");
   const std::string line = "joint_damping: true";
   const std::size_t at = yaml.find(line);
   EXPECT_NE(at, std::string::npos);

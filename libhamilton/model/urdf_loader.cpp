@@ -764,7 +764,9 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
       s << in_quotes(name) << " (" << j->dynamics->damping << ")";
       undamped.push_back(s.str());
     }
-    if (j->limits && j->type != urdf::Joint::FIXED && j->type != urdf::Joint::CONTINUOUS &&
+    // lower = upper = 0 is URDF's "no range given": nothing to enforce.
+    const bool given = j->limits && !(j->limits->lower == 0.0 && j->limits->upper == 0.0);
+    if (given && j->type != urdf::Joint::FIXED && j->type != urdf::Joint::CONTINUOUS &&
         !(options.joint_limits && has_position_limits(*j)))
       limits.push_back(in_quotes(name));
   }
@@ -783,11 +785,13 @@ void report_unmodelled(const urdf::ModelInterface& model, const Source& src,
                    options.joint_damping ? "not modelled (the joint has no single coordinate)"
                                          : "switched off",
                    join(undamped));
-  if (!limits.empty())
-    logger()->warn("{}: joint limits are not enforced{}; the file gives them for {}", src.file,
-                   options.joint_limits
-                       ? " on these joints (only revolute ranges under 2 pi and prismatic ones are)"
-                       : " (include: {joint_limits: true} enforces revolute and prismatic ones)",
+  if (!limits.empty() && options.joint_limits)
+    logger()->warn(
+        "{}: joint limits are not enforced on {} (only revolute ranges under 2 pi and prismatic "
+        "ones are)",
+        src.file, join(limits));
+  else if (!limits.empty())
+    logger()->info("{}: joint limits switched off (joint_limits: false) on: {}", src.file,
                    join(limits));
 }
 

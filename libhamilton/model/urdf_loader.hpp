@@ -19,8 +19,11 @@
 //   (a "world" or "base" frame) IS the world, and its children attach to it.
 // - mimic -> JointCoupler (follower = multiplier leader + offset, the
 //   follower started there unless given); <dynamics damping> -> JointDamper
-//   (options.joint_damping). Friction (Coulomb) and limits are not modelled:
-//   one log line per model says which joints carry them. <visual>s become
+//   (options.joint_damping); <limit lower upper> -> JointLimit
+//   (options.joint_limits, on by default). Friction (Coulomb) is not
+//   modelled, nor limits that cannot be (a revolute range of a turn or
+//   more) or are switched off: one log line per model says which joints
+//   carry them. <visual>s become
 //   the bodies' geometry (urdf_visuals.hpp); collision geometry is ignored;
 //   meshes need not exist (a missing one is drawn as a box).
 //
@@ -47,11 +50,9 @@ struct UrdfOptions {
   /// (said once, as a notice).
   bool joint_damping = true;
   /// <limit lower upper> of revolute and prismatic joints as joint limits
-  /// (unilateral stops, restitution 0); false: ignored (said once, as a
-  /// notice). Off by default for now: with them a URDF robot runs only on
-  /// the endpoint step of order 2 (not midpoint, CVODE, IDA or reduced),
-  /// which several suites still pin (docs/urdf.md).
-  bool joint_limits = false;
+  /// (unilateral stops, restitution 0; docs/urdf.md says which schemes hold
+  /// them); false: ignored (said once, as a notice).
+  bool joint_limits = true;
   /// Initial positions (rad or m) and rates (rad/s or m/s) of one-degree-of-
   /// freedom joints (revolute, continuous, prismatic) by URDF joint name;
   /// every other joint starts at 0, the URDF reference pose.
