@@ -22,14 +22,15 @@ TEST(Logging, HostRedirectsAndSilencesTheNamedLogger) {
   auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(captured);
   auto old_sinks = logger()->sinks();
   logger()->sinks() = {sink};
-  // The URDF loader says which URDF features it does not model.
-  load_model(HAMILTON_MODELS_DIR "/urdf/double_pendulum.urdf");
-  EXPECT_NE(captured.str().find("double_pendulum.urdf"), std::string::npos);
+  // The URDF loader says which URDF features it does not model (the UR5's
+  // joint ranges of a turn or more, which a stop cannot hold).
+  load_model(HAMILTON_MODELS_DIR "/urdf/ur5_robot.urdf");
+  EXPECT_NE(captured.str().find("ur5_robot.urdf"), std::string::npos);
 
   captured.str("");
   const auto level = logger()->level();
   logger()->set_level(spdlog::level::off);
-  load_model(HAMILTON_MODELS_DIR "/urdf/double_pendulum.urdf");
+  load_model(HAMILTON_MODELS_DIR "/urdf/ur5_robot.urdf");
   EXPECT_EQ(captured.str(), "");
   logger()->set_level(level);
   logger()->sinks() = old_sinks;
