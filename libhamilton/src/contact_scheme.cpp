@@ -324,13 +324,18 @@ StepReport ContactScheme::advance(double h) {
     compute_gaps(step_.state(), phi_);
     Vector phi_start(u);
     compute_gaps(start_.state, phi_start);
-    Vector rate_start(u);
-    compute_rates(start_.state, rate_start);
+    // The rates at the start (a dense impact law on every held row) only
+    // when a row ends penetrating: most steps end with none.
+    Vector rate_start;
     std::vector<int> pressing, impacting;
     for (int row = 0; row < u; ++row) {
       if (!is_gap(row) || step_.unilateral_active(row) ||
           gap_m(row, phi_) >= -options_.touch_tolerance)
         continue;
+      if (rate_start.size() == 0) {
+        rate_start.resize(u);
+        compute_rates(start_.state, rate_start);
+      }
       // Touching and not moving apart: pressing in. Moving apart (just after
       // a bounce): it leaves and comes back inside the step, an impact.
       const bool touching = gap_m(row, phi_start) <= options_.touch_tolerance;
