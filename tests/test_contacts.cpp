@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "hamilton/contact_scheme.hpp"
 #include "hamilton/errors.hpp"
@@ -259,6 +260,11 @@ void expect_panda_held_by_its_limits(double duration) {
   o.duration = duration;
   const RunSummary summary = simulate(model.system, *scheme, model.initial.state, o, &energy);
   ASSERT_TRUE(summary.completed) << (summary.failure ? summary.failure->reason : "");
+  std::printf(
+      "[ measured ] Panda with its limits, %g s: %ld impacts, worst excursion %.2e rad, "
+      "largest one-step energy change %.2e J, worst balance %.2e J, dissipated %.4g J\n",
+      duration, summary.contacts->impacts, track.worst, energy.largest_rise, track.worst_balance,
+      scheme->energy_account()->dissipated);
   EXPECT_LE(track.worst, 1e-9);  // rad
   EXPECT_GE(summary.contacts->impacts, 4);
   EXPECT_LE(energy.largest_rise, 0.0);    // J (measured: every step loses >= 2.3e-9 J)
