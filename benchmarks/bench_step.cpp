@@ -243,24 +243,28 @@ const char* const kFormulationModels[] = {
     "S1_pendulum.yaml",   "S2_double_pendulum.yaml", "S4_fourbar.yaml", "S3_chain_N10.yaml",
     "S3_chain_N200.yaml", "urdf/ur5_robot.urdf",     "urdf/panda.urdf"};
 
-// range(0): the model; range(1): 0 augmented, 1 reduced, 2 reduced with the
-// dP/dq terms dropped from Newton's matrix (no multipliers recovered into the
-// state: a run that asks for no reactions).
+// range(0): the model; range(1): 0 augmented, 1 reduced with Newton's
+// matrix formed densely, 2 reduced along the tree (tree_recursion.hpp), 3
+// reduced as `auto` would run it (the default options). No multipliers
+// recovered into the state (a run that asks for no reactions).
 void BM_Formulation(benchmark::State& st) {
   const char* file = kFormulationModels[st.range(0)];
   const Model& model = model_named(file);
-  hamilton::SchemeSpec spec;
-  spec.formulation = st.range(1) ? "reduced" : "augmented";
-  spec.multipliers = false;
-  st.SetLabel(std::string(file) + " " + spec.formulation + (st.range(1) == 2 ? " dropped" : ""));
+  static const char* const kVariant[] = {"augmented", "reduced dense", "reduced tree",
+                                         "reduced default"};
+  st.SetLabel(std::string(file) + " " + kVariant[st.range(1)]);
   std::unique_ptr<hamilton::Scheme> scheme;
-  if (st.range(1) == 2) {
+  if (st.range(1) == 0) {
+    hamilton::SchemeSpec spec;
+    spec.formulation = "augmented";
+    spec.multipliers = false;
+    scheme = hamilton::make_scheme(model.system, spec);
+  } else {
     hamilton::ReducedOptions o;
     o.recover_multipliers = false;
-    o.exact_jacobian = false;
+    if (st.range(1) == 1) o.recursive = false;
+    if (st.range(1) == 2) o.recursive_minimum = 0;
     scheme = std::make_unique<hamilton::ReducedScheme>(model.system, o);
-  } else {
-    scheme = hamilton::make_scheme(model.system, spec);
   }
   step_until_done(st, model, *scheme);
   if (const auto* r = dynamic_cast<const hamilton::ReducedScheme*>(scheme.get()))
@@ -269,7 +273,7 @@ void BM_Formulation(benchmark::State& st) {
     st.counters["unknowns"] = a->unknown_count();
 }
 BENCHMARK(BM_Formulation)
-    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0, 1, 2}})
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -10,10 +10,13 @@
 //             and against each engine's own dt/2 run (its error estimate),
 //             so that a disagreement of the two engines shows as one;
 //   timing    CPU time per step (this thread's clock), libhamilton's endpoint
-//             step (default options, as bench_step's BM_Endpoint) against
-//             MuJoCo RK4 and semi-implicit Euler (energy computation off),
-//             interleaved in rounds whose order alternates; medians of the
-//             rounds and the median of the per-round ratios.
+//             step (augmented, default options, as bench_step's BM_Endpoint;
+//             reduced with Newton's matrix dense and along the tree, no
+//             multipliers recovered) against MuJoCo RK4 and semi-implicit
+//             Euler (energy computation off), interleaved in rounds whose
+//             order alternates; medians of the rounds and the median of the
+//             per-round ratios (the reduced step along the tree against
+//             MuJoCo).
 //
 // Prints two markdown tables (stdout) and progress (stderr).
 
@@ -25,11 +28,13 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "hamilton/hamilton_scheme.hpp"
+#include "hamilton/reduced_scheme.hpp"
 #include "model/load_model.hpp"
 #include "mujoco_scene.hpp"
 
@@ -90,25 +95,37 @@ double median(std::vector<double> x) {
 
 // --- the two engines behind one small interface --------------------------
 
-// libhamilton's endpoint step; default options are bench_step's BM_Endpoint
-// (another formulation is another HamiltonOptions).
+// libhamilton's endpoint step: augmented with default options (bench_step's
+// BM_Endpoint), or reduced (dense or along the tree, no multipliers).
+enum class Formulation { Augmented, ReducedDense, ReducedTree };
+
+std::unique_ptr<hamilton::Scheme> make_step(const Model& model, Formulation f) {
+  if (f == Formulation::Augmented)
+    return std::make_unique<hamilton::HamiltonScheme>(model.system, hamilton::HamiltonOptions{});
+  hamilton::ReducedOptions o;
+  o.recover_multipliers = false;
+  o.recursive = f == Formulation::ReducedTree;
+  o.recursive_minimum = 0;
+  return std::make_unique<hamilton::ReducedScheme>(model.system, o);
+}
+
 class HamiltonRun {
  public:
-  HamiltonRun(const Model& model, double h, const hamilton::HamiltonOptions& options = {})
-      : model_(model), scheme_(model.system, options), h_(h) {
+  HamiltonRun(const Model& model, double h, Formulation f = Formulation::Augmented)
+      : model_(model), scheme_(make_step(model, f)), h_(h) {
     restart();
   }
-  void restart() { scheme_.initialize(model_.initial.state); }
+  void restart() { scheme_->initialize(model_.initial.state); }
   void step() {
-    const hamilton::StepReport r = scheme_.advance(h_);
+    const hamilton::StepReport r = scheme_->advance(h_);
     if (!r.ok()) throw std::runtime_error(model_.source + ": libhamilton step failed: " + r.reason);
   }
-  double time() const { return scheme_.state().t; }
+  double time() const { return scheme_->state().t; }
   double energy() const {
-    const hamilton::State& s = scheme_.state();
+    const hamilton::State& s = scheme_->state();
     return model_.system.energy(s.q, s.v);
   }
-  Vector3 com(const hamilton::Body& b) const { return scheme_.state().q.segment(b.offset(), 3); }
+  Vector3 com(const hamilton::Body& b) const { return scheme_->state().q.segment(b.offset(), 3); }
   double loop_opening(const std::vector<hamilton::bench::LoopClosure>& loops) const {
     double worst = 0.0;
     for (const auto& c : loops) {
@@ -120,10 +137,10 @@ class HamiltonRun {
 
  private:
   hamilton::Pose pose_of(const hamilton::Body* b) const {
-    return b ? hamilton::bench::body_pose(*b, scheme_.state().q) : hamilton::Pose{};
+    return b ? hamilton::bench::body_pose(*b, scheme_->state().q) : hamilton::Pose{};
   }
   const Model& model_;
-  hamilton::HamiltonScheme scheme_;
+  std::unique_ptr<hamilton::Scheme> scheme_;
   double h_;
 };
 
@@ -226,6 +243,7 @@ long batch_size(Run& run, double seconds, double t_end, double h) {
 struct Row {
   std::string label;
   double hl_us = 0, rk4_us = 0, euler_us = 0, ratio_rk4 = 0, ratio_euler = 0;
+  double dense_us = 0, tree_us = 0, tree_rk4 = 0, tree_euler = 0;  // the reduced step
   Accuracy hl, rk4, euler;
   double deviation = 0, hl_error = 0, rk4_error = 0;
   bool loops = false, same = false;  // same: the deviation is what the engines' errors allow
@@ -289,43 +307,59 @@ Row run_scene(const SceneSpec& spec, const Options& opt) {
   row.same = row.deviation <= 3.0 * (row.hl_error + row.rk4_error) + 1e-12;
 
   std::cerr << spec.label << ": timing, " << opt.rounds << " rounds ..." << std::endl;
+  HamiltonRun dense(model, h, Formulation::ReducedDense), tree(model, h, Formulation::ReducedTree);
   hl.restart(), rk4.restart(), euler.restart();
   const long n_hl = batch_size(hl, opt.batch_seconds, T, h);
+  const long n_dense = batch_size(dense, opt.batch_seconds, T, h);
+  const long n_tree = batch_size(tree, opt.batch_seconds, T, h);
   const long n_rk4 = batch_size(rk4, opt.batch_seconds, T, h);
   const long n_euler = batch_size(euler, opt.batch_seconds, T, h);
-  std::vector<double> t_hl, t_rk4, t_euler, r_rk4, r_euler;
+  std::vector<double> t_hl, t_dense, t_tree, t_rk4, t_euler, r_rk4, r_euler, rt_rk4, rt_euler;
   for (int r = 0; r < opt.rounds; ++r) {
-    double a, b, c;
+    double a, d, e, b, c;
     if (r % 2 == 0) {
       a = seconds_per_step(hl, n_hl, T, h);
+      d = seconds_per_step(dense, n_dense, T, h);
+      e = seconds_per_step(tree, n_tree, T, h);
       b = seconds_per_step(rk4, n_rk4, T, h);
       c = seconds_per_step(euler, n_euler, T, h);
     } else {
       c = seconds_per_step(euler, n_euler, T, h);
       b = seconds_per_step(rk4, n_rk4, T, h);
+      e = seconds_per_step(tree, n_tree, T, h);
+      d = seconds_per_step(dense, n_dense, T, h);
       a = seconds_per_step(hl, n_hl, T, h);
     }
-    t_hl.push_back(a), t_rk4.push_back(b), t_euler.push_back(c);
+    t_hl.push_back(a), t_dense.push_back(d), t_tree.push_back(e), t_rk4.push_back(b),
+        t_euler.push_back(c);
     r_rk4.push_back(a / b), r_euler.push_back(a / c);
+    rt_rk4.push_back(std::min(d, e) / b), rt_euler.push_back(std::min(d, e) / c);
   }
   row.hl_us = 1e6 * median(t_hl);
+  row.dense_us = 1e6 * median(t_dense);
+  row.tree_us = 1e6 * median(t_tree);
   row.rk4_us = 1e6 * median(t_rk4);
   row.euler_us = 1e6 * median(t_euler);
   row.ratio_rk4 = median(r_rk4);
   row.ratio_euler = median(r_euler);
+  row.tree_rk4 = median(rt_rk4);
+  row.tree_euler = median(rt_euler);
   return row;
 }
 
 // Two tables with one row per scene: time per step, then what each engine's
 // motion is worth.
 void print_tables(const std::vector<Row>& rows) {
-  std::cout << "| scene | libhamilton endpoint | MuJoCo RK4 | libhamilton / RK4 | MuJoCo Euler "
-               "| libhamilton / Euler |\n"
-            << "| --- | --- | --- | --- | --- | --- |\n";
+  std::cout << "| scene | libhamilton augmented | reduced, dense | reduced, along the tree "
+               "| MuJoCo RK4 | augmented / RK4 | faster reduced / RK4 | MuJoCo Euler "
+               "| augmented / Euler | faster reduced / Euler |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Row& r : rows)
-    std::cout << "| " << r.label << " | " << time_us(r.hl_us) << " | " << time_us(r.rk4_us) << " | "
-              << fixed(r.ratio_rk4, 2) << " | " << time_us(r.euler_us) << " | "
-              << fixed(r.ratio_euler, 2) << " |\n";
+    std::cout << "| " << r.label << " | " << time_us(r.hl_us) << " | " << time_us(r.dense_us)
+              << " | " << time_us(r.tree_us) << " | " << time_us(r.rk4_us) << " | "
+              << fixed(r.ratio_rk4, 2) << " | " << fixed(r.tree_rk4, 2) << " | "
+              << time_us(r.euler_us) << " | " << fixed(r.ratio_euler, 2) << " | "
+              << fixed(r.tree_euler, 2) << " |\n";
   std::cout << "\n| scene | run | energy drift: libhamilton / RK4 / Euler "
                "| loop opening (m): libhamilton / RK4 / Euler "
                "| centres of mass at 1 s, libhamilton - RK4 (m) "

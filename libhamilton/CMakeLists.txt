@@ -38,6 +38,7 @@ add_library(hamilton_core
   src/system.cpp
   src/null_space.cpp
   src/reduced_scheme.cpp
+  src/tree_recursion.cpp
   src/kinematic_loops.cpp
 )
 target_include_directories(hamilton_core PUBLIC

@@ -99,18 +99,25 @@ TEST(NoAllocation, ImplicitSteps) {
 namespace hamilton {
 namespace {
 
-// The reduced step (a tree with a cut loop: the four-bar; a tree: the UR5;
-// the bowl's free particle with its surface row).
+// The reduced step, dense and along the tree (a tree with a cut loop: the
+// four-bar; a tree: the UR5; the bowl's free particle with its surface row;
+// the spring chain's particles, coupled across the tree: the border).
 TEST(NoAllocation, ReducedSteps) {
-  for (const char* file : {"/S4_fourbar.yaml", "/urdf/ur5_robot.urdf", "/bowl.yaml"}) {
+  for (const char* file : {"/S4_fourbar.yaml", "/urdf/ur5_robot.urdf", "/bowl.yaml",
+                           "/spring_mass_damper_chain.yaml", "/panda_dampers.yaml"}) {
     Model m = load_model(std::string(HAMILTON_MODELS_DIR) + file);
-    for (bool multipliers : {false, true}) {
-      ReducedOptions o;
-      o.recover_multipliers = multipliers;
-      ReducedScheme scheme(m.system, o);
-      EXPECT_EQ(allocations_during_steps(scheme, m.initial.state, 1e-3, 200), 0)
-          << file << (multipliers ? " with multipliers" : "");
-    }
+    for (bool multipliers : {false, true})
+      for (bool tree : {false, true}) {
+        ReducedOptions o;
+        o.recover_multipliers = multipliers;
+        o.recursive = tree;
+        o.recursive_minimum = 0;
+        o.exact_jacobian = tree && multipliers;
+        ReducedScheme scheme(m.system, o);
+        EXPECT_EQ(allocations_during_steps(scheme, m.initial.state, 1e-3, 200), 0)
+            << file << (multipliers ? " with multipliers" : "") << (tree ? " along the tree" : "");
+        EXPECT_EQ(scheme.along_tree(), tree) << file;
+      }
   }
 }
 

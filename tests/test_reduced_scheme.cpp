@@ -193,6 +193,78 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(Models, ReducedMatchesAugmentedLong,
                          ::testing::Values("S3_chain_N50.yaml", "S3_chain_N200.yaml"), test_name);
 
+// Along the tree (tree_recursion.hpp) against the dense path: the same
+// Newton matrix and residual (to round-off) at a step's start, and the same
+// steps. A chain, a branched tree (the Panda's fingers on its hand, with
+// joint dampers: couplings of parent and child), loops (cut rows: the
+// four-bar, the slider-crank), particles coupled across the tree by springs
+// (the border), the exact Jacobian's eliminated-row Hessians.
+struct TreeCase {
+  const char* file;
+  bool exact_jacobian;
+};
+class ReducedTree : public ::testing::TestWithParam<TreeCase> {};
+
+TEST_P(ReducedTree, EqualsTheDensePath) {
+  const TreeCase tc = GetParam();
+  const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/" + tc.file);
+  ReducedOptions dense_o, tree_o;
+  dense_o.recursive = false;
+  tree_o.recursive_minimum = 0;
+  dense_o.exact_jacobian = tree_o.exact_jacobian = tc.exact_jacobian;
+  ReducedScheme dense(m.system, dense_o), tree(m.system, tree_o);
+  dense.initialize(m.initial.state);
+  tree.initialize(m.initial.state);
+  ASSERT_FALSE(dense.along_tree());
+  ASSERT_TRUE(tree.along_tree()) << tree.description();
+  EXPECT_NE(tree.description().find("along the tree"), std::string::npos);
+  // The Newton matrix at a point off the solution (the predictor's base plus
+  // random increments and multipliers).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  Vector y(dense.unknown_count());
+  for (Index i = 0; i < y.size(); ++i) y[i] = u(rng);
+  Matrix Jd, Jt;
+  Vector Rd, Rt;
+  dense.newton_matrix(1e-3, y, Jd, Rd);
+  tree.newton_matrix(1e-3, y, Jt, Rt);
+  const double Jscale = Jd.cwiseAbs().maxCoeff();
+  EXPECT_LE((Jt - Jd).cwiseAbs().maxCoeff(), 1e-12 * Jscale) << "Newton matrix";
+  EXPECT_LE((Rt - Rd).cwiseAbs().maxCoeff(), 1e-12 * Rd.cwiseAbs().maxCoeff()) << "residual";
+  dense.initialize(m.initial.state);
+  tree.initialize(m.initial.state);
+  double dq = 0.0, size = 0.0;
+  long it_dense = 0, it_tree = 0;
+  for (int k = 0; k < 200; ++k) {
+    const StepReport a = dense.advance(1e-3), b = tree.advance(1e-3);
+    ASSERT_TRUE(a.ok() && b.ok()) << "step " << k << ": " << a.reason << " / " << b.reason;
+    it_dense += a.newton_iterations;
+    it_tree += b.newton_iterations;
+    size = std::max(size, dense.state().q.cwiseAbs().maxCoeff());
+    dq = std::max(dq, (dense.state().q - tree.state().q).cwiseAbs().maxCoeff());
+  }
+  std::printf("%s: |dq| %.2e of %.2f, iterations dense %ld, tree %ld\n", tc.file, dq, size,
+              it_dense, it_tree);
+  EXPECT_LE(dq, 1e-12 * size);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ReducedTree,
+                         ::testing::Values(TreeCase{"S3_chain_N10.yaml", false},
+                                           TreeCase{"panda_dampers.yaml", false},
+                                           TreeCase{"urdf/ur5_robot.urdf", true},
+                                           TreeCase{"S4_fourbar.yaml", false},
+                                           TreeCase{"S4_fourbar.yaml", true},
+                                           TreeCase{"slider_crank.yaml", false},
+                                           TreeCase{"spring_mass_damper_chain.yaml", false},
+                                           TreeCase{"joint_gallery.yaml", false}),
+                         [](const ::testing::TestParamInfo<TreeCase>& p) {
+                           std::string s = std::string(p.param.file) +
+                                           (p.param.exact_jacobian ? "_exact" : "");
+                           for (char& ch : s)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return s;
+                         });
+
 // Newton on the reduced rows with the dP/dq terms dropped (K alone): it
 // converges, but more slowly, and its polish leaves the step short of
 // round-off, so the energy drifts (docs/theory.md, reduced unknowns: Newton).

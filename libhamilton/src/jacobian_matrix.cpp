@@ -49,6 +49,7 @@ const char* to_string(Storage storage) {
     case Storage::Dense: return "dense LU";
     case Storage::Sparse: return "sparse LU";
     case Storage::Block: return "block LU";
+    case Storage::Structured: return "structured";
   }
   return "?";
 }
@@ -86,13 +87,18 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
                                                      sparse_.innerIndexPtr(), block_of, entries);
 }
 
+JacobianMatrix::JacobianMatrix(int size, StructuredMatrix& structured)
+    : size_(size), storage_(Storage::Structured), structured_(&structured) {}
+
 JacobianMatrix::~JacobianMatrix() = default;
 
 long JacobianMatrix::stored_entries() const {
+  if (structured_) return 0;
   return storage_ == Storage::Dense ? long(size_) * long(size_) : long(sparse_.nonZeros());
 }
 
 int JacobianMatrix::slot(int row, int col) const {
+  if (structured_) throw std::logic_error("JacobianMatrix: a structured matrix has no slots");
   if (storage_ == Storage::Dense) return col * size_ + row;
   const int* outer = sparse_.outerIndexPtr();
   const int* inner = sparse_.innerIndexPtr();
@@ -104,6 +110,7 @@ int JacobianMatrix::slot(int row, int col) const {
 }
 
 void JacobianMatrix::set_zero() {
+  if (structured_) return;  // its owner fills it whole
   const Index count = storage_ == Storage::Dense ? dense_.size() : sparse_.nonZeros();
   std::fill(values_, values_ + count, 0.0);
 }
@@ -133,6 +140,11 @@ FactorStatus JacobianMatrix::factorize_and_solve(const VectorView& b, VectorOut 
 
 // b: also start the solve of J x = b (block path only; see factorize_and_solve).
 FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
+  if (structured_) {
+    const FactorStatus status = structured_->factorize();
+    pivot_ratio_ = structured_->pivot_ratio();
+    return status;
+  }
   if (storage_ == Storage::Dense) {
     if (!dense_.allFinite()) return FactorStatus::NonFinite;
     // Rows first, then columns of the row-scaled matrix.
@@ -202,6 +214,7 @@ void JacobianMatrix::scale_column(int j) {
 }
 
 void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
+  if (structured_) return structured_->solve(b, x);
   // J^-1 b = C (R J C)^-1 R b
   scaled_b_ = row_scale_.cwiseProduct(b);
   if (storage_ == Storage::Dense)
@@ -214,6 +227,16 @@ void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
 }
 
 Matrix JacobianMatrix::to_dense() const {
+  if (structured_) {
+    Matrix J(size_, size_);
+    Vector e = Vector::Zero(size_);
+    for (int j = 0; j < size_; ++j) {
+      e[j] = 1.0;
+      structured_->multiply(e, J.col(j));
+      e[j] = 0.0;
+    }
+    return J;
+  }
   if (storage_ == Storage::Dense) return dense_;
   return Matrix(sparse_);
 }

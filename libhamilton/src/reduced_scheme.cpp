@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <map>
 #include <unordered_map>
 
 #include "hamilton/errors.hpp"
@@ -14,10 +15,14 @@
 #include "hamilton/redundancy.hpp"
 #include "hamilton/rotation.hpp"
 #include "newton_step_report.hpp"
+#include "tree_recursion.hpp"
 
 namespace hamilton {
 
 namespace {
+
+// A body's null-space block: coordinates (at most 12, a rigid body) x twist.
+using BodyBlock = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 12, 6>;
 
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
 // its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
@@ -91,6 +96,8 @@ class ReducedScheme::Plan {
       nd.twist = nd.mb->twist_count();
       nd.offset = b->offset();
       nd.coords = b->coordinate_count();
+      if (nd.coords > BodyBlock::MaxRowsAtCompileTime)
+        throw std::logic_error("reduced step: a movable body of more than 12 coordinates");
       nd.parent = parent;
       nd.joint = joint;
       nd.tj = joint ? tree_joint_of(*joint) : nullptr;
@@ -149,9 +156,16 @@ class ReducedScheme::Plan {
       max_coords = std::max(max_coords, nd.coords);
       max_k = std::max(max_k, nd.count);
     }
-    Tb_.resize(max_coords, 6);
     S_.resize(3, max_k);
     Unu_.resize(3, max_k);
+    Bb_.resize(max_coords, 6);
+    for (const Node& nd : nodes_) {
+      topology_.parent.push_back(nd.parent);
+      topology_.first.push_back(nd.first);
+      topology_.count.push_back(nd.count);
+    }
+    topology_.unknowns = k_;
+    scratch_.resize(topology_);
   }
 
   int unknowns() const { return k_; }
@@ -214,75 +228,102 @@ class ReducedScheme::Plan {
     }
   }
 
+  // Every node's twist map at q (tree_recursion.hpp): t = Phi t_parent + Psi nu.
+  // With the step ends q1, q2 (q their midpoint), that of the discrete
+  // gradient: a joint whose rows are not quadratic then gives its discrete
+  // null space.
+  void maps(const Vector& q, TreeMaps& out, const Vector* q1 = nullptr,
+            const Vector* q2 = nullptr) const {
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const Node& nd = nodes_[i];
+      TwistMap& Psi = out.Psi[i];
+      Matrix3& X = out.X[i];
+      if (!nd.joint) {
+        Psi.setZero();
+        Psi.topLeftCorner(nd.twist, nd.twist).setIdentity();
+        X.setZero();
+        continue;
+      }
+      const Constraint& joint = *nd.joint;
+      const int kl = joint.local_size();
+      auto ql = ql_.head(kl);
+      gather(joint, q, ql);
+      auto S = S_.leftCols(nd.count);
+      auto Unu = Unu_.leftCols(nd.count);
+      Matrix3 Uw;
+      if (nd.discrete && q1) {
+        auto q1l = ql2_.head(kl), q2l = ql3_.head(kl);
+        gather(joint, *q1, q1l);
+        gather(joint, *q2, q2l);
+        nd.tj->discrete_relative_twist(q1l, q2l, S, Uw, Unu);
+      } else {
+        nd.tj->relative_twist(ql, S, Uw, Unu);
+      }
+      Vector3 pF, pM;
+      nd.tj->frame_origins(ql, pF, pM);
+      const Vector3 c_child = q.segment<3>(nd.offset);
+      const Vector3 c_parent =
+          nd.parent >= 0 ? Vector3(q.segment<3>(nodes_[std::size_t(nd.parent)].offset))
+                         : Vector3::Zero();
+      if (nd.child_is_B) {
+        // w_B = w_A + S nu; dp_F = v_A - [a_A] w_A; dp_M = dp_F + U_w w_A + U_nu nu;
+        // v_B = dp_M + [a_B] w_B.
+        const Matrix3 Y = cross_matrix(pM - c_child);
+        X = Uw - cross_matrix(pF - c_parent) + Y;
+        Psi.topRows<3>() = Unu;
+        Psi.topRows<3>().noalias() += Y * S;
+        Psi.bottomRows<3>() = S;
+      } else {
+        // w_A = w_B - S nu; dp_M = v_B - [a_B] w_B; dp_F = dp_M - U_w w_A - U_nu nu;
+        // v_A = dp_F + [a_A] w_A.
+        const Matrix3 Y = cross_matrix(pF - c_child);
+        X = Y - Uw - cross_matrix(pM - c_parent);
+        const Matrix3 UY = Uw - Y;
+        Psi.topRows<3>().noalias() = UY * S;
+        Psi.topRows<3>() -= Unu;
+        Psi.bottomRows<3>() = -S;
+      }
+    }
+  }
+
+  // Node i's null-space block at q, coords x 6 (a point body's last three
+  // columns zero).
+  void body_block(std::size_t i, const Vector& q, BodyBlock& B) const {
+    const Node& nd = nodes_[i];
+    B.setZero(nd.coords, 6);
+    nd.mb->null_space_block(q.segment(nd.offset, nd.coords), B.leftCols(nd.twist));
+  }
+
   // W (twist rows x k): every body's twist from the increments' rates; T
-  // (n x k) = blockdiag(T_body(q)) W: the null-space matrix at q. With the
-  // step ends q1, q2 (q their midpoint), that of the discrete gradient: a
-  // joint whose rows are not quadratic then gives its discrete null space.
+  // (n x k) = blockdiag(T_body(q)) W: the null-space matrix at q (at the
+  // midpoint of q1, q2: that of the discrete gradient, as maps()).
   void tangent(const Vector& q, Matrix& W, Matrix& T, const Vector* q1 = nullptr,
                const Vector* q2 = nullptr) const {
     W.setZero();
     T.setZero();
-    for (const Node& nd : nodes_) {
+    maps(q, scratch_, q1, q2);
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const Node& nd = nodes_[i];
       const Index r = nd.wrow;
       const Index cols = nd.first + nd.count;  // the columns it can depend on
-      if (!nd.joint) {
-        W.block(r, nd.first, nd.twist, nd.twist).setIdentity();
-      } else {
-        const Constraint& joint = *nd.joint;
-        const int kl = joint.local_size();
-        auto ql = ql_.head(kl);
-        gather(joint, q, ql);
-        auto S = S_.leftCols(nd.count);
-        auto Unu = Unu_.leftCols(nd.count);
-        Matrix3 Uw;
-        if (nd.discrete && q1) {
-          auto q1l = ql2_.head(kl), q2l = ql3_.head(kl);
-          gather(joint, *q1, q1l);
-          gather(joint, *q2, q2l);
-          nd.tj->discrete_relative_twist(q1l, q2l, S, Uw, Unu);
-        } else {
-          nd.tj->relative_twist(ql, S, Uw, Unu);
-        }
-        Vector3 pF, pM;
-        nd.tj->frame_origins(ql, pF, pM);
-        const Vector3 c_child = q.segment<3>(nd.offset);
-        Vector3 c_parent = Vector3::Zero();
-        const bool has_parent = nd.parent >= 0;
-        if (has_parent) c_parent = q.segment<3>(nodes_[std::size_t(nd.parent)].offset);
-        auto Cv = W.block(r, 0, 3, cols);
-        auto Cw = W.block(r + 3, 0, 3, cols);
-        if (has_parent) {
-          const Index pr = nodes_[std::size_t(nd.parent)].wrow;
-          Cw = W.block(pr + 3, 0, 3, cols);
-          Cv = W.block(pr, 0, 3, cols);
-        }
-        // Cv holds the parent's v, Cw its w (zero for the world).
-        if (nd.child_is_B) {
-          // w_B = w_A + S nu; dp_F = v_A - [a_A] w_A; dp_M = dp_F + U_w w_A + U_nu nu;
-          // v_B = dp_M + [a_B] w_B.
-          const Matrix3 X = Uw - cross_matrix(pF - c_parent);
-          Cv.noalias() += X * Cw;
-          Cw.middleCols(nd.first, nd.count) += S;
-          Cv.middleCols(nd.first, nd.count) += Unu;
-          Cv.noalias() += cross_matrix(pM - c_child) * Cw;
-        } else {
-          // w_A = w_B - S nu; dp_M = v_B - [a_B] w_B; dp_F = dp_M - U_w w_A - U_nu nu;
-          // v_A = dp_F + [a_A] w_A.
-          Cv.noalias() -= cross_matrix(pM - c_parent) * Cw;
-          Cw.middleCols(nd.first, nd.count) -= S;
-          Cv.noalias() -= Uw * Cw;
-          Cv.middleCols(nd.first, nd.count) -= Unu;
-          Cv.noalias() += cross_matrix(pF - c_child) * Cw;
-        }
+      if (nd.parent >= 0) {
+        const Index pr = nodes_[std::size_t(nd.parent)].wrow;
+        W.block(r, 0, 3, cols) = W.block(pr, 0, 3, cols);
+        W.block(r, 0, 3, cols).noalias() += scratch_.X[i] * W.block(pr + 3, 0, 3, cols);
+        W.block(r + 3, 0, 3, cols) = W.block(pr + 3, 0, 3, cols);
       }
-      auto Tb = Tb_.topLeftCorner(nd.coords, nd.twist);
-      nd.mb->null_space_block(q.segment(nd.offset, nd.coords), Tb);
-      T.block(nd.offset, 0, nd.coords, cols).noalias() = Tb * W.block(r, 0, nd.twist, cols);
+      W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
+      body_block(i, q, Bb_);
+      T.block(nd.offset, 0, nd.coords, cols).noalias() =
+          Bb_.leftCols(nd.twist) * W.block(r, 0, nd.twist, cols);
     }
   }
 
+  const TreeTopology& topology() const { return topology_; }
+
  private:
   std::vector<Node> nodes_;
+
   std::vector<int> node_of_body_;
   std::vector<int> cut_, eliminated_, eliminated_rows_;
   int k_ = 0, twist_rows_ = 0;
@@ -290,7 +331,10 @@ class ReducedScheme::Plan {
   mutable std::vector<Matrix3> dQ_;
   mutable Vector ql_, ql2_, ql3_;
   Vector zero_;
-  mutable Matrix Tb_, S_, Unu_;
+  mutable Matrix S_, Unu_;
+  mutable BodyBlock Bb_;
+  mutable TreeMaps scratch_;
+  TreeTopology topology_;
 };
 
 // The reduced step equations: unknowns y = (delta, mu_C), delta the tree
@@ -298,14 +342,16 @@ class ReducedScheme::Plan {
 // P(qm)^T (R_D + Gd_C^T mu_C) and g_C(q2).
 class ReducedScheme::Problem final : public NewtonProblem {
  public:
-  Problem(const System& system, const Plan& plan, std::vector<int> cut_rows, bool exact_jacobian)
+  Problem(const System& system, const Plan& plan, std::vector<int> cut_rows, bool exact_jacobian,
+          bool tree)
       : sys_(system),
         plan_(plan),
         n_(system.coordinate_count()),
         k_(plan.unknowns()),
         cut_rows_(std::move(cut_rows)),
         y_of_row_(std::size_t(system.constraint_count()), -1),
-        exact_jacobian_(exact_jacobian) {
+        exact_jacobian_(exact_jacobian),
+        tree_(tree) {
     for (std::size_t i = 0; i < cut_rows_.size(); ++i)
       y_of_row_[std::size_t(cut_rows_[i])] = k_ + int(i);
     size_ = k_ + int(cut_rows_.size());
@@ -346,11 +392,15 @@ class ReducedScheme::Problem final : public NewtonProblem {
     base_.resize(n_);
     dq_base_.resize(n_);
     dD_.resize(n_);
-    Wm_.resize(plan.twist_rows(), k_);
-    W2_.resize(plan.twist_rows(), k_);
-    Tm_.resize(n_, k_);
-    T2_.resize(n_, k_);
-    KT_.resize(n_, k_);
+    if (tree_) {
+      set_up_tree();
+    } else {
+      Wm_.resize(plan.twist_rows(), k_);
+      W2_.resize(plan.twist_rows(), k_);
+      Tm_.resize(n_, k_);
+      T2_.resize(n_, k_);
+      KT_.resize(n_, k_);
+    }
     int first = 0;
     for (int c : plan.eliminated()) {
       eliminated_first_.push_back(first);
@@ -421,7 +471,16 @@ class ReducedScheme::Problem final : public NewtonProblem {
     R.setZero();
     S.setZero();
     const bool jac = J != nullptr;
-    if (jac) {
+    if (tree_ && reduced) {
+      plan_.maps(qm_, maps_m_, &q1, &q2_);
+      for (std::size_t i = 0; i < Bm_.size(); ++i) plan_.body_block(i, qm_, Bm_[i]);
+    }
+    if (jac && tree_) {
+      plan_.maps(q2_, maps_2_);
+      for (std::size_t i = 0; i < B2_.size(); ++i) plan_.body_block(i, q2_, B2_[i]);
+      fact_->set_zero();
+      for (Matrix6& E : extra_) E.setZero();
+    } else if (jac) {
       plan_.tangent(q2_, W2_, T2_);
       KT_.setZero();
     }
@@ -440,9 +499,16 @@ class ReducedScheme::Problem final : public NewtonProblem {
         RD_[o + i] += r;
         SD_[o + i] += s;
       }
-      if (jac) KT_.middleRows(o, nc).noalias() += M * T2_.middleRows(o, nc);
+      if (jac && tree_) {
+        const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
+        MB_.noalias() = M * B2_[nd];
+        fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
+      } else if (jac) {
+        KT_.middleRows(o, nc).noalias() += M * T2_.middleRows(o, nc);
+      }
     }
-    for (const auto& p : sys_.potentials()) {
+    for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
+      const auto& p = sys_.potentials()[pi];
       const int kl = p->local_size();
       auto q1l = a_.head(kl), q2l = b_.head(kl), dV = c_.head(kl);
       gather(*p, q1, q1l);
@@ -452,11 +518,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
       if (jac && !p->has_zero_hessian()) {
         auto H = H_.topLeftCorner(kl, kl);
         p->discrete_gradient_derivative(q1l, q2l, H);
-        add_hessian(p->dofs(), H, c);
+        add_hessian(potential_cp_, pi, p->dofs(), H, c);
       }
     }
     if (!sys_.forces().empty()) vm_ = dq_ / h;
-    for (const auto& f : sys_.forces()) {
+    for (std::size_t fi = 0; fi < sys_.forces().size(); ++fi) {
+      const auto& f = sys_.forces()[fi];
       const int kl = f->local_size();
       auto qml = a_.head(kl), vml = b_.head(kl), Q = c_.head(kl);
       gather(*f, qm_, qml);
@@ -467,7 +534,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         auto dQq = H_.topLeftCorner(kl, kl), dQv = H2_.topLeftCorner(kl, kl);
         f->jacobians(qml, vml, tm, dQq, dQv);
         dQq = -0.5 * c * dQq - (c / h) * dQv;  // d Q(qm, vm)/d q2, times -(h^2/2)
-        add_hessian(f->dofs(), dQq, 1.0);
+        add_hessian(force_cp_, fi, f->dofs(), dQq, 1.0);
       }
     }
     // d/dq2 of P(qm)^T R_D: with R_D = -Gd_E^T mu_E at the solution and
@@ -484,10 +551,10 @@ class ReducedScheme::Problem final : public NewtonProblem {
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, lambda_E_.segment(eliminated_first_[e], r),
                                          H);
-        add_hessian(con.dofs(), H, c);
+        add_hessian(constraint_cp_, std::size_t(plan_.eliminated()[e]), con.dofs(), H, c);
       }
     // The midpoint null-space matrix: the reduced rows are Tm^T (...).
-    if (reduced) plan_.tangent(qm_, Wm_, Tm_, &q1, &q2_);
+    if (reduced && !tree_) plan_.tangent(qm_, Wm_, Tm_, &q1, &q2_);
     double* values = jac ? J->values() : nullptr;
     for (int ci : plan_.cut()) {
       const Constraint& con = *sys_.constraints()[std::size_t(ci)];
@@ -527,7 +594,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
       if (jac) {
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, mu, H);
-        add_hessian(dofs, H, 1.0);
+        add_hessian(constraint_cp_, std::size_t(ci), dofs, H, 1.0);
+        if (tree_) {
+          cut_border(constraint_cp_[std::size_t(ci)], row0, r, Gd, G);
+          continue;
+        }
         Eigen::Map<Matrix> Jd(values, size_, size_);
         for (int i = 0; i < r; ++i) {
           const int yr = y_of_row(row0 + i);
@@ -542,6 +613,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
       }
     }
     if (!reduced) return;
+    if (tree_) {
+      project_rows(R, S);
+      if (jac) coupling_border();
+      return;
+    }
     // The reduced momentum rows and their term sizes.
     R.head(k_).noalias() = Tm_.transpose() * RD_;
     for (Index j = 0; j < k_; ++j) {
@@ -632,7 +708,209 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
   }
 
+  /// Newton's matrix along the tree (tree mode).
+  TreeFactorization& factorization() { return *fact_; }
+  /// The border the tree's factorization closes: the cut rows kept and six
+  /// per body that a component couples with a body not its parent or child.
+  int border_size() const { return tree_ ? int(cut_rows_.size() + 6 * border_body_.size()) : 0; }
+
+  // The least-squares increments u of the motion dq at q: T(q)^T T(q) u =
+  // T(q)^T dq, the normal matrix W^T (B^T B) W factorized along the tree.
+  void tree_least_squares(const Vector& q, const Vector& dq, Vector& u) {
+    plan_.maps(q, maps_1_);
+    for (std::size_t i = 0; i < Bm_.size(); ++i) {
+      const auto& nd = plan_.nodes()[i];
+      plan_.body_block(i, q, Bm_[i]);
+      predictor_->diagonal(int(i)).noalias() = Bm_[i].transpose() * Bm_[i];
+      wrench_[i].noalias() = Bm_[i].transpose() * dq.segment(nd.offset, nd.coords);
+    }
+    project_wrenches(plan_.topology(), maps_1_, wrench_, u);
+    predictor_->set_maps(maps_1_, maps_1_);
+    if (predictor_->factorize() == FactorStatus::Ok) {
+      predictor_->solve(u, u);
+    } else {
+      u.setZero();  // Newton starts from q1's configuration then
+    }
+  }
+
  private:
+  // A run of an element's local coordinates on one body: local [start,
+  // start + len) are the body's coordinates [local, local + len).
+  struct Segment {
+    int start, len, node, local;
+  };
+  // An element's runs, and where its block of each pair of runs goes in D.
+  struct Coupling {
+    std::vector<Segment> segs;
+    std::vector<Matrix6*> dest;  // segs x segs, row-major: (rows' run, columns' run)
+  };
+
+  void set_up_tree() {
+    const auto& nodes = plan_.nodes();
+    const TreeTopology& tree = plan_.topology();
+    node_of_dof_.assign(std::size_t(n_), -1);
+    local_of_dof_.assign(std::size_t(n_), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      for (int j = 0; j < nodes[i].coords; ++j) {
+        node_of_dof_[std::size_t(nodes[i].offset + j)] = int(i);
+        local_of_dof_[std::size_t(nodes[i].offset + j)] = j;
+      }
+    auto runs = [&](const std::vector<int>& dofs) {
+      std::vector<Segment> segs;
+      for (std::size_t j = 0; j < dofs.size(); ++j) {
+        const int nd = node_of_dof_[std::size_t(dofs[j])], l = local_of_dof_[std::size_t(dofs[j])];
+        if (!segs.empty()) {
+          Segment& s = segs.back();
+          if (s.node == nd && s.local + s.len == l && s.start + s.len == int(j)) {
+            ++s.len;
+            continue;
+          }
+        }
+        segs.push_back({int(j), 1, nd, l});
+      }
+      return segs;
+    };
+    auto adjacent = [&](int a, int b) {
+      return a == b || tree.parent[std::size_t(a)] == b || tree.parent[std::size_t(b)] == a;
+    };
+    // The components with a Hessian term, their runs, and the pairs of
+    // bodies they couple that are not parent and child.
+    std::map<std::pair<int, int>, int> extra;
+    auto runs_of = [&](const std::vector<int>& dofs, bool coupled) {
+      std::vector<Segment> segs = runs(dofs);
+      if (coupled)
+        for (const Segment& a : segs)
+          for (const Segment& b : segs)
+            if (!adjacent(a.node, b.node)) extra.emplace(std::make_pair(a.node, b.node), -1);
+      return segs;
+    };
+    std::vector<std::vector<Segment>> pot, frc, con;
+    for (const auto& p : sys_.potentials()) pot.push_back(runs_of(p->dofs(), !p->has_zero_hessian()));
+    for (const auto& f : sys_.forces()) frc.push_back(runs_of(f->dofs(), true));
+    std::vector<bool> is_cut(sys_.constraints().size(), false);
+    for (int c : plan_.cut()) is_cut[std::size_t(c)] = true;
+    for (std::size_t c = 0; c < sys_.constraints().size(); ++c)
+      con.push_back(runs_of(sys_.constraints()[c]->dofs(), is_cut[c] || exact_jacobian_));
+    // One border block of six per body in a column of such a pair.
+    std::map<int, int> block_of_body;
+    for (auto& [pair, index] : extra) {
+      index = int(extra_pair_.size());
+      extra_pair_.push_back(pair);
+      if (block_of_body.emplace(pair.second, int(border_body_.size())).second)
+        border_body_.push_back(pair.second);
+      extra_block_.push_back(block_of_body[pair.second]);
+    }
+    extra_.assign(extra_pair_.size(), Matrix6::Zero());
+    const int m_cut = int(cut_rows_.size());
+    fact_ = std::make_unique<TreeFactorization>(tree, m_cut + 6 * int(border_body_.size()), m_cut);
+    predictor_ = std::make_unique<TreeFactorization>(tree, 0, 0);
+    auto destination = [&](int a, int b) -> Matrix6* {
+      if (a == b) return &fact_->diagonal(a);
+      if (tree.parent[std::size_t(a)] == b) return &fact_->to_parent(a);
+      if (tree.parent[std::size_t(b)] == a) return &fact_->from_parent(b);
+      return &extra_[std::size_t(extra.at({a, b}))];
+    };
+    auto coupling = [&](std::vector<Segment> segs) {
+      Coupling cp;
+      cp.segs = std::move(segs);
+      for (const Segment& a : cp.segs)
+        for (const Segment& b : cp.segs) cp.dest.push_back(destination(a.node, b.node));
+      return cp;
+    };
+    for (auto& s : pot) potential_cp_.push_back(coupling(std::move(s)));
+    for (auto& s : frc) force_cp_.push_back(coupling(std::move(s)));
+    for (auto& s : con) constraint_cp_.push_back(coupling(std::move(s)));
+    maps_m_.resize(tree);
+    maps_2_.resize(tree);
+    maps_1_.resize(tree);
+    Bm_.resize(nodes.size());
+    B2_.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      Bm_[i].setZero(nodes[i].coords, 6);
+      B2_[i].setZero(nodes[i].coords, 6);
+    }
+    wrench_.assign(nodes.size(), Vector6::Zero());
+    proj_.resize(k_);
+    HB_.resize(Tl_.rows(), 6);
+    fact_->set_maps(maps_m_, maps_2_);
+  }
+
+  // D += scale Bm^T H B2, run by run.
+  void add_coupling(const Coupling& cp, const MatrixView& H, double scale) {
+    const Index kl = H.rows();
+    const std::size_t ns = cp.segs.size();
+    for (std::size_t sb = 0; sb < ns; ++sb) {
+      const Segment& b = cp.segs[sb];
+      auto HB = HB_.topRows(kl);
+      HB.noalias() = H.middleCols(b.start, b.len) * B2_[std::size_t(b.node)].middleRows(b.local, b.len);
+      for (std::size_t sa = 0; sa < ns; ++sa) {
+        const Segment& a = cp.segs[sa];
+        cp.dest[sa * ns + sb]->noalias() +=
+            scale * (Bm_[std::size_t(a.node)].middleRows(a.local, a.len).transpose() *
+                     HB.middleRows(a.start, a.len));
+      }
+    }
+  }
+
+  // wrench_ = the node wrenches B^T g of the local row g, by runs.
+  void row_wrenches(const Coupling& cp, const std::vector<BodyBlock>& B,
+                    const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& g) {
+    for (Vector6& w : wrench_) w.setZero();
+    for (const Segment& s : cp.segs)
+      wrench_[std::size_t(s.node)].noalias() +=
+          B[std::size_t(s.node)].middleRows(s.local, s.len).transpose() *
+          g.segment(s.start, s.len).transpose();
+  }
+
+  // A cut row's border column Tm^T Gd^T and row G T2.
+  void cut_border(const Coupling& cp, int row0, int rows, const MatrixView& Gd, const MatrixView& G) {
+    for (int i = 0; i < rows; ++i) {
+      const int yr = y_of_row(row0 + i);
+      if (yr < 0) continue;
+      row_wrenches(cp, Bm_, Gd.row(i));
+      project_wrenches(plan_.topology(), maps_m_, wrench_, fact_->border_columns().col(yr - k_));
+      row_wrenches(cp, B2_, G.row(i));
+      project_wrenches(plan_.topology(), maps_2_, wrench_, proj_);
+      fact_->border_rows().row(yr - k_) = proj_.transpose();
+    }
+  }
+
+  // The reduced momentum rows Tm^T R_D and their term sizes, along the tree.
+  void project_rows(Vector& R, Vector& S) {
+    const auto& nodes = plan_.nodes();
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      wrench_[i].noalias() = Bm_[i].transpose() * RD_.segment(nodes[i].offset, nodes[i].coords);
+    project_wrenches(plan_.topology(), maps_m_, wrench_, R.head(k_));
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      wrench_[i].noalias() =
+          Bm_[i].cwiseAbs().transpose() * SD_.segment(nodes[i].offset, nodes[i].coords);
+    project_magnitudes(plan_.topology(), maps_m_, wrench_, S.head(k_));
+  }
+
+  // The couplings of bodies not parent and child, as border blocks: z_b =
+  // W2_b nu (rows -W2_b, corner I) and the columns sum_a Wm_a^T D_ab.
+  void coupling_border() {
+    const int m_cut = int(cut_rows_.size());
+    Matrix& Bc = fact_->border_columns();
+    Matrix& Br = fact_->border_rows();
+    Matrix& C = fact_->corner();
+    for (std::size_t jb = 0; jb < border_body_.size(); ++jb) {
+      const int b = border_body_[jb];
+      for (int j = 0; j < 6; ++j) {
+        const int col = m_cut + 6 * int(jb) + j;
+        for (Vector6& w : wrench_) w.setZero();
+        for (std::size_t x = 0; x < extra_pair_.size(); ++x)
+          if (extra_block_[x] == int(jb)) wrench_[std::size_t(extra_pair_[x].first)] += extra_[x].col(j);
+        project_wrenches(plan_.topology(), maps_m_, wrench_, Bc.col(col));
+        for (Vector6& w : wrench_) w.setZero();
+        wrench_[std::size_t(b)][j] = 1.0;
+        project_wrenches(plan_.topology(), maps_2_, wrench_, proj_);
+        Br.row(col) = -proj_.transpose();
+        C(col, col) = 1.0;
+      }
+    }
+  }
+
   void scatter(const std::vector<int>& dofs, const VectorView& local, double scale) {
     for (std::size_t j = 0; j < dofs.size(); ++j) {
       const double x = scale * local[Index(j)];
@@ -640,8 +918,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
       SD_[dofs[j]] += std::abs(x);
     }
   }
-  // KT += scale H T2[dofs]: a component's block of K times the tangent.
-  void add_hessian(const std::vector<int>& dofs, const MatrixView& H, double scale) {
+  // KT += scale H T2[dofs]: a component's block of K times the tangent;
+  // along the tree, its twist blocks Bm^T H B2 into D (cp[e]: the component's).
+  void add_hessian(const std::vector<Coupling>& cp, std::size_t e, const std::vector<int>& dofs,
+                   const MatrixView& H, double scale) {
+    if (tree_) return add_coupling(cp[e], H, scale);
     const Index kl = Index(dofs.size());
     auto Tl = Tl_.topRows(kl);
     for (Index j = 0; j < kl; ++j) Tl.row(j) = T2_.row(dofs[std::size_t(j)]);
@@ -673,6 +954,21 @@ class ReducedScheme::Problem final : public NewtonProblem {
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> x_;
   Small A_, N_;
   Eigen::LDLT<Small> ldlt_;
+  // Along the tree (tree_recursion.hpp).
+  bool tree_;
+  std::vector<int> node_of_dof_, local_of_dof_;
+  std::vector<Coupling> potential_cp_, force_cp_, constraint_cp_;  // by component index
+  std::vector<Matrix6> extra_;                // D_ab of bodies not parent and child
+  std::vector<std::pair<int, int>> extra_pair_;  // their (a, b)
+  std::vector<int> extra_block_;              // their border block
+  std::vector<int> border_body_;              // each border block's body b
+  std::unique_ptr<TreeFactorization> fact_, predictor_;
+  TreeMaps maps_m_, maps_2_, maps_1_;
+  std::vector<BodyBlock> Bm_, B2_;
+  BodyBlock MB_;
+  std::vector<Vector6> wrench_;
+  Vector proj_;
+  Matrix HB_;
 };
 
 ReducedScheme::ReducedScheme(const System& system, ReducedOptions options)
@@ -690,7 +986,7 @@ std::string ReducedScheme::description() const {
        "null-space method)";
   if (plan_)
     d << ": " << plan_->unknowns() << " tree increments, " << problem_->cut_rows().size()
-      << " cut rows, dense";
+      << " cut rows, " << (tree_ ? "factorized along the tree" : "dense");
   return d.str();
 }
 
@@ -774,20 +1070,34 @@ void ReducedScheme::initialize(const State& s0) {
   if (kept.size() < all_cut.size())
     logger()->info("reduced step: {} of {} cut rows are dependent on the tree and left out",
                    all_cut.size() - kept.size(), all_cut.size());
-  problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian);
+  // Along the tree from a measured size on, when its border stays small
+  // (docs/performance.md, reduced against augmented unknowns).
+  bool tree = options_.recursive && k >= options_.recursive_minimum;
+  if (tree) {
+    problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian, true);
+    if (problem_->border_size() > options_.recursive_border_limit) tree = false;
+  }
+  if (!tree) problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian, false);
   const int size = problem_->size();
-  std::vector<std::pair<int, int>> entries;
-  entries.reserve(std::size_t(size) * std::size_t(size));
-  for (int j = 0; j < size; ++j)
-    for (int i = 0; i < size; ++i) entries.emplace_back(i, j);
-  J_ = std::make_unique<JacobianMatrix>(size, entries, Storage::Dense);
+  if (tree) {
+    J_ = std::make_unique<JacobianMatrix>(size, problem_->factorization());
+  } else {
+    std::vector<std::pair<int, int>> entries;
+    entries.reserve(std::size_t(size) * std::size_t(size));
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) entries.emplace_back(i, j);
+    J_ = std::make_unique<JacobianMatrix>(size, entries, Storage::Dense);
+  }
+  tree_ = tree;
   newton_ = NewtonSolver(size);
   y_ = Vector::Zero(size);
   rhs_ = Vector::Zero(n);
   u_ = Vector::Zero(k);
-  work_W_.resize(plan_->twist_rows(), k);
-  work_T_.resize(n, k);
-  N_.resize(k, k);
+  if (!tree_) {
+    work_W_.resize(plan_->twist_rows(), k);
+    work_T_.resize(n, k);
+    N_.resize(k, k);
+  }
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
   {
@@ -802,20 +1112,22 @@ void ReducedScheme::initialize(const State& s0) {
                   system_.bodies().size(), plan_->free_roots(), k, kept.size());
 }
 
-StepReport ReducedScheme::advance(double h) {
-  if (!problem_) throw std::logic_error("ReducedScheme::advance(): call initialize() first");
-  const int n = system_.coordinate_count();
+void ReducedScheme::predict(double h) {
   const int k = plan_->unknowns();
   Problem& P = *problem_;
   // Predictor: the Taylor step h v + h^2 a / 2 mapped to the increments by
   // least squares on the tangent at q1, then reparametrized (on the
   // constraints); Newton corrects from there.
   rhs_ = h * state_.v + (0.5 * h * h) * accel_;
-  plan_->tangent(state_.q, work_W_, work_T_);
-  N_.noalias() = work_T_.transpose() * work_T_;
-  u_.noalias() = work_T_.transpose() * rhs_;
-  ldlt_.compute(N_);
-  ldlt_.solveInPlace(u_);
+  if (tree_) {
+    P.tree_least_squares(state_.q, rhs_, u_);
+  } else {
+    plan_->tangent(state_.q, work_W_, work_T_);
+    N_.noalias() = work_T_.transpose() * work_T_;
+    u_.noalias() = work_T_.transpose() * rhs_;
+    ldlt_.compute(N_);
+    ldlt_.solveInPlace(u_);
+  }
   plan_->increment(state_.q, u_, P.base_increment());
   P.base() = state_.q + P.base_increment();
   y_.head(k).setZero();
@@ -825,6 +1137,25 @@ StepReport ReducedScheme::advance(double h) {
   q1_ = state_.q;  // the step's start, read by the step equations while the state moves on
   v1_ = state_.v;
   P.set_step(state_.t, h, q1_, v1_, u_.cwiseAbs().maxCoeff());
+}
+
+void ReducedScheme::newton_matrix(double h, const Vector& y, Matrix& J, Vector& R) {
+  if (!problem_) throw std::logic_error("ReducedScheme::newton_matrix(): call initialize() first");
+  predict(h);
+  Vector S(problem_->size());
+  R.resize(problem_->size());
+  J_->set_zero();
+  problem_->evaluate(y, R, S, J_.get());
+  J = J_->to_dense();
+}
+
+StepReport ReducedScheme::advance(double h) {
+  if (!problem_) throw std::logic_error("ReducedScheme::advance(): call initialize() first");
+  const int n = system_.coordinate_count();
+  const int k = plan_->unknowns();
+  Problem& P = *problem_;
+  predict(h);
+  const auto& cut = P.cut_rows();
   const NewtonResult nr = newton_.solve(P, *J_, y_, options_.newton);
   StepReport report = newton_step_report(nr);
   if (!report.ok()) {

@@ -22,7 +22,7 @@
 
 namespace hamilton {
 
-enum class Storage { Dense, Sparse, Block };
+enum class Storage { Dense, Sparse, Block, Structured };
 
 /// Systems with at most this many unknowns use the dense path by default:
 /// dense LU is level with KLU only for particle models; from one rigid link
@@ -45,6 +45,21 @@ const char* to_string(Storage storage);
 
 enum class FactorStatus { Ok, Singular, NonFinite };
 
+/// A Newton matrix that keeps its own structure and factorization (the
+/// reduced step's matrix along a tree, tree_recursion.hpp): the problem
+/// fills it in NewtonProblem::evaluate(), not through value slots.
+class StructuredMatrix {
+ public:
+  virtual ~StructuredMatrix() = default;
+  virtual FactorStatus factorize() = 0;
+  /// x = J^-1 b with the last factorization.
+  virtual void solve(const VectorView& b, VectorOut x) = 0;
+  /// y = J x (tests, diagnostics).
+  virtual void multiply(const VectorView& x, VectorOut y) const = 0;
+  /// As JacobianMatrix::pivot_ratio().
+  virtual double pivot_ratio() const = 0;
+};
+
 /// The Newton matrix: fixed pattern, flat value slots, dense LU, KLU or block LU.
 class JacobianMatrix {
  public:
@@ -52,6 +67,9 @@ class JacobianMatrix {
   /// block_of (Storage::Block only): the block of each unknown.
   JacobianMatrix(int size, const std::vector<std::pair<int, int>>& entries, Storage storage,
                  const std::vector<int>& block_of = {});
+  /// Storage::Structured: `structured` (which must outlive it) holds the
+  /// values and factorizes them; values() is null and set_zero() does nothing.
+  JacobianMatrix(int size, StructuredMatrix& structured);
   ~JacobianMatrix();
   JacobianMatrix(const JacobianMatrix&) = delete;
   JacobianMatrix& operator=(const JacobianMatrix&) = delete;
@@ -113,6 +131,7 @@ class JacobianMatrix {
   Vector scaled_values_;  ///< sparse: the equilibrated values handed to KLU
   std::unique_ptr<class KluFactorization> sparse_lu_;
   std::unique_ptr<class BlockFactorization> block_lu_;
+  StructuredMatrix* structured_ = nullptr;
   bool block_holds_ = false;  ///< the last factorization is the block one
   long block_fallbacks_ = 0;
   double pivot_ratio_ = 1.0;

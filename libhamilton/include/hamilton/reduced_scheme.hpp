@@ -47,6 +47,15 @@ struct ReducedOptions {
   /// drops the dP/dq terms: more iterations, the same solution, and no
   /// recovery unless asked for, 1.1-2.6x faster per step (docs/performance.md).
   bool exact_jacobian = false;
+  /// Newton's matrix and the null-space products along the tree, in
+  /// O(bodies) (docs/theory.md): from `recursive_minimum` tree increments on;
+  /// below, or with `recursive` false, formed densely (a small tree's dense
+  /// LU is cheaper, docs/performance.md).
+  bool recursive = true;
+  int recursive_minimum = 24;
+  /// The tree's border (cut rows kept, and six per body coupled to a body
+  /// not its parent or child) above which the dense path serves instead.
+  int recursive_border_limit = 36;
 };
 
 /// Why the reduced step does not apply to `system` (empty when it does):
@@ -83,6 +92,12 @@ class ReducedScheme final : public EndpointStep {
   int tree_unknown_count() const;
   /// Cut rows kept with multipliers (after initialize()).
   int cut_row_count() const;
+  /// Newton's matrix is factorized along the tree (after initialize()).
+  bool along_tree() const { return tree_; }
+  /// Newton's matrix at the step from the current state to the increments u
+  /// and cut multipliers (scaled as the unknowns, (h^2/2) lambda), dense,
+  /// with its residual, for tests (after initialize(); moves no state).
+  void newton_matrix(double h, const Vector& y, Matrix& J, Vector& R);
   /// Newton's work since initialize().
   const NewtonProfile& newton_profile() const { return newton_.profile(); }
   /// Turns the recovery of the eliminated multipliers on or off.
@@ -103,6 +118,8 @@ class ReducedScheme final : public EndpointStep {
  private:
   class Plan;
   class Problem;
+  // The predictor's base configuration and Newton's start for a step of h.
+  void predict(double h);
   const System& system_;
   ReducedOptions options_;
   std::unique_ptr<Plan> plan_;
@@ -114,6 +131,7 @@ class ReducedScheme final : public EndpointStep {
   StepWorkMeter meter_;
   Vector accel_, y_, rhs_, u_, q1_, v1_, no_unilateral_;
   long steps_ = 0;
+  bool tree_ = false;
   // The predictor's least squares on the tangent.
   Matrix work_W_, work_T_, N_;
   Eigen::LDLT<Matrix> ldlt_;
