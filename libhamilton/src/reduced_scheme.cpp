@@ -776,12 +776,13 @@ class ReducedScheme::Problem final : public NewtonProblem {
     // The components with a Hessian term, their runs, and the pairs of
     // bodies they couple that are not parent and child.
     std::map<std::pair<int, int>, int> extra;
+    // (An element without a Hessian term, gravity on every body, has none.)
     auto runs_of = [&](const std::vector<int>& dofs, bool coupled) {
+      if (!coupled) return std::vector<Segment>{};
       std::vector<Segment> segs = runs(dofs);
-      if (coupled)
-        for (const Segment& a : segs)
-          for (const Segment& b : segs)
-            if (!adjacent(a.node, b.node)) extra.emplace(std::make_pair(a.node, b.node), -1);
+      for (const Segment& a : segs)
+        for (const Segment& b : segs)
+          if (!adjacent(a.node, b.node)) extra.emplace(std::make_pair(a.node, b.node), -1);
       return segs;
     };
     std::vector<std::vector<Segment>> pot, frc, con;
