@@ -150,7 +150,13 @@ class ReducedScheme::Plan {
     ql_.resize(max_local);
     ql2_.resize(max_local);
     ql3_.resize(max_local);
-    zero_ = Vector::Zero(max_local);
+    // The frame maps' constants (their origins at zero coordinates; world frames').
+    const Vector zero = Vector::Zero(max_local);
+    origin_constant_.resize(nodes_.size());
+    for (std::size_t i = 0; i < nodes_.size(); ++i)
+      if (nodes_[i].joint)
+        nodes_[i].tj->frame_origins(zero.head(nodes_[i].joint->local_size()),
+                                    origin_constant_[i].first, origin_constant_[i].second);
     int max_coords = 1, max_k = 1;
     for (const Node& nd : nodes_) {
       max_coords = std::max(max_coords, nd.coords);
@@ -218,11 +224,10 @@ class ReducedScheme::Plan {
       // still unmoved: move it so that p_M - p_F changes by ds.
       auto dl = ql2_.head(kl);
       gather(joint, dq, dl);
-      Vector3 dF, dM, cF, cM;
+      Vector3 dF, dM;
       nd.tj->frame_origins(dl, dF, dM);
-      nd.tj->frame_origins(zero_.head(kl), cF, cM);
-      dF -= cF;
-      dM -= cM;
+      dF -= origin_constant_[i].first;
+      dM -= origin_constant_[i].second;
       const Vector3 dx = nd.child_is_B ? Vector3(dF + ds - dM) : Vector3(dM - ds - dF);
       nd.mb->increment(qseg, dQ_[i], dx, dseg);
     }
@@ -330,7 +335,7 @@ class ReducedScheme::Plan {
   // Workspace (the maps are const, their scratch is not: one scheme, one thread).
   mutable std::vector<Matrix3> dQ_;
   mutable Vector ql_, ql2_, ql3_;
-  Vector zero_;
+  std::vector<std::pair<Vector3, Vector3>> origin_constant_;
   mutable Matrix S_, Unu_;
   mutable BodyBlock Bb_;
   mutable TreeMaps scratch_;
@@ -501,8 +506,15 @@ class ReducedScheme::Problem final : public NewtonProblem {
       }
       if (jac && tree_) {
         const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
-        MB_.noalias() = M * B2_[nd];
-        fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
+        if (nc == 12) {  // a rigid body: fixed sizes
+          const Eigen::Map<const Eigen::Matrix<double, 12, 12>> M12(M.data());
+          const Eigen::Map<const Eigen::Matrix<double, 12, 6>> Bm(Bm_[nd].data()), B2(B2_[nd].data());
+          const Eigen::Matrix<double, 12, 6> MB2 = M12 * B2;
+          fact_->diagonal(int(nd)).noalias() += Bm.transpose() * MB2;
+        } else {
+          MB_.noalias() = M * B2_[nd];
+          fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
+        }
       } else if (jac) {
         KT_.middleRows(o, nc).noalias() += M * T2_.middleRows(o, nc);
       }
@@ -721,7 +733,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (std::size_t i = 0; i < Bm_.size(); ++i) {
       const auto& nd = plan_.nodes()[i];
       plan_.body_block(i, q, Bm_[i]);
-      predictor_->diagonal(int(i)).noalias() = Bm_[i].transpose() * Bm_[i];
+      if (nd.coords == 12) {  // a rigid body: fixed sizes
+        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bm_[i].data());
+        predictor_->diagonal(int(i)).noalias() = B.transpose() * B;
+      } else {
+        predictor_->diagonal(int(i)).noalias() = Bm_[i].transpose() * Bm_[i];
+      }
       wrench_[i].noalias() = Bm_[i].transpose() * dq.segment(nd.offset, nd.coords);
     }
     project_wrenches(plan_.topology(), maps_1_, wrench_, u);

@@ -90,6 +90,7 @@ TreeFactorization::TreeFactorization(const TreeTopology& tree, int border, int e
   Mrow_.resize(n);
   K_.resize(n);
   y_.resize(n);
+  inverse_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const int c = tree.count[i];
     Mrow_[i].setZero(c, 6);
@@ -150,7 +151,14 @@ FactorStatus TreeFactorization::factorize() {
     if (!A.allFinite()) return FactorStatus::NonFinite;
     const int cnt = tree_.count[c];
     Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> APsi = A * e.Psi[c];
-    if (cnt > 0) {
+    if (cnt == 1) {  // a revolute or prismatic joint: a scalar pivot
+      const double K = m.Psi[c].col(0).dot(APsi.col(0));
+      const double scale = m.Psi[c].col(0).cwiseAbs().dot(A.cwiseAbs() * e.Psi[c].col(0).cwiseAbs());
+      if (!(scale > 0.0) || !(std::abs(K) > 1e-14 * scale)) return FactorStatus::Singular;
+      inverse_[c] = 1.0 / K;
+      max_pivot = std::max(max_pivot, std::abs(K) / scale);
+      min_pivot = std::min(min_pivot, std::abs(K) / scale);
+    } else if (cnt > 0) {
       const SmallMatrix K = m.Psi[c].transpose() * APsi;
       K_[c].compute(K);
       const auto d = K_[c].matrixLU().diagonal().cwiseAbs();
@@ -164,7 +172,11 @@ FactorStatus TreeFactorization::factorize() {
     const Matrix6 P2 = phi_matrix(e.X[c]);
     const Matrix6 AP = A * P2 + Dup_[c];
     Matrix6 Gam = P2;
-    if (cnt > 0) {
+    if (cnt == 1) {
+      Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
+      const Eigen::Matrix<double, 1, 6> KM = inverse_[c] * Mrow_[c].row(0);
+      Gam.noalias() -= e.Psi[c].col(0) * KM;
+    } else if (cnt > 0) {
       Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
       const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> KM = K_[c].solve(Mrow_[c]);
       Gam.noalias() -= e.Psi[c] * KM;
@@ -203,7 +215,9 @@ void TreeFactorization::tree_solve(VectorOut r) {
   for (int i = n; i-- > 0;) {
     const std::size_t c = std::size_t(i);
     const int cnt = tree_.count[c];
-    if (cnt > 0) {
+    if (cnt == 1) {
+      y_[c][0] = inverse_[c] * (r[tree_.first[c]] - m.Psi[c].col(0).dot(b_[c]));
+    } else if (cnt > 0) {
       SmallVector rr = r.segment(tree_.first[c], cnt);
       rr.noalias() -= m.Psi[c].transpose() * b_[c];
       y_[c] = K_[c].solve(rr);
@@ -220,7 +234,9 @@ void TreeFactorization::tree_solve(VectorOut r) {
     const int cnt = tree_.count[c];
     const int p = tree_.parent[c];
     SmallVector x = y_[c];
-    if (p >= 0 && cnt > 0) {
+    if (p >= 0 && cnt == 1) {
+      x[0] -= inverse_[c] * Mrow_[c].row(0).dot(t_[std::size_t(p)]);
+    } else if (p >= 0 && cnt > 0) {
       const SmallVector Mt = Mrow_[c] * t_[std::size_t(p)];
       x.noalias() -= K_[c].solve(Mt);
     }

@@ -107,6 +107,7 @@ class TreeFactorization final : public StructuredMatrix {
   std::vector<Matrix6> A_, L_;
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>> Mrow_;
   std::vector<Eigen::PartialPivLU<SmallMatrix>> K_;
+  std::vector<double> inverse_;  // a single increment's pivot, inverted
   std::vector<Vector6> b_, t_;
   std::vector<SmallVector> y_;
   Matrix Bc_, Br_, C_, Y_, S_;
