@@ -509,8 +509,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
         if (nc == 12) {  // a rigid body: fixed sizes
           const Eigen::Map<const Eigen::Matrix<double, 12, 12>> M12(M.data());
           const Eigen::Map<const Eigen::Matrix<double, 12, 6>> Bm(Bm_[nd].data()), B2(B2_[nd].data());
-          const Eigen::Matrix<double, 12, 6> MB2 = M12 * B2;
-          fact_->diagonal(int(nd)).noalias() += Bm.transpose() * MB2;
+          // (coefficient-based: Eigen sends products of these sizes to its general GEMM)
+          const Eigen::Matrix<double, 12, 6> MB2 = M12.lazyProduct(B2);
+          fact_->diagonal(int(nd)) += Bm.transpose().lazyProduct(MB2);
         } else {
           MB_.noalias() = M * B2_[nd];
           fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
@@ -735,7 +736,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
       plan_.body_block(i, q, Bm_[i]);
       if (nd.coords == 12) {  // a rigid body: fixed sizes
         const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bm_[i].data());
-        predictor_->diagonal(int(i)).noalias() = B.transpose() * B;
+        predictor_->diagonal(int(i)) = B.transpose().lazyProduct(B);
       } else {
         predictor_->diagonal(int(i)).noalias() = Bm_[i].transpose() * Bm_[i];
       }
