@@ -858,6 +858,25 @@ class ReducedScheme::Problem final : public NewtonProblem {
   void add_coupling(const Coupling& cp, const MatrixView& H, double scale) {
     const Index kl = H.rows();
     const std::size_t ns = cp.segs.size();
+    using Block12 = Eigen::Map<const Eigen::Matrix<double, 12, 12>, 0, Eigen::OuterStride<>>;
+    using Twist12 = Eigen::Map<const Eigen::Matrix<double, 12, 6>>;
+    bool rigid = true;  // whole rigid bodies (a joint, a damper between two links): fixed sizes
+    for (const Segment& sg : cp.segs) rigid &= sg.len == 12;
+    if (rigid) {
+      for (std::size_t sb = 0; sb < ns; ++sb) {
+        const Segment& b = cp.segs[sb];
+        const Twist12 B2(B2_[std::size_t(b.node)].data());
+        for (std::size_t sa = 0; sa < ns; ++sa) {
+          const Segment& a = cp.segs[sa];
+          const Block12 Hab(H.data() + b.start * H.outerStride() + a.start,
+                            Eigen::OuterStride<>(H.outerStride()));
+          const Eigen::Matrix<double, 12, 6> HB = Hab.lazyProduct(B2);
+          *cp.dest[sa * ns + sb] +=
+              scale * Twist12(Bm_[std::size_t(a.node)].data()).transpose().lazyProduct(HB);
+        }
+      }
+      return;
+    }
     for (std::size_t sb = 0; sb < ns; ++sb) {
       const Segment& b = cp.segs[sb];
       auto HB = HB_.topRows(kl);

@@ -52,7 +52,7 @@ struct ReducedOptions {
   /// below, or with `recursive` false, formed densely (a small tree's dense
   /// LU is cheaper, docs/performance.md).
   bool recursive = true;
-  int recursive_minimum = 24;
+  int recursive_minimum = 10;
   /// The tree's border (cut rows kept, and six per body coupled to a body
   /// not its parent or child) above which the dense path serves instead.
   int recursive_border_limit = 36;
