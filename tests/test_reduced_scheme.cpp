@@ -106,16 +106,15 @@ Compared compare(const std::string& file, int steps, double h,
 // Every model of models/ with bilateral rows only (the bouncing balls' contacts
 // run on the augmented contact step under any formulation: FallsBack below).
 class ReducedMatchesAugmented : public ::testing::TestWithParam<std::string> {};
-// The long chains, label `long`: their dense reduced matrices make a step
-// of the 200-rod chain 30x the augmented one's, so 0.1 s here (0.01 s for
-// the 200-rod chain) and the whole
-// second with HAMILTON_STABILITY_FULL=1 (as the hard cases' full lengths).
+// The long chains, label `long`: 0.1 s here (the reduced step runs along
+// the tree on them) and the whole second with HAMILTON_STABILITY_FULL=1
+// (as the hard cases' full lengths).
 class ReducedMatchesAugmentedLong : public ReducedMatchesAugmented {};
 
-int long_steps(const std::string& model) {
+int long_steps(const std::string&) {
   const char* v = std::getenv("HAMILTON_STABILITY_FULL");
   if (v && std::string(v) == "1") return 1000;
-  return model.find("N200") != std::string::npos ? 10 : 100;
+  return 100;
 }
 
 void expect_match(const std::string& model, int steps = 1000) {
@@ -149,7 +148,7 @@ void expect_match(const std::string& model, int steps = 1000) {
   const double one_step = model.find("N200") != std::string::npos ? 1e-8 : 1e-9;
   EXPECT_LE(c.step_force, one_step * c.force_size) << "reaction forces, one step";
   EXPECT_LE(c.step_torque, one_step * torque_size) << "reaction torques, one step";
-  // The 200-rod chain's light rods carry more of that noise (3e-8 after 10 steps).
+  // The 200-rod chain's light rods carry more of that noise.
   const double along = model.find("chain_N") != std::string::npos ? 1e-7 : 1e-8;
   if (model.find("toggle") == std::string::npos) {
     EXPECT_LE(c.force, along * c.force_size) << "reaction forces, along the runs";

@@ -28,15 +28,19 @@ bool scheme_applies(const System& system, const std::string& name, std::string* 
 }
 
 bool reduced_formulation_rule(const System& system) {
-  // Measured (docs/performance.md, BM_Formulation): the reduced step is
-  // 1.2-2.6x faster than the augmented one on S1, S2, S4, the 10-rod chain,
-  // the UR5 and the Panda (10 bodies), and 37x slower on the 200-rod chain
-  // (its dense matrices): reduced up to 12 bodies, where it applies. It
-  // eliminates only bodies' own rows and the tree joints between rigid
-  // bodies, so on particles alone (the bowl: 4 unknowns either way) it is
-  // the same system with more work per step (1.2-3x slower, measured): augmented there.
-  return reduced_not_applicable(system).empty() && system.bodies().size() <= 12 &&
-         system.internal_constraint_count() > 0;
+  // Measured (docs/performance.md, BM_Formulation and mujoco_peer): the
+  // reduced step is faster than the augmented one on S1, S2, S4, the 10-rod
+  // chain, the UR5 and the Panda (10 bodies), dense up to 10 tree increments
+  // and along the tree above; on larger trees along the tree (the 200-rod
+  // chain 0.6x the augmented step's time), where its Newton matrix is
+  // factorized in O(bodies). Dense on a large model it is 20x slower: so
+  // above 12 bodies only where it runs along the tree. It eliminates only
+  // bodies' own rows and the tree joints between rigid bodies, so on
+  // particles alone (the bowl: 4 unknowns either way) it is the same system
+  // with more work per step (1.2-3x slower, measured): augmented there.
+  if (!reduced_not_applicable(system).empty() || system.internal_constraint_count() == 0)
+    return false;
+  return system.bodies().size() <= 12 || reduced_runs_along_tree(system, ReducedOptions{});
 }
 
 std::unique_ptr<Scheme> make_scheme(const System& system, const SchemeSpec& spec) {

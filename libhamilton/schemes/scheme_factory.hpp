@@ -48,8 +48,8 @@ struct SchemeSpec {
 
 /// auto: whether the reduced step runs on `system` (the endpoint step, plain
 /// or as the sub-steps of a composed or adaptive one): the measured rule of
-/// docs/performance.md (at most 12 bodies, where it applies, and a rigid
-/// body's own rows to eliminate).
+/// docs/performance.md (where it applies, with a rigid body's own rows to
+/// eliminate: up to 12 bodies, and above where it runs along the tree).
 bool reduced_formulation_rule(const System& system);
 
 const std::vector<std::string>& scheme_names();

@@ -1009,6 +1009,19 @@ class ReducedScheme::Problem final : public NewtonProblem {
   Matrix HB_;
 };
 
+bool reduced_runs_along_tree(const System& system, const ReducedOptions& options) {
+  if (!options.recursive || !reduced_not_applicable(system).empty()) return false;
+  ReducedScheme::Plan plan(system);
+  if (plan.unknowns() < options.recursive_minimum) return false;
+  // Every cut row (initialize() may drop dependent ones: the border only shrinks).
+  std::vector<int> cut;
+  for (int c : plan.cut())
+    for (int r = 0; r < system.constraints()[std::size_t(c)]->rows(); ++r)
+      cut.push_back(system.row_offset(std::size_t(c)) + r);
+  const ReducedScheme::Problem problem(system, plan, cut, options.exact_jacobian, true);
+  return problem.border_size() <= options.recursive_border_limit;
+}
+
 ReducedScheme::ReducedScheme(const System& system, ReducedOptions options)
     : system_(system), options_(options) {
   if (!system.finalized()) throw std::logic_error("ReducedScheme: System not finalized");

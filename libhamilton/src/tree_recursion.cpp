@@ -110,6 +110,7 @@ TreeFactorization::TreeFactorization(const TreeTopology& tree, int border, int e
   row_scale_ = Vector::Ones(border);
   col_scale_ = Vector::Ones(border);
   w_ = Vector::Zero(border);
+  ws_ = Vector::Zero(border);
   x0_ = Vector::Zero(k);
   schur_ = Eigen::PartialPivLU<Matrix>(border);
 }
@@ -259,8 +260,8 @@ void TreeFactorization::solve(const VectorView& b, VectorOut x) {
   w_.setZero();
   w_.head(external_) = b.segment(k, external_);
   w_.noalias() -= Br_ * x0_;
-  w_ = row_scale_.cwiseProduct(w_);
-  w_ = schur_.solve(w_);
+  ws_ = row_scale_.cwiseProduct(w_);
+  w_ = schur_.solve(ws_);  // (not in place: Eigen's in-place permutation allocates)
   w_ = col_scale_.cwiseProduct(w_);
   x.head(k) = x0_;
   x.head(k).noalias() -= Y_ * w_;

@@ -111,7 +111,7 @@ class TreeFactorization final : public StructuredMatrix {
   std::vector<Vector6> b_, t_;
   std::vector<SmallVector> y_;
   Matrix Bc_, Br_, C_, Y_, S_;
-  Vector row_scale_, col_scale_, w_, x0_;
+  Vector row_scale_, col_scale_, w_, ws_, x0_;
   Eigen::PartialPivLU<Matrix> schur_;
   double pivot_ratio_ = 1.0;
 };

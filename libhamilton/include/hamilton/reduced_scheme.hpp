@@ -63,6 +63,12 @@ struct ReducedOptions {
 /// eliminated row.
 std::string reduced_not_applicable(const System& system);
 
+/// Whether the reduced step on `system` would run along the tree (its
+/// Newton matrix factorized in O(bodies), tree_recursion.hpp): it applies,
+/// `options.recursive`, at least `recursive_minimum` tree increments and a
+/// border within `recursive_border_limit`.
+bool reduced_runs_along_tree(const System& system, const ReducedOptions& options);
+
 /// The endpoint step on the reduced unknowns (tree increments, cut
 /// multipliers). Its name is "endpoint" (the same step); its description
 /// contains "reduced".
@@ -116,6 +122,7 @@ class ReducedScheme final : public EndpointStep {
   const std::vector<int>& eliminated_rows() const;
 
  private:
+  friend bool reduced_runs_along_tree(const System&, const ReducedOptions&);
   class Plan;
   class Problem;
   // The predictor's base configuration and Newton's start for a step of h.
