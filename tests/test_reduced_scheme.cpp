@@ -247,22 +247,19 @@ TEST_P(ReducedTree, EqualsTheDensePath) {
   EXPECT_LE(dq, 1e-12 * size);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, ReducedTree,
-                         ::testing::Values(TreeCase{"S3_chain_N10.yaml", false},
-                                           TreeCase{"panda_dampers.yaml", false},
-                                           TreeCase{"urdf/ur5_robot.urdf", true},
-                                           TreeCase{"S4_fourbar.yaml", false},
-                                           TreeCase{"S4_fourbar.yaml", true},
-                                           TreeCase{"slider_crank.yaml", false},
-                                           TreeCase{"spring_mass_damper_chain.yaml", false},
-                                           TreeCase{"joint_gallery.yaml", false}),
-                         [](const ::testing::TestParamInfo<TreeCase>& p) {
-                           std::string s = std::string(p.param.file) +
-                                           (p.param.exact_jacobian ? "_exact" : "");
-                           for (char& ch : s)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Models, ReducedTree,
+    ::testing::Values(TreeCase{"S3_chain_N10.yaml", false}, TreeCase{"panda_dampers.yaml", false},
+                      TreeCase{"urdf/ur5_robot.urdf", true}, TreeCase{"S4_fourbar.yaml", false},
+                      TreeCase{"S4_fourbar.yaml", true}, TreeCase{"slider_crank.yaml", false},
+                      TreeCase{"spring_mass_damper_chain.yaml", false},
+                      TreeCase{"joint_gallery.yaml", false}),
+    [](const ::testing::TestParamInfo<TreeCase>& p) {
+      std::string s = std::string(p.param.file) + (p.param.exact_jacobian ? "_exact" : "");
+      for (char& ch : s)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return s;
+    });
 
 // Newton on the reduced rows with the dP/dq terms dropped (K alone): it
 // converges, but more slowly, and its polish leaves the step short of

@@ -2,11 +2,11 @@
 // against the same matrices formed densely from their definitions, on a
 // random branched tree with free roots, a fixed joint and a border.
 
-#include "tree_recursion.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
+
+#include "tree_recursion.hpp"
 
 namespace hamilton {
 namespace {
@@ -30,7 +30,8 @@ TreeMaps random_maps(const TreeTopology& t, std::mt19937& rng) {
   m.resize(t);
   for (int i = 0; i < t.nodes(); ++i) {
     m.X[std::size_t(i)] = Matrix3::NullaryExpr([&] { return u(rng); });
-    m.Psi[std::size_t(i)] = TwistMap::NullaryExpr(6, t.count[std::size_t(i)], [&] { return u(rng); });
+    m.Psi[std::size_t(i)] =
+        TwistMap::NullaryExpr(6, t.count[std::size_t(i)], [&] { return u(rng); });
   }
   return m;
 }
@@ -105,9 +106,10 @@ TEST(TreeRecursion, FactorizationSolvesTheBorderedMatrix) {
   full.bottomLeftCorner(border, k) = F.border_rows();
   full.bottomRightCorner(border, border) = F.corner();
   const int e = k + external;
-  const Matrix J = full.topLeftCorner(e, e) - full.topRightCorner(e, internal) *
-                                                  full.bottomRightCorner(internal, internal).inverse() *
-                                                  full.bottomLeftCorner(internal, e);
+  const Matrix J =
+      full.topLeftCorner(e, e) - full.topRightCorner(e, internal) *
+                                     full.bottomRightCorner(internal, internal).inverse() *
+                                     full.bottomLeftCorner(internal, e);
   Vector x = Vector::Random(e), y(e);
   F.multiply(x, y);
   EXPECT_LE((y - J * x).cwiseAbs().maxCoeff(), 1e-12 * (J * x).cwiseAbs().maxCoeff());

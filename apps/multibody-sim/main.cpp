@@ -30,7 +30,8 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
   cmd->add_option(
          "--formulation", o.formulation,
          "endpoint step's unknowns: auto (reduced where it applies with a rigid body, up to "
-         "12 bodies and above where it runs along the tree, measured, else augmented), augmented (every row with a multiplier, the "
+         "12 bodies and above where it runs along the tree, measured, else augmented), augmented "
+         "(every row with a multiplier, the "
          "reference) or reduced (a spanning tree's rows eliminated by the discrete "
          "null-space method, loop closures kept with multipliers; the same solution); "
          "default: the model's simulation.formulation, auto")

@@ -209,7 +209,9 @@ int study_command(const StudyArgs& args) {
     std::string why;
     if (candidate.formulation && (why = hamilton::reduced_not_applicable(model.system)).empty() &&
         !asked && !hamilton::reduced_formulation_rule(model.system))
-      why = "auto runs the reduced step up to 12 bodies and along the tree above (docs/performance.md)";
+      why =
+          "auto runs the reduced step up to 12 bodies and along the tree above "
+          "(docs/performance.md)";
     if (!why.empty() || !hamilton::scheme_applies(model.system, candidate.name, &why)) {
       if (asked) throw hamilton::ModelError("--schemes: " + why);
       report.line("skipped %s: %s", candidate.label.c_str(), why.c_str());

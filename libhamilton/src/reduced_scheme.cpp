@@ -4,8 +4,8 @@
 #include <Eigen/QR>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 #include "hamilton/errors.hpp"
@@ -267,9 +267,9 @@ class ReducedScheme::Plan {
       Vector3 pF, pM;
       nd.tj->frame_origins(ql, pF, pM);
       const Vector3 c_child = q.segment<3>(nd.offset);
-      const Vector3 c_parent =
-          nd.parent >= 0 ? Vector3(q.segment<3>(nodes_[std::size_t(nd.parent)].offset))
-                         : Vector3::Zero();
+      const Vector3 c_parent = nd.parent >= 0
+                                   ? Vector3(q.segment<3>(nodes_[std::size_t(nd.parent)].offset))
+                                   : Vector3::Zero();
       if (nd.child_is_B) {
         // w_B = w_A + S nu; dp_F = v_A - [a_A] w_A; dp_M = dp_F + U_w w_A + U_nu nu;
         // v_B = dp_M + [a_B] w_B.
@@ -508,7 +508,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
         const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
         if (nc == 12) {  // a rigid body: fixed sizes
           const Eigen::Map<const Eigen::Matrix<double, 12, 12>> M12(M.data());
-          const Eigen::Map<const Eigen::Matrix<double, 12, 6>> Bm(Bm_[nd].data()), B2(B2_[nd].data());
+          const Eigen::Map<const Eigen::Matrix<double, 12, 6>> Bm(Bm_[nd].data()),
+              B2(B2_[nd].data());
           // (coefficient-based: Eigen sends products of these sizes to its general GEMM)
           const Eigen::Matrix<double, 12, 6> MB2 = M12.lazyProduct(B2);
           fact_->diagonal(int(nd)) += Bm.transpose().lazyProduct(MB2);
@@ -804,7 +805,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
       return segs;
     };
     std::vector<std::vector<Segment>> pot, frc, con;
-    for (const auto& p : sys_.potentials()) pot.push_back(runs_of(p->dofs(), !p->has_zero_hessian()));
+    for (const auto& p : sys_.potentials())
+      pot.push_back(runs_of(p->dofs(), !p->has_zero_hessian()));
     for (const auto& f : sys_.forces()) frc.push_back(runs_of(f->dofs(), true));
     std::vector<bool> is_cut(sys_.constraints().size(), false);
     for (int c : plan_.cut()) is_cut[std::size_t(c)] = true;
@@ -880,7 +882,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (std::size_t sb = 0; sb < ns; ++sb) {
       const Segment& b = cp.segs[sb];
       auto HB = HB_.topRows(kl);
-      HB.noalias() = H.middleCols(b.start, b.len) * B2_[std::size_t(b.node)].middleRows(b.local, b.len);
+      HB.noalias() =
+          H.middleCols(b.start, b.len) * B2_[std::size_t(b.node)].middleRows(b.local, b.len);
       for (std::size_t sa = 0; sa < ns; ++sa) {
         const Segment& a = cp.segs[sa];
         cp.dest[sa * ns + sb]->noalias() +=
@@ -901,7 +904,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
   }
 
   // A cut row's border column Tm^T Gd^T and row G T2.
-  void cut_border(const Coupling& cp, int row0, int rows, const MatrixView& Gd, const MatrixView& G) {
+  void cut_border(const Coupling& cp, int row0, int rows, const MatrixView& Gd,
+                  const MatrixView& G) {
     for (int i = 0; i < rows; ++i) {
       const int yr = y_of_row(row0 + i);
       if (yr < 0) continue;
@@ -938,7 +942,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
         const int col = m_cut + 6 * int(jb) + j;
         for (Vector6& w : wrench_) w.setZero();
         for (std::size_t x = 0; x < extra_pair_.size(); ++x)
-          if (extra_block_[x] == int(jb)) wrench_[std::size_t(extra_pair_[x].first)] += extra_[x].col(j);
+          if (extra_block_[x] == int(jb))
+            wrench_[std::size_t(extra_pair_[x].first)] += extra_[x].col(j);
         project_wrenches(plan_.topology(), maps_m_, wrench_, Bc.col(col));
         for (Vector6& w : wrench_) w.setZero();
         wrench_[std::size_t(b)][j] = 1.0;
@@ -996,10 +1001,10 @@ class ReducedScheme::Problem final : public NewtonProblem {
   bool tree_;
   std::vector<int> node_of_dof_, local_of_dof_;
   std::vector<Coupling> potential_cp_, force_cp_, constraint_cp_;  // by component index
-  std::vector<Matrix6> extra_;                // D_ab of bodies not parent and child
+  std::vector<Matrix6> extra_;                   // D_ab of bodies not parent and child
   std::vector<std::pair<int, int>> extra_pair_;  // their (a, b)
-  std::vector<int> extra_block_;              // their border block
-  std::vector<int> border_body_;              // each border block's body b
+  std::vector<int> extra_block_;                 // their border block
+  std::vector<int> border_body_;                 // each border block's body b
   std::unique_ptr<TreeFactorization> fact_, predictor_;
   TreeMaps maps_m_, maps_2_, maps_1_;
   std::vector<BodyBlock> Bm_, B2_;
@@ -1128,7 +1133,8 @@ void ReducedScheme::initialize(const State& s0) {
     problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian, true);
     if (problem_->border_size() > options_.recursive_border_limit) tree = false;
   }
-  if (!tree) problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian, false);
+  if (!tree)
+    problem_ = std::make_unique<Problem>(system_, *plan_, kept, options_.exact_jacobian, false);
   const int size = problem_->size();
   if (tree) {
     J_ = std::make_unique<JacobianMatrix>(size, problem_->factorization());

@@ -154,7 +154,8 @@ FactorStatus TreeFactorization::factorize() {
     Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> APsi = A * e.Psi[c];
     if (cnt == 1) {  // a revolute or prismatic joint: a scalar pivot
       const double K = m.Psi[c].col(0).dot(APsi.col(0));
-      const double scale = m.Psi[c].col(0).cwiseAbs().dot(A.cwiseAbs() * e.Psi[c].col(0).cwiseAbs());
+      const double scale =
+          m.Psi[c].col(0).cwiseAbs().dot(A.cwiseAbs() * e.Psi[c].col(0).cwiseAbs());
       if (!(scale > 0.0) || !(std::abs(K) > 1e-14 * scale)) return FactorStatus::Singular;
       inverse_[c] = 1.0 / K;
       max_pivot = std::max(max_pivot, std::abs(K) / scale);
@@ -198,7 +199,8 @@ FactorStatus TreeFactorization::factorize() {
   for (int i = 0; i < border_; ++i)
     row_scale_[i] = inverse_power_of_two(S_.row(i).cwiseAbs().maxCoeff());
   S_.array().colwise() *= row_scale_.array();
-  for (int j = 0; j < border_; ++j) col_scale_[j] = inverse_power_of_two(S_.col(j).cwiseAbs().maxCoeff());
+  for (int j = 0; j < border_; ++j)
+    col_scale_[j] = inverse_power_of_two(S_.col(j).cwiseAbs().maxCoeff());
   S_.array().rowwise() *= col_scale_.array().transpose();
   schur_.compute(S_);
   const auto d = schur_.matrixLU().diagonal().cwiseAbs();
@@ -272,7 +274,8 @@ void TreeFactorization::multiply(const VectorView& x, VectorOut y) const {
   const TreeMaps& m = *m_;
   const TreeMaps& e = *e_;
   const int k = tree_.unknowns, n = tree_.nodes();
-  std::vector<Vector6> t(static_cast<std::size_t>(n)), f(static_cast<std::size_t>(n), Vector6::Zero());
+  std::vector<Vector6> t(static_cast<std::size_t>(n)),
+      f(static_cast<std::size_t>(n), Vector6::Zero());
   twists_of(tree_, e, x.head(k), t);
   for (int i = 0; i < n; ++i) {
     const std::size_t c = std::size_t(i);
