@@ -96,18 +96,35 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     floor_.resize(y.size());
   }
   const bool timed = options.profile;
+  // A residual at round-off cannot improve: the increment then is noise.
+  // Round-off of each row's own terms, or of the largest row's (a row whose
+  // terms are all far below it, as a robot at rest without gravity has,
+  // cannot cancel below that).
+  const double eps64 = 64 * std::numeric_limits<double>::epsilon();
+  const auto at_roundoff = [&](double res) {
+    return res <= eps64 || R_.cwiseAbs().maxCoeff() <= eps64 * S_.maxCoeff();
+  };
   NewtonResult result;
   double best = std::numeric_limits<double>::infinity();
   double previous = best;
+  // Simplified Newton: after the first factorization each iterate is judged
+  // on its residual alone (no Jacobian) and takes a chord step on the kept
+  // factorization while that still shrinks the residual by reuse_rate; the
+  // Jacobian is refreshed at the iterate where it does not. Near the
+  // solution a chord step converges about as fast as a Newton step (the
+  // matrix changed by the small increments since), at a residual's cost.
+  // With reuse_jacobian the factorization also carries over from the last solve.
+  bool have_matrix = options.reuse_jacobian && J.factorized();
   for (int it = 0; it < options.max_iterations; ++it) {
-    // Modified Newton keeps the old factorization while it still converges fast.
-    bool fresh = !options.reuse_jacobian || !J.factorized();
+    bool fresh = !have_matrix;
     evaluate(problem, fresh ? &J : nullptr, y, timed);
     double res = normalised_residual(R_, S_, &result.worst_row);
-    if (!fresh && it > 0 && !(res <= options.reuse_rate * previous)) {
+    bool roundoff = at_roundoff(res);
+    if (!fresh && !roundoff && !(res <= options.reuse_rate * previous)) {
       fresh = true;  // converging too slowly (or not at all) on the old matrix
       evaluate(problem, &J, y, timed);
       res = normalised_residual(R_, S_, &result.worst_row);
+      roundoff = at_roundoff(res);
     }
     result.residual = res;
     if (!std::isfinite(res)) {
@@ -127,6 +144,7 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
             fs == FactorStatus::Singular ? NewtonStatus::Singular : NewtonStatus::NonFinite;
         return result;
       }
+      have_matrix = true;
     } else {
       linear_solve(J, timed);
     }
@@ -136,18 +154,18 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
       result.status = NewtonStatus::NonFinite;
       return result;
     }
+    // Every row at its own round-off: this step was the polish (a larger
+    // residual at the largest row's round-off still gets the polish below).
+    if (res <= eps64) {
+      result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
+      return result;
+    }
     problem.increment_floor(y, floor_);
     double inc = 0.0;
     for (Index i = 0; i < y.size(); ++i)
       inc = std::max(inc, std::abs(dy_[i]) / (std::abs(y[i]) + floor_[i]));
-    // A residual at round-off cannot improve: the increment then is noise.
-    // Round-off of each row's own terms, or of the largest row's (a row whose
-    // terms are all far below it, as a robot at rest without gravity has,
-    // cannot cancel below that).
-    const double eps64 = 64 * std::numeric_limits<double>::epsilon();
-    const bool at_roundoff = res <= eps64 || R_.cwiseAbs().maxCoeff() <= eps64 * S_.maxCoeff();
-    if ((res <= options.residual_tolerance || at_roundoff) &&
-        (inc <= options.increment_tolerance || at_roundoff)) {
+    if ((res <= options.residual_tolerance || roundoff) &&
+        (inc <= options.increment_tolerance || roundoff)) {
       // The polish is a linear solve too: it stays within max_iterations.
       if (options.polish && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.

@@ -1,12 +1,16 @@
 #pragma once
 // Newton's method for the per-step algebraic equations.
 //
+// Simplified Newton: one factorization serves the iterations (chord steps,
+// each a residual evaluation and a solve) while each shrinks the residual by
+// `reuse_rate`; the Jacobian is refreshed where one does not.
 // Convergence is judged per row, relative to the size of the terms that make
 // up the row before they cancel (the problem supplies them), and on the
 // increment. Once converged, one more "polish" step with the same
 // factorization takes the residual to round-off: a residual of systematic
 // sign left at a loose tolerance would accumulate in the energy
-// (docs/theory.md, why energy is exact).
+// (docs/theory.md, why energy is exact). An iterate whose every row is at
+// round-off ends the solve with its own step as the polish.
 
 #include <string>
 
@@ -27,12 +31,12 @@ struct NewtonOptions {
   double increment_tolerance = 1e-9;  ///< on |dy_i| / (|y_i| + increment floor)
   bool polish = true;                 ///< one extra step after convergence
   double divergence_factor = 1e8;     ///< residual growth over the best seen
-  /// Modified Newton: keep the last factorization, across iterations and
-  /// steps, while each iteration still shrinks the residual by at least
-  /// `reuse_rate`; refactorize at the current iterate when it does not. The
+  /// Keep the last solve's factorization for the next solve too (within a
+  /// solve it is always kept while iterations shrink the residual by at
+  /// least `reuse_rate`; refactorized at the current iterate when not). The
   /// convergence test is unchanged, so the residual still reaches tolerance.
   bool reuse_jacobian = false;
-  double reuse_rate = 0.1;  ///< required residual reduction per reused iteration
+  double reuse_rate = 0.1;  ///< required residual reduction per chord step
   /// The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
   /// chooses by size.
   LinearSolver linear_solver = LinearSolver::Auto;
