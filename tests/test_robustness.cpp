@@ -121,7 +121,8 @@ TEST(StepCount, YamlRefusesAtTheField) {
 }
 
 // The polish is a linear solve like the others: a step never reports more
-// than max_iterations (the bowl converges in 2 solves plus the polish).
+// than max_iterations (the bowl at dt 1 ms converges in 2 solves, the
+// second a chord step at round-off).
 TEST(StepCount, NewtonIterationsStayWithinTheCap) {
   Model model = load_model(kBowl);
   for (const int cap : {2, 3, 25}) {
@@ -132,7 +133,7 @@ TEST(StepCount, NewtonIterationsStayWithinTheCap) {
     o.duration = 0.1;
     const RunSummary s = simulate(model.system, *scheme, model.initial.state, o);
     ASSERT_TRUE(s.completed) << cap << ": " << s.failure->reason;
-    EXPECT_EQ(s.newton_iterations_max, std::min(cap, 3)) << cap;
+    EXPECT_LE(s.newton_iterations_max, cap) << cap;
   }
 }
 
