@@ -22,6 +22,7 @@
 // All rows' non-zeros sit in one array, the labels apart: the per-step
 // functions read one contiguous run per joint, not three heap blocks a row.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,10 @@ class BilinearConstraint : public Constraint {
   void jacobian(const VectorView& q, double t, MatrixOut G) const override;
   void hessian_contract(const VectorView& q, double t, const VectorView& mu,
                         MatrixOut H) const override;
+  double constant_terms(int r) const override {
+    const Row& row = rows_[static_cast<std::size_t>(r)];
+    return std::abs(row.ca.dot(row.cb)) + std::abs(row.target);
+  }
   bool is_quadratic() const override { return true; }
   bool has_constant_hessian() const override { return true; }
   void prefetch_data() const override {

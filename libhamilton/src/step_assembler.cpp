@@ -137,7 +137,9 @@ void StepAssembler::bind(const JacobianMatrix& J) {
                             make_block_slots(J, con.dofs(), con.dofs(), cp.H),
                             {},
                             all_[c].unilateral,
+                            {},
                             {}});
+    for (int i = 0; i < r; ++i) constraints_.back().constant_terms.push_back(con.constant_terms(i));
     if (all_[c].unilateral >= 0)
       for (int yr : rows) constraints_.back().diagonal_slots.push_back(J.slot(yr, yr));
     if (all_[c].unilateral >= 0 && con.friction_coefficient() > 0.0) {
@@ -301,7 +303,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
         continue;
       }
       R[yr] = g[i];
-      double s = std::abs(g[i]);
+      double s = std::abs(g[i]) + cw.constant_terms[static_cast<std::size_t>(i)];
       for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);
       S[yr] = s;
     }

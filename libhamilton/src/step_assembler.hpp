@@ -163,12 +163,13 @@ class StepAssembler final : public NewtonProblem {
     const Constraint* c;
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     BlockSlots GdT_slots, G_slots, H_slots;
-    ConstantHessian constant_hessian;  // has_constant_hessian(): used instead of H
-    int unilateral;                    // its first unilateral row, or -1 (bilateral)
-    std::vector<int> diagonal_slots;   // unilateral: each row's (mu, mu) entry
-    double friction = 0.0;             // Coulomb's mu: rows [gap, t_1, t_2]
-    int friction_slots[2] = {-1, -1};  // (t_k, gap) entries of the sliding law
-    void prefetch() const {            // what evaluate() reads of it
+    ConstantHessian constant_hessian;    // has_constant_hessian(): used instead of H
+    int unilateral;                      // its first unilateral row, or -1 (bilateral)
+    std::vector<double> constant_terms;  // each row's Constraint::constant_terms()
+    std::vector<int> diagonal_slots;     // unilateral: each row's (mu, mu) entry
+    double friction = 0.0;               // Coulomb's mu: rows [gap, t_1, t_2]
+    int friction_slots[2] = {-1, -1};    // (t_k, gap) entries of the sliding law
+    void prefetch() const {              // what evaluate() reads of it
       hamilton::prefetch(y_rows);
       hamilton::prefetch(c->dofs());
       hamilton::prefetch(GdT_slots.entries);

@@ -40,6 +40,14 @@ class Constraint : public Element {
   virtual void hessian_contract(const VectorView& q, double t, const VectorView& mu,
                                 MatrixOut H) const = 0;
 
+  /// Size of row r's terms that do not depend on q (its constants, as
+  /// |a(0) . b(0)| + L^2 for a distance row), in the row's units: the step's
+  /// convergence test scales a row by these and by sum_j |G_rj q_j|, which
+  /// alone vanishes where the coordinates do (a bob through the world origin).
+  virtual double constant_terms(int r) const {
+    (void)r;
+    return 0.0;
+  }
   /// True when g is at most quadratic in q, so that the midpoint gradient is a
   /// discrete gradient and the defaults below are exact.
   virtual bool is_quadratic() const = 0;
