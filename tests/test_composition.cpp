@@ -5,9 +5,11 @@
 // CVODE run, exact invariants at every order and step size.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -376,6 +378,71 @@ TEST(ProjectVelocities, ReportedVelocitiesMeetTheVelocityConstraintSchemeUntouch
   const Matrix tangent = lu.kernel();
   EXPECT_LT((tangent.transpose() * M * dv).cwiseAbs().maxCoeff(),
             1e-10 * (M * dv).cwiseAbs().maxCoeff() * tangent.cwiseAbs().maxCoeff() + 1e-14);
+}
+
+// ---- Newton's iteration: simplified Newton and its stopping test ----
+
+// Chord steps on a kept factorization (the default) reach the same solution
+// as Newton with a fresh Jacobian every iteration (reuse_rate 0 never keeps
+// one), to the Newton tolerance, at orders 2 and 4, on both formulations;
+// both keep energy and constraints at round-off.
+TEST(SimplifiedNewton, SameSolutionAsFreshJacobiansEveryIteration) {
+  struct Case {
+    const char* model;
+    int order;
+    const char* formulation;
+  };
+  for (const Case& c :
+       {Case{"bowl", 2, "augmented"}, Case{"bowl", 4, "augmented"},
+        Case{"S1_pendulum", 4, "augmented"}, Case{"S2_double_pendulum", 2, "augmented"},
+        Case{"S2_double_pendulum", 4, "reduced"}, Case{"S4_fourbar", 4, "augmented"},
+        Case{"S4_fourbar", 2, "reduced"}}) {
+    SCOPED_TRACE(std::string(c.model) + " order " + std::to_string(c.order) + " " + c.formulation);
+    const std::string model = HAMILTON_MODELS_DIR "/" + std::string(c.model) + ".yaml";
+    SchemeSpec spec = endpoint_of_order(c.order, c.formulation);
+    const Endpoint chord = run_to(model, 0.5, 0.01, spec);
+    spec.newton.reuse_rate = 0.0;
+    const Endpoint fresh = run_to(model, 0.5, 0.01, spec);
+    ASSERT_TRUE(chord.ok && fresh.ok);
+    const double q_scale = std::max(1.0, fresh.state.q.cwiseAbs().maxCoeff());
+    EXPECT_LE((chord.state.q - fresh.state.q).cwiseAbs().maxCoeff(), 1e-10 * q_scale);
+    EXPECT_LE(chord.max_dE, 1e-13);
+    EXPECT_LE(fresh.max_dE, 1e-13);
+    EXPECT_LE(chord.max_g, 1e-14);
+  }
+}
+
+// A bob whose path runs through the world origin: the rows' convergence
+// scale must not vanish with the coordinates (sum |G q| alone does there).
+// Independent expectation: the same pendulum hung 1 m higher moves the
+// same, shifted, with energy and constraint exact in both.
+TEST(NewtonStoppingTest, PendulumThroughTheWorldOrigin) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  auto pendulum = [&](int z) {
+    const std::filesystem::path file = dir / ("hamilton_pendulum_" + std::to_string(z) + "_" +
+                                              std::to_string(::getpid()) + ".yaml");
+    std::ofstream(file) << "bodies:\n  - {name: bob, type: particle, mass: 1.0, position: [0, 0, "
+                        << z << "], velocity: [1, 0, 0]}\n"
+                        << "joints:\n  - {name: string, type: distance, bodies: [world, bob], "
+                        << "point_A: [0, 0, " << z + 1 << "], length: 1.0}\n"
+                        << "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n"
+                        << "simulation: {scheme: endpoint, dt: 0.001, duration: 1.2}\n";
+    return file;
+  };
+  const std::filesystem::path low = pendulum(0), high = pendulum(1);
+  SchemeSpec spec = endpoint_of_order(2);
+  // Back through the origin at t = 1.009 s (a step 2e-5 m from it).
+  const Endpoint at_origin = run_to(low.string(), 1.2, 0.001, spec);
+  const Endpoint raised = run_to(high.string(), 1.2, 0.001, spec);
+  std::filesystem::remove(low);
+  std::filesystem::remove(high);
+  ASSERT_TRUE(at_origin.ok);
+  ASSERT_TRUE(raised.ok);
+  Vector shifted = raised.state.q;
+  shifted[2] -= 1.0;
+  EXPECT_LE((at_origin.state.q - shifted).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LE(at_origin.max_dE, 1e-13);
+  EXPECT_LE(at_origin.max_g, 1e-14);
 }
 
 }  // namespace
