@@ -43,9 +43,9 @@ TEST(ChainModel, TenLinksStepLikeTheSceneFile) {
   EXPECT_LT(a.state().q[12 * 9 + 2], -0.05);
 }
 
-// Modified Newton reuses factorizations but keeps the convergence test: the
-// double pendulum's energy and constraints stay exact, and the trajectory is
-// the full-Newton one to within the Newton tolerance.
+// Modified Newton reuses factorizations across steps but keeps the
+// convergence test: the double pendulum's energy and constraints stay exact,
+// and the trajectory is the one without reuse to within the Newton tolerance.
 TEST(ModifiedNewton, KeepsEnergyAndConstraintsExact) {
   const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/S2_double_pendulum.yaml");
   HamiltonOptions reuse;
@@ -68,9 +68,12 @@ TEST(ModifiedNewton, KeepsEnergyAndConstraintsExact) {
   EXPECT_LT(dE, 1e-11);
   EXPECT_LT(worst_g, 1e-12);
   EXPECT_LT(apart, 1e-8);  // 2 s of a chaotic system, both at the same tolerance
-  // It did reuse: far fewer factorizations than Newton iterations.
+  // It did reuse across steps: far fewer factorizations than Newton
+  // iterations, and fewer than one per step, which a solve without it
+  // needs at least (its later iterations are chord steps).
   EXPECT_LT(a.newton_profile().factorizations, a.newton_profile().solves / 3);
-  EXPECT_GT(b.newton_profile().factorizations, b.newton_profile().solves / 2);
+  EXPECT_GE(b.newton_profile().factorizations, 2000);
+  EXPECT_LT(a.newton_profile().factorizations, 2000);
 }
 
 // A scene pays only for what it declares: a chain without springs holds no
