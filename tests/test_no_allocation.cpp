@@ -14,6 +14,7 @@
 #include "hamilton/reduced_scheme.hpp"
 #include "model/load_model.hpp"
 #include "schemes/implicit_scheme.hpp"
+#include "support/bilateral_model.hpp"
 #include "support/counting_malloc.hpp"
 
 namespace hamilton {
@@ -105,7 +106,7 @@ namespace {
 TEST(NoAllocation, ReducedSteps) {
   for (const char* file : {"/S4_fourbar.yaml", "/urdf/ur5_robot.urdf", "/bowl.yaml",
                            "/spring_mass_damper_chain.yaml", "/panda_dampers.yaml"}) {
-    Model m = load_model(std::string(HAMILTON_MODELS_DIR) + file);
+    Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + file);
     for (bool multipliers : {false, true})
       for (bool tree : {false, true}) {
         ReducedOptions o;

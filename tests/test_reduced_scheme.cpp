@@ -23,6 +23,7 @@
 #include "model/urdf_loader.hpp"
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
+#include "support/bilateral_model.hpp"
 
 namespace hamilton {
 namespace {
@@ -49,23 +50,6 @@ void compare_reactions(const std::vector<JointReaction>& a, const std::vector<Jo
 // Both steps side by side over `steps` steps of h; every `probe_every`
 // steps, also a fresh reduced step from the augmented run's state, whose
 // reactions are compared with the augmented step's from that same state.
-// The model of a file with its bilateral rows only: the URDF Panda's joint
-// limits (on by default; the reduced step has no unilateral rows) switched off.
-Model bilateral_model(const std::string& file) {
-  if (file.ends_with(".urdf")) {
-    UrdfOptions o;
-    o.joint_limits = false;
-    return load_urdf_model(file, o);
-  }
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string on = "joint_limits: true";
-  const auto at = text.find(on);
-  if (at == std::string::npos) return load_model(file);
-  text.replace(at, on.size(), "joint_limits: false");
-  return load_yaml_model_from_string(text, file);
-}
-
 Compared compare(const std::string& file, int steps, double h,
                  bool exact_jacobian = ReducedOptions{}.exact_jacobian, int probe_every = 100) {
   Model m = bilateral_model(file);
@@ -227,7 +211,7 @@ class ReducedTree : public ::testing::TestWithParam<TreeCase> {};
 
 TEST_P(ReducedTree, EqualsTheDensePath) {
   const TreeCase tc = GetParam();
-  const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/" + tc.file);
+  const Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + "/" + tc.file);
   ReducedOptions dense_o, tree_o;
   dense_o.recursive = false;
   tree_o.recursive_minimum = 0;
