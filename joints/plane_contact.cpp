@@ -22,10 +22,6 @@ PlaneContact::PlaneContact(std::string name, const Body& body, const Vector3& ce
                      std::to_string(restitution) + ")");
   if (!(friction >= 0.0))
     throw ModelError("joint '" + this->name() + "' (plane_contact): friction must be >= 0");
-  if (friction > 0.0 && radius > 0.0 && body.coordinate_count() > 3)
-    throw ModelError("joint '" + this->name() +
-                     "' (plane_contact): friction on a rotating body needs radius 0 (a point "
-                     "of the body); a sphere's rolling contact is not modelled");
   const Vector3 n = normal.normalized();
   // Two unit tangents: t_1 from the world axis least aligned with n.
   Eigen::Index least = 0;
@@ -41,6 +37,38 @@ PlaneContact::PlaneContact(std::string name, const Body& body, const Vector3& ce
     gradient_.row(2) = t2.transpose() * B;
   }
   offset_ = -n.dot(plane_point) - radius;
+  if (friction > 0.0 && radius > 0.0 && body.has_extent())
+    for (int j = 0; j < 3; ++j) {
+      const Matrix D = body.direction_map(Vector3::Unit(j));
+      RollingTerm term{n.transpose() * D, Matrix(2, D.cols())};
+      term.t_D.row(0) = radius * t1.transpose() * D;
+      term.t_D.row(1) = radius * t2.transpose() * D;
+      rolling_.push_back(std::move(term));
+    }
+}
+
+void PlaneContact::velocity_map(const VectorView& q, MatrixOut W) const {
+  W = gradient_.bottomRows(2);
+  for (const RollingTerm& term : rolling_) W.noalias() -= (term.n_D * q)(0, 0) * term.t_D;
+}
+
+void PlaneContact::rolling_slip(const VectorView& q1, const VectorView& q2, VectorOut s,
+                                MatrixOut dS) const {
+  // s = W(qm) dq; W is affine in q, so ds/dq2 = W(qm) + (dW/dq2) dq with
+  // dW/dq2 = -(1/2) sum_j (r t_k^T D_j) (n^T D_j).
+  const Vector qm = 0.5 * (q1 + q2), dq = q2 - q1;
+  velocity_map(qm, dS);
+  s.noalias() = dS * dq;
+  for (const RollingTerm& term : rolling_) dS.noalias() -= 0.5 * (term.t_D * dq) * term.n_D;
+}
+
+double PlaneContact::step_work(const VectorView& q1, const VectorView& q2, double t1, double h,
+                               const VectorView& lm, VectorOut scratch) const {
+  if (!rolls()) return Constraint::step_work(q1, q2, t1, h, lm, scratch);
+  Eigen::Vector2d s;
+  Matrix dS(2, q1.size());
+  rolling_slip(q1, q2, s, dS);
+  return -lm[0] * gradient_.row(0).dot(q2 - q1) - lm.tail<2>().dot(s);
 }
 
 std::string PlaneContact::row_label(int r) const {
@@ -52,11 +80,17 @@ void PlaneContact::evaluate(const VectorView& q, double, VectorOut g) const {
   g[0] += offset_;
 }
 
-void PlaneContact::jacobian(const VectorView&, double, MatrixOut G) const { G = gradient_; }
+void PlaneContact::jacobian(const VectorView& q, double, MatrixOut G) const {
+  G = gradient_;
+  if (rolls()) velocity_map(q, G.bottomRows(2));
+}
 
-void PlaneContact::hessian_contract(const VectorView&, double, const VectorView&,
+void PlaneContact::hessian_contract(const VectorView&, double, const VectorView& mu,
                                     MatrixOut H) const {
+  // Rolling: d(W^T mu_t)/dq = -sum_j (r D_j^T t_k mu_k) (n^T D_j), constant.
   H.setZero();
+  for (const RollingTerm& term : rolling_)
+    H.noalias() -= (term.t_D.transpose() * mu.tail<2>()) * term.n_D;
 }
 
 }  // namespace hamilton
@@ -78,8 +112,8 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
       restitution_field(),
       {"friction", "", "0",
        "Coulomb's coefficient mu >= 0 (sticking while the tangential force is within mu times "
-       "the normal force, sliding against mu times it otherwise; adds two tangential rows; at a "
-       "point, radius 0, of a rotating body)"},
+       "the normal force, sliding against mu times it otherwise; adds two tangential rows; a "
+       "sphere, radius > 0, on a rotating body rolls while it sticks)"},
   };
   t.build_joint = [](YamlMap& node, const std::string& name,
                      const BuildContext& ctx) -> std::unique_ptr<Constraint> {
@@ -101,10 +135,6 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
     if (auto f = node.optional("friction")) {
       mu = f->number();
       if (!(mu >= 0.0)) f->fail("friction must be >= 0");
-      if (mu > 0.0 && radius > 0.0 && body.coordinate_count() > 3)
-        f->fail(
-            "friction on a rotating body needs radius 0 (a point of the body): a sphere's "
-            "rolling contact is not modelled");
     }
     return std::make_unique<PlaneContact>(name, body, point, radius, plane_point, normal, e, mu);
   };

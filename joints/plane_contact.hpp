@@ -12,6 +12,17 @@
 // more, the point's coordinates t_k . x(q) along two unit tangents t_1, t_2
 // of the plane (hamilton/coulomb_friction.hpp: held while sticking, the
 // slip's measure while sliding), linear too.
+//
+// A sphere (r > 0) on a rotating body rolls: its contact point is the
+// material point p = xi - r R^T n, which moves over the body as it turns,
+// so the no-slip condition is non-holonomic. Its tangential rows are then a
+// slip map (Constraint::rolls()): the velocity map
+//
+//   W_k(q) = t_k^T [B(xi) - r sum_j (n . d_j(q)) D_j],   D_j = direction_map(e_j),
+//
+// the slip over a step s_k = W_k(qm) (q2 - q1) (qm the midpoint), and the
+// force term W(qm)^T mu_t: the friction's work over the step is exactly
+// -lambda_t . s, zero while rolling (docs/theory.md, rolling).
 
 #include "hamilton/body.hpp"
 #include "hamilton/constraint.hpp"
@@ -22,8 +33,8 @@ class PlaneContact final : public Constraint {
  public:
   /// centre_B in the body's frame (m); plane_point, normal in world (normal
   /// need not be unit: it is normalized); radius >= 0 (m); restitution in
-  /// [0, 1]; friction (Coulomb's mu) >= 0, only at a point (radius 0) of a
-  /// rotating body: a sphere's rolling contact point is not modelled.
+  /// [0, 1]; friction (Coulomb's mu) >= 0 (a sphere, radius > 0, on a
+  /// rotating body rolls, see above).
   PlaneContact(std::string name, const Body& body, const Vector3& centre_B, double radius,
                const Vector3& plane_point, const Vector3& normal, double restitution,
                double friction = 0.0);
@@ -39,8 +50,14 @@ class PlaneContact final : public Constraint {
   bool has_constant_hessian() const override { return true; }
   void acceleration_bias(const VectorView&, const VectorView&, double,
                          VectorOut bias) const override {
-    bias.setZero();  // every row linear in q
+    bias.setZero();  // unilateral rows: never asked (the bilateral index-1 system only)
   }
+  bool rolls() const override { return !rolling_.empty(); }
+  void rolling_slip(const VectorView& q1, const VectorView& q2, VectorOut s,
+                    MatrixOut dS) const override;
+  /// Rolling: the gap's term and the slip's, -lm_n (phi(q2) - phi(q1)) - lm_t . s.
+  double step_work(const VectorView& q1, const VectorView& q2, double t1, double h,
+                   const VectorView& lm, VectorOut scratch) const override;
   bool is_unilateral() const override { return true; }
   double restitution(int) const override { return restitution_; }
   double friction_coefficient() const override { return friction_; }
@@ -53,6 +70,15 @@ class PlaneContact final : public Constraint {
  private:
   Matrix gradient_;  // rows n^T B, t_1^T B, t_2^T B: constant
   double offset_;    // -(n . p0) - r
+  // Rolling: per body axis j, n^T D_j (n . d_j = n^T D_j q) and the rows
+  // r t_k^T D_j; empty unless the sphere rolls.
+  struct RollingTerm {
+    Matrix n_D;  // 1 x k
+    Matrix t_D;  // 2 x k, times r
+  };
+  std::vector<RollingTerm> rolling_;
+  // W(q)'s tangential rows into W (2 x k).
+  void velocity_map(const VectorView& q, MatrixOut W) const;
   double restitution_;
   double friction_;
 };

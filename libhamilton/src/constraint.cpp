@@ -1,5 +1,7 @@
 #include "hamilton/constraint.hpp"
 
+#include <stdexcept>
+
 namespace hamilton {
 
 std::string Constraint::row_label(int r) const { return "row " + std::to_string(r); }
@@ -61,6 +63,10 @@ double Constraint::step_work(const VectorView& q1, const VectorView& q2, double 
   evaluate(q1, tm, g1);
   evaluate(q2, tm, g2);
   return -lm.dot(g2 - g1);
+}
+
+void Constraint::rolling_slip(const VectorView&, const VectorView&, VectorOut, MatrixOut) const {
+  throw std::logic_error("Constraint::rolling_slip: '" + name() + "' does not roll");
 }
 
 }  // namespace hamilton

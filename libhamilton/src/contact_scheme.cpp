@@ -14,6 +14,12 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 // above the round-off of a velocity at rest (1e-11 measured on the
 // Panda's fingers), far below any real impact.
 constexpr double kApproachTolerance = 1e-9;
+// A row in contact is dependent on the rows taken when its effective inverse
+// mass given them is below this fraction of a free body's (impact_law.hpp):
+// its gradient's part outside their span under about 3e-5 relative. Looser
+// than an impact's round-off test: W comes out of a Schur complement whose
+// conditioning leaves 2.5e-13 on a spinning box's two stuck corners.
+constexpr double kDependentRow = 1e-9;
 }  // namespace
 
 ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
@@ -69,8 +75,8 @@ Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral, int ex
   // Active unilateral rows are held, but not a sliding tangent (friction is
   // a force there) nor the row `except` (the one whose jump is asked for).
   auto held = [&](int r) {
-    return r != except && step_.unilateral_active(r) &&
-           step_.unilateral_mode(r) != UnilateralMode::Sliding;
+    const UnilateralMode mode = step_.unilateral_mode(r);
+    return r != except && (mode == UnilateralMode::Active || mode == UnilateralMode::Held);
   };
   for (int r = 0; r < unilateral.rows(); ++r) k += held(r) ? 1 : 0;
   Matrix H(k, n);
@@ -87,6 +93,32 @@ void ContactScheme::compute_rates(const State& s, Vector& rate) const {
   // velocity defect is no approach (docs/theory.md, the impact law).
   const Matrix Gu = unilateral_jacobian(s);
   rate = Gu * ImpactLaw(mass_, held_rows(s, Gu)).tangential(s.v);
+}
+
+void ContactScheme::select_independent_rows(const State& s) {
+  const int u = system_.unilateral_row_count();
+  auto in_contact = [&](int r) {
+    const UnilateralMode mode = step_.unilateral_mode(r);
+    return mode == UnilateralMode::Active || mode == UnilateralMode::Held ||
+           mode == UnilateralMode::Implied;
+  };
+  int count = 0;
+  for (int r = 0; r < u; ++r) count += in_contact(r) ? 1 : 0;
+  if (count == 0) return;
+  // Greedy in a fixed order, gaps first (the normal forces friction needs),
+  // then tangents, each in row order: a row is solved for unless the rows
+  // already chosen (and the bilateral ones) fix it, W at round-off
+  // (impact_law.hpp).
+  const Matrix Gu = unilateral_jacobian(s);
+  for (int r = 0; r < u; ++r)
+    if (in_contact(r)) step_.set_unilateral_mode(r, UnilateralMode::Implied);
+  for (int pass = 0; pass < 2; ++pass)
+    for (int r = 0; r < u; ++r) {
+      if (is_gap(r) != (pass == 0) || step_.unilateral_mode(r) != UnilateralMode::Implied) continue;
+      const ImpactLaw law(mass_, held_rows(s, Gu));
+      if (!law.fixes(Gu.row(r).transpose(), kDependentRow))
+        step_.set_unilateral_mode(r, is_gap(r) ? UnilateralMode::Active : UnilateralMode::Held);
+    }
 }
 
 void ContactScheme::initialize(const State& s0) {
@@ -120,6 +152,7 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
   for (int attempt = 0;; ++attempt) {
     step_.restore(start);
     friction_.follow_gaps(step_);
+    select_independent_rows(start.state);
     StepReport r = step_.advance(h);
     total.newton_iterations += r.newton_iterations;
     if (!r.ok()) {
@@ -226,24 +259,43 @@ void ContactScheme::apply_impulse(const ImpactLaw& law, const Vector& v_tangenti
   if (tally_.events.size() < ContactTally::kMaxEvents) tally_.events.push_back(ev);
 }
 
+void ContactScheme::record_start_modes() {
+  start_modes_.resize(scale_.size());
+  for (std::size_t r = 0; r < scale_.size(); ++r)
+    start_modes_[r] = step_.unilateral_mode(static_cast<int>(r));
+  if (friction_.empty()) return;
+  const State& s = step_.state();
+  start_slip_ = (unilateral_jacobian(s) * s.v).cwiseAbs();
+}
+
 void ContactScheme::stop_held_tangents() {
   // A contact that starts sticking holds g_t(q2) = g_t(q1), so the endpoint
   // step mirrors its tangential velocity (v2 = 2 dq/h - v1: -v1 along the
-  // tangents) instead of stopping it. A plastic tangential impulse (the
-  // impact law with e = 0 on each tangent, the other held rows kept) takes
-  // that velocity; its loss is friction's work (docs/theory.md, Coulomb
-  // friction).
-  for (int r = 0; r < static_cast<int>(scale_.size()); ++r) {
-    if (is_gap(r) || step_.unilateral_mode(r) != UnilateralMode::Held) continue;
-    const State& s = step_.state();
-    const Matrix Gu = unilateral_jacobian(s);
-    const ImpactLaw law(mass_, held_rows(s, Gu, r));
-    const Vector v_tangential = law.tangential(s.v);
-    if (!(std::abs(Gu.row(r).dot(v_tangential)) > kApproachTolerance)) continue;
-    const ImpactEvent ev = velocity_jump(law, v_tangential, r, Gu.row(r).transpose(), 0.0);
-    tally_.friction_work += ev.kinetic_before - ev.kinetic_after;
-    step_.add_dissipation(ev.kinetic_before - ev.kinetic_after);
+  // tangents) instead of stopping it. The stop takes that velocity: v is
+  // projected M-orthogonally onto the held rows' velocity space {H v = 0},
+  // which never adds kinetic energy, and the loss is friction's work
+  // (docs/theory.md, Coulomb friction). All held rows at once: with several
+  // stuck contacts on one body the mirrored velocity lies in their shared
+  // defect, which an impulse on one row with the others held cannot reach.
+  // Only for a contact that began sticking in this step while it slipped:
+  // one that stuck all along, or started rolling (a sphere), moves smoothly,
+  // its velocity the step's own, and keeps its exact energy.
+  if (friction_.empty()) return;
+  const State& s = step_.state();
+  const Matrix Gu = unilateral_jacobian(s);
+  bool stop = false;
+  for (int r = 0; r < static_cast<int>(scale_.size()) && !stop; ++r) {
+    const auto i = static_cast<std::size_t>(r);
+    stop = !is_gap(r) && step_.unilateral_mode(r) == UnilateralMode::Held &&
+           start_modes_[i] != UnilateralMode::Held && start_modes_[i] != UnilateralMode::Implied &&
+           start_slip_[i] > kApproachTolerance && std::abs(Gu.row(r).dot(s.v)) > kApproachTolerance;
   }
+  if (!stop) return;
+  const Vector v_plus = ImpactLaw(mass_, held_rows(s, Gu)).tangential(s.v);
+  const double loss = system_.kinetic_energy(s.v) - system_.kinetic_energy(v_plus);
+  tally_.friction_work += loss;
+  step_.add_dissipation(loss);
+  step_.set_velocity(v_plus);
 }
 
 ImpactEvent ContactScheme::velocity_jump(const ImpactLaw& law, const Vector& v_tangential, int row,
@@ -307,6 +359,7 @@ StepReport ContactScheme::advance(double h) {
   const int u = system_.unilateral_row_count();
   held_.assign(static_cast<std::size_t>(u), 0);
   friction_.begin_step();
+  record_start_modes();
   StepReport total;
   for (int event = 0;; ++event) {
     if (event > options_.max_events_per_step) {
@@ -358,6 +411,7 @@ StepReport ContactScheme::advance(double h) {
       }
       tally_.friction_work += friction_.dissipated_work(step_, start_.state);
       stop_held_tangents();
+      record_start_modes();
       continue;  // the impact is resolved at the top, then the rest of the step
     }
     step_.restore(start_);

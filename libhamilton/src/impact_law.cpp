@@ -22,6 +22,10 @@ Vector ImpactLaw::project(const Vector& x) const {
   return x - minv_ht_ * schur_.solve(held_ * x);
 }
 
+bool ImpactLaw::fixed(const Vector& g, double inverse_mass, double relative) const {
+  return !(inverse_mass > relative * g.squaredNorm() / mass_.norm_inf);
+}
+
 Vector ImpactLaw::tangential(const Vector& v) const { return project(v); }
 
 ImpactJump ImpactLaw::jump(const Vector& v_minus, const Vector& v_T, const Vector& g,
@@ -31,8 +35,7 @@ ImpactJump ImpactLaw::jump(const Vector& v_minus, const Vector& v_T, const Vecto
   j.inverse_mass = g.dot(x);
   j.approach = g.dot(v_T);
   // g M^-1 g^T >= |g|^2 / |M|_inf: W far below it is round-off of zero.
-  const double free_scale = g.squaredNorm() / mass_.norm_inf;
-  if (!(j.inverse_mass > 1e3 * std::numeric_limits<double>::epsilon() * free_scale)) {
+  if (fixed(g, j.inverse_mass, 1e3 * std::numeric_limits<double>::epsilon())) {
     j.v_plus = v_minus;
     j.approach = 0.0;
     return j;

@@ -37,12 +37,13 @@ StepAssembler::StepAssembler(const System& system, ConstraintPlacement placement
   }
   for (const RowBlock& rb : all_) {
     constraint_patterns_.push_back(constraint_pattern(*rb.c));
-    // A sliding contact's tangential rows mix both tangents' Jacobians.
+    // A sliding contact's tangential rows mix both tangents' Jacobians (a
+    // rolling one's the normal's too: ds/dq2 has n's entries).
     BlockMask& G = constraint_patterns_.back().G;
     const auto k = static_cast<std::size_t>(rb.c->local_size());
     if (rb.unilateral >= 0 && rb.c->friction_coefficient() > 0.0 && !G.empty())
       for (std::size_t j = 0; j < k; ++j) {
-        const bool any = G[k + j] || G[2 * k + j];
+        const bool any = G[k + j] || G[2 * k + j] || (rb.c->rolls() && G[j]);
         G[k + j] = any;
         G[2 * k + j] = any;
       }
@@ -292,9 +293,8 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     for (int i = 0; i < r; ++i) {
       const int yr = cw.y_rows[static_cast<std::size_t>(i)];
       if (yr < 0) continue;
-      if (cw.unilateral >= 0 &&
-          mode_[static_cast<std::size_t>(cw.unilateral + i)] == UnilateralMode::Inactive) {
-        R[yr] = mu[i];  // an inactive unilateral row: lambda = 0
+      if (cw.unilateral >= 0 && !solved(mode_[static_cast<std::size_t>(cw.unilateral + i)])) {
+        R[yr] = mu[i];  // an inactive (or implied) unilateral row: lambda = 0
         S[yr] = std::abs(mu[i]);
         G.row(i).setZero();
         if (values) values[cw.diagonal_slots[static_cast<std::size_t>(i)]] += 1.0;
@@ -305,7 +305,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
       for (Index j = 0; j < k; ++j) s += std::abs(G(i, j) * qc[j]);
       S[yr] = s;
     }
-    if (cw.friction > 0.0) friction_rows(cw, q1l, g, mu, values, G, R, S);
+    if (cw.friction > 0.0) friction_rows(cw, q1l, q2l, g, mu, values, G, R, S);
     if (values) {
       cw.GdT_slots.add_transposed(values, Gd, 1.0);
       cw.G_slots.add(values, G, end ? 1.0 : 0.5);
@@ -321,18 +321,28 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
 }
 
 void StepAssembler::friction_rows(const ConstraintWork& cw, const VectorView& q1l,
-                                  const VectorView& g, const VectorView& mu, double* values,
-                                  MatrixOut G, Vector& R, Vector& S) {
+                                  const VectorView& q2l, const VectorView& g, const VectorView& mu,
+                                  double* values, MatrixOut G, Vector& R, Vector& S) {
   // Rows 1 and 2 of a frictional contact (hamilton/coulomb_friction.hpp):
-  // both held or both sliding; inactive ones were handled with the gaps.
-  const UnilateralMode mode = mode_[static_cast<std::size_t>(cw.unilateral + 1)];
-  if (mode != UnilateralMode::Held && mode != UnilateralMode::Sliding) return;
+  // both sliding, or each held or implied (held by dependency); inactive and
+  // implied ones were handled with the gaps.
+  const UnilateralMode modes[2] = {mode_[static_cast<std::size_t>(cw.unilateral + 1)],
+                                   mode_[static_cast<std::size_t>(cw.unilateral + 2)]};
+  const bool held = modes[0] == UnilateralMode::Held || modes[1] == UnilateralMode::Held;
+  if (!held && modes[0] != UnilateralMode::Sliding) return;
   auto g1 = scratch_.vector(scratch_.f, cw.c->rows());
   cw.c->evaluate(q1l, t1_, g1);
-  const double s[2] = {g[1] - g1[1], g[2] - g1[2]};
+  double s[2] = {g[1] - g1[1], g[2] - g1[2]};
+  if (cw.c->rolls()) {  // s = W(qm) dq, and G's tangential rows its derivative
+    Eigen::Vector2d slip;
+    cw.c->rolling_slip(q1l, q2l, slip, G.middleRows(1, 2));
+    s[0] = slip[0];
+    s[1] = slip[1];
+  }
   const int yt[2] = {cw.y_rows[1], cw.y_rows[2]};
-  if (mode == UnilateralMode::Held) {  // no slip: g_t(q2) - g_t(q1) = 0, Jacobian G(q2)
+  if (held) {  // no slip: g_t(q2) - g_t(q1) = 0, Jacobian G(q2)
     for (int k = 0; k < 2; ++k) {
+      if (modes[k] != UnilateralMode::Held) continue;
       R[yt[k]] = s[k];
       S[yt[k]] += std::abs(g1[k + 1]);
     }

@@ -203,8 +203,9 @@ class StepAssembler final : public NewtonProblem {
   std::vector<UnilateralMode> mode_;  // per unilateral row
   // The tangential rows' residuals and Jacobian rows (held or sliding);
   // rows: the constraint's rows, R/S/G as in evaluate().
-  void friction_rows(const ConstraintWork& cw, const VectorView& q1l, const VectorView& g,
-                     const VectorView& mu, double* values, MatrixOut G, Vector& R, Vector& S);
+  void friction_rows(const ConstraintWork& cw, const VectorView& q1l, const VectorView& q2l,
+                     const VectorView& g, const VectorView& mu, double* values, MatrixOut G,
+                     Vector& R, Vector& S);
   int size_ = 0;
   // Structural zeros of the blocks, left out of the matrix.
   std::vector<BlockMask> mass_masks_;

@@ -100,6 +100,16 @@ class Constraint : public Element {
   /// (m), which the step holds (sticking) or lets slip against the friction
   /// force (sliding; hamilton/coulomb_friction.hpp).
   virtual double friction_coefficient() const { return 0.0; }
+  /// A frictional contact whose contact point moves over its body (a
+  /// sphere rolling on a plane): its tangential rows are no functions of q
+  /// but a slip map, s = W(qm) (q2 - q1) over a step (qm the midpoint), and
+  /// jacobian()'s rows 1 and 2 are the velocity map W(q) (docs/theory.md,
+  /// rolling). False by default: the slip is g_t(q2) - g_t(q1).
+  virtual bool rolls() const { return false; }
+  /// A rolling contact's slip s (2, m) over the step q1 -> q2 and its
+  /// derivative dS = ds/dq2 (2 x local_size()); only called when rolls().
+  virtual void rolling_slip(const VectorView& q1, const VectorView& q2, VectorOut s,
+                            MatrixOut dS) const;
 };
 
 }  // namespace hamilton

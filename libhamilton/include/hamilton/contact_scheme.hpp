@@ -6,6 +6,9 @@
 //
 // - the active set at step ends: a row whose multiplier comes out negative is
 //   released and the step taken again;
+// - dependent rows (a box on four corners): a row in contact whose gradient
+//   lies in the span of the rows solved for is implied (UnilateralMode::
+//   Implied: held by them, lambda = 0), so the step's matrix stays regular;
 // - impacts located inside the step: when an inactive row's gap would end
 //   below zero, the step is re-solved from its start at sizes s found by the
 //   Illinois method on s -> phi(q2(s)) until the gap is zero to round-off;
@@ -83,6 +86,9 @@ class ContactScheme final : public Scheme {
   Matrix unilateral_jacobian(const State& s) const;
   Matrix held_rows(const State& s, const Matrix& unilateral_jacobian, int except = -1) const;
   void compute_rates(const State& s, Vector& rate) const;
+  // Among the rows in contact (active, held or implied), the step solves for
+  // an independent set, the rest are implied (docs/theory.md).
+  void select_independent_rows(const State& s);
   StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
   StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
                            const std::vector<int>& rows);
@@ -93,6 +99,7 @@ class ContactScheme final : public Scheme {
   ImpactEvent velocity_jump(const ImpactLaw& law, const Vector& v_tangential, int row,
                             const Vector& gradient, double e);
   void stop_held_tangents();
+  void record_start_modes();  // the modes a (sub-)step starts from
   bool is_gap(int row) const { return !friction_.is_tangent(row); }
 
   const System& system_;
@@ -105,7 +112,9 @@ class ContactScheme final : public Scheme {
   std::vector<double> scale_;  // gap_scale per row
   std::vector<double> restitution_;
   std::vector<char> held_;  // per row: pressed in during this step, not released again
-  FactoredMass mass_;       // M, for the impact law
+  std::vector<UnilateralMode> start_modes_;  // per row, at the start of the (sub-)step
+  Vector start_slip_;                        // |G v| per row there (with friction)
+  FactoredMass mass_;                        // M, for the impact law
 };
 
 }  // namespace hamilton

@@ -27,7 +27,17 @@ enum class UnilateralMode : char {
   Active,    ///< g(q2) = 0 (a gap in contact)
   Held,      ///< g(q2) = g(q1) (a tangential row sticking: no slip over the step)
   Sliding,   ///< lambda_t = -mu lambda_n s/|s|_eps (a tangential row sliding)
+  /// In contact (a gap) or sticking (a tangent) but held by dependency: its
+  /// gradient lies in the span of the rows the step solves for, which keep
+  /// it at zero (a box's fourth corner); lambda = 0, like Inactive, in the
+  /// step (ContactScheme picks these rows, docs/theory.md).
+  Implied,
 };
+
+/// Whether a row of this mode is solved for in the step (its multiplier free).
+inline bool solved(UnilateralMode m) {
+  return m == UnilateralMode::Active || m == UnilateralMode::Held || m == UnilateralMode::Sliding;
+}
 
 /// |s|_eps's eps (m): far below any slip the sliding law is used for (a
 /// contact whose slip falls to CoulombFriction::kStickSlip sticks), far
@@ -54,7 +64,11 @@ class CoulombFriction {
   void follow_gaps(HamiltonScheme& step) const;
   /// After a converged step from `start`: a sticking contact outside the
   /// cone slides, a sliding one that barely slipped sticks. True when a mode
-  /// changed (the step is to be taken again); counts the switches.
+  /// changed (the step is to be taken again); counts the switches. The
+  /// sticking contacts of one body on one plane share one cone (their
+  /// forces are statically indeterminate, docs/theory.md): they slide
+  /// together when their resultant tangential force leaves mu times their
+  /// resultant normal force.
   bool switch_modes(HamiltonScheme& step, const State& start, long& slides, long& sticks);
   /// After a failed step: sliding contacts that may still switch stick
   /// (the sliding law has no solution when the contact should stop). True
@@ -73,7 +87,13 @@ class CoulombFriction {
     int to_slide = 1, to_stick = 1;  // switches left in this step
   };
   void slip(const Contact& c, const State& start, const State& end, double s[2]) const;
+  // Both tangents sticking, solved for or implied.
+  static bool sticking(const HamiltonScheme& step, const Contact& c);
+  // The contacts sharing a cone with each (same body, plane and mu) at q:
+  // group_[i] is the first contact of i's group.
+  void find_groups(const State& s);
   std::vector<Contact> contacts_;
+  std::vector<int> group_;
   std::vector<char> tangent_;
 };
 

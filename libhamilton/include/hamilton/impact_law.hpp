@@ -51,11 +51,19 @@ class ImpactLaw {
   /// v- (whose tangential part is v_T, as tangential() gives it). A row whose
   /// rate the held rows already fix (W at round-off) gets no jump.
   ImpactJump jump(const Vector& v_minus, const Vector& v_T, const Vector& g, double e) const;
+  /// True when the held rows fix the rate of a row with gradient g (g lies
+  /// in their span): its effective inverse mass W is below `relative` times
+  /// the free body's scale |g|^2 / |M|_inf.
+  bool fixes(const Vector& g, double relative) const {
+    return fixed(g, g.dot(project(mass_.llt.solve(g))), relative);
+  }
 
  private:
   // P_H x = x - M^-1 H^T (H M^-1 H^T)^-1 H x for x = M^-1 f: the Schur
   // complement (k x k) instead of the saddle-point matrix ((n + k)^2).
   Vector project(const Vector& x) const;
+  // W = g P_H M^-1 g^T below `relative` of g M^-1 g^T's bound |g|^2 / |M|_inf.
+  bool fixed(const Vector& g, double inverse_mass, double relative) const;
 
   const FactoredMass& mass_;
   Matrix held_;
