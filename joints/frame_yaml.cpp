@@ -39,6 +39,13 @@ JointSides read_joint_sides(YamlMap& node, const BuildContext& ctx) {
   return {A, B, list};
 }
 
+JointPoints read_joint_points(YamlMap& node) {
+  JointPoints p;
+  if (auto f = node.optional("point_A")) p.A = f->vector3();
+  if (auto f = node.optional("point_B")) p.B = f->vector3();
+  return p;
+}
+
 namespace {
 
 // The pose a body had in the file, for anchors given in world coordinates.

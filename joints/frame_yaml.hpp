@@ -38,6 +38,13 @@ struct JointSides {
 };
 JointSides read_joint_sides(YamlMap& node, const BuildContext& ctx);
 
+// A two-point joint's `point_A` and `point_B` (m), each in its side's frame
+// (world coordinates for the world), [0, 0, 0] when absent.
+struct JointPoints {
+  Vector3 A = Vector3::Zero(), B = Vector3::Zero();
+};
+JointPoints read_joint_points(YamlMap& node);
+
 // The two sides and their frames: `frame_A` / `frame_B` (each in its body's
 // frame, default the body frame), or `anchor` with `orientation` or `axis`
 // in world coordinates at the initial configuration.

@@ -41,9 +41,7 @@ namespace {
 std::unique_ptr<Constraint> build_sphere_contact(YamlMap& node, const std::string& name,
                                                  const BuildContext& ctx) {
   const JointSides s = read_joint_sides(node, ctx);
-  Vector3 point_A = Vector3::Zero(), point_B = Vector3::Zero();  // body frames, m
-  if (auto f = node.optional("point_A")) point_A = f->vector3();
-  if (auto f = node.optional("point_B")) point_B = f->vector3();
+  const auto [point_A, point_B] = read_joint_points(node);  // body frames, m
   auto radius = [&](const char* key) {
     double r = 0.0;
     if (auto f = node.optional(key)) {

@@ -132,6 +132,11 @@ TEST(BoxContacts, BoxDroppedFlatRestsOnAllFourCorners) {
     EXPECT_NEAR(b.normal, box.m * kG, 1e-9 * box.m * kG) << "mu = " << mu;
     EXPECT_LE(b.r.largest_rise, 1e-12) << "mu = " << mu;
     EXPECT_LT(b.worst_balance, 1e-12) << "mu = " << mu;
+    std::printf(
+        "[ measured ] box dropped flat, mu %g: %ld impacts, max |gap| %.1e m, |v| %.1e, "
+        "N - m g %.1e N, balance %.1e J\n",
+        mu, b.r.summary.contacts->impacts, b.gaps.cwiseAbs().maxCoeff(), b.r.end.v.norm(),
+        b.normal - box.m * kG, b.worst_balance);
     // It fell 5 cm: the impact took m g h, the whole kinetic energy.
     EXPECT_NEAR(b.r.summary.contacts->impact_loss, box.m * kG * box.lift, 1e-9) << "mu = " << mu;
   }
@@ -151,6 +156,11 @@ TEST(BoxContacts, BoxSlidesDownAnInclineAtTheClosedFormAcceleration) {
   ASSERT_TRUE(b.r.summary.completed);
   const double accel = kG * (std::sin(box.angle) - box.mu * std::cos(box.angle));
   const Vector3 x = b.r.end.q.head<3>() - box.centre();
+  std::printf(
+      "[ measured ] box sliding: position error %.1e m, velocity error %.1e m/s, "
+      "largest rise %.1e J, balance %.1e J\n",
+      x.dot(box.up()) + 0.5 * accel * T * T, b.r.end.v.head<3>().dot(box.up()) + accel * T,
+      b.r.largest_rise, b.worst_balance);
   EXPECT_NEAR(x.dot(box.up()), -0.5 * accel * T * T, 1e-10);
   EXPECT_NEAR(x.dot(box.normal()), 0.0, 1e-13);
   EXPECT_NEAR(b.r.end.v.head<3>().dot(box.up()), -accel * T, 1e-9);
@@ -173,6 +183,8 @@ TEST(BoxContacts, BoxSticksOnAnInclineFrictionHolds) {
   box.mu = 0.5;
   const BoxRun b = run(box, 0.5, 1e-3);
   ASSERT_TRUE(b.r.summary.completed);
+  std::printf("[ measured ] box sticking: moved %.1e m, |v| %.1e\n",
+              (b.r.end.q.head<3>() - box.centre()).norm(), b.r.end.v.norm());
   EXPECT_LT((b.r.end.q.head<3>() - box.centre()).norm(), 1e-14);
   EXPECT_LT(b.r.end.v.norm(), 1e-11);
   EXPECT_EQ(b.r.summary.contacts->slides, 0);
@@ -197,14 +209,38 @@ TEST(BoxContacts, SpinningBoxOnAFloorLosesItsEnergyToFrictionOnly) {
   const BoxRun b = run(box, 0.8, 1e-3);
   ASSERT_TRUE(b.r.summary.completed)
       << (b.r.summary.failure ? b.r.summary.failure->reason : std::string());
+  std::printf(
+      "[ measured ] spinning box: largest rise %.1e J, balance %.1e J, |v| %.1e, "
+      "friction work - kinetic %.1e J, %ld releases\n",
+      b.r.largest_rise, b.worst_balance, b.r.end.v.norm(),
+      b.r.summary.contacts->friction_work - kinetic, b.r.summary.contacts->releases);
   EXPECT_LE(b.r.largest_rise, 1e-12);
   EXPECT_LT(b.worst_balance, 1e-12);
-  EXPECT_LT(b.r.end.v.norm(), 1e-9)
-      << b.r.end.v.transpose() << "\nimpacts " << b.r.summary.contacts->impacts << " releases "
-      << b.r.summary.contacts->releases << " slides " << b.r.summary.contacts->slides << " sticks "
-      << b.r.summary.contacts->sticks;  // at rest
+  EXPECT_LT(b.r.end.v.norm(), 1e-9);  // at rest
   EXPECT_LT(b.gaps.cwiseAbs().maxCoeff(), 1e-13);
   EXPECT_NEAR(b.r.summary.contacts->friction_work, kinetic, 1e-9 * kinetic);
+}
+
+// models/box_on_incline.yaml as shipped: thrown up at 3 m/s, it stops at
+// the closed-form v0^2 / (2 g (sin a + mu cos a)) within one step's slide
+// and rests there; friction took the kinetic energy less the potential
+// gained.
+TEST(BoxContacts, ShippedBoxOnInclineStopsAtTheClosedFormDistance) {
+  const Model model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/box_on_incline.yaml");
+  const testing::ContactRun r = testing::run(model, 1.0, 1e-3);
+  ASSERT_TRUE(r.summary.completed);
+  const double a = 20.0 * kPi / 180.0, mu = 0.5, v0 = 3.0, m = 2.0;
+  const double stop = v0 * v0 / (2 * kG * (std::sin(a) + mu * std::cos(a)));
+  const Vector3 up{std::cos(a), 0.0, std::sin(a)};
+  const Vector3 start = model.initial.state.q.head<3>();
+  std::printf("[ measured ] box_on_incline.yaml: stop %.2e m from the closed form, |v| %.1e\n",
+              (r.end.q.head<3>() - start).dot(up) - stop, r.end.v.norm());
+  EXPECT_NEAR((r.end.q.head<3>() - start).dot(up), stop, 1e-5);
+  EXPECT_LT(r.end.v.norm(), 1e-9);
+  EXPECT_LT(r.end.v.tail<9>().norm(), 1e-9);  // it never turned
+  const double lost = 0.5 * m * v0 * v0 - m * kG * std::sin(a) * stop;
+  EXPECT_NEAR(r.summary.contacts->friction_work, lost, 1e-4 * lost);
+  EXPECT_LE(r.largest_rise, 1e-12);
 }
 
 }  // namespace

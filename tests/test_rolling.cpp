@@ -83,6 +83,8 @@ TEST(Rolling, SphereRollsOnALevelPlaneWithVEqualOmegaR) {
     const testing::ContactRun r = testing::run(model, T, h);
     ASSERT_TRUE(r.summary.completed);
     mismatch[k] = r.end.v[0] - angular_velocity(r.end).y() * s.r;
+    std::printf("[ measured ] rolling level, h %g: v - omega r %.2e m/s, max |dE| %.1e J\n", h,
+                mismatch[k], r.max_energy_change);
     EXPECT_LT(std::abs(mismatch[k]), bound * 1.2) << "h = " << h;
     EXPECT_NEAR(r.end.v[0], 1.2, bound * 1.2) << "h = " << h;
     EXPECT_NEAR(r.end.q[0], 1.2 * T, bound * 1.2 * T) << "h = " << h;
@@ -107,10 +109,27 @@ TEST(Rolling, SphereRollsDownAnInclineAtFiveSeventhsGSinA) {
   const double a = 5.0 / 7.0 * kG * std::sin(s.angle);
   const Vector3 x = r.end.q.head<3>() - s.centre();
   const double omega = a * T / s.r, bound = (omega * h) * (omega * h) / 6;  // the largest
+  std::printf("[ measured ] rolling down 30 deg: distance error %.2e relative, max |dE| %.1e J\n",
+              (x.dot(s.up()) + 0.5 * a * T * T) / (0.5 * a * T * T), r.max_energy_change);
   EXPECT_NEAR(x.dot(s.up()), -0.5 * a * T * T, 2 * bound * 0.5 * a * T * T);
   EXPECT_NEAR(r.end.v.head<3>().dot(s.up()), -a * T, 2 * bound * a * T);
   EXPECT_NEAR(x.dot(s.normal()), 0.0, 1e-13);
   EXPECT_NEAR(angular_velocity(r.end).y() * s.r, r.end.v.head<3>().dot(s.up()), 2 * bound * a * T);
+  EXPECT_LT(r.max_energy_change, 1e-12);
+  EXPECT_EQ(r.summary.contacts->slides, 0);
+}
+
+// models/rolling_sphere.yaml as shipped: the same law over its 1 s.
+TEST(Rolling, ShippedRollingSphereRollsAtFiveSeventhsGSinA) {
+  const Model model = load_yaml_model(std::string(HAMILTON_MODELS_DIR) + "/rolling_sphere.yaml");
+  const double T = 1.0, h = 1e-3, angle = 30.0 * kPi / 180.0;
+  const testing::ContactRun r = testing::run(model, T, h);
+  ASSERT_TRUE(r.summary.completed);
+  const double a = 5.0 / 7.0 * kG * std::sin(angle);
+  const double omega = a * T / 0.1, bound = (omega * h) * (omega * h) / 6;
+  const Vector3 up{std::cos(angle), 0.0, std::sin(angle)};
+  const Vector3 x = r.end.q.head<3>() - model.initial.state.q.head<3>();
+  EXPECT_NEAR(x.dot(up), -0.5 * a * T * T, 2 * bound * 0.5 * a * T * T);
   EXPECT_LT(r.max_energy_change, 1e-12);
   EXPECT_EQ(r.summary.contacts->slides, 0);
 }
@@ -130,6 +149,11 @@ TEST(Rolling, SphereSlidingDownASteepInclineSpinsUpByFrictionsTorque) {
   const double c = std::cos(s.angle), a = kG * (std::sin(s.angle) - s.mu * c);
   const double alpha = 2.5 * s.mu * kG * c / s.r;
   const Vector3 x = r.end.q.head<3>() - s.centre();
+  std::printf(
+      "[ measured ] sphere sliding: position error %.1e m, spin error %.1e relative, "
+      "largest rise %.1e J\n",
+      x.dot(s.up()) + 0.5 * a * T * T, (angular_velocity(r.end).y() + alpha * T) / (alpha * T),
+      r.largest_rise);
   EXPECT_NEAR(x.dot(s.up()), -0.5 * a * T * T, 1e-9);
   EXPECT_NEAR(r.end.v.head<3>().dot(s.up()), -a * T, 1e-8);
   // The spin-up is the directors' rotation under a constant torque: the

@@ -77,7 +77,10 @@ class Trajectory:
     t (s); q, v (rows, coordinates); lam (rows, constraint rows; the step's
     multipliers, NaN where a scheme has none); energy (J); energy_change
     ((E - E0) / scale); energy_projected_change (the same with v projected
-    onto the velocity constraint); position_error (max |g|, m);
+    onto the velocity constraint); energy_balance ((E - E0 + dissipated -
+    supplied) / scale: the energy no work accounts for, round-off for the
+    endpoint schemes whatever dampers, friction, impacts or loads do);
+    position_error (max |g|, m);
     velocity_error (max |G v + g_t|, m/s); joints and bodies by name when
     asked for. ``result`` is the RunResult: a failed step ends the arrays at
     the last good state and says why in ``result.last.reason``."""
@@ -88,6 +91,7 @@ class Trajectory:
     energy: np.ndarray
     energy_change: np.ndarray
     energy_projected_change: np.ndarray
+    energy_balance: np.ndarray
     position_error: np.ndarray
     velocity_error: np.ndarray
     result: RunResult

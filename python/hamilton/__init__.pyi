@@ -197,6 +197,7 @@ class Trajectory:
     energy: _Array
     energy_change: _Array
     energy_projected_change: _Array
+    energy_balance: _Array
     position_error: _Array
     velocity_error: _Array
     result: RunResult

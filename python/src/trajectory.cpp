@@ -62,8 +62,8 @@ class Recorder final : public hamilton::Observer {
     q.reserve(n * nq);
     v.reserve(n * nq);
     lam.reserve(n * std::size_t(sim.system().constraint_count()));
-    for (Buffer* b :
-         {&energy, &energy_change, &energy_projected_change, &position_error, &velocity_error})
+    for (Buffer* b : {&energy, &energy_change, &energy_projected_change, &energy_balance,
+                      &position_error, &velocity_error})
       b->reserve(n);
   }
 
@@ -79,8 +79,8 @@ class Recorder final : public hamilton::Observer {
     record(s, sample);
   }
 
-  Buffer t, q, v, lam, energy, energy_change, energy_projected_change, position_error,
-      velocity_error;
+  Buffer t, q, v, lam, energy, energy_change, energy_projected_change, energy_balance,
+      position_error, velocity_error;
   std::vector<JointSeries> joints_;
   std::vector<BodySeries> bodies_;
 
@@ -96,6 +96,7 @@ class Recorder final : public hamilton::Observer {
     energy.push_back(sample.energy);
     energy_change.push_back(sample.energy_change);
     energy_projected_change.push_back(sample.energy_projected_change);
+    energy_balance.push_back(sample.balance);
     position_error.push_back(sample.position_error);
     velocity_error.push_back(sample.velocity_error);
     for (JointSeries& j : joints_) {
@@ -158,6 +159,7 @@ py::dict simulate(const py::object& path_or_model, const py::object& joints_aske
   out["energy"] = to_array(std::move(rec.energy), {n});
   out["energy_change"] = to_array(std::move(rec.energy_change), {n});
   out["energy_projected_change"] = to_array(std::move(rec.energy_projected_change), {n});
+  out["energy_balance"] = to_array(std::move(rec.energy_balance), {n});
   out["position_error"] = to_array(std::move(rec.position_error), {n});
   out["velocity_error"] = to_array(std::move(rec.velocity_error), {n});
   py::dict joint_arrays, body_arrays;

@@ -125,3 +125,15 @@ def test_order_keyword_gives_fourth_order_with_exact_energy(models):
         errors.append(np.max(np.abs(traj.q[-1] - ref.q[-1])))
     observed = np.log2(errors[0] / errors[1])
     assert 3.7 < observed < 4.3, (errors, observed)
+
+
+def test_energy_balance_column_is_round_off_where_energy_is_not(models):
+    """A box sliding and stopping on an incline: friction takes 5.2 J of 9 J,
+    so energy_change is far from zero, but the balance that books friction's
+    work (E - E0 + dissipated - supplied) stays at round-off every step."""
+    traj = hamilton.simulate(models / "box_on_incline.yaml", duration=0.5)
+    assert traj.completed
+    assert traj.energy_balance.shape == traj.energy_change.shape
+    assert traj.energy_balance[0] == 0.0
+    assert np.min(traj.energy_change) < -0.5  # relative to the 9 J scale
+    assert np.max(np.abs(traj.energy_balance)) < 1e-13
