@@ -104,7 +104,12 @@ void ContactScheme::select_independent_rows(const State& s) {
   };
   int count = 0;
   for (int r = 0; r < u; ++r) count += in_contact(r) ? 1 : 0;
-  if (count == 0) return;
+  // Nothing in contact, or the rows as the last selection left them (a
+  // resting contact step after step): the choice stands.
+  bool unchanged = selected_.size() == static_cast<std::size_t>(u);
+  for (int r = 0; r < u && unchanged; ++r)
+    unchanged = selected_[static_cast<std::size_t>(r)] == step_.unilateral_mode(r);
+  if (count == 0 || unchanged) return;
   // Greedy in a fixed order, gaps first (the normal forces friction needs),
   // then tangents, each in row order: a row is solved for unless the rows
   // already chosen (and the bilateral ones) fix it, W at round-off
@@ -119,6 +124,8 @@ void ContactScheme::select_independent_rows(const State& s) {
       if (!law.fixes(Gu.row(r).transpose(), kDependentRow))
         step_.set_unilateral_mode(r, is_gap(r) ? UnilateralMode::Active : UnilateralMode::Held);
     }
+  selected_.resize(static_cast<std::size_t>(u));
+  for (int r = 0; r < u; ++r) selected_[static_cast<std::size_t>(r)] = step_.unilateral_mode(r);
 }
 
 void ContactScheme::initialize(const State& s0) {
@@ -129,6 +136,7 @@ void ContactScheme::initialize(const State& s0) {
   rate_.resize(u);
   compute_gaps(s0, phi_);
   tally_ = ContactTally{};
+  selected_.clear();
   tally_.min_gap = std::numeric_limits<double>::infinity();
   for (int r = 0; r < u; ++r) {
     if (!is_gap(r)) continue;

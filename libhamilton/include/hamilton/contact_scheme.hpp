@@ -114,6 +114,7 @@ class ContactScheme final : public Scheme {
   std::vector<char> held_;  // per row: pressed in during this step, not released again
   std::vector<UnilateralMode> start_modes_;  // per row, at the start of the (sub-)step
   Vector start_slip_;                        // |G v| per row there (with friction)
+  std::vector<UnilateralMode> selected_;     // the modes the last row selection left
   FactoredMass mass_;                        // M, for the impact law
 };
 
