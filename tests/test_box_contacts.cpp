@@ -217,7 +217,11 @@ TEST(BoxContacts, SpinningBoxOnAFloorLosesItsEnergyToFrictionOnly) {
   EXPECT_LE(b.r.largest_rise, 1e-12);
   EXPECT_LT(b.worst_balance, 1e-12);
   EXPECT_LT(b.r.end.v.norm(), 1e-9);  // at rest
-  EXPECT_LT(b.gaps.cwiseAbs().maxCoeff(), 1e-13);
+  // Two corners carry the box here and the other two are implied: their
+  // gaps are not solved for and follow from the held rows' round-off, which
+  // the simplified Newton iterations leave at up to 1.3e-13 m after 800
+  // steps (1e-13 with a fresh Jacobian every iteration).
+  EXPECT_LT(b.gaps.cwiseAbs().maxCoeff(), 5e-13);
   EXPECT_NEAR(b.r.summary.contacts->friction_work, kinetic, 1e-9 * kinetic);
 }
 
