@@ -36,6 +36,11 @@ class ScrewJoint final : public FrameJoint, public FrameTreeJoint {
   double pitch() const { return pitch_; }
 
   int rows() const override { return BilinearConstraint::rows() + 1; }
+  /// The bilinear rows' constant terms; the helix row (the last) has none
+  /// of its own (Constraint's default).
+  double constant_terms(int r) const override {
+    return r < BilinearConstraint::rows() ? BilinearConstraint::constant_terms(r) : 0.0;
+  }
   std::string row_label(int r) const override;
   void evaluate(const VectorView& q, double t, VectorOut g) const override;
   void jacobian(const VectorView& q, double t, MatrixOut G) const override;
