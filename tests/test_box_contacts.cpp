@@ -18,6 +18,7 @@
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/contact_run.hpp"
+#include "support/model_texts.hpp"
 
 namespace hamilton {
 namespace {
@@ -25,11 +26,7 @@ namespace {
 constexpr double kG = 9.81;  // m/s^2
 constexpr double kPi = 3.14159265358979323846;
 
-std::string vec(const Vector3& v) {
-  char b[128];
-  std::snprintf(b, sizeof b, "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
-  return b;
-}
+using testing::yaml_vector;
 
 // A 2 kg box, half extents a x b x c, on a plane through the origin rising
 // at `angle` along +x, its bottom face's centre `lift` above the plane, the
@@ -47,15 +44,15 @@ struct Box {
     char inertia[160];
     std::snprintf(inertia, sizeof inertia, "{ixx: %.17g, iyy: %.17g, izz: %.17g}", ixx, iyy, izz);
     std::string t = "bodies:\n  - {name: box, type: rigid_body, mass: " + std::to_string(m) +
-                    ", inertia: " + inertia + ",\n     position: " + vec(centre()) +
-                    ", orientation: {rpy: " + vec({0.0, -angle, 0.0}) +
-                    "},\n     velocity: " + vec(velocity) + ", angular_velocity: " + vec(spin) +
-                    "}\njoints:\n";
+                    ", inertia: " + inertia + ",\n     position: " + yaml_vector(centre()) +
+                    ", orientation: {rpy: " + yaml_vector({0.0, -angle, 0.0}) +
+                    "},\n     velocity: " + yaml_vector(velocity) +
+                    ", angular_velocity: " + yaml_vector(spin) + "}\njoints:\n";
     for (int k = 0; k < 4; ++k) {
       const Vector3 corner{k & 1 ? -a : a, k & 2 ? -b : b, -c};
       t += "  - {name: corner" + std::to_string(k) +
-           ", type: plane_contact, body: box, point: " + vec(corner) +
-           ", normal: " + vec(normal()) +
+           ", type: plane_contact, body: box, point: " + yaml_vector(corner) +
+           ", normal: " + yaml_vector(normal()) +
            (mu > 0 ? ", friction: " + std::to_string(mu) : std::string()) + "}\n";
     }
     return t + "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n";

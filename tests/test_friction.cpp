@@ -12,6 +12,7 @@
 #include "model/yaml_loader.hpp"
 #include "support/contact_run.hpp"
 #include "support/finite_differences.hpp"
+#include "support/model_texts.hpp"
 
 namespace hamilton {
 namespace {
@@ -31,16 +32,12 @@ struct Incline {
   Vector3 up() const { return {std::cos(angle), 0.0, std::sin(angle)}; }
   Vector3 normal() const { return {-std::sin(angle), 0.0, std::cos(angle)}; }
   std::string text() const {
-    auto vec = [](const Vector3& v) {
-      char b[128];
-      std::snprintf(b, sizeof b, "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
-      return std::string(b);
-    };
+    using testing::yaml_vector;
     return "bodies:\n  - {name: block, type: particle, mass: " + std::to_string(m) +
-           ", position: [0, 0, 0], velocity: " + vec(v0 * up()) +
+           ", position: [0, 0, 0], velocity: " + yaml_vector(v0 * up()) +
            "}\n"
            "joints:\n  - {name: slope, type: plane_contact, body: block, normal: " +
-           vec(normal()) + ", friction: " + std::to_string(mu) +
+           yaml_vector(normal()) + ", friction: " + std::to_string(mu) +
            "}\n"
            "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n";
   }

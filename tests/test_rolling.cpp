@@ -17,6 +17,7 @@
 #include "model/yaml_loader.hpp"
 #include "support/contact_run.hpp"
 #include "support/finite_differences.hpp"
+#include "support/model_texts.hpp"
 
 namespace hamilton {
 namespace {
@@ -24,11 +25,7 @@ namespace {
 constexpr double kG = 9.81;  // m/s^2
 constexpr double kPi = 3.14159265358979323846;
 
-std::string vec(const Vector3& v) {
-  char b[128];
-  std::snprintf(b, sizeof b, "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
-  return b;
-}
+using testing::yaml_vector;
 
 // A solid sphere (m = 1.5 kg, r = 0.1 m, J = 2/5 m r^2) touching a plane
 // through the origin that rises at `angle` along +x, with Coulomb's mu;
@@ -49,8 +46,9 @@ struct Sphere {
                   "iyy: %.17g, izz: %.17g},\n     position: %s, velocity: %s, angular_velocity: "
                   "%s}\njoints:\n  - {name: plane, type: plane_contact, body: ball, radius: %.17g, "
                   "normal: %s, friction: %.17g}\n",
-                  m, inertia(), inertia(), inertia(), vec(centre()).c_str(), vec(velocity).c_str(),
-                  vec(spin).c_str(), r, vec(normal()).c_str(), mu);
+                  m, inertia(), inertia(), inertia(), yaml_vector(centre()).c_str(),
+                  yaml_vector(velocity).c_str(), yaml_vector(spin).c_str(), r,
+                  yaml_vector(normal()).c_str(), mu);
     std::string t = b;
     if (gravity) t += "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n";
     return t;

@@ -2,7 +2,19 @@
 // Small valid model files as text, shared by the tests that edit or extend
 // them (the line numbers in the comments are the file's lines).
 
+#include <cstdio>
+#include <string>
+
+#include "hamilton/types.hpp"
+
 namespace hamilton::testing {
+
+// A 3-vector as a YAML flow sequence, every digit kept (%.17g).
+inline std::string yaml_vector(const Vector3& v) {
+  char b[128];
+  std::snprintf(b, sizeof b, "[%.17g, %.17g, %.17g]", v.x(), v.y(), v.z());
+  return b;
+}
 
 // A rod hinged to the world with a ball tied to its tip by a distance joint.
 inline constexpr const char* kRodAndBall =
