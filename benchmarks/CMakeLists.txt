@@ -33,8 +33,10 @@ if(HAMILTON_BENCH_MUJOCO)
     hamilton_build_flags)
   target_compile_definitions(mujoco_peer PRIVATE
     HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
+  # support/bilateral_model.hpp: the Panda with its joint limits off.
+  target_include_directories(mujoco_peer PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   # Smoke: the small scenes, 50 ms runs, one short round (not a measurement).
   add_test(NAME bench_mujoco_peer_smoke COMMAND mujoco_peer --duration 0.05 --rounds 1
-    --batch-seconds 0.001 --scenes S1,S2,S4,10-rod,UR5)
+    --batch-seconds 0.001 --scenes S1,S2,S4,10-rod,UR5,Panda)
   set_tests_properties(bench_mujoco_peer_smoke PROPERTIES LABELS bench)
 endif()

@@ -1,5 +1,6 @@
 #include "mjcf_from_model.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <map>
 #include <sstream>
@@ -7,9 +8,13 @@
 
 #include "bodies/rigid_body.hpp"
 #include "effects/gravity.hpp"
+#include "effects/joint_damper.hpp"
 #include "joints/fixed_joint.hpp"
 #include "joints/hinge_joint.hpp"
 #include "joints/in_plane_revolute_joint.hpp"
+#include "joints/joint_coordinates.hpp"
+#include "joints/joint_coupler.hpp"
+#include "joints/prismatic_joint.hpp"
 
 namespace hamilton::bench {
 namespace {
@@ -62,6 +67,7 @@ class Writer {
 
   MjcfScene write() {
     span_tree();
+    collect_dampers();
     const Vector3 g = gravity();
     out_ << "<mujoco model=\"" << xml_name(model_.name) << "\">\n"
          << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
@@ -72,14 +78,14 @@ class Writer {
          << "  <worldbody>\n";
     write_children(nullptr, 2, out_);
     out_ << "  </worldbody>\n";
-    if (!scene_.closures.empty()) {
+    if (!scene_.closures.empty() || !couplers_.empty()) {
       out_ << "  <equality>\n";
       for (const LoopClosure& c : scene_.closures) {
         out_ << "    <connect name=\"" << xml_name(c.joint) << "\" body1=\"" << body_name(c.body_A)
-             << "\" body2=\"" << body_name(c.body_B) << "\" anchor=\"" << vec(c.p_A)
-             << "\" solref=\"" << options_.loop_time_constant << ' ' << options_.loop_damping_ratio
-             << "\"/>\n";
+             << "\" body2=\"" << body_name(c.body_B) << "\" anchor=\"" << vec(c.p_A) << "\""
+             << soft() << "/>\n";
       }
+      for (const JointCoupler* c : couplers_) write_coupler(*c);
       out_ << "  </equality>\n";
     }
     out_ << "</mujoco>\n";
@@ -98,12 +104,17 @@ class Writer {
     std::vector<const FrameJoint*> joints;
     for (std::size_t i = sys.internal_constraint_count(); i < sys.constraints().size(); ++i) {
       const Constraint& c = *sys.constraints()[i];
+      if (const auto* coupler = dynamic_cast<const JointCoupler*>(&c)) {
+        couplers_.push_back(coupler);
+        continue;
+      }
       const bool hinge = dynamic_cast<const HingeJoint*>(&c) != nullptr;
+      const bool slide = dynamic_cast<const PrismaticJoint*>(&c) != nullptr;
       const bool fixed = dynamic_cast<const FixedJoint*>(&c) != nullptr;
-      if (!hinge && !fixed)
+      if (!hinge && !slide && !fixed)
         throw std::runtime_error("joint '" + c.name() + "': a " + std::string(c.type()) +
                                  " joint has no MJCF counterpart here (revolute, "
-                                 "in_plane_revolute, fixed)");
+                                 "in_plane_revolute, prismatic, fixed, coupler)");
       joints.push_back(static_cast<const FrameJoint*>(&c));
     }
     std::vector<bool> used(joints.size(), false);
@@ -134,6 +145,35 @@ class Writer {
                                  joints[j]->frame_B().body(), joints[j]->frame_A().placement().p_BF,
                                  joints[j]->frame_B().placement().p_BF});
     }
+    for (const auto& edges : edges_)
+      for (const Edge& e : edges.second) sign_[e.joint] = e.child_is_B ? 1.0 : -1.0;
+    for (const JointCoupler* c : couplers_)
+      for (const Constraint* j : {&c->follower(), &c->leader()})
+        if (!sign_.count(j))
+          throw std::runtime_error("joint '" + c->name() + "': couples '" + j->name() +
+                                   "', which is no hinge or slide of the MJCF tree");
+    scene_.joint_equalities = couplers_.size();
+  }
+
+  // solref (and solimp) of MuJoCo's soft equalities.
+  std::string soft() const {
+    std::ostringstream o;
+    o.precision(17);
+    o << " solref=\"" << options_.loop_time_constant << ' ' << options_.loop_damping_ratio << '"';
+    if (options_.equality_impedance > 0)
+      o << " solimp=\"" << options_.equality_impedance << ' ' << options_.equality_impedance
+        << " 0.001\"";
+    return o.str();
+  }
+
+  // follower = ratio leader + offset, in MuJoCo's joint positions measured
+  // from the initial state (qpos0 = 0, where the relation holds) and signed
+  // by which side of each joint is the child: y = (s_f s_l ratio) x.
+  void write_coupler(const JointCoupler& c) {
+    const double a1 = sign_.at(&c.follower()) * sign_.at(&c.leader()) * c.ratio();
+    out_ << "    <joint name=\"" << xml_name(c.name()) << "\" joint1=\""
+         << xml_name(c.follower().name()) << "\" joint2=\"" << xml_name(c.leader().name())
+         << "\" polycoef=\"0 " << a1 << " 0 0 0\"" << soft() << "/>\n";
   }
 
   Vector3 gravity() const {
@@ -146,10 +186,18 @@ class Writer {
                                  "has an MJCF counterpart here");
       g += gr->acceleration();
     }
-    if (!sys.forces().empty())
-      throw std::runtime_error("effect '" + sys.forces().front()->name() +
-                               "': non-conservative forces are not translated");
     return g;
+  }
+
+  void collect_dampers() {
+    for (const auto& f : model_.system.forces()) {
+      const auto* damper = dynamic_cast<const JointDamper*>(f.get());
+      if (!damper || !sign_.count(&damper->joint()))
+        throw std::runtime_error("effect '" + f->name() +
+                                 "': of the non-conservative forces only joint dampers on a "
+                                 "hinge or slide of the MJCF tree are translated");
+      damping_[&damper->joint()] += damper->damping();
+    }
   }
 
   // MuJoCo's XML parser (tinyxml2) refuses elements nested more than 100
@@ -171,21 +219,41 @@ class Writer {
       out << pad << "<body name=\"" << xml_name(child.name()) << "\" pos=\"" << vec(p_PC)
           << "\" quat=\"" << quat.w() << ' ' << quat.x() << ' ' << quat.y() << ' ' << quat.z()
           << "\">\n";
-      const Matrix3& J = child.inertia();
+      // Principal axes and moments from Eigen (to round-off): MuJoCo's own
+      // decomposition of a fullinertia stops after a few Jacobi sweeps, off
+      // by up to 3e-7 of the trace on the Panda's links.
+      const Eigen::SelfAdjointEigenSolver<Matrix3> principal(child.inertia());
+      Matrix3 axes = principal.eigenvectors();
+      if (axes.determinant() < 0) axes.col(2) *= -1.0;
+      const Eigen::Quaterniond iquat(axes);
+      const Vector3 moments = principal.eigenvalues();
       out << pad << "  <inertial pos=\"" << vec(child.centre_of_mass()) << "\" mass=\""
-          << child.mass() << "\" fullinertia=\"" << J(0, 0) << ' ' << J(1, 1) << ' ' << J(2, 2)
-          << ' ' << J(0, 1) << ' ' << J(0, 2) << ' ' << J(1, 2) << "\"/>\n";
-      if (dynamic_cast<const HingeJoint*>(e.joint)) {
-        // The hinge sits at the child's joint frame; its axis is that frame's
-        // z, reversed when the child holds frame F (B turns about +z_F).
+          << child.mass() << "\" quat=\"" << iquat.w() << ' ' << iquat.x() << ' ' << iquat.y()
+          << ' ' << iquat.z() << "\" diaginertia=\"" << vec(moments) << "\"/>\n";
+      const bool hinge = dynamic_cast<const HingeJoint*>(e.joint) != nullptr;
+      if (hinge || dynamic_cast<const PrismaticJoint*>(e.joint)) {
+        // The joint sits at the child's joint frame; its axis is that frame's
+        // z, reversed when the child holds frame F (B turns about, or slides
+        // along, +z_F). No limits: libhamilton's are dead stops, MuJoCo's soft.
         const FramePlacement& X =
             (e.child_is_B ? e.joint->frame_B() : e.joint->frame_A()).placement();
-        const Vector3 axis = (e.child_is_B ? 1.0 : -1.0) * X.R_BF.col(2);
-        out << pad << "  <joint name=\"" << xml_name(e.joint->name()) << "\" type=\"hinge\" pos=\""
-            << vec(X.p_BF) << "\" axis=\"" << vec(axis) << "\"/>\n";
-        const Vector3 axis_W = X_WC.R_WB * axis;
-        scene_.qvel0.push_back(
-            axis_W.dot(angular_velocity_of(e.child, s) - angular_velocity_of(parent, s)));
+        const double sign = e.child_is_B ? 1.0 : -1.0;
+        const Vector3 axis = sign * X.R_BF.col(2);
+        out << pad << "  <joint name=\"" << xml_name(e.joint->name()) << "\" type=\""
+            << (hinge ? "hinge" : "slide") << "\" pos=\"" << vec(X.p_BF) << "\" axis=\""
+            << vec(axis) << "\" limited=\"false\"";
+        if (const auto d = damping_.find(e.joint); d != damping_.end())
+          out << " damping=\"" << d->second << '"';
+        out << "/>\n";
+        if (hinge) {
+          const Vector3 axis_W = X_WC.R_WB * axis;
+          scene_.qvel0.push_back(
+              axis_W.dot(angular_velocity_of(e.child, s) - angular_velocity_of(parent, s)));
+        } else {  // the displacement's rate (p_M - p_F is along z_F: no turning term)
+          Vector position(1), rate(1);
+          joint_coordinates_at(*e.joint, *joint_coordinates_of(*e.joint), s.q, s.v, position, rate);
+          scene_.qvel0.push_back(sign * rate[0]);
+        }
       }
       if (depth + 1 < kMaxDepth) {
         write_children(e.child, depth + 1, out);
@@ -216,6 +284,9 @@ class Writer {
   const Model& model_;
   const MjcfOptions& options_;
   std::map<const Body*, std::vector<Edge>> edges_;
+  std::map<const Constraint*, double> sign_;     // the tree's joints: +1 child is B, -1 child is A
+  std::map<const Constraint*, double> damping_;  // N m s/rad or N s/m, of the joint dampers
+  std::vector<const JointCoupler*> couplers_;
   MjcfScene scene_;
   std::ostringstream out_;
 };

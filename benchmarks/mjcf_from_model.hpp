@@ -5,10 +5,12 @@
 // engines. Each rigid body becomes an MJCF body placed at its initial pose
 // (so MuJoCo's reference configuration qpos = 0 is libhamilton's initial
 // state), the joints that span a tree from the world become hinges (revolute,
-// in_plane_revolute) or welds (fixed: a body without a joint), and a hinge
-// that closes a loop becomes a `connect` equality, MuJoCo's soft point
-// constraint. Anything else (particles, other joint types, effects other
-// than gravity) is refused with a one-line reason naming the element.
+// in_plane_revolute), slides (prismatic) or welds (fixed: a body without a
+// joint), with their joint dampers as MJCF joint damping and no limits, a
+// hinge that closes a loop becomes a `connect` equality, MuJoCo's soft point
+// constraint, and a coupler (URDF mimic) a soft `joint` equality. Anything
+// else (particles, other joint types, effects other than gravity and joint
+// dampers) is refused with a one-line reason naming the element.
 
 #include <string>
 #include <utility>
@@ -35,6 +37,9 @@ struct MjcfOptions {
   /// two steps.
   double loop_time_constant = 0.02;
   double loop_damping_ratio = 1.0;
+  /// solimp of every equality (its d0 = dmax; width 1 mm), the share of
+  /// the constraint force MuJoCo applies; <= 0: MuJoCo's default (0.9 .. 0.95).
+  double equality_impedance = 0.0;
 };
 
 struct MjcfScene {
@@ -46,6 +51,8 @@ struct MjcfScene {
   /// the order they are written).
   std::vector<double> qvel0;
   std::vector<LoopClosure> closures;
+  /// How many couplers became `joint` equalities (soft, as the closures).
+  std::size_t joint_equalities = 0;
 };
 
 /// Throws std::runtime_error naming the body, joint or effect it cannot

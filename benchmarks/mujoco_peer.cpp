@@ -37,6 +37,7 @@
 #include "hamilton/reduced_scheme.hpp"
 #include "model/load_model.hpp"
 #include "mujoco_scene.hpp"
+#include "support/bilateral_model.hpp"
 
 namespace {
 
@@ -48,8 +49,10 @@ using hamilton::bench::MujocoScene;
 struct SceneSpec {
   std::string label;
   std::string file;                  // under the models directory, or as given (--model)
-  double loop_time_constant = 0.02;  // s, MuJoCo's solref of the loop closures
+  double loop_time_constant = 0.02;  // s, MuJoCo's solref of the loop closures and couplers
   bool as_given = false;             // file is a path of its own
+  bool limits_off = false;           // the joint limits switched off (bilateral_model.hpp)
+  double equality_impedance = 0.0;   // MuJoCo's solimp of the equalities; <= 0: its default
 };
 
 // The four-bar twice: MuJoCo's default loop stiffness and the stiffest it
@@ -62,6 +65,10 @@ const SceneSpec kScenes[] = {
     {"10-rod chain", "S3_chain_N10.yaml", 0.02},
     {"200-rod chain", "S3_chain_N200.yaml", 0.02},
     {"UR5 (URDF)", "urdf/ur5_robot.urdf", 0.02},
+    // Ready pose, joint dampers, limits off (MuJoCo's are soft, ours dead
+    // stops); the fingers' coupler (URDF mimic) a MuJoCo joint equality, the
+    // stiffest it accepts (2 dt, solimp 0.9999).
+    {"Panda (URDF, dampers, limits off)", "panda_dampers.yaml", 0.002, false, true, 0.9999},
 };
 
 struct Options {
@@ -247,6 +254,7 @@ struct Row {
   Accuracy hl, rk4, euler;
   double deviation = 0, hl_error = 0, rk4_error = 0;
   bool loops = false, same = false;  // same: the deviation is what the engines' errors allow
+  bool soft = false;                 // MuJoCo holds some rows softly (loops, couplers)
   double duration = 0;
 };
 
@@ -269,8 +277,9 @@ std::string time_us(double us) {
 Row run_scene(const SceneSpec& spec, const Options& opt) {
   Row row;
   row.label = spec.label;
+  const std::string file = spec.as_given ? spec.file : opt.models + "/" + spec.file;
   const Model model =
-      hamilton::load_model(spec.as_given ? spec.file : opt.models + "/" + spec.file);
+      spec.limits_off ? hamilton::bilateral_model(file) : hamilton::load_model(file);
   const double h = model.simulation.dt;
   const double T = opt.duration > 0 ? opt.duration : model.simulation.duration;
   row.duration = T;
@@ -280,6 +289,7 @@ Row run_scene(const SceneSpec& spec, const Options& opt) {
 
   MjcfOptions rk4_options;
   rk4_options.loop_time_constant = spec.loop_time_constant;
+  rk4_options.equality_impedance = spec.equality_impedance;
   MjcfOptions euler_options = rk4_options;
   euler_options.integrator = "Euler";
 
@@ -288,6 +298,7 @@ Row run_scene(const SceneSpec& spec, const Options& opt) {
   rk4.scene().check_same_parameters(model, 1e-9);
   euler.scene().check_same_parameters(model, 1e-9);
   row.loops = !rk4.scene().mjcf().closures.empty();
+  row.soft = row.loops || rk4.scene().mjcf().joint_equalities > 0;
 
   std::cerr << spec.label << ": accuracy over " << T << " s ..." << std::endl;
   const auto& loops = rk4.scene().mjcf().closures;
@@ -362,7 +373,7 @@ void print_tables(const std::vector<Row>& rows) {
               << fixed(r.tree_euler, 2) << " |\n";
   std::cout << "\n| scene | run | energy drift: libhamilton / RK4 / Euler "
                "| loop opening (m): libhamilton / RK4 / Euler "
-               "| centres of mass at 1 s, libhamilton - RK4 (m) "
+               "| centres of mass at the comparison time, libhamilton - RK4 (m) "
                "| own error estimates: libhamilton / RK4 (m) |\n"
             << "| --- | --- | --- | --- | --- | --- |\n";
   for (const Row& r : rows) {
@@ -375,15 +386,18 @@ void print_tables(const std::vector<Row>& rows) {
       std::cout << "(no loop)";
     // With a loop, MuJoCo's soft closure moves the mechanism off libhamilton's
     // by up to its opening: a model difference, not an integration error.
-    const char* verdict = r.same ? "" : r.loops ? " (MuJoCo's loop is soft)" : " (DIFFER)";
+    const char* verdict = r.same    ? ""
+                          : r.loops ? " (MuJoCo's loop is soft)"
+                          : r.soft  ? " (MuJoCo's coupler is soft)"
+                                    : " (DIFFER)";
     std::cout << " | " << sci(r.deviation) << verdict << " | " << sci(r.hl_error) << " / "
               << sci(r.rk4_error) << " |\n";
   }
 }
 
 void usage() {
-  std::cout << "usage: mujoco_peer [--scenes A,B] [--model FILE]... [--duration S] [--rounds N] "
-               "[--batch-seconds S] [--models DIR]\n"
+  std::cout << "usage: mujoco_peer [--scenes A,B] [--model FILE]... [--duration S] "
+               "[--compare-at S] [--rounds N] [--batch-seconds S] [--models DIR]\n"
                "  libhamilton's endpoint step against MuJoCo RK4 and Euler on the same scenes,\n"
                "  one run, interleaved (docs/performance.md). Scenes:";
   for (const SceneSpec& s : kScenes) std::cout << "\n    " << s.label << "  (" << s.file << ")";
@@ -391,6 +405,8 @@ void usage() {
                "  --model      a model file of your own instead of the scenes (repeatable)\n"
                "  --duration   s, the accuracy run and the timing's restart period "
                "(default: the model's)\n"
+               "  --compare-at s, when the centres of mass are compared (default 1, or the run's "
+               "end)\n"
                "  --rounds     interleaved timing rounds (default 7)\n"
                "  --batch-seconds  CPU seconds per engine per round (default 0.1)\n"
                "Exit status 1 when the two engines' models or motions differ.\n";
@@ -430,6 +446,8 @@ int main(int argc, char** argv) {
         opt.only = value();
       } else if (a == "--duration") {
         opt.duration = std::stod(value());
+      } else if (a == "--compare-at") {
+        opt.compare_at = std::stod(value());
       } else if (a == "--rounds") {
         opt.rounds = std::max(1, std::stoi(value()));
       } else if (a == "--batch-seconds") {
@@ -465,7 +483,7 @@ int main(int argc, char** argv) {
             << " s or the run's end\n\n";
   print_tables(rows);
   bool same = true;
-  for (const Row& r : rows) same = same && (r.same || r.loops);
+  for (const Row& r : rows) same = same && (r.same || r.soft);
   if (!same) std::cerr << "mujoco_peer: the engines' motions differ (see the table)\n";
   return same ? 0 : 1;
 }

@@ -17,6 +17,8 @@ using LocalMatrix = ScalarJointCoordinate::LocalMatrix;
 
 JointDamper::JointDamper(std::string name, const Constraint& joint, double damping, int coordinate)
     : Force(std::move(name), joint.bodies()),
+      joint_(&joint),
+      coordinate_(coordinate),
       theta_(
           ScalarJointCoordinate::for_element("effect '" + this->name() + "'", joint, coordinate)),
       c_(damping) {

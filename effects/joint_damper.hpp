@@ -23,6 +23,9 @@ class JointDamper final : public Force {
 
   std::string_view type() const override { return "joint_damper"; }
   double damping() const { return c_; }
+  /// The joint whose coordinate it damps, and which coordinate.
+  const Constraint& joint() const { return *joint_; }
+  int coordinate() const { return coordinate_; }
 
   void evaluate(const VectorView& q, const VectorView& v, double t, VectorOut Q) const override;
   void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
@@ -31,6 +34,8 @@ class JointDamper final : public Force {
   WorkKind work_kind() const override { return WorkKind::Dissipation; }
 
  private:
+  const Constraint* joint_;
+  int coordinate_;
   ScalarJointCoordinate theta_;
   double c_;
 };

@@ -64,6 +64,10 @@ JointCoupler::JointCoupler(std::string name, const Constraint& follower, const C
                            double ratio, double offset, int follower_coordinate,
                            int leader_coordinate)
     : Constraint(std::move(name), distinct_bodies(follower, leader)),
+      follower_joint_(&follower),
+      leader_joint_(&leader),
+      follower_coordinate_(follower_coordinate),
+      leader_coordinate_(leader_coordinate),
       follower_{
           ScalarJointCoordinate::for_element(owner(this->name()), follower, follower_coordinate),
           local_index(follower, bodies()), coordinate_label(follower, follower_coordinate)},

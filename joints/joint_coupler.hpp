@@ -71,6 +71,11 @@ class JointCoupler final : public Constraint {
 
   double ratio() const { return ratio_; }
   double offset() const { return offset_; }
+  /// The joints whose coordinates it ties, and which coordinates.
+  const Constraint& follower() const { return *follower_joint_; }
+  const Constraint& leader() const { return *leader_joint_; }
+  int follower_coordinate() const { return follower_coordinate_; }
+  int leader_coordinate() const { return leader_coordinate_; }
 
  private:
   /// A joint coordinate and where its joint's local coordinates sit in ours.
@@ -86,6 +91,9 @@ class JointCoupler final : public Constraint {
   static void scatter_add(const Side& s, const Local& part, double scale, VectorOut out);
   static void scatter_add(const Side& s, const LocalMatrix& part, double scale, MatrixOut out);
 
+  const Constraint* follower_joint_;
+  const Constraint* leader_joint_;
+  int follower_coordinate_, leader_coordinate_;
   Side follower_, leader_;
   double ratio_, offset_;
   double period_ = 0.0;  ///< g is wrapped modulo this (rad); 0: not wrapped
