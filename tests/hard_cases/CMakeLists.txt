@@ -38,7 +38,8 @@ gtest_discover_tests(test_hard_cases TEST_PREFIX "adaptive." DISCOVERY_TIMEOUT 6
 # Every case on the reduced unknowns (simulation.formulation: reduced).
 gtest_discover_tests(test_hard_cases TEST_PREFIX "reduced." DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT HAMILTON_HARD_CASE_STEP=reduced)
-foreach(step order4 adaptive)
+# The falling chains on the reduced unknowns too (along the tree: 0.3 s for N = 10, 0.5 s for N = 50).
+foreach(step order4 adaptive reduced)
   gtest_discover_tests(test_hard_cases_long TEST_PREFIX "${step}." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS long TIMEOUT 600 ENVIRONMENT HAMILTON_HARD_CASE_STEP=${step})
 endforeach()

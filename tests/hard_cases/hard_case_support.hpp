@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "hamilton/reduced_scheme.hpp"
 #include "hamilton/simulator.hpp"
 #include "model/load_model.hpp"
 #include "model/yaml_loader.hpp"
@@ -125,6 +126,16 @@ inline SchemeSpec hard_case_spec(const Model& model, const std::string& scheme) 
   return spec;
 }
 
+// Under HAMILTON_HARD_CASE_STEP=reduced, a model the reduced step serves
+// (rigid bodies, bilateral rows: reduced_scheme.hpp) must run on it; the
+// others (particles, contacts) run augmented, as the factory warns.
+inline void expect_the_variant_runs(const Model& model, const std::string& scheme,
+                                    const Scheme& made) {
+  if (hard_case_step() != "reduced" || scheme != "endpoint") return;
+  const bool served = reduced_not_applicable(model.system).empty();
+  EXPECT_EQ(made.description().find("reduced") != std::string::npos, served) << made.description();
+}
+
 // Newton solves in one endpoint step of the variant: 1, the composition's 5
 // sub-steps, or 3 x 5 for an adaptive step (whole and two halves).
 inline int newton_solves_per_step() {
@@ -136,6 +147,7 @@ inline Outcome run(const Model& model, const std::string& scheme, double dt, dou
                    Observer* observer = nullptr, StepReduction reduction = {}) {
   const SchemeSpec spec = hard_case_spec(model, scheme);
   auto s = make_scheme(model.system, spec);
+  expect_the_variant_runs(model, scheme, *s);
   RunOptions o;
   o.dt = dt;
   o.duration = duration;

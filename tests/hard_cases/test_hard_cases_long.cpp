@@ -35,6 +35,7 @@ ChainResult fall(int n, double duration) {
     return tip_map * s.v.segment(last->offset(), last->coordinate_count());
   };
   const std::unique_ptr<Scheme> made = make_scheme(sys, hard_case_spec(m, "endpoint"));
+  expect_the_variant_runs(m, "endpoint", *made);
   Scheme& scheme = *made;
   scheme.initialize(m.initial.state);
   const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
