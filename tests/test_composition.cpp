@@ -22,6 +22,8 @@
 #include "hamilton/simulation.hpp"
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
+#include "schemes/scheme_factory.hpp"
+#include "support/bilateral_model.hpp"
 
 namespace hamilton {
 namespace {
@@ -151,12 +153,12 @@ TEST_P(EveryModel, StepForwardThenBackReturnsToTheState) {
 }
 
 // The same on the reduced endpoint step (reduced_scheme.hpp), plain and as
-// the unequal, partly backward sub-steps of the order-4 composition, where
-// it applies (up to 12 bodies: the 50- and 200-rod chains' reduced matrices
-// are dense, docs/performance.md).
+// the unequal, partly backward sub-steps of the order-4 composition, on
+// every model it serves (the 50- and 200-rod chains along the tree).
+// Joint limits off (bilateral_model.hpp: the Panda with its dampers too).
 TEST_P(EveryModel, ReducedStepAndComposedStepsForwardThenBackReturnToTheState) {
-  Model model = model_of_file(GetParam());
-  if (!reduced_not_applicable(model.system).empty() || model.system.bodies().size() > 12)
+  Model model = bilateral_model(GetParam());
+  if (!reduced_not_applicable(model.system).empty())
     GTEST_SKIP() << "the reduced step does not serve this model";
   for (const int order : {2, 4}) {
     SCOPED_TRACE("order " + std::to_string(order));
@@ -165,7 +167,7 @@ TEST_P(EveryModel, ReducedStepAndComposedStepsForwardThenBackReturnToTheState) {
     o.scheme.order = order;
     o.scheme.adaptive = false;
     o.scheme.formulation = "reduced";
-    Simulation s(model_of_file(GetParam()), o);
+    Simulation s(bilateral_model(GetParam()), o);
     ASSERT_NE(s.scheme().description().find("reduced"), std::string::npos)
         << s.scheme().description();
     double shortest = 1.0;  // 0.28 for order 4
@@ -191,6 +193,48 @@ TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {
   Simulation s(std::move(m), o);
   EXPECT_THROW(s.step(-1e-3), ModelError);
   EXPECT_THROW(s.step(0.0), ModelError);
+}
+
+// The order-4 composition of the reduced step on the long chains against
+// the same composition of the augmented step, its reference: the same
+// states to round-off over 20 steps, energy and constraints exact. `auto`
+// picks the reduced step above 12 bodies only where it runs along the tree
+// (scheme_factory.cpp), so these sub-steps are the tree path's.
+TEST(ComposedReducedStep, LongChainsMatchTheComposedAugmentedStep) {
+  for (const char* file : {"S3_chain_N50.yaml", "S3_chain_N200.yaml"}) {
+    SCOPED_TRACE(file);
+    const std::string path = std::string(HAMILTON_MODELS_DIR) + "/" + file;
+    const Model m = load_model(path);
+    const System& sys = m.system;
+    SchemeSpec spec;
+    spec.order = 4;
+    spec.formulation = "augmented";
+    const auto augmented = make_scheme(sys, spec);
+    spec.formulation = "auto";
+    const auto reduced = make_scheme(sys, spec);
+    augmented->initialize(m.initial.state);
+    reduced->initialize(m.initial.state);
+    ASSERT_NE(reduced->description().find("reduced"), std::string::npos) << reduced->description();
+    const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
+    const double Es = m.simulation.energy_scale;
+    Vector g(sys.constraint_count());
+    double dq = 0, size = 0, dE = 0, worst_g = 0;
+    for (int k = 0; k < 20; ++k) {
+      ASSERT_TRUE(augmented->advance(1e-3).ok() && reduced->advance(1e-3).ok()) << "step " << k;
+      const State& a = augmented->state();
+      const State& r = reduced->state();
+      size = std::max(size, a.q.cwiseAbs().maxCoeff());
+      dq = std::max(dq, (a.q - r.q).cwiseAbs().maxCoeff());
+      dE = std::max(dE, std::abs(sys.energy(r.q, r.v) - E0) / Es);
+      sys.constraints(r.q, r.t, g);
+      worst_g = std::max(worst_g, g.cwiseAbs().maxCoeff());
+    }
+    std::printf("%s order 4 reduced: |dq| %.2e of %.2f against augmented, dE %.2e, |g| %.2e\n",
+                file, dq, size, dE, worst_g);
+    EXPECT_LE(dq, 1e-10 * size);
+    EXPECT_LE(dE, 1e-13);
+    EXPECT_LE(worst_g, 1e-14);
+  }
 }
 
 // ---- Observed orders against an independent solution ----
