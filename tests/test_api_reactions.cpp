@@ -1,12 +1,17 @@
 // Joint reaction forces from the step multipliers (hamilton/reaction_forces.hpp)
-// against hand-computed statics and the bowl's normal force (paper Eq. 8).
+// against hand-computed statics and the bowl's normal force (paper Eq. 8);
+// the reduced step's recovered multipliers against the augmented step's.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
+#include <memory>
+#include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "bodies/particle.hpp"
 #include "bodies/rigid_body.hpp"
@@ -17,6 +22,8 @@
 #include "hamilton/simulation.hpp"
 #include "joints/distance_joint.hpp"
 #include "joints/revolute_joint.hpp"
+#include "schemes/scheme_factory.hpp"
+#include "support/bilateral_model.hpp"
 
 namespace hamilton {
 namespace {
@@ -217,6 +224,153 @@ TEST(Reactions, CsvWriterThroughSimulate) {
   implicit_spec.name = "implicit";
   auto implicit = make_scheme(bowl.system, implicit_spec);
   EXPECT_THROW(ReactionCsvWriter(path, *implicit), ModelError);
+}
+
+// ---- The reduced step's reactions against the augmented step's ----
+
+// The models the reduced step serves, closed loops first (their cut joints'
+// multipliers come from the Newton solve, the tree joints' from the recovery
+// after it), joint limits off (bilateral_model.hpp).
+const char* const kReducedModels[] = {
+    "S4_fourbar.yaml",    "slider_crank.yaml",       "bricard.yaml",      "spatial_fourbar.yaml",
+    "S1_pendulum.yaml",   "S2_double_pendulum.yaml", "S3_chain_N10.yaml", "urdf/ur5_robot.urdf",
+    "panda_dampers.yaml", "joint_gallery.yaml",      "screw_jack.yaml",   "heavy_top.yaml"};
+
+std::string model_file(const std::string& name) { return HAMILTON_MODELS_DIR "/" + name; }
+
+std::unique_ptr<Scheme> endpoint_step(const System& system, const char* formulation) {
+  SchemeSpec spec;
+  spec.formulation = formulation;
+  auto s = make_scheme(system, spec);
+  EXPECT_EQ(s->description().find("reduced") != std::string::npos,
+            std::string(formulation) == "reduced")
+      << s->description();
+  return s;
+}
+
+// The largest difference of two sets of joint reactions, relative to the
+// largest force, and to the largest torque or force times `reach` (m).
+struct ReactionGap {
+  double force = 0.0, torque = 0.0;
+  void include(const std::vector<JointReaction>& a, const std::vector<JointReaction>& b,
+               double reach) {
+    double F = 0.0, T = 0.0, dF = 0.0, dT = 0.0;
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      F = std::max(F, a[j].force_world.norm());
+      T = std::max(T, a[j].torque_world.norm());
+      dF = std::max(dF, (a[j].force_world - b[j].force_world).norm());
+      dT = std::max(dT, (a[j].torque_world - b[j].torque_world).norm());
+    }
+    force = std::max(force, dF / std::max(F, 1e-300));
+    torque = std::max(torque, dT / std::max({T, F * reach, 1e-300}));
+  }
+  double worst() const { return std::max(force, torque); }
+};
+
+double reach_of(const State& s) { return std::max(1.0, s.q.cwiseAbs().maxCoeff()); }
+
+// Through the API: the first step of a reduced Simulation from the model's
+// state reports the augmented Simulation's reactions, to 1e-9 relative.
+TEST(ReducedReactions, FirstStepThroughTheApiAsTheAugmentedStep) {
+  for (const char* name : kReducedModels) {
+    SCOPED_TRACE(name);
+    std::vector<JointReaction> r[2];
+    double reach = 1.0;
+    int i = 0;
+    for (const char* formulation : {"augmented", "reduced"}) {
+      Model m = bilateral_model(model_file(name));
+      SimulationOptions o = Simulation::options_of(m);
+      o.scheme.formulation = formulation;
+      Simulation sim(std::move(m), o);
+      ASSERT_TRUE(sim.step().ok());
+      r[i++] = sim.reactions();
+      reach = reach_of(sim.state());
+    }
+    ReactionGap gap;
+    gap.include(r[0], r[1], reach);
+    EXPECT_LE(gap.worst(), 1e-9);
+  }
+}
+
+// Step by step: at every step of an augmented run, a reduced step from the
+// same state gives the augmented step's reactions (1e-9 relative).
+TEST(ReducedReactions, EveryStepFromTheSameStateAsTheAugmentedStep) {
+  for (const char* name : kReducedModels) {
+    SCOPED_TRACE(name);
+    const Model m = bilateral_model(model_file(name));
+    const System& sys = m.system;
+    const double h = m.simulation.dt;
+    auto augmented = endpoint_step(sys, "augmented");
+    auto reduced = endpoint_step(sys, "reduced");
+    augmented->initialize(m.initial.state);
+    ReactionGap gap;
+    for (int k = 0; k < 200; ++k) {
+      const State start = augmented->state();
+      reduced->initialize(start);
+      ASSERT_TRUE(augmented->advance(h).ok() && reduced->advance(h).ok()) << "step " << k;
+      const State& a = augmented->state();
+      const State& r = reduced->state();
+      gap.include(joint_reactions(sys, start.q, a.q, a.t, h, a.lambda),
+                  joint_reactions(sys, start.q, r.q, r.t, h, r.lambda), reach_of(a));
+    }
+    std::printf("%s: one step from the same state, reactions apart %.2e (forces), %.2e (torques)\n",
+                name, gap.force, gap.torque);
+    EXPECT_LE(gap.worst(), 1e-9);
+  }
+}
+
+// Two whole runs: the reduced run's reactions leave the augmented run's as
+// far as an augmented run's leave those of the same run started 1e-15
+// (relative) away: round-off, not a different step. Already after 10 steps
+// the perturbed run's reactions are 4e-16 to 5e-9 apart (a q off by eps |q|
+// moves v2 = 2 dq / h - v1 by 2 eps |q| / h and the multipliers, the force
+// M dv / h, by that over h), and the gap grows with the motion up to 10x
+// over 1000 steps. So two runs agree to 1e-9 only where round-off allows.
+TEST(ReducedReactions, RunsApartAsRoundOffPerturbedRunsAre) {
+  for (const char* name : kReducedModels) {
+    SCOPED_TRACE(name);
+    const Model m = bilateral_model(model_file(name));
+    const System& sys = m.system;
+    const double h = m.simulation.dt;
+    auto augmented = endpoint_step(sys, "augmented");
+    auto perturbed = endpoint_step(sys, "augmented");
+    auto reduced = endpoint_step(sys, "reduced");
+    augmented->initialize(m.initial.state);
+    reduced->initialize(m.initial.state);
+    State start = m.initial.state;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Index i = 0; i < start.q.size(); ++i) start.q[i] *= 1.0 + 1e-15 * u(rng);
+    perturbed->initialize(start);
+    Vector qa = m.initial.state.q, qp = start.q, qr = qa;
+    ReactionGap by_perturbation, by_formulation;
+    std::string growth;
+    for (int k = 1; k <= 1000; ++k) {
+      ASSERT_TRUE(augmented->advance(h).ok() && perturbed->advance(h).ok() &&
+                  reduced->advance(h).ok())
+          << "step " << k;
+      const State& a = augmented->state();
+      const State& p = perturbed->state();
+      const State& r = reduced->state();
+      const auto ra = joint_reactions(sys, qa, a.q, a.t, h, a.lambda);
+      by_perturbation.include(ra, joint_reactions(sys, qp, p.q, p.t, h, p.lambda), reach_of(a));
+      by_formulation.include(ra, joint_reactions(sys, qr, r.q, r.t, h, r.lambda), reach_of(a));
+      qa = a.q, qp = p.q, qr = r.q;
+      if (k == 10 || k == 100 || k == 1000) {
+        char line[120];
+        std::snprintf(line, sizeof line, " %d steps: %.1e / %.1e;", k, by_perturbation.worst(),
+                      by_formulation.worst());
+        growth += line;
+      }
+    }
+    std::printf("%s: reactions apart, augmented 1e-15 perturbed / reduced, over%s\n", name,
+                growth.c_str());
+    // Measured after 1000 steps: the reduced gap 0.45x (10-rod chain) to
+    // 3.1x (joint gallery) the perturbed one, both 2e-11 (screw jack) to
+    // 1.6e-8 (joint gallery) of the largest reaction.
+    EXPECT_LE(by_formulation.worst(), 10.0 * by_perturbation.worst());
+    EXPECT_LE(by_formulation.worst(), 1e-7);
+  }
 }
 
 TEST(Reactions, UnknownJointIsAnActionableError) {
