@@ -269,6 +269,20 @@ struct ReactionGap {
 
 double reach_of(const State& s) { return std::max(1.0, s.q.cwiseAbs().maxCoeff()); }
 
+// A model the reduced step serves (limits off) and an augmented step started
+// at its state.
+struct ReducedCase {
+  explicit ReducedCase(const char* name)
+      : model(bilateral_model(model_file(name))),
+        h(model.simulation.dt),
+        augmented(endpoint_step(model.system, "augmented")) {
+    augmented->initialize(model.initial.state);
+  }
+  Model model;
+  double h;
+  std::unique_ptr<Scheme> augmented;
+};
+
 // Through the API: the first step of a reduced Simulation from the model's
 // state reports the augmented Simulation's reactions, to 1e-9 relative.
 TEST(ReducedReactions, FirstStepThroughTheApiAsTheAugmentedStep) {
@@ -297,18 +311,17 @@ TEST(ReducedReactions, FirstStepThroughTheApiAsTheAugmentedStep) {
 TEST(ReducedReactions, EveryStepFromTheSameStateAsTheAugmentedStep) {
   for (const char* name : kReducedModels) {
     SCOPED_TRACE(name);
-    const Model m = bilateral_model(model_file(name));
-    const System& sys = m.system;
-    const double h = m.simulation.dt;
-    auto augmented = endpoint_step(sys, "augmented");
+    ReducedCase c(name);
+    const System& sys = c.model.system;
+    const double h = c.h;
+    Scheme& augmented = *c.augmented;
     auto reduced = endpoint_step(sys, "reduced");
-    augmented->initialize(m.initial.state);
     ReactionGap gap;
     for (int k = 0; k < 200; ++k) {
-      const State start = augmented->state();
+      const State start = augmented.state();
       reduced->initialize(start);
-      ASSERT_TRUE(augmented->advance(h).ok() && reduced->advance(h).ok()) << "step " << k;
-      const State& a = augmented->state();
+      ASSERT_TRUE(augmented.advance(h).ok() && reduced->advance(h).ok()) << "step " << k;
+      const State& a = augmented.state();
       const State& r = reduced->state();
       gap.include(joint_reactions(sys, start.q, a.q, a.t, h, a.lambda),
                   joint_reactions(sys, start.q, r.q, r.t, h, r.lambda), reach_of(a));
@@ -329,13 +342,13 @@ TEST(ReducedReactions, EveryStepFromTheSameStateAsTheAugmentedStep) {
 TEST(ReducedReactions, RunsApartAsRoundOffPerturbedRunsAre) {
   for (const char* name : kReducedModels) {
     SCOPED_TRACE(name);
-    const Model m = bilateral_model(model_file(name));
+    ReducedCase c(name);
+    const Model& m = c.model;
     const System& sys = m.system;
-    const double h = m.simulation.dt;
-    auto augmented = endpoint_step(sys, "augmented");
+    const double h = c.h;
+    Scheme& augmented = *c.augmented;
     auto perturbed = endpoint_step(sys, "augmented");
     auto reduced = endpoint_step(sys, "reduced");
-    augmented->initialize(m.initial.state);
     reduced->initialize(m.initial.state);
     State start = m.initial.state;
     std::mt19937 rng(7);
@@ -346,10 +359,10 @@ TEST(ReducedReactions, RunsApartAsRoundOffPerturbedRunsAre) {
     ReactionGap by_perturbation, by_formulation;
     std::string growth;
     for (int k = 1; k <= 1000; ++k) {
-      ASSERT_TRUE(augmented->advance(h).ok() && perturbed->advance(h).ok() &&
+      ASSERT_TRUE(augmented.advance(h).ok() && perturbed->advance(h).ok() &&
                   reduced->advance(h).ok())
           << "step " << k;
-      const State& a = augmented->state();
+      const State& a = augmented.state();
       const State& p = perturbed->state();
       const State& r = reduced->state();
       const auto ra = joint_reactions(sys, qa, a.q, a.t, h, a.lambda);
