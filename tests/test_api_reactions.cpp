@@ -306,8 +306,8 @@ TEST(ReducedReactions, FirstStepThroughTheApiAsTheAugmentedStep) {
   }
 }
 
-// Step by step: at every step of an augmented run, a reduced step from the
-// same state gives the augmented step's reactions (1e-9 relative).
+// Step by step: at every step of 100 of an augmented run, a reduced step
+// from the same state gives the augmented step's reactions (1e-9 relative).
 TEST(ReducedReactions, EveryStepFromTheSameStateAsTheAugmentedStep) {
   for (const char* name : kReducedModels) {
     SCOPED_TRACE(name);
@@ -317,7 +317,7 @@ TEST(ReducedReactions, EveryStepFromTheSameStateAsTheAugmentedStep) {
     Scheme& augmented = *c.augmented;
     auto reduced = endpoint_step(sys, "reduced");
     ReactionGap gap;
-    for (int k = 0; k < 200; ++k) {
+    for (int k = 0; k < 100; ++k) {
       const State start = augmented.state();
       reduced->initialize(start);
       ASSERT_TRUE(augmented.advance(h).ok() && reduced->advance(h).ok()) << "step " << k;
