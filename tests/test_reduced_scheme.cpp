@@ -300,5 +300,44 @@ TEST(ReducedNewton, AtRestWithoutGravity) {
   }
 }
 
+// A bob on a string whose path starts at the world origin: the cut row's
+// convergence scale counts its constants (sum |G q| alone vanishes there).
+// Independent expectation: the same pendulum hung 1 m higher moves the
+// same, shifted, with energy and constraint exact in both.
+TEST(ReducedNewton, PendulumThroughTheWorldOrigin) {
+  auto run = [](int z) {
+    const std::string text =
+        "bodies:\n  - {name: bob, type: particle, mass: 1.0, position: [0, 0, " +
+        std::to_string(z) +
+        "], velocity: [1, 0, 0]}\njoints:\n  - {name: string, type: distance, " +
+        "bodies: [world, bob], point_A: [0, 0, " + std::to_string(z + 1) +
+        "], length: 1.0}\neffects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n";
+    const Model m =
+        load_yaml_model_from_string(text, std::string(HAMILTON_MODELS_DIR) + "/inline.yaml");
+    ReducedScheme reduced(m.system, ReducedOptions{});
+    reduced.initialize(m.initial.state);
+    const double E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
+    double dE = 0.0, g_max = 0.0;
+    Vector g(m.system.constraint_count());
+    // Through the origin at t = 0 and back at t = 1.009 s (2e-5 m from it).
+    for (int k = 0; k < 1200; ++k) {
+      const StepReport r = reduced.advance(1e-3);
+      EXPECT_TRUE(r.ok()) << "z " << z << ", step " << k << ": " << r.reason;
+      if (!r.ok()) break;
+      const State& s = reduced.state();
+      dE = std::max(dE, std::abs(m.system.energy(s.q, s.v) - E0) / std::max(1.0, std::abs(E0)));
+      m.system.constraints(s.q, s.t, g);
+      g_max = std::max(g_max, g.cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(dE, 1e-13) << "z " << z;
+    EXPECT_LE(g_max, 1e-14) << "z " << z;
+    return reduced.state().q;
+  };
+  const Vector at_origin = run(0);
+  Vector shifted = run(1);
+  shifted[2] -= 1.0;
+  EXPECT_LE((at_origin - shifted).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 }  // namespace
 }  // namespace hamilton

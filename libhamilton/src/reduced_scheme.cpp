@@ -601,7 +601,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
         const int yr = y_of_row(row0 + i);
         if (yr < 0) continue;
         R[yr] = g[i];
-        double s = std::abs(g[i]);
+        // Its constants too: sum |G q| alone vanishes where the coordinates do.
+        double s = std::abs(g[i]) + con.constant_terms(i);
         for (int j = 0; j < kl; ++j) s += std::abs(G(i, j) * q2l[j]);
         S[yr] = s;
       }
