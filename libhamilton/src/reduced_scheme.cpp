@@ -425,6 +425,19 @@ class ReducedScheme::Problem final : public NewtonProblem {
             if (plan.eliminated()[x] == int(e)) own = int(x);
       internal_of_node_.push_back(own);
     }
+    mass_row_first_.push_back(0);
+    for (const auto& b : system.bodies()) {
+      const Matrix& M = b->mass_matrix();
+      const int o = b->offset();
+      for (int i = 0; i < b->coordinate_count(); ++i) {
+        MassRow row{o + i, mass_entries_.size(), 0};
+        for (int j = 0; j < b->coordinate_count(); ++j)
+          if (M(i, j) != 0.0) mass_entries_.push_back({o + j, M(i, j)});
+        row.last = mass_entries_.size();
+        mass_rows_.push_back(row);
+      }
+      mass_row_first_.push_back(mass_rows_.size());
+    }
     Racc_.resize(n_);
     A_.resize(12, 12);
     x_.resize(12);
@@ -489,20 +502,23 @@ class ReducedScheme::Problem final : public NewtonProblem {
       plan_.tangent(q2_, W2_, T2_);
       KT_.setZero();
     }
-    for (const auto& bp : sys_.bodies()) {
-      const Body& b = *bp;
+    for (std::size_t bi = 0; bi < sys_.bodies().size(); ++bi) {
+      const Body& b = *sys_.bodies()[bi];
       const int o = b.offset(), nc = b.coordinate_count();
       const Matrix& M = b.mass_matrix();
-      for (int i = 0; i < nc; ++i) {
+      // M (dq - h v1) over M's non-zeros, row by row (a director mass matrix
+      // is mostly zeros).
+      for (std::size_t e = mass_row_first_[bi]; e < mass_row_first_[bi + 1]; ++e) {
+        const MassRow& row = mass_rows_[e];
         double r = 0.0, s = 0.0;
-        for (int j = 0; j < nc; ++j) {
-          const double m = M(i, j);
-          if (m == 0.0) continue;
-          r += m * (dq_[o + j] - h * v1[o + j]);
-          s += std::abs(m) * (std::abs(dq_[o + j]) + std::abs(h * v1[o + j]));
+        for (std::size_t x = row.first; x < row.last; ++x) {
+          const MassEntry& me = mass_entries_[x];
+          const double d = dq_[me.column], hv = h * v1[me.column];
+          r += me.value * (d - hv);
+          s += std::abs(me.value) * (std::abs(d) + std::abs(hv));
         }
-        RD_[o + i] += r;
-        SD_[o + i] += s;
+        RD_[row.row] += r;
+        SD_[row.row] += s;
       }
       if (jac && tree_) {
         const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
@@ -651,8 +667,14 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // joint's multipliers (6 + rows of the joint <= 12): least squares, exact
   // when the step converged; the joint's force on the parent is then moved
   // into the parent's rows.
-  // q2, its increment and R_D at the converged y (after the polish).
-  void finish(const Vector& y) { evaluate_rows(y, R_rec_, S_rec_, nullptr, false); }
+  // q2 and its increment at the converged y (after the polish); R_D there
+  // too with `residual` (what the recovery reads).
+  void finish(const Vector& y, bool residual) {
+    if (residual) return evaluate_rows(y, R_rec_, S_rec_, nullptr, false);
+    plan_.increment(base_, y.head(k_), dD_);
+    q2_ = base_ + dD_;
+    dq_ = dq_base_ + dD_;
+  }
 
   // After finish().
   void recover() {
@@ -975,9 +997,23 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (Index j = 0; j < kl; ++j) KT_.row(dofs[std::size_t(j)]) += scale * HT.row(j);
   }
 
+  // The bodies' mass matrices by their non-zeros: entries of each row
+  // [first, last), rows of body b [mass_row_first_[b], mass_row_first_[b + 1]).
+  struct MassEntry {
+    int column;
+    double value;
+  };
+  struct MassRow {
+    int row;
+    std::size_t first, last;
+  };
+
   const System& sys_;
   const Plan& plan_;
   int n_, k_, size_ = 0;
+  std::vector<MassEntry> mass_entries_;
+  std::vector<MassRow> mass_rows_;
+  std::vector<std::size_t> mass_row_first_;
   std::vector<int> cut_rows_;
   std::vector<int> y_of_row_;
   bool exact_jacobian_;
@@ -1230,10 +1266,11 @@ StepReport ReducedScheme::advance(double h) {
   }
   // The state after the polish: q2 from the final increments (evaluated,
   // and the eliminated multipliers recovered, there).
-  P.finish(y_);
   // The eliminated multipliers: the exact Jacobian of the next step needs
   // them; the state carries them only when asked for.
-  if (options_.exact_jacobian || options_.recover_multipliers) P.recover();
+  const bool recover = options_.exact_jacobian || options_.recover_multipliers;
+  P.finish(y_, recover);
+  if (recover) P.recover();
   const Vector& dq = P.increment();
   state_.q = q1_ + dq;
   for (Index i = 0; i < n; ++i) {
