@@ -228,8 +228,9 @@ class ReducedScheme::Plan {
       nd.tj->frame_origins(dl, dF, dM);
       dF -= origin_constant_[i].first;
       dM -= origin_constant_[i].second;
-      const Vector3 dx = nd.child_is_B ? Vector3(dF + ds - dM) : Vector3(dM - ds - dF);
-      nd.mb->increment(qseg, dQ_[i], dx, dseg);
+      // (The centre, the first three coordinates, moves by dx alone: the
+      // directors' increments above stand.)
+      dseg.head<3>() = nd.child_is_B ? Vector3(dF + ds - dM) : Vector3(dM - ds - dF);
     }
   }
 
