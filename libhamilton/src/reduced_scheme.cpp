@@ -315,13 +315,14 @@ class ReducedScheme::Plan {
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
         W.block(r, 0, 3, cols) = W.block(pr, 0, 3, cols);
-        W.block(r, 0, 3, cols).noalias() += scratch_.X[i] * W.block(pr + 3, 0, 3, cols);
+        W.block(r, 0, 3, cols).noalias() += scratch_.X[i].lazyProduct(W.block(pr + 3, 0, 3, cols));
         W.block(r + 3, 0, 3, cols) = W.block(pr + 3, 0, 3, cols);
       }
       W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       body_block(i, q, Bb_);
+      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM)
       T.block(nd.offset, 0, nd.coords, cols).noalias() =
-          Bb_.leftCols(nd.twist) * W.block(r, 0, nd.twist, cols);
+          Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
     }
   }
 
@@ -534,8 +535,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
           MB_.noalias() = M * B2_[nd];
           fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
         }
-      } else if (jac) {
-        KT_.middleRows(o, nc).noalias() += M * T2_.middleRows(o, nc);
+      } else if (jac) {  // K T2's mass part, over M's non-zeros
+        for (std::size_t e = mass_row_first_[bi]; e < mass_row_first_[bi + 1]; ++e) {
+          const MassRow& row = mass_rows_[e];
+          for (std::size_t x = row.first; x < row.last; ++x)
+            KT_.row(row.row) += mass_entries_[x].value * T2_.row(mass_entries_[x].column);
+        }
       }
     }
     for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
@@ -994,7 +999,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     auto Tl = Tl_.topRows(kl);
     for (Index j = 0; j < kl; ++j) Tl.row(j) = T2_.row(dofs[std::size_t(j)]);
     auto HT = HT_.topRows(kl);
-    HT.noalias() = H * Tl;
+    HT.noalias() = H.lazyProduct(Tl);
     for (Index j = 0; j < kl; ++j) KT_.row(dofs[std::size_t(j)]) += scale * HT.row(j);
   }
 
