@@ -16,15 +16,15 @@ CylindricalJoint::CylindricalJoint(std::string name, const Body* body_A, const F
 void CylindricalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                                       MatrixOut U_nu) const {
   S.col(0).setZero();
-  S.col(1) = frame_A().axis(2).value(q);
+  S.col(1) = value_at(frame_A().axis(2), q);
   U_w = common_rotation_of(frame_separation(q));
-  U_nu.col(0) = frame_A().axis(0).value(q).cross(frame_A().axis(1).value(q));
+  U_nu.col(0) = value_at(frame_A().axis(0), q).cross(value_at(frame_A().axis(1), q));
   U_nu.col(1).setZero();
 }
 
 void CylindricalJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A,
                                        const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
-  const Vector3 z = frame_A().axis(2).value(q);
+  const Vector3 z = value_at(frame_A().axis(2), q);
   dR_rel = rotation_increment_about(z.normalized(), nu[1]);
   ds = slide_along(z, frame_separation(q), dQ_A, nu[0]);
 }

@@ -20,7 +20,7 @@ void FixedJoint::relative_twist(const VectorView&, MatrixOut, MatrixOut U_w, Mat
 void FixedJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView&,
                                  Matrix3& dR_rel, Vector3& ds) const {
   dR_rel.setZero();
-  ds = -separation().value(q);
+  ds = -separation_at(q);
 }
 
 }  // namespace hamilton

@@ -16,18 +16,38 @@ class FrameTreeJoint : public TreeJoint {
  public:
   const Body* side_body(int side) const override { return side == 0 ? F_.body() : M_.body(); }
   void frame_origins(const VectorView& q, Vector3& p_F, Vector3& p_M) const override {
-    p_F = F_.origin().value(q);
-    p_M = M_.origin().value(q);
+    p_F = value_at(F_.origin(), q);
+    p_M = value_at(M_.origin(), q);
   }
 
  protected:
   /// F and M: the joint's frames (members of the joint, which outlive this).
-  FrameTreeJoint(const Frame& F, const Frame& M) : F_(F), M_(M) {}
+  FrameTreeJoint(const Frame& F, const Frame& M)
+      : F_(F), M_(M), separation_(M.origin() - F.origin()) {}
 
+  /// a(q), in fixed sizes for a joint between two rigid bodies or a rigid
+  /// body and the world (24 or 12 local coordinates): the reduced step
+  /// evaluates the frames several times per Newton iteration, and Eigen's
+  /// dynamic-size product costs more than the 36 or 72 products themselves.
+  static Vector3 value_at(const AffineMap& a, const VectorView& q) {
+    Vector3 out = a.c;
+    if (a.L.cols() == 24 && q.size() == 24)
+      out.noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 24>>(a.L.data()) *
+                       Eigen::Map<const Eigen::Matrix<double, 24, 1>>(q.data());
+    else if (a.L.cols() == 12 && q.size() == 12)
+      out.noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 12>>(a.L.data()) *
+                       Eigen::Map<const Eigen::Matrix<double, 12, 1>>(q.data());
+    else
+      out.noalias() += a.L * q;
+    return out;
+  }
   /// s = p_M - p_F at local q.
   Vector3 frame_separation(const VectorView& q) const {
-    return M_.origin().value(q) - F_.origin().value(q);
+    return value_at(M_.origin(), q) - value_at(F_.origin(), q);
   }
+  /// s by the one map of the difference, whose round-off is that of s, not
+  /// of the origins' sizes: what a finite motion takes out (ds = -s).
+  Vector3 separation_at(const VectorView& q) const { return value_at(separation_, q); }
   /// -[s]x: the rate of s when both frames turn with w_A. Rows that are dot
   /// products of s and F's axes keep their value under that common rotation
   /// at ANY q (orthonormal or not), so it is their U_w.
@@ -42,6 +62,7 @@ class FrameTreeJoint : public TreeJoint {
 
   const Frame& F_;
   const Frame& M_;
+  AffineMap separation_;  // p_M - p_F
 };
 
 }  // namespace hamilton

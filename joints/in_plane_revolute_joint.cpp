@@ -18,13 +18,13 @@ void InPlaneRevolute::relative_twist(const VectorView& q, MatrixOut S, MatrixOut
   S.col(3).setZero();
   U_w = common_rotation_of(frame_separation(q));
   U_nu.leftCols(3).setZero();
-  U_nu.col(3) = frame_A().axis(0).value(q).cross(frame_A().axis(1).value(q));
+  U_nu.col(3) = value_at(frame_A().axis(0), q).cross(value_at(frame_A().axis(1), q));
 }
 
 void InPlaneRevolute::relative_motion(const VectorView& q, const Matrix3& dQ_A,
                                       const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
   dR_rel = rotation_exp_increment(nu.head<3>());
-  ds = slide_along(frame_A().axis(2).value(q), frame_separation(q), dQ_A, nu[3]);
+  ds = slide_along(value_at(frame_A().axis(2), q), frame_separation(q), dQ_A, nu[3]);
 }
 
 }  // namespace hamilton

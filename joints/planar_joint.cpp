@@ -14,8 +14,8 @@ PlanarJoint::PlanarJoint(std::string name, const Body* body_A, const FramePlacem
 
 void PlanarJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                                  MatrixOut U_nu) const {
-  const Vector3 x = frame_A().axis(0).value(q), y = frame_A().axis(1).value(q),
-                z = frame_A().axis(2).value(q);
+  const Vector3 x = value_at(frame_A().axis(0), q), y = value_at(frame_A().axis(1), q),
+                z = value_at(frame_A().axis(2), q);
   S.leftCols(2).setZero();
   S.col(2) = z;
   // d/dt (s . z_F) = (dp_M - dp_F) . z_F + w_A . (z_F x s): zero for -[s]x w_A
@@ -28,8 +28,8 @@ void PlanarJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w
 
 void PlanarJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
                                   Matrix3& dR_rel, Vector3& ds) const {
-  const Vector3 x = frame_A().axis(0).value(q), y = frame_A().axis(1).value(q),
-                z = frame_A().axis(2).value(q);
+  const Vector3 x = value_at(frame_A().axis(0), q), y = value_at(frame_A().axis(1), q),
+                z = value_at(frame_A().axis(2), q);
   const Vector3 s = frame_separation(q);
   dR_rel = rotation_increment_about(z.normalized(), nu[2]);
   // In increments: the in-plane part of s (the row's round-off taken out), moved and turned.

@@ -23,9 +23,9 @@ void PrismaticJoint::joint_coordinates(const VectorView& q, const VectorView& v,
 
 void PrismaticJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                                     MatrixOut U_nu) const {
-  const Vector3 x = frame_A().axis(0).value(q), y = frame_A().axis(1).value(q),
-                z = frame_A().axis(2).value(q);
-  const Vector3 s = separation().value(q);
+  const Vector3 x = value_at(frame_A().axis(0), q), y = value_at(frame_A().axis(1), q),
+                z = value_at(frame_A().axis(2), q);
+  const Vector3 s = separation_at(q);
   const double det = x.dot(y.cross(z));
   const Vector3 x_dual = y.cross(z) / det, y_dual = z.cross(x) / det;
   S.setZero();
@@ -37,7 +37,7 @@ void PrismaticJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut 
 void PrismaticJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
                                      Matrix3& dR_rel, Vector3& ds) const {
   dR_rel.setZero();
-  ds = slide_along(frame_A().axis(2).value(q), frame_separation(q), dQ_A, nu[0]);
+  ds = slide_along(value_at(frame_A().axis(2), q), frame_separation(q), dQ_A, nu[0]);
 }
 
 }  // namespace hamilton

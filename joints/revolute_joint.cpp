@@ -15,15 +15,15 @@ RevoluteJoint::RevoluteJoint(std::string name, const Body* body_A, const FramePl
 
 void RevoluteJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                                    MatrixOut U_nu) const {
-  S.col(0) = frame_A().axis(2).value(q);
+  S.col(0) = value_at(frame_A().axis(2), q);
   U_w.setZero();
   U_nu.setZero();
 }
 
 void RevoluteJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
                                     Matrix3& dR_rel, Vector3& ds) const {
-  dR_rel = rotation_increment_about(frame_A().axis(2).value(q).normalized(), nu[0]);
-  ds = -separation().value(q);
+  dR_rel = rotation_increment_about(value_at(frame_A().axis(2), q).normalized(), nu[0]);
+  ds = -separation_at(q);
 }
 
 }  // namespace hamilton

@@ -52,7 +52,7 @@ void SphericalJoint::relative_twist(const VectorView&, MatrixOut S, MatrixOut U_
 void SphericalJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
                                      Matrix3& dR_rel, Vector3& ds) const {
   dR_rel = rotation_exp_increment(nu.head<3>());
-  ds = -separation().value(q);
+  ds = -separation_at(q);
 }
 
 }  // namespace hamilton

@@ -30,16 +30,16 @@ UniversalJoint::UniversalJoint(std::string name, const Body* body_A, const Frame
 
 void UniversalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                                     MatrixOut U_nu) const {
-  S.col(0) = frame_A().axis(0).value(q);
-  S.col(1) = frame_B().axis(1).value(q);
+  S.col(0) = value_at(frame_A().axis(0), q);
+  S.col(1) = value_at(frame_B().axis(1), q);
   U_w.setZero();
   U_nu.setZero();
 }
 
 void UniversalJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
                                      Matrix3& dR_rel, Vector3& ds) const {
-  const Matrix3 dX = rotation_increment_about(frame_A().axis(0).value(q).normalized(), nu[0]);
-  const Matrix3 dY = rotation_increment_about(frame_B().axis(1).value(q).normalized(), nu[1]);
+  const Matrix3 dX = rotation_increment_about(value_at(frame_A().axis(0), q).normalized(), nu[0]);
+  const Matrix3 dY = rotation_increment_about(value_at(frame_B().axis(1), q).normalized(), nu[1]);
   dR_rel = dX + dY + dX * dY;
   ds = -frame_separation(q);
 }
