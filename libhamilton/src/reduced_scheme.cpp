@@ -999,7 +999,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     auto Tl = Tl_.topRows(kl);
     for (Index j = 0; j < kl; ++j) Tl.row(j) = T2_.row(dofs[std::size_t(j)]);
     auto HT = HT_.topRows(kl);
-    HT.noalias() = H.lazyProduct(Tl);
+    HT.noalias() = H * Tl;
     for (Index j = 0; j < kl; ++j) KT_.row(dofs[std::size_t(j)]) += scale * HT.row(j);
   }
 
