@@ -880,6 +880,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
       B2_[i].setZero(nodes[i].coords, 6);
     }
     wrench_.assign(nodes.size(), Vector6::Zero());
+    magnitude_.assign(nodes.size(), Vector6::Zero());
     proj_.resize(k_);
     HB_.resize(Tl_.rows(), 6);
     fact_->set_maps(maps_m_, maps_2_);
@@ -949,13 +950,19 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // The reduced momentum rows Tm^T R_D and their term sizes, along the tree.
   void project_rows(Vector& R, Vector& S) {
     const auto& nodes = plan_.nodes();
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      wrench_[i].noalias() = Bm_[i].transpose() * RD_.segment(nodes[i].offset, nodes[i].coords);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const int o = nodes[i].offset, nc = nodes[i].coords;
+      if (nc == 12) {  // a rigid body: fixed sizes
+        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bm_[i].data());
+        wrench_[i].noalias() = B.transpose() * RD_.segment<12>(o);
+        magnitude_[i].noalias() = B.cwiseAbs().transpose() * SD_.segment<12>(o);
+      } else {
+        wrench_[i].noalias() = Bm_[i].transpose() * RD_.segment(o, nc);
+        magnitude_[i].noalias() = Bm_[i].cwiseAbs().transpose() * SD_.segment(o, nc);
+      }
+    }
     project_wrenches(plan_.topology(), maps_m_, wrench_, R.head(k_));
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      wrench_[i].noalias() =
-          Bm_[i].cwiseAbs().transpose() * SD_.segment(nodes[i].offset, nodes[i].coords);
-    project_magnitudes(plan_.topology(), maps_m_, wrench_, S.head(k_));
+    project_magnitudes(plan_.topology(), maps_m_, magnitude_, S.head(k_));
   }
 
   // The couplings of bodies not parent and child, as border blocks: z_b =
@@ -1053,6 +1060,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   std::vector<BodyBlock> Bm_, B2_;
   BodyBlock MB_;
   std::vector<Vector6> wrench_;
+  std::vector<Vector6> magnitude_;  // the term sizes' wrenches
   Vector proj_;
   Matrix HB_;
 };
