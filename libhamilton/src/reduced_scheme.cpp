@@ -228,8 +228,9 @@ class ReducedScheme::Plan {
       nd.tj->frame_origins(dl, dF, dM);
       dF -= origin_constant_[i].first;
       dM -= origin_constant_[i].second;
-      const Vector3 dx = nd.child_is_B ? Vector3(dF + ds - dM) : Vector3(dM - ds - dF);
-      nd.mb->increment(qseg, dQ_[i], dx, dseg);
+      // (The centre, the first three coordinates, moves by dx alone: the
+      // directors' increments above stand.)
+      dseg.head<3>() = nd.child_is_B ? Vector3(dF + ds - dM) : Vector3(dM - ds - dF);
     }
   }
 
@@ -314,13 +315,14 @@ class ReducedScheme::Plan {
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
         W.block(r, 0, 3, cols) = W.block(pr, 0, 3, cols);
-        W.block(r, 0, 3, cols).noalias() += scratch_.X[i] * W.block(pr + 3, 0, 3, cols);
+        W.block(r, 0, 3, cols).noalias() += scratch_.X[i].lazyProduct(W.block(pr + 3, 0, 3, cols));
         W.block(r + 3, 0, 3, cols) = W.block(pr + 3, 0, 3, cols);
       }
       W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       body_block(i, q, Bb_);
+      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM)
       T.block(nd.offset, 0, nd.coords, cols).noalias() =
-          Bb_.leftCols(nd.twist) * W.block(r, 0, nd.twist, cols);
+          Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
     }
   }
 
@@ -425,6 +427,19 @@ class ReducedScheme::Problem final : public NewtonProblem {
             if (plan.eliminated()[x] == int(e)) own = int(x);
       internal_of_node_.push_back(own);
     }
+    mass_row_first_.push_back(0);
+    for (const auto& b : system.bodies()) {
+      const Matrix& M = b->mass_matrix();
+      const int o = b->offset();
+      for (int i = 0; i < b->coordinate_count(); ++i) {
+        MassRow row{o + i, mass_entries_.size(), 0};
+        for (int j = 0; j < b->coordinate_count(); ++j)
+          if (M(i, j) != 0.0) mass_entries_.push_back({o + j, M(i, j)});
+        row.last = mass_entries_.size();
+        mass_rows_.push_back(row);
+      }
+      mass_row_first_.push_back(mass_rows_.size());
+    }
     Racc_.resize(n_);
     A_.resize(12, 12);
     x_.resize(12);
@@ -489,20 +504,23 @@ class ReducedScheme::Problem final : public NewtonProblem {
       plan_.tangent(q2_, W2_, T2_);
       KT_.setZero();
     }
-    for (const auto& bp : sys_.bodies()) {
-      const Body& b = *bp;
+    for (std::size_t bi = 0; bi < sys_.bodies().size(); ++bi) {
+      const Body& b = *sys_.bodies()[bi];
       const int o = b.offset(), nc = b.coordinate_count();
       const Matrix& M = b.mass_matrix();
-      for (int i = 0; i < nc; ++i) {
+      // M (dq - h v1) over M's non-zeros, row by row (a director mass matrix
+      // is mostly zeros).
+      for (std::size_t e = mass_row_first_[bi]; e < mass_row_first_[bi + 1]; ++e) {
+        const MassRow& row = mass_rows_[e];
         double r = 0.0, s = 0.0;
-        for (int j = 0; j < nc; ++j) {
-          const double m = M(i, j);
-          if (m == 0.0) continue;
-          r += m * (dq_[o + j] - h * v1[o + j]);
-          s += std::abs(m) * (std::abs(dq_[o + j]) + std::abs(h * v1[o + j]));
+        for (std::size_t x = row.first; x < row.last; ++x) {
+          const MassEntry& me = mass_entries_[x];
+          const double d = dq_[me.column], hv = h * v1[me.column];
+          r += me.value * (d - hv);
+          s += std::abs(me.value) * (std::abs(d) + std::abs(hv));
         }
-        RD_[o + i] += r;
-        SD_[o + i] += s;
+        RD_[row.row] += r;
+        SD_[row.row] += s;
       }
       if (jac && tree_) {
         const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
@@ -517,8 +535,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
           MB_.noalias() = M * B2_[nd];
           fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
         }
-      } else if (jac) {
-        KT_.middleRows(o, nc).noalias() += M * T2_.middleRows(o, nc);
+      } else if (jac) {  // K T2's mass part, over M's non-zeros
+        for (std::size_t e = mass_row_first_[bi]; e < mass_row_first_[bi + 1]; ++e) {
+          const MassRow& row = mass_rows_[e];
+          for (std::size_t x = row.first; x < row.last; ++x)
+            KT_.row(row.row) += mass_entries_[x].value * T2_.row(mass_entries_[x].column);
+        }
       }
     }
     for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
@@ -601,7 +623,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
         const int yr = y_of_row(row0 + i);
         if (yr < 0) continue;
         R[yr] = g[i];
-        double s = std::abs(g[i]);
+        // Its constants too: sum |G q| alone vanishes where the coordinates do.
+        double s = std::abs(g[i]) + con.constant_terms(i);
         for (int j = 0; j < kl; ++j) s += std::abs(G(i, j) * q2l[j]);
         S[yr] = s;
       }
@@ -650,8 +673,14 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // joint's multipliers (6 + rows of the joint <= 12): least squares, exact
   // when the step converged; the joint's force on the parent is then moved
   // into the parent's rows.
-  // q2, its increment and R_D at the converged y (after the polish).
-  void finish(const Vector& y) { evaluate_rows(y, R_rec_, S_rec_, nullptr, false); }
+  // q2 and its increment at the converged y (after the polish); R_D there
+  // too with `residual` (what the recovery reads).
+  void finish(const Vector& y, bool residual) {
+    if (residual) return evaluate_rows(y, R_rec_, S_rec_, nullptr, false);
+    plan_.increment(base_, y.head(k_), dD_);
+    q2_ = base_ + dD_;
+    dq_ = dq_base_ + dD_;
+  }
 
   // After finish().
   void recover() {
@@ -851,6 +880,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
       B2_[i].setZero(nodes[i].coords, 6);
     }
     wrench_.assign(nodes.size(), Vector6::Zero());
+    magnitude_.assign(nodes.size(), Vector6::Zero());
     proj_.resize(k_);
     HB_.resize(Tl_.rows(), 6);
     fact_->set_maps(maps_m_, maps_2_);
@@ -920,13 +950,19 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // The reduced momentum rows Tm^T R_D and their term sizes, along the tree.
   void project_rows(Vector& R, Vector& S) {
     const auto& nodes = plan_.nodes();
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      wrench_[i].noalias() = Bm_[i].transpose() * RD_.segment(nodes[i].offset, nodes[i].coords);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      const int o = nodes[i].offset, nc = nodes[i].coords;
+      if (nc == 12) {  // a rigid body: fixed sizes
+        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bm_[i].data());
+        wrench_[i].noalias() = B.transpose() * RD_.segment<12>(o);
+        magnitude_[i].noalias() = B.cwiseAbs().transpose() * SD_.segment<12>(o);
+      } else {
+        wrench_[i].noalias() = Bm_[i].transpose() * RD_.segment(o, nc);
+        magnitude_[i].noalias() = Bm_[i].cwiseAbs().transpose() * SD_.segment(o, nc);
+      }
+    }
     project_wrenches(plan_.topology(), maps_m_, wrench_, R.head(k_));
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      wrench_[i].noalias() =
-          Bm_[i].cwiseAbs().transpose() * SD_.segment(nodes[i].offset, nodes[i].coords);
-    project_magnitudes(plan_.topology(), maps_m_, wrench_, S.head(k_));
+    project_magnitudes(plan_.topology(), maps_m_, magnitude_, S.head(k_));
   }
 
   // The couplings of bodies not parent and child, as border blocks: z_b =
@@ -974,9 +1010,23 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (Index j = 0; j < kl; ++j) KT_.row(dofs[std::size_t(j)]) += scale * HT.row(j);
   }
 
+  // The bodies' mass matrices by their non-zeros: entries of each row
+  // [first, last), rows of body b [mass_row_first_[b], mass_row_first_[b + 1]).
+  struct MassEntry {
+    int column;
+    double value;
+  };
+  struct MassRow {
+    int row;
+    std::size_t first, last;
+  };
+
   const System& sys_;
   const Plan& plan_;
   int n_, k_, size_ = 0;
+  std::vector<MassEntry> mass_entries_;
+  std::vector<MassRow> mass_rows_;
+  std::vector<std::size_t> mass_row_first_;
   std::vector<int> cut_rows_;
   std::vector<int> y_of_row_;
   bool exact_jacobian_;
@@ -1010,6 +1060,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   std::vector<BodyBlock> Bm_, B2_;
   BodyBlock MB_;
   std::vector<Vector6> wrench_;
+  std::vector<Vector6> magnitude_;  // the term sizes' wrenches
   Vector proj_;
   Matrix HB_;
 };
@@ -1229,10 +1280,11 @@ StepReport ReducedScheme::advance(double h) {
   }
   // The state after the polish: q2 from the final increments (evaluated,
   // and the eliminated multipliers recovered, there).
-  P.finish(y_);
   // The eliminated multipliers: the exact Jacobian of the next step needs
   // them; the state carries them only when asked for.
-  if (options_.exact_jacobian || options_.recover_multipliers) P.recover();
+  const bool recover = options_.exact_jacobian || options_.recover_multipliers;
+  P.finish(y_, recover);
+  if (recover) P.recover();
   const Vector& dq = P.increment();
   state_.q = q1_ + dq;
   for (Index i = 0; i < n; ++i) {
