@@ -6,6 +6,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/unilateral_guard.hpp"
+#include "saddle_point_system.hpp"
 
 namespace hamilton {
 
@@ -21,6 +22,12 @@ constexpr double kApproachTolerance = 1e-9;
 // than an impact's round-off test: W comes out of a Schur complement whose
 // conditioning leaves 2.5e-13 on a spinning box's two stuck corners.
 constexpr double kDependentRow = 1e-9;
+// Systems with fewer coordinates than this (a box, the cradle's balls) keep
+// the dense impact law: it costs them little, and its Cholesky and LDLT
+// leave the velocities of resting bodies at a smaller round-off (5e-13
+// against 2e-12 m/s for a box on four corners) than a sparse LU of the
+// saddle-point matrix.
+constexpr int kSparseImpactLawMinimum = 36;
 }  // namespace
 
 ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
@@ -36,6 +43,8 @@ ContactScheme::ContactScheme(const System& system, const HamiltonOptions& option
     }
   }
 }
+
+ContactScheme::~ContactScheme() = default;
 
 std::string ContactScheme::description() const {
   return step_.description() + ", " + std::to_string(scale_.size()) +
@@ -90,11 +99,29 @@ Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral, int ex
   return H;
 }
 
-void ContactScheme::compute_rates(const State& s, Vector& rate) const {
+ImpactLaw ContactScheme::impact_law(const State& s, const Matrix& Gu) {
+  if (!saddle_) return ImpactLaw(mass_, held_rows(s, Gu));
+  const int m = system_.constraint_count();
+  bool independent = true;
+  for (int r = 0; r < static_cast<int>(scale_.size()); ++r) {
+    const UnilateralMode mode = step_.unilateral_mode(r);
+    const bool held = mode == UnilateralMode::Active || mode == UnilateralMode::Held;
+    saddle_->set_held(m + r, held);
+    if (held && (selected_.empty() || selected_[static_cast<std::size_t>(r)] != mode))
+      independent = false;  // held since the selection (a contact come to rest)
+  }
+  if (independent) {
+    saddle_->set_configuration(s.q, s.t);
+    if (saddle_->factorize() == FactorStatus::Ok) return ImpactLaw(mass_, *saddle_);
+  }
+  return ImpactLaw(mass_, held_rows(s, Gu));
+}
+
+void ContactScheme::compute_rates(const State& s, Vector& rate) {
   // The rates of v's part tangent to the held rows: the endpoint step's
   // velocity defect is no approach (docs/theory.md, the impact law).
   const Matrix Gu = unilateral_jacobian(s);
-  rate = Gu * ImpactLaw(mass_, held_rows(s, Gu)).tangential(s.v);
+  rate = Gu * impact_law(s, Gu).tangential(s.v);
 }
 
 void ContactScheme::select_independent_rows(const State& s) {
@@ -134,6 +161,12 @@ void ContactScheme::initialize(const State& s0) {
   check_unilateral_start(system_, s0, options_.touch_tolerance);
   step_.initialize(s0);
   mass_ = FactoredMass(system_.mass_matrix());
+  std::vector<bool> kept(static_cast<std::size_t>(system_.constraint_count()), true);
+  for (int r : step_.redundancy().dependent_rows) kept[static_cast<std::size_t>(r)] = false;
+  std::vector<const Constraint*> unilateral;
+  for (const auto& c : system_.unilateral_constraints()) unilateral.push_back(c.get());
+  if (system_.coordinate_count() >= kSparseImpactLawMinimum)
+    saddle_ = std::make_unique<SaddlePointSystem>(system_, kept, unilateral);
   const int u = system_.unilateral_row_count();
   phi_.resize(u);
   rate_.resize(u);
@@ -293,7 +326,7 @@ void ContactScheme::stop_held_tangents() {
            start_slip_[i] > kApproachTolerance && std::abs(Gu.row(r).dot(s.v)) > kApproachTolerance;
   }
   if (!stop) return;
-  const Vector v_plus = ImpactLaw(mass_, held_rows(s, Gu)).tangential(s.v);
+  const Vector v_plus = impact_law(s, Gu).tangential(s.v);
   const double loss = system_.kinetic_energy(s.v) - system_.kinetic_energy(v_plus);
   tally_.friction_work += loss;
   step_.add_dissipation(loss);
@@ -329,7 +362,7 @@ void ContactScheme::resolve_impacts() {
           is_gap(r) && !step_.unilateral_active(r) && gap_m(r, phi_) <= options_.touch_tolerance;
     if (!touching) return;
     const Matrix Gu = unilateral_jacobian(s);
-    const ImpactLaw law(mass_, held_rows(s, Gu));
+    const ImpactLaw law = impact_law(s, Gu);
     const Vector v_tangential = law.tangential(s.v);
     rate_ = Gu * v_tangential;
     int hit = -1;

@@ -4,10 +4,12 @@
 #include <limits>
 #include <utility>
 
+#include "saddle_point_system.hpp"
+
 namespace hamilton {
 
 FactoredMass::FactoredMass(const Matrix& mass)
-    : llt(mass), norm_inf(mass.cwiseAbs().rowwise().sum().maxCoeff()) {}
+    : llt(mass), matrix(mass), norm_inf(mass.cwiseAbs().rowwise().sum().maxCoeff()) {}
 
 ImpactLaw::ImpactLaw(const FactoredMass& mass, Matrix held) : mass_(mass), held_(std::move(held)) {
   // No held rows (a free body): nothing to project on, and Eigen's
@@ -15,6 +17,19 @@ ImpactLaw::ImpactLaw(const FactoredMass& mass, Matrix held) : mass_(mass), held_
   if (held_.rows() == 0) return;
   minv_ht_ = mass.llt.solve(held_.transpose());
   schur_.compute(held_ * minv_ht_);
+}
+
+ImpactLaw::ImpactLaw(const FactoredMass& mass, SaddlePointSystem& held)
+    : mass_(mass), saddle_(&held) {}
+
+Vector ImpactLaw::saddle_solve(const Vector& f) const {
+  Vector x(f.size()), y(saddle_->rows());
+  saddle_->solve(f, Vector::Zero(saddle_->rows()), x, y);
+  return x;
+}
+
+Vector ImpactLaw::projected_inverse(const Vector& f) const {
+  return saddle_ ? saddle_solve(f) : project(mass_.llt.solve(f));
 }
 
 Vector ImpactLaw::project(const Vector& x) const {
@@ -26,11 +41,13 @@ bool ImpactLaw::fixed(const Vector& g, double inverse_mass, double relative) con
   return !(inverse_mass > relative * g.squaredNorm() / mass_.norm_inf);
 }
 
-Vector ImpactLaw::tangential(const Vector& v) const { return project(v); }
+Vector ImpactLaw::tangential(const Vector& v) const {
+  return saddle_ ? saddle_solve(mass_.matrix * v) : project(v);
+}
 
 ImpactJump ImpactLaw::jump(const Vector& v_minus, const Vector& v_T, const Vector& g,
                            double e) const {
-  const Vector x = project(mass_.llt.solve(g));  // P_H M^-1 g^T
+  const Vector x = projected_inverse(g);  // P_H M^-1 g^T
   ImpactJump j;
   j.inverse_mass = g.dot(x);
   j.approach = g.dot(v_T);

@@ -49,6 +49,8 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     add_block_pattern(pattern, rows, con.dofs(), G_masks[c]);
     add_block_pattern(pattern, con.dofs(), rows,
                       transposed_mask(G_masks[c], con.rows(), con.local_size()));
+    if (all[c].second >= system.constraint_count())
+      for (int yr : rows) pattern.emplace_back(yr, yr);  // y_r = 0 while released
   }
   // Chosen as the step's matrix is (choose_storage), except that extra rows
   // (which belong to no block) keep a large system on KLU.
@@ -73,6 +75,14 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
          make_block_slots(*J_, con.dofs(), rows,
                           transposed_mask(G_masks[c], con.rows(), con.local_size()))});
   }
+  held_.assign(static_cast<std::size_t>(m_), 1);
+  diagonal_slot_.assign(static_cast<std::size_t>(m_), -1);
+  for (int r = system.constraint_count(); r < m_; ++r) {
+    const int yr = y_row_[static_cast<std::size_t>(r)];
+    diagonal_slot_[static_cast<std::size_t>(r)] = J_->slot(yr, yr);
+  }
+  for (auto& cb : constraints_)
+    if (cb.first_row >= system.constraint_count()) cb.G_held.resize(cb.G.rows(), cb.G.cols());
   rhs_.resize(size);
   solution_.resize(size);
 }
@@ -92,8 +102,19 @@ FactorStatus SaddlePointSystem::factorize() {
   for (std::size_t b = 0; b < body_slots_.size(); ++b)
     body_slots_[b].add(values, system_.bodies()[b]->mass_matrix(), 1.0);
   for (auto& cb : constraints_) {
-    cb.G_slots.add(values, cb.G, 1.0);
-    cb.GT_slots.add_transposed(values, cb.G, 1.0);
+    const Matrix* G = &cb.G;
+    if (cb.G_held.size() != 0) {
+      cb.G_held = cb.G;
+      for (int i = 0; i < cb.c->rows(); ++i) {
+        const auto r = static_cast<std::size_t>(cb.first_row + i);
+        if (held_[r]) continue;
+        cb.G_held.row(i).setZero();
+        values[diagonal_slot_[r]] += 1.0;
+      }
+      G = &cb.G_held;
+    }
+    cb.G_slots.add(values, *G, 1.0);
+    cb.GT_slots.add_transposed(values, *G, 1.0);
   }
   return J_->factorize();
 }

@@ -17,7 +17,10 @@
 //
 // Rows left out (`active_rows[r]` false, e.g. redundant loop rows) get y_r = 0.
 // Extra constraints (rows held only while the state is made consistent, e.g.
-// a joint coordinate at a target) follow the system's rows, always active.
+// a joint coordinate at a target, or the unilateral rows an impact holds)
+// follow the system's rows, held unless set_held() releases one: a released
+// row keeps its place in the pattern with the equation y_r = 0, so the
+// active set of the impact law changes without a new structure.
 
 #include <memory>
 #include <vector>
@@ -40,6 +43,9 @@ class SaddlePointSystem {
 
   // Evaluates G(q, t), which the functions below use.
   void set_configuration(const VectorView& q, double t);
+  // Holds (the default) or releases an extra constraint's row (row >= the
+  // system's constraint_count()) from the next factorize() on.
+  void set_held(int row, bool held) { held_[static_cast<std::size_t>(row)] = held ? 1 : 0; }
   // Assembles the matrix with the last G and factorizes it.
   FactorStatus factorize();
   // Solves with the last factorization: f has one entry per coordinate, b
@@ -66,10 +72,13 @@ class SaddlePointSystem {
     Vector q;
     Matrix G;
     BlockSlots G_slots, GT_slots;
+    Matrix G_held = {};  // G with the released rows zeroed (extra constraints only)
   };
   const System& system_;
   int n_, m_;
-  std::vector<int> y_row_;  // position in the unknowns of each constraint row, -1: left out
+  std::vector<int> y_row_;          // position in the unknowns of each constraint row, -1: left out
+  std::vector<char> held_;          // per row: 0 for a released extra row
+  std::vector<int> diagonal_slot_;  // per row: the (y_r, y_r) slot of an extra row, -1 otherwise
   std::unique_ptr<JacobianMatrix> J_;
   std::vector<BlockSlots> body_slots_;
   std::vector<ConstraintBlock> constraints_;

@@ -20,6 +20,7 @@
 // A system without unilateral rows is never wrapped (make_scheme), so it
 // pays nothing for this.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@
 #include "hamilton/impact_law.hpp"
 
 namespace hamilton {
+
+class SaddlePointSystem;
 
 /// Tolerances of the active set and the impact law.
 struct ContactOptions {
@@ -69,6 +72,7 @@ struct ContactTally {
 class ContactScheme final : public Scheme {
  public:
   ContactScheme(const System& system, const HamiltonOptions& options, ContactOptions contact = {});
+  ~ContactScheme() override;
 
   std::string_view name() const override { return step_.name(); }
   std::string description() const override;
@@ -85,7 +89,11 @@ class ContactScheme final : public Scheme {
   void compute_gaps(const State& s, Vector& phi) const;
   Matrix unilateral_jacobian(const State& s) const;
   Matrix held_rows(const State& s, const Matrix& unilateral_jacobian, int except = -1) const;
-  void compute_rates(const State& s, Vector& rate) const;
+  void compute_rates(const State& s, Vector& rate);
+  // The impact law of the rows held now (the kept bilateral ones and the
+  // active unilateral ones): sparse when those unilateral rows are among the
+  // last independent selection, dense (tolerating dependent rows) otherwise.
+  ImpactLaw impact_law(const State& s, const Matrix& unilateral_jacobian);
   // Among the rows in contact (active, held or implied), the step solves for
   // an independent set, the rest are implied (docs/theory.md).
   void select_independent_rows(const State& s);
@@ -116,6 +124,9 @@ class ContactScheme final : public Scheme {
   Vector start_slip_;                        // |G v| per row there (with friction)
   std::vector<UnilateralMode> selected_;     // the modes the last row selection left
   FactoredMass mass_;                        // M, for the impact law
+  // [M H^T; H 0] over the kept bilateral rows and every unilateral row (the
+  // ones not held released): the sparse impact law's system.
+  std::unique_ptr<SaddlePointSystem> saddle_;
 };
 
 }  // namespace hamilton

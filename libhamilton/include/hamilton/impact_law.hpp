@@ -16,12 +16,19 @@
 //
 // so H dv = 0 (the defect w is carried through unchanged, never mirrored or
 // pushed into the row hit) and, exactly, T+ - T- = -(1 - e^2) beta^2 / (2 W).
+//
+// P_H M^-1 f comes either from the dense Schur complement H M^-1 H^T (which
+// tolerates dependent held rows) or from the sparse saddle-point system
+// [M H^T; H 0] of the step's structure, factorized by the caller for an
+// independent H: O(n) for a tree instead of O(n k^2) (a robot with its stops).
 
 #include <Eigen/Cholesky>
 
 #include "hamilton/types.hpp"
 
 namespace hamilton {
+
+class SaddlePointSystem;
 
 /// One impact's velocity jump and what it did.
 struct ImpactJump {
@@ -36,6 +43,7 @@ struct FactoredMass {
   FactoredMass() = default;
   explicit FactoredMass(const Matrix& mass);
   Eigen::LLT<Matrix> llt;
+  Matrix matrix;          ///< M itself (the sparse law's right-hand sides M v)
   double norm_inf = 0.0;  ///< |M|_inf
 };
 
@@ -44,6 +52,9 @@ class ImpactLaw {
   /// held: the rows kept at zero velocity (k x n, k may be 0; dependent
   /// rows are allowed). `mass` must outlive the law.
   ImpactLaw(const FactoredMass& mass, Matrix held);
+  /// held: [M H^T; H 0] with H independent, configured and factorized at the
+  /// impact's q; it and `mass` must outlive the law.
+  ImpactLaw(const FactoredMass& mass, SaddlePointSystem& held);
 
   /// v_T: v's M-orthogonal projection onto {held v = 0}.
   Vector tangential(const Vector& v) const;
@@ -55,20 +66,25 @@ class ImpactLaw {
   /// in their span): its effective inverse mass W is below `relative` times
   /// the free body's scale |g|^2 / |M|_inf.
   bool fixes(const Vector& g, double relative) const {
-    return fixed(g, g.dot(project(mass_.llt.solve(g))), relative);
+    return fixed(g, g.dot(projected_inverse(g)), relative);
   }
 
  private:
   // P_H x = x - M^-1 H^T (H M^-1 H^T)^-1 H x for x = M^-1 f: the Schur
   // complement (k x k) instead of the saddle-point matrix ((n + k)^2).
   Vector project(const Vector& x) const;
+  // P_H M^-1 f.
+  Vector projected_inverse(const Vector& f) const;
+  // x with M x + H^T y = f, H x = 0 (the sparse law): P_H M^-1 f.
+  Vector saddle_solve(const Vector& f) const;
   // W = g P_H M^-1 g^T below `relative` of g M^-1 g^T's bound |g|^2 / |M|_inf.
   bool fixed(const Vector& g, double inverse_mass, double relative) const;
 
   const FactoredMass& mass_;
   Matrix held_;
-  Matrix minv_ht_;             // M^-1 H^T
-  Eigen::LDLT<Matrix> schur_;  // H M^-1 H^T, semidefinite for dependent rows
+  Matrix minv_ht_;                       // M^-1 H^T
+  Eigen::LDLT<Matrix> schur_;            // H M^-1 H^T, semidefinite for dependent rows
+  SaddlePointSystem* saddle_ = nullptr;  // the sparse law's factorized system, or none
 };
 
 }  // namespace hamilton
