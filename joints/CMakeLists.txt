@@ -25,6 +25,7 @@ add_library(hamilton_joints
   frame_yaml.cpp
   plane_contact.cpp
   surface_contact.cpp
+  offset_surface.cpp
   joint_limit.cpp
 )
 target_include_directories(hamilton_joints PUBLIC

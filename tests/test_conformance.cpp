@@ -12,7 +12,10 @@
 //   the acceleration bias against differences along (v, 1) in (q, t), the
 //   claims (quadratic: Gd is the midpoint G; constant Hessian: the same at
 //   another q and t, Gd's derivative half of it), the joint coordinates'
-//   count and rates, and no allocation in the per-step kernels;
+//   count and rates, and no allocation in the per-step kernels; a rolling
+//   contact's slip rows (Constraint::rolls(): no functions of q) instead:
+//   their Gd the velocity map at the midpoint, the slip and its
+//   q2-derivative against differences, d(W^T mu)/dq against differences;
 // - potentials: dV and d2V against differences, the discrete-gradient
 //   identity and symmetry, its derivative, the quadratic / zero-Hessian claims;
 // - forces: dQ/dq and dQ/dv against differences;
@@ -75,21 +78,26 @@ void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
   const Index m = con.rows();
   const Index n = q0.size();
   const Scales s = scales_of(cc);
-  EXPECT_EQ(con.is_quadratic(), claims.quadratic) << "the quadratic claim";
+  const bool quadratic = cc.quadratic >= 0 ? cc.quadratic > 0 : claims.quadratic;
+  EXPECT_EQ(con.is_quadratic(), quadratic) << "the quadratic claim";
   EXPECT_EQ(con.has_constant_hessian(), claims.constant_hessian) << "the constant-Hessian claim";
+  // A rolling contact's slip rows are a velocity map, not a gradient: the
+  // checks of g's derivatives take its holonomic rows (the gap) only.
+  const bool rolls = con.rolls();
+  const Index mh = rolls ? 1 : m;
   auto g = [&](const Vector& x, double t = 0.0) {
     Vector out(m);
     con.evaluate(x, t, out);
-    return out;
+    return Vector(out.head(mh));
   };
   int trial = 0;
   for (const Vector& q : configurations(q0, cc.perturbation, rng)) {
     SCOPED_TRACE("configuration " + std::to_string(trial++));
     Matrix G(m, n);
     con.jacobian(q, 0.0, G);
-    EXPECT_LT(
-        relative_error(G, numeric_jacobian([&](const Vector& x) { return g(x); }, q, m, s.eps)),
-        s.tol)
+    EXPECT_LT(relative_error(G.topRows(mh),
+                             numeric_jacobian([&](const Vector& x) { return g(x); }, q, mh, s.eps)),
+              s.tol)
         << "G against central differences";
     const Vector mu = random_vector(rng, m);
     Matrix H(n, n);
@@ -101,17 +109,38 @@ void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
     };
     EXPECT_LT(relative_error(H, numeric_jacobian(Gmu, q, n, s.eps)), s.tol)
         << "sum mu_r d2g_r against differences of G^T mu";
-    EXPECT_LE(max_abs(H - H.transpose()), 1e-14 * std::max(1.0, H.norm())) << "H symmetric";
+    if (!rolls) {  // a slip map's d(W^T mu)/dq is not symmetric: W is no gradient
+      EXPECT_LE(max_abs(H - H.transpose()), 1e-14 * std::max(1.0, H.norm())) << "H symmetric";
+    }
     // The discrete gradient: exact identity, symmetric in (q1, q2).
     const Vector q2 = q + random_vector(rng, n, std::max(cc.perturbation, 1e-6));
     Matrix Gd(m, n), Gd21(m, n);
     con.discrete_gradient(q, q2, 0.0, Gd);
     con.discrete_gradient(q2, q, 0.0, Gd21);
     const Vector dg = g(q2) - g(q);
-    EXPECT_LE(max_abs(Gd * (q2 - q) - dg), 1e-13 * (1.0 + g(q).norm() + dg.norm()))
+    EXPECT_LE(max_abs(Gd.topRows(mh) * (q2 - q) - dg), 1e-13 * (1.0 + g(q).norm() + dg.norm()))
         << "Gd (q2 - q1) = g(q2) - g(q1)";
+    if (rolls) {
+      // The slip rows: Gd = W(qm), s = W(qm) (q2 - q1), ds/dq2 against differences.
+      Matrix Gm(m, n), dS(2, n);
+      con.jacobian(0.5 * (q + q2), 0.0, Gm);
+      EXPECT_LE(max_abs(Gd.bottomRows(2) - Gm.bottomRows(2)), 1e-13 * (1.0 + Gm.norm()))
+          << "rolling: the slip rows' Gd is W at the midpoint";
+      auto slip = [&](const Vector& x) {
+        Eigen::Vector2d sv;
+        Matrix unused(2, n);
+        con.rolling_slip(q, x, sv, unused);
+        return Vector(sv);
+      };
+      Eigen::Vector2d sv;
+      con.rolling_slip(q, q2, sv, dS);
+      EXPECT_LE(max_abs(sv - Gm.bottomRows(2) * (q2 - q)), 1e-13 * (1.0 + sv.norm()))
+          << "rolling: s = W(qm) (q2 - q1)";
+      EXPECT_LT(relative_error(dS, numeric_jacobian(slip, q2, 2, s.eps)), s.tol)
+          << "rolling: ds/dq2 against differences";
+    }
     EXPECT_LE(max_abs(Gd - Gd21), 1e-13 * (1.0 + Gd.norm())) << "Gd symmetric in (q1, q2)";
-    if (claims.quadratic) {
+    if (quadratic) {
       Matrix Gm(m, n);
       con.jacobian(0.5 * (q + q2), 0.0, Gm);
       EXPECT_LE(max_abs(Gd - Gm), 1e-13 * (1.0 + Gm.norm()))
@@ -136,13 +165,13 @@ void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
     const double t = 0.3, h = 1e-4;
     Vector gt(m);
     con.time_derivative(q, t, gt);
-    EXPECT_LT(relative_error(gt, (g(q, t + s.eps) - g(q, t - s.eps)) / (2 * s.eps)), s.tol)
+    EXPECT_LT(relative_error(gt.head(mh), (g(q, t + s.eps) - g(q, t - s.eps)) / (2 * s.eps)), s.tol)
         << "dg/dt";
     const Vector v = v0 + random_vector(rng, n, cc.perturbation);
     Vector bias(m);
     con.acceleration_bias(q, v, t, bias);
     const Vector d2 = (g(q + h * v, t + h) - 2 * g(q, t) + g(q - h * v, t - h)) / (h * h);
-    EXPECT_LT(relative_error(bias, d2), 1e-5) << "acceleration bias";
+    EXPECT_LT(relative_error(bias.head(mh), d2), 1e-5) << "acceleration bias";
   }
   // Joint coordinates: their count, and the rates as d/dt of the coordinates
   // along the consistent initial motion.
@@ -165,8 +194,9 @@ void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
   // The per-step kernels do not allocate.
   if (kCountingMalloc) {
     const Vector q2 = q0 + 1e-3 * v0, mu = random_vector(rng, m);
-    Vector gv(m), bias(m);
-    Matrix G(m, n), H(n, n);
+    Vector gv(m), bias(m), scratch(2 * m);
+    Matrix G(m, n), H(n, n), dS(2, n);
+    Eigen::Vector2d sv;
     const long before = g_allocations.load();
     con.evaluate(q2, 0.0, gv);
     con.jacobian(q2, 0.0, G);
@@ -174,6 +204,10 @@ void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
     con.discrete_gradient(q0, q2, 0.0, G);
     con.discrete_gradient_derivative(q0, q2, 0.0, mu, H);
     con.acceleration_bias(q2, v0, 0.0, bias);
+    if (rolls) {
+      con.rolling_slip(q0, q2, sv, dS);
+      con.step_work(q0, q2, 0.0, 1e-3, mu, scratch);
+    }
     EXPECT_EQ(g_allocations.load() - before, 0) << "allocations in the per-step kernels";
   }
 }

@@ -2,12 +2,18 @@
 // the grazing hard cases (docs/stability.md): a ball bouncing in the bowl,
 // the bowl's particle held by its own weight through a one-sided contact
 // (the same motion as the two-sided point_on_surface), a particle leaving
-// the top of a sphere at the closed-form angle, a ball grazing a ceiling.
+// the top of a sphere at the closed-form angle, a ball grazing a ceiling;
+// a sphere (its gap through the closest point of the surface) rolling and
+// sliding in the bowl against the small-oscillation frequencies.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include "model/yaml_loader.hpp"
 #include "support/contact_run.hpp"
@@ -20,6 +26,72 @@ using testing::run;
 
 std::string model_path(const std::string& name) {
   return std::string(HAMILTON_MODELS_DIR) + "/" + name;
+}
+
+// The times the sphere's centre crosses x = 0 moving towards -x (linear
+// interpolation between step ends), and its largest |y| (the motion stays
+// in the x-z plane).
+struct Crossings final : Observer {
+  double last_t = 0.0, last_x = 0.0, largest_y = 0.0;
+  std::vector<double> times;
+  void on_start(const System&, const State& s) override {
+    last_t = s.t;
+    last_x = s.q[0];
+  }
+  void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+    if (last_x > 0.0 && s.q[0] <= 0.0)
+      times.push_back(last_t + (s.t - last_t) * last_x / (last_x - s.q[0]));
+    largest_y = std::max(largest_y, std::abs(s.q[1]));
+    last_t = s.t;
+    last_x = s.q[0];
+  }
+};
+
+// The mean period between the crossings (s).
+double mean_period(const std::vector<double>& t) {
+  return (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+}
+
+// models/sphere_in_bowl.yaml: a solid sphere (r = 0.1 m) released near the
+// bottom of the bowl of curvature radius R = 1 m. Its centre moves on the
+// surface parallel to the bowl at r (radius R - r at the bottom); rolling,
+// its kinetic energy is 7/5 (m v^2 / 2), so small oscillations run at
+// w = sqrt(5 g / (7 (R - r))); frictionless, the sphere does not turn and
+// swings at sqrt(g / (R - r)), 18 % faster. The amplitude (2 cm) shifts
+// both by about (A / R)^2 ~ 4e-4 (measured: +1.1e-4 each). Rolling does no work and the normal
+// force none either: the energy is exact, never rising.
+TEST(SurfaceContact, SphereRollsInTheBowlAtTheRollingFrequency) {
+  constexpr double kG = 9.81, kPi = 3.14159265358979323846, R = 1.0, r = 0.1;
+  for (const bool rolling : {true, false}) {
+    SCOPED_TRACE(rolling ? "rolling (mu = 0.5)" : "frictionless");
+    Model model = load_model(model_path("sphere_in_bowl.yaml"));
+    if (!rolling) {
+      std::ifstream f(model_path("sphere_in_bowl.yaml"));
+      ASSERT_TRUE(f);
+      std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+      const auto at = text.find("friction: 0.5");
+      ASSERT_NE(at, std::string::npos);
+      text.replace(at, 13, "friction: 0.0");
+      model = load_yaml_model_from_string(text, "sphere_in_bowl_frictionless.yaml");
+    }
+    Crossings crossings;
+    const ContactRun run_ = run(model, rolling ? 4.6 : 4.0, 1e-3, &crossings);
+    ASSERT_TRUE(run_.summary.completed);
+    ASSERT_GE(crossings.times.size(), 2u);
+    const double w = rolling ? std::sqrt(5.0 * kG / (7.0 * (R - r))) : std::sqrt(kG / (R - r));
+    const double period = mean_period(crossings.times), expected = 2.0 * kPi / w;
+    std::printf(
+        "[ measured ] sphere in the bowl, %s: period %.6f s (small oscillations %.6f s, %+.2e), "
+        "max |dE| %.1e J, largest rise %.1e J, slides %ld\n",
+        rolling ? "rolling" : "frictionless", period, expected, period / expected - 1.0,
+        run_.max_energy_change, run_.largest_rise, run_.summary.contacts->slides);
+    EXPECT_NEAR(period / expected, 1.0, 5e-4);
+    EXPECT_LT(run_.max_energy_change, 1e-12);  // J, of about 1 J
+    EXPECT_LT(run_.largest_rise, 1e-13);
+    EXPECT_EQ(run_.summary.contacts->slides, 0);
+    EXPECT_EQ(run_.summary.contacts->releases, 0);  // in contact all along
+    EXPECT_LT(crossings.largest_y, 1e-12);          // in the x-z plane
+  }
 }
 
 // Elastic bounces off the curved wall: each impact located inside its step,

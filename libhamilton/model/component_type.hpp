@@ -126,6 +126,7 @@ struct ConformanceCase {
   std::string model;           // YAML text
   double perturbation = 0.3;   // scale of the random perturbations of q and v (0: none)
   int joint_coordinates = -1;  // >= 0: overrides the claim (a side without axes has fewer)
+  int quadratic = -1;          // >= 0: overrides the claim (a sphere's gap where a point's is not)
 };
 
 // What the component claims; the suite checks each claim.
