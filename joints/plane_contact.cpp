@@ -49,24 +49,27 @@ PlaneContact::PlaneContact(std::string name, const Body& body, const Vector3& ce
 
 void PlaneContact::velocity_map(const VectorView& q, MatrixOut W) const {
   W = gradient_.bottomRows(2);
-  for (const RollingTerm& term : rolling_) W.noalias() -= (term.n_D * q)(0, 0) * term.t_D;
+  for (const RollingTerm& term : rolling_) W.noalias() -= term.n_D.row(0).dot(q) * term.t_D;
 }
 
 void PlaneContact::rolling_slip(const VectorView& q1, const VectorView& q2, VectorOut s,
                                 MatrixOut dS) const {
   // s = W(qm) dq; W is affine in q, so ds/dq2 = W(qm) + (dW/dq2) dq with
   // dW/dq2 = -(1/2) sum_j (r t_k^T D_j) (n^T D_j).
-  const Vector qm = 0.5 * (q1 + q2), dq = q2 - q1;
+  const Local qm = 0.5 * (q1 + q2), dq = q2 - q1;
   velocity_map(qm, dS);
   s.noalias() = dS * dq;
-  for (const RollingTerm& term : rolling_) dS.noalias() -= 0.5 * (term.t_D * dq) * term.n_D;
+  for (const RollingTerm& term : rolling_) {
+    const Eigen::Vector2d t_D_dq = term.t_D * dq;
+    dS.noalias() -= 0.5 * t_D_dq * term.n_D;
+  }
 }
 
 double PlaneContact::step_work(const VectorView& q1, const VectorView& q2, double t1, double h,
                                const VectorView& lm, VectorOut scratch) const {
   if (!rolls()) return Constraint::step_work(q1, q2, t1, h, lm, scratch);
   Eigen::Vector2d s;
-  Matrix dS(2, q1.size());
+  RowPair dS(2, q1.size());
   rolling_slip(q1, q2, s, dS);
   return -lm[0] * gradient_.row(0).dot(q2 - q1) - lm.tail<2>().dot(s);
 }
@@ -89,8 +92,10 @@ void PlaneContact::hessian_contract(const VectorView&, double, const VectorView&
                                     MatrixOut H) const {
   // Rolling: d(W^T mu_t)/dq = -sum_j (r D_j^T t_k mu_k) (n^T D_j), constant.
   H.setZero();
-  for (const RollingTerm& term : rolling_)
-    H.noalias() -= (term.t_D.transpose() * mu.tail<2>()) * term.n_D;
+  for (const RollingTerm& term : rolling_) {
+    const Local t_D_mu = term.t_D.transpose() * mu.tail<2>();
+    H.noalias() -= t_D_mu * term.n_D;
+  }
 }
 
 }  // namespace hamilton
@@ -160,6 +165,13 @@ HAMILTON_COMPONENT_TYPE(joint, plane_contact) {
         "[1, 0, 0]}\n"
         "joints:\n  - {name: tested, type: plane_contact, body: r, point: [0.1, -0.2, 0.05], "
         "friction: 0.4,\n"
+        "     plane_point: [0, 0, -0.2], normal: [0.1, -0.3, 1]}\n"},
+       {"a rigid sphere rolling on a tilted plane (friction: slip rows)",
+        "bodies:\n  - {name: r, type: rigid_body, mass: 1, inertia: {ixx: 0.1, iyy: 0.2, izz: "
+        "0.25},\n"
+        "     position: [0.2, 0.1, 0.5], orientation: {rpy: [0.5, 0.2, -0.4]}, angular_velocity: "
+        "[1, 0, 0]}\n"
+        "joints:\n  - {name: tested, type: plane_contact, body: r, radius: 0.1, friction: 0.4,\n"
         "     plane_point: [0, 0, -0.2], normal: [0.1, -0.3, 1]}\n"}}};
   return t;
 }

@@ -77,6 +77,9 @@ class PlaneContact final : public Constraint {
     Matrix t_D;  // 2 x k, times r
   };
   std::vector<RollingTerm> rolling_;
+  // Fixed storage for the slip's temporaries (a body has at most 12 coordinates).
+  using Local = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1>;
+  using RowPair = Eigen::Matrix<double, 2, Eigen::Dynamic, 0, 2, 12>;
   // W(q)'s tangential rows into W (2 x k).
   void velocity_map(const VectorView& q, MatrixOut W) const;
   double restitution_;

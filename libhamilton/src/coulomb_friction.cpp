@@ -140,15 +140,20 @@ bool CoulombFriction::stick_after_failure(HamiltonScheme& step, long& sticks) {
 }
 
 double CoulombFriction::dissipated_work(const HamiltonScheme& step, const State& start) const {
-  // E2 - E1 = -sum_r lambda_r (g_r(q2) - g_r(q1)) over the rows (docs/theory.md):
-  // the gaps' terms vanish, the tangents' are -lambda_t . s.
+  // The contacts' own step work (Constraint::step_work), which the energy
+  // account books too: -lambda . (g(q2) - g(q1)), or with the slip for a
+  // rolling contact; the gaps' terms vanish, the tangents' are -lambda_t . s.
   double work = 0.0;
   const Vector& lambda = step.unilateral_lambda();
+  const State& end = step.state();
   for (const Contact& c : contacts_) {
     if (step.unilateral_mode(c.tangent) == UnilateralMode::Inactive) continue;
-    double s[2];
-    slip(c, start, step.state(), s);
-    work += lambda[c.tangent] * s[0] + lambda[c.tangent + 1] * s[1];
+    const int k = c.constraint->local_size();
+    Vector q1(k), q2(k), scratch(6);
+    gather(*c.constraint, start.q, q1);
+    gather(*c.constraint, end.q, q2);
+    work -= c.constraint->step_work(q1, q2, start.t, end.t - start.t, lambda.segment(c.normal, 3),
+                                    scratch);
   }
   return work;
 }
