@@ -10,6 +10,7 @@
 #include <new>
 
 #include "bowl_system.hpp"
+#include "hamilton/coulomb_friction.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/reduced_scheme.hpp"
 #include "model/load_model.hpp"
@@ -119,6 +120,25 @@ TEST(NoAllocation, ReducedSteps) {
             << file << (multipliers ? " with multipliers" : "") << (tree ? " along the tree" : "");
         EXPECT_EQ(scheme.along_tree(), tree) << file;
       }
+  }
+}
+
+// The endpoint step with contact rows in a fixed mode (the gap active, the
+// tangents held): a sphere rolling on a plane and in the bowl (its gap a
+// Newton solve for the closest point, its slip rows turning with the
+// normal). The contact scheme's active-set logic around the step is not
+// counted: it switches modes, which it does between steps.
+TEST(NoAllocation, RollingContactSteps) {
+  for (const char* file : {"/rolling_sphere.yaml", "/sphere_in_bowl.yaml"}) {
+    const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + file);
+    HamiltonScheme scheme(m.system, HamiltonOptions{});
+    scheme.initialize(m.initial.state);
+    scheme.set_unilateral_mode(0, UnilateralMode::Active);
+    for (int r = 1; r <= 2; ++r) scheme.set_unilateral_mode(r, UnilateralMode::Held);
+    scheme.advance(1e-3);
+    const long before = g_allocations.load();
+    for (int k = 0; k < 200; ++k) EXPECT_TRUE(scheme.advance(1e-3).ok()) << file;
+    EXPECT_EQ(kCountingMalloc ? g_allocations.load() - before : 0, 0) << file;
   }
 }
 
