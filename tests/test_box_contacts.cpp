@@ -214,10 +214,15 @@ TEST(BoxContacts, SpinningBoxOnAFloorLosesItsEnergyToFrictionOnly) {
   EXPECT_LE(b.r.largest_rise, 1e-12);
   EXPECT_LT(b.worst_balance, 1e-12);
   EXPECT_LT(b.r.end.v.norm(), 1e-9);  // at rest
-  // Two corners carry the box here and the other two are implied: their
-  // gaps are not solved for and follow from the held rows' round-off, which
-  // the simplified Newton iterations leave at up to 1.3e-13 m after 800
-  // steps (1e-13 with a fresh Jacobian every iteration).
+  // Two diagonal corners carry the box at the end; the other two were
+  // released when the box stuck (one of them pulled in the basis the row
+  // selection chose for the indeterminate corner forces) and are inactive
+  // at gap zero. Balanced on a diagonal, the box is an unstable equilibrium:
+  // it tips about it from round-off, the two gaps equal and opposite and
+  // growing by 1.47x every 50 ms (2e-15 m at 0.35 s, 1.3e-13 m at 0.8 s,
+  // the tipping rate about the diagonal), while the falling corner stays
+  // within the touch tolerance and approaches far slower than the 1e-9 m/s
+  // that makes an impact of it.
   EXPECT_LT(b.gaps.cwiseAbs().maxCoeff(), 5e-13);
   EXPECT_NEAR(b.r.summary.contacts->friction_work, kinetic, 1e-9 * kinetic);
 }
