@@ -9,10 +9,12 @@
 
 #include "hamilton/contact_scheme.hpp"
 #include "hamilton/errors.hpp"
+#include "hamilton/impact_law.hpp"
 #include "hamilton/simulator.hpp"
 #include "joints/joint_coordinates.hpp"
 #include "joints/joint_limit.hpp"
 #include "model/yaml_loader.hpp"
+#include "src/saddle_point_system.hpp"
 #include "support/contact_run.hpp"
 
 namespace hamilton {
@@ -273,6 +275,66 @@ void expect_panda_held_by_its_limits(double duration) {
   for (const ImpactEvent& e : scheme->contacts()->events)
     EXPECT_LE(e.kinetic_after, e.kinetic_before + 1e-14 * (1.0 + e.kinetic_before))
         << "impact at t = " << e.time;
+}
+
+// The impact law two ways on the Panda with its stops (108 coordinates,
+// 111 bilateral rows): the sparse saddle-point system the contact scheme
+// uses on robots against the dense Schur complement H M^-1 H^T, with no
+// stop held and with one held (its row released or kept in the sparse
+// system's pattern): the same tangential velocity and the same jump of
+// another stop, the same energy loss (e = 0.5), the sparse one closer to
+// the held rows' velocity space.
+TEST(PandaDampers, SparseImpactLawIsTheDenseOne) {
+  const Model model = load_model(std::string(HAMILTON_MODELS_DIR) + "/panda_dampers.yaml");
+  const System& sys = model.system;
+  const State& s = model.initial.state;
+  const int n = sys.coordinate_count(), m = sys.constraint_count();
+  const int u = sys.unilateral_row_count();
+  ASSERT_GE(n, 36);
+  const FactoredMass mass(sys.mass_matrix());
+  Matrix Gb(m, n), Gu = Matrix::Zero(u, n);
+  sys.constraint_jacobian(s.q, s.t, Gb);
+  std::vector<const Constraint*> unilateral;
+  for (std::size_t c = 0; c < sys.unilateral_constraints().size(); ++c) {
+    const Constraint& con = *sys.unilateral_constraints()[c];
+    unilateral.push_back(&con);
+    Vector q(con.local_size());
+    Matrix G(con.rows(), con.local_size());
+    gather(con, s.q, q);
+    con.jacobian(q, s.t, G);
+    for (int j = 0; j < con.local_size(); ++j)
+      Gu.block(sys.unilateral_row_offset(c), con.dofs()[static_cast<std::size_t>(j)], con.rows(),
+               1) += G.col(j);
+  }
+  SaddlePointSystem saddle(sys, {}, unilateral);
+  Vector v(n);
+  for (int i = 0; i < n; ++i) v[i] = std::sin(1.0 + 0.7 * i);  // any velocity, defect and all
+  for (const int held : {-1, 0}) {
+    SCOPED_TRACE(held < 0 ? "no stop held" : "stop row 0 held");
+    Matrix H(m + (held < 0 ? 0 : 1), n);
+    H.topRows(m) = Gb;
+    if (held >= 0) H.row(m) = Gu.row(held);
+    for (int r = 0; r < u; ++r) saddle.set_held(m + r, r == held);
+    saddle.set_configuration(s.q, s.t);
+    ASSERT_EQ(saddle.factorize(), FactorStatus::Ok);
+    const ImpactLaw dense(mass, H), sparse(mass, saddle);
+    const Vector vt_dense = dense.tangential(v), vt_sparse = sparse.tangential(v);
+    // The dense law leaves |H v_T| at 1.2e-11 |v| here (its Schur complement
+    // H M^-1 H^T squares H's conditioning), the sparse one at 2e-15 |v|.
+    std::printf(
+        "[ measured ] impact law, %s: |v_T sparse - dense| %.1e, |H v_T| sparse %.1e, "
+        "dense %.1e (|v| %.1f)\n",
+        held < 0 ? "no stop held" : "one stop held", (vt_sparse - vt_dense).norm(),
+        (H * vt_sparse).norm(), (H * vt_dense).norm(), v.norm());
+    EXPECT_LT((H * vt_sparse).norm(), 1e-13 * v.norm()) << "v_T in {H v = 0}";
+    EXPECT_LT((vt_sparse - vt_dense).norm(), 1e-10 * v.norm());
+    const Vector g = Gu.row(u - 1).transpose();
+    const ImpactJump jd = dense.jump(v, vt_dense, g, 0.5), js = sparse.jump(v, vt_sparse, g, 0.5);
+    EXPECT_LT((js.v_plus - jd.v_plus).norm(), 1e-12 * v.norm());
+    EXPECT_NEAR(js.inverse_mass, jd.inverse_mass, 1e-12 * jd.inverse_mass);
+    EXPECT_NEAR(js.loss, jd.loss, 1e-12 * std::abs(jd.loss) + 1e-15);
+    EXPECT_GT(jd.loss, 0.0);
+  }
 }
 
 TEST(PandaDampers, HeldByItsLimitsForOneAndAHalfSeconds) { expect_panda_held_by_its_limits(1.5); }
