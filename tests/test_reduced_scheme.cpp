@@ -144,7 +144,8 @@ void expect_match(const std::string& model, int steps = 1000) {
   // in a mode that flips sign each step and is never damped, and
   // lambda = 2 mu / h^2 sees that velocity as 2 M dv / h. Newton's
   // tolerances do not move it (1e-13 on both steps: the same). One step
-  // measured: 2e-12 to 6e-11 of the largest. The toggle parallelogram passes
+  // measured: 2e-12 to 6e-11 of the largest at these steps (every step: up
+  // to 4.3e-10, test_api_reactions). The toggle parallelogram passes
   // a configuration where its loop's rows turn dependent: its multipliers
   // are ill-conditioned there (1e-5 apart along the runs), compared one step only.
   const double torque_size = std::max(c.torque_size, c.force_size * c.size);
