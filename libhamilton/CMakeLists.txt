@@ -26,6 +26,7 @@ add_library(hamilton_core
   src/klu_factorization.cpp
   src/logging.cpp
   src/metrics.cpp
+  src/increment_history.cpp
   src/newton.cpp
   src/potential.cpp
   src/redundancy.cpp

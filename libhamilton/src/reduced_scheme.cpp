@@ -1163,6 +1163,7 @@ void ReducedScheme::initialize(const State& s0) {
     for (std::size_t i = 0; i < rows.size(); ++i) lE[Index(i)] = state_.lambda[rows[i]];
   }
   account_ = {};
+  history_.clear();
   meter_ = StepWorkMeter(system_);
   steps_ = 0;
   logger()->debug("reduced step: {} bodies, {} free roots, {} tree increments, {} cut rows",
@@ -1172,18 +1173,21 @@ void ReducedScheme::initialize(const State& s0) {
 void ReducedScheme::predict(double h) {
   const int k = plan_->unknowns();
   Problem& P = *problem_;
-  // Predictor: the Taylor step h v + h^2 a / 2 mapped to the increments by
-  // least squares on the tangent at q1, then reparametrized (on the
-  // constraints); Newton corrects from there.
-  rhs_ = h * state_.v + (0.5 * h * h) * accel_;
-  if (tree_) {
-    P.tree_least_squares(state_.q, rhs_, u_);
-  } else {
-    plan_->tangent(state_.q, work_W_, work_T_);
-    N_.noalias() = work_T_.transpose() * work_T_;
-    u_.noalias() = work_T_.transpose() * rhs_;
-    ldlt_.compute(N_);
-    ldlt_.solveInPlace(u_);
+  // Predictor: the last steps' tree increments extrapolated
+  // (increment_history.hpp); until there are enough, the Taylor step
+  // h v + h^2 a / 2 mapped to the increments by least squares on the tangent
+  // at q1. Then reparametrized (on the constraints); Newton corrects from there.
+  if (!history_.predict(h, u_)) {
+    rhs_ = h * state_.v + (0.5 * h * h) * accel_;
+    if (tree_) {
+      P.tree_least_squares(state_.q, rhs_, u_);
+    } else {
+      plan_->tangent(state_.q, work_W_, work_T_);
+      N_.noalias() = work_T_.transpose() * work_T_;
+      u_.noalias() = work_T_.transpose() * rhs_;
+      ldlt_.compute(N_);
+      ldlt_.solveInPlace(u_);
+    }
   }
   plan_->increment(state_.q, u_, P.base_increment());
   P.base() = state_.q + P.base_increment();
@@ -1233,6 +1237,8 @@ StepReport ReducedScheme::advance(double h) {
   // The eliminated multipliers: the exact Jacobian of the next step needs
   // them; the state carries them only when asked for.
   if (options_.exact_jacobian || options_.recover_multipliers) P.recover();
+  u_ += y_.head(k);  // the step's tree increments from q1, to first order
+  history_.push(h, u_);
   const Vector& dq = P.increment();
   state_.q = q1_ + dq;
   for (Index i = 0; i < n; ++i) {
@@ -1261,6 +1267,7 @@ void ReducedScheme::save(StepCheckpoint& c) const {
   if (!problem_) throw std::logic_error("ReducedScheme::save(): call initialize() first");
   c.state = state_;
   c.accel = accel_;
+  c.history = history_;
   c.carried = problem_->eliminated_multipliers();
   c.account = account_;
   c.steps = steps_;
@@ -1270,6 +1277,7 @@ void ReducedScheme::restore(const StepCheckpoint& c) {
   if (!problem_) throw std::logic_error("ReducedScheme::restore(): call initialize() first");
   state_ = c.state;
   accel_ = c.accel;
+  history_ = c.history;
   problem_->eliminated_multipliers() = c.carried;
   account_ = c.account;
   steps_ = c.steps;

@@ -7,6 +7,7 @@
 // both; a composition of either is one too.
 
 #include "hamilton/energy_account.hpp"
+#include "hamilton/increment_history.hpp"
 #include "hamilton/scheme.hpp"
 
 namespace hamilton {
@@ -15,7 +16,8 @@ namespace hamilton {
 /// save: no allocation).
 struct StepCheckpoint {
   State state;
-  Vector accel;  ///< the last step's (v2 - v1)/h, for the predictor
+  Vector accel;              ///< the last step's (v2 - v1)/h, for the predictor
+  IncrementHistory history;  ///< the last steps' increments, for the predictor (ReducedScheme)
   /// Multipliers the step carries beyond State::lambda: the unilateral rows'
   /// (HamiltonScheme), the eliminated rows' estimate (ReducedScheme).
   Vector carried;

@@ -137,6 +137,7 @@ class ReducedScheme final : public EndpointStep {
   EnergyAccount account_;  // work of the non-conservative elements since initialize()
   StepWorkMeter meter_;
   Vector accel_, y_, rhs_, u_, q1_, v1_, no_unilateral_;
+  IncrementHistory history_;  // the last steps' tree increments, for the predictor
   long steps_ = 0;
   bool tree_ = false;
   // The predictor's least squares on the tangent.
