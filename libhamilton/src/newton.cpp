@@ -136,6 +136,7 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
       return result;
     }
     best = std::min(best, res);
+    const double contraction = it > 0 ? res / previous : 0.0;  // of the last step
     previous = res;
     if (fresh) {
       const FactorStatus fs = factorize_and_solve(J, timed);
@@ -164,8 +165,12 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     double inc = 0.0;
     for (Index i = 0; i < y.size(); ++i)
       inc = std::max(inc, std::abs(dy_[i]) / (std::abs(y[i]) + floor_[i]));
+    // The polish shrinks the residual about as the last step did: where that
+    // would leave it above round-off, one more step first (a residual left
+    // above round-off has a systematic sign that accumulates in the energy).
+    const bool polish_reaches_roundoff = roundoff || res * contraction <= eps64;
     if ((res <= options.residual_tolerance || roundoff) &&
-        (inc <= options.increment_tolerance || roundoff)) {
+        (inc <= options.increment_tolerance || roundoff) && polish_reaches_roundoff) {
       // The polish is a linear solve too: it stays within max_iterations.
       if (options.polish && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.
