@@ -4,7 +4,11 @@
 # sits where its error is far below the runs', above its round-off floor)
 # docs/accuracy-cost/<model>/. Run from the repo root after building
 # (cmake --build build). All six take about 30 minutes on the 2-core
-# machine at load ~12 (bowl 2 min ... 50-rod chain 15 min, 2026-12-18);
+# machine at load ~12 (bowl 2 min ... 50-rod chain 15 min, 2026-12-18).
+# The largest step sets the sample interval the errors are measured at
+# (and CVODE/IDA's output interval): bowl 0.1 s, double pendulum and
+# four-bar 0.04 s, UR5 0.02 s, so that the higher orders run their
+# cheapest steps;
 # pass model names (bowl S2 S3 S3_50 S4 ur5) to run only some.
 set -euo pipefail
 sim=${MULTIBODY_SIM:-build/apps/multibody-sim/multibody-sim}
@@ -22,14 +26,14 @@ models=("$@")
 [ ${#models[@]} -eq 0 ] && models=(bowl S2 S4 ur5 S3 S3_50)
 for m in "${models[@]}"; do
   case $m in
-    bowl) run bowl models/bowl.yaml --dt-range 0.04,0.0003125 --reference-dt 0.0025 \
+    bowl) run bowl models/bowl.yaml --dt-range 0.1,0.0003 --reference-dt 0.0025 \
             --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10,1e-11,1e-12 ;;
     S2) run S2_double_pendulum models/S2_double_pendulum.yaml --duration 2 \
-          --dt-range 0.01,0.000625 --reference-dt 0.00125 \
+          --dt-range 0.04,0.000625 --reference-dt 0.00125 \
           --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10,1e-11 ;;
-    S4) run S4_fourbar models/S4_fourbar.yaml --duration 2 --dt-range 0.01,0.000625 \
+    S4) run S4_fourbar models/S4_fourbar.yaml --duration 2 --dt-range 0.04,0.000625 \
           --reference-dt 0.00125 --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10 ;;
-    ur5) run ur5 models/urdf/ur5_robot.urdf --duration 1 --dt-range 0.004,0.0005 --reference-dt 0.001 \
+    ur5) run ur5 models/urdf/ur5_robot.urdf --duration 1 --dt-range 0.02,0.0005 --reference-dt 0.001 \
            --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9 ;;
     S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.005,0.000625 \
           --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
