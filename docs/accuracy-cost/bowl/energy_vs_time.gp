@@ -8,7 +8,7 @@ set grid
 set key outside right
 set xlabel 'time t (s)'
 set ylabel '|dE| (relative energy change)'
-set title 'bowl: energy change vs time at dt = 0.00125 s'
+set title 'bowl: energy change vs time at dt = 0.00078125 s'
 schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 midpoint implicit'
 colours = '#9400d3 #cc79a7 #882255 #332288 #009e73 #56b4e9'
 plot for [i=1:words(schemes)] 'energy_vs_time.csv' using 2:(strcol(1) eq word(schemes, i) ? (abs($3) > 1e-17 ? abs($3) : 1e-17) : NaN) with lines lc rgb word(colours, i) title word(schemes, i)
