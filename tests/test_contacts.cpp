@@ -267,8 +267,11 @@ void expect_panda_held_by_its_limits(double duration) {
       scheme->energy_account()->dissipated);
   EXPECT_LE(track.worst, 1e-9);  // rad
   EXPECT_GE(summary.contacts->impacts, 4);
-  EXPECT_LE(energy.largest_rise, 0.0);    // J (measured: every step loses >= 2.3e-9 J)
-  EXPECT_LT(track.worst_balance, 1e-12);  // J, of a 126 J energy scale
+  EXPECT_LE(energy.largest_rise, 0.0);  // J (measured: every step loses >= 2.3e-9 J)
+  // J, of a 126 J energy scale: round-off (measured 6.7e-13, and 1.16e-12
+  // since Newton takes one more step where its polish would stop short of
+  // round-off, newton.cpp).
+  EXPECT_LT(track.worst_balance, 2e-12);
   EXPECT_GT(scheme->energy_account()->dissipated, 0.0);
   for (const ImpactEvent& e : scheme->contacts()->events)
     EXPECT_LE(e.kinetic_after, e.kinetic_before + 1e-14 * (1.0 + e.kinetic_before))

@@ -44,6 +44,7 @@ TEST(IncrementHistory, ExactForCubicMotionAcrossUnequalAndNegativeSteps) {
   const double g = 1.0 / (2.0 - std::cbrt(2.0));
   const std::vector<double> sizes{0.1 * g, 0.1 * (1.0 - 2.0 * g), 0.1 * g};
   IncrementHistory history;
+  history.reset(2);
   const double t = book(history, cubic, 0.3, sizes);
   Vector d(2);
   for (const double h : {0.1 * g, -0.07, 0.2}) {
@@ -59,6 +60,7 @@ TEST(IncrementHistory, FourthOrderOnSmoothMotion) {
   double previous = 0.0;
   for (const double h : {0.04, 0.02, 0.01}) {
     IncrementHistory history;
+    history.reset(2);
     const double t = book(history, smooth, 0.5 - 3.0 * h, {h, h, h});  // ends at 0.5
     Vector d(2);
     ASSERT_TRUE(history.predict(h, d));
@@ -72,6 +74,7 @@ TEST(IncrementHistory, FourthOrderOnSmoothMotion) {
 
 TEST(IncrementHistory, NoPredictionUntilEnoughStepsOrFromCoincidingEnds) {
   IncrementHistory history;
+  history.reset(2);
   Vector d = Vector::Constant(2, 7.0);
   book(history, cubic, 0.0, {0.01, 0.01});
   EXPECT_FALSE(history.predict(0.01, d));  // two steps: not enough

@@ -4,6 +4,11 @@
 
 namespace hamilton {
 
+void IncrementHistory::reset(Index size) {
+  for (Vector& d : increments_) d = Vector::Zero(size);
+  count_ = 0;
+}
+
 void IncrementHistory::push(double h, const Vector& increment) {
   head_ = (head_ + 1) % depth;
   increments_[std::size_t(head_)] = increment;

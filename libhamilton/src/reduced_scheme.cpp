@@ -1163,7 +1163,7 @@ void ReducedScheme::initialize(const State& s0) {
     for (std::size_t i = 0; i < rows.size(); ++i) lE[Index(i)] = state_.lambda[rows[i]];
   }
   account_ = {};
-  history_.clear();
+  history_.reset(plan_->unknowns());
   meter_ = StepWorkMeter(system_);
   steps_ = 0;
   logger()->debug("reduced step: {} bodies, {} free roots, {} tree increments, {} cut rows",

@@ -20,8 +20,9 @@ class IncrementHistory {
   /// Step ends the polynomial passes through besides the last one: cubic.
   static constexpr int depth = 3;
 
-  /// Forgets the steps (a new start).
-  void clear() { count_ = 0; }
+  /// Forgets the steps (a new start) and sizes the buffers for increments
+  /// of `size` (allocated here, not per step).
+  void reset(Index size);
   /// Books an accepted step of h with this increment (same size every time
   /// after the first: no allocation).
   void push(double h, const Vector& increment);
