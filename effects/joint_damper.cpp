@@ -11,7 +11,6 @@ namespace hamilton {
 namespace {
 
 using Local = ScalarJointCoordinate::LocalVector;
-using LocalMatrix = ScalarJointCoordinate::LocalMatrix;
 
 }  // namespace
 
@@ -34,15 +33,12 @@ void JointDamper::evaluate(const VectorView& q, const VectorView& v, double, Vec
 void JointDamper::jacobians(const VectorView& q, const VectorView& v, double, MatrixOut dQ_dq,
                             MatrixOut dQ_dv) const {
   // Q = -c (g . v) g:  dQ/dv = -c g g^T,  dQ/dq = -c [g (H v)^T + (g . v) H], H = d2theta/dq2.
-  const Index n = theta_.local_size();
-  Local g(n);
-  theta_.gradient(q, g);
-  LocalMatrix H = LocalMatrix::Zero(n, n);
-  theta_.add_hessian(q, 1.0, H);
-  const Local Hv = H * v;
-  dQ_dv.noalias() = -c_ * g * g.transpose();
-  dQ_dq.noalias() = -c_ * g * Hv.transpose();
-  dQ_dq += (-c_ * g.dot(v)) * H;
+  // One expansion of theta gives g, H v (without H) and H added in place.
+  const ScalarJointCoordinate::Expansion x = theta_.expand(q);
+  const Local& g = x.gradient();
+  dQ_dv.noalias() = (-c_ * g) * g.transpose();
+  dQ_dq.noalias() = (-c_ * g) * x.hessian_times(v).transpose();
+  x.add_hessian(-c_ * g.dot(v), dQ_dq);
 }
 
 }  // namespace hamilton

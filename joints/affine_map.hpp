@@ -28,20 +28,26 @@ struct AffineMap {
   bool is_constant() const { return L.isZero(0.0); }
 
   /// a(q)
-  Vector3 value(const VectorView& q) const {
-    Vector3 out = c;
-    out.noalias() += L * q;
-    return out;
-  }
+  Vector3 value(const VectorView& q) const { return c + times(q); }
   /// da/dt = L v (c is constant)
-  Vector3 rate(const VectorView& v) const {
-    Vector3 out;
-    out.noalias() = L * v;
-    return out;
+  Vector3 rate(const VectorView& v) const { return times(v); }
+  /// L x. The local sizes of one and two rigid bodies (12, 24) take
+  /// fixed-size products: Eigen's product for a run-time size goes through
+  /// its general matrix-vector kernel, a large part of a small joint's cost.
+  Vector3 times(const VectorView& x) const {
+    if (L.cols() == 24) return fixed<24>(x);
+    if (L.cols() == 12) return fixed<12>(x);
+    return L.lazyProduct(x);
   }
 
   AffineMap operator-(const AffineMap& other) const { return {L - other.L, c - other.c}; }
   AffineMap operator+(const AffineMap& other) const { return {L + other.L, c + other.c}; }
+
+ private:
+  template <int N>
+  Vector3 fixed(const VectorView& x) const {
+    return Eigen::Map<const Eigen::Matrix<double, 3, N>>(L.data()).lazyProduct(x.head<N>());
+  }
 };
 
 }  // namespace hamilton

@@ -60,9 +60,31 @@ ScalarJointCoordinate::Bilinear ScalarJointCoordinate::bilinear(const AffineMap&
 
 ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Bilinear::gradient(
     const VectorView& q) const {
-  LocalVector g = a.L.transpose() * b.value(q);
-  g.noalias() += b.L.transpose() * a.value(q);
+  LocalVector g;
+  value_and_gradient(q, g);
   return g;
+}
+
+double ScalarJointCoordinate::Bilinear::value_and_gradient(const VectorView& q,
+                                                           LocalVector& g) const {
+  const Vector3 av = a.value(q), bv = b.value(q);
+  transpose_times(bv, av, g);
+  return av.dot(bv);
+}
+
+ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Bilinear::hessian_times(
+    const VectorView& v) const {
+  LocalVector out;
+  transpose_times(b.rate(v), a.rate(v), out);
+  return out;
+}
+
+void ScalarJointCoordinate::Bilinear::transpose_times(const Vector3& x, const Vector3& y,
+                                                      LocalVector& out) const {
+  // Column by column: La and Lb are 3 rows, so each entry is two 3-term dot
+  // products (a run-time-size product would take Eigen's general kernel).
+  out.resize(a.L.cols());
+  for (Index j = 0; j < out.size(); ++j) out[j] = a.L.col(j).dot(x) + b.L.col(j).dot(y);
 }
 
 ScalarJointCoordinate::ScalarJointCoordinate(const Frame& F, const Frame& M,
@@ -103,35 +125,63 @@ double ScalarJointCoordinate::increment(const VectorView& q1, const VectorView& 
   return std::atan2(c1 * s2 - s1 * c2, c1 * c2 + s1 * s2);
 }
 
-void ScalarJointCoordinate::gradient(const VectorView& q, VectorOut out) const {
+ScalarJointCoordinate::Expansion ScalarJointCoordinate::expand(const VectorView& q) const {
+  Expansion x;
+  x.of_ = this;
+  const double c = c_.value_and_gradient(q, x.gc_);
   if (!is_angle()) {
-    out = c_.gradient(q);
+    x.g_ = x.gc_;
+    return x;
+  }
+  const double s = s_.value_and_gradient(q, x.gs_);
+  const Vector2 p(c, s);
+  const Vector2 g = atan2_gradient(p);
+  const Matrix2 h = atan2_hessian(p);
+  x.f_c_ = g[0];
+  x.f_s_ = g[1];
+  x.h_cc_ = h(0, 0);
+  x.h_ss_ = h(1, 1);
+  x.h_cs_ = h(0, 1);
+  x.g_ = g[0] * x.gc_ + g[1] * x.gs_;
+  return x;
+}
+
+ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Expansion::hessian_times(
+    const VectorView& v) const {
+  // theta = f(c(q), s(q)): H v = J_pi^T (d2f) (J_pi v) + f_c H_c v + f_s H_s v.
+  LocalVector out = f_c_ * of_->c_.hessian_times(v);
+  if (!of_->is_angle()) return out;
+  const double cv = gc_.dot(v), sv = gs_.dot(v);
+  out += (h_cc_ * cv + h_cs_ * sv) * gc_ + (h_cs_ * cv + h_ss_ * sv) * gs_;
+  out += f_s_ * of_->s_.hessian_times(v);
+  return out;
+}
+
+void ScalarJointCoordinate::Expansion::add_hessian(double scale, MatrixOut H) const {
+  if (!of_->is_angle()) {
+    H += scale * of_->c_.H;
     return;
   }
-  const Vector2 g = atan2_gradient(Vector2(c_.value(q), s_.value(q)));
-  out = g[0] * c_.gradient(q) + g[1] * s_.gradient(q);
+  // J_pi^T (d2f) J_pi + f_c H_c + f_s H_s, in one pass over H's columns:
+  // column j of the first term is gc (d2f J_pi)_c,j + gs (d2f J_pi)_s,j.
+  const double kc = scale * f_c_, ks = scale * f_s_;
+  for (Index j = 0; j < H.cols(); ++j) {
+    const double uc = scale * (h_cc_ * gc_[j] + h_cs_ * gs_[j]);
+    const double us = scale * (h_cs_ * gc_[j] + h_ss_ * gs_[j]);
+    H.col(j) += uc * gc_ + us * gs_ + kc * of_->c_.H.col(j) + ks * of_->s_.H.col(j);
+  }
+}
+
+void ScalarJointCoordinate::gradient(const VectorView& q, VectorOut out) const {
+  out = expand(q).gradient();
 }
 
 double ScalarJointCoordinate::rate(const VectorView& q, const VectorView& v) const {
-  LocalVector g(size_);
-  gradient(q, g);
-  return g.dot(v);
+  return expand(q).gradient().dot(v);
 }
 
 void ScalarJointCoordinate::add_hessian(const VectorView& q, double scale, MatrixOut H) const {
-  if (!is_angle()) {
-    H += scale * c_.H;
-    return;
-  }
-  // theta = f(c(q), s(q)): J_pi^T (d2f) J_pi + f_c H_c + f_s H_s.
-  const Vector2 p(c_.value(q), s_.value(q));
-  const Vector2 g = atan2_gradient(p);
-  const Matrix2 h = atan2_hessian(p);
-  const LocalVector gc = c_.gradient(q), gs = s_.gradient(q);
-  H.noalias() += (scale * h(0, 0)) * gc * gc.transpose();
-  H.noalias() += (scale * h(1, 1)) * gs * gs.transpose();
-  H.noalias() += (scale * h(0, 1)) * (gc * gs.transpose() + gs * gc.transpose());
-  H += (scale * g[0]) * c_.H + (scale * g[1]) * s_.H;
+  expand(q).add_hessian(scale, H);
 }
 
 void ScalarJointCoordinate::discrete_gradient(const VectorView& q1, const VectorView& q2,

@@ -71,6 +71,27 @@ class ScalarJointCoordinate {
   bool is_angle() const { return kind_ == JointCoordinateKind::Angle; }
   Index local_size() const { return size_; }
 
+  /// The gradient and Hessian at one q from one evaluation of the
+  /// invariants, for an element that needs both (gradient() and
+  /// add_hessian() below are written on it).
+  class Expansion {
+   public:
+    /// d theta/dq
+    const LocalVector& gradient() const { return g_; }
+    /// (d2theta/dq2) v, without forming the Hessian.
+    LocalVector hessian_times(const VectorView& v) const;
+    /// H += scale d2theta/dq2.
+    void add_hessian(double scale, MatrixOut H) const;
+
+   private:
+    friend class ScalarJointCoordinate;
+    const ScalarJointCoordinate* of_ = nullptr;
+    double f_c_ = 1.0, f_s_ = 0.0;                 ///< d theta/d(c, s)
+    double h_cc_ = 0.0, h_ss_ = 0.0, h_cs_ = 0.0;  ///< d2 theta/d(c, s)2 (angle only)
+    LocalVector gc_, gs_, g_;                      ///< gradients of c, s and theta
+  };
+  Expansion expand(const VectorView& q) const;
+
   /// theta(q) in (-pi, pi] (rad), or d(q) (m).
   double value(const VectorView& q) const;
   /// theta(q2) - theta(q1) the short way (in (-pi, pi]), or d(q2) - d(q1).
@@ -93,6 +114,12 @@ class ScalarJointCoordinate {
     LocalMatrix H;
     double value(const VectorView& q) const { return a.value(q).dot(b.value(q)); }
     LocalVector gradient(const VectorView& q) const;
+    /// value and gradient from one evaluation of a and b.
+    double value_and_gradient(const VectorView& q, LocalVector& g) const;
+    /// H v = La^T (Lb v) + Lb^T (La v).
+    LocalVector hessian_times(const VectorView& v) const;
+    /// out = La^T x + Lb^T y.
+    void transpose_times(const Vector3& x, const Vector3& y, LocalVector& out) const;
   };
   static Bilinear bilinear(const AffineMap& a, const AffineMap& b);
 
