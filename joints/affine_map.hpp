@@ -33,7 +33,8 @@ struct AffineMap {
   Vector3 rate(const VectorView& v) const { return times(v); }
   /// L x. The local sizes of one and two rigid bodies (12, 24) take
   /// fixed-size products: Eigen's product for a run-time size goes through
-  /// its general matrix-vector kernel, costly at 3 rows.
+  /// its general matrix-vector kernel (a joint damper calls this four times
+  /// per evaluation).
   Vector3 times(const VectorView& x) const {
     if (L.cols() == 24) return fixed<24>(x);
     if (L.cols() == 12) return fixed<12>(x);
