@@ -16,7 +16,7 @@
 #include "hamilton/hamilton_scheme.hpp"
 #include "model/yaml_loader.hpp"
 #include "support/contact_run.hpp"
-#include "support/finite_differences.hpp"
+#include "support/contact_step_jacobian.hpp"
 #include "support/model_texts.hpp"
 
 namespace hamilton {
@@ -179,21 +179,10 @@ TEST(Rolling, StepJacobianMatchesFiniteDifferencesWhileRollingAndSliding) {
       "0.1, friction: 0.4,\n     plane_point: [0, 0, -0.2], normal: [0.1, -0.3, 1]}\n"
       "effects:\n  - {type: gravity, acceleration: [0, 0, -9.81]}\n",
       "rolling.yaml");
-  HamiltonScheme scheme(model.system, HamiltonOptions{});
-  scheme.initialize(model.initial.state);
   std::mt19937 rng(11);
-  const double h = 1e-2;
-  const int n = model.system.coordinate_count();
-  for (UnilateralMode mode : {UnilateralMode::Held, UnilateralMode::Sliding}) {
-    scheme.set_unilateral_mode(0, UnilateralMode::Active);
-    scheme.set_unilateral_mode(1, mode);
-    scheme.set_unilateral_mode(2, mode);
-    Vector y = testing::random_vector(rng, scheme.unknown_count(), 1e-3);
-    y.head(n) += h * model.initial.state.v;
-    y[y.size() - 3] = -0.5 * h * h * 9.81;  // mu_n: pushing
-    EXPECT_LT(testing::step_jacobian_error(scheme, model.initial.state, h, y, 1e-7), 1e-6)
+  for (UnilateralMode mode : {UnilateralMode::Held, UnilateralMode::Sliding})
+    EXPECT_LT(testing::contact_step_jacobian_error(model, mode, rng), 1e-6)
         << (mode == UnilateralMode::Held ? "rolling" : "sliding");
-  }
 }
 
 }  // namespace
