@@ -28,6 +28,12 @@ constexpr double kDependentRow = 1e-9;
 // against 2e-12 m/s for a box on four corners) than a sparse LU of the
 // saddle-point matrix.
 constexpr int kSparseImpactLawMinimum = 36;
+
+// A row the impact law holds: in contact, or a tangent sticking (a sliding
+// tangent is a friction force, not a row).
+bool holds(UnilateralMode mode) {
+  return mode == UnilateralMode::Active || mode == UnilateralMode::Held;
+}
 }  // namespace
 
 ContactScheme::ContactScheme(const System& system, const HamiltonOptions& options,
@@ -79,21 +85,17 @@ Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral, int ex
   const int m = system_.constraint_count();
   Matrix Gb(m, n);
   system_.constraint_jacobian(s.q, s.t, Gb);
-  std::vector<bool> keep(static_cast<std::size_t>(m), true);
-  for (int r : step_.redundancy().dependent_rows) keep[static_cast<std::size_t>(r)] = false;
+  const auto keep = [&](int r) { return kept_bilateral_[static_cast<std::size_t>(r)]; };
   int k = 0;
-  for (int r = 0; r < m; ++r) k += keep[static_cast<std::size_t>(r)] ? 1 : 0;
-  // Active unilateral rows are held, but not a sliding tangent (friction is
-  // a force there) nor the row `except` (the one whose jump is asked for).
-  auto held = [&](int r) {
-    const UnilateralMode mode = step_.unilateral_mode(r);
-    return r != except && (mode == UnilateralMode::Active || mode == UnilateralMode::Held);
-  };
+  for (int r = 0; r < m; ++r) k += keep(r) ? 1 : 0;
+  // Held unilateral rows, but not the row `except` (the one whose jump is
+  // asked for).
+  auto held = [&](int r) { return r != except && holds(step_.unilateral_mode(r)); };
   for (int r = 0; r < unilateral.rows(); ++r) k += held(r) ? 1 : 0;
   Matrix H(k, n);
   int i = 0;
   for (int r = 0; r < m; ++r)
-    if (keep[static_cast<std::size_t>(r)]) H.row(i++) = Gb.row(r);
+    if (keep(r)) H.row(i++) = Gb.row(r);
   for (int r = 0; r < unilateral.rows(); ++r)
     if (held(r)) H.row(i++) = unilateral.row(r);
   return H;
@@ -105,7 +107,7 @@ ImpactLaw ContactScheme::impact_law(const State& s, const Matrix& Gu) {
   bool independent = true;
   for (int r = 0; r < static_cast<int>(scale_.size()); ++r) {
     const UnilateralMode mode = step_.unilateral_mode(r);
-    const bool held = mode == UnilateralMode::Active || mode == UnilateralMode::Held;
+    const bool held = holds(mode);
     saddle_->set_held(m + r, held);
     if (held && (selected_.empty() || selected_[static_cast<std::size_t>(r)] != mode))
       independent = false;  // held since the selection (a contact come to rest)
@@ -128,8 +130,7 @@ void ContactScheme::select_independent_rows(const State& s) {
   const int u = system_.unilateral_row_count();
   auto in_contact = [&](int r) {
     const UnilateralMode mode = step_.unilateral_mode(r);
-    return mode == UnilateralMode::Active || mode == UnilateralMode::Held ||
-           mode == UnilateralMode::Implied;
+    return holds(mode) || mode == UnilateralMode::Implied;
   };
   int count = 0;
   for (int r = 0; r < u; ++r) count += in_contact(r) ? 1 : 0;
@@ -161,12 +162,13 @@ void ContactScheme::initialize(const State& s0) {
   check_unilateral_start(system_, s0, options_.touch_tolerance);
   step_.initialize(s0);
   mass_ = FactoredMass(system_.mass_matrix());
-  std::vector<bool> kept(static_cast<std::size_t>(system_.constraint_count()), true);
-  for (int r : step_.redundancy().dependent_rows) kept[static_cast<std::size_t>(r)] = false;
+  kept_bilateral_.assign(static_cast<std::size_t>(system_.constraint_count()), true);
+  for (int r : step_.redundancy().dependent_rows)
+    kept_bilateral_[static_cast<std::size_t>(r)] = false;
   std::vector<const Constraint*> unilateral;
   for (const auto& c : system_.unilateral_constraints()) unilateral.push_back(c.get());
   if (system_.coordinate_count() >= kSparseImpactLawMinimum)
-    saddle_ = std::make_unique<SaddlePointSystem>(system_, kept, unilateral);
+    saddle_ = std::make_unique<SaddlePointSystem>(system_, kept_bilateral_, unilateral);
   const int u = system_.unilateral_row_count();
   phi_.resize(u);
   rate_.resize(u);

@@ -124,6 +124,7 @@ class ContactScheme final : public Scheme {
   Vector start_slip_;                        // |G v| per row there (with friction)
   std::vector<UnilateralMode> selected_;     // the modes the last row selection left
   FactoredMass mass_;                        // M, for the impact law
+  std::vector<bool> kept_bilateral_;         // bilateral rows not dependent (set at start)
   // [M H^T; H 0] over the kept bilateral rows and every unilateral row (the
   // ones not held released): the sparse impact law's system.
   std::unique_ptr<SaddlePointSystem> saddle_;
