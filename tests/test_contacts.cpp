@@ -16,6 +16,7 @@
 #include "model/yaml_loader.hpp"
 #include "src/saddle_point_system.hpp"
 #include "support/contact_run.hpp"
+#include "support/start_refusal.hpp"
 
 namespace hamilton {
 namespace {
@@ -564,19 +565,15 @@ TEST(JointLimits, AStartOutsideAStopIsRefused) {
                "rpy: [0, 0.7, 0]");  // 0.7 rad below the horizontal
   const Model model = load_yaml_model_from_string(text, "outside.yaml");
   for (const char* name : {"endpoint", "cvode"}) {
-    SchemeSpec spec;
-    spec.name = name;
-    auto scheme = make_scheme(model.system, spec);
-    try {
-      scheme->initialize(model.initial.state);
+    const auto what = testing::start_refusal(model, name);
+    if (!what) {
       ADD_FAILURE() << name << ": a start 0.2 rad past the stop was accepted";
-    } catch (const ModelError& e) {
-      const std::string what = e.what();
-      EXPECT_NE(what.find("'hinge.limits': the lower limit -0.5 rad of 'hinge' is violated by 0.2"),
-                std::string::npos)
-          << what;
-      EXPECT_NE(what.find("include: {joint_limits: false}"), std::string::npos) << what;
+      continue;
     }
+    EXPECT_NE(what->find("'hinge.limits': the lower limit -0.5 rad of 'hinge' is violated by 0.2"),
+              std::string::npos)
+        << *what;
+    EXPECT_NE(what->find("include: {joint_limits: false}"), std::string::npos) << *what;
   }
 }
 

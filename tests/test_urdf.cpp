@@ -44,6 +44,7 @@
 #include "model/yaml_loader.hpp"
 #include "schemes/scheme_factory.hpp"
 #include "support/energy_balance.hpp"
+#include "support/start_refusal.hpp"
 #include "support/temp_directory.hpp"
 
 namespace hamilton {
@@ -1263,21 +1264,18 @@ TEST(Urdf, LimitsAreOnByDefaultAndSwitchedOffOnce) {
 TEST(Urdf, AZeroPoseOutsideALimitIsRefusedNamingTheJoint) {
   const Model m = load_urdf_model(urdf_file("panda.urdf"));
   for (const char* name : {"endpoint", "cvode"}) {
-    SchemeSpec spec;
-    spec.name = name;
-    auto scheme = make_scheme(m.system, spec);
-    try {
-      scheme->initialize(m.initial.state);
+    const auto refusal = testing::start_refusal(m, name);
+    if (!refusal) {
       ADD_FAILURE() << name << ": the zero pose was accepted";
-    } catch (const ModelError& e) {
-      const std::string what = e.what();
-      std::cout << "[ message ] " << what << "\n";
-      EXPECT_THAT(what, StartsWith("'panda_joint4.limits': the upper limit -0.0698 rad of "
-                                   "'panda_joint4' is violated by 0.0698 at t = 0 s"));
-      EXPECT_THAT(what, HasSubstr("joint_positions"));
-      EXPECT_THAT(what, HasSubstr("include: {joint_limits: false}"));
-      EXPECT_EQ(what.find('\n'), std::string::npos);
+      continue;
     }
+    const std::string& what = *refusal;
+    std::cout << "[ message ] " << what << "\n";
+    EXPECT_THAT(what, StartsWith("'panda_joint4.limits': the upper limit -0.0698 rad of "
+                                 "'panda_joint4' is violated by 0.0698 at t = 0 s"));
+    EXPECT_THAT(what, HasSubstr("joint_positions"));
+    EXPECT_THAT(what, HasSubstr("include: {joint_limits: false}"));
+    EXPECT_EQ(what.find('\n'), std::string::npos);
   }
 }
 
