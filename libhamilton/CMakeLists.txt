@@ -17,6 +17,7 @@ add_library(hamilton_core
   src/contact_scheme.cpp
   src/unilateral_guard.cpp
   src/impact_law.cpp
+  src/non_negative_least_squares.cpp
   src/coulomb_friction.cpp
   src/adaptive_scheme.cpp
   src/initial_conditions.cpp

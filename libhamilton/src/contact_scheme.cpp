@@ -6,6 +6,7 @@
 
 #include "hamilton/errors.hpp"
 #include "hamilton/unilateral_guard.hpp"
+#include "non_negative_least_squares.hpp"
 #include "saddle_point_system.hpp"
 
 namespace hamilton {
@@ -28,6 +29,10 @@ constexpr double kDependentRow = 1e-9;
 // against 2e-12 m/s for a box on four corners) than a sparse LU of the
 // saddle-point matrix.
 constexpr int kSparseImpactLawMinimum = 36;
+// A split of dependent contacts' forces (ContactScheme::pushing_split)
+// reproduces the step's when its residual is below this fraction of the
+// forces: the multipliers' precision (Newton converges them to 1e-9).
+constexpr double kPullTolerance = 1e-9;
 
 // A row the impact law holds: in contact, or a tangent sticking (a sliding
 // tangent is a friction force, not a row).
@@ -80,22 +85,28 @@ Matrix ContactScheme::unilateral_jacobian(const State& s) const {
   return J;
 }
 
-Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral, int except) const {
-  const int n = system_.coordinate_count();
+Matrix ContactScheme::kept_bilateral_rows(const State& s) const {
   const int m = system_.constraint_count();
-  Matrix Gb(m, n);
+  Matrix Gb(m, system_.coordinate_count());
   system_.constraint_jacobian(s.q, s.t, Gb);
-  const auto keep = [&](int r) { return kept_bilateral_[static_cast<std::size_t>(r)]; };
   int k = 0;
-  for (int r = 0; r < m; ++r) k += keep(r) ? 1 : 0;
+  for (int r = 0; r < m; ++r) k += kept_bilateral_[static_cast<std::size_t>(r)] ? 1 : 0;
+  Matrix H(k, Gb.cols());
+  for (int r = 0, i = 0; r < m; ++r)
+    if (kept_bilateral_[static_cast<std::size_t>(r)]) H.row(i++) = Gb.row(r);
+  return H;
+}
+
+Matrix ContactScheme::held_rows(const State& s, const Matrix& unilateral, int except) const {
+  const Matrix Hb = kept_bilateral_rows(s);
   // Held unilateral rows, but not the row `except` (the one whose jump is
   // asked for).
   auto held = [&](int r) { return r != except && holds(step_.unilateral_mode(r)); };
+  int k = static_cast<int>(Hb.rows());
   for (int r = 0; r < unilateral.rows(); ++r) k += held(r) ? 1 : 0;
-  Matrix H(k, n);
-  int i = 0;
-  for (int r = 0; r < m; ++r)
-    if (keep(r)) H.row(i++) = Gb.row(r);
+  Matrix H(k, Hb.cols());
+  H.topRows(Hb.rows()) = Hb;
+  int i = static_cast<int>(Hb.rows());
   for (int r = 0; r < unilateral.rows(); ++r)
     if (held(r)) H.row(i++) = unilateral.row(r);
   return H;
@@ -126,6 +137,31 @@ void ContactScheme::compute_rates(const State& s, Vector& rate) {
   rate = Gu * impact_law(s, Gu).tangential(s.v);
 }
 
+void ContactScheme::imply_touching_gaps(const State& s, const Matrix& Gu) {
+  // An inactive gap at zero whose rate the gaps taken fix (a box's fourth
+  // corner when the other three rest) can neither press in nor open: it is
+  // in contact, implied, and its force is among those a split may load.
+  const int u = system_.unilateral_row_count();
+  Vector phi(u);
+  compute_gaps(s, phi);
+  bool implied = false;
+  const ImpactLaw law(mass_, held_rows(s, Gu));
+  for (int r = 0; r < u; ++r) {
+    if (!is_gap(r) || step_.unilateral_mode(r) != UnilateralMode::Inactive ||
+        std::abs(gap_m(r, phi)) > options_.touch_tolerance ||
+        !law.fixes(Gu.row(r).transpose(), kDependentRow))
+      continue;
+    step_.set_unilateral_mode(r, UnilateralMode::Implied);
+    implied = true;
+  }
+  if (!implied || friction_.empty()) return;
+  // Their tangents stick (follow_gaps) and are examined with the others.
+  friction_.follow_gaps(step_);
+  for (int r = 0; r < u; ++r)
+    if (!is_gap(r) && step_.unilateral_mode(r) == UnilateralMode::Held)
+      step_.set_unilateral_mode(r, UnilateralMode::Implied);
+}
+
 void ContactScheme::select_independent_rows(const State& s) {
   const int u = system_.unilateral_row_count();
   auto in_contact = [&](int r) {
@@ -144,18 +180,63 @@ void ContactScheme::select_independent_rows(const State& s) {
   // then tangents, each in row order: a row is solved for unless the rows
   // already chosen (and the bilateral ones) fix it, W at round-off
   // (impact_law.hpp).
+  // The gaps of the last pushing split (gap_priority_) come first.
   const Matrix Gu = unilateral_jacobian(s);
   for (int r = 0; r < u; ++r)
     if (in_contact(r)) step_.set_unilateral_mode(r, UnilateralMode::Implied);
-  for (int pass = 0; pass < 2; ++pass)
-    for (int r = 0; r < u; ++r) {
+  std::vector<int> order = gap_priority_;
+  for (int r = 0; r < u; ++r)
+    if (std::find(order.begin(), order.end(), r) == order.end()) order.push_back(r);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int r : order) {
       if (is_gap(r) != (pass == 0) || step_.unilateral_mode(r) != UnilateralMode::Implied) continue;
       const ImpactLaw law(mass_, held_rows(s, Gu));
       if (!law.fixes(Gu.row(r).transpose(), kDependentRow))
         step_.set_unilateral_mode(r, is_gap(r) ? UnilateralMode::Active : UnilateralMode::Held);
     }
+    if (pass == 0) imply_touching_gaps(s, Gu);
+  }
   selected_.resize(static_cast<std::size_t>(u));
   for (int r = 0; r < u; ++r) selected_[static_cast<std::size_t>(r)] = step_.unilateral_mode(r);
+}
+
+bool ContactScheme::pushing_split(const State& s, std::vector<int>& support) const {
+  // The gaps in contact C (taken or implied) and the contact forces f0 =
+  // -lambda the step gave them (zero on the implied ones). Another split f
+  // acts the same when G_C^T (f - f0) is a reaction of the bilateral rows,
+  // that is when P_b M^-1 G_C^T (f - f0) = 0 (P_b the M-orthogonal projector
+  // onto their velocity space): in M's norm, A f = A f0 with A = U P_b M^-1
+  // G_C^T (M = U^T U). A pushing split is f >= 0 with A f = A f0.
+  const int u = system_.unilateral_row_count();
+  std::vector<int> rows;
+  for (int r = 0; r < u; ++r) {
+    const UnilateralMode mode = step_.unilateral_mode(r);
+    if (is_gap(r) && (mode == UnilateralMode::Active || mode == UnilateralMode::Implied))
+      rows.push_back(r);
+  }
+  const Matrix Gu = unilateral_jacobian(s);
+  const ImpactLaw bilateral(mass_, kept_bilateral_rows(s));
+  const int k = static_cast<int>(rows.size());
+  Matrix A(system_.coordinate_count(), k);
+  Vector f0(k), norm(k);
+  for (int c = 0; c < k; ++c) {
+    const int r = rows[static_cast<std::size_t>(c)];
+    const Vector x = bilateral.tangential(mass_.llt.solve(Gu.row(r).transpose()));
+    A.col(c) = mass_.llt.matrixU() * x;
+    norm[c] = A.col(c).norm();
+    if (norm[c] > 0.0) A.col(c) /= norm[c];  // unit columns: f scaled by |A_c|
+    f0[c] = -step_.unilateral_lambda()[r] * norm[c];
+  }
+  const Vector b = A * f0;
+  // A pull below the multipliers' own precision (Newton's 1e-9 relative) is
+  // no pull.
+  const double scale = f0.cwiseAbs().sum();
+  const Vector f = non_negative_least_squares(A, b, 1e-12 * scale);
+  if (!((A * f - b).norm() <= kPullTolerance * scale)) return false;
+  support.clear();
+  for (int c = 0; c < k; ++c)
+    if (f[c] > 0.0) support.push_back(rows[static_cast<std::size_t>(c)]);
+  return true;
 }
 
 void ContactScheme::initialize(const State& s0) {
@@ -175,6 +256,7 @@ void ContactScheme::initialize(const State& s0) {
   compute_gaps(s0, phi_);
   tally_ = ContactTally{};
   selected_.clear();
+  gap_priority_.clear();
   tally_.min_gap = std::numeric_limits<double>::infinity();
   for (int r = 0; r < u; ++r)
     if (is_gap(r)) tally_.min_gap = std::min(tally_.min_gap, gap_m(r, phi_));
@@ -183,9 +265,16 @@ void ContactScheme::initialize(const State& s0) {
   for (int r = 0; r < u; ++r) step_.set_unilateral_active(r, false);
 }
 
+bool ContactScheme::implied_gap_in_contact() const {
+  for (int r = 0; r < system_.unilateral_row_count(); ++r)
+    if (is_gap(r) && step_.unilateral_mode(r) == UnilateralMode::Implied) return true;
+  return false;
+}
+
 StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start) {
   const int u = system_.unilateral_row_count();
   StepReport total;
+  bool rebased = false;
   for (int attempt = 0;; ++attempt) {
     step_.restore(start);
     friction_.follow_gaps(step_);
@@ -210,6 +299,26 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
         worst = row;
       }
     if (attempt >= options_.max_events_per_step) return total;
+    // With dependent gaps (implied ones in contact) the forces found are one
+    // split of an indeterminate set: a row pulls in it, but maybe not in all.
+    // Where a split with every contact pushing exists nothing is released;
+    // the gaps it loads are taken first and the step solved again (once),
+    // so that the multipliers reported are that split's.
+    if (worst >= 0 && implied_gap_in_contact()) {
+      std::vector<int> support;
+      if (pushing_split(step_.state(), support)) {
+        const bool taken = std::all_of(support.begin(), support.end(), [&](int row) {
+          return step_.unilateral_mode(row) == UnilateralMode::Active;
+        });
+        if (!taken && !rebased) {
+          rebased = true;
+          gap_priority_ = support;
+          selected_.clear();  // select again, in that order
+          continue;
+        }
+        worst = -1;
+      }
+    }
     if (worst < 0) {  // the gaps settled: friction's modes (coulomb_friction.hpp)
       if (!friction_.switch_modes(step_, start.state, tally_.slides, tally_.sticks)) return total;
       continue;

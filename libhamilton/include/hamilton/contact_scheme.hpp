@@ -9,6 +9,9 @@
 // - dependent rows (a box on four corners): a row in contact whose gradient
 //   lies in the span of the rows solved for is implied (UnilateralMode::
 //   Implied: held by them, lambda = 0), so the step's matrix stays regular;
+//   a row pulling in the split so chosen is released only when no split of
+//   the same forces has every contact pushing (else that split's rows are
+//   the ones solved for);
 // - impacts located inside the step: when an inactive row's gap would end
 //   below zero, the step is re-solved from its start at sizes s found by the
 //   Illinois method on s -> phi(q2(s)) until the gap is zero to round-off;
@@ -88,6 +91,7 @@ class ContactScheme final : public Scheme {
   double gap_m(int row, const Vector& phi) const;
   void compute_gaps(const State& s, Vector& phi) const;
   Matrix unilateral_jacobian(const State& s) const;
+  Matrix kept_bilateral_rows(const State& s) const;
   Matrix held_rows(const State& s, const Matrix& unilateral_jacobian, int except = -1) const;
   void compute_rates(const State& s, Vector& rate);
   // The impact law of the rows held now (the kept bilateral ones and the
@@ -97,6 +101,12 @@ class ContactScheme final : public Scheme {
   // Among the rows in contact (active, held or implied), the step solves for
   // an independent set, the rest are implied (docs/theory.md).
   void select_independent_rows(const State& s);
+  void imply_touching_gaps(const State& s, const Matrix& unilateral_jacobian);
+  bool implied_gap_in_contact() const;
+  // Whether the gaps in contact (taken and implied) can carry the step's
+  // contact forces with none pulling (a non-negative least-squares split of
+  // the same generalized force); its loaded gaps in `support` if so.
+  bool pushing_split(const State& s, std::vector<int>& support) const;
   StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
   StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
                            const std::vector<int>& rows);
@@ -123,6 +133,7 @@ class ContactScheme final : public Scheme {
   std::vector<UnilateralMode> start_modes_;  // per row, at the start of the (sub-)step
   Vector start_slip_;                        // |G v| per row there (with friction)
   std::vector<UnilateralMode> selected_;     // the modes the last row selection left
+  std::vector<int> gap_priority_;            // gaps the row selection takes first
   FactoredMass mass_;                        // M, for the impact law
   std::vector<bool> kept_bilateral_;         // bilateral rows not dependent (set at start)
   // [M H^T; H 0] over the kept bilateral rows and every unilateral row (the
