@@ -172,6 +172,19 @@ HAMILTON_COMPONENT_TYPE(joint, joint_limit) {
       "     frame_A: {position: [-0.4, 0.3, 0.2], orientation: {rpy: [0.5, -0.2, 0.1]}}}\n"
       "  - {name: nut, type: screw, bodies: [world, D], frame_A: {position: [0.2, -0.5, 0.045]}, "
       "pitch: 0.05}\n";
+  // A prismatic and a planar joint, moved away from their zero coordinates.
+  const std::string sliding =
+      "bodies:\n"
+      "  - {name: E, type: rigid_body, mass: 0.7, inertia: {ixx: 0.1, iyy: 0.15, izz: 0.2},\n"
+      "     position: [0.3, 0.1, -0.2], orientation: {rpy: [0.2, -0.1, 0.3]},\n"
+      "     velocity: [0.4, 0.2, -0.1]}\n"
+      "  - {name: P, type: rigid_body, mass: 1.0, inertia: {ixx: 0.2, iyy: 0.15, izz: 0.25},\n"
+      "     position: [0.5, -0.4, 0.0], orientation: {rpy: [0, 0, 0.7]},\n"
+      "     velocity: [0.1, -0.3, 0], angular_velocity: [0, 0, 0.9]}\n"
+      "joints:\n"
+      "  - {name: rail, type: prismatic, bodies: [world, E], anchor: [0.1, 0.0, -0.1], axis: [1, "
+      "0.5, -0.5]}\n"
+      "  - {name: table, type: planar, bodies: [world, P]}\n";
   t.conformance = ConformanceFixture{
       {false, false, 0},
       {{"a hinge's angle",
@@ -191,6 +204,14 @@ HAMILTON_COMPONENT_TYPE(joint, joint_limit) {
                   "-1.0, upper: 0.8}\n"},
        {"a universal joint's second angle",
         turning + "  - {name: tested, type: joint_limit, joint: cross, coordinate: angle_y, lower: "
-                  "-0.3, upper: 1.2}\n"}}};
+                  "-0.3, upper: 1.2}\n"},
+       {"a prismatic joint's displacement",
+        sliding + "  - {name: tested, type: joint_limit, joint: rail, lower: -0.2, upper: 0.9}\n"},
+       {"a planar joint's angle",
+        sliding + "  - {name: tested, type: joint_limit, joint: table, coordinate: angle, lower: "
+                  "-1.0, upper: 2.0}\n"},
+       {"a planar joint's y",
+        sliding + "  - {name: tested, type: joint_limit, joint: table, coordinate: y, lower: -1.0, "
+                  "upper: 0.5}\n"}}};
   return t;
 }
