@@ -558,6 +558,21 @@ TEST(JointLimits, AGuardedRunIsTheRunWithoutTheStopsUntilOneIsReached) {
   EXPECT_EQ(guarded->state().v, plain->state().v);
 }
 
+// A model without contacts or stops is stepped by the plain endpoint step,
+// not through the contact scheme: it pays nothing for them. The same rod
+// with its stops is wrapped.
+TEST(JointLimits, AModelWithoutUnilateralRowsIsNotWrapped) {
+  std::string free = rod_with_stops("", "", true);
+  free.replace(free.find(", limits: [-0.5, 1.0]"), std::string(", limits: [-0.5, 1.0]").size(), "");
+  const Model without = load_yaml_model_from_string(free, "no_stops.yaml");
+  const Model with = load_yaml_model_from_string(rod_with_stops("", "", true), "stops.yaml");
+  const auto plain = make_scheme(without.system, SchemeSpec{});
+  const auto wrapped = make_scheme(with.system, SchemeSpec{});
+  EXPECT_EQ(plain->contacts(), nullptr);
+  EXPECT_EQ(dynamic_cast<const ContactScheme*>(plain.get()), nullptr);
+  EXPECT_NE(dynamic_cast<const ContactScheme*>(wrapped.get()), nullptr);
+}
+
 // A start outside a stop is refused by every scheme, with the stop and the switch.
 TEST(JointLimits, AStartOutsideAStopIsRefused) {
   std::string text = rod_with_stops("", "", true);

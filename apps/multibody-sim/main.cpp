@@ -24,8 +24,9 @@ void add_overrides(CLI::App* cmd, msim::Overrides& o, bool with_scheme) {
                     "(index-2 DAE baseline)");
   cmd->add_option("--duration", o.duration, "simulated time in s (default: the model's)");
   cmd->add_option("--energy-limit", o.energy_limit,
-                  "stop as diverged once |dE| exceeds this relative change (default 1 for "
-                  "conservative models, off otherwise; 0 turns it off)");
+                  "stop as diverged once the relative energy balance |E - E0 + dissipated - "
+                  "supplied| (|dE| for a conservative model) exceeds this (default 1 for "
+                  "models without forces, off otherwise; 0 turns it off)");
   cmd->add_option("--cvode-method", o.cvode_method, "adams (default) or bdf");
   cmd->add_option(
          "--formulation", o.formulation,
