@@ -49,8 +49,9 @@ SaddlePointSystem::SaddlePointSystem(const System& system, const std::vector<boo
     add_block_pattern(pattern, rows, con.dofs(), G_masks[c]);
     add_block_pattern(pattern, con.dofs(), rows,
                       transposed_mask(G_masks[c], con.rows(), con.local_size()));
-    if (all[c].second >= system.constraint_count())
-      for (int yr : rows) pattern.emplace_back(yr, yr);  // y_r = 0 while released
+    // A unilateral row's (y_r, y_r) entry (1 while released: y_r = 0) is the
+    // diagonal JacobianMatrix always stores, not a structural non-zero (zero
+    // while held: the block order must not take it for a pivot).
   }
   // Chosen as the step's matrix is (choose_storage), except that extra rows
   // (which belong to no block) keep a large system on KLU.

@@ -73,8 +73,9 @@ std::vector<std::pair<int, int>> StepAssembler::pattern() const {
     add_block_pattern(e, con.dofs(), rows, transposed_mask(cp.G, con.rows(), con.local_size()));
     add_block_pattern(e, rows, con.dofs(), cp.G);
     add_block_pattern(e, con.dofs(), con.dofs(), cp.H);
-    if (all_[c].unilateral >= 0)
-      for (int yr : rows) e.emplace_back(yr, yr);  // mu = 0 while inactive
+    // A unilateral row's (mu, mu) entry (1 while inactive: mu = 0) is the
+    // diagonal JacobianMatrix always stores, not a structural non-zero: while
+    // active it is zero, and the block order must not take it for a pivot.
     if (all_[c].unilateral >= 0 && con.friction_coefficient() > 0.0)
       for (int k = 1; k <= 2; ++k) e.emplace_back(rows[k], rows[0]);  // sliding: mu_t(mu_n)
   }
