@@ -271,9 +271,9 @@ void expect_panda_held_by_its_limits(double duration) {
   EXPECT_LE(track.worst, 1e-9);  // rad
   EXPECT_GE(summary.contacts->impacts, 4);
   EXPECT_LE(energy.largest_rise, 0.0);  // J (measured: every step loses >= 2.3e-9 J)
-  // J, of a 126 J energy scale: round-off (measured 6.7e-13, and 1.16e-12
-  // since Newton takes one more step where its polish would stop short of
-  // round-off, newton.cpp).
+  // J, of a 126 J energy scale: round-off (measured 6.7e-13, 1.16e-12 once
+  // Newton took one more step where its polish would stop short of round-off,
+  // newton.cpp; 4.9e-13 now).
   EXPECT_LT(track.worst_balance, 2e-12);
   EXPECT_GT(scheme->energy_account()->dissipated, 0.0);
   for (const ImpactEvent& e : scheme->contacts()->events)
