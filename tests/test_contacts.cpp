@@ -150,6 +150,53 @@ TEST(JointLimits, PendulumFallsOntoItsStopAndStaysThere) {
   EXPECT_NEAR((Gm * v)[0], 0.0, 1e-10);  // rad/s (measured 2.9e-12)
 }
 
+// A nut on a vertical screw (pitch p = 0.05 m/rad: it sinks p per radian it
+// turns) falls under gravity onto its lower stop at -0.5 rad. One degree of
+// freedom, T = (m p^2 + I) th'^2 / 2, V = m g p th: a constant angular
+// acceleration th'' = -m g p / (m p^2 + I), so it reaches the stop at t* =
+// sqrt(2 0.5 / |th''|) with the kinetic energy m g p 0.5 the fall gave,
+// which the dead stop (e = 0) takes; then it rests on the stop.
+TEST(JointLimits, NutOnAScrewFallsOntoItsStopAtTheClosedFormTime) {
+  const std::string text = R"(
+bodies:
+  - {name: nut, type: rigid_body, mass: 1.0, inertia: {ixx: 0.02, iyy: 0.02, izz: 0.01},
+     position: [0, 0, 0]}
+joints:
+  - {name: screw, type: screw, bodies: [world, nut], pitch: 0.05, limits: [-0.5, 0.5]}
+effects:
+  - {type: gravity, acceleration: [0, 0, -9.81]}
+)";
+  const Model model = load_yaml_model_from_string(text, "screw_stop.yaml");
+  const auto& jl = dynamic_cast<const JointLimit&>(*model.system.find_constraint("screw.limits"));
+  struct Track final : Observer {
+    const JointLimit* jl;
+    double lowest = 1e9;
+    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+      Vector q(jl->local_size());
+      gather(*jl, s.q, q);
+      lowest = std::min(lowest, jl->coordinate(q));
+    }
+  } track;
+  track.jl = &jl;
+  const ContactRun r = run(model, 0.5, 1e-3, &track);
+  ASSERT_TRUE(r.summary.completed);
+  ASSERT_EQ(r.events.size(), 1u);
+  const double m = 1.0, I = 0.01, p = 0.05, g = 9.81;
+  const double accel = m * g * p / (m * p * p + I);  // rad/s^2
+  const ImpactEvent& hit = r.events.front();
+  std::printf(
+      "[ measured ] nut on a screw: stop at %.9f s (closed form %.9f), kinetic %.12f J "
+      "(%.12f), lowest angle %+.1e rad past the stop\n",
+      hit.time, std::sqrt(1.0 / accel), hit.kinetic_before, m * g * p * 0.5, -0.5 - track.lowest);
+  EXPECT_NEAR(hit.time, std::sqrt(1.0 / accel), 1e-6);
+  EXPECT_NEAR(hit.kinetic_before, m * g * p * 0.5, 1e-9);  // the discrete energy is exact
+  EXPECT_NEAR(hit.kinetic_after, 0.0, 1e-12);
+  EXPECT_GE(track.lowest, -0.5 - 1e-12);
+  Vector q(jl.local_size());
+  gather(jl, r.end.q, q);
+  EXPECT_NEAR(jl.coordinate(q), -0.5, 1e-12);  // resting on the stop
+}
+
 // The same pendulum with an elastic stop swings back up: energy at round-off.
 TEST(JointLimits, ElasticStopKeepsTheEnergy) {
   const std::string text = rod_with_stops("", ", limit_restitution: 1.0", true);
