@@ -27,6 +27,7 @@ add_library(hamilton_core
   src/logging.cpp
   src/metrics.cpp
   src/increment_history.cpp
+  src/step_means.cpp
   src/newton.cpp
   src/potential.cpp
   src/redundancy.cpp

@@ -20,6 +20,7 @@
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/reduced_scheme.hpp"
 #include "hamilton/simulation.hpp"
+#include "hamilton/step_means.hpp"
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
 #include "schemes/scheme_factory.hpp"
@@ -185,6 +186,28 @@ std::string model_label(const testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, EveryModel, testing::ValuesIn(every_model()), model_label);
+
+// The augmented step's predictor extrapolates the last two steps' means
+// linearly in time (step_means.hpp): exact for a linear function, whatever
+// the spacing and the direction; the last means alone where the two steps
+// share their midpoint (a step and its reverse) or the reach is too far.
+TEST(StepMeansExtrapolation, LinearInTimeAndGuarded) {
+  const auto f = [](double t) { return 3.0 - 2.0 * t; };
+  StepMeans before;
+  before.valid = true;
+  const double cases[][3] = {{1.0, 1.5, 2.25}, {1.0, 0.6, 0.35}, {2.0, 2.1, 1.9}, {0.0, -0.3, 0.1}};
+  for (const auto& c : cases) {
+    before.midpoint = c[0];
+    const double w = extrapolation_weight(before, c[1], c[2]);
+    EXPECT_NEAR((1.0 + w) * f(c[1]) - w * f(c[0]), f(c[2]), 1e-14) << c[0] << " " << c[1];
+  }
+  before.midpoint = 1.0;
+  EXPECT_EQ(extrapolation_weight(before, 1.0 + 1e-15, 1.2), 0.0);   // a step and its reverse
+  EXPECT_EQ(extrapolation_weight(before, 1.1, 2.0), 0.0);           // 9 spacings beyond: too far
+  EXPECT_NEAR(extrapolation_weight(before, 1.1, 1.8), 7.0, 1e-12);  // 7 spacings: within reach
+  before.valid = false;
+  EXPECT_EQ(extrapolation_weight(before, 1.5, 2.0), 0.0);
+}
 
 TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {
   Model m = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");

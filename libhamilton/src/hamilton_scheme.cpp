@@ -63,6 +63,8 @@ void HamiltonScheme::initialize(const State& s0) {
   y_ = Vector::Zero(size);
   state_ = s0;
   index1_accelerations(system_, state_, accel_, state_.lambda);
+  midpoint_ = s0.t;
+  before_ = {Vector::Zero(accel_.size()), Vector::Zero(state_.lambda.size()), s0.t, false};
   unilateral_lambda_ = Vector::Zero(system_.unilateral_row_count());
   account_ = {};
   meter_ = StepWorkMeter(system_);  // here: forces may be added after finalize()
@@ -93,10 +95,15 @@ StepReport HamiltonScheme::advance(double h) {
   if (!assembler_) throw std::logic_error("HamiltonScheme::advance(): call initialize() first");
   const int n = system_.coordinate_count();
   const int m = system_.constraint_count();
-  // Predictor: a Taylor step with the last acceleration; the last multipliers.
-  y_.head(n) = h * state_.v + (0.5 * h * h) * accel_;
+  // Predictor: a Taylor step, dq = h v1 + (h^2/2) a, with the step's mean
+  // acceleration a and multipliers extrapolated from the last two steps'
+  // (step_means.hpp); the unilateral rows' multipliers as last.
+  const double w = extrapolation_weight(before_, midpoint_, state_.t + 0.5 * h);
+  const double hh = 0.5 * h * h;
+  y_.head(n) = h * state_.v + (hh * (1.0 + w)) * accel_ - (hh * w) * before_.accel;
   for (int r = 0; r < m; ++r)
-    if (const int yr = assembler_->y_row(r); yr >= 0) y_[yr] = (0.5 * h * h) * state_.lambda[r];
+    if (const int yr = assembler_->y_row(r); yr >= 0)
+      y_[yr] = hh * ((1.0 + w) * state_.lambda[r] - w * before_.lambda[r]);
   for (Index r = 0; r < unilateral_lambda_.size(); ++r)
     y_[assembler_->y_row(m + static_cast<int>(r))] = (0.5 * h * h) * unilateral_lambda_[r];
   assembler_->set_step(state_.t, h, state_.q, state_.v);
@@ -112,6 +119,12 @@ StepReport HamiltonScheme::advance(double h) {
     return report;
   }
   const auto dq = y_.head(n);
+  // The last step's means become the step before's (same sizes: no allocation).
+  before_.accel.swap(accel_);
+  before_.lambda = state_.lambda;
+  before_.midpoint = midpoint_;
+  before_.valid = true;
+  midpoint_ = state_.t + 0.5 * h;
   for (int r = 0; r < m; ++r) {
     const int yr = assembler_->y_row(r);
     state_.lambda[r] = yr >= 0 ? (2.0 / (h * h)) * y_[yr] : 0.0;
@@ -123,7 +136,7 @@ StepReport HamiltonScheme::advance(double h) {
     meter_.add_step(state_.q, dq, state_.t, h, state_.lambda, unilateral_lambda_, account_);
   for (Index i = 0; i < n; ++i) {
     const double v2 = 2.0 * dq[i] / h - state_.v[i];
-    accel_[i] = (v2 - state_.v[i]) / h;
+    accel_[i] = (v2 - state_.v[i]) / h;  // over the step before's (swapped out above)
     state_.v[i] = v2;
   }
   state_.q += dq;
@@ -135,6 +148,8 @@ StepReport HamiltonScheme::advance(double h) {
 void HamiltonScheme::save(Checkpoint& c) const {
   c.state = state_;
   c.accel = accel_;
+  c.midpoint = midpoint_;
+  c.before = before_;
   c.carried = unilateral_lambda_;
   c.account = account_;
   c.steps = steps_;
@@ -143,6 +158,8 @@ void HamiltonScheme::save(Checkpoint& c) const {
 void HamiltonScheme::restore(const Checkpoint& c) {
   state_ = c.state;
   accel_ = c.accel;
+  midpoint_ = c.midpoint;
+  before_ = c.before;
   unilateral_lambda_ = c.carried;
   account_ = c.account;
   steps_ = c.steps;

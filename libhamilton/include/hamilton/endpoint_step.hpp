@@ -9,6 +9,7 @@
 #include "hamilton/energy_account.hpp"
 #include "hamilton/increment_history.hpp"
 #include "hamilton/scheme.hpp"
+#include "hamilton/step_means.hpp"
 
 namespace hamilton {
 
@@ -17,6 +18,8 @@ namespace hamilton {
 struct StepCheckpoint {
   State state;
   Vector accel;              ///< the last step's (v2 - v1)/h, for the predictor
+  double midpoint = 0.0;     ///< s, the last step's midpoint (HamiltonScheme)
+  StepMeans before;          ///< the step before the last one (HamiltonScheme's predictor)
   IncrementHistory history;  ///< the last steps' increments, for the predictor (ReducedScheme)
   /// Multipliers the step carries beyond State::lambda: the unilateral rows'
   /// (HamiltonScheme), the eliminated rows' estimate (ReducedScheme).

@@ -22,6 +22,7 @@
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/redundancy.hpp"
+#include "hamilton/step_means.hpp"
 
 namespace hamilton {
 
@@ -94,7 +95,9 @@ class HamiltonScheme final : public EndpointStep {
   const System& system_;
   HamiltonOptions options_;
   State state_;
-  Vector accel_;  ///< last step's (v2 - v1)/h, for the predictor
+  Vector accel_;           ///< last step's (v2 - v1)/h, for the predictor
+  double midpoint_ = 0.0;  ///< s, the last step's midpoint: accel_ and state_.lambda belong to it
+  StepMeans before_;       ///< the step before it, for the predictor (step_means.hpp)
   Vector unilateral_lambda_;
   EnergyAccount account_;  ///< work of the non-conservative elements since initialize()
   StepWorkMeter meter_;
