@@ -35,13 +35,13 @@ for m in "${models[@]}"; do
           --reference-dt 0.00125 --rtols 1e-3,1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10 ;;
     ur5) run ur5 models/urdf/ur5_robot.urdf --duration 1 --dt-range 0.02,0.0005 --reference-dt 0.001 \
            --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9 ;;
-    S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.005,0.000625 \
-          --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 ;;
-    # The 50-rod chain (3.3 ms per endpoint step): three step sizes, and
-    # midpoint left out (it diverges on the chains, docs/accuracy-cost.md).
+    S3) run S3_chain_N10 models/S3_chain_N10.yaml --duration 1 --dt-range 0.01,0.000625 \
+          --reference-dt 0.000625 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8,1e-9,1e-10 ;;
+    # The 50-rod chain (the augmented step 3.5-4.6 ms per step): three step
+    # sizes, and midpoint left out (it diverges on the chains).
     S3_50) run S3_chain_N50 models/S3_chain_N50.yaml --duration 1 --dt-range 0.005,0.00125 \
           --reference-dt 0.00125 --rtols 1e-4,1e-5,1e-6,1e-7,1e-8 \
-          --schemes endpoint,endpoint-o4,endpoint-o6,endpoint-o8,endpoint-adaptive,cvode,cvode-bdf,ida ;;
+          --schemes endpoint,endpoint-o4,endpoint-o6,endpoint-o8,endpoint-adaptive,endpoint-reduced,endpoint-o4-reduced,endpoint-o6-reduced,endpoint-o8-reduced,endpoint-adaptive-reduced,cvode,cvode-bdf,ida ;;
     *) echo "unknown model '$m' (bowl S2 S3 S3_50 S4 ur5)" >&2; exit 2 ;;
   esac
 done
