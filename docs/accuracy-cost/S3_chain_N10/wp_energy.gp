@@ -9,7 +9,7 @@ set output 'wp_energy.png'
 set multiplot layout 1,1 title 'S3_N10: energy error vs cost (lower left is better; exact zeros drawn at 1e-17)'
 set xlabel 'wall time of the stepping (s)'
 set ylabel 'max |dE| (relative energy change)'
-schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 endpoint-adaptive cvode cvode-bdf ida'
-colours = '#9400d3 #cc79a7 #882255 #332288 #117733 #e69f00 #0072b2 #d55e00'
+schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 endpoint-adaptive endpoint-reduced endpoint-o4-reduced endpoint-o6-reduced endpoint-o8-reduced endpoint-adaptive-reduced cvode cvode-bdf ida'
+colours = '#9400d3 #cc79a7 #882255 #332288 #117733 #c77dff #f4a6cf #c06080 #7f73c9 #66c2a5 #e69f00 #0072b2 #d55e00'
 plot for [i=1:words(schemes)] 'wp.dat' index (i-1) using 2:5 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i)
 unset multiplot
