@@ -8,6 +8,9 @@
 // L has a fixed maximum of 24 columns (two rigid bodies): products with it
 // live on the stack, so the per-step evaluations allocate nothing.
 
+#include <array>
+#include <utility>
+
 #include "hamilton/types.hpp"
 
 namespace hamilton {
@@ -21,6 +24,9 @@ struct AffineMap {
   JointMap L;  ///< 3 x local_size
   Vector3 c = Vector3::Zero();
 
+  AffineMap() = default;
+  AffineMap(JointMap L_, const Vector3& c_) : L(std::move(L_)), c(c_) { index_blocks(); }
+
   static AffineMap constant(const Vector3& value, Index local_size) {
     return {JointMap::Zero(3, local_size), value};
   }
@@ -31,14 +37,46 @@ struct AffineMap {
   Vector3 value(const VectorView& q) const { return c + times(q); }
   /// da/dt = L v (c is constant)
   Vector3 rate(const VectorView& v) const { return times(v); }
-  /// L x. The local sizes of one and two rigid bodies (12, 24) take
-  /// fixed-size products: Eigen's product for a run-time size goes through
-  /// its general matrix-vector kernel (a joint damper calls this four times
-  /// per evaluation).
+  /// L x. A map of scaled 3 x 3 identities (index_blocks()) sums a few
+  /// scaled 3-vectors of x; otherwise the local sizes of one and two rigid
+  /// bodies (12, 24) take fixed-size products: Eigen's product for a
+  /// run-time size goes through its general matrix-vector kernel.
   Vector3 times(const VectorView& x) const {
+    if (blocks_ >= 0) {
+      Vector3 out = Vector3::Zero();
+      for (int b = 0; b < blocks_; ++b) out += block_weight_[b] * x.segment<3>(block_column_[b]);
+      return out;
+    }
     if (L.cols() == 24) return fixed<24>(x);
     if (L.cols() == 12) return fixed<12>(x);
     return L.lazyProduct(x);
+  }
+  /// out += L^T y (local_size entries).
+  void add_transpose_times(const Vector3& y, VectorOut out) const {
+    if (blocks_ >= 0) {
+      for (int b = 0; b < blocks_; ++b) out.segment<3>(block_column_[b]) += block_weight_[b] * y;
+      return;
+    }
+    for (Index j = 0; j < L.cols(); ++j) out[j] += L.col(j).dot(y);
+  }
+  /// Finds whether every 3-column block of L is a multiple of the identity
+  /// (a rigid body's point and direction maps are [I, r_1 I, r_2 I, r_3 I]
+  /// and [0, n_1 I, n_2 I, n_3 I], docs/theory.md): times() then reads only
+  /// the non-zero blocks' weights. Call it again after changing L.
+  void index_blocks() {
+    blocks_ = -1;
+    if (L.cols() % 3 != 0 || L.cols() > kMaxJointLocal) return;
+    int n = 0;
+    for (Index j = 0; j < L.cols(); j += 3) {
+      const auto blk = L.middleCols<3>(j);
+      const double w = blk(0, 0);
+      if (!(blk - w * Matrix3::Identity()).isZero(0.0)) return;
+      if (w == 0.0) continue;
+      block_column_[std::size_t(n)] = int(j);
+      block_weight_[std::size_t(n)] = w;
+      ++n;
+    }
+    blocks_ = n;
   }
 
   AffineMap operator-(const AffineMap& other) const { return {L - other.L, c - other.c}; }
@@ -49,6 +87,10 @@ struct AffineMap {
   Vector3 fixed(const VectorView& x) const {
     return Eigen::Map<const Eigen::Matrix<double, 3, N>>(L.data()).lazyProduct(x.head<N>());
   }
+  // L's non-zero blocks, when all are scaled identities: -1 when not.
+  int blocks_ = -1;
+  std::array<int, kMaxJointLocal / 3> block_column_{};
+  std::array<double, kMaxJointLocal / 3> block_weight_{};
 };
 
 }  // namespace hamilton

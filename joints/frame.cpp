@@ -32,9 +32,12 @@ Frame::Frame(const Body* body, const FramePlacement& X_BF, Index offset, Index l
     has_axes_ = false;
   }
   origin_.L.middleCols(offset, n) = body->point_map(X_BF.p_BF);
+  origin_.index_blocks();
   if (!has_axes_) return;
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < 3; ++k) {
     axes_[k].L.middleCols(offset, n) = body->direction_map(X_BF.R_BF.col(k));
+    axes_[k].index_blocks();
+  }
 }
 
 std::string Frame::describe() const {

@@ -25,22 +25,10 @@ class FrameTreeJoint : public TreeJoint {
   FrameTreeJoint(const Frame& F, const Frame& M)
       : F_(F), M_(M), separation_(M.origin() - F.origin()) {}
 
-  /// a(q), in fixed sizes for a joint between two rigid bodies or a rigid
-  /// body and the world (24 or 12 local coordinates): the reduced step
-  /// evaluates the frames several times per Newton iteration, and Eigen's
-  /// dynamic-size product costs more than the 36 or 72 products themselves.
-  static Vector3 value_at(const AffineMap& a, const VectorView& q) {
-    Vector3 out = a.c;
-    if (a.L.cols() == 24 && q.size() == 24)
-      out.noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 24>>(a.L.data()) *
-                       Eigen::Map<const Eigen::Matrix<double, 24, 1>>(q.data());
-    else if (a.L.cols() == 12 && q.size() == 12)
-      out.noalias() += Eigen::Map<const Eigen::Matrix<double, 3, 12>>(a.L.data()) *
-                       Eigen::Map<const Eigen::Matrix<double, 12, 1>>(q.data());
-    else
-      out.noalias() += a.L * q;
-    return out;
-  }
+  /// a(q): a body's frame maps are scaled identities (affine_map.hpp), so
+  /// a few scaled 3-vectors of q; the reduced step evaluates the frames
+  /// several times per Newton iteration.
+  static Vector3 value_at(const AffineMap& a, const VectorView& q) { return a.value(q); }
   /// s = p_M - p_F at local q.
   Vector3 frame_separation(const VectorView& q) const {
     return value_at(M_.origin(), q) - value_at(F_.origin(), q);

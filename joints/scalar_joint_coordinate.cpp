@@ -81,10 +81,10 @@ ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Bilinear::hessian_time
 
 void ScalarJointCoordinate::Bilinear::transpose_times(const Vector3& x, const Vector3& y,
                                                       LocalVector& out) const {
-  // Column by column: La and Lb are 3 rows, so each entry is two 3-term dot
-  // products (a run-time-size product would take Eigen's general kernel).
-  out.resize(a.L.cols());
-  for (Index j = 0; j < out.size(); ++j) out[j] = a.L.col(j).dot(x) + b.L.col(j).dot(y);
+  // By the maps' scaled-identity blocks (affine_map.hpp) where they have them.
+  out.setZero(a.L.cols());
+  a.add_transpose_times(x, out);
+  b.add_transpose_times(y, out);
 }
 
 ScalarJointCoordinate::ScalarJointCoordinate(const Frame& F, const Frame& M,

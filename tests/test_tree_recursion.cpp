@@ -6,6 +6,9 @@
 
 #include <random>
 
+#include "bodies/rigid_body.hpp"
+#include "hamilton/rotation.hpp"
+#include "joints/frame.hpp"
 #include "tree_recursion.hpp"
 
 namespace hamilton {
@@ -119,6 +122,36 @@ TEST(TreeRecursion, FactorizationSolvesTheBorderedMatrix) {
   F.solve(b, s);
   EXPECT_LE((J * s - b).cwiseAbs().maxCoeff(), 1e-11 * b.cwiseAbs().maxCoeff());
   EXPECT_LE((s - J.lu().solve(b)).cwiseAbs().maxCoeff(), 1e-10 * s.cwiseAbs().maxCoeff());
+}
+
+// A frame's maps on a rigid body evaluated by their scaled-identity blocks
+// (affine_map.hpp) against the dense products L q + c and L^T y; a map
+// without that form keeps the dense product.
+TEST(TreeRecursion, FrameMapsByBlocksMatchTheDenseProducts) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const RigidBody body("link", 2.0, Vector3(0.1, -0.2, 0.3), Matrix3::Identity());
+  FramePlacement X;
+  X.p_BF = Vector3(0.4, 0.5, -0.6);
+  X.R_BF = rotation_from_axis_angle(Vector3(1.0, 2.0, 3.0).normalized(), 0.7);
+  for (const Index offset : {Index(0), Index(12)}) {
+    const Frame F(&body, X, offset, 24);
+    const Vector q = Vector::NullaryExpr(24, [&] { return u(rng); });
+    const Vector3 y(u(rng), u(rng), u(rng));
+    std::vector<const AffineMap*> maps{&F.origin()};
+    for (int k = 0; k < 3; ++k) maps.push_back(&F.axis(k));
+    for (const AffineMap* a : maps) {
+      const Vector3 dense = a->L * q + a->c;
+      EXPECT_LE((a->value(q) - dense).cwiseAbs().maxCoeff(), 1e-15 * (1.0 + dense.norm()));
+      Vector t = Vector::Constant(24, 0.5);
+      a->add_transpose_times(y, t);
+      const Vector t_dense = Vector::Constant(24, 0.5) + a->L.transpose() * y;
+      EXPECT_LE((t - t_dense).cwiseAbs().maxCoeff(), 1e-15);
+    }
+  }
+  AffineMap general{JointMap::NullaryExpr(3, 12, [&] { return u(rng); }), Vector3(1.0, 2.0, 3.0)};
+  const Vector q = Vector::NullaryExpr(12, [&] { return u(rng); });
+  EXPECT_LE((general.value(q) - (general.L * q + general.c)).cwiseAbs().maxCoeff(), 1e-14);
 }
 
 }  // namespace
