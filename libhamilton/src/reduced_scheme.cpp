@@ -305,24 +305,34 @@ class ReducedScheme::Plan {
   // midpoint of q1, q2: that of the discrete gradient, as maps()).
   void tangent(const Vector& q, Matrix& W, Matrix& T, const Vector* q1 = nullptr,
                const Vector* q2 = nullptr) const {
-    W.setZero();
-    T.setZero();
     maps(q, scratch_, q1, q2);
+    const Index k = W.cols();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const Node& nd = nodes_[i];
       const Index r = nd.wrow;
       const Index cols = nd.first + nd.count;  // the columns it can depend on
+      // (only the columns it cannot depend on zeroed: the rest is written below)
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
         W.block(r, 0, 3, cols) = W.block(pr, 0, 3, cols);
         W.block(r, 0, 3, cols).noalias() += scratch_.X[i].lazyProduct(W.block(pr + 3, 0, 3, cols));
         W.block(r + 3, 0, 3, cols) = W.block(pr + 3, 0, 3, cols);
+        W.block(r, cols, nd.twist, k - cols).setZero();
+        W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
+      } else {
+        W.middleRows(r, nd.twist).setZero();
+        W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
-      W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       body_block(i, q, Bb_);
-      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM)
-      T.block(nd.offset, 0, nd.coords, cols).noalias() =
-          Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
+      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM;
+      // a rigid body's 12 x 6 in fixed sizes)
+      auto Tb = T.block(nd.offset, 0, nd.coords, cols);
+      if (nd.coords == 12 && nd.twist == 6)
+        Tb.noalias() = Eigen::Map<const Eigen::Matrix<double, 12, 6>>(Bb_.data())
+                           .lazyProduct(W.block(r, 0, 6, cols));
+      else
+        Tb.noalias() = Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
+      T.block(nd.offset, cols, nd.coords, k - cols).setZero();
     }
   }
 
