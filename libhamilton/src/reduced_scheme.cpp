@@ -400,6 +400,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
     H2_.resize(max_local, max_local);
     Tl_.resize(max_local, k_);
     HT_.resize(max_local, k_);
+    Hs_.resize(max_local, max_local);
+    hessian_rows_.resize(std::size_t(max_local));
+    hessian_cols_.resize(std::size_t(max_local));
     q2_.resize(n_);
     qm_.resize(n_);
     vm_.resize(n_);
@@ -1012,12 +1015,26 @@ class ReducedScheme::Problem final : public NewtonProblem {
   void add_hessian(const std::vector<Coupling>& cp, std::size_t e, const std::vector<int>& dofs,
                    const MatrixView& H, double scale) {
     if (tree_) return add_coupling(cp[e], H, scale);
+    // H's non-zero rows and columns only (a joint damper's angle has none on
+    // the bodies' centres, nor on directors its frames' axes do not use).
     const Index kl = Index(dofs.size());
-    auto Tl = Tl_.topRows(kl);
-    for (Index j = 0; j < kl; ++j) Tl.row(j) = T2_.row(dofs[std::size_t(j)]);
-    auto HT = HT_.topRows(kl);
-    HT.noalias() = H * Tl;
-    for (Index j = 0; j < kl; ++j) KT_.row(dofs[std::size_t(j)]) += scale * HT.row(j);
+    Index nr = 0, nc = 0;
+    for (Index j = 0; j < kl; ++j) {
+      if (!H.col(j).isZero(0.0)) hessian_cols_[std::size_t(nc++)] = int(j);
+      if (!H.row(j).isZero(0.0)) hessian_rows_[std::size_t(nr++)] = int(j);
+    }
+    if (nr == 0) return;
+    auto Tl = Tl_.topRows(nc);
+    auto Hs = Hs_.topLeftCorner(nr, nc);
+    for (Index b = 0; b < nc; ++b) {
+      const int j = hessian_cols_[std::size_t(b)];
+      Tl.row(b) = T2_.row(dofs[std::size_t(j)]);
+      for (Index a = 0; a < nr; ++a) Hs(a, b) = H(hessian_rows_[std::size_t(a)], j);
+    }
+    auto HT = HT_.topRows(nr);
+    HT.noalias() = Hs * Tl;
+    for (Index a = 0; a < nr; ++a)
+      KT_.row(dofs[std::size_t(hessian_rows_[std::size_t(a)])]) += scale * HT.row(a);
   }
 
   // The bodies' mass matrices by their non-zeros: entries of each row
@@ -1045,7 +1062,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
   const Vector* q1_ = nullptr;
   const Vector* v1_ = nullptr;
   Vector a_, b_, c_, mu_, g_;
-  Matrix Gd_, G_, H_, H2_, Tl_, HT_;
+  Matrix Gd_, G_, H_, H2_, Tl_, HT_, Hs_;
+  std::vector<int> hessian_rows_, hessian_cols_;  // add_hessian()'s non-zero rows, columns
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Matrix Wm_, W2_, Tm_, T2_, KT_;
   Vector lambda_E_;
