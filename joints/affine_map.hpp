@@ -79,6 +79,24 @@ struct AffineMap {
     blocks_ = n;
   }
 
+  /// H += scale (L^T M + M^T L) for this map's L and b's M: the constant
+  /// Hessian of a(q) . b(q), by blocks when both have them.
+  void add_product_hessian(const AffineMap& b, double scale, MatrixOut H) const {
+    if (blocks_ < 0 || b.blocks_ < 0) {
+      H.noalias() += scale * (L.transpose() * b.L + b.L.transpose() * L);
+      return;
+    }
+    for (int i = 0; i < blocks_; ++i)
+      for (int j = 0; j < b.blocks_; ++j) {
+        const double w = scale * block_weight_[i] * b.block_weight_[j];
+        const int ci = block_column_[i], cj = b.block_column_[j];
+        for (int d = 0; d < 3; ++d) {
+          H(ci + d, cj + d) += w;
+          H(cj + d, ci + d) += w;
+        }
+      }
+  }
+
   AffineMap operator-(const AffineMap& other) const { return {L - other.L, c - other.c}; }
   AffineMap operator+(const AffineMap& other) const { return {L + other.L, c + other.c}; }
 

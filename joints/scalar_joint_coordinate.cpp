@@ -52,10 +52,7 @@ Matrix2 atan2_hessian(const Vector2& p) {
 
 ScalarJointCoordinate::Bilinear ScalarJointCoordinate::bilinear(const AffineMap& a,
                                                                 const AffineMap& b) {
-  Bilinear out{a, b, LocalMatrix()};
-  out.H = a.L.transpose() * b.L;
-  out.H += b.L.transpose() * a.L;
-  return out;
+  return Bilinear{a, b};
 }
 
 ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Bilinear::gradient(
@@ -159,17 +156,19 @@ ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Expansion::hessian_tim
 
 void ScalarJointCoordinate::Expansion::add_hessian(double scale, MatrixOut H) const {
   if (!of_->is_angle()) {
-    H += scale * of_->c_.H;
+    of_->c_.a.add_product_hessian(of_->c_.b, scale, H);
     return;
   }
-  // J_pi^T (d2f) J_pi + f_c H_c + f_s H_s, in one pass over H's columns:
-  // column j of the first term is gc (d2f J_pi)_c,j + gs (d2f J_pi)_s,j.
-  const double kc = scale * f_c_, ks = scale * f_s_;
+  // J_pi^T (d2f) J_pi + f_c H_c + f_s H_s: column j of the first term is
+  // gc (d2f J_pi)_c,j + gs (d2f J_pi)_s,j; H_c and H_s by the frames' maps'
+  // blocks (affine_map.hpp), mostly zero.
   for (Index j = 0; j < H.cols(); ++j) {
     const double uc = scale * (h_cc_ * gc_[j] + h_cs_ * gs_[j]);
     const double us = scale * (h_cs_ * gc_[j] + h_ss_ * gs_[j]);
-    H.col(j) += uc * gc_ + us * gs_ + kc * of_->c_.H.col(j) + ks * of_->s_.H.col(j);
+    H.col(j) += uc * gc_ + us * gs_;
   }
+  of_->c_.a.add_product_hessian(of_->c_.b, scale * f_c_, H);
+  of_->s_.a.add_product_hessian(of_->s_.b, scale * f_s_, H);
 }
 
 void ScalarJointCoordinate::gradient(const VectorView& q, VectorOut out) const {
@@ -202,7 +201,7 @@ void ScalarJointCoordinate::add_discrete_gradient_derivative(const VectorView& q
                                                              const VectorView& q2, double scale,
                                                              MatrixOut H) const {
   if (!is_angle()) {
-    H += (0.5 * scale) * c_.H;
+    c_.a.add_product_hessian(c_.b, 0.5 * scale, H);
     return;
   }
   // Gd = J_pi(qm)^T g_pi(pi1, pi2):
@@ -223,7 +222,8 @@ void ScalarJointCoordinate::add_discrete_gradient_derivative(const VectorView& q
   H.noalias() += (scale * dg(0, 1)) * gc_m * gs_2.transpose();
   H.noalias() += (scale * dg(1, 0)) * gs_m * gc_2.transpose();
   H.noalias() += (scale * dg(1, 1)) * gs_m * gs_2.transpose();
-  H += (0.5 * scale * g[0]) * c_.H + (0.5 * scale * g[1]) * s_.H;
+  c_.a.add_product_hessian(c_.b, 0.5 * scale * g[0], H);
+  s_.a.add_product_hessian(s_.b, 0.5 * scale * g[1], H);
 }
 
 }  // namespace hamilton

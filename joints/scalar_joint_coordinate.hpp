@@ -108,10 +108,10 @@ class ScalarJointCoordinate {
                                         MatrixOut H) const;
 
  private:
-  /// a . b with a, b affine in q: value, gradient b^T La + a^T Lb, constant Hessian.
+  /// a . b with a, b affine in q: value, gradient b^T La + a^T Lb; its
+  /// constant Hessian La^T Lb + Lb^T La is a.add_product_hessian(b).
   struct Bilinear {
     AffineMap a, b;
-    LocalMatrix H;
     double value(const VectorView& q) const { return a.value(q).dot(b.value(q)); }
     LocalVector gradient(const VectorView& q) const;
     /// value and gradient from one evaluation of a and b.

@@ -125,8 +125,8 @@ TEST(TreeRecursion, FactorizationSolvesTheBorderedMatrix) {
 }
 
 // A frame's maps on a rigid body evaluated by their scaled-identity blocks
-// (affine_map.hpp) against the dense products L q + c and L^T y; a map
-// without that form keeps the dense product.
+// (affine_map.hpp) against the dense products L q + c, L^T y and
+// L^T M + M^T L; a map without that form keeps the dense product.
 TEST(TreeRecursion, FrameMapsByBlocksMatchTheDenseProducts) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -149,6 +149,16 @@ TEST(TreeRecursion, FrameMapsByBlocksMatchTheDenseProducts) {
       EXPECT_LE((t - t_dense).cwiseAbs().maxCoeff(), 1e-15);
     }
   }
+  // The constant Hessian of a . b by blocks: a frame on each of two bodies.
+  const Frame F(&body, X, 0, 24), M(&body, FramePlacement{}, 12, 24);
+  for (const AffineMap* a : {&F.origin(), &F.axis(1)})
+    for (const AffineMap* b : {&M.origin(), &M.axis(2)}) {
+      Matrix H = Matrix::Constant(24, 24, 0.25);
+      a->add_product_hessian(*b, -1.5, H);
+      const Matrix H_dense = Matrix::Constant(24, 24, 0.25) -
+                             1.5 * (a->L.transpose() * b->L + b->L.transpose() * a->L);
+      EXPECT_LE((H - H_dense).cwiseAbs().maxCoeff(), 1e-15);
+    }
   AffineMap general{JointMap::NullaryExpr(3, 12, [&] { return u(rng); }), Vector3(1.0, 2.0, 3.0)};
   const Vector q = Vector::NullaryExpr(12, [&] { return u(rng); });
   EXPECT_LE((general.value(q) - (general.L * q + general.c)).cwiseAbs().maxCoeff(), 1e-14);
