@@ -305,24 +305,34 @@ class ReducedScheme::Plan {
   // midpoint of q1, q2: that of the discrete gradient, as maps()).
   void tangent(const Vector& q, Matrix& W, Matrix& T, const Vector* q1 = nullptr,
                const Vector* q2 = nullptr) const {
-    W.setZero();
-    T.setZero();
     maps(q, scratch_, q1, q2);
+    const Index k = W.cols();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const Node& nd = nodes_[i];
       const Index r = nd.wrow;
       const Index cols = nd.first + nd.count;  // the columns it can depend on
+      // (only the columns it cannot depend on zeroed: the rest is written below)
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
         W.block(r, 0, 3, cols) = W.block(pr, 0, 3, cols);
         W.block(r, 0, 3, cols).noalias() += scratch_.X[i].lazyProduct(W.block(pr + 3, 0, 3, cols));
         W.block(r + 3, 0, 3, cols) = W.block(pr + 3, 0, 3, cols);
+        W.block(r, cols, nd.twist, k - cols).setZero();
+        W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
+      } else {
+        W.middleRows(r, nd.twist).setZero();
+        W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
-      W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       body_block(i, q, Bb_);
-      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM)
-      T.block(nd.offset, 0, nd.coords, cols).noalias() =
-          Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
+      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM;
+      // a rigid body's 12 x 6 in fixed sizes)
+      auto Tb = T.block(nd.offset, 0, nd.coords, cols);
+      if (nd.coords == 12 && nd.twist == 6)
+        Tb.noalias() = Eigen::Map<const Eigen::Matrix<double, 12, 6>>(Bb_.data())
+                           .lazyProduct(W.block(r, 0, 6, cols));
+      else
+        Tb.noalias() = Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
+      T.block(nd.offset, cols, nd.coords, k - cols).setZero();
     }
   }
 
@@ -390,6 +400,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
     H2_.resize(max_local, max_local);
     Tl_.resize(max_local, k_);
     HT_.resize(max_local, k_);
+    Hs_.resize(max_local, max_local);
+    hessian_rows_.resize(std::size_t(max_local));
+    hessian_cols_.resize(std::size_t(max_local));
     q2_.resize(n_);
     qm_.resize(n_);
     vm_.resize(n_);
@@ -1002,12 +1015,26 @@ class ReducedScheme::Problem final : public NewtonProblem {
   void add_hessian(const std::vector<Coupling>& cp, std::size_t e, const std::vector<int>& dofs,
                    const MatrixView& H, double scale) {
     if (tree_) return add_coupling(cp[e], H, scale);
+    // H's non-zero rows and columns only (a joint damper's angle has none on
+    // the bodies' centres, nor on directors its frames' axes do not use).
     const Index kl = Index(dofs.size());
-    auto Tl = Tl_.topRows(kl);
-    for (Index j = 0; j < kl; ++j) Tl.row(j) = T2_.row(dofs[std::size_t(j)]);
-    auto HT = HT_.topRows(kl);
-    HT.noalias() = H * Tl;
-    for (Index j = 0; j < kl; ++j) KT_.row(dofs[std::size_t(j)]) += scale * HT.row(j);
+    Index nr = 0, nc = 0;
+    for (Index j = 0; j < kl; ++j) {
+      if (!H.col(j).isZero(0.0)) hessian_cols_[std::size_t(nc++)] = int(j);
+      if (!H.row(j).isZero(0.0)) hessian_rows_[std::size_t(nr++)] = int(j);
+    }
+    if (nr == 0) return;
+    auto Tl = Tl_.topRows(nc);
+    auto Hs = Hs_.topLeftCorner(nr, nc);
+    for (Index b = 0; b < nc; ++b) {
+      const int j = hessian_cols_[std::size_t(b)];
+      Tl.row(b) = T2_.row(dofs[std::size_t(j)]);
+      for (Index a = 0; a < nr; ++a) Hs(a, b) = H(hessian_rows_[std::size_t(a)], j);
+    }
+    auto HT = HT_.topRows(nr);
+    HT.noalias() = Hs * Tl;
+    for (Index a = 0; a < nr; ++a)
+      KT_.row(dofs[std::size_t(hessian_rows_[std::size_t(a)])]) += scale * HT.row(a);
   }
 
   // The bodies' mass matrices by their non-zeros: entries of each row
@@ -1035,7 +1062,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
   const Vector* q1_ = nullptr;
   const Vector* v1_ = nullptr;
   Vector a_, b_, c_, mu_, g_;
-  Matrix Gd_, G_, H_, H2_, Tl_, HT_;
+  Matrix Gd_, G_, H_, H2_, Tl_, HT_, Hs_;
+  std::vector<int> hessian_rows_, hessian_cols_;  // add_hessian()'s non-zero rows, columns
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Matrix Wm_, W2_, Tm_, T2_, KT_;
   Vector lambda_E_;
