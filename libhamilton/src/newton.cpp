@@ -113,14 +113,18 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
   // Jacobian is refreshed at the iterate where it does not. Near the
   // solution a chord step converges about as fast as a Newton step (the
   // matrix changed by the small increments since), at a residual's cost.
-  // With reuse_jacobian the factorization also carries over from the last solve.
+  // With reuse_jacobian the factorization also carries over from the last
+  // solve, held to carried_rate until its first refresh.
   bool have_matrix = options.reuse_jacobian && J.factorized();
+  bool carried = have_matrix;
+  const double carried_rate = options.carried_rate > 0 ? options.carried_rate : options.reuse_rate;
   for (int it = 0; it < options.max_iterations; ++it) {
     bool fresh = !have_matrix;
     evaluate(problem, fresh ? &J : nullptr, y, timed);
     double res = normalised_residual(R_, S_, &result.worst_row);
     bool roundoff = at_roundoff(res);
-    if (!fresh && !roundoff && !(res <= options.reuse_rate * previous)) {
+    const double rate = carried ? carried_rate : options.reuse_rate;
+    if (!fresh && !roundoff && !(res <= rate * previous)) {
       fresh = true;  // converging too slowly (or not at all) on the old matrix
       evaluate(problem, &J, y, timed);
       res = normalised_residual(R_, S_, &result.worst_row);
@@ -139,6 +143,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     const double contraction = it > 0 ? res / previous : 0.0;  // of the last step
     previous = res;
     if (fresh) {
+      ++result.jacobian_evaluations;
+      carried = false;
       const FactorStatus fs = factorize_and_solve(J, timed);
       if (fs != FactorStatus::Ok) {
         result.status =
@@ -171,8 +177,12 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     const bool polish_reaches_roundoff = roundoff || res * contraction <= eps64;
     if ((res <= options.residual_tolerance || roundoff) &&
         (inc <= options.increment_tolerance || roundoff) && polish_reaches_roundoff) {
+      // The step just taken, shrinking the residual as the last did, already
+      // left it at one eps (64 times below where a polish may start): the
+      // polish would move y by round-off.
+      const bool settled = options.skip_settled_polish && it > 0 && res * contraction <= eps64 / 64;
       // The polish is a linear solve too: it stays within max_iterations.
-      if (options.polish && result.iterations < options.max_iterations) {
+      if (options.polish && !settled && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.
         evaluate(problem, nullptr, y, timed);
         linear_solve(J, timed);

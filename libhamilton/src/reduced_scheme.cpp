@@ -1198,6 +1198,8 @@ void ReducedScheme::initialize(const State& s0) {
   }
   tree_ = tree;
   newton_ = NewtonSolver(size);
+  matrix_h_ = kNoMatrix;
+  carrying_ = options_.carry_factorization;
   y_ = Vector::Zero(size);
   rhs_ = Vector::Zero(n);
   u_ = Vector::Zero(k);
@@ -1259,6 +1261,7 @@ void ReducedScheme::newton_matrix(double h, const Vector& y, Matrix& J, Vector& 
   J_->set_zero();
   problem_->evaluate(y, R, S, J_.get());
   J = J_->to_dense();
+  matrix_h_ = kNoMatrix;  // J_ now holds this matrix, not its factorization
 }
 
 StepReport ReducedScheme::advance(double h) {
@@ -1268,7 +1271,29 @@ StepReport ReducedScheme::advance(double h) {
   Problem& P = *problem_;
   predict(h);
   const auto& cut = P.cut_rows();
-  const NewtonResult nr = newton_.solve(P, *J_, y_, options_.newton);
+  // The factorization is carried over from the last step only where that
+  // step had the same size (a composed step's sub-steps change size and
+  // sign), and by default only while it converges as a fresh one does: the
+  // first carried matrix that needs a refresh ends the carrying (until
+  // initialize()). newton.reuse_jacobian carries it at reuse_rate throughout.
+  NewtonOptions newton = options_.newton;
+  const bool carried_on_trial = carrying_ && !options_.newton.reuse_jacobian;
+  newton.reuse_jacobian = h == matrix_h_ && (options_.newton.reuse_jacobian || carrying_);
+  if (carried_on_trial) newton.carried_rate = kCarriedRate;
+  newton.skip_settled_polish = options_.skip_settled_polish;
+  NewtonResult nr = newton_.solve(P, *J_, y_, newton);
+  const bool converged = nr.status == NewtonStatus::Converged;
+  if (carried_on_trial && newton.reuse_jacobian && (nr.jacobian_evaluations > 0 || !converged))
+    carrying_ = false;
+  if (!converged && newton.reuse_jacobian) {
+    // A carried matrix that failed the step: again from the predictor, fresh.
+    const int spent = nr.iterations;
+    predict(h);
+    newton.reuse_jacobian = false;
+    nr = newton_.solve(P, *J_, y_, newton);
+    nr.iterations += spent;
+  }
+  matrix_h_ = J_->factorized() ? h : kNoMatrix;
   StepReport report = newton_step_report(nr);
   if (!report.ok()) {
     if (nr.worst_row >= k)
@@ -1333,6 +1358,7 @@ void ReducedScheme::restore(const StepCheckpoint& c) {
   problem_->eliminated_multipliers() = c.carried;
   account_ = c.account;
   steps_ = c.steps;
+  matrix_h_ = kNoMatrix;  // factorized at a state the step no longer starts from
 }
 
 }  // namespace hamilton

@@ -30,13 +30,20 @@ struct NewtonOptions {
   double residual_tolerance = 1e-10;  ///< on |R_i| / (term size of row i)
   double increment_tolerance = 1e-9;  ///< on |dy_i| / (|y_i| + increment floor)
   bool polish = true;                 ///< one extra step after convergence
-  double divergence_factor = 1e8;     ///< residual growth over the best seen
+  /// No polish where the converged step, shrinking the residual by the
+  /// ratio the step before it did, leaves it at one eps (the polish would
+  /// move y by round-off): one residual evaluation and solve fewer.
+  bool skip_settled_polish = false;
+  double divergence_factor = 1e8;  ///< residual growth over the best seen
   /// Keep the last solve's factorization for the next solve too (within a
   /// solve it is always kept while iterations shrink the residual by at
   /// least `reuse_rate`; refactorized at the current iterate when not). The
   /// convergence test is unchanged, so the residual still reaches tolerance.
   bool reuse_jacobian = false;
   double reuse_rate = 0.1;  ///< required residual reduction per chord step
+  /// The same for a factorization carried from an earlier solve, until its
+  /// first refresh (<= 0: reuse_rate).
+  double carried_rate = 0.0;
   /// The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
   /// chooses by size.
   LinearSolver linear_solver = LinearSolver::Auto;
@@ -60,6 +67,7 @@ struct NewtonProfile {
 struct NewtonResult {
   NewtonStatus status = NewtonStatus::Converged;  ///< how it ended
   int iterations = 0;                             ///< linear solves
+  int jacobian_evaluations = 0;                   ///< 0: a carried factorization served
   double residual = 0.0;                          ///< final normalised residual
   int worst_row = -1;                             ///< row with the largest normalised residual
 };

@@ -24,6 +24,7 @@
 // (ReducedOptions::exact_jacobian; docs/performance.md measures both).
 
 #include <Eigen/Cholesky>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -47,6 +48,18 @@ struct ReducedOptions {
   /// drops the dP/dq terms: more iterations, the same solution, and no
   /// recovery unless asked for, 1.1-2.6x faster per step (docs/performance.md).
   bool exact_jacobian = false;
+  /// Newton's polish left out where the converged step already leaves the
+  /// residual at one eps (NewtonOptions::skip_settled_polish): one residual
+  /// evaluation fewer on most steps, the invariants at round-off either way
+  /// (docs/performance.md).
+  bool skip_settled_polish = true;
+  /// Newton's factorization kept for the next step of the same size while
+  /// the kept matrix's first step shrinks the residual as a fresh matrix's
+  /// does (by ReducedScheme::kCarriedRate); the first that does not is
+  /// refreshed there and ends the carrying (until initialize()).
+  /// Pays where a Jacobian costs more than the chord steps it spares (S1:
+  /// no Jacobian per step; docs/performance.md).
+  bool carry_factorization = true;
   /// Newton's matrix and the null-space products along the tree, in
   /// O(bodies) (docs/theory.md): from `recursive_minimum` tree increments on;
   /// below, or with `recursive` false, formed densely (a small tree's dense
@@ -140,6 +153,18 @@ class ReducedScheme final : public EndpointStep {
   IncrementHistory history_;  // the last steps' tree increments, for the predictor
   long steps_ = 0;
   bool tree_ = false;
+  // The step size J_'s factorization was made for (kNoMatrix, equal to no
+  // step size: none to keep).
+  static constexpr double kNoMatrix = std::numeric_limits<double>::quiet_NaN();
+  double matrix_h_ = kNoMatrix;
+  bool carrying_ = false;  // ReducedOptions::carry_factorization, until a carried matrix fails
+
+ public:
+  /// The contraction a carried factorization's first chord step must reach:
+  /// a fresh matrix's first step from the predictor measured 1e-5 to 1e-9,
+  /// and above 1e-4 the predictor's residual (1e-8 to 1e-5) needs one more
+  /// chord step than the fresh matrix does.
+  static constexpr double kCarriedRate = 1e-4;
   // The predictor's least squares on the tangent.
   Matrix work_W_, work_T_, N_;
   Eigen::LDLT<Matrix> ldlt_;
