@@ -103,10 +103,12 @@ namespace {
 
 // The reduced step, dense and along the tree (a tree with a cut loop: the
 // four-bar; a tree: the UR5; the bowl's free particle with its surface row;
-// the spring chain's particles, coupled across the tree: the border).
+// the spring chain's particles, coupled across the tree: the border; the
+// pendulum, whose factorization carries from step to step).
 TEST(NoAllocation, ReducedSteps) {
-  for (const char* file : {"/S4_fourbar.yaml", "/urdf/ur5_robot.urdf", "/bowl.yaml",
-                           "/spring_mass_damper_chain.yaml", "/panda_dampers.yaml"}) {
+  for (const char* file :
+       {"/S4_fourbar.yaml", "/urdf/ur5_robot.urdf", "/bowl.yaml", "/spring_mass_damper_chain.yaml",
+        "/panda_dampers.yaml", "/S1_pendulum.yaml"}) {
     Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + file);
     for (bool multipliers : {false, true})
       for (bool tree : {false, true}) {
@@ -120,6 +122,23 @@ TEST(NoAllocation, ReducedSteps) {
             << file << (multipliers ? " with multipliers" : "") << (tree ? " along the tree" : "");
         EXPECT_EQ(scheme.along_tree(), tree) << file;
       }
+  }
+}
+
+// The reduced step's retry with a fresh matrix where a carried one failed
+// (never refreshed, too few iterations for its chord steps).
+TEST(NoAllocation, ReducedStepRetriedFresh) {
+  Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + "/S2_double_pendulum.yaml");
+  for (bool tree : {false, true}) {
+    ReducedOptions o;
+    o.recursive = tree;
+    o.recursive_minimum = 0;
+    o.newton.reuse_jacobian = true;
+    o.newton.reuse_rate = 1e9;
+    o.newton.max_iterations = 3;
+    ReducedScheme scheme(m.system, o);
+    EXPECT_EQ(allocations_during_steps(scheme, m.initial.state, 1e-3, 200), 0) << tree;
+    EXPECT_GT(scheme.newton_profile().solves, 3 * 200) << "the failed tries";
   }
 }
 

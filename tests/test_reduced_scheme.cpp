@@ -270,7 +270,10 @@ INSTANTIATE_TEST_SUITE_P(
 // Newton on the reduced rows with the dP/dq terms dropped (K alone): it
 // converges, but more slowly, and its polish leaves the step short of
 // round-off, so the energy drifts (docs/theory.md, reduced unknowns: Newton).
+// The pendulum's steps end after one chord step with either matrix (its
+// residual then settled at one eps): as many solves, not more.
 TEST(ReducedNewton, DroppedTermsCostIterationsAndExactness) {
+  long exact_total = 0, dropped_total = 0;
   for (const char* file : {"/S1_pendulum.yaml", "/S2_double_pendulum.yaml", "/S4_fourbar.yaml"}) {
     const std::string path = std::string(HAMILTON_MODELS_DIR) + file;
     const Compared exact = compare(path, 1000, 1e-3, true);
@@ -278,9 +281,12 @@ TEST(ReducedNewton, DroppedTermsCostIterationsAndExactness) {
     std::printf("%s: iterations exact %ld, dropped %ld; dE exact %.2e, dropped %.2e\n", file,
                 exact.iterations_reduced, dropped.iterations_reduced, exact.energy_reduced,
                 dropped.energy_reduced);
-    EXPECT_LT(exact.iterations_reduced, dropped.iterations_reduced) << file;
+    EXPECT_LE(exact.iterations_reduced, dropped.iterations_reduced) << file;
     EXPECT_LE(exact.energy_reduced, 1e-13) << file;
+    exact_total += exact.iterations_reduced;
+    dropped_total += dropped.iterations_reduced;
   }
+  EXPECT_LT(exact_total, dropped_total);
 }
 
 // A robot at rest without gravity: every term of the step is round-off.
@@ -338,6 +344,119 @@ TEST(ReducedNewton, PendulumThroughTheWorldOrigin) {
   Vector shifted = run(1);
   shifted[2] -= 1.0;
   EXPECT_LE((at_origin - shifted).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
+}  // namespace hamilton
+
+namespace hamilton {
+namespace {
+
+// The reduced step's Newton policy (ReducedOptions: the polish left out
+// where the last step settled the residual, the factorization carried
+// across steps of equal size) against full Newton (a fresh Jacobian every
+// iteration, every solve polished): the same steps, invariants (energy
+// balance, constraints) at round-off.
+struct PolicyRun {
+  double size = 0, dE = 0, g = 0;
+  long iterations = 0, jacobians = 0, steps = 0;
+  std::vector<Vector> q;
+};
+
+PolicyRun run_policy(const Model& m, const ReducedOptions& o, int steps, double h) {
+  ReducedScheme s(m.system, o);
+  s.initialize(m.initial.state);
+  const double E0 = m.system.energy(m.initial.state.q, m.initial.state.v);
+  const double scale = m.simulation.energy_scale > 0 ? m.simulation.energy_scale : std::abs(E0);
+  Vector g(m.system.constraint_count());
+  PolicyRun r;
+  for (int k = 0; k < steps; ++k) {
+    const StepReport rep = s.advance(h);
+    EXPECT_TRUE(rep.ok()) << "step " << k << ": " << rep.reason;
+    if (!rep.ok()) break;
+    r.iterations += rep.newton_iterations;
+    const State& st = s.state();
+    r.q.push_back(st.q);
+    r.size = std::max(r.size, st.q.cwiseAbs().maxCoeff());
+    // The balance: energy lost to the dampers (the Panda's) is booked.
+    const EnergyAccount& w = *s.energy_account();
+    const double balance = m.system.energy(st.q, st.v) - E0 + w.dissipated - w.supplied;
+    r.dE = std::max(r.dE, std::abs(balance) / scale);
+    m.system.constraints(st.q, st.t, g);
+    if (g.size() > 0) r.g = std::max(r.g, g.cwiseAbs().maxCoeff());
+  }
+  r.jacobians = s.newton_profile().jacobian_evaluations;
+  r.steps = s.internal_steps();
+  return r;
+}
+
+ReducedOptions full_newton() {
+  ReducedOptions o;
+  o.newton.reuse_rate = 0.0;  // a fresh Jacobian at every iterate
+  o.skip_settled_polish = false;
+  o.carry_factorization = false;
+  return o;
+}
+
+TEST(ReducedNewtonPolicy, SameStepsAsFullNewton) {
+  for (const char* file : {"/S1_pendulum.yaml", "/S2_double_pendulum.yaml", "/S4_fourbar.yaml",
+                           "/S3_chain_N10.yaml", "/urdf/ur5_robot.urdf", "/urdf/panda.urdf"}) {
+    const Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + file);
+    const PolicyRun full = run_policy(m, full_newton(), 300, 1e-3);
+    const PolicyRun policy = run_policy(m, ReducedOptions{}, 300, 1e-3);
+    ASSERT_EQ(full.q.size(), policy.q.size()) << file;
+    double dq = 0.0;
+    for (std::size_t k = 0; k < full.q.size(); ++k)
+      dq = std::max(dq, (full.q[k] - policy.q[k]).cwiseAbs().maxCoeff());
+    std::printf(
+        "%s: |dq| %.2e of %.2f; dE %.2e / %.2e, |g| %.2e / %.2e; per step: solves %.2f / "
+        "%.2f, Jacobians %.3f / %.3f (full / policy)\n",
+        file, dq, full.size, full.dE, policy.dE, full.g, policy.g,
+        double(full.iterations) / double(full.steps),
+        double(policy.iterations) / double(policy.steps),
+        double(full.jacobians) / double(full.steps),
+        double(policy.jacobians) / double(policy.steps));
+    EXPECT_LE(dq, 1e-12 * full.size) << file;
+    EXPECT_LE(policy.dE, 1e-13) << file;
+    EXPECT_LE(policy.g, 1e-14) << file;
+    EXPECT_LT(policy.iterations, full.iterations) << file;
+    EXPECT_LT(policy.jacobians, full.jacobians) << file;
+  }
+}
+
+// The pendulum's matrix carries from step to step (its first chord step
+// shrinks the residual as a fresh matrix's does): no Jacobian after the
+// first step. Steps that change size (and sign), as a composed step's
+// sub-steps do, carry nothing.
+TEST(ReducedNewtonPolicy, CarriedOnlyAtEqualStepSize) {
+  const Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + "/S1_pendulum.yaml");
+  const PolicyRun equal = run_policy(m, ReducedOptions{}, 500, 1e-3);
+  EXPECT_LE(equal.jacobians, 2) << "of " << equal.steps << " steps";
+  ReducedScheme s(m.system, ReducedOptions{});
+  s.initialize(m.initial.state);
+  for (int k = 0; k < 100; ++k)
+    for (double h : {1e-3, -0.7e-3}) ASSERT_TRUE(s.advance(h).ok());
+  EXPECT_EQ(s.newton_profile().jacobian_evaluations, 200);
+}
+
+// A carried matrix that fails the step (here: not allowed to refresh, and
+// too few iterations for its chord steps) is retried from the predictor with
+// a fresh one: every step passes, with the steps of full Newton.
+TEST(ReducedNewtonPolicy, FailedCarriedMatrixRetriedFresh) {
+  const Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + "/S2_double_pendulum.yaml");
+  ReducedOptions o;
+  o.newton.reuse_jacobian = true;
+  o.newton.reuse_rate = 1e9;
+  o.newton.max_iterations = 3;
+  const PolicyRun stale = run_policy(m, o, 200, 1e-3);
+  const PolicyRun full = run_policy(m, full_newton(), 200, 1e-3);
+  ASSERT_EQ(stale.q.size(), 200u);
+  double dq = 0.0;
+  for (std::size_t k = 0; k < full.q.size(); ++k)
+    dq = std::max(dq, (full.q[k] - stale.q[k]).cwiseAbs().maxCoeff());
+  EXPECT_LE(dq, 1e-12 * full.size);
+  // More linear solves than one solve may take: the failed tries count.
+  EXPECT_GT(stale.iterations, 3 * 200);
 }
 
 }  // namespace
