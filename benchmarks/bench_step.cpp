@@ -252,6 +252,14 @@ const char* const kFormulationModels[] = {
     "S1_pendulum.yaml",   "S2_double_pendulum.yaml", "S4_fourbar.yaml", "S3_chain_N10.yaml",
     "S3_chain_N200.yaml", "urdf/ur5_robot.urdf",     "urdf/panda.urdf"};
 
+// Jacobian and residual-only evaluations per step over the scheme's steps
+// since its last initialize() (the last run).
+void newton_work_counters(benchmark::State& st, const hamilton::NewtonProfile& p, long steps) {
+  const double n = steps > 0 ? double(steps) : 1.0;
+  st.counters["jacobians_per_step"] = double(p.jacobian_evaluations) / n;
+  st.counters["residuals_per_step"] = double(p.residual_evaluations) / n;
+}
+
 // range(0): the model; range(1): 0 augmented, 1 reduced with Newton's
 // matrix formed densely, 2 reduced along the tree (tree_recursion.hpp), 3
 // reduced as `auto` would run it (the default options). No multipliers
@@ -276,13 +284,44 @@ void BM_Formulation(benchmark::State& st) {
     scheme = std::make_unique<hamilton::ReducedScheme>(model.system, o);
   }
   step_until_done(st, model, *scheme);
-  if (const auto* r = dynamic_cast<const hamilton::ReducedScheme*>(scheme.get()))
+  if (const auto* r = dynamic_cast<const hamilton::ReducedScheme*>(scheme.get())) {
     st.counters["unknowns"] = r->unknown_count();
+    newton_work_counters(st, r->newton_profile(), r->internal_steps());
+  }
   if (const auto* a = dynamic_cast<const HamiltonScheme*>(scheme.get()))
     st.counters["unknowns"] = a->unknown_count();
 }
 BENCHMARK(BM_Formulation)
     ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMicrosecond);
+
+// The reduced step's Newton policies on the same scenes (default options
+// otherwise). range(0): the model; range(1): 0 the default, 1 every solve
+// polished and nothing carried across steps (the default before
+// ReducedOptions::skip_settled_polish and carry_factorization), 2 full
+// Newton (besides, a fresh Jacobian at every iterate: reuse_rate 0), 3 the
+// factorization kept across steps while it shrinks the residual tenfold
+// (reuse_jacobian), 4 the exact Jacobian (the dP/dq terms).
+void BM_ReducedNewton(benchmark::State& st) {
+  const char* file = kFormulationModels[st.range(0)];
+  static const char* const kPolicy[] = {"default", "polished, none carried", "full Newton",
+                                        "kept across steps", "exact Jacobian"};
+  st.SetLabel(std::string(file) + " " + kPolicy[st.range(1)]);
+  hamilton::ReducedOptions o;
+  o.recover_multipliers = false;
+  if (st.range(1) == 1 || st.range(1) == 2) {
+    o.skip_settled_polish = false;
+    o.carry_factorization = false;
+  }
+  if (st.range(1) == 2) o.newton.reuse_rate = 0.0;
+  if (st.range(1) == 3) o.newton.reuse_jacobian = true;
+  if (st.range(1) == 4) o.exact_jacobian = true;
+  hamilton::ReducedScheme scheme(model_named(file).system, o);
+  step_until_done(st, model_named(file), scheme);
+  newton_work_counters(st, scheme.newton_profile(), scheme.internal_steps());
+}
+BENCHMARK(BM_ReducedNewton)
+    ->ArgsProduct({{0, 1, 2, 3, 5, 6}, {0, 1, 2, 3, 4}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
