@@ -39,7 +39,9 @@ namespace hamilton {
 
 /// Options of the reduced endpoint step.
 struct ReducedOptions {
-  NewtonOptions newton;  ///< the per-step Newton solve (tolerances)
+  /// The per-step Newton solve (tolerances); its reuse_jacobian carries the
+  /// factorization only to a step of the same size.
+  NewtonOptions newton;
   /// Recover the eliminated rows' multipliers into State::lambda after each
   /// step (reactions); off: they stay zero, and only the cut rows' are set.
   bool recover_multipliers = true;
@@ -87,6 +89,12 @@ bool reduced_runs_along_tree(const System& system, const ReducedOptions& options
 /// contains "reduced".
 class ReducedScheme final : public EndpointStep {
  public:
+  /// The contraction a carried factorization's first chord step must reach:
+  /// a fresh matrix's first step from the predictor measured 1.3e-4 (the
+  /// 10-rod chain) to 2e-9 (the UR5); a carried one slower than this needs
+  /// more chord steps than the Jacobian it spares costs (docs/performance.md).
+  static constexpr double kCarriedRate = 1e-4;
+
   /// `system` must outlive the scheme; throws ModelError when
   /// reduced_not_applicable() says why.
   ReducedScheme(const System& system, ReducedOptions options);
@@ -158,13 +166,6 @@ class ReducedScheme final : public EndpointStep {
   static constexpr double kNoMatrix = std::numeric_limits<double>::quiet_NaN();
   double matrix_h_ = kNoMatrix;
   bool carrying_ = false;  // ReducedOptions::carry_factorization, until a carried matrix fails
-
- public:
-  /// The contraction a carried factorization's first chord step must reach:
-  /// a fresh matrix's first step from the predictor measured 1e-5 to 1e-9,
-  /// and above 1e-4 the predictor's residual (1e-8 to 1e-5) needs one more
-  /// chord step than the fresh matrix does.
-  static constexpr double kCarriedRate = 1e-4;
   // The predictor's least squares on the tangent.
   Matrix work_W_, work_T_, N_;
   Eigen::LDLT<Matrix> ldlt_;
