@@ -32,3 +32,6 @@ target_include_directories(hamilton_joints PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
 target_link_libraries(hamilton_joints PUBLIC hamilton_core hamilton_bodies
   PRIVATE hamilton_registry hamilton_build_flags)
+if(HAMILTON_PRECOMPILED_HEADERS)
+  target_precompile_headers(hamilton_joints PRIVATE ${HAMILTON_PCH_HEADERS})
+endif()

@@ -49,3 +49,6 @@ target_link_libraries(hamilton_core
   PUBLIC Eigen3::Eigen spdlog::spdlog
   PRIVATE SuiteSparse::KLU hamilton_build_flags)
 set_target_properties(hamilton_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(HAMILTON_PRECOMPILED_HEADERS)
+  target_precompile_headers(hamilton_core PRIVATE ${HAMILTON_PCH_HEADERS})
+endif()
