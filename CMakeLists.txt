@@ -19,12 +19,13 @@ option(HAMILTON_BUILD_BENCHMARKS "Build the Google Benchmark targets" OFF)
 option(HAMILTON_BENCH_MUJOCO
   "Build benchmarks/mujoco_peer against MuJoCo (libmujoco-dev; with HAMILTON_BUILD_BENCHMARKS)" OFF)
 option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer targets of the model loaders (clang only)" OFF)
-# Eigen, GoogleTest and the standard headers parsed once per target group
-# instead of once per file: a clean build (CI) is a few minutes shorter.
-# With ccache, set its sloppiness to pch_defines,time_macros so that the
-# files using them are still cached.
+# Eigen's and the standard headers parsed once per large library target
+# (the core, the joints, the command's library) instead of once per file:
+# measured on a clean Release build, 18-31% less compile time for their
+# files, about a minute of a clean build on 2 cores. (On the tests it saved
+# too little to keep: their time is template instantiation.) With ccache,
+# set its sloppiness to pch_defines,time_macros so these files stay cached.
 option(HAMILTON_PRECOMPILED_HEADERS "Precompile the common external headers" ON)
-# The library's larger targets share this list (each builds it once).
 set(HAMILTON_PCH_HEADERS <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <Eigen/Cholesky>
   <cmath> <string> <vector> <memory> <optional> <map> <functional> <sstream> <algorithm>)
 set(HAMILTON_PYTHON AUTO CACHE STRING

@@ -7,27 +7,12 @@ target_include_directories(hamilton_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(hamilton_test_support PRIVATE hamilton_build_flags)
 
 # One executable per area; every test links the whole library.
-# With HAMILTON_PRECOMPILED_HEADERS the first test's precompiled headers
-# (GoogleTest, Eigen, the standard library) serve all of them: the same
-# flags, so one header build instead of one per executable.
 function(hamilton_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hamilton_model hamilton_schemes GTest::gmock
     GTest::gtest_main hamilton_test_support hamilton_build_flags)
   target_compile_definitions(${name} PRIVATE HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
-  if(HAMILTON_PRECOMPILED_HEADERS)
-    get_property(owner GLOBAL PROPERTY HAMILTON_TEST_PCH_OWNER)
-    if(owner)
-      target_precompile_headers(${name} REUSE_FROM ${owner})
-    else()
-      target_precompile_headers(${name} PRIVATE <gtest/gtest.h> <gmock/gmock.h>
-        <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <Eigen/Cholesky>
-        <cmath> <string> <vector> <memory> <optional> <map> <functional>
-        <fstream> <sstream> <random> <filesystem> <algorithm>)
-      set_property(GLOBAL PROPERTY HAMILTON_TEST_PCH_OWNER ${name})
-    endif()
-  endif()
   # Suites named *Long carry the label `long` (too slow under the sanitizers).
   gtest_discover_tests(${name} TEST_FILTER "-*Long.*" DISCOVERY_TIMEOUT 60)
   gtest_discover_tests(${name} TEST_FILTER "*Long.*" DISCOVERY_TIMEOUT 60
