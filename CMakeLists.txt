@@ -19,6 +19,15 @@ option(HAMILTON_BUILD_BENCHMARKS "Build the Google Benchmark targets" OFF)
 option(HAMILTON_BENCH_MUJOCO
   "Build benchmarks/mujoco_peer against MuJoCo (libmujoco-dev; with HAMILTON_BUILD_BENCHMARKS)" OFF)
 option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer targets of the model loaders (clang only)" OFF)
+# Eigen's and the standard headers parsed once per large library target
+# (the core, the joints, the command's library) instead of once per file:
+# measured on a clean Release build, 18-31% less compile time for their
+# files, about a minute of a clean build on 2 cores. (On the tests it saved
+# too little to keep: their time is template instantiation.) With ccache,
+# set its sloppiness to pch_defines,time_macros so these files stay cached.
+option(HAMILTON_PRECOMPILED_HEADERS "Precompile the common external headers" ON)
+set(HAMILTON_PCH_HEADERS <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <Eigen/Cholesky>
+  <cmath> <string> <vector> <memory> <optional> <map> <functional> <sstream> <algorithm>)
 set(HAMILTON_PYTHON AUTO CACHE STRING
   "The Python package (python/): AUTO when Python3_EXECUTABLE has NumPy and pybind11, ON, OFF")
 if(HAMILTON_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
