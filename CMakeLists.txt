@@ -22,7 +22,7 @@ option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer targets of the model loaders 
 # Eigen's and the standard headers parsed once per large library target
 # (the core, the joints, the command's library) instead of once per file:
 # measured on a clean Release build, 18-31% less compile time for their
-# files, about a minute of a clean build on 2 cores. (On the tests it saved
+# files, about 40 s of a clean Release build on 2 cores. (On the tests it saved
 # too little to keep: their time is template instantiation.) With ccache,
 # set its sloppiness to pch_defines,time_macros so these files stay cached.
 option(HAMILTON_PRECOMPILED_HEADERS "Precompile the common external headers" ON)
