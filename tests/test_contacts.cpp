@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -47,6 +48,21 @@ joints:
 using testing::ContactRun;
 using testing::EnergyTrack;
 using testing::run;
+
+// The limited coordinate of `jl` at a state, and its lowest over a run.
+double coordinate_at(const JointLimit& jl, const Vector& q_all) {
+  Vector q(jl.local_size());
+  gather(jl, q_all, q);
+  return jl.coordinate(q);
+}
+struct LowestCoordinate final : Observer {
+  explicit LowestCoordinate(const JointLimit& limit) : jl(limit) {}
+  const JointLimit& jl;
+  double lowest = 1e9;
+  void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+    lowest = std::min(lowest, coordinate_at(jl, s.q));
+  }
+};
 
 // e = 1: each impact is located to round-off inside its step (free flight
 // under constant gravity is integrated exactly by the endpoint step, so the
@@ -118,16 +134,7 @@ TEST(JointLimits, PendulumFallsOntoItsStopAndStaysThere) {
   ASSERT_NE(limit, nullptr);
   ASSERT_TRUE(limit->is_unilateral());
   const auto& jl = dynamic_cast<const JointLimit&>(*limit);
-  struct Track final : Observer {
-    const JointLimit* jl;
-    double lowest = 1e9;
-    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
-      Vector q(jl->local_size());
-      gather(*jl, s.q, q);
-      lowest = std::min(lowest, jl->coordinate(q));
-    }
-  } track;
-  track.jl = &jl;
+  LowestCoordinate track(jl);
   const ContactRun r = run(model, 1.5, 1e-3, &track);
   ASSERT_TRUE(r.summary.completed);
   ASSERT_GE(r.events.size(), 1u);
@@ -168,16 +175,7 @@ effects:
 )";
   const Model model = load_yaml_model_from_string(text, "screw_stop.yaml");
   const auto& jl = dynamic_cast<const JointLimit&>(*model.system.find_constraint("screw.limits"));
-  struct Track final : Observer {
-    const JointLimit* jl;
-    double lowest = 1e9;
-    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
-      Vector q(jl->local_size());
-      gather(*jl, s.q, q);
-      lowest = std::min(lowest, jl->coordinate(q));
-    }
-  } track;
-  track.jl = &jl;
+  LowestCoordinate track(jl);
   const ContactRun r = run(model, 0.5, 1e-3, &track);
   ASSERT_TRUE(r.summary.completed);
   ASSERT_EQ(r.events.size(), 1u);
@@ -192,9 +190,51 @@ effects:
   EXPECT_NEAR(hit.kinetic_before, m * g * p * 0.5, 1e-9);  // the discrete energy is exact
   EXPECT_NEAR(hit.kinetic_after, 0.0, 1e-12);
   EXPECT_GE(track.lowest, -0.5 - 1e-12);
-  Vector q(jl.local_size());
-  gather(jl, r.end.q, q);
-  EXPECT_NEAR(jl.coordinate(q), -0.5, 1e-12);  // resting on the stop
+  EXPECT_NEAR(coordinate_at(jl, r.end.q), -0.5, 1e-12);  // resting on the stop
+}
+
+// A sleeve spinning at w0 = 3 rad/s on a vertical cylindrical joint (its
+// axis through the centre of mass, a principal axis) falls under gravity
+// onto the displacement's lower stop at -0.3 m. The two coordinates
+// decouple: free fall reaches the stop at t* = sqrt(2 0.3 / g) with the
+// axial kinetic energy m g 0.3, which the dead stop (e = 0) takes; the
+// spin's I w0^2 / 2 is kept through the impact, and the sleeve then rests
+// on the stop, still turning.
+TEST(JointLimits, SpinningSleeveFallsOntoItsCylindricalStopAndKeepsItsSpin) {
+  const std::string text = R"(
+bodies:
+  - {name: sleeve, type: rigid_body, mass: 2.0, inertia: {ixx: 0.08, iyy: 0.08, izz: 0.1},
+     position: [0, 0, 0], angular_velocity: [0, 0, 3.0]}
+joints:
+  - {name: slide, type: cylindrical, bodies: [world, sleeve], anchor: [0, 0, 0], axis: [0, 0, 1]}
+  - {name: slide_stops, type: joint_limit, joint: slide, coordinate: displacement, lower: -0.3,
+     upper: 0.3}
+effects:
+  - {type: gravity, acceleration: [0, 0, -9.81]}
+)";
+  const Model model = load_yaml_model_from_string(text, "sleeve_stop.yaml");
+  const auto& jl = dynamic_cast<const JointLimit&>(*model.system.find_constraint("slide_stops"));
+  LowestCoordinate track(jl);
+  const ContactRun r = run(model, 0.5, 1e-3, &track);
+  ASSERT_TRUE(r.summary.completed);
+  ASSERT_EQ(r.events.size(), 1u);
+  const double m = 2.0, I = 0.1, w0 = 3.0, g = 9.81, d = 0.3;
+  const double spin = 0.5 * I * w0 * w0;  // J
+  const ImpactEvent& hit = r.events.front();
+  std::printf(
+      "[ measured ] spinning sleeve: stop at %.9f s (closed form %.9f), kinetic %.12f -> %.12f J "
+      "(%.12f -> %.12f), lowest %+.1e m past the stop\n",
+      hit.time, std::sqrt(2 * d / g), hit.kinetic_before, hit.kinetic_after, spin + m * g * d, spin,
+      -d - track.lowest);
+  EXPECT_NEAR(hit.time, std::sqrt(2 * d / g), 1e-9);
+  EXPECT_NEAR(hit.approach_speed, std::sqrt(2 * g * d), 1e-9);
+  EXPECT_NEAR(hit.kinetic_before, spin + m * g * d, 1e-9);
+  EXPECT_NEAR(hit.kinetic_after, spin, 1e-9);  // the stop takes the fall, not the spin
+  EXPECT_NEAR(r.summary.contacts->impact_loss, m * g * d, 1e-9);
+  EXPECT_GE(track.lowest, -d - 1e-12);
+  EXPECT_NEAR(coordinate_at(jl, r.end.q), -d, 1e-12);  // resting on the stop
+  // What the impact took is all the energy lost: E(end) = E0 - m g d.
+  EXPECT_NEAR(r.final_energy_change, -m * g * d, 1e-9);
 }
 
 // The same pendulum with an elastic stop swings back up: energy at round-off.
