@@ -15,6 +15,7 @@
 #include <memory>
 #include <string>
 
+#include "hamilton/contact_scheme.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/reduced_scheme.hpp"
 #include "model/chain_model.hpp"
@@ -169,6 +170,36 @@ BENCHMARK(BM_ChainSolver)
     ->ArgsProduct({{1, 10, 100, 200, 1000, 10000}, {0, 2}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
+// Steps `scheme` once per benchmark iteration, restarting at the end of the
+// model's run (the midpoint scheme diverges later); newton_per_step counted,
+// and impacts_per_step for a scheme that holds contacts.
+void step_until_done(benchmark::State& st, const Model& model, hamilton::Scheme& scheme) {
+  scheme.initialize(model.initial.state);
+  const double h = model.simulation.dt;
+  long iterations = 0, steps = 0, impacts = 0;
+  const double t_end = model.simulation.duration;
+  auto count_impacts = [&] {
+    if (const hamilton::ContactTally* tally = scheme.contacts()) impacts += tally->impacts;
+  };
+  for (auto _ : st) {
+    if (scheme.state().t + h > t_end) {
+      count_impacts();
+      scheme.initialize(model.initial.state);
+    }
+    const hamilton::StepReport r = scheme.advance(h);
+    if (!r.ok()) {
+      st.SkipWithError(r.reason.c_str());
+      break;
+    }
+    iterations += r.newton_iterations;
+    ++steps;
+  }
+  st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
+  count_impacts();
+  if (scheme.contacts())
+    st.counters["impacts_per_step"] = steps ? double(impacts) / double(steps) : 0.0;
+}
+
 // --- a scene pays only for what it declares ---------------------------
 
 // range(1): 0 = nothing declared, 1 = gravity (S3), 2-4 = gravity plus one
@@ -204,27 +235,46 @@ void BM_EffectCost(benchmark::State& st) {
 }
 BENCHMARK(BM_EffectCost)->ArgsProduct({{10, 100}, {0, 1, 2, 3, 4}})->Unit(benchmark::kMicrosecond);
 
-// --- the bowl under every scheme --------------------------------------
-
-// Steps `scheme` once per benchmark iteration, restarting at the end of the
-// model's run (the midpoint scheme diverges later); newton_per_step counted.
-void step_until_done(benchmark::State& st, const Model& model, hamilton::Scheme& scheme) {
-  scheme.initialize(model.initial.state);
-  const double h = model.simulation.dt;
-  long iterations = 0, steps = 0;
-  const double t_end = model.simulation.duration;
-  for (auto _ : st) {
-    if (scheme.state().t + h > t_end) scheme.initialize(model.initial.state);
-    const hamilton::StepReport r = scheme.advance(h);
-    if (!r.ok()) {
-      st.SkipWithError(r.reason.c_str());
-      break;
-    }
-    iterations += r.newton_iterations;
-    ++steps;
+// Contacts the same way, on the gravity chain of N = 10, one whole run of
+// 2 s (2000 steps, the first 0.5 s free fall included) per measurement:
+// without contacts, stepped as `auto` runs it (reduced) and on the
+// augmented step the contact scheme wraps; with dead stops at [-4.2, 1.5]
+// rad on the root hinge (it hangs and swings down, 0 is horizontal) and a
+// ground 1.5 m below the pivot under every rod's end, never reached; with
+// stops at +-0.5 rad and the ground 0.5 m below, which the chain falls
+// onto. range(0): the variant.
+void BM_ContactCost(benchmark::State& st) {
+  struct Variant {
+    const char* label;
+    int stopped_hinges;
+    double lower, upper;  // rad
+    double ground;        // m below the pivot
+  };
+  static const Variant kVariants[] = {
+      {"no contacts, default", 0, 0.0, 0.0, 0.0},      {"no contacts, augmented", 0, 0.0, 0.0, 0.0},
+      {"root stops never reached", 1, -4.2, 1.5, 0.0}, {"ground never touched", 0, 0.0, 0.0, 1.5},
+      {"root stop reached", 1, -0.5, 0.5, 0.0},        {"ground touched", 0, 0.0, 0.0, 0.5}};
+  const Variant& v = kVariants[st.range(0)];
+  static std::map<long, std::unique_ptr<Model>> cache;
+  auto& slot = cache[st.range(0)];
+  if (!slot) {
+    hamilton::ChainEffects e;
+    e.stopped_hinges = v.stopped_hinges;
+    e.stop_lower = v.lower;
+    e.stop_upper = v.upper;
+    e.ground_depth = v.ground;
+    slot = std::make_unique<Model>(hamilton::make_chain_model(10, e));
+    slot->simulation.duration = 2.0;  // s, restarted after
   }
-  st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
+  st.SetLabel(v.label);
+  hamilton::SchemeSpec spec;
+  if (st.range(0) == 1) spec.formulation = "augmented";
+  auto scheme = hamilton::make_scheme(slot->system, spec);
+  step_until_done(st, *slot, *scheme);
 }
+BENCHMARK(BM_ContactCost)->DenseRange(0, 5)->Iterations(2000)->Unit(benchmark::kMillisecond);
+
+// --- the bowl under every scheme --------------------------------------
 
 void step_scheme(benchmark::State& st, const char* file, const char* scheme_name) {
   const Model& model = model_named(file);

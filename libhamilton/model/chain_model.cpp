@@ -10,6 +10,8 @@
 #include "effects/spring.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/rotation.hpp"
+#include "joints/joint_limit.hpp"
+#include "joints/plane_contact.hpp"
 #include "joints/revolute_joint.hpp"
 
 namespace hamilton {
@@ -59,7 +61,15 @@ Model make_chain_model(int links, const ChainEffects& effects) {
           std::make_unique<JointSpring>("hinge_spring" + n, hinge, 0.01, 0.0));
     if (effects.joint_dampers)
       model.system.add_force(std::make_unique<JointDamper>("hinge_damper" + n, hinge, 1e-4));
+    if (k <= effects.stopped_hinges)
+      model.system.add_constraint(std::make_unique<JointLimit>(
+          "hinge" + n + ".limits", hinge, 0, effects.stop_lower, effects.stop_upper, 0.0));
   }
+  if (effects.ground_depth > 0.0)
+    for (std::size_t k = 0; k < rods.size(); ++k)
+      model.system.add_constraint(std::make_unique<PlaneContact>(
+          "ground" + std::to_string(k + 1), *rods[k], Vector3(kLength, 0, 0), 0.0,
+          Vector3(0, 0, -effects.ground_depth), Vector3(0, 0, 1), 0.0));
   if (effects.point_springs)
     for (std::size_t k = 1; k < rods.size(); ++k) {
       const std::string name = "spring" + std::to_string(k);

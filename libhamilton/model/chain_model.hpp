@@ -19,6 +19,10 @@ struct ChainEffects {
   bool joint_springs = false;  // on every hinge: 0.01 N m/rad about the straight chain
   bool joint_dampers = false;  // on every hinge: 1e-4 N m s/rad
   bool point_springs = false;  // midpoint of rod k to midpoint of rod k+1: 10 N/m, rest L
+  int stopped_hinges = 0;      // dead stops (e = 0) at stop_lower, stop_upper (rad) on the
+  double stop_lower = 0.0, stop_upper = 0.0;  // first hinges from the world
+  double ground_depth = 0.0;  // > 0: a ground plane this far below the pivot (m) under
+                              // every rod's distal end (frictionless, e = 0)
 };
 
 Model make_chain_model(int links, const ChainEffects& effects = {});
