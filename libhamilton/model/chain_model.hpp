@@ -13,7 +13,7 @@
 namespace hamilton {
 
 // Effects declared on top of the chain, so that the same chain can be compared
-// with and without each (benchmarks/bench_step.cpp BM_EffectCost).
+// with and without each (benchmarks/bench_step.cpp BM_EffectCost, BM_ContactCost).
 struct ChainEffects {
   bool gravity = true;         // Scene S3 (docs/theory.md)
   bool joint_springs = false;  // on every hinge: 0.01 N m/rad about the straight chain
