@@ -178,14 +178,24 @@ constexpr const char* kCaseBodies =
 
 std::vector<ConformanceCase> frame_joint_cases(const std::string& type, bool needs_axes,
                                                const std::string& extra) {
+  // Appended piece by piece: on a chain of operator+ starting from this long
+  // literal, GCC 12 at -O1 reports a false -Warray-bounds.
+  auto joint_with = [&](const std::string& sides, const char* geometry) {
+    std::string text = kCaseBodies;
+    text += "joints:\n  - {name: tested, type: ";
+    text += type;
+    text += ", bodies: ";
+    text += sides;
+    text += geometry;
+    text += extra;
+    text += "}\n";
+    return text;
+  };
   auto joint = [&](const std::string& sides) {
-    return std::string(kCaseBodies) + "joints:\n  - {name: tested, type: " + type +
-           ", bodies: " + sides + ", anchor: [0.35, 0.05, 0.4], axis: [0.3, -0.5, 0.8]" + extra +
-           "}\n";
+    return joint_with(sides, ", anchor: [0.35, 0.05, 0.4], axis: [0.3, -0.5, 0.8]");
   };
   auto point_joint = [&](const std::string& sides) {  // a particle has no axes
-    return std::string(kCaseBodies) + "joints:\n  - {name: tested, type: " + type +
-           ", bodies: " + sides + ", anchor: [0.35, 0.05, 0.4]" + extra + "}\n";
+    return joint_with(sides, ", anchor: [0.35, 0.05, 0.4]");
   };
   std::vector<ConformanceCase> out = {
       {"rigid-rigid", joint("[A, B]")},
