@@ -21,9 +21,10 @@ option(HAMILTON_BENCH_MUJOCO
 option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer targets of the model loaders (clang only)" OFF)
 # Eigen's and the standard headers parsed once per large library target
 # (the core, the joints, the command's library) instead of once per file:
-# measured on a clean Release build, 18-31% less compile time for their
-# files, about 40 s of a clean Release build on 2 cores. (On the tests it saved
-# too little to keep: their time is template instantiation.) With ccache,
+# measured on a clean Release build, 24-31% less compile CPU for their
+# files (files without it: 10% less, the load's drift), about 40 s of a
+# clean Release build on 2 cores. (The tests gained 17%, within reach of
+# that drift: their time is template instantiation, so they have none.) With ccache,
 # set its sloppiness to pch_defines,time_macros so these files stay cached.
 option(HAMILTON_PRECOMPILED_HEADERS "Precompile the common external headers" ON)
 set(HAMILTON_PCH_HEADERS <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <Eigen/Cholesky>
