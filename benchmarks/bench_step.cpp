@@ -51,13 +51,40 @@ const Model& model_named(const std::string& name) {
   return *slot;
 }
 
-// Steps the endpoint scheme with the given options; counts per step.
-void step_endpoint(benchmark::State& st, const Model& model, HamiltonOptions options) {
-  HamiltonScheme scheme(model.system, options);
+struct StepCount {
+  long steps = 0, iterations = 0;
+};
+
+// The stepping loop of every benchmark here: `scheme` stepped once per
+// benchmark iteration from the model's start, restarted at the end of the
+// model's run (`before_restart` called first, to collect what the scheme
+// counted); a failed step ends the benchmark with its reason.
+template <class BeforeRestart>
+StepCount step_loop(benchmark::State& st, const Model& model, hamilton::Scheme& scheme,
+                    BeforeRestart before_restart) {
   scheme.initialize(model.initial.state);
   const double h = model.simulation.dt;
   const double t_end = model.simulation.duration;
-  long iterations = 0, steps = 0;
+  StepCount count;
+  for (auto _ : st) {
+    if (scheme.state().t + h > t_end) {
+      before_restart();
+      scheme.initialize(model.initial.state);
+    }
+    const hamilton::StepReport r = scheme.advance(h);
+    if (!r.ok()) {
+      st.SkipWithError(r.reason.c_str());
+      break;
+    }
+    count.iterations += r.newton_iterations;
+    ++count.steps;
+  }
+  return count;
+}
+
+// Steps the endpoint scheme with the given options; counts per step.
+void step_endpoint(benchmark::State& st, const Model& model, HamiltonOptions options) {
+  HamiltonScheme scheme(model.system, options);
   hamilton::NewtonProfile work;  // summed over restarts
   auto add = [&work](const hamilton::NewtonProfile& p) {
     work.factorizations += p.factorizations;
@@ -66,22 +93,10 @@ void step_endpoint(benchmark::State& st, const Model& model, HamiltonOptions opt
     work.factorization_seconds += p.factorization_seconds;
     work.solve_seconds += p.solve_seconds;
   };
-  for (auto _ : st) {
-    if (scheme.state().t + h > t_end) {
-      add(scheme.newton_profile());
-      scheme.initialize(model.initial.state);
-    }
-    const hamilton::StepReport r = scheme.advance(h);
-    if (!r.ok()) {
-      st.SkipWithError(r.reason.c_str());
-      break;
-    }
-    iterations += r.newton_iterations;
-    ++steps;
-  }
+  const StepCount c = step_loop(st, model, scheme, [&] { add(scheme.newton_profile()); });
   add(scheme.newton_profile());
-  const double n = steps ? double(steps) : 1.0;
-  st.counters["newton_per_step"] = double(iterations) / n;
+  const double n = c.steps ? double(c.steps) : 1.0;
+  st.counters["newton_per_step"] = double(c.iterations) / n;
   st.counters["factorizations_per_step"] = double(work.factorizations) / n;
   st.counters["unknowns"] = scheme.unknown_count();
   st.counters["dense"] = scheme.storage() == hamilton::Storage::Dense ? 1 : 0;
@@ -174,30 +189,15 @@ BENCHMARK(BM_ChainSolver)
 // model's run (the midpoint scheme diverges later); newton_per_step counted,
 // and impacts_per_step for a scheme that holds contacts.
 void step_until_done(benchmark::State& st, const Model& model, hamilton::Scheme& scheme) {
-  scheme.initialize(model.initial.state);
-  const double h = model.simulation.dt;
-  long iterations = 0, steps = 0, impacts = 0;
-  const double t_end = model.simulation.duration;
+  long impacts = 0;
   auto count_impacts = [&] {
     if (const hamilton::ContactTally* tally = scheme.contacts()) impacts += tally->impacts;
   };
-  for (auto _ : st) {
-    if (scheme.state().t + h > t_end) {
-      count_impacts();
-      scheme.initialize(model.initial.state);
-    }
-    const hamilton::StepReport r = scheme.advance(h);
-    if (!r.ok()) {
-      st.SkipWithError(r.reason.c_str());
-      break;
-    }
-    iterations += r.newton_iterations;
-    ++steps;
-  }
-  st.counters["newton_per_step"] = steps ? double(iterations) / double(steps) : 0.0;
+  const StepCount c = step_loop(st, model, scheme, count_impacts);
+  st.counters["newton_per_step"] = c.steps ? double(c.iterations) / double(c.steps) : 0.0;
   count_impacts();
   if (scheme.contacts())
-    st.counters["impacts_per_step"] = steps ? double(impacts) / double(steps) : 0.0;
+    st.counters["impacts_per_step"] = c.steps ? double(impacts) / double(c.steps) : 0.0;
 }
 
 // --- a scene pays only for what it declares ---------------------------
