@@ -186,9 +186,23 @@ std::vector<std::unique_ptr<Constraint>> RigidBody::internal_constraints() const
 }
 
 void RigidBody::null_space_block(const VectorView& q, MatrixOut T) const {
-  T.setZero();
   T.topLeftCorner<3, 3>().setIdentity();
-  for (int k = 1; k <= 3; ++k) T.block<3, 3>(3 * k, 3) = -cross_matrix(block(q, k));
+  T.topRightCorner<3, 3>().setZero();
+  for (int k = 1; k <= 3; ++k) {
+    // d_k' = w x d_k = -[d_k]x w
+    const Vector3 d = block(q, k);
+    const int r = 3 * k;
+    T.block<3, 3>(r, 0).setZero();
+    T(r, 3) = 0.0;
+    T(r, 4) = d.z();
+    T(r, 5) = -d.y();
+    T(r + 1, 3) = -d.z();
+    T(r + 1, 4) = 0.0;
+    T(r + 1, 5) = d.x();
+    T(r + 2, 3) = d.y();
+    T(r + 2, 4) = -d.x();
+    T(r + 2, 5) = 0.0;
+  }
 }
 
 void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,

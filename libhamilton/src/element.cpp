@@ -14,8 +14,16 @@ void Element::assign_dofs() {
 }
 
 void gather(const Element& e, const VectorView& global, VectorOut local) {
-  const auto& dofs = e.dofs();
-  for (std::size_t k = 0; k < dofs.size(); ++k) local[static_cast<Index>(k)] = global[dofs[k]];
+  // dofs() is its bodies' coordinates in turn: a block copy per body.
+  Index at = 0;
+  for (const Body* b : e.bodies()) {
+    const Index n = b->coordinate_count();
+    if (n == 12)  // a rigid body: a fixed-size copy (a run-time one costs more than 12 loads)
+      local.segment<12>(at) = global.segment<12>(b->offset());
+    else
+      local.segment(at, n) = global.segment(b->offset(), n);
+    at += n;
+  }
 }
 
 }  // namespace hamilton

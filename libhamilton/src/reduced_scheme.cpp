@@ -23,6 +23,25 @@ namespace {
 
 // A body's null-space block: coordinates (at most 12, a rigid body) x twist.
 using BodyBlock = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 12, 6>;
+// A component Hessian's block of two rigid bodies, in place in the Hessian.
+using HessianBlock12 = Eigen::Map<const Eigen::Matrix<double, 12, 12>, 0, Eigen::OuterStride<>>;
+
+HessianBlock12 hessian_block(const MatrixView& H, Index row, Index col) {
+  return HessianBlock12(H.data() + col * H.outerStride() + row,
+                        Eigen::OuterStride<>(H.outerStride()));
+}
+
+// Y.col(j) += scale H X.col(j) for j < cols, as sums of H's columns (12
+// contiguous entries): Eigen sends a strided 12 x 12 block's products to its
+// general kernels or to unvectorized loops, 2-3x the instructions.
+template <class In, class Out>
+void add_block_product(const HessianBlock12& H, const In& X, Index cols, double scale, Out&& Y) {
+  for (Index j = 0; j < cols; ++j) {
+    Eigen::Matrix<double, 12, 1> acc = H.col(0) * X(0, j);
+    for (int c = 1; c < 12; ++c) acc += H.col(c) * X(c, j);
+    Y.col(j) += scale * acc;
+  }
+}
 
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
 // its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
@@ -296,7 +315,8 @@ class ReducedScheme::Plan {
   // columns zero).
   void body_block(std::size_t i, const Vector& q, BodyBlock& B) const {
     const Node& nd = nodes_[i];
-    B.setZero(nd.coords, 6);
+    B.resize(nd.coords, 6);
+    if (nd.twist < 6) B.rightCols(6 - nd.twist).setZero();
     nd.mb->null_space_block(q.segment(nd.offset, nd.coords), B.leftCols(nd.twist));
   }
 
@@ -314,9 +334,14 @@ class ReducedScheme::Plan {
       // (only the columns it cannot depend on zeroed: the rest is written below)
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
-        W.block(r, 0, 3, cols) = W.block(pr, 0, 3, cols);
-        W.block(r, 0, 3, cols).noalias() += scratch_.X[i].lazyProduct(W.block(pr + 3, 0, 3, cols));
-        W.block(r + 3, 0, 3, cols) = W.block(pr + 3, 0, 3, cols);
+        const Matrix3& X = scratch_.X[i];
+        // (column by column in fixed sizes: Eigen's products of run-time
+        // blocks this small cost more than their arithmetic)
+        for (Index j = 0; j < cols; ++j) {
+          const Vector3 w = W.col(j).segment<3>(pr + 3);
+          W.col(j).segment<3>(r) = W.col(j).segment<3>(pr) + X * w;
+          W.col(j).segment<3>(r + 3) = w;
+        }
         W.block(r, cols, nd.twist, k - cols).setZero();
         W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       } else {
@@ -326,12 +351,14 @@ class ReducedScheme::Plan {
       body_block(i, q, Bb_);
       // (coefficient-based: these sizes are far below what pays for Eigen's GEMM;
       // a rigid body's 12 x 6 in fixed sizes)
-      auto Tb = T.block(nd.offset, 0, nd.coords, cols);
-      if (nd.coords == 12 && nd.twist == 6)
-        Tb.noalias() = Eigen::Map<const Eigen::Matrix<double, 12, 6>>(Bb_.data())
-                           .lazyProduct(W.block(r, 0, 6, cols));
-      else
-        Tb.noalias() = Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
+      if (nd.coords == 12 && nd.twist == 6) {
+        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bb_.data());
+        for (Index j = 0; j < cols; ++j)
+          T.col(j).segment<12>(nd.offset).noalias() = B * W.col(j).segment<6>(r);
+      } else {
+        T.block(nd.offset, 0, nd.coords, cols).noalias() =
+            Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
+      }
       T.block(nd.offset, cols, nd.coords, k - cols).setZero();
     }
   }
@@ -398,11 +425,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     G_.resize(max_rows, max_local);
     H_.resize(max_local, max_local);
     H2_.resize(max_local, max_local);
-    Tl_.resize(max_local, k_);
-    HT_.resize(max_local, k_);
-    Hs_.resize(max_local, max_local);
-    hessian_rows_.resize(std::size_t(max_local));
-    hessian_cols_.resize(std::size_t(max_local));
+    reach_.assign(std::size_t(n_), 0);
+    for (const auto& nd : plan.nodes()) reach_[std::size_t(nd.offset)] = nd.first + nd.count;
     q2_.resize(n_);
     qm_.resize(n_);
     vm_.resize(n_);
@@ -567,7 +591,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
       if (jac && !p->has_zero_hessian()) {
         auto H = H_.topLeftCorner(kl, kl);
         p->discrete_gradient_derivative(q1l, q2l, H);
-        add_hessian(potential_cp_, pi, p->dofs(), H, c);
+        add_hessian(potential_cp_, pi, *p, H, c);
       }
     }
     if (!sys_.forces().empty()) vm_ = dq_ / h;
@@ -583,7 +607,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         auto dQq = H_.topLeftCorner(kl, kl), dQv = H2_.topLeftCorner(kl, kl);
         f->jacobians(qml, vml, tm, dQq, dQv);
         dQq = -0.5 * c * dQq - (c / h) * dQv;  // d Q(qm, vm)/d q2, times -(h^2/2)
-        add_hessian(force_cp_, fi, f->dofs(), dQq, 1.0);
+        add_hessian(force_cp_, fi, *f, dQq, 1.0);
       }
     }
     // d/dq2 of P(qm)^T R_D: with R_D = -Gd_E^T mu_E at the solution and
@@ -600,7 +624,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, lambda_E_.segment(eliminated_first_[e], r),
                                          H);
-        add_hessian(constraint_cp_, std::size_t(plan_.eliminated()[e]), con.dofs(), H, c);
+        add_hessian(constraint_cp_, std::size_t(plan_.eliminated()[e]), con, H, c);
       }
     // The midpoint null-space matrix: the reduced rows are Tm^T (...).
     if (reduced && !tree_) plan_.tangent(qm_, Wm_, Tm_, &q1, &q2_);
@@ -644,7 +668,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
       if (jac) {
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, mu, H);
-        add_hessian(constraint_cp_, std::size_t(ci), dofs, H, 1.0);
+        add_hessian(constraint_cp_, std::size_t(ci), con, H, 1.0);
         if (tree_) {
           cut_border(constraint_cp_[std::size_t(ci)], row0, r, Gd, G);
           continue;
@@ -677,7 +701,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
     if (jac) {
       Eigen::Map<Matrix> Jd(values, size_, size_);
-      Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose() * KT_;
+      Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose().lazyProduct(KT_);
     }
   }
 
@@ -895,7 +919,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     wrench_.assign(nodes.size(), Vector6::Zero());
     magnitude_.assign(nodes.size(), Vector6::Zero());
     proj_.resize(k_);
-    HB_.resize(Tl_.rows(), 6);
+    HB_.resize(H_.rows(), 6);
     fact_->set_maps(maps_m_, maps_2_);
   }
 
@@ -903,7 +927,6 @@ class ReducedScheme::Problem final : public NewtonProblem {
   void add_coupling(const Coupling& cp, const MatrixView& H, double scale) {
     const Index kl = H.rows();
     const std::size_t ns = cp.segs.size();
-    using Block12 = Eigen::Map<const Eigen::Matrix<double, 12, 12>, 0, Eigen::OuterStride<>>;
     using Twist12 = Eigen::Map<const Eigen::Matrix<double, 12, 6>>;
     bool rigid = true;  // whole rigid bodies (a joint, a damper between two links): fixed sizes
     for (const Segment& sg : cp.segs) rigid &= sg.len == 12;
@@ -913,9 +936,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
         const Twist12 B2(B2_[std::size_t(b.node)].data());
         for (std::size_t sa = 0; sa < ns; ++sa) {
           const Segment& a = cp.segs[sa];
-          const Block12 Hab(H.data() + b.start * H.outerStride() + a.start,
-                            Eigen::OuterStride<>(H.outerStride()));
-          const Eigen::Matrix<double, 12, 6> HB = Hab.lazyProduct(B2);
+          Eigen::Matrix<double, 12, 6> HB = Eigen::Matrix<double, 12, 6>::Zero();
+          add_block_product(hessian_block(H, a.start, b.start), B2, 6, 1.0, HB);
           *cp.dest[sa * ns + sb] +=
               scale * Twist12(Bm_[std::size_t(a.node)].data()).transpose().lazyProduct(HB);
         }
@@ -1012,29 +1034,30 @@ class ReducedScheme::Problem final : public NewtonProblem {
   }
   // KT += scale H T2[dofs]: a component's block of K times the tangent;
   // along the tree, its twist blocks Bm^T H B2 into D (cp[e]: the component's).
-  void add_hessian(const std::vector<Coupling>& cp, std::size_t e, const std::vector<int>& dofs,
+  // Densely body pair by body pair (an element's dofs are its bodies'
+  // coordinates in turn), a rigid body's 12 x 12 blocks in fixed sizes, over
+  // the columns body b's tangent rows reach (the others are zero).
+  void add_hessian(const std::vector<Coupling>& cp, std::size_t e, const Element& el,
                    const MatrixView& H, double scale) {
     if (tree_) return add_coupling(cp[e], H, scale);
-    // H's non-zero rows and columns only (a joint damper's angle has none on
-    // the bodies' centres, nor on directors its frames' axes do not use).
-    const Index kl = Index(dofs.size());
-    Index nr = 0, nc = 0;
-    for (Index j = 0; j < kl; ++j) {
-      if (!H.col(j).isZero(0.0)) hessian_cols_[std::size_t(nc++)] = int(j);
-      if (!H.row(j).isZero(0.0)) hessian_rows_[std::size_t(nr++)] = int(j);
+    Index ca = 0;
+    for (const Body* a : el.bodies()) {
+      const Index na = a->coordinate_count(), oa = a->offset();
+      Index cb = 0;
+      for (const Body* b : el.bodies()) {
+        const Index nb = b->coordinate_count(), ob = b->offset();
+        const Index cols = reach_[std::size_t(ob)];
+        if (na == 12 && nb == 12) {
+          add_block_product(hessian_block(H, ca, cb), T2_.middleRows<12>(ob), cols, scale,
+                            KT_.middleRows<12>(oa));
+        } else {
+          KT_.block(oa, 0, na, cols).noalias() +=
+              scale * (H.block(ca, cb, na, nb) * T2_.block(ob, 0, nb, cols));
+        }
+        cb += nb;
+      }
+      ca += na;
     }
-    if (nr == 0) return;
-    auto Tl = Tl_.topRows(nc);
-    auto Hs = Hs_.topLeftCorner(nr, nc);
-    for (Index b = 0; b < nc; ++b) {
-      const int j = hessian_cols_[std::size_t(b)];
-      Tl.row(b) = T2_.row(dofs[std::size_t(j)]);
-      for (Index a = 0; a < nr; ++a) Hs(a, b) = H(hessian_rows_[std::size_t(a)], j);
-    }
-    auto HT = HT_.topRows(nr);
-    HT.noalias() = Hs * Tl;
-    for (Index a = 0; a < nr; ++a)
-      KT_.row(dofs[std::size_t(hessian_rows_[std::size_t(a)])]) += scale * HT.row(a);
   }
 
   // The bodies' mass matrices by their non-zeros: entries of each row
@@ -1062,8 +1085,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
   const Vector* q1_ = nullptr;
   const Vector* v1_ = nullptr;
   Vector a_, b_, c_, mu_, g_;
-  Matrix Gd_, G_, H_, H2_, Tl_, HT_, Hs_;
-  std::vector<int> hessian_rows_, hessian_cols_;  // add_hessian()'s non-zero rows, columns
+  Matrix Gd_, G_, H_, H2_;
+  std::vector<int> reach_;  // by a node's first coordinate: the tangent columns it reaches
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Matrix Wm_, W2_, Tm_, T2_, KT_;
   Vector lambda_E_;
