@@ -210,13 +210,12 @@ void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3&
   // d_k' = Q (d_k + c_k), c_k = -1/2 sum_j (d_k . d_j - delta_kj) d_j: the
   // first-order projection onto orthonormal directors takes out the
   // round-off q carries, so it does not accumulate over steps.
+  // With D = [d_1 d_2 d_3]: C = [c_1 c_2 c_3] = -1/2 D (D^T D - I), in fixed sizes.
+  const Eigen::Map<const Matrix3> D(q.data() + 3);
+  const Matrix3 E = D.transpose() * D - Matrix3::Identity();
+  const Matrix3 C = -0.5 * (D * E);
   dq.segment<3>(0) = dx;
-  for (int k = 1; k <= 3; ++k) {
-    Vector3 c = Vector3::Zero();
-    for (int j = 1; j <= 3; ++j)
-      c -= 0.5 * (block(q, k).dot(block(q, j)) - (j == k ? 1.0 : 0.0)) * block(q, j);
-    dq.segment<3>(3 * k) = dQ * block(q, k) + c + dQ * c;
-  }
+  Eigen::Map<Matrix3>(dq.data() + 3) = dQ * D + C + dQ * C;
 }
 
 Vector RigidBody::coordinates(const Pose& X_WB) const {

@@ -23,10 +23,19 @@ inline Vector6 phi(const Matrix3& X, const Vector6& t) {
   return out;
 }
 
-inline Matrix6 phi_matrix(const Matrix3& X) {
-  Matrix6 P = Matrix6::Identity();
-  P.topRightCorner<3, 3>() = X;
-  return P;
+// A Phi = [A_1, A_1 X + A_2] (A_1, A_2: A's column halves), without the
+// products with Phi's identity and zero blocks.
+inline Matrix6 times_phi(const Matrix6& A, const Matrix3& X) {
+  Matrix6 out = A;
+  out.rightCols<3>().noalias() += A.leftCols<3>() * X;
+  return out;
+}
+
+// Phi^T A = [A^1; X^T A^1 + A^2] (A^1, A^2: A's row halves).
+inline Matrix6 phi_transpose_times(const Matrix3& X, const Matrix6& A) {
+  Matrix6 out = A;
+  out.bottomRows<3>().noalias() += X.transpose() * A.topRows<3>();
+  return out;
 }
 
 // The nearest power of two to 1 / m (1 for m = 0): scales without round-off.
@@ -171,22 +180,25 @@ FactorStatus TreeFactorization::factorize() {
     }
     const int p = tree_.parent[c];
     if (p < 0) continue;
-    const Matrix6 P2 = phi_matrix(e.X[c]);
-    const Matrix6 AP = A * P2 + Dup_[c];
-    Matrix6 Gam = P2;
+    // The parent gains L Gam + Phi_m^T D_{c,p}, with Gam = Phi_2 - Psi_2 K^-1 M
+    // and L = D_{p,c} + Phi_m^T A: L Gam as L Phi_2 - (L Psi_2) K^-1 M, the
+    // products with Phi by its blocks.
+    const Matrix6 AP = times_phi(A, e.X[c]) + Dup_[c];
+    L_[c] = Ddown_[c] + phi_transpose_times(m.X[c], A);
+    Matrix6& Ap = A_[std::size_t(p)];
+    Ap += times_phi(L_[c], e.X[c]);
     if (cnt == 1) {
       Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
       const Eigen::Matrix<double, 1, 6> KM = inverse_[c] * Mrow_[c].row(0);
-      Gam.noalias() -= e.Psi[c].col(0) * KM;
+      const Vector6 LPsi = L_[c] * e.Psi[c].col(0);
+      Ap.noalias() -= LPsi * KM;
     } else if (cnt > 0) {
       Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
       const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> KM = K_[c].solve(Mrow_[c]);
-      Gam.noalias() -= e.Psi[c] * KM;
+      const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> LPsi = L_[c] * e.Psi[c];
+      Ap.noalias() -= LPsi * KM;
     }
-    const Matrix6 PmT = phi_matrix(m.X[c]).transpose();
-    L_[c] = Ddown_[c] + PmT * A;
-    A_[std::size_t(p)].noalias() += L_[c] * Gam;
-    A_[std::size_t(p)].noalias() += PmT * Dup_[c];
+    Ap += phi_transpose_times(m.X[c], Dup_[c]);
   }
   pivot_ratio_ = max_pivot > 0.0 ? min_pivot / max_pivot : 1.0;
   if (border_ == 0) return FactorStatus::Ok;
