@@ -23,6 +23,12 @@ namespace {
 
 // A body's null-space block: coordinates (at most 12, a rigid body) x twist.
 using BodyBlock = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 12, 6>;
+// Tangent columns up to which the dense reduced matrix T^T (K T) is formed
+// coefficient by coefficient (callgrind: 3-4x fewer instructions than
+// Eigen's GEMM on the UR5's 6 and the Panda's 9; at the 200-rod chain's
+// 200 GEMM's blocking wins).
+constexpr Index kCoefficientProductLimit = 16;
+
 // A component Hessian's block of two rigid bodies, in place in the Hessian.
 using HessianBlock12 = Eigen::Map<const Eigen::Matrix<double, 12, 12>, 0, Eigen::OuterStride<>>;
 
@@ -701,7 +707,12 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
     if (jac) {
       Eigen::Map<Matrix> Jd(values, size_, size_);
-      Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose().lazyProduct(KT_);
+      // (a robot's few increments: coefficient-based; Eigen's GEMM packs its
+      // operands, which costs more than the products; a long chain's: GEMM)
+      if (k_ <= kCoefficientProductLimit)
+        Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose().lazyProduct(KT_);
+      else
+        Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose() * KT_;
     }
   }
 
