@@ -13,6 +13,9 @@ const char* to_string(NewtonStatus s) {
     case NewtonStatus::Diverged: return "Newton diverged (residual growing)";
     case NewtonStatus::Singular: return "singular Newton matrix";
     case NewtonStatus::NonFinite: return "non-finite value in the step equations";
+    case NewtonStatus::Linear:
+      return "Newton converging only linearly on fresh Jacobians (the matrix is not the "
+             "residual's derivative)";
   }
   return "unknown";
 }
@@ -117,6 +120,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
   // solve, held to carried_rate until its first refresh.
   bool have_matrix = options.reuse_jacobian && J.factorized();
   bool carried = have_matrix;
+  bool stepped_fresh = false;  // the last step was on a matrix computed at its start
+  int slow_steps = 0;          // steps in a row on fresh matrices slower than linear_rate
   const double carried_rate = options.carried_rate > 0 ? options.carried_rate : options.reuse_rate;
   for (int it = 0; it < options.max_iterations; ++it) {
     bool fresh = !have_matrix;
@@ -141,6 +146,14 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     }
     best = std::min(best, res);
     const double contraction = it > 0 ? res / previous : 0.0;  // of the last step
+    if (options.linear_rate > 0 && stepped_fresh && !roundoff) {
+      slow_steps = contraction > options.linear_rate ? slow_steps + 1 : 0;
+      if (slow_steps >= kLinearSteps) {
+        result.status = NewtonStatus::Linear;
+        return result;
+      }
+    }
+    stepped_fresh = fresh;
     previous = res;
     if (fresh) {
       ++result.jacobian_evaluations;

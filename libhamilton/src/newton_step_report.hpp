@@ -13,7 +13,8 @@ inline StepReport newton_step_report(const NewtonResult& nr) {
   report.newton_iterations = nr.iterations;
   if (nr.status == NewtonStatus::Converged) return report;
   switch (nr.status) {
-    case NewtonStatus::NotConverged: report.status = StepStatus::NotConverged; break;
+    case NewtonStatus::NotConverged:
+    case NewtonStatus::Linear: report.status = StepStatus::NotConverged; break;
     case NewtonStatus::Diverged: report.status = StepStatus::Diverged; break;
     case NewtonStatus::Singular: report.status = StepStatus::Singular; break;
     default: report.status = StepStatus::NonFinite; break;

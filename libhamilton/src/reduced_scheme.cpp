@@ -459,6 +459,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
   }
 
   int size() const { return size_; }
+  /// The eliminated rows' Hessians in Newton's matrix (with
+  /// eliminated_multipliers()); switched on by the step where leaving them
+  /// out converges too slowly.
+  bool exact_jacobian() const { return exact_jacobian_; }
+  void set_exact_jacobian(bool on) { exact_jacobian_ = on; }
   int y_of_row(int r) const { return y_of_row_[std::size_t(r)]; }
   const std::vector<int>& cut_rows() const { return cut_rows_; }
   /// The step's base configuration (the predictor's) and its increment from q1.
@@ -852,8 +857,10 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (const auto& f : sys_.forces()) frc.push_back(runs_of(f->dofs(), true));
     std::vector<bool> is_cut(sys_.constraints().size(), false);
     for (int c : plan_.cut()) is_cut[std::size_t(c)] = true;
+    // Every constraint: the exact Jacobian may be switched on later (an
+    // eliminated row couples a body with itself or its parent only).
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c)
-      con.push_back(runs_of(sys_.constraints()[c]->dofs(), is_cut[c] || exact_jacobian_));
+      con.push_back(runs_of(sys_.constraints()[c]->dofs(), true));
     // One border block of six per body in a column of such a pair.
     std::map<int, int> block_of_body;
     for (auto& [pair, index] : extra) {
@@ -1309,7 +1316,27 @@ StepReport ReducedScheme::advance(double h) {
   newton.reuse_jacobian = h == matrix_h_ && (options_.newton.reuse_jacobian || carrying_);
   if (carried_on_trial) newton.carried_rate = kCarriedRate;
   newton.skip_settled_polish = options_.skip_settled_polish;
+  newton.linear_rate = P.exact_jacobian() ? 0.0 : options_.exact_jacobian_rate;
   NewtonResult nr = newton_.solve(P, *J_, y_, newton);
+  if (nr.status == NewtonStatus::Linear) {
+    // The Jacobian without the eliminated rows' Hessians limits the rate
+    // (a whipping chain's tensions at a large step): the exact one from
+    // here on (until initialize()), with the multipliers recovered at this
+    // iterate, continuing from it.
+    const NewtonResult slow = nr;
+    P.finish(y_, true);
+    P.recover();
+    P.set_exact_jacobian(true);
+    newton.linear_rate = 0.0;
+    newton.reuse_jacobian = false;
+    nr = newton_.solve(P, *J_, y_, newton);
+    nr.iterations += slow.iterations;
+    nr.jacobian_evaluations += slow.jacobian_evaluations;
+    logger()->debug(
+        "reduced step at t = {}: exact Jacobian from here on (Newton converged "
+        "linearly without the eliminated rows' Hessians)",
+        state_.t);
+  }
   const bool converged = nr.status == NewtonStatus::Converged;
   if (carried_on_trial && newton.reuse_jacobian && (nr.jacobian_evaluations > 0 || !converged))
     carrying_ = false;
@@ -1339,7 +1366,7 @@ StepReport ReducedScheme::advance(double h) {
   // and the eliminated multipliers recovered, there).
   // The eliminated multipliers: the exact Jacobian of the next step needs
   // them; the state carries them only when asked for.
-  const bool recover = options_.exact_jacobian || options_.recover_multipliers;
+  const bool recover = P.exact_jacobian() || options_.recover_multipliers;
   P.finish(y_, recover);
   if (recover) P.recover();
   u_ += y_.head(k);  // the step's tree increments from q1, to first order

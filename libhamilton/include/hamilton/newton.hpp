@@ -11,6 +11,10 @@
 // sign left at a loose tolerance would accumulate in the energy
 // (docs/theory.md, why energy is exact). An iterate whose every row is at
 // round-off ends the solve with its own step as the polish.
+// With `linear_rate`, a solve whose steps on fresh Jacobians keep shrinking
+// the residual by less than that factor stops early (NewtonStatus::Linear):
+// the matrix, not the iterate, limits the rate, so refreshing it cannot help
+// and the caller may change it (the reduced step's exact Jacobian).
 
 #include <string>
 
@@ -20,7 +24,7 @@
 namespace hamilton {
 
 /// How a Newton solve ended.
-enum class NewtonStatus { Converged, NotConverged, Diverged, Singular, NonFinite };
+enum class NewtonStatus { Converged, NotConverged, Diverged, Singular, NonFinite, Linear };
 /// "converged", "not converged", ...
 const char* to_string(NewtonStatus s);
 
@@ -47,6 +51,11 @@ struct NewtonOptions {
   /// The linear solver of the Newton matrix (jacobian_matrix.hpp); Auto
   /// chooses by size.
   LinearSolver linear_solver = LinearSolver::Auto;
+  /// Stop as NewtonStatus::Linear once kLinearSteps steps in a row, each on
+  /// a freshly computed Jacobian, shrink the residual by less than this
+  /// (an iterate at round-off excepted); <= 0: never. A Jacobian that leaves
+  /// out a term converges only linearly, at a rate no refresh improves.
+  double linear_rate = 0.0;
   /// Time assembly, factorization and solves (NewtonProfile); off: counts only.
   bool profile = false;
 };
@@ -86,6 +95,10 @@ class NewtonProblem {
 /// Newton's method with row-scaled residual and increment tests and a polish step.
 class NewtonSolver {
  public:
+  /// Steps on fresh Jacobians, each slower than NewtonOptions::linear_rate,
+  /// that end a solve as NewtonStatus::Linear: one or two such steps occur
+  /// far from the solution with an exact Jacobian too.
+  static constexpr int kLinearSteps = 3;
   /// For problems of `size` unknowns (buffers allocated here, not per solve).
   explicit NewtonSolver(int size);
   /// Solves R(y) = 0 from the guess y (overwritten), assembling into J.

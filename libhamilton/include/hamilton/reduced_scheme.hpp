@@ -50,6 +50,14 @@ struct ReducedOptions {
   /// drops the dP/dq terms: more iterations, the same solution, and no
   /// recovery unless asked for, 1.1-2.6x faster per step (docs/performance.md).
   bool exact_jacobian = false;
+  /// Without it, the exact Jacobian is switched on (until initialize())
+  /// where a step's Newton solve converges only linearly: steps on fresh
+  /// Jacobians shrinking the residual by less than this, three in a row
+  /// (NewtonOptions::linear_rate); <= 0: never. The whipping chains at
+  /// large steps need it (their joints' tensions, left out, weigh as much
+  /// as the masses: a rate of 0.5, docs/stability.md); at the steps of the
+  /// cheapest runs they stay below it.
+  double exact_jacobian_rate = 0.2;
   /// Newton's polish left out where the converged step already leaves the
   /// residual at one eps (NewtonOptions::skip_settled_polish): one residual
   /// evaluation fewer on most steps, the invariants at round-off either way
