@@ -855,10 +855,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (const auto& p : sys_.potentials())
       pot.push_back(runs_of(p->dofs(), !p->has_zero_hessian()));
     for (const auto& f : sys_.forces()) frc.push_back(runs_of(f->dofs(), true));
-    std::vector<bool> is_cut(sys_.constraints().size(), false);
-    for (int c : plan_.cut()) is_cut[std::size_t(c)] = true;
-    // Every constraint: the exact Jacobian may be switched on later (an
-    // eliminated row couples a body with itself or its parent only).
+    // Every constraint, cut or eliminated: the exact Jacobian may be
+    // switched on later (an eliminated row couples a body with itself or
+    // its parent only).
     for (std::size_t c = 0; c < sys_.constraints().size(); ++c)
       con.push_back(runs_of(sys_.constraints()[c]->dofs(), true));
     // One border block of six per body in a column of such a pair.
@@ -1328,8 +1327,9 @@ StepReport ReducedScheme::advance(double h) {
     P.recover();
     P.set_exact_jacobian(true);
     newton.linear_rate = 0.0;
-    newton.reuse_jacobian = false;
-    nr = newton_.solve(P, *J_, y_, newton);
+    NewtonOptions fresh = newton;
+    fresh.reuse_jacobian = false;
+    nr = newton_.solve(P, *J_, y_, fresh);
     nr.iterations += slow.iterations;
     nr.jacobian_evaluations += slow.jacobian_evaluations;
     logger()->debug(
