@@ -6,13 +6,33 @@ add_library(hamilton_test_support STATIC support/temp_directory.cpp support/run_
 target_include_directories(hamilton_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hamilton_test_support PRIVATE hamilton_build_flags)
 
-# One executable per area; every test links the whole library.
-function(hamilton_test name)
-  add_executable(${name} ${ARGN})
+# What every area's test executable compiles with (hamilton_test below).
+function(hamilton_test_settings name)
   target_link_libraries(${name} PRIVATE hamilton_model hamilton_schemes GTest::gmock
     GTest::gtest_main hamilton_test_support hamilton_build_flags)
   target_compile_definitions(${name} PRIVATE HAMILTON_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+endfunction()
+
+# GoogleTest's, Eigen's and the most included project headers parsed once for
+# all test executables: a target that only holds the precompiled header, with
+# the same settings, so that every test can reuse it.
+if(HAMILTON_PRECOMPILED_HEADERS)
+  add_library(hamilton_test_pch STATIC support/temp_directory.cpp)
+  hamilton_test_settings(hamilton_test_pch)
+  target_precompile_headers(hamilton_test_pch PRIVATE ${HAMILTON_PCH_HEADERS}
+    <gtest/gtest.h> <gmock/gmock.h> <fstream> <random> <filesystem>
+    <model/yaml_loader.hpp> <model/load_model.hpp> <hamilton/hamilton_scheme.hpp>
+    <hamilton/simulator.hpp> <hamilton/errors.hpp>)
+endif()
+
+# One executable per area; every test links the whole library.
+function(hamilton_test name)
+  add_executable(${name} ${ARGN})
+  hamilton_test_settings(${name})
+  if(HAMILTON_PRECOMPILED_HEADERS)
+    target_precompile_headers(${name} REUSE_FROM hamilton_test_pch)
+  endif()
   # Suites named *Long carry the label `long` (too slow under the sanitizers).
   gtest_discover_tests(${name} TEST_FILTER "-*Long.*" DISCOVERY_TIMEOUT 60)
   gtest_discover_tests(${name} TEST_FILTER "*Long.*" DISCOVERY_TIMEOUT 60
