@@ -23,9 +23,11 @@ option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer targets of the model loaders 
 # (the core, the joints, the command's library) instead of once per file:
 # measured on a clean Release build, 24-31% less compile CPU for their
 # files (files without it: 10% less, the load's drift), about 40 s of a
-# clean Release build on 2 cores. (The tests gained 17%, within reach of
-# that drift: their time is template instantiation, so they have none.) With ccache,
-# set its sloppiness to pch_defines,time_macros so these files stay cached.
+# clean Release build on 2 cores. The test executables reuse one of their
+# own that adds GoogleTest and the most included project headers
+# (tests/CMakeLists.txt): 321 -> 264 s of compile CPU for their files, the
+# header's own 12 s included (a clean Release build, -j1, same load). With
+# ccache, set its sloppiness to pch_defines,time_macros so these files stay cached.
 option(HAMILTON_PRECOMPILED_HEADERS "Precompile the common external headers" ON)
 set(HAMILTON_PCH_HEADERS <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <Eigen/Cholesky>
   <cmath> <string> <vector> <memory> <optional> <map> <functional> <sstream> <algorithm>)
