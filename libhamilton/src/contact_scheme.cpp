@@ -271,8 +271,52 @@ bool ContactScheme::implied_gap_in_contact() const {
   return false;
 }
 
-StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start) {
+bool ContactScheme::ends_penetrating() {
+  compute_gaps(step_.state(), phi_);
+  for (int row = 0; row < system_.unilateral_row_count(); ++row)
+    if (is_gap(row) && !step_.unilateral_active(row) &&
+        gap_m(row, phi_) < -options_.touch_tolerance)
+      return true;
+  return false;
+}
+
+int ContactScheme::hardest_pull(double h, const State& start) const {
+  // Release the row that pulls hardest, one at a time. The row's force is
+  // -G^T lambda (the step's sign convention): it pushes the gap open for
+  // lambda < 0 and would pull it shut for lambda > 0.
   const int u = system_.unilateral_row_count();
+  const Vector& lambda = step_.unilateral_lambda();
+  auto releasable = [&](int row) {
+    return is_gap(row) && step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)];
+  };
+  bool pulls = false;
+  for (int row = 0; row < u && !pulls; ++row) pulls = releasable(row) && lambda[row] > 0.0;
+  if (!pulls) return -1;
+  // The step's multipliers also carry the impulse that flips the held rows'
+  // velocity defect w (v2 = 2 dq/h - v1 mirrors it: M (v2 - v1) holds
+  // -2 M w = -2 H^T nu, so lambda holds 2 nu / h), which alternates in sign
+  // from step to step and grows as 1/h on a short sub-step after an impact.
+  // A row is released when the rest, the force the motion itself needs,
+  // pulls (docs/theory.md, active set at step ends).
+  const Matrix Gu = unilateral_jacobian(start);
+  const ImpactLaw law(mass_, held_rows(start, Gu));
+  const Vector nu = law.defect_impulse(start.v);
+  int i = 0;  // nu's rows: the kept bilateral ones, then the held unilateral ones
+  for (bool kept : kept_bilateral_) i += kept ? 1 : 0;
+  int worst = -1;
+  double most = 0.0;
+  for (int row = 0; row < u; ++row) {
+    if (!holds(step_.unilateral_mode(row))) continue;
+    const double own = lambda[row] - 2.0 * nu[i++] / h;
+    if (releasable(row) && lambda[row] > 0.0 && own > most) {
+      most = own;
+      worst = row;
+    }
+  }
+  return worst;
+}
+
+StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start) {
   StepReport total;
   bool rebased = false;
   for (int attempt = 0;; ++attempt) {
@@ -287,18 +331,13 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
       r.newton_iterations = total.newton_iterations;
       return r;
     }
-    // Release the row that pulls hardest, one at a time. The row's force is
-    // -G^T lambda (the step's sign convention): it pushes the gap open for
-    // lambda < 0 and would pull it shut for lambda > 0.
-    int worst = -1;
-    double most = 0.0;
-    for (int row = 0; row < u; ++row)
-      if (is_gap(row) && step_.unilateral_active(row) && !held_[static_cast<std::size_t>(row)] &&
-          step_.unilateral_lambda()[row] > most) {
-        most = step_.unilateral_lambda()[row];
-        worst = row;
-      }
+    int worst = hardest_pull(h, start.state);
     if (attempt >= options_.max_events_per_step) return total;
+    // A step that ends with an inactive row penetrating has an impact inside
+    // it, before its end: the releases wait for the step to that instant and
+    // the impulse there, taken with these rows held (a release now would let
+    // the impulse drive the row straight back in).
+    if (worst >= 0 && ends_penetrating()) return total;
     // With dependent gaps (implied ones in contact) the forces found are one
     // split of an indeterminate set: a row pulls in it, but maybe not in all.
     // Where a split with every contact pushing exists nothing is released;
@@ -329,11 +368,12 @@ StepReport ContactScheme::solve_with_active_set(double h, const HamiltonScheme::
 }
 
 StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoint& start,
-                                        const std::vector<int>& rows) {
+                                        const std::vector<int>& impacting) {
   // f(s): the smallest gap (m) of the rows that penetrate, after a step of
   // size s from the start: f(0) > 0 > f(h). Illinois (regula falsi with the
   // retained end's value halved) keeps the bracket and converges
   // superlinearly; the state kept is the last with f >= 0.
+  std::vector<int> rows = impacting;
   auto f = [&](const State& s) {
     compute_gaps(s, phi_);
     double m = std::numeric_limits<double>::infinity();
@@ -356,6 +396,20 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
     StepReport r = step_.advance(s);
     total.newton_iterations += r.newton_iterations;
     if (!r.ok()) return r;
+    // A row that dips in and is out again by the end (a neighbour's stop the
+    // whip swings through) is found at a trial inside: its impact is the
+    // earlier one, so it joins the rows whose first contact is sought, and
+    // the bracket's left end is judged again with it.
+    compute_gaps(step_.state(), phi_);
+    bool joined = false;
+    for (int row = 0; row < system_.unilateral_row_count(); ++row)
+      if (is_gap(row) && !step_.unilateral_active(row) &&
+          gap_m(row, phi_) < -options_.touch_tolerance &&
+          std::find(rows.begin(), rows.end(), row) == rows.end()) {
+        rows.push_back(row);
+        joined = true;
+      }
+    if (joined) fa = f(best_.state);
     fs = f(step_.state());
     if (fs >= 0.0) step_.save(best_);
     return r;
@@ -392,6 +446,14 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
       side = -1;
     }
   }
+  // The sub-step to the impact may be far shorter than the step: its mean
+  // acceleration (v2 - v1)/s is dominated by the mirrored velocity defect
+  // (-2 w / s: 1.1e7 against 2e4 after a 1.8 us sub-step of the whipping
+  // chain) and would send the next predictor far outside Newton's reach.
+  // The rest of the step predicts from the means the step started with.
+  best_.accel = start.accel;
+  best_.midpoint = start.midpoint;
+  best_.before = start.before;
   step_.restore(best_);
   return total;
 }

@@ -45,6 +45,16 @@ Vector ImpactLaw::tangential(const Vector& v) const {
   return saddle_ ? saddle_solve(mass_.matrix * v) : project(v);
 }
 
+Vector ImpactLaw::defect_impulse(const Vector& v) const {
+  if (saddle_) {
+    Vector x(v.size()), y(saddle_->rows());
+    saddle_->solve(mass_.matrix * v, Vector::Zero(saddle_->rows()), x, y);
+    return y;
+  }
+  if (held_.rows() == 0) return Vector();
+  return schur_.solve(held_ * v);
+}
+
 ImpactJump ImpactLaw::jump(const Vector& v_minus, const Vector& v_T, const Vector& g,
                            double e) const {
   const Vector x = projected_inverse(g);  // P_H M^-1 g^T

@@ -107,6 +107,12 @@ class ContactScheme final : public Scheme {
   // contact forces with none pulling (a non-negative least-squares split of
   // the same generalized force); its loaded gaps in `support` if so.
   bool pushing_split(const State& s, std::vector<int>& support) const;
+  // The active gap to release after a step of size h from `start`: the one
+  // whose force, without the impulse that flips the velocity defect, pulls
+  // hardest; -1 when none pulls.
+  int hardest_pull(double h, const State& start) const;
+  // Whether an inactive gap ends the step just taken below -touch_tolerance.
+  bool ends_penetrating();
   StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
   StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
                            const std::vector<int>& rows);

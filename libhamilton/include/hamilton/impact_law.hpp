@@ -62,6 +62,11 @@ class ImpactLaw {
   /// v- (whose tangential part is v_T, as tangential() gives it). A row whose
   /// rate the held rows already fix (W at round-off) gets no jump.
   ImpactJump jump(const Vector& v_minus, const Vector& v_T, const Vector& g, double e) const;
+  /// nu with M (v - v_T) = H^T nu: the impulses of the held rows that carry
+  /// v's defect w = v - v_T (docs/theory.md, the impact law), one per row of
+  /// the held matrix (a law built on it), or per row of the saddle-point
+  /// system (the sparse law: the rows not held get 0).
+  Vector defect_impulse(const Vector& v) const;
   /// True when the held rows fix the rate of a row with gradient g (g lies
   /// in their span): its effective inverse mass W is below `relative` times
   /// the free body's scale |g|^2 / |M|_inf.
