@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "hamilton/contact_scheme.hpp"
 #include "hamilton/errors.hpp"
@@ -15,6 +17,7 @@
 #include "joints/joint_coordinates.hpp"
 #include "joints/joint_limit.hpp"
 #include "model/yaml_loader.hpp"
+#include "model/yaml_reader.hpp"
 #include "src/saddle_point_system.hpp"
 #include "support/contact_run.hpp"
 #include "support/start_refusal.hpp"
@@ -430,6 +433,78 @@ TEST(PandaDampers, SparseImpactLawIsTheDenseOne) {
 
 TEST(PandaDampers, HeldByItsLimitsForOneAndAHalfSeconds) { expect_panda_held_by_its_limits(1.5); }
 TEST(PandaDampersLong, HeldByItsLimitsForThreeSeconds) { expect_panda_held_by_its_limits(3.0); }
+
+// The whipping chain with dead stops (models/hard_cases/
+// whipping_chain_with_limits.yaml: the S3 chain, stops at +-0.5 rad, e = 0)
+// at its 1 ms step, on every hinge and on the root hinge alone: the stops
+// catch the chain, neighbouring stops are hit microseconds apart while the
+// free end whips, and the held rows' step multipliers alternate in sign
+// (docs/stability.md). At every step end each stopped angle is inside its
+// stops to 1e-9 rad, and the energy is accounted to round-off in the impact
+// law's own terms: each impact takes its closed-form (g v_T)^2 / (2 W) of
+// kinetic energy, no more and no other, so E - E0 is minus their sum
+// (gravity is the only force; docs/theory.md, the impact law).
+void expect_whipping_chain_held_by_its_stops(const std::string& text, double duration) {
+  const Model model = load_yaml_model_from_string(text, "whipping_chain_with_limits.yaml");
+  std::vector<const JointLimit*> limits;
+  for (const auto& c : model.system.unilateral_constraints())
+    if (const auto* jl = dynamic_cast<const JointLimit*>(c.get())) limits.push_back(jl);
+  ASSERT_FALSE(limits.empty());
+  struct Track final : Observer {
+    std::vector<const JointLimit*> limits;
+    double worst = 0.0;  // rad, the largest excursion past a stop
+    void on_step(const State& s, const Sample&, const MetricsAccumulator&) override {
+      for (const JointLimit* jl : limits) {
+        const double x = coordinate_at(*jl, s.q);
+        worst = std::max({worst, jl->lower() - x, x - jl->upper()});
+      }
+    }
+  } track;
+  track.limits = limits;
+  const ContactRun r = run(model, duration, model.simulation.dt, &track);
+  ASSERT_TRUE(r.summary.completed) << (r.summary.failure ? r.summary.failure->reason : "");
+  ASSERT_EQ(static_cast<long>(r.events.size()), r.summary.contacts->impacts);
+  double predicted = 0.0;
+  for (const ImpactEvent& e : r.events) {
+    EXPECT_NEAR(e.kinetic_before - e.kinetic_after, e.predicted_loss,
+                1e-12 * (1.0 + e.kinetic_before))
+        << "impact at t = " << e.time;
+    EXPECT_GE(e.predicted_loss, 0.0);
+    predicted += e.predicted_loss;
+  }
+  const double scale = model.simulation.energy_scale;  // J, N m g L
+  std::printf(
+      "[ measured ] whipping chain, %zu stops, %g s: %ld impacts, worst excursion %.2e rad, "
+      "E - E0 + impact losses %.2e J of %.3g J taken\n",
+      limits.size(), duration, r.summary.contacts->impacts, track.worst,
+      r.final_energy_change + predicted, predicted);
+  EXPECT_LE(track.worst, 1e-9);  // rad
+  EXPECT_GE(r.summary.contacts->impacts, 4);
+  EXPECT_LT(std::abs(r.final_energy_change + predicted), 1e-12 * scale);
+}
+
+// The chain's text with the stops on the root hinge only (the first
+// `limits:` entry kept).
+std::string with_root_stops_only(std::string text) {
+  const std::string entry = "    limits: [-0.5, 0.5]\n";
+  const std::size_t first = text.find(entry);
+  for (std::size_t at = text.find(entry, first + 1); at != std::string::npos;
+       at = text.find(entry, at))
+    text.erase(at, entry.size());
+  return text;
+}
+
+TEST(ContactHardCases, WhippingChainHeldByStopsOnEveryHinge) {
+  expect_whipping_chain_held_by_its_stops(
+      read_model_file(model_path("hard_cases/whipping_chain_with_limits.yaml")), 0.65);
+}
+
+TEST(ContactHardCases, WhippingChainHeldByItsRootStops) {
+  const std::string text = with_root_stops_only(
+      read_model_file(model_path("hard_cases/whipping_chain_with_limits.yaml")));
+  ASSERT_EQ(load_yaml_model_from_string(text, "root_stops.yaml").system.unilateral_row_count(), 2);
+  expect_whipping_chain_held_by_its_stops(text, 2.0);
+}
 
 // Newton's cradle as shipped (models/newtons_cradle.yaml): the released ball
 // meets the row at the bottom with v = sqrt(2 g L (1 - cos 0.3)); each
