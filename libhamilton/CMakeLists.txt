@@ -29,6 +29,7 @@ add_library(hamilton_core
   src/metrics.cpp
   src/increment_history.cpp
   src/step_means.cpp
+  src/stage_corrections.cpp
   src/newton.cpp
   src/potential.cpp
   src/redundancy.cpp

@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "hamilton/adaptive_scheme.hpp"
+#include "hamilton/composed_scheme.hpp"
 #include "hamilton/composition.hpp"
 #include "hamilton/errors.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/reduced_scheme.hpp"
 #include "hamilton/simulation.hpp"
+#include "hamilton/stage_corrections.hpp"
 #include "hamilton/step_means.hpp"
 #include "model/load_model.hpp"
 #include "model/urdf_loader.hpp"
@@ -207,6 +209,120 @@ TEST(StepMeansExtrapolation, LinearInTimeAndGuarded) {
   EXPECT_NEAR(extrapolation_weight(before, 1.1, 1.8), 7.0, 1e-12);  // 7 spacings: within reach
   before.valid = false;
   EXPECT_EQ(extrapolation_weight(before, 1.5, 2.0), 0.0);
+}
+
+// The predictor's correction per sub-step (stage_corrections.hpp): a
+// predictor whose error at a sub-step is linear in time is corrected to
+// the solution exactly from the third composed step on (to the last
+// error from the second); a sub-step of another size, or a step outside a
+// composition, is left as predicted.
+TEST(StageCorrections, ExactForErrorsLinearInTimeAndKeyedBySize) {
+  const int stages = 3;
+  const double H = 0.1, gamma[stages] = {0.4, -0.3, 0.9};
+  const auto solution = [](double t, int k) {
+    Vector y(2);
+    y << std::sin(t) + k, std::cos(3.0 * t);
+    return y;
+  };
+  // The predictor misses by an error linear in t, other at each sub-step.
+  const auto guess = [&](double t, int k) {
+    Vector e(2);
+    e << 0.5 - 2.0 * t + k, 3.0 * t * (k + 1);
+    return Vector(solution(t, k) - e);
+  };
+  StageCorrections c;
+  c.reset(stages, 2);
+  double t = 0.7;
+  for (int n = 0; n < 4; ++n)
+    for (int k = 0; k < stages; ++k) {
+      Vector y = guess(t, k);
+      c.correct(k, t, gamma[k] * H, y);
+      const double miss = (y - solution(t, k)).cwiseAbs().maxCoeff();
+      if (n == 0) {
+        EXPECT_EQ(y, guess(t, k)) << "nothing learnt yet";
+      } else if (n == 1) {
+        // The last composed step's error, a step H earlier: off by its change.
+        EXPECT_NEAR(miss, 3.0 * H * (k + 1), 1e-12);
+      } else {
+        EXPECT_LT(miss, 1e-13) << "composed step " << n << ", sub-step " << k;
+      }
+      c.accept(solution(t, k));
+      t += gamma[k] * H;
+    }
+  Vector y = guess(t, 0);
+  c.correct(0, t, 0.5 * gamma[0] * H, y);  // another size: not this sub-step's errors
+  EXPECT_EQ(y, guess(t, 0));
+  c.correct(-1, t, gamma[0] * H, y);  // not a sub-step
+  EXPECT_EQ(y, guess(t, 0));
+}
+
+// A composed step's predictor corrected per sub-step (and, on the augmented
+// step, the settled polish left out) takes the same steps as the step's own
+// predictor with every polish (to the Newton tolerance) in fewer Newton
+// iterations, energy and constraints exact either way: the bowl on the
+// augmented step, the four-bar and the UR5 on the reduced one (the rows of
+// docs/accuracy-cost.md).
+TEST(StageCorrections, SameStepsInFewerNewtonIterations) {
+  struct Case {
+    const char* file;
+    bool reduced;
+    int order;
+    double dt, duration;
+  };
+  for (const Case& c :
+       {Case{"/bowl.yaml", false, 4, 0.05, 2.0}, Case{"/bowl.yaml", false, 8, 0.1, 2.0},
+        Case{"/S4_fourbar.yaml", true, 6, 0.04, 1.0},
+        Case{"/urdf/ur5_robot.urdf", true, 4, 0.01, 0.5}}) {
+    SCOPED_TRACE(std::string(c.file) + " order " + std::to_string(c.order));
+    const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + c.file);
+    const System& sys = m.system;
+    struct Run {
+      State state;
+      long newton = 0;
+      double dE = 0.0, g = 0.0;
+    };
+    const auto run = [&](bool corrected) {
+      std::unique_ptr<EndpointStep> step;
+      if (c.reduced) {
+        ReducedOptions o;
+        o.newton = m.simulation.newton;
+        o.stage_corrections = corrected;
+        step = std::make_unique<ReducedScheme>(sys, o);
+      } else {
+        HamiltonOptions o;
+        o.newton = m.simulation.newton;
+        o.stage_corrections = corrected;
+        o.skip_settled_polish_in_substeps = corrected;
+        step = std::make_unique<HamiltonScheme>(sys, o);
+      }
+      ComposedScheme s(std::move(step), composition_for_order(c.order));
+      s.initialize(m.initial.state);
+      const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
+      Vector g(sys.constraint_count());
+      Run r;
+      for (long k = 0; k < std::lround(c.duration / c.dt); ++k) {
+        const StepReport rep = s.advance(c.dt);
+        EXPECT_TRUE(rep.ok()) << "step " << k;
+        r.newton += rep.newton_iterations;
+        r.dE = std::max(
+            r.dE, std::abs(sys.energy(s.state().q, s.state().v) - E0) / m.simulation.energy_scale);
+        sys.constraints(s.state().q, s.state().t, g);
+        r.g = std::max(r.g, g.cwiseAbs().maxCoeff());
+      }
+      r.state = s.state();
+      return r;
+    };
+    const Run plain = run(false), corrected = run(true);
+    std::printf("%s order %d: Newton %ld -> %ld\n", c.file, c.order, plain.newton,
+                corrected.newton);
+    const double q_scale = std::max(1.0, plain.state.q.cwiseAbs().maxCoeff());
+    EXPECT_LE((corrected.state.q - plain.state.q).cwiseAbs().maxCoeff(), 1e-10 * q_scale);
+    EXPECT_LT(corrected.newton, plain.newton);
+    for (const Run* r : {&plain, &corrected}) {
+      EXPECT_LE(r->dE, 1e-13);
+      EXPECT_LE(r->g, 1e-13);
+    }
+  }
 }
 
 TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {

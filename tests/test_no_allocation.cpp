@@ -10,6 +10,7 @@
 #include <new>
 
 #include "bowl_system.hpp"
+#include "hamilton/composed_scheme.hpp"
 #include "hamilton/coulomb_friction.hpp"
 #include "hamilton/hamilton_scheme.hpp"
 #include "hamilton/reduced_scheme.hpp"
@@ -123,6 +124,24 @@ TEST(NoAllocation, ReducedSteps) {
         EXPECT_EQ(scheme.along_tree(), tree) << file;
       }
   }
+}
+
+// Composed steps (composed_scheme.hpp) of the augmented and the reduced
+// step, their predictors corrected per sub-step (stage_corrections.hpp).
+TEST(NoAllocation, ComposedSteps) {
+  for (const char* file : {"/bowl.yaml", "/S4_fourbar.yaml", "/urdf/ur5_robot.urdf"})
+    for (const int order : {4, 6})
+      for (const bool reduced : {false, true}) {
+        Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + file);
+        std::unique_ptr<EndpointStep> step;
+        if (reduced)
+          step = std::make_unique<ReducedScheme>(m.system, ReducedOptions{});
+        else
+          step = std::make_unique<HamiltonScheme>(m.system, HamiltonOptions{});
+        ComposedScheme scheme(std::move(step), composition_for_order(order));
+        EXPECT_EQ(allocations_during_steps(scheme, m.initial.state, 1e-2, 50), 0)
+            << file << " order " << order << (reduced ? " reduced" : " augmented");
+      }
 }
 
 // The reduced step's retry with a fresh matrix where a carried one failed

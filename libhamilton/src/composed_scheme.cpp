@@ -25,18 +25,22 @@ void ComposedScheme::initialize(const State& s0) {
 StepReport ComposedScheme::advance(double h) {
   step_->save(start_);
   StepReport total;
-  for (const double gamma : composition_.gamma) {
+  const int stages = static_cast<int>(composition_.gamma.size());
+  for (int k = 0; k < stages; ++k) {
     substep_start_ = step_->state().q;  // same size every time: no allocation
     const double t_end_of_last = step_->state().t;
-    StepReport r = step_->advance(gamma * h);
+    step_->set_stage(k, stages);
+    StepReport r = step_->advance(composition_.gamma[static_cast<std::size_t>(k)] * h);
     total.newton_iterations += r.newton_iterations;
     if (!r.ok()) {
+      step_->set_stage(-1, stages);
       step_->restore(start_);  // the whole composed step failed: back to its start
       r.newton_iterations = total.newton_iterations;
       return r;
     }
     last_substep_ = step_->state().t - t_end_of_last;
   }
+  step_->set_stage(-1, stages);
   // The sub-steps' times sum to h only to round-off: the step ends at t + h.
   step_->set_time(start_.state.t + h);
   ++steps_;

@@ -65,10 +65,19 @@ void HamiltonScheme::initialize(const State& s0) {
   index1_accelerations(system_, state_, accel_, state_.lambda);
   midpoint_ = s0.t;
   before_ = {Vector::Zero(accel_.size()), Vector::Zero(state_.lambda.size()), s0.t, false};
+  corrections_ = {};
+  stage_ = -1;
   unilateral_lambda_ = Vector::Zero(system_.unilateral_row_count());
   account_ = {};
   meter_ = StepWorkMeter(system_);  // here: forces may be added after finalize()
   steps_ = 0;
+}
+
+void HamiltonScheme::set_stage(int stage, int stages) {
+  if (!assembler_) throw std::logic_error("HamiltonScheme: call initialize() first");
+  stage_ = stage;
+  if (options_.stage_corrections && stage >= 0 && corrections_.stages() != stages)
+    corrections_.reset(stages, assembler_->size());
 }
 
 void HamiltonScheme::set_unilateral_active(int row, bool active) {
@@ -106,8 +115,11 @@ StepReport HamiltonScheme::advance(double h) {
       y_[yr] = hh * ((1.0 + w) * state_.lambda[r] - w * before_.lambda[r]);
   for (Index r = 0; r < unilateral_lambda_.size(); ++r)
     y_[assembler_->y_row(m + static_cast<int>(r))] = (0.5 * h * h) * unilateral_lambda_[r];
+  corrections_.correct(options_.stage_corrections ? stage_ : -1, state_.t, h, y_);
   assembler_->set_step(state_.t, h, state_.q, state_.v);
-  const NewtonResult nr = newton_.solve(*assembler_, *J_, y_, options_.newton);
+  NewtonOptions newton = options_.newton;
+  if (stage_ >= 0 && options_.skip_settled_polish_in_substeps) newton.skip_settled_polish = true;
+  const NewtonResult nr = newton_.solve(*assembler_, *J_, y_, newton);
   StepReport report = newton_step_report(nr);
   if (!report.ok()) {
     if (nr.worst_row >= 0) {
@@ -118,6 +130,7 @@ StepReport HamiltonScheme::advance(double h) {
     }
     return report;
   }
+  corrections_.accept(y_);
   const auto dq = y_.head(n);
   // The last step's means become the step before's (same sizes: no allocation).
   before_.accel.swap(accel_);

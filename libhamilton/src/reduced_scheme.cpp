@@ -1245,10 +1245,19 @@ void ReducedScheme::initialize(const State& s0) {
   }
   account_ = {};
   history_.reset(plan_->unknowns());
+  corrections_ = {};
+  guess_ = Vector::Zero(size);
+  stage_ = -1;
   meter_ = StepWorkMeter(system_);
   steps_ = 0;
   logger()->debug("reduced step: {} bodies, {} free roots, {} tree increments, {} cut rows",
                   system_.bodies().size(), plan_->free_roots(), k, kept.size());
+}
+
+void ReducedScheme::set_stage(int stage, int stages) {
+  if (!problem_) throw std::logic_error("ReducedScheme: call initialize() first");
+  stage_ = options_.stage_corrections ? stage : -1;
+  if (stage_ >= 0 && corrections_.stages() != stages) corrections_.reset(stages, problem_->size());
 }
 
 void ReducedScheme::predict(double h) {
@@ -1270,12 +1279,19 @@ void ReducedScheme::predict(double h) {
       ldlt_.solveInPlace(u_);
     }
   }
-  plan_->increment(state_.q, u_, P.base_increment());
-  P.base() = state_.q + P.base_increment();
-  y_.head(k).setZero();
   const auto& cut = P.cut_rows();
   for (std::size_t i = 0; i < cut.size(); ++i)
     y_[k + Index(i)] = (0.5 * h * h) * state_.lambda[cut[i]];
+  if (stage_ >= 0) {  // corrected by the same sub-step of the last composed steps
+    guess_.head(k) = u_;
+    guess_.tail(y_.size() - k) = y_.tail(y_.size() - k);
+    corrections_.correct(stage_, state_.t, h, guess_);
+    u_ = guess_.head(k);
+    y_.tail(y_.size() - k) = guess_.tail(y_.size() - k);
+  }
+  plan_->increment(state_.q, u_, P.base_increment());
+  P.base() = state_.q + P.base_increment();
+  y_.head(k).setZero();
   q1_ = state_.q;  // the step's start, read by the step equations while the state moves on
   v1_ = state_.v;
   P.set_step(state_.t, h, q1_, v1_, u_.cwiseAbs().maxCoeff());
@@ -1344,6 +1360,11 @@ StepReport ReducedScheme::advance(double h) {
   if (recover) P.recover();
   u_ += y_.head(k);  // the step's tree increments from q1, to first order
   history_.push(h, u_);
+  if (stage_ >= 0) {
+    guess_.head(k) = u_;
+    guess_.tail(y_.size() - k) = y_.tail(y_.size() - k);
+    corrections_.accept(guess_);
+  }
   const Vector& dq = P.increment();
   state_.q = q1_ + dq;
   for (Index i = 0; i < n; ++i) {

@@ -36,6 +36,14 @@ class EndpointStep : public Scheme {
   /// Sets the state's time (a composed step ends at t + h exactly, not at
   /// the round-off of its sub-steps' sum).
   virtual void set_time(double t) = 0;
+  /// The next advance() is sub-step `stage` of `stages` of a composed step
+  /// (composed_scheme.hpp), or a step of its own (stage -1): a step whose
+  /// predictor learns from the same sub-step of the last composed steps
+  /// (stage_corrections.hpp) keys it by this.
+  virtual void set_stage(int stage, int stages) {
+    (void)stage;
+    (void)stages;
+  }
 };
 
 }  // namespace hamilton

@@ -22,6 +22,7 @@
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/redundancy.hpp"
+#include "hamilton/stage_corrections.hpp"
 #include "hamilton/step_means.hpp"
 
 namespace hamilton {
@@ -33,6 +34,15 @@ struct HamiltonOptions {
   int dense_limit = kDefaultDenseLimit;  ///< unknowns at or below: dense LU
   /// Find dependent constraint rows at initialize() and leave them out.
   bool drop_redundant_rows = true;
+  /// In a composed step, correct the predictor by its errors at the same
+  /// sub-step of the last composed steps (stage_corrections.hpp).
+  bool stage_corrections = true;
+  /// In a composed step's sub-steps, Newton's polish left out where the
+  /// converged step already leaves the residual at one eps
+  /// (NewtonOptions::skip_settled_polish, as the reduced step does in every
+  /// step): one residual evaluation and solve fewer on most sub-steps, the
+  /// invariants at round-off either way (docs/accuracy-cost.md).
+  bool skip_settled_polish_in_substeps = true;
 };
 
 /// The direct solution of Hamilton's law per step (docs/theory.md):
@@ -67,6 +77,7 @@ class HamiltonScheme final : public EndpointStep {
   void save(Checkpoint& c) const override;
   void restore(const Checkpoint& c) override;
   void set_time(double t) override { state_.t = t; }
+  void set_stage(int stage, int stages) override;
   /// Sets the velocities (an impact's jump, contact_scheme.hpp).
   void set_velocity(const Vector& v) { state_.v = v; }
   /// Books J of energy taken out outside the step equations (an impact's
@@ -98,6 +109,8 @@ class HamiltonScheme final : public EndpointStep {
   Vector accel_;           ///< last step's (v2 - v1)/h, for the predictor
   double midpoint_ = 0.0;  ///< s, the last step's midpoint: accel_ and state_.lambda belong to it
   StepMeans before_;       ///< the step before it, for the predictor (step_means.hpp)
+  StageCorrections corrections_;  ///< the predictor's errors per sub-step of a composition
+  int stage_ = -1;                ///< the next step's sub-step in a composition (-1: none)
   Vector unilateral_lambda_;
   EnergyAccount account_;  ///< work of the non-conservative elements since initialize()
   StepWorkMeter meter_;

@@ -34,6 +34,7 @@
 #include "hamilton/jacobian_matrix.hpp"
 #include "hamilton/newton.hpp"
 #include "hamilton/scheme.hpp"
+#include "hamilton/stage_corrections.hpp"
 
 namespace hamilton {
 
@@ -71,6 +72,9 @@ struct ReducedOptions {
   /// The tree's border (cut rows kept, and six per body coupled to a body
   /// not its parent or child) above which the dense path serves instead.
   int recursive_border_limit = 36;
+  /// In a composed step, correct the predictor by its errors at the same
+  /// sub-step of the last composed steps (stage_corrections.hpp).
+  bool stage_corrections = true;
 };
 
 /// Why the reduced step does not apply to `system` (empty when it does):
@@ -112,6 +116,7 @@ class ReducedScheme final : public EndpointStep {
   void save(StepCheckpoint& c) const override;
   void restore(const StepCheckpoint& c) override;
   void set_time(double t) override { state_.t = t; }
+  void set_stage(int stage, int stages) override;
 
   /// Unknowns per step: tree increments plus the cut rows kept (after initialize()).
   int unknown_count() const;
@@ -159,6 +164,11 @@ class ReducedScheme final : public EndpointStep {
   StepWorkMeter meter_;
   Vector accel_, y_, rhs_, u_, q1_, v1_, no_unilateral_;
   IncrementHistory history_;  // the last steps' tree increments, for the predictor
+  // The predictor's errors per sub-step of a composition, on (increments,
+  // cut multipliers); the next step's sub-step (-1: none).
+  StageCorrections corrections_;
+  Vector guess_;
+  int stage_ = -1;
   long steps_ = 0;
   bool tree_ = false;
   // The step size J_'s factorization was made for (kNoMatrix, equal to no

@@ -1,0 +1,59 @@
+#include "hamilton/stage_corrections.hpp"
+
+#include <cmath>
+
+namespace hamilton {
+
+namespace {
+
+// The same sub-step size to round-off (a step that lands on a sample time
+// is the remaining interval, not dt itself).
+bool same_size(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
+
+}  // namespace
+
+void StageCorrections::reset(int stages, Index size) {
+  stages_.assign(std::size_t(stages), Stage{});
+  for (Stage& s : stages_)
+    for (Vector& e : s.error) e = Vector::Zero(size);
+  guess_ = Vector::Zero(size);
+  pending_ = -1;
+}
+
+void StageCorrections::correct(int stage, double t, double h, Vector& y) {
+  pending_ = -1;
+  if (stage < 0 || stage >= stages()) return;
+  pending_ = stage;
+  pending_t_ = t;
+  pending_h_ = h;
+  guess_ = y;
+  const Stage& s = stages_[std::size_t(stage)];
+  if (s.count == 0 || !same_size(s.h, h)) return;
+  if (s.count == 1) {
+    y += s.error[0];
+    return;
+  }
+  // Linear in time through the last two composed steps' errors, within a
+  // reach of two of their spacings (a composed step apart, once stepping).
+  const double spacing = s.time[0] - s.time[1];
+  const double reach = t - s.time[0];
+  const double w =
+      std::abs(spacing) > 0.0 && std::abs(reach) <= 2.0 * std::abs(spacing) ? reach / spacing : 0.0;
+  y += (1.0 + w) * s.error[0] - w * s.error[1];
+}
+
+void StageCorrections::accept(const Vector& solution) {
+  if (pending_ < 0) return;
+  Stage& s = stages_[std::size_t(pending_)];
+  if (!same_size(s.h, pending_h_))
+    s.count = 0;  // a new size: the old errors belong to another step
+  s.error[1].swap(s.error[0]);
+  s.error[0] = solution - guess_;
+  s.time[1] = s.time[0];
+  s.time[0] = pending_t_;
+  s.h = pending_h_;
+  if (s.count < 2) ++s.count;
+  pending_ = -1;
+}
+
+}  // namespace hamilton
