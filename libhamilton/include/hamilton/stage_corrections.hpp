@@ -7,7 +7,7 @@
 // smoothly from one composed step to the next (O(h^2) times the motion's
 // derivatives there). Adding the last composed steps' errors at sub-step k,
 // extrapolated linearly in time, leaves their change (measured: Newton's
-// first residual 2-10x smaller per sub-step on the bowl, the four-bar and
+// first residual 1.6-14x smaller per sub-step on the bowl, the four-bar and
 // the UR5, docs/accuracy-cost.md). Only a predictor: Newton converges to the
 // same solution.
 
