@@ -439,6 +439,24 @@ TEST(ReducedNewtonPolicy, CarriedOnlyAtEqualStepSize) {
   EXPECT_EQ(s.newton_profile().jacobian_evaluations, 200);
 }
 
+// Steps that end on grid times (t0 + k dt - t, as a run's stepper takes
+// them) differ from dt in their last bits, and at least one of 500 does
+// (checked): they carry as steps of exactly dt do.
+TEST(ReducedNewtonPolicy, GridStepsCarryAsEqualStepsDo) {
+  const Model m = bilateral_model(std::string(HAMILTON_MODELS_DIR) + "/S1_pendulum.yaml");
+  ReducedScheme s(m.system, ReducedOptions{});
+  s.initialize(m.initial.state);
+  const double t0 = s.state().t, dt = 1e-3;
+  int unequal = 0;
+  for (int k = 1; k <= 500; ++k) {
+    const double h = (t0 + k * dt) - s.state().t;
+    if (h != dt) ++unequal;
+    ASSERT_TRUE(s.advance(h).ok()) << "step " << k;
+  }
+  ASSERT_GT(unequal, 0);
+  EXPECT_LE(s.newton_profile().jacobian_evaluations, 2) << unequal << " steps of 500 not dt";
+}
+
 // A carried matrix that fails the step (here: not allowed to refresh, and
 // too few iterations for its chord steps) is retried from the predictor with
 // a fresh one: every step passes, with the steps of full Newton.

@@ -1362,7 +1362,8 @@ StepReport ReducedScheme::advance(double h) {
   // initialize()). newton.reuse_jacobian carries it at reuse_rate throughout.
   NewtonOptions newton = options_.newton;
   const bool carried_on_trial = carrying_ && !options_.newton.reuse_jacobian;
-  newton.reuse_jacobian = h == matrix_h_ && (options_.newton.reuse_jacobian || carrying_);
+  newton.reuse_jacobian =
+      same_step_size(h, matrix_h_) && (options_.newton.reuse_jacobian || carrying_);
   if (carried_on_trial) newton.carried_rate = kCarriedRate;
   newton.skip_settled_polish = options_.skip_settled_polish;
   newton.linear_rate = P.exact_jacobian() ? 0.0 : options_.exact_jacobian_rate;

@@ -2,15 +2,9 @@
 
 #include <cmath>
 
+#include "hamilton/endpoint_step.hpp"
+
 namespace hamilton {
-
-namespace {
-
-// The same sub-step size to round-off (a step that lands on a sample time
-// is the remaining interval, not dt itself).
-bool same_size(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
-
-}  // namespace
 
 void StageCorrections::reset(int stages, Index size) {
   stages_.assign(std::size_t(stages), Stage{});
@@ -28,7 +22,7 @@ void StageCorrections::correct(int stage, double t, double h, Vector& y) {
   pending_h_ = h;
   guess_ = y;
   const Stage& s = stages_[std::size_t(stage)];
-  if (s.count == 0 || !same_size(s.h, h)) return;
+  if (s.count == 0 || !same_step_size(s.h, h)) return;
   if (s.count == 1) {
     y += s.error[0];
     return;
@@ -45,7 +39,7 @@ void StageCorrections::correct(int stage, double t, double h, Vector& y) {
 void StageCorrections::accept(const Vector& solution) {
   if (pending_ < 0) return;
   Stage& s = stages_[std::size_t(pending_)];
-  if (!same_size(s.h, pending_h_))
+  if (!same_step_size(s.h, pending_h_))
     s.count = 0;  // a new size: the old errors belong to another step
   s.error[1].swap(s.error[0]);
   s.error[0] = solution - guess_;
