@@ -271,12 +271,15 @@ bool ContactScheme::implied_gap_in_contact() const {
   return false;
 }
 
+bool ContactScheme::penetrates(int row, const Vector& phi) const {
+  return is_gap(row) && !step_.unilateral_active(row) &&
+         gap_m(row, phi) < -options_.touch_tolerance;
+}
+
 bool ContactScheme::ends_penetrating() {
   compute_gaps(step_.state(), phi_);
   for (int row = 0; row < system_.unilateral_row_count(); ++row)
-    if (is_gap(row) && !step_.unilateral_active(row) &&
-        gap_m(row, phi_) < -options_.touch_tolerance)
-      return true;
+    if (penetrates(row, phi_)) return true;
   return false;
 }
 
@@ -374,11 +377,14 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
   // retained end's value halved) keeps the bracket and converges
   // superlinearly; the state kept is the last with f >= 0.
   std::vector<int> rows = impacting;
-  auto f = [&](const State& s) {
-    compute_gaps(s, phi_);
+  auto smallest_gap = [&] {  // of `rows`, in phi_
     double m = std::numeric_limits<double>::infinity();
     for (int r : rows) m = std::min(m, gap_m(r, phi_));
     return m;
+  };
+  auto f = [&](const State& s) {
+    compute_gaps(s, phi_);
+    return smallest_gap();
   };
   double a = 0.0, fa = f(start.state);
   double b = h;
@@ -400,17 +406,15 @@ StepReport ContactScheme::locate_impact(double h, const HamiltonScheme::Checkpoi
     // whip swings through) is found at a trial inside: its impact is the
     // earlier one, so it joins the rows whose first contact is sought, and
     // the bracket's left end is judged again with it.
-    compute_gaps(step_.state(), phi_);
+    compute_gaps(step_.state(), phi_);  // once: for the rows joining and for f(s)
     bool joined = false;
     for (int row = 0; row < system_.unilateral_row_count(); ++row)
-      if (is_gap(row) && !step_.unilateral_active(row) &&
-          gap_m(row, phi_) < -options_.touch_tolerance &&
-          std::find(rows.begin(), rows.end(), row) == rows.end()) {
+      if (penetrates(row, phi_) && std::find(rows.begin(), rows.end(), row) == rows.end()) {
         rows.push_back(row);
         joined = true;
       }
+    fs = smallest_gap();
     if (joined) fa = f(best_.state);
-    fs = f(step_.state());
     if (fs >= 0.0) step_.save(best_);
     return r;
   };
@@ -596,9 +600,7 @@ StepReport ContactScheme::advance(double h) {
     Vector rate_start;
     std::vector<int> pressing, impacting;
     for (int row = 0; row < u; ++row) {
-      if (!is_gap(row) || step_.unilateral_active(row) ||
-          gap_m(row, phi_) >= -options_.touch_tolerance)
-        continue;
+      if (!penetrates(row, phi_)) continue;
       if (rate_start.size() == 0) {
         rate_start.resize(u);
         compute_rates(start_.state, rate_start);

@@ -43,7 +43,7 @@ std::optional<Failure> IntervalStepper::advance(double length, long interval) {
     // Sizes are magnitudes with the interval's sign (backward steps).
     const double reduced = std::copysign(std::ldexp(std::abs(dt_), -level_), remaining);
     double h = level_ == 0 || std::abs(reduced) >= std::abs(remaining) ? remaining : reduced;
-    if (std::abs(remaining - h) <= 1e-9 * std::abs(h)) h = remaining;  // land on the end
+    if (same_step_size(remaining, h)) h = remaining;  // land on the end
     const double t_sub = scheme_.state().t;
     attempt_start_ = scheme_.state().q;  // same size after the first: no allocation
     const auto t0 = clock::now();

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "hamilton/endpoint_step.hpp"
+#include "hamilton/scheme.hpp"
 
 namespace hamilton {
 

@@ -113,6 +113,8 @@ class ContactScheme final : public Scheme {
   int hardest_pull(double h, const State& start) const;
   // Whether an inactive gap ends the step just taken below -touch_tolerance.
   bool ends_penetrating();
+  // Whether gap `row`, inactive, is below -touch_tolerance in `phi`.
+  bool penetrates(int row, const Vector& phi) const;
   StepReport solve_with_active_set(double h, const HamiltonScheme::Checkpoint& start);
   StepReport locate_impact(double h, const HamiltonScheme::Checkpoint& start,
                            const std::vector<int>& rows);

@@ -6,19 +6,12 @@
 // endpoint step (HamiltonScheme) and the reduced one (ReducedScheme) are
 // both; a composition of either is one too.
 
-#include <cmath>
-
 #include "hamilton/energy_account.hpp"
 #include "hamilton/increment_history.hpp"
 #include "hamilton/scheme.hpp"
 #include "hamilton/step_means.hpp"
 
 namespace hamilton {
-
-/// The same step size to round-off: a step that ends on a grid time is
-/// t_k - t, which differs from dt in its last bits; a matrix or a predictor
-/// kept for one step size serves such a step too.
-inline bool same_step_size(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
 
 /// What advance() changes in an endpoint step (same sizes after the first
 /// save: no allocation).

@@ -3,6 +3,7 @@
 // schemes take fixed steps h; the SUNDIALS baselines integrate with their
 // own internal steps and stop at each output time.
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -14,6 +15,12 @@ namespace hamilton {
 
 struct ContactTally;
 struct EnergyAccount;
+
+/// The same step size to round-off: a step that ends on a grid time is
+/// t_k - t, which differs from dt in its last bits; a matrix or a predictor
+/// kept for one step size serves such a step too, and a step this close to
+/// the interval's end lands on it.
+inline bool same_step_size(double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); }
 
 /// How a step ended: Ok, or the kind of failure.
 /// Interrupted: the run was asked to stop (RunOptions::cancel), not a numerical failure.
