@@ -14,6 +14,7 @@
 #include "hamilton/null_space.hpp"
 #include "hamilton/redundancy.hpp"
 #include "hamilton/rotation.hpp"
+#include "mass_blocks.hpp"
 #include "newton_step_report.hpp"
 #include "tree_recursion.hpp"
 
@@ -470,19 +471,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
             if (plan.eliminated()[x] == int(e)) own = int(x);
       internal_of_node_.push_back(own);
     }
-    mass_row_first_.push_back(0);
-    for (const auto& b : system.bodies()) {
-      const Matrix& M = b->mass_matrix();
-      const int o = b->offset();
-      for (int i = 0; i < b->coordinate_count(); ++i) {
-        MassRow row{o + i, mass_entries_.size(), 0};
-        for (int j = 0; j < b->coordinate_count(); ++j)
-          if (M(i, j) != 0.0) mass_entries_.push_back({o + j, M(i, j)});
-        row.last = mass_entries_.size();
-        mass_rows_.push_back(row);
-      }
-      mass_row_first_.push_back(mass_rows_.size());
-    }
+    for (const auto& b : system.bodies()) mass_.emplace_back(b->mass_matrix());
+    hv_.resize(n_);
     Racc_.resize(n_);
     A_.resize(12, 12);
     x_.resize(12);
@@ -512,6 +502,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     h_ = h;
     q1_ = &q1;
     v1_ = &v1;
+    hv_ = h * v1;
     increment_scale_ = increment_scale;
   }
 
@@ -525,7 +516,6 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // multiplier recovery needs.
   void evaluate_rows(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J, bool reduced) {
     const Vector& q1 = *q1_;
-    const Vector& v1 = *v1_;
     const double h = h_;
     const double c = 0.5 * h * h;
     const double tm = t1_ + 0.5 * h;
@@ -555,40 +545,23 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (std::size_t bi = 0; bi < sys_.bodies().size(); ++bi) {
       const Body& b = *sys_.bodies()[bi];
       const int o = b.offset(), nc = b.coordinate_count();
-      const Matrix& M = b.mass_matrix();
-      // M (dq - h v1) over M's non-zeros, row by row (a director mass matrix
-      // is mostly zeros).
-      for (std::size_t e = mass_row_first_[bi]; e < mass_row_first_[bi + 1]; ++e) {
-        const MassRow& row = mass_rows_[e];
-        double r = 0.0, s = 0.0;
-        for (std::size_t x = row.first; x < row.last; ++x) {
-          const MassEntry& me = mass_entries_[x];
-          const double d = dq_[me.column], hv = h * v1[me.column];
-          r += me.value * (d - hv);
-          s += std::abs(me.value) * (std::abs(d) + std::abs(hv));
-        }
-        RD_[row.row] += r;
-        SD_[row.row] += s;
-      }
+      const MassBlocks& M = mass_[bi];
+      // M (dq - h v1) over M's non-zero blocks (a director mass matrix is
+      // mostly zeros).
+      M.add_rows(dq_.segment(o, nc), hv_.segment(o, nc), RD_.segment(o, nc), SD_.segment(o, nc));
       if (jac && tree_) {
         const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
+        MB_.resize(nc, 6);
+        M.times(B2_[nd], MB_);
         if (nc == 12) {  // a rigid body: fixed sizes
-          const Eigen::Map<const Eigen::Matrix<double, 12, 12>> M12(M.data());
-          const Eigen::Map<const Eigen::Matrix<double, 12, 6>> Bm(Bm_[nd].data()),
-              B2(B2_[nd].data());
+          const Eigen::Map<const Eigen::Matrix<double, 12, 6>> Bm(Bm_[nd].data()), MB2(MB_.data());
           // (coefficient-based: Eigen sends products of these sizes to its general GEMM)
-          const Eigen::Matrix<double, 12, 6> MB2 = M12.lazyProduct(B2);
           fact_->diagonal(int(nd)) += Bm.transpose().lazyProduct(MB2);
         } else {
-          MB_.noalias() = M * B2_[nd];
           fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
         }
-      } else if (jac) {  // K T2's mass part, over M's non-zeros
-        for (std::size_t e = mass_row_first_[bi]; e < mass_row_first_[bi + 1]; ++e) {
-          const MassRow& row = mass_rows_[e];
-          for (std::size_t x = row.first; x < row.last; ++x)
-            KT_.row(row.row) += mass_entries_[x].value * T2_.row(mass_entries_[x].column);
-        }
+      } else if (jac) {  // K T2's mass part, over M's non-zero blocks
+        M.add_times(o, T2_, KT_);
       }
     }
     for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
@@ -1077,23 +1050,10 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
   }
 
-  // The bodies' mass matrices by their non-zeros: entries of each row
-  // [first, last), rows of body b [mass_row_first_[b], mass_row_first_[b + 1]).
-  struct MassEntry {
-    int column;
-    double value;
-  };
-  struct MassRow {
-    int row;
-    std::size_t first, last;
-  };
-
   const System& sys_;
   const Plan& plan_;
   int n_, k_, size_ = 0;
-  std::vector<MassEntry> mass_entries_;
-  std::vector<MassRow> mass_rows_;
-  std::vector<std::size_t> mass_row_first_;
+  std::vector<MassBlocks> mass_;  // by body
   std::vector<int> cut_rows_;
   std::vector<int> y_of_row_;
   bool exact_jacobian_;
@@ -1105,6 +1065,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   Matrix Gd_, G_, H_, H2_;
   std::vector<int> reach_;  // by a node's first coordinate: the tangent columns it reaches
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
+  Vector hv_;  // h v1, the step's
   Matrix Wm_, W2_, Tm_, T2_, KT_;
   Vector lambda_E_;
   std::vector<int> eliminated_first_;  // first entry in mu_E_ of each eliminated constraint
