@@ -97,6 +97,8 @@ TreeFactorization::TreeFactorization(const TreeTopology& tree, int border, int e
   A_.assign(n, Matrix6::Zero());
   L_.assign(n, Matrix6::Zero());
   Mrow_.resize(n);
+  row1_.assign(n, Vector6::Zero());
+  column1_.assign(n, Vector6::Zero());
   K_.resize(n);
   y_.resize(n);
   inverse_.assign(n, 0.0);
@@ -160,16 +162,17 @@ FactorStatus TreeFactorization::factorize() {
     const Matrix6& A = A_[c];
     if (!A.allFinite()) return FactorStatus::NonFinite;
     const int cnt = tree_.count[c];
-    Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> APsi = A * e.Psi[c];
-    if (cnt == 1) {  // a revolute or prismatic joint: a scalar pivot
-      const double K = m.Psi[c].col(0).dot(APsi.col(0));
-      const double scale =
-          m.Psi[c].col(0).cwiseAbs().dot(A.cwiseAbs() * e.Psi[c].col(0).cwiseAbs());
+    if (cnt == 1) {  // a revolute or prismatic joint: a scalar pivot, in fixed sizes
+      const Vector6 pm = m.Psi[c].col(0), pe = e.Psi[c].col(0);
+      const Vector6 Ape = A * pe;
+      const double K = pm.dot(Ape);
+      const double scale = pm.cwiseAbs().dot(A.cwiseAbs() * pe.cwiseAbs());
       if (!(scale > 0.0) || !(std::abs(K) > 1e-14 * scale)) return FactorStatus::Singular;
       inverse_[c] = 1.0 / K;
       max_pivot = std::max(max_pivot, std::abs(K) / scale);
       min_pivot = std::min(min_pivot, std::abs(K) / scale);
     } else if (cnt > 0) {
+      const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> APsi = A * e.Psi[c];
       const SmallMatrix K = m.Psi[c].transpose() * APsi;
       K_[c].compute(K);
       const auto d = K_[c].matrixLU().diagonal().cwiseAbs();
@@ -188,10 +191,10 @@ FactorStatus TreeFactorization::factorize() {
     Matrix6& Ap = A_[std::size_t(p)];
     Ap += times_phi(L_[c], e.X[c]);
     if (cnt == 1) {
-      Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
-      const Eigen::Matrix<double, 1, 6> KM = inverse_[c] * Mrow_[c].row(0);
-      const Vector6 LPsi = L_[c] * e.Psi[c].col(0);
-      Ap.noalias() -= LPsi * KM;
+      const Vector6 pm = m.Psi[c].col(0), pe = e.Psi[c].col(0);
+      row1_[c].noalias() = AP.transpose() * pm;
+      column1_[c].noalias() = L_[c] * pe;
+      Ap.noalias() -= column1_[c] * (inverse_[c] * row1_[c]).transpose();
     } else if (cnt > 0) {
       Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
       const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> KM = K_[c].solve(Mrow_[c]);
@@ -230,14 +233,20 @@ void TreeFactorization::tree_solve(VectorOut r) {
   for (int i = n; i-- > 0;) {
     const std::size_t c = std::size_t(i);
     const int cnt = tree_.count[c];
-    if (cnt == 1) {
-      y_[c][0] = inverse_[c] * (r[tree_.first[c]] - m.Psi[c].col(0).dot(b_[c]));
-    } else if (cnt > 0) {
+    const int p = tree_.parent[c];
+    if (cnt == 1) {  // (fixed sizes, as in factorize())
+      const double y = inverse_[c] * (r[tree_.first[c]] - m.Psi[c].col(0).dot(b_[c]));
+      y_[c][0] = y;
+      if (p < 0) continue;
+      b_[std::size_t(p)] += column1_[c] * y;
+      b_[std::size_t(p)] += phi_transpose(m.X[c], b_[c]);
+      continue;
+    }
+    if (cnt > 0) {
       SmallVector rr = r.segment(tree_.first[c], cnt);
       rr.noalias() -= m.Psi[c].transpose() * b_[c];
       y_[c] = K_[c].solve(rr);
     }
-    const int p = tree_.parent[c];
     if (p < 0) continue;
     Vector6 gam = Vector6::Zero();
     if (cnt > 0) gam.noalias() = e.Psi[c] * y_[c];
@@ -248,10 +257,19 @@ void TreeFactorization::tree_solve(VectorOut r) {
     const std::size_t c = std::size_t(i);
     const int cnt = tree_.count[c];
     const int p = tree_.parent[c];
+    if (cnt == 1) {
+      double x = y_[c][0];
+      if (p >= 0) {
+        x -= inverse_[c] * row1_[c].dot(t_[std::size_t(p)]);
+        t_[c] = phi(e.X[c], t_[std::size_t(p)]) + e.Psi[c].col(0) * x;
+      } else {
+        t_[c] = e.Psi[c].col(0) * x;
+      }
+      r[tree_.first[c]] = x;
+      continue;
+    }
     SmallVector x = y_[c];
-    if (p >= 0 && cnt == 1) {
-      x[0] -= inverse_[c] * Mrow_[c].row(0).dot(t_[std::size_t(p)]);
-    } else if (p >= 0 && cnt > 0) {
+    if (p >= 0 && cnt > 0) {
       const SmallVector Mt = Mrow_[c] * t_[std::size_t(p)];
       x.noalias() -= K_[c].solve(Mt);
     }

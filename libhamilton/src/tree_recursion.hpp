@@ -106,6 +106,8 @@ class TreeFactorization final : public StructuredMatrix {
   // The elimination: articulated blocks, their couplings, each node's own pivot.
   std::vector<Matrix6> A_, L_;
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>> Mrow_;
+  // A single increment's M row (transposed) and L Psi_2 column, in fixed sizes.
+  std::vector<Vector6> row1_, column1_;
   std::vector<Eigen::PartialPivLU<SmallMatrix>> K_;
   std::vector<double> inverse_;  // a single increment's pivot, inverted
   std::vector<Vector6> b_, t_;
