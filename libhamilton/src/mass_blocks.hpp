@@ -42,12 +42,13 @@ class MassBlocks {
   /// 3: 3 x 3 blocks, multiples of the identity; 1: scalars.
   int block_size() const { return size_; }
 
-  /// R += M (d - hv), S += |M| (|d| + |hv|) over the non-zeros (d, hv: the
-  /// body's segments of the increment and of h v1; R, S the body's rows).
+  /// R = M (d - hv), S = |M| (|d| + |hv|) over the non-zeros (d, hv: the
+  /// body's segments of the increment and of h v1; R, S the body's rows,
+  /// every one set).
   template <class In, class Out>
-  void add_rows(const In& d, const In& hv, Out&& R, Out&& S) const {
-    if (size_ == 3) return add_rows_by<3>(d, hv, R, S);
-    add_rows_by<1>(d, hv, R, S);
+  void set_rows(const In& d, const In& hv, Out&& R, Out&& S) const {
+    if (size_ == 3) return set_rows_by<3>(d, hv, R, S);
+    set_rows_by<1>(d, hv, R, S);
   }
 
   /// Y = M X (X, Y: the body's coordinates by columns).
@@ -78,7 +79,7 @@ class MassBlocks {
   }
 
   template <int B, class In, class Out>
-  void add_rows_by(const In& d, const In& hv, Out& R, Out& S) const {
+  void set_rows_by(const In& d, const In& hv, Out& R, Out& S) const {
     using V = Eigen::Matrix<double, B, 1>;
     for (const Row& r : rows_) {
       V rr = V::Zero(), ss = V::Zero();
@@ -88,8 +89,8 @@ class MassBlocks {
         rr += e.value * (dj - hj);
         ss += std::abs(e.value) * (dj.cwiseAbs() + hj.cwiseAbs());
       }
-      R.template segment<B>(r.row) += rr;
-      S.template segment<B>(r.row) += ss;
+      R.template segment<B>(r.row) = rr;
+      S.template segment<B>(r.row) = ss;
     }
   }
 

@@ -503,6 +503,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     q1_ = &q1;
     v1_ = &v1;
     hv_ = h * v1;
+    q1_scale_ = q1.cwiseAbs().maxCoeff();
     increment_scale_ = increment_scale;
   }
 
@@ -524,8 +525,6 @@ class ReducedScheme::Problem final : public NewtonProblem {
     q2_ = base_ + dD_;
     dq_ = dq_base_ + dD_;
     qm_ = q1 + 0.5 * dq_;
-    RD_.setZero();
-    SD_.setZero();
     R.setZero();
     S.setZero();
     const bool jac = J != nullptr;
@@ -547,8 +546,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
       const int o = b.offset(), nc = b.coordinate_count();
       const MassBlocks& M = mass_[bi];
       // M (dq - h v1) over M's non-zero blocks (a director mass matrix is
-      // mostly zeros).
-      M.add_rows(dq_.segment(o, nc), hv_.segment(o, nc), RD_.segment(o, nc), SD_.segment(o, nc));
+      // mostly zeros): the first term of every row (the bodies' coordinates
+      // are all the coordinates), so R_D needs no zeroing first.
+      M.set_rows(dq_.segment(o, nc), hv_.segment(o, nc), RD_.segment(o, nc), SD_.segment(o, nc));
       if (jac && tree_) {
         const std::size_t nd = std::size_t(node_of_dof_[std::size_t(o)]);
         MB_.resize(nc, 6);
@@ -677,7 +677,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
       return;
     }
     // The reduced momentum rows and their term sizes.
-    R.head(k_).noalias() = Tm_.transpose() * RD_;
+    // (a robot's few increments: coefficient-based, as below)
+    if (k_ <= kCoefficientProductLimit)
+      for (Index j = 0; j < k_; ++j) R[j] = Tm_.col(j).dot(RD_);
+    else
+      R.head(k_).noalias() = Tm_.transpose() * RD_;
     for (Index j = 0; j < k_; ++j) {
       double s = 0.0;
       for (Index i = 0; i < n_; ++i) s += std::abs(Tm_(i, j)) * SD_[i];
@@ -766,7 +770,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   }
 
   void increment_floor(const Vector& y, Vector& floor) override {
-    const double q_scale = q1_->cwiseAbs().maxCoeff();
+    const double q_scale = q1_scale_;
     const double tiny = std::numeric_limits<double>::min();
     const double d_scale = std::max(increment_scale_, y.head(k_).cwiseAbs().maxCoeff());
     floor.head(k_).setConstant(1e-6 * d_scale + 1e-5 * q_scale + tiny);
@@ -1059,6 +1063,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   bool exact_jacobian_;
   double mass_scale_ = 0.0;
   double t1_ = 0.0, h_ = 0.0, increment_scale_ = 0.0;
+  double q1_scale_ = 0.0;  // max |q1|, for increment_floor()
   const Vector* q1_ = nullptr;
   const Vector* v1_ = nullptr;
   Vector a_, b_, c_, mu_, g_;
