@@ -171,7 +171,23 @@ FactorStatus TreeFactorization::factorize() {
       inverse_[c] = 1.0 / K;
       max_pivot = std::max(max_pivot, std::abs(K) / scale);
       min_pivot = std::min(min_pivot, std::abs(K) / scale);
-    } else if (cnt > 0) {
+      const int p = tree_.parent[c];
+      if (p < 0) continue;
+      // As below without forming L: L Phi_2 + Phi_m^T D_{c,p} = D_{p,c} Phi_2 +
+      // Phi_m^T AP and L Psi_2 = D_{p,c} Psi_2 + Phi_m^T (A Psi_2).
+      Matrix6 AP = A + Dup_[c];
+      AP.rightCols<3>().noalias() += A.leftCols<3>() * e.X[c];
+      row1_[c].noalias() = AP.transpose() * pm;
+      column1_[c] = phi_transpose(m.X[c], Ape);
+      column1_[c].noalias() += Ddown_[c] * pe;
+      Matrix6& Ap = A_[std::size_t(p)];
+      Ap += Ddown_[c] + AP;
+      Ap.rightCols<3>().noalias() += Ddown_[c].leftCols<3>() * e.X[c];
+      Ap.bottomRows<3>().noalias() += m.X[c].transpose() * AP.topRows<3>();
+      Ap.noalias() -= column1_[c] * (inverse_[c] * row1_[c]).transpose();
+      continue;
+    }
+    if (cnt > 0) {
       const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> APsi = A * e.Psi[c];
       const SmallMatrix K = m.Psi[c].transpose() * APsi;
       K_[c].compute(K);
@@ -190,12 +206,7 @@ FactorStatus TreeFactorization::factorize() {
     L_[c] = Ddown_[c] + phi_transpose_times(m.X[c], A);
     Matrix6& Ap = A_[std::size_t(p)];
     Ap += times_phi(L_[c], e.X[c]);
-    if (cnt == 1) {
-      const Vector6 pm = m.Psi[c].col(0), pe = e.Psi[c].col(0);
-      row1_[c].noalias() = AP.transpose() * pm;
-      column1_[c].noalias() = L_[c] * pe;
-      Ap.noalias() -= column1_[c] * (inverse_[c] * row1_[c]).transpose();
-    } else if (cnt > 0) {
+    if (cnt > 0) {
       Mrow_[c].noalias() = m.Psi[c].transpose() * AP;
       const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6> KM = K_[c].solve(Mrow_[c]);
       const Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6> LPsi = L_[c] * e.Psi[c];
