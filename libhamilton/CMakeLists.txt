@@ -22,6 +22,7 @@ add_library(hamilton_core
   src/adaptive_scheme.cpp
   src/initial_conditions.cpp
   src/jacobian_matrix.cpp
+  src/small_dense_lu.cpp
   src/block_factorization.cpp
   src/unknown_blocks.cpp
   src/klu_factorization.cpp

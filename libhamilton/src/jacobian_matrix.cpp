@@ -10,6 +10,7 @@
 
 #include "block_factorization.hpp"
 #include "klu_factorization.hpp"
+#include "small_dense_lu.hpp"
 
 namespace hamilton {
 
@@ -59,7 +60,10 @@ JacobianMatrix::JacobianMatrix(int size, const std::vector<std::pair<int, int>>&
     : size_(size), storage_(storage) {
   if (storage_ == Storage::Dense) {
     dense_ = Matrix::Zero(size, size);
-    dense_lu_ = Eigen::PartialPivLU<Matrix>(size);
+    if (size <= kSmallDenseLuLimit)
+      small_lu_ = std::make_unique<SmallDenseLU>(size);
+    else
+      dense_lu_ = Eigen::PartialPivLU<Matrix>(size);
     row_scale_ = Vector::Ones(size);
     col_scale_ = Vector::Ones(size);
     scaled_b_ = Vector::Zero(size);
@@ -145,26 +149,7 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
     pivot_ratio_ = structured_->pivot_ratio();
     return status;
   }
-  if (storage_ == Storage::Dense) {
-    if (!dense_.allFinite()) return FactorStatus::NonFinite;
-    // Rows first, then columns of the row-scaled matrix.
-    row_scale_.setZero();
-    for (Index j = 0; j < size_; ++j)
-      for (Index i = 0; i < size_; ++i)
-        row_scale_[i] = std::max(row_scale_[i], std::abs(dense_(i, j)));
-    for (Index i = 0; i < size_; ++i) row_scale_[i] = inverse_power_of_two(row_scale_[i]);
-    for (Index j = 0; j < size_; ++j) {
-      double m = 0.0;
-      for (Index i = 0; i < size_; ++i) m = std::max(m, std::abs(row_scale_[i] * dense_(i, j)));
-      col_scale_[j] = inverse_power_of_two(m);
-    }
-    dense_lu_.compute(row_scale_.asDiagonal() * dense_ * col_scale_.asDiagonal());
-    const auto d = dense_lu_.matrixLU().diagonal().cwiseAbs();
-    const double max_pivot = d.maxCoeff();
-    pivot_ratio_ = max_pivot > 0.0 ? d.minCoeff() / max_pivot : 0.0;
-    // Below this the solution has no correct digits left.
-    return pivot_ratio_ < 1e-15 ? FactorStatus::Singular : FactorStatus::Ok;
-  }
+  if (storage_ == Storage::Dense) return factorize_dense();
   const Eigen::Map<const Vector> v(sparse_.valuePtr(), sparse_.nonZeros());
   // The same equilibration as the dense path, on the compressed columns;
   // the finiteness check rides on the first pass (one pass fewer over values).
@@ -205,6 +190,67 @@ FactorStatus JacobianMatrix::factorize_values(const VectorView* b) {
   return sparse_lu_->factorize(scaled_values_.data());
 }
 
+namespace {
+
+// Powers of two for the rows of a (column-major, n x n), then for the columns
+// of the row-scaled matrix; false if a holds an inf or a NaN (checked in the
+// first pass). Raw, unaliased arrays: at the dense path's sizes Eigen's
+// run-time-sized expressions cost several times the arithmetic.
+// N > 0: n == N, known at compile time (with_unrolled_size).
+template <int N>
+bool equilibrate(int n, const double* __restrict a, double* __restrict row_scale,
+                 double* __restrict col_scale) {
+  if constexpr (N > 0) n = N;
+  bool finite = true;
+  for (int i = 0; i < n; ++i) row_scale[i] = 0.0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = std::abs(a[i + j * n]);
+      finite &= x <= std::numeric_limits<double>::max();  // false for inf and NaN
+      row_scale[i] = std::max(row_scale[i], x);
+    }
+  if (!finite) return false;
+  for (int i = 0; i < n; ++i) row_scale[i] = inverse_power_of_two(row_scale[i]);
+  for (int j = 0; j < n; ++j) {
+    double m = 0.0;
+    for (int i = 0; i < n; ++i) m = std::max(m, std::abs(row_scale[i] * a[i + j * n]));
+    col_scale[j] = inverse_power_of_two(m);
+  }
+  return true;
+}
+
+// scaled = diag(row_scale) a diag(col_scale), column-major n x n.
+template <int N>
+void scale_into(int n, const double* __restrict a, const double* __restrict row_scale,
+                const double* __restrict col_scale, double* __restrict scaled) {
+  if constexpr (N > 0) n = N;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) scaled[i + j * n] = row_scale[i] * a[i + j * n] * col_scale[j];
+}
+
+}  // namespace
+
+FactorStatus JacobianMatrix::factorize_dense() {
+  const int n = size_;
+  const double* a = dense_.data();
+  double* r = row_scale_.data();
+  double* c = col_scale_.data();
+  if (!with_unrolled_size(n, [&](auto N) { return equilibrate<N>(n, a, r, c); }))
+    return FactorStatus::NonFinite;
+  if (small_lu_) {
+    with_unrolled_size(n, [&](auto N) { scale_into<N>(n, a, r, c, small_lu_->data()); });
+    small_lu_->factorize();
+    pivot_ratio_ = small_lu_->pivot_ratio();
+  } else {
+    dense_lu_.compute(row_scale_.asDiagonal() * dense_ * col_scale_.asDiagonal());
+    const auto d = dense_lu_.matrixLU().diagonal().cwiseAbs();
+    const double max_pivot = d.maxCoeff();
+    pivot_ratio_ = max_pivot > 0.0 ? d.minCoeff() / max_pivot : 0.0;
+  }
+  // Below this the solution has no correct digits left.
+  return pivot_ratio_ < 1e-15 ? FactorStatus::Singular : FactorStatus::Ok;
+}
+
 void JacobianMatrix::scale_column(int j) {
   const int* outer = sparse_.outerIndexPtr();
   const int* inner = sparse_.innerIndexPtr();
@@ -216,6 +262,18 @@ void JacobianMatrix::scale_column(int j) {
 void JacobianMatrix::solve(const VectorView& b, VectorOut x) {
   if (structured_) return structured_->solve(b, x);
   // J^-1 b = C (R J C)^-1 R b
+  if (small_lu_) {  // the same steps on raw arrays (Eigen's set-up outweighs them here)
+    double* sb = scaled_b_.data();
+    const double* r = row_scale_.data();
+    const double* c = col_scale_.data();
+    with_unrolled_size(size_, [&](auto N) {
+      const int n = N > 0 ? int(N) : size_;
+      for (int i = 0; i < n; ++i) sb[i] = r[i] * b[i];
+      small_lu_->solve_in_place(sb);
+      for (int i = 0; i < n; ++i) x[i] = sb[i] * c[i];
+    });
+    return;
+  }
   scaled_b_ = row_scale_.cwiseProduct(b);
   if (storage_ == Storage::Dense)
     x.noalias() = dense_lu_.solve(scaled_b_);

@@ -5,7 +5,8 @@
 // their blocks once), so every entry has a fixed "slot" in a flat value
 // array: components scatter into values()[slot] each iteration, and the same
 // code fills the dense and the sparse storage. Dense LU (partial pivoting)
-// serves small systems; sparse LU (SuiteSparse KLU) with the symbolic
+// serves small systems (unblocked, small_dense_lu.hpp, up to 32 unknowns;
+// Eigen's PartialPivLU above); sparse LU (SuiteSparse KLU) with the symbolic
 // analysis done once, and refactorization that reuses its memory, serves
 // large ones. The block path (block_factorization.hpp) eliminates the
 // model's own blocks (bodies, joints) in a tree-following order with dense
@@ -116,13 +117,15 @@ class JacobianMatrix {
 
  private:
   FactorStatus factorize_values(const VectorView* b);
+  FactorStatus factorize_dense();
   /// scaled_values_ of column j: row_scale_ J col_scale_ (sparse storage).
   void scale_column(int j);
   int size_;
   Storage storage_;
   double* values_ = nullptr;
   Matrix dense_;
-  Eigen::PartialPivLU<Matrix> dense_lu_;
+  Eigen::PartialPivLU<Matrix> dense_lu_;          ///< dense above kSmallDenseLuLimit
+  std::unique_ptr<class SmallDenseLU> small_lu_;  ///< dense up to kSmallDenseLuLimit
   /// Both paths factorize diag(row_scale_) J diag(col_scale_): powers of two
   /// that bring every row and column to magnitude about 1, so the pivot test
   /// does not depend on the model's units (mass 1e6 kg with lengths 1e3 m).
