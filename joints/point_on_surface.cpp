@@ -17,22 +17,32 @@ PointOnSurface::PointOnSurface(std::string name, const Body& body, const Vector3
     throw ModelError("joint '" + this->name() + "': body has too many coordinates");
   if (!surface_) throw ModelError("joint '" + this->name() + "': no surface given");
   capability_ = {&body, surface_->as_graph()};
+  particle_ = B_.cols() == 3;
+  if (particle_) B3_ = B_;
+}
+
+Vector3 PointOnSurface::point(const VectorView& q) const {
+  if (particle_) return B3_ * q.head<3>();
+  return B_ * q;
 }
 
 std::string PointOnSurface::row_label(int) const { return "on " + surface_->describe(); }
 
 void PointOnSurface::evaluate(const VectorView& q, double, VectorOut g) const {
-  g[0] = surface_->value(B_ * q);
+  g[0] = surface_->value(point(q));
 }
 
 void PointOnSurface::jacobian(const VectorView& q, double, MatrixOut G) const {
-  const Vector3 x = B_ * q;
-  G.noalias() = surface_->gradient(x).transpose() * B_;
+  const Vector3 grad = surface_->gradient(point(q));
+  if (particle_)
+    G.row(0).head<3>().noalias() = grad.transpose() * B3_;
+  else
+    G.noalias() = grad.transpose() * B_;
 }
 
 void PointOnSurface::hessian_contract(const VectorView& q, double, const VectorView& mu,
                                       MatrixOut H) const {
-  const Vector3 x = B_ * q;
+  const Vector3 x = point(q);
   const PointMap HB = surface_->hessian(x) * B_;
   H.noalias() = mu[0] * (B_.transpose() * HB);
 }
@@ -40,10 +50,15 @@ void PointOnSurface::hessian_contract(const VectorView& q, double, const VectorV
 void PointOnSurface::discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
                                        MatrixOut Gd) const {
   if (surface_->is_quadratic()) {
+    if (particle_) {  // the default's midpoint Jacobian, on fixed-size vectors
+      const Vector3 qm = 0.5 * (q1.head<3>() + q2.head<3>());
+      Gd.row(0).head<3>().noalias() = surface_->gradient(B3_ * qm).transpose() * B3_;
+      return;
+    }
     Constraint::discrete_gradient(q1, q2, t, Gd);
     return;
   }
-  const Vector3 x1 = B_ * q1, x2 = B_ * q2;
+  const Vector3 x1 = point(q1), x2 = point(q2);
   const Vector3 xm = 0.5 * (x1 + x2);
   const Vector3 grad_m = surface_->gradient(xm);
   Vector3 dF;
@@ -60,7 +75,7 @@ void PointOnSurface::discrete_gradient_derivative(const VectorView& q1, const Ve
     return;
   }
   // d/dq2 (Gd^T mu) = mu B^T (d dF/dx2) B.
-  const Vector3 x1 = B_ * q1, x2 = B_ * q2;
+  const Vector3 x1 = point(q1), x2 = point(q2);
   const Vector3 xm = 0.5 * (x1 + x2);
   const Vector3 grad_m = surface_->gradient(xm), grad_2 = surface_->gradient(x2);
   const Matrix3 hess_m = surface_->hessian(xm);
@@ -73,8 +88,8 @@ void PointOnSurface::discrete_gradient_derivative(const VectorView& q1, const Ve
 
 void PointOnSurface::acceleration_bias(const VectorView& q, const VectorView& v, double,
                                        VectorOut bias) const {
-  const Vector3 xdot = B_ * v;
-  const Vector3 x = B_ * q;
+  const Vector3 xdot = point(v);
+  const Vector3 x = point(q);
   bias[0] = xdot.dot(surface_->hessian(x) * xdot);
 }
 
@@ -98,7 +113,7 @@ HAMILTON_COMPONENT_TYPE(joint, point_on_surface) {
     return std::make_unique<PointOnSurface>(name, body, point, std::move(surface));
   };
   t.conformance = ConformanceFixture{
-      {true, false, 0},
+      {true, true, 0},
       {{"a particle in a bowl",
         "bodies:\n  - {name: p, type: particle, mass: 1, position: [0.3, -0.2, 0.13], velocity: "
         "[0.1, 0.5, 0]}\n"

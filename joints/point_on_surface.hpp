@@ -35,6 +35,8 @@ class PointOnSurface final : public Constraint {
   void hessian_contract(const VectorView& q, double t, const VectorView& mu,
                         MatrixOut H) const override;
   bool is_quadratic() const override { return surface_->is_quadratic(); }
+  /// A quadric's Hessian is constant, and x = B q is linear: so is the row's.
+  bool has_constant_hessian() const override { return surface_->is_quadratic(); }
   void discrete_gradient(const VectorView& q1, const VectorView& q2, double t,
                          MatrixOut Gd) const override;
   void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
@@ -49,6 +51,12 @@ class PointOnSurface final : public Constraint {
   /// products with it need no heap.
   using PointMap = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 12>;
   PointMap B_;  ///< x = B q
+  /// B_ when it is 3 x 3 (a particle): products with a fixed-size matrix
+  /// unroll, where the run-time-sized ones cost several times the arithmetic.
+  /// Empty (particle_ false) otherwise.
+  Matrix3 B3_ = Matrix3::Zero();
+  bool particle_ = false;
+  Vector3 point(const VectorView& q) const;
   std::shared_ptr<const Surface> surface_;
   ParticleOnSurface capability_;
 };
