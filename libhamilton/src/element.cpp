@@ -20,6 +20,8 @@ void gather(const Element& e, const VectorView& global, VectorOut local) {
     const Index n = b->coordinate_count();
     if (n == 12)  // a rigid body: a fixed-size copy (a run-time one costs more than 12 loads)
       local.segment<12>(at) = global.segment<12>(b->offset());
+    else if (n == 3)  // a particle
+      local.segment<3>(at) = global.segment<3>(b->offset());
     else
       local.segment(at, n) = global.segment(b->offset(), n);
     at += n;
