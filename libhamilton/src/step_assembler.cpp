@@ -159,21 +159,28 @@ void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector
 void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
   // Increments are judged against the step itself, and against the
   // round-off of positions: q2 = q1 + dq cannot resolve |dq| changes below
-  // eps |q1|, and mu (~ M dq) inherits that absolute noise.
-  const double q_scale = q1_->cwiseAbs().maxCoeff();
-  const double dq_scale = y.head(n_).cwiseAbs().maxCoeff();
-  const double tiny = std::numeric_limits<double>::min();
-  floor.head(n_).setConstant(1e-6 * dq_scale + 1e-5 * q_scale + tiny);
-  const Index m = size_ - n_;  // multipliers of the rows kept
-  if (m > 0) {
-    const double mu_scale = y.tail(m).cwiseAbs().maxCoeff();
-    floor.tail(m).setConstant(1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny);
+  // eps |q1|, and mu (~ M dq) inherits that absolute noise. Plain loops: at
+  // a particle's few unknowns Eigen's reductions cost several times these.
+  const double* q1 = q1_->data();
+  const double* yv = y.data();
+  double q_scale = 0.0, dq_scale = 0.0, mu_scale = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    q_scale = std::max(q_scale, std::abs(q1[i]));
+    dq_scale = std::max(dq_scale, std::abs(yv[i]));
   }
+  for (int i = n_; i < size_; ++i) mu_scale = std::max(mu_scale, std::abs(yv[i]));
+  const double tiny = std::numeric_limits<double>::min();
+  const double dq_floor = 1e-6 * dq_scale + 1e-5 * q_scale + tiny;
+  const double mu_floor = 1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny;
+  double* f = floor.data();
+  for (int i = 0; i < n_; ++i) f[i] = dq_floor;
+  for (int i = n_; i < size_; ++i) f[i] = mu_floor;  // multipliers of the rows kept
 }
 
 // Inline: evaluate() calls it per component (as a function defined in its class was).
-inline void StepAssembler::scatter_add(const std::vector<int>& dofs, const VectorView& local,
-                                       double scale, Vector& R, Vector& S) {
+inline void StepAssembler::scatter_add(const std::vector<int>& dofs,
+                                       const Eigen::Map<Vector>& local, double scale, Vector& R,
+                                       Vector& S) {
   for (std::size_t k = 0; k < dofs.size(); ++k) {
     const double x = scale * local[static_cast<Index>(k)];
     R[dofs[k]] += x;
@@ -225,9 +232,13 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   Scratch& w = scratch_;
   for (const auto& pw : potentials_) {
     const int k = pw.p->local_size();
-    auto q1l = w.vector(w.a, k), q2l = w.vector(w.b, k), dV = w.vector(w.c, k);
-    gather(*pw.p, q1, q1l);
-    gather(*pw.p, q2_, q2l);
+    auto q1s = w.vector(w.a, k), q2s = w.vector(w.b, k), dV = w.vector(w.c, k);
+    gather(*pw.p, q1, q1s);
+    gather(*pw.p, q2_, q2s);
+    // Views made once: each conversion at a call makes a temporary Ref
+    // (construction and destruction), which at a particle's few coordinates
+    // cost as much as the arithmetic.
+    const VectorView q1l(q1s), q2l(q2s);
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
     if (values && !pw.p->has_zero_hessian()) {
@@ -259,15 +270,16 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     const Constraint& con = *cw.c;
     const int r = con.rows();
     const int k = con.local_size();
-    auto q1l = w.vector(w.a, k), q2l = w.vector(w.b, k), qml = w.vector(w.c, k);
-    auto mu = w.vector(w.d, r), g = w.vector(w.e, r);
+    auto q1s = w.vector(w.a, k), q2s = w.vector(w.b, k), qml = w.vector(w.c, k);
+    auto mus = w.vector(w.d, r), g = w.vector(w.e, r);
     auto Gd = w.matrix(w.rows, r, k), G = w.matrix(w.rows2, r, k);
-    gather(con, q1, q1l);
-    gather(con, q2_, q2l);
+    gather(con, q1, q1s);
+    gather(con, q2_, q2s);
     for (int i = 0; i < r; ++i) {
       const int yr = cw.y_rows[static_cast<std::size_t>(i)];
-      mu[i] = yr >= 0 ? y[yr] : 0.0;
+      mus[i] = yr >= 0 ? y[yr] : 0.0;
     }
+    const VectorView q1l(q1s), q2l(q2s), mu(mus);  // once, as the potentials' views
     con.discrete_gradient(q1l, q2l, tm, Gd);
     const auto& dofs = con.dofs();
     for (std::size_t j = 0; j < dofs.size(); ++j) {

@@ -82,8 +82,8 @@ class StepAssembler final : public NewtonProblem {
   void increment_floor(const Vector& y, Vector& floor) override;
 
  private:
-  static void scatter_add(const std::vector<int>& dofs, const VectorView& local, double scale,
-                          Vector& R, Vector& S);
+  static void scatter_add(const std::vector<int>& dofs, const Eigen::Map<Vector>& local,
+                          double scale, Vector& R, Vector& S);
   std::vector<int> y_rows(int first_row, int count) const;
 
   struct BodyWork {
