@@ -9,8 +9,9 @@
 // solutions are Eigen's bit for bit). Eigen's run-time-sized path costs
 // several times the arithmetic at these sizes (expression set-up, the
 // permutation matrix and the L1 norm it forms, panelled triangular solves):
-// on the bowl's 4x4 Newton matrix about 920 instructions per factorization
-// and 560 per solve, with the equilibration, against about 650 and 180 here.
+// on the bowl's 4x4 Newton matrix about 1800 instructions per
+// factorization with its equilibration, and 560 per solve, against about
+// 720 and 180 here.
 
 #include <type_traits>
 #include <vector>
