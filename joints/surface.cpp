@@ -229,7 +229,7 @@ ComponentType surface_type(std::string summary, std::vector<FieldSpec> fields, S
   std::ostringstream p;
   p << "[" << near.x() << ", " << near.y() << ", " << near.z() << "]";
   t.conformance = ConformanceFixture{
-      {quadratic, false, 0},
+      {quadratic, quadratic, 0},  // a quadric's point_on_surface row has a constant Hessian
       {{"a particle on it",
         "bodies:\n  - {name: p, type: particle, mass: 1, position: " + p.str() +
             ", velocity: [0.3, -0.2, 0.1]}\n"
