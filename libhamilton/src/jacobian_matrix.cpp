@@ -2,37 +2,16 @@
 
 #include <Eigen/LU>
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
 #include "block_factorization.hpp"
 #include "klu_factorization.hpp"
+#include "power_of_two.hpp"
 #include "small_dense_lu.hpp"
 
 namespace hamilton {
-
-namespace {
-
-// The power of two nearest 1 / x (1 for x = 0): scaling by it is exact.
-// 2^-e for x = m 2^e, m in [0.5, 1) (frexp's e), read off the exponent bits:
-// frexp and ldexp were 3% of a double-pendulum step.
-double inverse_power_of_two(double x) {
-  if (!(x > 0.0)) return 1.0;
-  const auto bits = std::bit_cast<std::uint64_t>(x);
-  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
-  const int result = 2045 - biased;  // biased exponent of 2^-(biased - 1022)
-  if (biased == 0 || biased == 0x7ff || result < 1 || result > 2046) {
-    int e = 0;  // subnormal, infinite or out of range: the slow, exact way
-    std::frexp(x, &e);
-    return std::ldexp(1.0, -e);
-  }
-  return std::bit_cast<double>(static_cast<std::uint64_t>(result) << 52);
-}
-
-}  // namespace
 
 Storage choose_storage(LinearSolver solver, int size, int dense_limit) {
   switch (solver) {

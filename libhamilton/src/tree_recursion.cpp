@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "power_of_two.hpp"
+
 namespace hamilton {
 
 namespace {
@@ -36,14 +38,6 @@ inline Matrix6 phi_transpose_times(const Matrix3& X, const Matrix6& A) {
   Matrix6 out = A;
   out.bottomRows<3>().noalias() += X.transpose() * A.topRows<3>();
   return out;
-}
-
-// The nearest power of two to 1 / m (1 for m = 0): scales without round-off.
-double inverse_power_of_two(double m) {
-  if (!(m > 0.0) || !std::isfinite(m)) return 1.0;
-  int e = 0;
-  std::frexp(m, &e);
-  return std::ldexp(1.0, -e);
 }
 
 }  // namespace
