@@ -289,6 +289,34 @@ TEST(ReducedNewton, DroppedTermsCostIterationsAndExactness) {
   EXPECT_LT(exact_total, dropped_total);
 }
 
+// The 50-rod chain, released horizontal, whips within its first second: on
+// the reduced step along the tree, its energy must stay at round-off as the
+// augmented step's does (max |dE| 3.8e-14 of E_s here). The energy change of
+// a step is the work of the reduced rows' residual left at its end, and a
+// root joint's row sums the terms of every body below it: Newton's polish
+// (one chord step, contracting the residual by 0.1-0.2 without the dP/dq
+// terms) left it at several eps of those sums, which walked the energy to
+// 3.7e-12 of E_s; polished to the residual's floor it stays below 1e-13.
+TEST(ReducedEnergy, LongChainConservesEnergyToRoundOff) {
+  const Model m = load_model(std::string(HAMILTON_MODELS_DIR) + "/S3_chain_N50.yaml");
+  const System& sys = m.system;
+  ReducedScheme reduced(sys, ReducedOptions{});
+  reduced.initialize(m.initial.state);
+  ASSERT_TRUE(reduced.along_tree());
+  const double E0 = sys.energy(m.initial.state.q, m.initial.state.v);
+  const double scale = m.simulation.energy_scale;
+  ASSERT_GT(scale, 0.0);
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {  // 1 s of 2.5 ms steps
+    const StepReport r = reduced.advance(2.5e-3);
+    ASSERT_TRUE(r.ok()) << "step " << k << ": " << r.reason;
+    const State& s = reduced.state();
+    worst = std::max(worst, std::abs(sys.energy(s.q, s.v) - E0) / scale);
+  }
+  std::printf("50-rod chain, reduced, dt 2.5 ms: max |dE| %.2e of E_s\n", worst);
+  EXPECT_LE(worst, 3e-13);
+}
+
 // A robot at rest without gravity: every term of the step is round-off.
 TEST(ReducedNewton, AtRestWithoutGravity) {
   const Model m =

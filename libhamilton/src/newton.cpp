@@ -108,6 +108,23 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     return res <= eps64 || R_.cwiseAbs().maxCoeff() <= eps64 * S_.maxCoeff();
   };
   NewtonResult result;
+  // NewtonOptions::polish_to_floor: from the step just taken (from a
+  // residual `res`, after one that contracted it by `contraction`), chord
+  // steps while the residual it is predicted to leave is above the floor
+  // and the steps still shrink it.
+  const double floor = options.floor_fraction * std::numeric_limits<double>::epsilon();
+  const auto polish_to_floor = [&](double res, double contraction) {
+    while (res * contraction > floor && result.iterations < options.max_iterations) {
+      evaluate(problem, nullptr, y, timed);
+      const double next = normalised_residual(R_, S_, nullptr);
+      if (!(next < kFloorShrink * res)) return;  // at its round-off: a step would move y by noise
+      contraction = next / res;
+      res = next;
+      linear_solve(J, timed);
+      y -= dy_;
+      ++result.iterations;
+    }
+  };
   double best = std::numeric_limits<double>::infinity();
   double previous = best;
   // Simplified Newton: after the first factorization each iterate is judged
@@ -146,6 +163,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     }
     best = std::min(best, res);
     const double contraction = it > 0 ? res / previous : 0.0;  // of the last step
+    if (it > 1 && previous > eps64)
+      result.tail_contraction = std::max(result.tail_contraction, contraction);
     if (options.linear_rate > 0 && stepped_fresh && !roundoff) {
       slow_steps = contraction > options.linear_rate ? slow_steps + 1 : 0;
       if (slow_steps >= kLinearSteps) {
@@ -177,6 +196,8 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     // Every row at its own round-off: this step was the polish (a larger
     // residual at the largest row's round-off still gets the polish below).
     if (res <= eps64) {
+      if (options.polish_to_floor && y.allFinite())
+        polish_to_floor(res, it > 0 ? contraction : 1.0);
       result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
       return result;
     }
@@ -190,6 +211,11 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     const bool polish_reaches_roundoff = roundoff || res * contraction <= eps64;
     if ((res <= options.residual_tolerance || roundoff) &&
         (inc <= options.increment_tolerance || roundoff) && polish_reaches_roundoff) {
+      if (options.polish_to_floor) {
+        if (options.polish) polish_to_floor(res, it > 0 ? contraction : 1.0);
+        result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
+        return result;
+      }
       // The step just taken, shrinking the residual as the last did, already
       // left it at one eps (64 times below where a polish may start): the
       // polish would move y by round-off.

@@ -38,6 +38,16 @@ struct NewtonOptions {
   /// ratio the step before it did, leaves it at one eps (the polish would
   /// move y by round-off): one residual evaluation and solve fewer.
   bool skip_settled_polish = false;
+  /// Once converged, chord steps (in place of the single polish) until the
+  /// residual the last one leaves, predicted by its contraction, is at most
+  /// `floor_fraction` eps of the rows' term sizes, or a step no longer
+  /// shrinks it (its round-off floor). Where a step contracts the residual
+  /// slowly (a Jacobian without some of its terms), the single polish from
+  /// 64 eps leaves it at several eps: a residual whose work, through rows
+  /// whose term sizes far exceed their round-off (a long chain's reduced
+  /// rows), shows in the energy (docs/accuracy-cost.md).
+  bool polish_to_floor = false;
+  double floor_fraction = 1.0;
   double divergence_factor = 1e8;  ///< residual growth over the best seen
   /// Keep the last solve's factorization for the next solve too (within a
   /// solve it is always kept while iterations shrink the residual by at
@@ -78,7 +88,10 @@ struct NewtonResult {
   int iterations = 0;                             ///< linear solves
   int jacobian_evaluations = 0;                   ///< 0: a carried factorization served
   double residual = 0.0;                          ///< final normalised residual
-  int worst_row = -1;                             ///< row with the largest normalised residual
+  /// The slowest contraction of a step after the first, from a residual
+  /// above round-off (0: none): the rate the matrix allows near the solution.
+  double tail_contraction = 0.0;
+  int worst_row = -1;  ///< row with the largest normalised residual
 };
 
 /// The equations R(y) = 0 a NewtonSolver solves (a scheme's step).
@@ -99,6 +112,9 @@ class NewtonSolver {
   /// that end a solve as NewtonStatus::Linear: one or two such steps occur
   /// far from the solution with an exact Jacobian too.
   static constexpr int kLinearSteps = 3;
+  /// NewtonOptions::polish_to_floor: a chord step that does not shrink the
+  /// residual below this fraction of the last one's is at its round-off floor.
+  static constexpr double kFloorShrink = 0.5;
   /// For problems of `size` unknowns (buffers allocated here, not per solve).
   explicit NewtonSolver(int size);
   /// Solves R(y) = 0 from the guess y (overwritten), assembling into J.

@@ -59,11 +59,31 @@ struct ReducedOptions {
   /// as the masses: a rate of 0.5, docs/stability.md); at the steps of the
   /// cheapest runs they stay below it.
   double exact_jacobian_rate = 0.2;
+  /// Also switched on where the solves converge, but slowly near the
+  /// solution: `slow_solves` of the last ten solves (a composition's
+  /// sub-steps differ) with a step after the first contracting the residual
+  /// by less than this (NewtonResult::tail_contraction); <= 0: never. The
+  /// 50-rod chain's steps contract by 0.05-0.2 there, and polished to the
+  /// residual's floor the exact Jacobian gets there in fewer iterations
+  /// (docs/accuracy-cost.md). Where the polish goes to the floor only.
+  double exact_jacobian_tail_rate = 0.05;
+  int slow_solves = 4;
   /// Newton's polish left out where the converged step already leaves the
   /// residual at one eps (NewtonOptions::skip_settled_polish): one residual
   /// evaluation fewer on most steps, the invariants at round-off either way
   /// (docs/performance.md).
   bool skip_settled_polish = true;
+  /// Newton's polish taken to the residual's round-off floor
+  /// (NewtonOptions::polish_to_floor) on trees of `floor_polish_minimum`
+  /// tree increments and more: a row near the root sums the terms of every
+  /// body below it, so the work a residual of one eps of those terms does
+  /// grows with the depth (1e-14 to 7e-14 J per step on the 10-rod chain,
+  /// 1.3e-12 J on the 50-rod one). Without the dP/dq terms the last steps
+  /// contract the residual by only 0.01-0.2 on the whipping 50-rod chain,
+  /// and the single polish left it at up to several eps of those sums,
+  /// whose work walked its energy to 5e-12 (docs/accuracy-cost.md).
+  bool polish_to_floor = true;
+  int floor_polish_minimum = 20;
   /// Newton's factorization kept for the next step of the same size while
   /// the kept matrix's first step shrinks the residual as a fresh matrix's
   /// does (by ReducedScheme::kCarriedRate); the first that does not is
@@ -109,6 +129,11 @@ class ReducedScheme final : public EndpointStep {
   /// 10-rod chain) to 2e-9 (the UR5); a carried one slower than this needs
   /// more chord steps than the Jacobian it spares costs (docs/performance.md).
   static constexpr double kCarriedRate = 1e-4;
+  /// ReducedOptions::polish_to_floor: the residual a polish may leave, in
+  /// eps of the rows' term sizes (NewtonOptions::floor_fraction). Measured
+  /// on the 50-rod chain: 1/16 keeps every run of its study below 1e-12 of
+  /// E_s (docs/accuracy-cost.md); one eps left up to 1.5e-12.
+  static constexpr double kFloorFraction = 1.0 / 16;
 
   /// `system` must outlive the scheme; throws ModelError when
   /// reduced_not_applicable() says why.
@@ -187,6 +212,8 @@ class ReducedScheme final : public EndpointStep {
   static constexpr double kNoMatrix = std::numeric_limits<double>::quiet_NaN();
   double matrix_h_ = kNoMatrix;
   bool carrying_ = false;  // ReducedOptions::carry_factorization, until a carried matrix fails
+  // The last ten solves, a bit each: slower than exact_jacobian_tail_rate.
+  unsigned slow_tails_ = 0;
   // The predictor's least squares on the tangent.
   Matrix work_W_, work_T_, N_;
   Eigen::LDLT<Matrix> ldlt_;
