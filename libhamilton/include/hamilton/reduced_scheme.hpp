@@ -62,11 +62,12 @@ struct ReducedOptions {
   /// Also switched on where the solves converge, but slowly near the
   /// solution: `slow_solves` of the last ten solves (a composition's
   /// sub-steps differ) with a step after the first contracting the residual
-  /// by less than this (NewtonResult::tail_contraction); <= 0: never. The
-  /// 50-rod chain's steps contract by 0.05-0.2 there, and polished to the
-  /// residual's floor the exact Jacobian gets there in fewer iterations
-  /// (docs/accuracy-cost.md). Where the polish goes to the floor only.
-  double exact_jacobian_tail_rate = 0.05;
+  /// by less than this (NewtonResult::tail_contraction), where the polish
+  /// goes to the floor; <= 0 (default): never. Measured with 0.05 (the
+  /// 50-rod chain's later steps contract by 0.01-0.2): its order-4 run at
+  /// dt 5 ms 4.37 -> 4.22 G instructions, but the 200-rod chain at dt 1 ms
+  /// 12.47 -> 13.14 G (docs/accuracy-cost.md).
+  double exact_jacobian_tail_rate = 0.0;
   int slow_solves = 4;
   /// Newton's polish left out where the converged step already leaves the
   /// residual at one eps (NewtonOptions::skip_settled_polish): one residual
