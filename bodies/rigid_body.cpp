@@ -205,6 +205,17 @@ void RigidBody::null_space_block(const VectorView& q, MatrixOut T) const {
   }
 }
 
+void RigidBody::null_space_times(const VectorView& q, const MatrixView& W, MatrixOut out) const {
+  const Vector3 d1 = block(q, 1), d2 = block(q, 2), d3 = block(q, 3);
+  for (Index j = 0; j < W.cols(); ++j) {
+    const Vector3 w = W.col(j).segment<3>(3);
+    out.col(j).segment<3>(0) = W.col(j).head<3>();
+    out.col(j).segment<3>(3) = w.cross(d1);
+    out.col(j).segment<3>(6) = w.cross(d2);
+    out.col(j).segment<3>(9) = w.cross(d3);
+  }
+}
+
 void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
                           VectorOut dq) const {
   // d_k' = Q (d_k + c_k), c_k = -1/2 sum_j (d_k . d_j - delta_kj) d_j: the

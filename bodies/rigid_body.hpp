@@ -81,6 +81,9 @@ class RigidBody final : public Body, public MovableBody {
   /// d_i . d_j's rate is w . (d_j x d_i + d_i x d_j) = 0 for ANY directors,
   /// so G_int(q) T(q) = 0 at a midpoint too.
   void null_space_block(const VectorView& q, MatrixOut T) const override;
+  /// (v, w x d_1, w x d_2, w x d_3) per twist: the block's product by its
+  /// structure (the same products and sums, without its zeros).
+  void null_space_times(const VectorView& q, const MatrixView& W, MatrixOut out) const override;
   /// dq = (dx, dQ d1, dQ d2, dQ d3).
   void increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
                  VectorOut dq) const override;

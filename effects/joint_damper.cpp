@@ -41,6 +41,18 @@ void JointDamper::jacobians(const VectorView& q, const VectorView& v, double, Ma
   x.add_hessian(-c_ * g.dot(v), dQ_dq);
 }
 
+bool JointDamper::add_jacobians_times(const VectorView& q, const VectorView& v, double, double a,
+                                      double b, const MatrixView& X, MatrixOut Y) const {
+  // With jacobians()'s terms: (a dQ/dq + b dQ/dv) X
+  //   = g (-c (a H v + b g))^T X + (-c a (g . v)) H X.
+  const ScalarJointCoordinate::Expansion x = theta_.expand(q);
+  const Local& g = x.gradient();
+  const Local w = (-c_ * a) * x.hessian_times(v) + (-c_ * b) * g;
+  for (Index j = 0; j < X.cols(); ++j) Y.col(j) += w.dot(X.col(j)) * g;
+  x.add_hessian_times(-c_ * a * g.dot(v), X, Y);
+  return true;
+}
+
 }  // namespace hamilton
 
 HAMILTON_COMPONENT_TYPE(effect, joint_damper) {

@@ -30,6 +30,10 @@ class JointDamper final : public Force {
   void evaluate(const VectorView& q, const VectorView& v, double t, VectorOut Q) const override;
   void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
                  MatrixOut dQ_dv) const override;
+  /// From the coordinate's gradient and its Hessian's bilinear maps: no
+  /// local_size()-square matrices.
+  bool add_jacobians_times(const VectorView& q, const VectorView& v, double t, double a, double b,
+                           const MatrixView& X, MatrixOut Y) const override;
   /// Its work (never positive) is dissipated, in the energy account.
   WorkKind work_kind() const override { return WorkKind::Dissipation; }
 

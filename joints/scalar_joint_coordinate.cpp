@@ -76,6 +76,16 @@ ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Bilinear::hessian_time
   return out;
 }
 
+void ScalarJointCoordinate::Bilinear::add_hessian_times(double scale, const MatrixView& X,
+                                                        MatrixOut Y) const {
+  for (Index j = 0; j < X.cols(); ++j) {
+    const Vector3 ax = a.rate(X.col(j)), bx = b.rate(X.col(j));
+    auto y = Y.col(j);
+    a.add_transpose_times(scale * bx, y);
+    b.add_transpose_times(scale * ax, y);
+  }
+}
+
 void ScalarJointCoordinate::Bilinear::transpose_times(const Vector3& x, const Vector3& y,
                                                       LocalVector& out) const {
   // By the maps' scaled-identity blocks (affine_map.hpp) where they have them.
@@ -169,6 +179,22 @@ void ScalarJointCoordinate::Expansion::add_hessian(double scale, MatrixOut H) co
   }
   of_->c_.a.add_product_hessian(of_->c_.b, scale * f_c_, H);
   of_->s_.a.add_product_hessian(of_->s_.b, scale * f_s_, H);
+}
+
+void ScalarJointCoordinate::Expansion::add_hessian_times(double scale, const MatrixView& X,
+                                                         MatrixOut Y) const {
+  if (!of_->is_angle()) {
+    of_->c_.add_hessian_times(scale, X, Y);
+    return;
+  }
+  // As add_hessian(): J_pi^T (d2f) (J_pi X) + f_c H_c X + f_s H_s X.
+  for (Index j = 0; j < X.cols(); ++j) {
+    const double cx = gc_.dot(X.col(j)), sx = gs_.dot(X.col(j));
+    Y.col(j) +=
+        (scale * (h_cc_ * cx + h_cs_ * sx)) * gc_ + (scale * (h_cs_ * cx + h_ss_ * sx)) * gs_;
+  }
+  of_->c_.add_hessian_times(scale * f_c_, X, Y);
+  of_->s_.add_hessian_times(scale * f_s_, X, Y);
 }
 
 void ScalarJointCoordinate::gradient(const VectorView& q, VectorOut out) const {

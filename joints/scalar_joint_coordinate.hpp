@@ -82,6 +82,9 @@ class ScalarJointCoordinate {
     LocalVector hessian_times(const VectorView& v) const;
     /// H += scale d2theta/dq2.
     void add_hessian(double scale, MatrixOut H) const;
+    /// Y += scale (d2theta/dq2) X, X of local_size() rows, without forming
+    /// the Hessian (its rank-two part and the invariants' bilinear maps).
+    void add_hessian_times(double scale, const MatrixView& X, MatrixOut Y) const;
 
    private:
     friend class ScalarJointCoordinate;
@@ -118,6 +121,8 @@ class ScalarJointCoordinate {
     double value_and_gradient(const VectorView& q, LocalVector& g) const;
     /// H v = La^T (Lb v) + Lb^T (La v).
     LocalVector hessian_times(const VectorView& v) const;
+    /// Y += scale H X = scale (La^T (Lb X) + Lb^T (La X)), column by column.
+    void add_hessian_times(double scale, const MatrixView& X, MatrixOut Y) const;
     /// out = La^T x + Lb^T y.
     void transpose_times(const Vector3& x, const Vector3& y, LocalVector& out) const;
   };

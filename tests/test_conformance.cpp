@@ -282,6 +282,18 @@ void check_force(const Force& force, const Vector& q0, const Vector& v0, const C
     };
     EXPECT_LT(relative_error(dq, numeric_jacobian(Q_of_q, q, n, s.eps)), s.tol) << "dQ/dq";
     EXPECT_LT(relative_error(dv, numeric_jacobian(Q_of_v, v, n, s.eps)), s.tol) << "dQ/dv";
+    // Its product with a tangent, where it provides one: the matrices' own.
+    Matrix X(n, 5);
+    for (int j = 0; j < 5; ++j) X.col(j) = random_vector(rng, n);
+    const double a = -0.37, b = 1.9;
+    Matrix Y = Matrix::Ones(n, 5);
+    if (force.add_jacobians_times(q, v, t, a, b, X, Y)) {
+      const Matrix expected = Matrix::Ones(n, 5) + (a * dq + b * dv) * X;
+      EXPECT_LE(max_abs(Y - expected), 1e-12 * (1.0 + max_abs(expected)))
+          << "(a dQ/dq + b dQ/dv) X";
+    } else {
+      EXPECT_EQ(max_abs(Y - Matrix::Ones(n, 5)), 0.0) << "Y untouched where not provided";
+    }
   }
 }
 

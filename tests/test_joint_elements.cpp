@@ -282,6 +282,26 @@ TEST(JointElements, DamperJacobiansAndPower) {
         damper.jacobians(q, v, 0.0, Dq, Dv);
         EXPECT_LT(relative_error(Dq, numeric_jacobian(Q_of_q, q, c.n)), 1e-7) << kind.name;
         EXPECT_LT(relative_error(Dv, numeric_jacobian(Q_of_v, v, c.n)), 1e-7) << kind.name;
+        // The Jacobians times a tangent without the matrices: central
+        // differences of Q along each column, in q and in v.
+        Matrix X(c.n, 4);
+        for (int j = 0; j < 4; ++j) X.col(j) = random_vector(rng, c.n);
+        const double a = 0.6, b = -2.3, e = 1e-6;
+        Matrix Y = Matrix::Zero(c.n, 4);
+        ASSERT_TRUE(damper.add_jacobians_times(q, v, 0.0, a, b, X, Y));
+        Matrix numeric(c.n, 4);
+        for (int j = 0; j < 4; ++j) {
+          Vector Qp(c.n), Qm(c.n), Vp(c.n), Vm(c.n);
+          damper.evaluate(q + e * X.col(j), v, 0.0, Qp);
+          damper.evaluate(q - e * X.col(j), v, 0.0, Qm);
+          damper.evaluate(q, v + e * X.col(j), 0.0, Vp);
+          damper.evaluate(q, v - e * X.col(j), 0.0, Vm);
+          numeric.col(j) = (a * (Qp - Qm) + b * (Vp - Vm)) / (2 * e);
+        }
+        EXPECT_LT(relative_error(Y, numeric), 1e-7) << kind.name << ": (a dQ/dq + b dQ/dv) X";
+        EXPECT_LE((Y - (a * Dq + b * Dv) * X).cwiseAbs().maxCoeff(),
+                  1e-12 * (1.0 + Y.cwiseAbs().maxCoeff()))
+            << kind.name << ": against jacobians()";
         // Power -c rate^2.
         const double rate = ScalarJointCoordinate(*c.joint, i).rate(q, v);
         EXPECT_NEAR(Q_of_q(q).dot(v), -0.8 * rate * rate, 1e-12 * (1 + rate * rate));

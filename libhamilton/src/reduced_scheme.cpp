@@ -182,14 +182,10 @@ class ReducedScheme::Plan {
       if (nodes_[i].joint)
         nodes_[i].tj->frame_origins(zero.head(nodes_[i].joint->local_size()),
                                     origin_constant_[i].first, origin_constant_[i].second);
-    int max_coords = 1, max_k = 1;
-    for (const Node& nd : nodes_) {
-      max_coords = std::max(max_coords, nd.coords);
-      max_k = std::max(max_k, nd.count);
-    }
+    int max_k = 1;
+    for (const Node& nd : nodes_) max_k = std::max(max_k, nd.count);
     S_.resize(3, max_k);
     Unu_.resize(3, max_k);
-    Bb_.resize(max_coords, 6);
     for (const Node& nd : nodes_) {
       topology_.parent.push_back(nd.parent);
       topology_.first.push_back(nd.first);
@@ -354,17 +350,9 @@ class ReducedScheme::Plan {
         W.middleRows(r, nd.twist).setZero();
         W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
-      body_block(i, q, Bb_);
-      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM;
-      // a rigid body's 12 x 6 in fixed sizes)
-      if (nd.coords == 12 && nd.twist == 6) {
-        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bb_.data());
-        for (Index j = 0; j < cols; ++j)
-          T.col(j).segment<12>(nd.offset).noalias() = B * W.col(j).segment<6>(r);
-      } else {
-        T.block(nd.offset, 0, nd.coords, cols).noalias() =
-            Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
-      }
+      // (by the body's own product: a rigid body's block is mostly zeros)
+      auto Tb = T.block(nd.offset, 0, nd.coords, cols);
+      nd.mb->null_space_times(q.segment(nd.offset, nd.coords), W.block(r, 0, nd.twist, cols), Tb);
       T.block(nd.offset, cols, nd.coords, k - cols).setZero();
     }
   }
@@ -382,7 +370,6 @@ class ReducedScheme::Plan {
   mutable Vector ql_, ql2_, ql3_;
   std::vector<std::pair<Vector3, Vector3>> origin_constant_;
   mutable Matrix S_, Unu_;
-  mutable BodyBlock Bb_;
   mutable TreeMaps scratch_;
   TreeTopology topology_;
 };
@@ -450,6 +437,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
       Tm_.resize(n_, k_);
       T2_.resize(n_, k_);
       KT_.resize(n_, k_);
+      X_.resize(max_local, k_);
+      Y_.resize(max_local, k_);
     }
     int first = 0;
     for (int c : plan.eliminated()) {
@@ -614,6 +603,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
       gather(*f, vm_, vml);
       f->evaluate(qml, vml, tm, Q);
       scatter(f->dofs(), Q, -c);
+      // d Q(qm, vm)/d q2 = dQ/dq / 2 + dQ/dv / h, times -(h^2/2): by the
+      // force's product with the tangent where it has one (dense path).
+      if (jac && !tree_ && add_force_product(*f, qml, vml, tm, -0.5 * c, -c / h)) continue;
       if (jac) {
         auto dQq = H_.topLeftCorner(kl, kl), dQv = H2_.topLeftCorner(kl, kl);
         f->jacobians(qml, vml, tm, dQq, dQv);
@@ -1077,6 +1069,25 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
   }
 
+  // KT[dofs] += (a dQ/dq + b dQ/dv) T2[dofs] by Force::add_jacobians_times,
+  // over the columns the force's bodies reach; false where the force does
+  // not provide it.
+  bool add_force_product(const Force& f, const VectorView& q, const VectorView& v, double t,
+                         double a, double b) {
+    const int kl = f.local_size();
+    Index cols = 0;
+    for (const Body* body : f.bodies())
+      cols = std::max(cols, Index(reach_[std::size_t(body->offset())]));
+    const auto& dofs = f.dofs();
+    auto X = X_.topLeftCorner(kl, cols);
+    auto Y = Y_.topLeftCorner(kl, cols);
+    for (int i = 0; i < kl; ++i) X.row(i) = T2_.row(dofs[std::size_t(i)]).head(cols);
+    Y.setZero();
+    if (!f.add_jacobians_times(q, v, t, a, b, X, Y)) return false;
+    for (int i = 0; i < kl; ++i) KT_.row(dofs[std::size_t(i)]).head(cols) += Y.row(i);
+    return true;
+  }
+
   // The bodies' mass matrices by their non-zeros: entries of each row
   // [first, last), rows of body b [mass_row_first_[b], mass_row_first_[b + 1]).
   struct MassEntry {
@@ -1106,6 +1117,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   std::vector<int> reach_;  // by a node's first coordinate: the tangent columns it reaches
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Matrix Wm_, W2_, Tm_, T2_, KT_;
+  Matrix X_, Y_;  // a force's rows of T2 and of its product (add_force_product)
   Vector lambda_E_;
   std::vector<int> eliminated_first_;  // first entry in mu_E_ of each eliminated constraint
   std::vector<int> joint_of_node_, internal_of_node_;  // their indices into Plan::eliminated()

@@ -20,6 +20,18 @@ class Force : public Element {
   /// dQ/dq and dQ/dv, local_size() square each.
   virtual void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
                          MatrixOut dQ_dv) const = 0;
+  /// Y += (a dQ/dq + b dQ/dv) X for X of local_size() rows, without forming
+  /// the two matrices: the reduced step's dense path needs the Jacobians
+  /// only times its tangent, and a force whose Jacobians are rank-one terms
+  /// and bilinear maps (a joint damper) forms that product from its
+  /// gradients in a fraction of the square matrices' work. Returns false
+  /// where a force does not provide it (the default, Y untouched): the
+  /// caller forms jacobians() then.
+  virtual bool add_jacobians_times(const VectorView& q, const VectorView& v, double t, double a,
+                                   double b, const MatrixView& X, MatrixOut Y) const {
+    (void)q, (void)v, (void)t, (void)a, (void)b, (void)X, (void)Y;
+    return false;
+  }
 
   /// Its work over a step as the step equations apply it (J; docs/theory.md,
   /// energy accounts): dq . Q(qm, vm, tm), qm the step's midpoint, vm = dq / h,

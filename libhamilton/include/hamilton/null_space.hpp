@@ -31,6 +31,15 @@ class MovableBody {
   /// T(q), coordinate_count() x twist_count(): dq/dt = T(q) (v, w) at any q,
   /// with G_int(q) T(q) = 0 for the body's own rows.
   virtual void null_space_block(const VectorView& q, MatrixOut T) const = 0;
+  /// out = T(q) W for twists W (twist_count() x cols), coordinate_count() x
+  /// cols: by default by null_space_block() (a body of at most 12
+  /// coordinates); a body whose block is mostly zeros and skew maps (the
+  /// rigid body's) forms it without the dense product.
+  virtual void null_space_times(const VectorView& q, const MatrixView& W, MatrixOut out) const {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 6> T(q.size(), twist_count());
+    null_space_block(q, T);
+    out.noalias() = T.lazyProduct(W);
+  }
   /// The increment dq of the motion x -> Q x + (translation taking the
   /// centre to centre + dx) from q, with dQ = Q - I: the centre moves by dx,
   /// the directors by dQ d_k (Q an exact rotation, so their orthonormality
