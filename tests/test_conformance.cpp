@@ -457,7 +457,16 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
       for (const auto& rows : body->internal_constraints())
         check_constraint(*rows, q.segment(body->offset(), k), v.segment(body->offset(), k), claims,
                          cc, rng);
-      if (movable_body_of(*body)) check_reduction(model, nullptr, rng);
+      if (const MovableBody* mb = movable_body_of(*body)) {
+        // Its null-space product is its block's, at a configuration off its rows.
+        const Vector qb = q.segment(body->offset(), k) + random_vector(rng, k, 0.1);
+        Matrix T(k, mb->twist_count()), W(mb->twist_count(), 4), TW(k, 4);
+        for (int j = 0; j < 4; ++j) W.col(j) = random_vector(rng, mb->twist_count());
+        mb->null_space_block(qb, T);
+        mb->null_space_times(qb, W, TW);
+        EXPECT_LE(max_abs(TW - T * W), 1e-15 * (1.0 + max_abs(T * W))) << "T(q) W";
+        check_reduction(model, nullptr, rng);
+      }
       continue;
     }
     if (type.kind == ComponentKind::Joint || type.kind == ComponentKind::Surface) {
