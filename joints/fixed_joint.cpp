@@ -14,7 +14,7 @@ FixedJoint::FixedJoint(std::string name, const Body* body_A, const FramePlacemen
 }
 
 void FixedJoint::relative_twist(const VectorView&, MatrixOut, MatrixOut U_w, MatrixOut) const {
-  U_w.setZero();
+  U_w.topLeftCorner<3, 3>().setZero();  // (fixed size: no memset call)
 }
 
 void FixedJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView&,

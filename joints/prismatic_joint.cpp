@@ -28,7 +28,7 @@ void PrismaticJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut 
   const Vector3 s = separation_at(q);
   const double det = x.dot(y.cross(z));
   const Vector3 x_dual = y.cross(z) / det, y_dual = z.cross(x) / det;
-  S.setZero();
+  S.topLeftCorner<3, 1>().setZero();  // (fixed size: no memset call)
   // d/dt (s . x_F) = (dp_M - dp_F) . x_F + w_A . (x_F x s) = 0, and the same for y_F.
   U_w = -x_dual * x.cross(s).transpose() - y_dual * y.cross(s).transpose();
   U_nu.col(0) = x.cross(y);

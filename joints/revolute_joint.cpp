@@ -16,8 +16,9 @@ RevoluteJoint::RevoluteJoint(std::string name, const Body* body_A, const FramePl
 void RevoluteJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                                    MatrixOut U_nu) const {
   S.col(0) = value_at(frame_A().axis(2), q);
-  U_w.setZero();
-  U_nu.setZero();
+  // (fixed sizes: a run-time block's setZero() is a call of memset)
+  U_w.topLeftCorner<3, 3>().setZero();
+  U_nu.topLeftCorner<3, 1>().setZero();
 }
 
 void RevoluteJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,

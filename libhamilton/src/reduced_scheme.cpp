@@ -49,6 +49,19 @@ void add_block_product(const HessianBlock12& H, const In& X, Index cols, double 
   }
 }
 
+// A(row0 : row0 + rows, c0 : c1) = 0, a rigid body's 12 rows or a twist's 6
+// in fixed sizes (a run-time block's setZero() is a memset call per column).
+void zero_columns(Matrix& A, Index row0, Index rows, Index c0, Index c1) {
+  for (Index j = c0; j < c1; ++j) {
+    if (rows == 12)
+      A.col(j).segment<12>(row0).setZero();
+    else if (rows == 6)
+      A.col(j).segment<6>(row0).setZero();
+    else
+      A.col(j).segment(row0, rows).setZero();
+  }
+}
+
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
 // its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
 // null space of its discrete gradient, and joins rigid bodies (twist 6) or
@@ -344,16 +357,16 @@ class ReducedScheme::Plan {
           W.col(j).segment<3>(r) = W.col(j).segment<3>(pr) + X * w;
           W.col(j).segment<3>(r + 3) = w;
         }
-        W.block(r, cols, nd.twist, k - cols).setZero();
+        zero_columns(W, r, nd.twist, cols, k);
         W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       } else {
-        W.middleRows(r, nd.twist).setZero();
+        zero_columns(W, r, nd.twist, 0, k);
         W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
       // (by the body's own product: a rigid body's block is mostly zeros)
       auto Tb = T.block(nd.offset, 0, nd.coords, cols);
       nd.mb->null_space_times(q.segment(nd.offset, nd.coords), W.block(r, 0, nd.twist, cols), Tb);
-      T.block(nd.offset, cols, nd.coords, k - cols).setZero();
+      zero_columns(T, nd.offset, nd.coords, cols, k);
     }
   }
 
@@ -696,11 +709,11 @@ class ReducedScheme::Problem final : public NewtonProblem {
       return;
     }
     // The reduced momentum rows and their term sizes.
-    R.head(k_).noalias() = Tm_.transpose() * RD_;
+    // (column by column, vectorized dot products: the few columns make
+    // Eigen's matrix-vector kernel's set-up cost more than the sums)
     for (Index j = 0; j < k_; ++j) {
-      double s = 0.0;
-      for (Index i = 0; i < n_; ++i) s += std::abs(Tm_(i, j)) * SD_[i];
-      S[j] = s;
+      R[j] = Tm_.col(j).dot(RD_);
+      S[j] = Tm_.col(j).cwiseAbs().dot(SD_);
     }
     if (jac) {
       Eigen::Map<Matrix> Jd(values, size_, size_);
