@@ -1091,13 +1091,23 @@ class ReducedScheme::Problem final : public NewtonProblem {
     Index cols = 0;
     for (const Body* body : f.bodies())
       cols = std::max(cols, Index(reach_[std::size_t(body->offset())]));
-    const auto& dofs = f.dofs();
     auto X = X_.topLeftCorner(kl, cols);
     auto Y = Y_.topLeftCorner(kl, cols);
-    for (int i = 0; i < kl; ++i) X.row(i) = T2_.row(dofs[std::size_t(i)]).head(cols);
+    // (an element's coordinates are its bodies' in turn: a block per body)
+    Index at = 0;
+    for (const Body* body : f.bodies()) {
+      const Index nb = body->coordinate_count();
+      X.middleRows(at, nb) = T2_.block(body->offset(), 0, nb, cols);
+      at += nb;
+    }
     Y.setZero();
     if (!f.add_jacobians_times(q, v, t, a, b, X, Y)) return false;
-    for (int i = 0; i < kl; ++i) KT_.row(dofs[std::size_t(i)]).head(cols) += Y.row(i);
+    at = 0;
+    for (const Body* body : f.bodies()) {
+      const Index nb = body->coordinate_count();
+      KT_.block(body->offset(), 0, nb, cols) += Y.middleRows(at, nb);
+      at += nb;
+    }
     return true;
   }
 
