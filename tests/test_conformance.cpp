@@ -282,6 +282,18 @@ void check_force(const Force& force, const Vector& q0, const Vector& v0, const C
     };
     EXPECT_LT(relative_error(dq, numeric_jacobian(Q_of_q, q, n, s.eps)), s.tol) << "dQ/dq";
     EXPECT_LT(relative_error(dv, numeric_jacobian(Q_of_v, v, n, s.eps)), s.tol) << "dQ/dv";
+    // Its product with a tangent, where it provides one: the matrices' own.
+    Matrix X(n, 5);
+    for (int j = 0; j < 5; ++j) X.col(j) = random_vector(rng, n);
+    const double a = -0.37, b = 1.9;
+    Matrix Y = Matrix::Ones(n, 5);
+    if (force.add_jacobians_times(q, v, t, a, b, X, Y)) {
+      const Matrix expected = Matrix::Ones(n, 5) + (a * dq + b * dv) * X;
+      EXPECT_LE(max_abs(Y - expected), 1e-12 * (1.0 + max_abs(expected)))
+          << "(a dQ/dq + b dQ/dv) X";
+    } else {
+      EXPECT_EQ(max_abs(Y - Matrix::Ones(n, 5)), 0.0) << "Y untouched where not provided";
+    }
   }
 }
 
@@ -445,7 +457,16 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
       for (const auto& rows : body->internal_constraints())
         check_constraint(*rows, q.segment(body->offset(), k), v.segment(body->offset(), k), claims,
                          cc, rng);
-      if (movable_body_of(*body)) check_reduction(model, nullptr, rng);
+      if (const MovableBody* mb = movable_body_of(*body)) {
+        // Its null-space product is its block's, at a configuration off its rows.
+        const Vector qb = q.segment(body->offset(), k) + random_vector(rng, k, 0.1);
+        Matrix T(k, mb->twist_count()), W(mb->twist_count(), 4), TW(k, 4);
+        for (int j = 0; j < 4; ++j) W.col(j) = random_vector(rng, mb->twist_count());
+        mb->null_space_block(qb, T);
+        mb->null_space_times(qb, W, TW);
+        EXPECT_LE(max_abs(TW - T * W), 1e-15 * (1.0 + max_abs(T * W))) << "T(q) W";
+        check_reduction(model, nullptr, rng);
+      }
       continue;
     }
     if (type.kind == ComponentKind::Joint || type.kind == ComponentKind::Surface) {

@@ -51,6 +51,19 @@ void add_block_product(const HessianBlock12& H, const In& X, Index cols, double 
   }
 }
 
+// A(row0 : row0 + rows, c0 : c1) = 0, a rigid body's 12 rows or a twist's 6
+// in fixed sizes (a run-time block's setZero() is a memset call per column).
+void zero_columns(Matrix& A, Index row0, Index rows, Index c0, Index c1) {
+  for (Index j = c0; j < c1; ++j) {
+    if (rows == 12)
+      A.col(j).segment<12>(row0).setZero();
+    else if (rows == 6)
+      A.col(j).segment<6>(row0).setZero();
+    else
+      A.col(j).segment(row0, rows).setZero();
+  }
+}
+
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
 // its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
 // null space of its discrete gradient, and joins rigid bodies (twist 6) or
@@ -184,14 +197,10 @@ class ReducedScheme::Plan {
       if (nodes_[i].joint)
         nodes_[i].tj->frame_origins(zero.head(nodes_[i].joint->local_size()),
                                     origin_constant_[i].first, origin_constant_[i].second);
-    int max_coords = 1, max_k = 1;
-    for (const Node& nd : nodes_) {
-      max_coords = std::max(max_coords, nd.coords);
-      max_k = std::max(max_k, nd.count);
-    }
+    int max_k = 1;
+    for (const Node& nd : nodes_) max_k = std::max(max_k, nd.count);
     S_.resize(3, max_k);
     Unu_.resize(3, max_k);
-    Bb_.resize(max_coords, 6);
     for (const Node& nd : nodes_) {
       topology_.parent.push_back(nd.parent);
       topology_.first.push_back(nd.first);
@@ -350,24 +359,16 @@ class ReducedScheme::Plan {
           W.col(j).segment<3>(r) = W.col(j).segment<3>(pr) + X * w;
           W.col(j).segment<3>(r + 3) = w;
         }
-        W.block(r, cols, nd.twist, k - cols).setZero();
+        zero_columns(W, r, nd.twist, cols, k);
         W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       } else {
-        W.middleRows(r, nd.twist).setZero();
+        zero_columns(W, r, nd.twist, 0, k);
         W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
-      body_block(i, q, Bb_);
-      // (coefficient-based: these sizes are far below what pays for Eigen's GEMM;
-      // a rigid body's 12 x 6 in fixed sizes)
-      if (nd.coords == 12 && nd.twist == 6) {
-        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bb_.data());
-        for (Index j = 0; j < cols; ++j)
-          T.col(j).segment<12>(nd.offset).noalias() = B * W.col(j).segment<6>(r);
-      } else {
-        T.block(nd.offset, 0, nd.coords, cols).noalias() =
-            Bb_.leftCols(nd.twist).lazyProduct(W.block(r, 0, nd.twist, cols));
-      }
-      T.block(nd.offset, cols, nd.coords, k - cols).setZero();
+      // (by the body's own product: a rigid body's block is mostly zeros)
+      auto Tb = T.block(nd.offset, 0, nd.coords, cols);
+      nd.mb->null_space_times(q.segment(nd.offset, nd.coords), W.block(r, 0, nd.twist, cols), Tb);
+      zero_columns(T, nd.offset, nd.coords, cols, k);
     }
   }
 
@@ -384,7 +385,6 @@ class ReducedScheme::Plan {
   mutable Vector ql_, ql2_, ql3_;
   std::vector<std::pair<Vector3, Vector3>> origin_constant_;
   mutable Matrix S_, Unu_;
-  mutable BodyBlock Bb_;
   mutable TreeMaps scratch_;
   TreeTopology topology_;
 };
@@ -452,6 +452,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
       Tm_.resize(n_, k_);
       T2_.resize(n_, k_);
       KT_.resize(n_, k_);
+      X_.resize(max_local, k_);
+      Y_.resize(max_local, k_);
     }
     int first = 0;
     for (int c : plan.eliminated()) {
@@ -588,6 +590,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
       gather(*f, vm_, vml);
       f->evaluate(qml, vml, tm, Q);
       scatter(f->dofs(), Q, -c);
+      // d Q(qm, vm)/d q2 = dQ/dq / 2 + dQ/dv / h, times -(h^2/2): by the
+      // force's product with the tangent where it has one (dense path).
+      if (jac && !tree_ && add_force_product(*f, qml, vml, tm, -0.5 * c, -c / h)) continue;
       if (jac) {
         auto dQq = H_.topLeftCorner(kl, kl), dQv = H2_.topLeftCorner(kl, kl);
         f->jacobians(qml, vml, tm, dQq, dQv);
@@ -683,11 +688,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
       for (Index j = 0; j < k_; ++j) R[j] = Tm_.col(j).dot(RD_);
     else
       R.head(k_).noalias() = Tm_.transpose() * RD_;
-    for (Index j = 0; j < k_; ++j) {
-      double s = 0.0;
-      for (Index i = 0; i < n_; ++i) s += std::abs(Tm_(i, j)) * SD_[i];
-      S[j] = s;
-    }
+    // (vectorized column sums)
+    for (Index j = 0; j < k_; ++j) S[j] = Tm_.col(j).cwiseAbs().dot(SD_);
     if (jac) {
       Eigen::Map<Matrix> Jd(values, size_, size_);
       // (a robot's few increments: coefficient-based; Eigen's GEMM packs its
@@ -1055,6 +1057,35 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
   }
 
+  // KT[dofs] += (a dQ/dq + b dQ/dv) T2[dofs] by Force::add_jacobians_times,
+  // over the columns the force's bodies reach; false where the force does
+  // not provide it.
+  bool add_force_product(const Force& f, const VectorView& q, const VectorView& v, double t,
+                         double a, double b) {
+    const int kl = f.local_size();
+    Index cols = 0;
+    for (const Body* body : f.bodies())
+      cols = std::max(cols, Index(reach_[std::size_t(body->offset())]));
+    auto X = X_.topLeftCorner(kl, cols);
+    auto Y = Y_.topLeftCorner(kl, cols);
+    // (an element's coordinates are its bodies' in turn: a block per body)
+    Index at = 0;
+    for (const Body* body : f.bodies()) {
+      const Index nb = body->coordinate_count();
+      X.middleRows(at, nb) = T2_.block(body->offset(), 0, nb, cols);
+      at += nb;
+    }
+    Y.setZero();
+    if (!f.add_jacobians_times(q, v, t, a, b, X, Y)) return false;
+    at = 0;
+    for (const Body* body : f.bodies()) {
+      const Index nb = body->coordinate_count();
+      KT_.block(body->offset(), 0, nb, cols) += Y.middleRows(at, nb);
+      at += nb;
+    }
+    return true;
+  }
+
   const System& sys_;
   const Plan& plan_;
   int n_, k_, size_ = 0;
@@ -1073,6 +1104,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Vector hv_;  // h v1, the step's
   Matrix Wm_, W2_, Tm_, T2_, KT_;
+  Matrix X_, Y_;  // a force's rows of T2 and of its product (add_force_product)
   Vector lambda_E_;
   std::vector<int> eliminated_first_;  // first entry in mu_E_ of each eliminated constraint
   std::vector<int> joint_of_node_, internal_of_node_;  // their indices into Plan::eliminated()
