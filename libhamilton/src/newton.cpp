@@ -163,8 +163,6 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     }
     best = std::min(best, res);
     const double contraction = it > 0 ? res / previous : 0.0;  // of the last step
-    if (it > 1 && previous > eps64)
-      result.tail_contraction = std::max(result.tail_contraction, contraction);
     if (options.linear_rate > 0 && stepped_fresh && !roundoff) {
       slow_steps = contraction > options.linear_rate ? slow_steps + 1 : 0;
       if (slow_steps >= kLinearSteps) {

@@ -2,7 +2,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -1267,7 +1266,6 @@ void ReducedScheme::initialize(const State& s0) {
   newton_ = NewtonSolver(size);
   matrix_h_ = kNoMatrix;
   carrying_ = options_.carry_factorization;
-  slow_tails_ = 0;
   y_ = Vector::Zero(size);
   rhs_ = Vector::Zero(n);
   u_ = Vector::Zero(k);
@@ -1403,21 +1401,6 @@ StepReport ReducedScheme::advance(double h) {
     nr.iterations += spent;
   }
   matrix_h_ = J_->factorized() ? h : kNoMatrix;
-  if (to_floor && !P.exact_jacobian() && nr.status == NewtonStatus::Converged &&
-      options_.exact_jacobian_tail_rate > 0) {
-    const bool slow = nr.tail_contraction > options_.exact_jacobian_tail_rate;
-    slow_tails_ = ((slow_tails_ << 1) | (slow ? 1u : 0u)) & 0x3ffu;
-    if (std::popcount(slow_tails_) >= options_.slow_solves) {
-      // From the next step on (until initialize()); this step's multipliers
-      // are recovered below for its Jacobian.
-      P.set_exact_jacobian(true);
-      matrix_h_ = kNoMatrix;
-      logger()->debug(
-          "reduced step at t = {}: exact Jacobian from here on (Newton's last steps "
-          "contracted the residual by less than {} in {} of the last ten solves)",
-          state_.t, options_.exact_jacobian_tail_rate, options_.slow_solves);
-    }
-  }
   StepReport report = newton_step_report(nr);
   if (!report.ok()) {
     if (nr.worst_row >= k)

@@ -88,10 +88,7 @@ struct NewtonResult {
   int iterations = 0;                             ///< linear solves
   int jacobian_evaluations = 0;                   ///< 0: a carried factorization served
   double residual = 0.0;                          ///< final normalised residual
-  /// The slowest contraction of a step after the first, from a residual
-  /// above round-off (0: none): the rate the matrix allows near the solution.
-  double tail_contraction = 0.0;
-  int worst_row = -1;  ///< row with the largest normalised residual
+  int worst_row = -1;                             ///< row with the largest normalised residual
 };
 
 /// The equations R(y) = 0 a NewtonSolver solves (a scheme's step).

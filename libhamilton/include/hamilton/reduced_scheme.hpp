@@ -59,16 +59,6 @@ struct ReducedOptions {
   /// as the masses: a rate of 0.5, docs/stability.md); at the steps of the
   /// cheapest runs they stay below it.
   double exact_jacobian_rate = 0.2;
-  /// Also switched on where the solves converge, but slowly near the
-  /// solution: `slow_solves` of the last ten solves (a composition's
-  /// sub-steps differ) with a step after the first contracting the residual
-  /// by less than this (NewtonResult::tail_contraction), where the polish
-  /// goes to the floor; <= 0 (default): never. Measured with 0.05 (the
-  /// 50-rod chain's later steps contract by 0.01-0.2): its order-4 run at
-  /// dt 5 ms 4.37 -> 4.22 G instructions, but the 200-rod chain at dt 1 ms
-  /// 12.47 -> 13.14 G (docs/accuracy-cost.md).
-  double exact_jacobian_tail_rate = 0.0;
-  int slow_solves = 4;
   /// Newton's polish left out where the converged step already leaves the
   /// residual at one eps (NewtonOptions::skip_settled_polish): one residual
   /// evaluation fewer on most steps, the invariants at round-off either way
@@ -213,8 +203,6 @@ class ReducedScheme final : public EndpointStep {
   static constexpr double kNoMatrix = std::numeric_limits<double>::quiet_NaN();
   double matrix_h_ = kNoMatrix;
   bool carrying_ = false;  // ReducedOptions::carry_factorization, until a carried matrix fails
-  // The last ten solves, a bit each: slower than exact_jacobian_tail_rate.
-  unsigned slow_tails_ = 0;
   // The predictor's least squares on the tangent.
   Matrix work_W_, work_T_, N_;
   Eigen::LDLT<Matrix> ldlt_;
