@@ -21,8 +21,9 @@ class Particle final : public Body, public MovableBody {
   /// own; its twist is its velocity, T = I.
   int twist_count() const override { return 3; }
   void null_space_block(const VectorView&, MatrixOut T) const override { T.setIdentity(); }
-  void increment(const VectorView&, const Matrix3&, const Vector3& dx,
-                 VectorOut dq) const override {
+  void increment_start(const VectorView&, MotionStart&) const override {}
+  void increment_from(const MotionStart&, const Matrix3&, const Vector3& dx,
+                      VectorOut dq) const override {
     dq = dx;
   }
 

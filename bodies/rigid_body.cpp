@@ -216,15 +216,20 @@ void RigidBody::null_space_times(const VectorView& q, const MatrixView& W, Matri
   }
 }
 
-void RigidBody::increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
-                          VectorOut dq) const {
+void RigidBody::increment_start(const VectorView& q, MotionStart& start) const {
   // d_k' = Q (d_k + c_k), c_k = -1/2 sum_j (d_k . d_j - delta_kj) d_j: the
   // first-order projection onto orthonormal directors takes out the
   // round-off q carries, so it does not accumulate over steps.
   // With D = [d_1 d_2 d_3]: C = [c_1 c_2 c_3] = -1/2 D (D^T D - I), in fixed sizes.
   const Eigen::Map<const Matrix3> D(q.data() + 3);
   const Matrix3 E = D.transpose() * D - Matrix3::Identity();
-  const Matrix3 C = -0.5 * (D * E);
+  Eigen::Map<Matrix3>(start.data()) = D;
+  Eigen::Map<Matrix3>(start.data() + 9) = -0.5 * (D * E);
+}
+
+void RigidBody::increment_from(const MotionStart& start, const Matrix3& dQ, const Vector3& dx,
+                               VectorOut dq) const {
+  const Eigen::Map<const Matrix3> D(start.data()), C(start.data() + 9);
   dq.segment<3>(0) = dx;
   Eigen::Map<Matrix3>(dq.data() + 3) = dQ * D + C + dQ * C;
 }

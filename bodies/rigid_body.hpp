@@ -84,9 +84,11 @@ class RigidBody final : public Body, public MovableBody {
   /// (v, w x d_1, w x d_2, w x d_3) per twist: the block's product by its
   /// structure (the same products and sums, without its zeros).
   void null_space_times(const VectorView& q, const MatrixView& W, MatrixOut out) const override;
-  /// dq = (dx, dQ d1, dQ d2, dQ d3).
-  void increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
-                 VectorOut dq) const override;
+  /// dq = (dx, dQ d1, dQ d2, dQ d3), the directors projected first: the
+  /// start holds D = [d1 d2 d3] and its projection's correction C.
+  void increment_start(const VectorView& q, MotionStart& start) const override;
+  void increment_from(const MotionStart& start, const Matrix3& dQ, const Vector3& dx,
+                      VectorOut dq) const override;
 
   const Matrix3& inertia() const { return J_; }  // about the centre of mass, body axes
   const Matrix3& euler_tensor() const { return E_; }

@@ -22,11 +22,22 @@ void CylindricalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOu
   U_nu.col(1).setZero();
 }
 
-void CylindricalJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A,
-                                       const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
+// The start: z_F (0-2), s (3-5), z_F normalized (6-8), [z_F]x^2 normalized (9-17).
+void CylindricalJoint::motion_start(const VectorView& q, MotionStart& start) const {
   const Vector3 z = value_at(frame_A().axis(2), q);
-  dR_rel = rotation_increment_about(z.normalized(), nu[1]);
-  ds = slide_along(z, frame_separation(q), dQ_A, nu[0]);
+  start.segment<3>(0) = z;
+  start.segment<3>(3) = frame_separation(q);
+  start.segment<3>(6) = z.normalized();
+  const Matrix3 K = cross_matrix(start.segment<3>(6));
+  Eigen::Map<Matrix3>(start.data() + 9) = K * K;
+}
+
+void CylindricalJoint::relative_motion_from(const MotionStart& start, const Matrix3& dQ_A,
+                                            const VectorView& nu, Matrix3& dR_rel,
+                                            Vector3& ds) const {
+  dR_rel = rotation_increment_about(start.segment<3>(6),
+                                    Eigen::Map<const Matrix3>(start.data() + 9), nu[1]);
+  ds = slide_along(start.segment<3>(0), start.segment<3>(3), dQ_A, nu[0]);
 }
 
 std::string CylindricalJoint::joint_coordinate_name(int i) const {

@@ -25,8 +25,9 @@ class CylindricalJoint final : public FrameJoint, public FrameTreeJoint {
   void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                       MatrixOut U_nu) const override;
   /// R_rel = exp(nu_1 [z_F]x), s_new = (s . z_F + nu_0) Q_A z_F.
-  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                       Matrix3& dR_rel, Vector3& ds) const override;
+  void motion_start(const VectorView& q, MotionStart& start) const override;
+  void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A, const VectorView& nu,
+                            Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 2; }
   std::string joint_coordinate_name(int i) const override;
   std::optional<JointCoordinateForm> coordinate_form(int i) const override {

@@ -17,10 +17,15 @@ void FixedJoint::relative_twist(const VectorView&, MatrixOut, MatrixOut U_w, Mat
   U_w.topLeftCorner<3, 3>().setZero();  // (fixed size: no memset call)
 }
 
-void FixedJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView&,
-                                 Matrix3& dR_rel, Vector3& ds) const {
+// The start: -s.
+void FixedJoint::motion_start(const VectorView& q, MotionStart& start) const {
+  start.head<3>() = -separation_at(q);
+}
+
+void FixedJoint::relative_motion_from(const MotionStart& start, const Matrix3&, const VectorView&,
+                                      Matrix3& dR_rel, Vector3& ds) const {
   dR_rel.setZero();
-  ds = -separation_at(q);
+  ds = start.head<3>();
 }
 
 }  // namespace hamilton

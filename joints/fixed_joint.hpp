@@ -23,8 +23,9 @@ class FixedJoint final : public FrameJoint, public FrameTreeJoint {
   void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                       MatrixOut U_nu) const override;
   /// dR_rel = 0, ds = -s(q): p_M = p_F.
-  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                       Matrix3& dR_rel, Vector3& ds) const override;
+  void motion_start(const VectorView& q, MotionStart& start) const override;
+  void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A, const VectorView& nu,
+                            Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 0; }
   std::string joint_coordinate_name(int) const override { return {}; }
   void joint_coordinates(const VectorView&, const VectorView&, VectorOut,

@@ -26,16 +26,24 @@ void PlanarJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w
   U_nu.col(2).setZero();
 }
 
-void PlanarJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                                  Matrix3& dR_rel, Vector3& ds) const {
-  const Vector3 x = value_at(frame_A().axis(0), q), y = value_at(frame_A().axis(1), q),
-                z = value_at(frame_A().axis(2), q);
+// The start: x_F, y_F (0-5), z_F normalized (6-8), (s . z_F) z_F (9-11), s's
+// in-plane part (12-14).
+void PlanarJoint::motion_start(const VectorView& q, MotionStart& start) const {
+  const Vector3 z = value_at(frame_A().axis(2), q);
   const Vector3 s = frame_separation(q);
-  dR_rel = rotation_increment_about(z.normalized(), nu[2]);
+  start.segment<3>(0) = value_at(frame_A().axis(0), q);
+  start.segment<3>(3) = value_at(frame_A().axis(1), q);
+  start.segment<3>(6) = z.normalized();
+  start.segment<3>(9) = s.dot(z) * z;
+  start.segment<3>(12) = s - start.segment<3>(9);
+}
+
+void PlanarJoint::relative_motion_from(const MotionStart& start, const Matrix3& dQ_A,
+                                       const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel = rotation_increment_about(start.segment<3>(6), nu[2]);
   // In increments: the in-plane part of s (the row's round-off taken out), moved and turned.
-  const Vector3 slide = nu[0] * x + nu[1] * y;
-  const Vector3 in_plane = s - s.dot(z) * z;
-  ds = (slide - s.dot(z) * z) + dQ_A * (in_plane + slide);
+  const Vector3 slide = nu[0] * start.segment<3>(0) + nu[1] * start.segment<3>(3);
+  ds = (slide - start.segment<3>(9)) + dQ_A * (start.segment<3>(12) + slide);
 }
 
 std::string PlanarJoint::joint_coordinate_name(int i) const {

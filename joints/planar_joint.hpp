@@ -26,8 +26,9 @@ class PlanarJoint final : public FrameJoint, public FrameTreeJoint {
   void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                       MatrixOut U_nu) const override;
   /// R_rel = exp(nu_2 [z_F]x), s_new = Q_A (s - (s . z_F) z_F + nu_0 x_F + nu_1 y_F).
-  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                       Matrix3& dR_rel, Vector3& ds) const override;
+  void motion_start(const VectorView& q, MotionStart& start) const override;
+  void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A, const VectorView& nu,
+                            Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 3; }
   std::string joint_coordinate_name(int i) const override;
   std::optional<JointCoordinateForm> coordinate_form(int i) const override {

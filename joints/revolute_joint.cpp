@@ -21,10 +21,20 @@ void RevoluteJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut U
   U_nu.topLeftCorner<3, 1>().setZero();
 }
 
-void RevoluteJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
-                                    Matrix3& dR_rel, Vector3& ds) const {
-  dR_rel = rotation_increment_about(value_at(frame_A().axis(2), q).normalized(), nu[0]);
-  ds = -separation_at(q);
+// The start: z_F normalized (0-2), [z_F]x^2 (3-11), -s (12-14).
+void RevoluteJoint::motion_start(const VectorView& q, MotionStart& start) const {
+  const Vector3 z = value_at(frame_A().axis(2), q).normalized();
+  start.segment<3>(0) = z;
+  const Matrix3 K = cross_matrix(z);
+  Eigen::Map<Matrix3>(start.data() + 3) = K * K;
+  start.segment<3>(12) = -separation_at(q);
+}
+
+void RevoluteJoint::relative_motion_from(const MotionStart& start, const Matrix3&,
+                                         const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel = rotation_increment_about(start.segment<3>(0),
+                                    Eigen::Map<const Matrix3>(start.data() + 3), nu[0]);
+  ds = start.segment<3>(12);
 }
 
 }  // namespace hamilton

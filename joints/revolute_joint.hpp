@@ -27,8 +27,9 @@ class RevoluteJoint final : public HingeJoint, public FrameTreeJoint {
   void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                       MatrixOut U_nu) const override;
   /// R_rel = exp(nu [z_F]x), ds = -s(q): p_M = p_F.
-  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                       Matrix3& dR_rel, Vector3& ds) const override;
+  void motion_start(const VectorView& q, MotionStart& start) const override;
+  void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A, const VectorView& nu,
+                            Matrix3& dR_rel, Vector3& ds) const override;
 };
 
 }  // namespace hamilton

@@ -173,14 +173,21 @@ void ScrewJoint::discrete_relative_twist(const VectorView& q1, const VectorView&
   twist_normal_to(qm, dG, S, U_w, U_nu);
 }
 
-void ScrewJoint::relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                                 Matrix3& dR_rel, Vector3& ds) const {
+// The start: z_F (0-2), s (3-5), z_F normalized (6-8), the helix's offset e (9).
+void ScrewJoint::motion_start(const VectorView& q, MotionStart& start) const {
   const Vector3 z = frame_A().axis(2).value(q);
   const Vector3 pi = invariants(q, nullptr);
+  start.segment<3>(0) = z;
+  start.segment<3>(3) = frame_separation(q);
+  start.segment<3>(6) = z.normalized();
   // The helix holds where u - theta is a multiple of pi: the offset from the nearest one.
-  const double e = std::remainder(pi[2] - std::atan2(pi[1], pi[0]), std::numbers::pi);
-  dR_rel = rotation_increment_about(z.normalized(), nu[0]);
-  ds = slide_along(z, frame_separation(q), dQ_A, pitch_ * (nu[0] - e));
+  start[9] = std::remainder(pi[2] - std::atan2(pi[1], pi[0]), std::numbers::pi);
+}
+
+void ScrewJoint::relative_motion_from(const MotionStart& start, const Matrix3& dQ_A,
+                                      const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
+  dR_rel = rotation_increment_about(start.segment<3>(6), nu[0]);
+  ds = slide_along(start.segment<3>(0), start.segment<3>(3), dQ_A, pitch_ * (nu[0] - start[9]));
 }
 
 void ScrewJoint::joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,

@@ -65,8 +65,9 @@ class ScrewJoint final : public FrameJoint, public FrameTreeJoint {
                       MatrixOut U_nu) const override;
   /// R_rel = exp(nu [z_F]x), s_new = (s . z_F + pitch (nu - e)) Q_A z_F, e
   /// the helix row's round-off at q (u - theta off its multiple of pi).
-  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                       Matrix3& dR_rel, Vector3& ds) const override;
+  void motion_start(const VectorView& q, MotionStart& start) const override;
+  void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A, const VectorView& nu,
+                            Matrix3& dR_rel, Vector3& ds) const override;
   /// The helix row is not quadratic: its discrete gradient's null space is
   /// relative_twist()'s with the Gonzalez gradient in (c, s, u) at the midpoint.
   bool has_discrete_twist() const override { return true; }

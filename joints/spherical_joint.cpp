@@ -49,10 +49,16 @@ void SphericalJoint::relative_twist(const VectorView&, MatrixOut S, MatrixOut U_
   U_nu.setZero();
 }
 
-void SphericalJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
-                                     Matrix3& dR_rel, Vector3& ds) const {
+// The start: -s.
+void SphericalJoint::motion_start(const VectorView& q, MotionStart& start) const {
+  start.head<3>() = -separation_at(q);
+}
+
+void SphericalJoint::relative_motion_from(const MotionStart& start, const Matrix3&,
+                                          const VectorView& nu, Matrix3& dR_rel,
+                                          Vector3& ds) const {
   dR_rel = rotation_exp_increment(nu.head<3>());
-  ds = -separation_at(q);
+  ds = start.head<3>();
 }
 
 }  // namespace hamilton

@@ -36,12 +36,20 @@ void UniversalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut 
   U_nu.setZero();
 }
 
-void UniversalJoint::relative_motion(const VectorView& q, const Matrix3&, const VectorView& nu,
-                                     Matrix3& dR_rel, Vector3& ds) const {
-  const Matrix3 dX = rotation_increment_about(value_at(frame_A().axis(0), q).normalized(), nu[0]);
-  const Matrix3 dY = rotation_increment_about(value_at(frame_B().axis(1), q).normalized(), nu[1]);
+// The start: x_F (0-2) and y_M (3-5) normalized, -s (6-8).
+void UniversalJoint::motion_start(const VectorView& q, MotionStart& start) const {
+  start.segment<3>(0) = value_at(frame_A().axis(0), q).normalized();
+  start.segment<3>(3) = value_at(frame_B().axis(1), q).normalized();
+  start.segment<3>(6) = -frame_separation(q);
+}
+
+void UniversalJoint::relative_motion_from(const MotionStart& start, const Matrix3&,
+                                          const VectorView& nu, Matrix3& dR_rel,
+                                          Vector3& ds) const {
+  const Matrix3 dX = rotation_increment_about(start.segment<3>(0), nu[0]);
+  const Matrix3 dY = rotation_increment_about(start.segment<3>(3), nu[1]);
   dR_rel = dX + dY + dX * dY;
-  ds = -frame_separation(q);
+  ds = start.segment<3>(6);
 }
 
 std::string UniversalJoint::joint_coordinate_name(int i) const {

@@ -26,8 +26,9 @@ class UniversalJoint final : public FrameJoint, public FrameTreeJoint {
   void relative_twist(const VectorView& q, MatrixOut S, MatrixOut U_w,
                       MatrixOut U_nu) const override;
   /// R_rel = exp(nu_x [x_F]x) exp(nu_y [y_M]x), ds = -s(q): R_FM -> Rx(nu_x) R_FM Ry(nu_y).
-  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                       Matrix3& dR_rel, Vector3& ds) const override;
+  void motion_start(const VectorView& q, MotionStart& start) const override;
+  void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A, const VectorView& nu,
+                            Matrix3& dR_rel, Vector3& ds) const override;
   int joint_coordinate_count() const override { return 2; }
   std::string joint_coordinate_name(int i) const override;
   // angle_x = atan2(y_B . z_A, y_B . y_A), angle_y = atan2(z_B . x_A, x_B . x_A).

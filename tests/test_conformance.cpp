@@ -29,6 +29,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -314,7 +315,9 @@ const T* named(const std::vector<std::unique_ptr<T>>& list) {
 // A joint's tree piece on its own (null_space.hpp) at local q, where its
 // rows hold: relative_motion's derivative at nu = 0, dQ_A = 0 (central
 // differences) is relative_twist(): [S nu]x for dR_rel, U_nu nu + U_w w for
-// ds, and dR_rel does not move with dQ_A.
+// ds, and dR_rel does not move with dQ_A. Every motion from one
+// motion_start() at q (as a step's evaluations from its base), taken into a
+// start that held garbage: it must write all it reads.
 void check_tree_piece(const TreeJoint& tj, const Vector& q) {
   const int k = tj.tree_coordinate_count();
   Matrix S(3, k), U_nu(3, k), U_w(3, 3);
@@ -323,10 +326,12 @@ void check_tree_piece(const TreeJoint& tj, const Vector& q) {
   Matrix3 dR_p, dR_m;
   Vector3 ds_p, ds_m;
   const Matrix3 none = Matrix3::Zero();
+  MotionStart start = MotionStart::Constant(std::numeric_limits<double>::quiet_NaN());
+  tj.motion_start(q, start);
   for (int i = 0; i < k; ++i) {
     const Vector nu = Vector::Unit(k, i) * e;
-    tj.relative_motion(q, none, nu, dR_p, ds_p);
-    tj.relative_motion(q, none, -nu, dR_m, ds_m);
+    tj.relative_motion_from(start, none, nu, dR_p, ds_p);
+    tj.relative_motion_from(start, none, -nu, dR_m, ds_m);
     EXPECT_LE(max_abs((dR_p - dR_m) / (2 * e) - cross_matrix(S.col(i))), tol * (1 + S.norm()))
         << "d R_rel / d nu_" << i << " against [S]x";
     EXPECT_LE(max_abs((ds_p - ds_m) / (2 * e) - U_nu.col(i)), tol * (1 + U_nu.norm()))
@@ -335,8 +340,8 @@ void check_tree_piece(const TreeJoint& tj, const Vector& q) {
   const Vector nu0 = Vector::Zero(k);
   for (int j = 0; j < 3; ++j) {
     const Vector3 w = Vector3::Unit(j) * e;
-    tj.relative_motion(q, rotation_exp_increment(w), nu0, dR_p, ds_p);
-    tj.relative_motion(q, rotation_exp_increment(-w), nu0, dR_m, ds_m);
+    tj.relative_motion_from(start, rotation_exp_increment(w), nu0, dR_p, ds_p);
+    tj.relative_motion_from(start, rotation_exp_increment(-w), nu0, dR_m, ds_m);
     EXPECT_LE(max_abs((ds_p - ds_m) / (2 * e) - U_w.col(j)), tol * (1 + U_w.norm()))
         << "d ds / d w_A" << j << " against U_w";
     EXPECT_LE(max_abs((dR_p - dR_m) / (2 * e)), tol) << "d R_rel / d w_A" << j;
@@ -465,6 +470,28 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
         mb->null_space_block(qb, T);
         mb->null_space_times(qb, W, TW);
         EXPECT_LE(max_abs(TW - T * W), 1e-15 * (1.0 + max_abs(T * W))) << "T(q) W";
+        // Finite motions from one increment_start() (into a start that held
+        // garbage), at q off its rows by 1e-9: the centre moves by dx and
+        // the moved configuration keeps the body's rows to round-off
+        // (the start's projection takes the 1e-9 out).
+        const Vector q_off = q.segment(body->offset(), k) + random_vector(rng, k, 1e-9);
+        MotionStart start = MotionStart::Constant(std::numeric_limits<double>::quiet_NaN());
+        mb->increment_start(q_off, start);
+        for (int trial = 0; trial < 3; ++trial) {
+          const Matrix3 dQ = mb->twist_count() == 6
+                                 ? rotation_exp_increment(Vector3(random_vector(rng, 3, 0.5)))
+                                 : Matrix3::Zero();
+          const Vector3 dx = random_vector(rng, 3, 0.5);
+          Vector dq(k);
+          mb->increment_from(start, dQ, dx, dq);
+          EXPECT_LE(max_abs(dq.head<3>() - dx), 0.0) << "the centre's increment";
+          const Vector q_moved = q_off + dq;
+          for (const auto& rows : body->internal_constraints()) {
+            Vector g(rows->rows());
+            rows->evaluate(q_moved, 0.0, g);
+            EXPECT_LE(max_abs(g), 1e-14) << "the body's rows after a finite motion";
+          }
+        }
         check_reduction(model, nullptr, rng);
       }
       continue;

@@ -14,7 +14,13 @@ void TreeJoint::discrete_relative_twist(const VectorView&, const VectorView&, Ma
 
 Matrix3 rotation_increment_about(const Vector3& unit_axis, double angle) {
   const Matrix3 K = cross_matrix(unit_axis);
-  return std::sin(angle) * K + (2.0 * std::sin(0.5 * angle) * std::sin(0.5 * angle)) * (K * K);
+  return rotation_increment_about(unit_axis, K * K, angle);
+}
+
+Matrix3 rotation_increment_about(const Vector3& unit_axis, const Matrix3& axis_squared,
+                                 double angle) {
+  const double half = std::sin(0.5 * angle);
+  return std::sin(angle) * cross_matrix(unit_axis) + (2.0 * half * half) * axis_squared;
 }
 
 Matrix3 rotation_exp_increment(const Vector3& theta) {

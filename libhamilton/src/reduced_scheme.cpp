@@ -221,39 +221,63 @@ class ReducedScheme::Plan {
     return r;
   }
 
+  /// What increment() reads from its base q0, by node: the joint's
+  /// (TreeJoint::motion_start()) and the body's (MovableBody::increment_start()).
+  struct Start {
+    std::vector<MotionStart> joint, body;
+  };
+
+  // The start at q0, once per base: a step's evaluations all move from one.
+  void start(const Vector& q0, Start& s) const {
+    s.joint.resize(nodes_.size());
+    s.body.resize(nodes_.size());
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const Node& nd = nodes_[i];
+      nd.mb->increment_start(q0.segment(nd.offset, nd.coords), s.body[i]);
+      if (!nd.joint) continue;
+      auto q_old = ql_.head(nd.joint->local_size());
+      gather(*nd.joint, q0, q_old);
+      nd.tj->motion_start(q_old, s.joint[i]);
+    }
+  }
+
   // dq: the increment from q0 (constraints holding) that the tree
   // increments `delta` make: roots move by (dx, exp(theta)), each child by
   // its joint's relative motion from its parent's. In increments throughout
   // (dQ = Q - I), so dq is accurate to its own size.
   void increment(const Vector& q0, const VectorView& delta, Vector& dq) const {
+    start(q0, start_);
+    increment(start_, delta, dq);
+  }
+
+  // The same from q0's start(): `s`.
+  void increment(const Start& s, const VectorView& delta, Vector& dq) const {
     dq.setZero();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const Node& nd = nodes_[i];
       auto dseg = dq.segment(nd.offset, nd.coords);
-      const auto qseg = q0.segment(nd.offset, nd.coords);
       if (!nd.joint) {
         dQ_[i] = nd.twist == 6 ? rotation_exp_increment(delta.segment<3>(nd.first + 3))
                                : Matrix3::Zero();
-        nd.mb->increment(qseg, dQ_[i], delta.segment<3>(nd.first), dseg);
+        nd.mb->increment_from(s.body[i], dQ_[i], delta.segment<3>(nd.first), dseg);
         continue;
       }
       const Constraint& joint = *nd.joint;
       const int kl = joint.local_size();
-      auto q_old = ql_.head(kl);
-      gather(joint, q0, q_old);
+      const MotionStart& js = s.joint[i];
       const Matrix3 dQP = nd.parent >= 0 ? dQ_[std::size_t(nd.parent)] : Matrix3::Zero();
       const auto nu = delta.segment(nd.first, nd.count);
       Matrix3 dR;
       Vector3 ds;
       if (nd.child_is_B) {  // Q_B = Q_A R
-        nd.tj->relative_motion(q_old, dQP, nu, dR, ds);
+        nd.tj->relative_motion_from(js, dQP, nu, dR, ds);
         dQ_[i] = dQP + dR + dQP * dR;
       } else {  // the child A turns by Q_B R^T
-        nd.tj->relative_motion(q_old, Matrix3::Zero(), nu, dR, ds);
+        nd.tj->relative_motion_from(js, Matrix3::Zero(), nu, dR, ds);
         dQ_[i] = dQP + dR.transpose() + dQP * dR.transpose();
-        nd.tj->relative_motion(q_old, dQ_[i], nu, dR, ds);
+        nd.tj->relative_motion_from(js, dQ_[i], nu, dR, ds);
       }
-      nd.mb->increment(qseg, dQ_[i], Vector3::Zero(), dseg);
+      nd.mb->increment_from(s.body[i], dQ_[i], Vector3::Zero(), dseg);
       // The frame origins' increments (the maps are linear in a body's
       // coordinates; a world frame's constant cancels), the child's centre
       // still unmoved: move it so that p_M - p_F changes by ds.
@@ -382,6 +406,7 @@ class ReducedScheme::Plan {
   // Workspace (the maps are const, their scratch is not: one scheme, one thread).
   mutable std::vector<Matrix3> dQ_;
   mutable Vector ql_, ql2_, ql3_;
+  mutable Start start_;  // increment()'s from q0
   std::vector<std::pair<Vector3, Vector3>> origin_constant_;
   mutable Matrix S_, Unu_;
   mutable TreeMaps scratch_;
@@ -489,7 +514,10 @@ class ReducedScheme::Problem final : public NewtonProblem {
   int y_of_row(int r) const { return y_of_row_[std::size_t(r)]; }
   const std::vector<int>& cut_rows() const { return cut_rows_; }
   /// The step's base configuration (the predictor's) and its increment from q1.
-  Vector& base() { return base_; }
+  Vector& base() {
+    base_started_ = false;  // (written through this: its start is taken again)
+    return base_;
+  }
   Vector& base_increment() { return dq_base_; }
   /// q2 - q1 at the last evaluation.
   const Vector& increment() const { return dq_; }
@@ -523,7 +551,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
     const double c = 0.5 * h * h;
     const double tm = t1_ + 0.5 * h;
     const double t2 = t1_ + h;
-    plan_.increment(base_, y.head(k_), dD_);
+    plan_.increment(base_start(), y.head(k_), dD_);
     q2_ = base_ + dD_;
     dq_ = dq_base_ + dD_;
     qm_ = q1 + 0.5 * dq_;
@@ -709,7 +737,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   // too with `residual` (what the recovery reads).
   void finish(const Vector& y, bool residual) {
     if (residual) return evaluate_rows(y, R_rec_, S_rec_, nullptr, false);
-    plan_.increment(base_, y.head(k_), dD_);
+    plan_.increment(base_start(), y.head(k_), dD_);
     q2_ = base_ + dD_;
     dq_ = dq_base_ + dD_;
   }
@@ -781,6 +809,13 @@ class ReducedScheme::Problem final : public NewtonProblem {
       const double mu_scale = y.tail(m).cwiseAbs().maxCoeff();
       floor.tail(m).setConstant(1e-6 * mu_scale + 1e-5 * mass_scale_ * q_scale + tiny);
     }
+  }
+
+  // The base's Plan::start(), taken at the first evaluation from it.
+  const ReducedScheme::Plan::Start& base_start() {
+    if (!base_started_) plan_.start(base_, base_start_);
+    base_started_ = true;
+    return base_start_;
   }
 
   /// Newton's matrix along the tree (tree mode).
@@ -1102,6 +1137,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
   std::vector<int> reach_;  // by a node's first coordinate: the tangent columns it reaches
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Vector hv_;  // h v1, the step's
+  ReducedScheme::Plan::Start base_start_;
+  bool base_started_ = false;
   Matrix Wm_, W2_, Tm_, T2_, KT_;
   Matrix X_, Y_;  // a force's rows of T2 and of its product (add_force_product)
   Vector lambda_E_;

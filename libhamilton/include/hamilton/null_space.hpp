@@ -22,6 +22,12 @@
 
 namespace hamilton {
 
+/// What a body's or joint's finite motion reads from its base
+/// configuration (MovableBody::increment_start(), TreeJoint::motion_start()),
+/// packed by each type as it needs (at most 18 numbers: a rigid body's
+/// projected directors and their correction); opaque to the caller.
+using MotionStart = Eigen::Matrix<double, 18, 1>;
+
 /// A body whose configuration follows a rigid motion of space.
 class MovableBody {
  public:
@@ -45,8 +51,17 @@ class MovableBody {
   /// the directors by dQ d_k (Q an exact rotation, so their orthonormality
   /// holds to round-off). Increments, not the moved q: a step's unknowns
   /// must resolve |dq| to its own round-off, not to that of |q|.
-  virtual void increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx,
-                         VectorOut dq) const = 0;
+  void increment(const VectorView& q, const Matrix3& dQ, const Vector3& dx, VectorOut dq) const {
+    MotionStart start;
+    increment_start(q, start);
+    increment_from(start, dQ, dx, dq);
+  }
+  /// increment() in two parts: what it reads from q (increment_start()),
+  /// then the motion from there. The reduced step's evaluations of one step
+  /// all move from the same base q: it takes the start once a step.
+  virtual void increment_start(const VectorView& q, MotionStart& start) const = 0;
+  virtual void increment_from(const MotionStart& start, const Matrix3& dQ, const Vector3& dx,
+                              VectorOut dq) const = 0;
 };
 
 /// A joint that can be a tree edge of the reduced step.
@@ -71,8 +86,17 @@ class TreeJoint {
   /// (dR_rel = R_rel - I) and placed so that p_M - p_F changes by ds (which
   /// also takes out the round-off the rows had at q). Its derivative at
   /// nu = 0, dQ_A = 0 is relative_twist() at q: Newton's tangent.
-  virtual void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
-                               Matrix3& dR_rel, Vector3& ds) const = 0;
+  void relative_motion(const VectorView& q, const Matrix3& dQ_A, const VectorView& nu,
+                       Matrix3& dR_rel, Vector3& ds) const {
+    MotionStart start;
+    motion_start(q, start);
+    relative_motion_from(start, dQ_A, nu, dR_rel, ds);
+  }
+  /// relative_motion() in two parts, as MovableBody::increment(): what it
+  /// reads from the local q, then the motion for dQ_A and nu from there.
+  virtual void motion_start(const VectorView& q, MotionStart& start) const = 0;
+  virtual void relative_motion_from(const MotionStart& start, const Matrix3& dQ_A,
+                                    const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const = 0;
   /// True when the rows are not quadratic and the joint supplies
   /// discrete_relative_twist(): quadratic rows have the discrete gradient
   /// Gd(q1, q2) = G(qm), so relative_twist(qm) annihilates it; other rows
@@ -100,5 +124,8 @@ inline const MovableBody* movable_body_of(const Body& b) {
 Matrix3 rotation_exp_increment(const Vector3& theta);
 /// exp(angle [axis]x) - I for a unit axis.
 Matrix3 rotation_increment_about(const Vector3& unit_axis, double angle);
+/// The same with [unit_axis]x^2 given (a joint's axis over a step's evaluations).
+Matrix3 rotation_increment_about(const Vector3& unit_axis, const Matrix3& axis_squared,
+                                 double angle);
 
 }  // namespace hamilton
