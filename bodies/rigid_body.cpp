@@ -216,6 +216,24 @@ void RigidBody::null_space_times(const VectorView& q, const MatrixView& W, Matri
   }
 }
 
+void RigidBody::null_space_transpose_times(const VectorView& q, const VectorView& f,
+                                           const VectorView& s, VectorOut out,
+                                           VectorOut bound) const {
+  // Row block k of T is -[d_k]x: its transpose [d_k]x, |[d_k]x| symmetric.
+  Vector3 w = Vector3::Zero(), b = Vector3::Zero();
+  for (int k = 1; k <= 3; ++k) {
+    const Vector3 d = block(q, k), a = d.cwiseAbs();
+    const Vector3 fk = f.segment<3>(3 * k), sk = s.segment<3>(3 * k);
+    w += d.cross(fk);
+    b += Vector3(a.z() * sk.y() + a.y() * sk.z(), a.z() * sk.x() + a.x() * sk.z(),
+                 a.y() * sk.x() + a.x() * sk.y());
+  }
+  out.head<3>() = f.head<3>();
+  out.tail<3>() = w;
+  bound.head<3>() = s.head<3>();
+  bound.tail<3>() = b;
+}
+
 void RigidBody::increment_start(const VectorView& q, MotionStart& start) const {
   // d_k' = Q (d_k + c_k), c_k = -1/2 sum_j (d_k . d_j - delta_kj) d_j: the
   // first-order projection onto orthonormal directors takes out the

@@ -84,6 +84,10 @@ class RigidBody final : public Body, public MovableBody {
   /// (v, w x d_1, w x d_2, w x d_3) per twist: the block's product by its
   /// structure (the same products and sums, without its zeros).
   void null_space_times(const VectorView& q, const MatrixView& W, MatrixOut out) const override;
+  /// (f_x, sum_k d_k x f_k) and (s_x, sum_k |[d_k]x| s_k): the block's
+  /// products without its zeros.
+  void null_space_transpose_times(const VectorView& q, const VectorView& f, const VectorView& s,
+                                  VectorOut out, VectorOut bound) const override;
   /// dq = (dx, dQ d1, dQ d2, dQ d3), the directors projected first: the
   /// start holds D = [d1 d2 d3] and its projection's correction C.
   void increment_start(const VectorView& q, MotionStart& start) const override;

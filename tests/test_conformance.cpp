@@ -470,6 +470,16 @@ void check_type(const ComponentType& type, const ComponentRegistry& registry) {
         mb->null_space_block(qb, T);
         mb->null_space_times(qb, W, TW);
         EXPECT_LE(max_abs(TW - T * W), 1e-15 * (1.0 + max_abs(T * W))) << "T(q) W";
+        // Its transposed products are its block's: T^T f, |T|^T s.
+        const Vector f = random_vector(rng, k), s = random_vector(rng, k).cwiseAbs();
+        Vector Tf(mb->twist_count()), Ts(mb->twist_count());
+        mb->null_space_transpose_times(qb, f, s, Tf, Ts);
+        EXPECT_LE(max_abs(Tf - T.transpose() * f),
+                  1e-15 * (1.0 + double(k) * max_abs(T) * max_abs(f)))
+            << "T(q)^T f";
+        EXPECT_LE(max_abs(Ts - T.cwiseAbs().transpose() * s),
+                  1e-15 * (1.0 + double(k) * max_abs(T) * max_abs(s)))
+            << "|T(q)|^T s";
         // Finite motions from one increment_start() (into a start that held
         // garbage), at q off its rows by 1e-9: the centre moves by dx and
         // the moved configuration keeps the body's rows to round-off

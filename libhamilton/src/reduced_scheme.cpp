@@ -1013,18 +1013,19 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
   }
 
-  // The reduced momentum rows Tm^T R_D and their term sizes, along the tree.
+  // The reduced momentum rows Tm^T R_D and their term sizes, along the tree
+  // (the bodies' products by their own structure: a rigid body's block is
+  // mostly zeros; a point's rotation entries stay zero).
   void project_rows(Vector& R, Vector& S) {
     const auto& nodes = plan_.nodes();
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-      const int o = nodes[i].offset, nc = nodes[i].coords;
-      if (nc == 12) {  // a rigid body: fixed sizes
-        const Eigen::Map<const Eigen::Matrix<double, 12, 6>> B(Bm_[i].data());
-        wrench_[i].noalias() = B.transpose() * RD_.segment<12>(o);
-        magnitude_[i].noalias() = B.cwiseAbs().transpose() * SD_.segment<12>(o);
-      } else {
-        wrench_[i].noalias() = Bm_[i].transpose() * RD_.segment(o, nc);
-        magnitude_[i].noalias() = Bm_[i].cwiseAbs().transpose() * SD_.segment(o, nc);
+      const auto& nd = nodes[i];
+      const int o = nd.offset, nc = nd.coords;
+      nd.mb->null_space_transpose_times(qm_.segment(o, nc), RD_.segment(o, nc), SD_.segment(o, nc),
+                                        wrench_[i].head(nd.twist), magnitude_[i].head(nd.twist));
+      if (nd.twist < 6) {  // (the last projection left its F there)
+        wrench_[i].tail(6 - nd.twist).setZero();
+        magnitude_[i].tail(6 - nd.twist).setZero();
       }
     }
     project_wrenches(plan_.topology(), maps_m_, wrench_, R.head(k_));

@@ -46,6 +46,18 @@ class MovableBody {
     null_space_block(q, T);
     out.noalias() = T.lazyProduct(W);
   }
+  /// out = T(q)^T f and bound = |T(q)|^T s (twist_count() entries each): a
+  /// generalized force f on the twist, and the same of its term sizes s >= 0
+  /// (the reduced momentum rows and their sizes). By default by
+  /// null_space_block(); the rigid body's by its block's structure.
+  virtual void null_space_transpose_times(const VectorView& q, const VectorView& f,
+                                          const VectorView& s, VectorOut out,
+                                          VectorOut bound) const {
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 6> T(q.size(), twist_count());
+    null_space_block(q, T);
+    out.noalias() = T.transpose() * f;
+    bound.noalias() = T.cwiseAbs().transpose() * s;
+  }
   /// The increment dq of the motion x -> Q x + (translation taking the
   /// centre to centre + dx) from q, with dQ = Q - I: the centre moves by dx,
   /// the directors by dQ d_k (Q an exact rotation, so their orthonormality
