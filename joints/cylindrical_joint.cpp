@@ -24,10 +24,8 @@ void CylindricalJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOu
 
 // The start: z_F (0-2), s (3-5), z_F normalized (6-8), [z_F]x^2 normalized (9-17).
 void CylindricalJoint::motion_start(const VectorView& q, MotionStart& start) const {
-  const Vector3 z = value_at(frame_A().axis(2), q);
-  start.segment<3>(0) = z;
-  start.segment<3>(3) = frame_separation(q);
-  start.segment<3>(6) = z.normalized();
+  slide_start(q, start);
+  start.segment<3>(6) = start.segment<3>(0).normalized();
   const Matrix3 K = cross_matrix(start.segment<3>(6));
   Eigen::Map<Matrix3>(start.data() + 9) = K * K;
 }
@@ -37,7 +35,7 @@ void CylindricalJoint::relative_motion_from(const MotionStart& start, const Matr
                                             Vector3& ds) const {
   dR_rel = rotation_increment_about(start.segment<3>(6),
                                     Eigen::Map<const Matrix3>(start.data() + 9), nu[1]);
-  ds = slide_along(start.segment<3>(0), start.segment<3>(3), dQ_A, nu[0]);
+  ds = slide_from(start, dQ_A, nu[0]);
 }
 
 std::string CylindricalJoint::joint_coordinate_name(int i) const {

@@ -48,6 +48,17 @@ class FrameTreeJoint : public TreeJoint {
     return (sigma * z - s) + d * z + (sigma + d) * (dQ_A * z);
   }
 
+  /// A motion start's first six numbers: z_F (0-2) and s (3-5), what
+  /// slide_along() reads (the sliding joints' starts begin so).
+  void slide_start(const VectorView& q, MotionStart& start) const {
+    start.segment<3>(0) = value_at(F_.axis(2), q);
+    start.segment<3>(3) = frame_separation(q);
+  }
+  /// slide_along() from such a start.
+  static Vector3 slide_from(const MotionStart& start, const Matrix3& dQ_A, double d) {
+    return slide_along(start.segment<3>(0), start.segment<3>(3), dQ_A, d);
+  }
+
   const Frame& F_;
   const Frame& M_;
   AffineMap separation_;  // p_M - p_F

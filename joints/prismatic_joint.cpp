@@ -36,15 +36,14 @@ void PrismaticJoint::relative_twist(const VectorView& q, MatrixOut S, MatrixOut 
 
 // The start: z_F (0-2), s (3-5).
 void PrismaticJoint::motion_start(const VectorView& q, MotionStart& start) const {
-  start.segment<3>(0) = value_at(frame_A().axis(2), q);
-  start.segment<3>(3) = frame_separation(q);
+  slide_start(q, start);
 }
 
 void PrismaticJoint::relative_motion_from(const MotionStart& start, const Matrix3& dQ_A,
                                           const VectorView& nu, Matrix3& dR_rel,
                                           Vector3& ds) const {
   dR_rel.setZero();
-  ds = slide_along(start.segment<3>(0), start.segment<3>(3), dQ_A, nu[0]);
+  ds = slide_from(start, dQ_A, nu[0]);
 }
 
 }  // namespace hamilton

@@ -175,11 +175,9 @@ void ScrewJoint::discrete_relative_twist(const VectorView& q1, const VectorView&
 
 // The start: z_F (0-2), s (3-5), z_F normalized (6-8), the helix's offset e (9).
 void ScrewJoint::motion_start(const VectorView& q, MotionStart& start) const {
-  const Vector3 z = frame_A().axis(2).value(q);
   const Vector3 pi = invariants(q, nullptr);
-  start.segment<3>(0) = z;
-  start.segment<3>(3) = frame_separation(q);
-  start.segment<3>(6) = z.normalized();
+  slide_start(q, start);
+  start.segment<3>(6) = start.segment<3>(0).normalized();
   // The helix holds where u - theta is a multiple of pi: the offset from the nearest one.
   start[9] = std::remainder(pi[2] - std::atan2(pi[1], pi[0]), std::numbers::pi);
 }
@@ -187,7 +185,7 @@ void ScrewJoint::motion_start(const VectorView& q, MotionStart& start) const {
 void ScrewJoint::relative_motion_from(const MotionStart& start, const Matrix3& dQ_A,
                                       const VectorView& nu, Matrix3& dR_rel, Vector3& ds) const {
   dR_rel = rotation_increment_about(start.segment<3>(6), nu[0]);
-  ds = slide_along(start.segment<3>(0), start.segment<3>(3), dQ_A, pitch_ * (nu[0] - start[9]));
+  ds = slide_from(start, dQ_A, pitch_ * (nu[0] - start[9]));
 }
 
 void ScrewJoint::joint_coordinates(const VectorView& q, const VectorView& v, VectorOut position,
