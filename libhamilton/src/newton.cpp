@@ -22,25 +22,69 @@ const char* to_string(NewtonStatus s) {
 
 NewtonSolver::NewtonSolver(int size) : R_(size), S_(size), dy_(size), floor_(size) {}
 
-double NewtonSolver::normalised_residual(const Vector& R, const Vector& S, int* worst_row) {
+namespace {
+
+// What Newton reads of a residual, in two passes over raw arrays (at a
+// particle's few unknowns Eigen's run-time-sized reductions cost several
+// times the arithmetic): the normalised residual and its row, and the
+// largest |R_i| and S_i (the round-off test).
+struct ResidualMeasures {
+  double normalised;
+  int worst_row;
+  double largest_residual;
+  double largest_scale;
+};
+
+ResidualMeasures measure_residual(const Vector& Rv, const Vector& Sv) {
+  const double* R = Rv.data();
+  const double* S = Sv.data();
+  const Index n = Rv.size();
+  double largest_r = 0.0, largest_s = n > 0 ? S[0] : 0.0;
+  for (Index i = 0; i < n; ++i) {
+    largest_r = std::max(largest_r, std::abs(R[i]));
+    largest_s = std::max(largest_s, S[i]);
+  }
   // A row whose terms are all tiny compared with the largest row is judged
   // against a floor: its cancellation cannot beat the round-off of the others.
-  const double floor = 1e-8 * S.maxCoeff() + std::numeric_limits<double>::min();
+  const double floor = 1e-8 * largest_s + std::numeric_limits<double>::min();
   double worst = 0.0;
   int row = -1;
-  for (Index i = 0; i < R.size(); ++i) {
-    if (!std::isfinite(R[i])) {
-      if (worst_row) *worst_row = static_cast<int>(i);
-      return std::numeric_limits<double>::infinity();
-    }
+  for (Index i = 0; i < n; ++i) {
+    if (!std::isfinite(R[i]))
+      return {std::numeric_limits<double>::infinity(), static_cast<int>(i), largest_r, largest_s};
     const double r = std::abs(R[i]) / (S[i] + floor);
     if (r > worst || row < 0) {
       worst = r;
       row = static_cast<int>(i);
     }
   }
-  if (worst_row) *worst_row = row;
-  return worst;
+  return {worst, row, largest_r, largest_s};
+}
+
+// y -= dy; false if dy holds an inf or a NaN.
+bool subtract_increment(Vector& yv, const Vector& dyv) {
+  double* y = yv.data();
+  const double* dy = dyv.data();
+  bool finite = true;
+  for (Index i = 0; i < yv.size(); ++i) {
+    finite &= std::isfinite(dy[i]);
+    y[i] -= dy[i];
+  }
+  return finite;
+}
+
+bool all_finite(const Vector& v) {
+  bool finite = true;
+  for (Index i = 0; i < v.size(); ++i) finite &= std::isfinite(v[i]);
+  return finite;
+}
+
+}  // namespace
+
+double NewtonSolver::normalised_residual(const Vector& R, const Vector& S, int* worst_row) {
+  const ResidualMeasures m = measure_residual(R, S);
+  if (worst_row) *worst_row = m.worst_row;
+  return m.normalised;
 }
 
 namespace {
@@ -104,24 +148,28 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
   // terms are all far below it, as a robot at rest without gravity has,
   // cannot cancel below that).
   const double eps64 = 64 * std::numeric_limits<double>::epsilon();
-  const auto at_roundoff = [&](double res) {
-    return res <= eps64 || R_.cwiseAbs().maxCoeff() <= eps64 * S_.maxCoeff();
+  const auto at_roundoff = [&](const ResidualMeasures& m) {
+    return m.normalised <= eps64 || m.largest_residual <= eps64 * m.largest_scale;
   };
   NewtonResult result;
   // NewtonOptions::polish_to_floor: from the step just taken (from a
   // residual `res`, after one that contracted it by `contraction`), chord
   // steps while the residual it is predicted to leave is above the floor
-  // and the steps still shrink it.
+  // and the steps still shrink it. The result's residual is the last one
+  // it measured.
   const double floor = options.floor_fraction * std::numeric_limits<double>::epsilon();
   const auto polish_to_floor = [&](double res, double contraction) {
     while (res * contraction > floor && result.iterations < options.max_iterations) {
       evaluate(problem, nullptr, y, timed);
-      const double next = normalised_residual(R_, S_, nullptr);
+      const ResidualMeasures m = measure_residual(R_, S_);
+      const double next = m.normalised;
+      result.residual = next;
+      result.worst_row = m.worst_row;
       if (!(next < kFloorShrink * res)) return;  // at its round-off: a step would move y by noise
       contraction = next / res;
       res = next;
       linear_solve(J, timed);
-      y -= dy_;
+      subtract_increment(y, dy_);  // y's finiteness is checked after the polish
       ++result.iterations;
     }
   };
@@ -143,15 +191,17 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
   for (int it = 0; it < options.max_iterations; ++it) {
     bool fresh = !have_matrix;
     evaluate(problem, fresh ? &J : nullptr, y, timed);
-    double res = normalised_residual(R_, S_, &result.worst_row);
-    bool roundoff = at_roundoff(res);
+    ResidualMeasures m = measure_residual(R_, S_);
+    bool roundoff = at_roundoff(m);
     const double rate = carried ? carried_rate : options.reuse_rate;
-    if (!fresh && !roundoff && !(res <= rate * previous)) {
+    if (!fresh && !roundoff && !(m.normalised <= rate * previous)) {
       fresh = true;  // converging too slowly (or not at all) on the old matrix
       evaluate(problem, &J, y, timed);
-      res = normalised_residual(R_, S_, &result.worst_row);
-      roundoff = at_roundoff(res);
+      m = measure_residual(R_, S_);
+      roundoff = at_roundoff(m);
     }
+    const double res = m.normalised;
+    result.worst_row = m.worst_row;
     result.residual = res;
     if (!std::isfinite(res)) {
       result.status = NewtonStatus::NonFinite;
@@ -185,24 +235,25 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     } else {
       linear_solve(J, timed);
     }
-    y -= dy_;
+    const bool finite_step = subtract_increment(y, dy_);
     ++result.iterations;
-    if (!dy_.allFinite()) {
+    if (!finite_step) {
       result.status = NewtonStatus::NonFinite;
       return result;
     }
     // Every row at its own round-off: this step was the polish (a larger
     // residual at the largest row's round-off still gets the polish below).
     if (res <= eps64) {
-      if (options.polish_to_floor && y.allFinite())
+      if (options.polish_to_floor && all_finite(y))
         polish_to_floor(res, it > 0 ? contraction : 1.0);
-      result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
+      result.status = all_finite(y) ? NewtonStatus::Converged : NewtonStatus::NonFinite;
       return result;
     }
     problem.increment_floor(y, floor_);
     double inc = 0.0;
+    const double *yp = y.data(), *dyp = dy_.data(), *fp = floor_.data();
     for (Index i = 0; i < y.size(); ++i)
-      inc = std::max(inc, std::abs(dy_[i]) / (std::abs(y[i]) + floor_[i]));
+      inc = std::max(inc, std::abs(dyp[i]) / (std::abs(yp[i]) + fp[i]));
     // The polish shrinks the residual about as the last step did: where that
     // would leave it above round-off, one more step first (a residual left
     // above round-off has a systematic sign that accumulates in the energy).
@@ -211,7 +262,7 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
         (inc <= options.increment_tolerance || roundoff) && polish_reaches_roundoff) {
       if (options.polish_to_floor) {
         if (options.polish) polish_to_floor(res, it > 0 ? contraction : 1.0);
-        result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
+        result.status = all_finite(y) ? NewtonStatus::Converged : NewtonStatus::NonFinite;
         return result;
       }
       // The step just taken, shrinking the residual as the last did, already
@@ -223,10 +274,10 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
         // Same factorization (a chord step): cheap, and takes the residual to round-off.
         evaluate(problem, nullptr, y, timed);
         linear_solve(J, timed);
-        y -= dy_;
+        subtract_increment(y, dy_);  // y's finiteness is checked below
         ++result.iterations;
       }
-      result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
+      result.status = all_finite(y) ? NewtonStatus::Converged : NewtonStatus::NonFinite;
       return result;
     }
   }

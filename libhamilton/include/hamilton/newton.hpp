@@ -87,8 +87,11 @@ struct NewtonResult {
   NewtonStatus status = NewtonStatus::Converged;  ///< how it ended
   int iterations = 0;                             ///< linear solves
   int jacobian_evaluations = 0;                   ///< 0: a carried factorization served
-  double residual = 0.0;                          ///< final normalised residual
-  int worst_row = -1;                             ///< row with the largest normalised residual
+  /// The normalised residual of the last iterate measured: the converged
+  /// step's start, or with polish_to_floor the polish's last (a chord step
+  /// taken from it is not measured).
+  double residual = 0.0;
+  int worst_row = -1;  ///< row with the largest normalised residual
 };
 
 /// The equations R(y) = 0 a NewtonSolver solves (a scheme's step).
