@@ -98,7 +98,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
   for (const auto& p : sys_.potentials()) {
     const int k = p->local_size();
     scratch_.reserve_vectors(k);
-    PotentialWork w{p.get(), {}};
+    PotentialWork w{p.get(), {}, contiguous_start(*p)};
     // No Hessian storage for a zero Hessian: gravity spans every body, and
     // k x k would be 115 GB for a 10000-link chain.
     if (!p->has_zero_hessian()) {
@@ -112,7 +112,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     const int k = f->local_size();
     scratch_.reserve_vectors(k);
     scratch_.reserve_square(k);
-    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
+    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs()), contiguous_start(*f)});
   }
   constraints_.clear();
   for (std::size_t c = 0; c < all_.size(); ++c) {
@@ -126,6 +126,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     auto rows = y_rows(all_[c].first_row, r);
     const ConstraintPattern& cp = constraint_patterns_[c];
     constraints_.push_back({&con,
+                            contiguous_start(con),
                             rows,
                             make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                             make_block_slots(J, rows, con.dofs(), cp.G),
@@ -232,13 +233,12 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   Scratch& w = scratch_;
   for (const auto& pw : potentials_) {
     const int k = pw.p->local_size();
-    auto q1s = w.vector(w.a, k), q2s = w.vector(w.b, k), dV = w.vector(w.c, k);
-    gather(*pw.p, q1, q1s);
-    gather(*pw.p, q2_, q2s);
+    auto dV = w.vector(w.c, k);
     // Views made once: each conversion at a call makes a temporary Ref
     // (construction and destruction), which at a particle's few coordinates
     // cost as much as the arithmetic.
-    const VectorView q1l(q1s), q2l(q2s);
+    const VectorView q1l = local_part(*pw.p, pw.start, q1, w.a);
+    const VectorView q2l = local_part(*pw.p, pw.start, q2_, w.b);
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
     if (values && !pw.p->has_zero_hessian()) {
@@ -250,9 +250,9 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
 
   for (const auto& fw : forces_) {
     const int k = fw.f->local_size();
-    auto qml = w.vector(w.a, k), vml = w.vector(w.b, k), Q = w.vector(w.c, k);
-    gather(*fw.f, qm_, qml);
-    gather(*fw.f, vm_, vml);
+    auto Q = w.vector(w.c, k);
+    const VectorView qml = local_part(*fw.f, fw.start, qm_, w.a);
+    const VectorView vml = local_part(*fw.f, fw.start, vm_, w.b);
     fw.f->evaluate(qml, vml, tm, Q);
     scatter_add(fw.f->dofs(), Q, -c, R, S);
     if (values) {
@@ -270,16 +270,17 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     const Constraint& con = *cw.c;
     const int r = con.rows();
     const int k = con.local_size();
-    auto q1s = w.vector(w.a, k), q2s = w.vector(w.b, k), qml = w.vector(w.c, k);
+    auto qml = w.vector(w.c, k);
     auto mus = w.vector(w.d, r), g = w.vector(w.e, r);
     auto Gd = w.matrix(w.rows, r, k), G = w.matrix(w.rows2, r, k);
-    gather(con, q1, q1s);
-    gather(con, q2_, q2s);
     for (int i = 0; i < r; ++i) {
       const int yr = cw.y_rows[static_cast<std::size_t>(i)];
       mus[i] = yr >= 0 ? y[yr] : 0.0;
     }
-    const VectorView q1l(q1s), q2l(q2s), mu(mus);  // once, as the potentials' views
+    // Once, as the potentials' views.
+    const VectorView q1l = local_part(con, cw.start, q1, w.a);
+    const VectorView q2l = local_part(con, cw.start, q2_, w.b);
+    const VectorView mu(mus);
     con.discrete_gradient(q1l, q2l, tm, Gd);
     const auto& dofs = con.dofs();
     for (std::size_t j = 0; j < dofs.size(); ++j) {
@@ -378,6 +379,22 @@ void StepAssembler::friction_rows(const ConstraintWork& cw, const VectorView& q1
     values[cw.friction_slots[k]] += mu_f * s[k] / norm;
     values[cw.diagonal_slots[static_cast<std::size_t>(k + 1)]] += 1.0;
   }
+}
+
+int StepAssembler::contiguous_start(const Element& e) {
+  const std::vector<int>& dofs = e.dofs();
+  for (std::size_t k = 0; k < dofs.size(); ++k)
+    if (dofs[k] != dofs[0] + static_cast<int>(k)) return -1;
+  return dofs.empty() ? -1 : dofs[0];
+}
+
+VectorView StepAssembler::local_part(const Element& e, int start, const Vector& global,
+                                     std::vector<double>& buffer) {
+  const int k = e.local_size();
+  if (start >= 0) return global.segment(start, k);
+  auto local = Scratch::vector(buffer, k);
+  gather(e, global, local);
+  return local;
 }
 
 std::vector<int> StepAssembler::y_rows(int first_row, int count) const {

@@ -95,13 +95,22 @@ class StepAssembler final : public NewtonProblem {
       hamilton::prefetch(mass);
     }
   };
+  // A component's first global coordinate where its dofs() are contiguous
+  // (a single body's: its local vectors are views of the global ones, no
+  // copy), else -1 (gathered).
+  static int contiguous_start(const Element& e);
+  // Its local part of a global vector: a view, or gathered into `buffer`.
+  static VectorView local_part(const Element& e, int start, const Vector& global,
+                               std::vector<double>& buffer);
   struct PotentialWork {
     const Potential* p;
     BlockSlots slots;
+    int start;  // contiguous_start()
   };
   struct ForceWork {
     const Force* f;
     BlockSlots slots;
+    int start;
   };
   // The local vectors and blocks of one component's evaluation, shared by
   // every component in turn and sized for the largest: they stay in L1. One
@@ -161,6 +170,7 @@ class StepAssembler final : public NewtonProblem {
 
   struct ConstraintWork {
     const Constraint* c;
+    int start;                // contiguous_start()
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     BlockSlots GdT_slots, G_slots, H_slots;
     ConstantHessian constant_hessian;    // has_constant_hessian(): used instead of H
