@@ -19,11 +19,7 @@ PointOnSurface::PointOnSurface(std::string name, const Body& body, const Vector3
   capability_ = {&body, surface_->as_graph()};
   particle_ = B_.cols() == 3;
   if (particle_) B3_ = B_;
-}
-
-Vector3 PointOnSurface::point(const VectorView& q) const {
-  if (particle_) return B3_ * q.head<3>();
-  return B_ * q;
+  identity_ = particle_ && B3_ == Matrix3::Identity();
 }
 
 std::string PointOnSurface::row_label(int) const { return "on " + surface_->describe(); }
@@ -34,7 +30,9 @@ void PointOnSurface::evaluate(const VectorView& q, double, VectorOut g) const {
 
 void PointOnSurface::jacobian(const VectorView& q, double, MatrixOut G) const {
   const Vector3 grad = surface_->gradient(point(q));
-  if (particle_)
+  if (identity_)
+    G.row(0).head<3>() = grad.transpose();
+  else if (particle_)
     G.row(0).head<3>().noalias() = grad.transpose() * B3_;
   else
     G.noalias() = grad.transpose() * B_;
@@ -52,7 +50,10 @@ void PointOnSurface::discrete_gradient(const VectorView& q1, const VectorView& q
   if (surface_->is_quadratic()) {
     if (particle_) {  // the default's midpoint Jacobian, on fixed-size vectors
       const Vector3 qm = 0.5 * (q1.head<3>() + q2.head<3>());
-      Gd.row(0).head<3>().noalias() = surface_->gradient(B3_ * qm).transpose() * B3_;
+      if (identity_)
+        Gd.row(0).head<3>() = surface_->gradient(qm).transpose();
+      else
+        Gd.row(0).head<3>().noalias() = surface_->gradient(B3_ * qm).transpose() * B3_;
       return;
     }
     Constraint::discrete_gradient(q1, q2, t, Gd);

@@ -56,7 +56,14 @@ class PointOnSurface final : public Constraint {
   /// Empty (particle_ false) otherwise.
   Matrix3 B3_ = Matrix3::Zero();
   bool particle_ = false;
-  Vector3 point(const VectorView& q) const;
+  /// B_ is the identity (a particle's position): x = q, no product (the
+  /// same values: 1 x + 0 y + 0 z is x).
+  bool identity_ = false;
+  Vector3 point(const VectorView& q) const {
+    if (identity_) return q.head<3>();
+    if (particle_) return B3_ * q.head<3>();
+    return B_ * q;
+  }
   std::shared_ptr<const Surface> surface_;
   ParticleOnSurface capability_;
 };
