@@ -19,7 +19,9 @@ class Gravity final : public Potential {
   void hessian(const VectorView&, MatrixOut H) const override { H.setZero(); }
   bool is_quadratic() const override { return true; }
   void discrete_gradient(const VectorView&, const VectorView&, VectorOut dV) const override {
-    dV = -force_;
+    // A plain loop: at a particle's three coordinates Eigen's run-time-sized
+    // assignment costs several times the copy.
+    for (Index i = 0; i < force_.size(); ++i) dV[i] = -force_[i];
   }
   bool has_zero_hessian() const override { return true; }
 

@@ -109,7 +109,9 @@ StepReport HamiltonScheme::advance(double h) {
   // (step_means.hpp); the unilateral rows' multipliers as last.
   const double w = extrapolation_weight(before_, midpoint_, state_.t + 0.5 * h);
   const double hh = 0.5 * h * h;
-  y_.head(n) = h * state_.v + (hh * (1.0 + w)) * accel_ - (hh * w) * before_.accel;
+  const double last_weight = hh * (1.0 + w), before_weight = hh * w;
+  for (Index i = 0; i < n; ++i)  // plain loops here: a particle's few unknowns
+    y_[i] = h * state_.v[i] + last_weight * accel_[i] - before_weight * before_.accel[i];
   for (int r = 0; r < m; ++r)
     if (const int yr = assembler_->y_row(r); yr >= 0)
       y_[yr] = hh * ((1.0 + w) * state_.lambda[r] - w * before_.lambda[r]);
@@ -152,7 +154,7 @@ StepReport HamiltonScheme::advance(double h) {
     accel_[i] = (v2 - state_.v[i]) / h;  // over the step before's (swapped out above)
     state_.v[i] = v2;
   }
-  state_.q += dq;
+  for (Index i = 0; i < n; ++i) state_.q[i] += dq[i];
   state_.t += h;
   ++steps_;
   return report;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "small_dense_lu.hpp"
+
 namespace hamilton {
 
 const char* to_string(NewtonStatus s) {
@@ -35,10 +37,11 @@ struct ResidualMeasures {
   double largest_scale;
 };
 
-ResidualMeasures measure_residual(const Vector& Rv, const Vector& Sv) {
-  const double* R = Rv.data();
-  const double* S = Sv.data();
-  const Index n = Rv.size();
+// N > 0: n == N known at compile time (the loops unroll; with_unrolled_size).
+template <int N>
+ResidualMeasures measure_residual_kernel(Index n, const double* __restrict R,
+                                         const double* __restrict S) {
+  if constexpr (N > 0) n = N;
   double largest_r = 0.0, largest_s = n > 0 ? S[0] : 0.0;
   for (Index i = 0; i < n; ++i) {
     largest_r = std::max(largest_r, std::abs(R[i]));
@@ -59,6 +62,12 @@ ResidualMeasures measure_residual(const Vector& Rv, const Vector& Sv) {
     }
   }
   return {worst, row, largest_r, largest_s};
+}
+
+ResidualMeasures measure_residual(const Vector& R, const Vector& S) {
+  return with_unrolled_size(static_cast<int>(R.size()), [&](auto N) {
+    return measure_residual_kernel<N>(R.size(), R.data(), S.data());
+  });
 }
 
 // y -= dy; false if dy holds an inf or a NaN.

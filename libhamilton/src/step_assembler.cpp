@@ -98,7 +98,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
   for (const auto& p : sys_.potentials()) {
     const int k = p->local_size();
     scratch_.reserve_vectors(k);
-    PotentialWork w{p.get(), {}, contiguous_start(*p)};
+    PotentialWork w{p.get(), {}, contiguous_start(*p), p->has_zero_hessian()};
     // No Hessian storage for a zero Hessian: gravity spans every body, and
     // k x k would be 115 GB for a 10000-link chain.
     if (!p->has_zero_hessian()) {
@@ -127,6 +127,8 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     const ConstraintPattern& cp = constraint_patterns_[c];
     constraints_.push_back({&con,
                             contiguous_start(con),
+                            r,
+                            con.has_constant_hessian(),
                             rows,
                             make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                             make_block_slots(J, rows, con.dofs(), cp.G),
@@ -178,6 +180,22 @@ void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
   for (int i = n_; i < size_; ++i) f[i] = mu_floor;  // multipliers of the rows kept
 }
 
+int StepAssembler::contiguous_start(const Element& e) {
+  const std::vector<int>& dofs = e.dofs();
+  for (std::size_t k = 0; k < dofs.size(); ++k)
+    if (dofs[k] != dofs[0] + static_cast<int>(k)) return -1;
+  return dofs.empty() ? -1 : dofs[0];
+}
+
+inline VectorView StepAssembler::local_part(const Element& e, int start, const Vector& global,
+                                            std::vector<double>& buffer) {
+  const int k = e.local_size();
+  if (start >= 0) return global.segment(start, k);
+  auto local = Scratch::vector(buffer, k);
+  gather(e, global, local);
+  return local;
+}
+
 // Inline: evaluate() calls it per component (as a function defined in its class was).
 inline void StepAssembler::scatter_add(const std::vector<int>& dofs,
                                        const Eigen::Map<Vector>& local, double scale, Vector& R,
@@ -202,8 +220,10 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     qm_ = q1 + 0.5 * dq;
     vm_ = dq / h;
   }
-  R.setZero();
-  S.setZero();
+  for (Index i = 0; i < R.size(); ++i) {  // a call to memset each costs more at a few unknowns
+    R[i] = 0.0;
+    S[i] = 0.0;
+  }
   double* values = J ? J->values() : nullptr;
 
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -241,7 +261,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     const VectorView q2l = local_part(*pw.p, pw.start, q2_, w.b);
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
-    if (values && !pw.p->has_zero_hessian()) {
+    if (values && !pw.zero_hessian) {
       auto H = w.matrix(w.square, k, k);
       pw.p->discrete_gradient_derivative(q1l, q2l, H);
       pw.slots.add(values, H, c);
@@ -268,7 +288,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     const ConstraintWork& cw = constraints_[ci];
     if (ci + 1 < constraints_.size()) constraints_[ci + 1].prefetch();
     const Constraint& con = *cw.c;
-    const int r = con.rows();
+    const int r = cw.rows;
     const int k = con.local_size();
     auto qml = w.vector(w.c, k);
     auto mus = w.vector(w.d, r), g = w.vector(w.e, r);
@@ -318,7 +338,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     if (values) {
       cw.GdT_slots.add_transposed(values, Gd, 1.0);
       cw.G_slots.add(values, G, end ? 1.0 : 0.5);
-      if (con.has_constant_hessian()) {
+      if (cw.constant) {
         cw.constant_hessian.add(values, mu);
       } else {
         auto H = w.matrix(w.square, k, k);
@@ -379,22 +399,6 @@ void StepAssembler::friction_rows(const ConstraintWork& cw, const VectorView& q1
     values[cw.friction_slots[k]] += mu_f * s[k] / norm;
     values[cw.diagonal_slots[static_cast<std::size_t>(k + 1)]] += 1.0;
   }
-}
-
-int StepAssembler::contiguous_start(const Element& e) {
-  const std::vector<int>& dofs = e.dofs();
-  for (std::size_t k = 0; k < dofs.size(); ++k)
-    if (dofs[k] != dofs[0] + static_cast<int>(k)) return -1;
-  return dofs.empty() ? -1 : dofs[0];
-}
-
-VectorView StepAssembler::local_part(const Element& e, int start, const Vector& global,
-                                     std::vector<double>& buffer) {
-  const int k = e.local_size();
-  if (start >= 0) return global.segment(start, k);
-  auto local = Scratch::vector(buffer, k);
-  gather(e, global, local);
-  return local;
 }
 
 std::vector<int> StepAssembler::y_rows(int first_row, int count) const {

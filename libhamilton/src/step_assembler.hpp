@@ -105,7 +105,8 @@ class StepAssembler final : public NewtonProblem {
   struct PotentialWork {
     const Potential* p;
     BlockSlots slots;
-    int start;  // contiguous_start()
+    int start;          // contiguous_start()
+    bool zero_hessian;  // p->has_zero_hessian(), asked once
   };
   struct ForceWork {
     const Force* f;
@@ -171,6 +172,8 @@ class StepAssembler final : public NewtonProblem {
   struct ConstraintWork {
     const Constraint* c;
     int start;                // contiguous_start()
+    int rows;                 // c->rows(), asked once (as below: no virtual call per evaluation)
+    bool constant;            // c->has_constant_hessian()
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped
     BlockSlots GdT_slots, G_slots, H_slots;
     ConstantHessian constant_hessian;    // has_constant_hessian(): used instead of H
