@@ -258,17 +258,22 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
       result.status = all_finite(y) ? NewtonStatus::Converged : NewtonStatus::NonFinite;
       return result;
     }
-    problem.increment_floor(y, floor_);
-    double inc = 0.0;
-    const double *yp = y.data(), *dyp = dy_.data(), *fp = floor_.data();
-    for (Index i = 0; i < y.size(); ++i)
-      inc = std::max(inc, std::abs(dyp[i]) / (std::abs(yp[i]) + fp[i]));
     // The polish shrinks the residual about as the last step did: where that
     // would leave it above round-off, one more step first (a residual left
     // above round-off has a systematic sign that accumulates in the energy).
     const bool polish_reaches_roundoff = roundoff || res * contraction <= eps64;
-    if ((res <= options.residual_tolerance || roundoff) &&
-        (inc <= options.increment_tolerance || roundoff) && polish_reaches_roundoff) {
+    // The increment is measured only where it decides (most iterations far
+    // from the solution fail the residual tests first).
+    const auto increment_small = [&] {
+      problem.increment_floor(y, floor_);
+      double inc = 0.0;
+      const double *yp = y.data(), *dyp = dy_.data(), *fp = floor_.data();
+      for (Index i = 0; i < y.size(); ++i)
+        inc = std::max(inc, std::abs(dyp[i]) / (std::abs(yp[i]) + fp[i]));
+      return inc <= options.increment_tolerance;
+    };
+    if ((res <= options.residual_tolerance || roundoff) && polish_reaches_roundoff &&
+        (roundoff || increment_small())) {
       if (options.polish_to_floor) {
         if (options.polish) polish_to_floor(res, it > 0 ? contraction : 1.0);
         result.status = all_finite(y) ? NewtonStatus::Converged : NewtonStatus::NonFinite;
