@@ -92,6 +92,10 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     auto idx = index_range(b->offset(), b->coordinate_count());
     BodyWork w{b, make_block_slots(J, idx, idx, mass_masks_[i]), {}};
     for (const BlockSlots::Entry& e : w.slots.entries) w.mass.push_back(b->mass_matrix()(e.i, e.j));
+    w.diagonal = static_cast<int>(w.slots.entries.size()) == b->coordinate_count();
+    for (std::size_t k = 0; k < w.slots.entries.size(); ++k)
+      w.diagonal = w.diagonal && w.slots.entries[k].i == static_cast<int>(k) &&
+                   w.slots.entries[k].j == static_cast<int>(k);
     bodies_.push_back(std::move(w));
   }
   potentials_.clear();
@@ -220,10 +224,8 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     qm_ = q1 + 0.5 * dq;
     vm_ = dq / h;
   }
-  for (Index i = 0; i < R.size(); ++i) {  // a call to memset each costs more at a few unknowns
-    R[i] = 0.0;
-    S[i] = 0.0;
-  }
+  R.setZero();
+  S.setZero();
   double* values = J ? J->values() : nullptr;
 
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -233,7 +235,15 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     // slots list them): a rigid body's 12 of 144.
     const int o = bw.body->offset();
     const auto& entries = bw.slots.entries;
-    std::size_t e = 0;
+    if (bw.diagonal) {  // the same sums, one term each
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        const int j = o + static_cast<int>(e);
+        const double m = bw.mass[e];
+        R[j] += m * (dq[j] - h * v1[j]);
+        S[j] += std::abs(m) * (std::abs(dq[j]) + std::abs(h * v1[j]));
+      }
+    }
+    std::size_t e = bw.diagonal ? entries.size() : 0;
     while (e < entries.size()) {
       const int i = entries[e].i;
       double r = 0.0, s = 0.0;

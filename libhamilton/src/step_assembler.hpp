@@ -90,6 +90,7 @@ class StepAssembler final : public NewtonProblem {
     const Body* body;
     BlockSlots slots;          // the mass block's non-zeros
     std::vector<double> mass;  // M at each of them
+    bool diagonal = false;     // one entry per row, on the diagonal (a particle)
     void prefetch() const {
       hamilton::prefetch(slots.entries);
       hamilton::prefetch(mass);
