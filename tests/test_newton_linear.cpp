@@ -2,7 +2,9 @@
 // reduced step's exact Jacobian it switches on: on a scalar equation whose
 // Jacobian is off by a factor, and on the rod chains at the steps where
 // the reduced step's default Jacobian (the eliminated rows' Hessians left
-// out) converged at a rate of 0.5 and ran out of iterations.
+// out) converged at a rate of 0.5 and ran out of iterations. And on the
+// same equation, the residual Newton reports after its polish to the
+// residual's floor (NewtonOptions::polish_to_floor).
 
 #include <gtest/gtest.h>
 
@@ -22,6 +24,7 @@ namespace {
 
 // R(y) = y^3 + y - 2 (root y = 1), its Jacobian 3 y^2 + 1 times `factor`:
 // a chord on factor 2 converges linearly at rate 1/2 whatever the refresh.
+// Records the last residual and term size it was asked for.
 class Cubic final : public NewtonProblem {
  public:
   explicit Cubic(double factor) : factor_(factor) {}
@@ -29,9 +32,12 @@ class Cubic final : public NewtonProblem {
     const double x = y[0];
     R[0] = x * x * x + x - 2.0;
     S[0] = std::abs(x * x * x) + std::abs(x) + 2.0;
+    last_R = R[0];
+    last_S = S[0];
     if (J) J->values()[0] = factor_ * (3.0 * x * x + 1.0);
   }
   void increment_floor(const Vector&, Vector& floor) override { floor.setConstant(1e-12); }
+  double last_R = 0.0, last_S = 0.0;
 
  private:
   double factor_;
@@ -40,14 +46,20 @@ class Cubic final : public NewtonProblem {
 // From y = 1.5: the exact Jacobian's steps shrink the normalised residual
 // by 0.30, then 0.09 (from y = 3 its first three, 0.76, 0.50, 0.24, would
 // trip a rate of 0.2: the stop is a hint to change the matrix, not a failure).
-NewtonResult solve_cubic(double factor, double linear_rate, Vector& y) {
-  Cubic problem(factor);
+NewtonResult solve_cubic(Cubic& problem, double linear_rate, Vector& y,
+                         bool polish_to_floor = false) {
   JacobianMatrix J(1, {{0, 0}}, Storage::Dense);
   NewtonSolver solver(1);
   NewtonOptions o;
   o.linear_rate = linear_rate;
+  o.polish_to_floor = polish_to_floor;
   y = Vector::Constant(1, 1.5);
   return solver.solve(problem, J, y, o);
+}
+
+NewtonResult solve_cubic(double factor, double linear_rate, Vector& y) {
+  Cubic problem(factor);
+  return solve_cubic(problem, linear_rate, y);
 }
 
 TEST(NewtonLinearStop, StopsWhereTheJacobianLimitsTheRate) {
@@ -64,6 +76,31 @@ TEST(NewtonLinearStop, StopsWhereTheJacobianLimitsTheRate) {
   EXPECT_EQ(exact.status, NewtonStatus::Converged);
   EXPECT_NEAR(y[0], 1.0, 4 * std::numeric_limits<double>::epsilon());
   EXPECT_LE(exact.iterations, 10);  // chord steps while they shrink it by 0.1
+}
+
+// A Jacobian 1.2 times the derivative: chord steps contract the residual
+// by about 1/6, so the polish to the floor takes several after the solve
+// converged; the result reports the residual of the last iterate the
+// polish measured, not the one the solve converged at before it.
+TEST(NewtonPolishToFloor, ReportsTheResidualItLastMeasured) {
+  const double eps = std::numeric_limits<double>::epsilon();
+  Vector y;
+  Cubic plain_problem(1.2), problem(1.2);
+  const NewtonResult plain = solve_cubic(plain_problem, 0.0, y);
+  const NewtonResult polished = solve_cubic(problem, 0.0, y, true);
+  ASSERT_EQ(plain.status, NewtonStatus::Converged);
+  ASSERT_EQ(polished.status, NewtonStatus::Converged);
+  EXPECT_GT(polished.iterations, plain.iterations);  // the polish took chord steps
+  // The last evaluation's normalised residual, |R| / (S + 1e-8 S) for one row.
+  const double measured =
+      std::abs(problem.last_R) /
+      (problem.last_S + (1e-8 * problem.last_S + std::numeric_limits<double>::min()));
+  EXPECT_DOUBLE_EQ(polished.residual, measured);
+  // Below where the plain solve converged, and (as its floor asks) within
+  // a few eps: each chord step shrinks it about 6x.
+  EXPECT_LT(polished.residual, plain.residual);
+  EXPECT_LE(polished.residual, 8 * eps);
+  EXPECT_NEAR(y[0], 1.0, 4 * eps);
 }
 
 struct ChainRun {
