@@ -92,13 +92,17 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     auto idx = index_range(b->offset(), b->coordinate_count());
     BodyWork w{b, make_block_slots(J, idx, idx, mass_masks_[i]), {}};
     for (const BlockSlots::Entry& e : w.slots.entries) w.mass.push_back(b->mass_matrix()(e.i, e.j));
+    w.diagonal = static_cast<int>(w.slots.entries.size()) == b->coordinate_count();
+    for (std::size_t k = 0; k < w.slots.entries.size(); ++k)
+      w.diagonal = w.diagonal && w.slots.entries[k].i == static_cast<int>(k) &&
+                   w.slots.entries[k].j == static_cast<int>(k);
     bodies_.push_back(std::move(w));
   }
   potentials_.clear();
   for (const auto& p : sys_.potentials()) {
     const int k = p->local_size();
     scratch_.reserve_vectors(k);
-    PotentialWork w{p.get(), {}};
+    PotentialWork w{p.get(), {}, contiguous_start(*p), p->has_zero_hessian()};
     // No Hessian storage for a zero Hessian: gravity spans every body, and
     // k x k would be 115 GB for a 10000-link chain.
     if (!p->has_zero_hessian()) {
@@ -112,7 +116,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     const int k = f->local_size();
     scratch_.reserve_vectors(k);
     scratch_.reserve_square(k);
-    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
+    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs()), contiguous_start(*f)});
   }
   constraints_.clear();
   for (std::size_t c = 0; c < all_.size(); ++c) {
@@ -126,6 +130,9 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     auto rows = y_rows(all_[c].first_row, r);
     const ConstraintPattern& cp = constraint_patterns_[c];
     constraints_.push_back({&con,
+                            contiguous_start(con),
+                            r,
+                            con.has_constant_hessian(),
                             rows,
                             make_block_slots(J, con.dofs(), rows, transposed_mask(cp.G, r, k)),
                             make_block_slots(J, rows, con.dofs(), cp.G),
@@ -177,6 +184,22 @@ void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
   for (int i = n_; i < size_; ++i) f[i] = mu_floor;  // multipliers of the rows kept
 }
 
+int StepAssembler::contiguous_start(const Element& e) {
+  const std::vector<int>& dofs = e.dofs();
+  for (std::size_t k = 0; k < dofs.size(); ++k)
+    if (dofs[k] != dofs[0] + static_cast<int>(k)) return -1;
+  return dofs.empty() ? -1 : dofs[0];
+}
+
+inline VectorView StepAssembler::local_part(const Element& e, int start, const Vector& global,
+                                            std::vector<double>& buffer) {
+  const int k = e.local_size();
+  if (start >= 0) return global.segment(start, k);
+  auto local = Scratch::vector(buffer, k);
+  gather(e, global, local);
+  return local;
+}
+
 // Inline: evaluate() calls it per component (as a function defined in its class was).
 inline void StepAssembler::scatter_add(const std::vector<int>& dofs,
                                        const Eigen::Map<Vector>& local, double scale, Vector& R,
@@ -212,7 +235,15 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     // slots list them): a rigid body's 12 of 144.
     const int o = bw.body->offset();
     const auto& entries = bw.slots.entries;
-    std::size_t e = 0;
+    if (bw.diagonal) {  // the same sums, one term each
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        const int j = o + static_cast<int>(e);
+        const double m = bw.mass[e];
+        R[j] += m * (dq[j] - h * v1[j]);
+        S[j] += std::abs(m) * (std::abs(dq[j]) + std::abs(h * v1[j]));
+      }
+    }
+    std::size_t e = bw.diagonal ? entries.size() : 0;
     while (e < entries.size()) {
       const int i = entries[e].i;
       double r = 0.0, s = 0.0;
@@ -232,16 +263,15 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   Scratch& w = scratch_;
   for (const auto& pw : potentials_) {
     const int k = pw.p->local_size();
-    auto q1s = w.vector(w.a, k), q2s = w.vector(w.b, k), dV = w.vector(w.c, k);
-    gather(*pw.p, q1, q1s);
-    gather(*pw.p, q2_, q2s);
+    auto dV = w.vector(w.c, k);
     // Views made once: each conversion at a call makes a temporary Ref
     // (construction and destruction), which at a particle's few coordinates
     // cost as much as the arithmetic.
-    const VectorView q1l(q1s), q2l(q2s);
+    const VectorView q1l = local_part(*pw.p, pw.start, q1, w.a);
+    const VectorView q2l = local_part(*pw.p, pw.start, q2_, w.b);
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
-    if (values && !pw.p->has_zero_hessian()) {
+    if (values && !pw.zero_hessian) {
       auto H = w.matrix(w.square, k, k);
       pw.p->discrete_gradient_derivative(q1l, q2l, H);
       pw.slots.add(values, H, c);
@@ -250,9 +280,9 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
 
   for (const auto& fw : forces_) {
     const int k = fw.f->local_size();
-    auto qml = w.vector(w.a, k), vml = w.vector(w.b, k), Q = w.vector(w.c, k);
-    gather(*fw.f, qm_, qml);
-    gather(*fw.f, vm_, vml);
+    auto Q = w.vector(w.c, k);
+    const VectorView qml = local_part(*fw.f, fw.start, qm_, w.a);
+    const VectorView vml = local_part(*fw.f, fw.start, vm_, w.b);
     fw.f->evaluate(qml, vml, tm, Q);
     scatter_add(fw.f->dofs(), Q, -c, R, S);
     if (values) {
@@ -268,18 +298,19 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     const ConstraintWork& cw = constraints_[ci];
     if (ci + 1 < constraints_.size()) constraints_[ci + 1].prefetch();
     const Constraint& con = *cw.c;
-    const int r = con.rows();
+    const int r = cw.rows;
     const int k = con.local_size();
-    auto q1s = w.vector(w.a, k), q2s = w.vector(w.b, k), qml = w.vector(w.c, k);
+    auto qml = w.vector(w.c, k);
     auto mus = w.vector(w.d, r), g = w.vector(w.e, r);
     auto Gd = w.matrix(w.rows, r, k), G = w.matrix(w.rows2, r, k);
-    gather(con, q1, q1s);
-    gather(con, q2_, q2s);
     for (int i = 0; i < r; ++i) {
       const int yr = cw.y_rows[static_cast<std::size_t>(i)];
       mus[i] = yr >= 0 ? y[yr] : 0.0;
     }
-    const VectorView q1l(q1s), q2l(q2s), mu(mus);  // once, as the potentials' views
+    // Once, as the potentials' views.
+    const VectorView q1l = local_part(con, cw.start, q1, w.a);
+    const VectorView q2l = local_part(con, cw.start, q2_, w.b);
+    const VectorView mu(mus);
     con.discrete_gradient(q1l, q2l, tm, Gd);
     const auto& dofs = con.dofs();
     for (std::size_t j = 0; j < dofs.size(); ++j) {
@@ -317,7 +348,7 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     if (values) {
       cw.GdT_slots.add_transposed(values, Gd, 1.0);
       cw.G_slots.add(values, G, end ? 1.0 : 0.5);
-      if (con.has_constant_hessian()) {
+      if (cw.constant) {
         cw.constant_hessian.add(values, mu);
       } else {
         auto H = w.matrix(w.square, k, k);
