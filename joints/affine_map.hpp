@@ -47,9 +47,7 @@ struct AffineMap {
       for (int b = 0; b < blocks_; ++b) out += block_weight_[b] * x.segment<3>(block_column_[b]);
       return out;
     }
-    if (L.cols() == 24) return fixed<24>(x);
-    if (L.cols() == 12) return fixed<12>(x);
-    return L.lazyProduct(x);
+    return dense_times(x);
   }
   /// out += L^T y (local_size entries).
   void add_transpose_times(const Vector3& y, VectorOut out) const {
@@ -101,6 +99,14 @@ struct AffineMap {
   AffineMap operator+(const AffineMap& other) const { return {L + other.L, c + other.c}; }
 
  private:
+  // (out of line: the blocks' loop above stays small enough for GCC to
+  // inline times() into its callers, the frames' and joint coordinates'
+  // products, which a call per product cost 10% of the Panda's step)
+  [[gnu::noinline]] Vector3 dense_times(const VectorView& x) const {
+    if (L.cols() == 24) return fixed<24>(x);
+    if (L.cols() == 12) return fixed<12>(x);
+    return L.lazyProduct(x);
+  }
   template <int N>
   Vector3 fixed(const VectorView& x) const {
     return Eigen::Map<const Eigen::Matrix<double, 3, N>>(L.data()).lazyProduct(x.head<N>());
