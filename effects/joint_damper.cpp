@@ -26,8 +26,13 @@ JointDamper::JointDamper(std::string name, const Constraint& joint, double dampi
 }
 
 void JointDamper::evaluate(const VectorView& q, const VectorView& v, double, VectorOut Q) const {
-  theta_.gradient(q, Q);
-  Q *= -c_ * Q.dot(v);
+  set_force(theta_.expand(q), v, Q);
+}
+
+void JointDamper::set_force(const ScalarJointCoordinate::Expansion& x, const VectorView& v,
+                            VectorOut Q) const {
+  const Local& g = x.gradient();
+  Q = (-c_ * g.dot(v)) * g;
 }
 
 void JointDamper::jacobians(const VectorView& q, const VectorView& v, double, MatrixOut dQ_dq,
@@ -41,16 +46,28 @@ void JointDamper::jacobians(const VectorView& q, const VectorView& v, double, Ma
   x.add_hessian(-c_ * g.dot(v), dQ_dq);
 }
 
-bool JointDamper::add_jacobians_times(const VectorView& q, const VectorView& v, double, double a,
+void JointDamper::add_jacobians_times(const VectorView& q, const VectorView& v, double, double a,
                                       double b, const MatrixView& X, MatrixOut Y) const {
-  // With jacobians()'s terms: (a dQ/dq + b dQ/dv) X
-  //   = g (-c (a H v + b g))^T X + (-c a (g . v)) H X.
+  add_product(theta_.expand(q), v, a, b, X, Y);
+}
+
+void JointDamper::evaluate_with_jacobians_times(const VectorView& q, const VectorView& v, double,
+                                                VectorOut Q, double a, double b,
+                                                const MatrixView& X, MatrixOut Y) const {
+  // One expansion of theta for both (evaluate() and the product each expand it).
   const ScalarJointCoordinate::Expansion x = theta_.expand(q);
+  set_force(x, v, Q);
+  add_product(x, v, a, b, X, Y);
+}
+
+void JointDamper::add_product(const ScalarJointCoordinate::Expansion& x, const VectorView& v,
+                              double a, double b, const MatrixView& X, MatrixOut Y) const {
+  // With jacobians()'s terms: (a dQ/dq + b dQ/dv) X
+  //   = g (-c (a H v + b g))^T X + (-c a (g . v)) H X,
+  // g = f_c g_c + f_s g_s putting the first term on the invariants' gradients.
   const Local& g = x.gradient();
   const Local w = (-c_ * a) * x.hessian_times(v) + (-c_ * b) * g;
-  for (Index j = 0; j < X.cols(); ++j) Y.col(j) += w.dot(X.col(j)) * g;
-  x.add_hessian_times(-c_ * a * g.dot(v), X, Y);
-  return true;
+  x.add_outer_and_hessian_times(x.cos_weight() * w, x.sin_weight() * w, -c_ * a * g.dot(v), X, Y);
 }
 
 }  // namespace hamilton

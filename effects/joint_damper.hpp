@@ -32,12 +32,21 @@ class JointDamper final : public Force {
                  MatrixOut dQ_dv) const override;
   /// From the coordinate's gradient and its Hessian's bilinear maps: no
   /// local_size()-square matrices.
-  bool add_jacobians_times(const VectorView& q, const VectorView& v, double t, double a, double b,
+  bool has_jacobians_times() const override { return true; }
+  void add_jacobians_times(const VectorView& q, const VectorView& v, double t, double a, double b,
                            const MatrixView& X, MatrixOut Y) const override;
+  void evaluate_with_jacobians_times(const VectorView& q, const VectorView& v, double t,
+                                     VectorOut Q, double a, double b, const MatrixView& X,
+                                     MatrixOut Y) const override;
   /// Its work (never positive) is dissipated, in the energy account.
   WorkKind work_kind() const override { return WorkKind::Dissipation; }
 
  private:
+  /// Q = -c (g . v) g and add_jacobians_times() on one expansion of theta at q.
+  void set_force(const ScalarJointCoordinate::Expansion& x, const VectorView& v, VectorOut Q) const;
+  void add_product(const ScalarJointCoordinate::Expansion& x, const VectorView& v, double a,
+                   double b, const MatrixView& X, MatrixOut Y) const;
+
   const Constraint* joint_;
   int coordinate_;
   ScalarJointCoordinate theta_;

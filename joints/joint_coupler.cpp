@@ -176,6 +176,28 @@ void JointCoupler::discrete_gradient_derivative(const VectorView& q1, const Vect
   }
 }
 
+void JointCoupler::add_discrete_gradient_derivative_times(const VectorView& q1,
+                                                          const VectorView& q2, double,
+                                                          const VectorView& mu, const MatrixView& X,
+                                                          MatrixOut Y) const {
+  // Each side's rows of X and Y gathered, in blocks of at most kMaxJointLocal
+  // columns (on the stack).
+  for (const Side* s : {&follower_, &leader_}) {
+    const Index n = static_cast<Index>(s->index.size());
+    const double scale = (s == &follower_ ? 1.0 : -ratio_) * mu[0];
+    const Local q1s = gather(*s, q1), q2s = gather(*s, q2);
+    for (Index j0 = 0; j0 < X.cols(); j0 += kMaxJointLocal) {
+      const Index m = std::min<Index>(kMaxJointLocal, X.cols() - j0);
+      LocalMatrix Xs(n, m), Ys = LocalMatrix::Zero(n, m);
+      for (Index i = 0; i < n; ++i)
+        Xs.row(i) = X.row(s->index[static_cast<std::size_t>(i)]).segment(j0, m);
+      s->coordinate.add_discrete_gradient_derivative_times(q1s, q2s, scale, Xs, Ys);
+      for (Index i = 0; i < n; ++i)
+        Y.row(s->index[static_cast<std::size_t>(i)]).segment(j0, m) += Ys.row(i);
+    }
+  }
+}
+
 void JointCoupler::acceleration_bias(const VectorView& q, const VectorView& v, double,
                                      VectorOut bias) const {
   // v^T (d2g/dq2) v, side by side (each side's Hessian acts on its own coordinates).

@@ -66,6 +66,11 @@ class JointCoupler final : public Constraint {
                          MatrixOut Gd) const override;
   void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
                                     const VectorView& mu, MatrixOut H) const override;
+  /// Side by side from the coordinates' own products: no local_size() square.
+  bool has_discrete_gradient_derivative_times() const override { return true; }
+  void add_discrete_gradient_derivative_times(const VectorView& q1, const VectorView& q2, double t,
+                                              const VectorView& mu, const MatrixView& X,
+                                              MatrixOut Y) const override;
   void acceleration_bias(const VectorView& q, const VectorView& v, double t,
                          VectorOut bias) const override;
 

@@ -76,14 +76,11 @@ ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Bilinear::hessian_time
   return out;
 }
 
-void ScalarJointCoordinate::Bilinear::add_hessian_times(double scale, const MatrixView& X,
-                                                        MatrixOut Y) const {
-  for (Index j = 0; j < X.cols(); ++j) {
-    const Vector3 ax = a.rate(X.col(j)), bx = b.rate(X.col(j));
-    auto y = Y.col(j);
-    a.add_transpose_times(scale * bx, y);
-    b.add_transpose_times(scale * ax, y);
-  }
+void ScalarJointCoordinate::Bilinear::add_hessian_times(double scale, const VectorView& x,
+                                                        VectorOut y) const {
+  const Vector3 ax = a.rate(x), bx = b.rate(x);
+  a.add_transpose_times(scale * bx, y);
+  b.add_transpose_times(scale * ax, y);
 }
 
 void ScalarJointCoordinate::Bilinear::transpose_times(const Vector3& x, const Vector3& y,
@@ -100,6 +97,7 @@ ScalarJointCoordinate::ScalarJointCoordinate(const Frame& F, const Frame& M,
   if (kind_ == JointCoordinateKind::Angle) {
     c_ = bilinear(M.axis(form.cos_M), F.axis(form.cos_F));
     s_ = bilinear(M.axis(form.sin_M), F.axis(form.sin_F));
+    shared_a_ = form.cos_M == form.sin_M;
   } else {
     c_ = bilinear(M.origin() - F.origin(), F.axis(form.axis));
   }
@@ -181,20 +179,39 @@ void ScalarJointCoordinate::Expansion::add_hessian(double scale, MatrixOut H) co
   of_->s_.a.add_product_hessian(of_->s_.b, scale * f_s_, H);
 }
 
-void ScalarJointCoordinate::Expansion::add_hessian_times(double scale, const MatrixView& X,
-                                                         MatrixOut Y) const {
+void ScalarJointCoordinate::Expansion::add_outer_and_hessian_times(const LocalVector& w_c,
+                                                                   const LocalVector& w_s,
+                                                                   double scale,
+                                                                   const MatrixView& X,
+                                                                   MatrixOut Y) const {
+  const Bilinear& c = of_->c_;
   if (!of_->is_angle()) {
-    of_->c_.add_hessian_times(scale, X, Y);
+    for (Index j = 0; j < X.cols(); ++j) {
+      Y.col(j) += w_c.dot(X.col(j)) * gc_;
+      c.add_hessian_times(scale, X.col(j), Y.col(j));
+    }
     return;
   }
-  // As add_hessian(): J_pi^T (d2f) (J_pi X) + f_c H_c X + f_s H_s X.
+  // As add_hessian(): J_pi^T (d2f) (J_pi X) joins the rank-two term, then
+  // f_c H_c X + f_s H_s X by the invariants' maps.
+  const LocalVector u_c = w_c + scale * (h_cc_ * gc_ + h_cs_ * gs_);
+  const LocalVector u_s = w_s + scale * (h_cs_ * gc_ + h_ss_ * gs_);
+  const Bilinear& s = of_->s_;
+  const double sc = scale * f_c_, ss = scale * f_s_;
   for (Index j = 0; j < X.cols(); ++j) {
-    const double cx = gc_.dot(X.col(j)), sx = gs_.dot(X.col(j));
-    Y.col(j) +=
-        (scale * (h_cc_ * cx + h_cs_ * sx)) * gc_ + (scale * (h_cs_ * cx + h_ss_ * sx)) * gs_;
+    const auto x = X.col(j);
+    auto y = Y.col(j);
+    y += u_c.dot(x) * gc_ + u_s.dot(x) * gs_;
+    if (of_->shared_a_) {  // La^T (sc Lbc x + ss Lbs x) + (sc Lbc^T + ss Lbs^T) La x
+      const Vector3 ax = c.a.rate(x);
+      c.a.add_transpose_times(sc * c.b.rate(x) + ss * s.b.rate(x), y);
+      c.b.add_transpose_times(sc * ax, y);
+      s.b.add_transpose_times(ss * ax, y);
+    } else {
+      c.add_hessian_times(sc, x, y);
+      s.add_hessian_times(ss, x, y);
+    }
   }
-  of_->c_.add_hessian_times(scale * f_c_, X, Y);
-  of_->s_.add_hessian_times(scale * f_s_, X, Y);
 }
 
 void ScalarJointCoordinate::gradient(const VectorView& q, VectorOut out) const {
@@ -230,6 +247,39 @@ void ScalarJointCoordinate::add_discrete_gradient_derivative(const VectorView& q
     c_.a.add_product_hessian(c_.b, 0.5 * scale, H);
     return;
   }
+  const DiscreteAngle d = discrete_angle(q1, q2);
+  H.noalias() += (scale * d.dg(0, 0)) * d.gc_m * d.gc_2.transpose();
+  H.noalias() += (scale * d.dg(0, 1)) * d.gc_m * d.gs_2.transpose();
+  H.noalias() += (scale * d.dg(1, 0)) * d.gs_m * d.gc_2.transpose();
+  H.noalias() += (scale * d.dg(1, 1)) * d.gs_m * d.gs_2.transpose();
+  c_.a.add_product_hessian(c_.b, 0.5 * scale * d.g[0], H);
+  s_.a.add_product_hessian(s_.b, 0.5 * scale * d.g[1], H);
+}
+
+void ScalarJointCoordinate::add_discrete_gradient_derivative_times(const VectorView& q1,
+                                                                   const VectorView& q2,
+                                                                   double scale,
+                                                                   const MatrixView& X,
+                                                                   MatrixOut Y) const {
+  if (!is_angle()) {
+    for (Index j = 0; j < X.cols(); ++j) c_.add_hessian_times(0.5 * scale, X.col(j), Y.col(j));
+    return;
+  }
+  // add_discrete_gradient_derivative()'s terms times each column.
+  const DiscreteAngle d = discrete_angle(q1, q2);
+  for (Index j = 0; j < X.cols(); ++j) {
+    const auto x = X.col(j);
+    auto y = Y.col(j);
+    const double cx = d.gc_2.dot(x), sx = d.gs_2.dot(x);
+    y += (scale * (d.dg(0, 0) * cx + d.dg(0, 1) * sx)) * d.gc_m +
+         (scale * (d.dg(1, 0) * cx + d.dg(1, 1) * sx)) * d.gs_m;
+    c_.add_hessian_times(0.5 * scale * d.g[0], x, y);
+    s_.add_hessian_times(0.5 * scale * d.g[1], x, y);
+  }
+}
+
+ScalarJointCoordinate::DiscreteAngle ScalarJointCoordinate::discrete_angle(
+    const VectorView& q1, const VectorView& q2) const {
   // Gd = J_pi(qm)^T g_pi(pi1, pi2):
   // dGd/dq2 = J_pi(qm)^T (dg_pi/dpi2) J_pi(q2) + (g_c H_c + g_s H_s) / 2.
   const LocalVector qm = 0.5 * (q1 + q2);
@@ -237,19 +287,15 @@ void ScalarJointCoordinate::add_discrete_gradient_derivative(const VectorView& q
   const Vector2 pm = 0.5 * (p1 + p2);
   const double dtheta = increment(q1, q2);
   const Vector2 grad_m = atan2_gradient(pm);
-  Vector2 g;
-  gonzalez_discrete_gradient(p1, p2, 1.0, 0.0, dtheta, grad_m, g);
-  Matrix2 dg;
+  DiscreteAngle d;
+  gonzalez_discrete_gradient(p1, p2, 1.0, 0.0, dtheta, grad_m, d.g);
   gonzalez_discrete_gradient_derivative(p1, p2, 1.0, 0.0, dtheta, grad_m, atan2_gradient(p2),
-                                        atan2_hessian(pm), dg);
-  const LocalVector gc_m = c_.gradient(qm), gs_m = s_.gradient(qm);
-  const LocalVector gc_2 = c_.gradient(q2), gs_2 = s_.gradient(q2);
-  H.noalias() += (scale * dg(0, 0)) * gc_m * gc_2.transpose();
-  H.noalias() += (scale * dg(0, 1)) * gc_m * gs_2.transpose();
-  H.noalias() += (scale * dg(1, 0)) * gs_m * gc_2.transpose();
-  H.noalias() += (scale * dg(1, 1)) * gs_m * gs_2.transpose();
-  c_.a.add_product_hessian(c_.b, 0.5 * scale * g[0], H);
-  s_.a.add_product_hessian(s_.b, 0.5 * scale * g[1], H);
+                                        atan2_hessian(pm), d.dg);
+  d.gc_m = c_.gradient(qm);
+  d.gs_m = s_.gradient(qm);
+  d.gc_2 = c_.gradient(q2);
+  d.gs_2 = s_.gradient(q2);
+  return d;
 }
 
 }  // namespace hamilton

@@ -82,9 +82,18 @@ class ScalarJointCoordinate {
     LocalVector hessian_times(const VectorView& v) const;
     /// H += scale d2theta/dq2.
     void add_hessian(double scale, MatrixOut H) const;
-    /// Y += scale (d2theta/dq2) X, X of local_size() rows, without forming
-    /// the Hessian (its rank-two part and the invariants' bilinear maps).
-    void add_hessian_times(double scale, const MatrixView& X, MatrixOut Y) const;
+    /// Y += g_c w_c^T X + g_s w_s^T X + scale (d2theta/dq2) X, X of
+    /// local_size() rows, g_c and g_s the gradients of the invariants c and
+    /// s (w_s unused for a displacement, which has only c): a rank-two term
+    /// on them and the Hessian times X in one pass over X's columns,
+    /// without forming the Hessian (its rank-two part folds into the first
+    /// term, the rest is the invariants' bilinear maps).
+    void add_outer_and_hessian_times(const LocalVector& w_c, const LocalVector& w_s, double scale,
+                                     const MatrixView& X, MatrixOut Y) const;
+    /// Its rank-two term for a rank-one term w g^T (g = d theta/dq):
+    /// w g^T = g_c (f_c w)^T + g_s (f_s w)^T.
+    double cos_weight() const { return f_c_; }
+    double sin_weight() const { return f_s_; }
 
    private:
     friend class ScalarJointCoordinate;
@@ -109,6 +118,9 @@ class ScalarJointCoordinate {
   /// H += scale dGd/dq2.
   void add_discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double scale,
                                         MatrixOut H) const;
+  /// Y += scale (dGd/dq2) X, X of local_size() rows, without forming it.
+  void add_discrete_gradient_derivative_times(const VectorView& q1, const VectorView& q2,
+                                              double scale, const MatrixView& X, MatrixOut Y) const;
 
  private:
   /// a . b with a, b affine in q: value, gradient b^T La + a^T Lb; its
@@ -121,17 +133,28 @@ class ScalarJointCoordinate {
     double value_and_gradient(const VectorView& q, LocalVector& g) const;
     /// H v = La^T (Lb v) + Lb^T (La v).
     LocalVector hessian_times(const VectorView& v) const;
-    /// Y += scale H X = scale (La^T (Lb X) + Lb^T (La X)), column by column.
-    void add_hessian_times(double scale, const MatrixView& X, MatrixOut Y) const;
+    /// y += scale H x = scale (La^T (Lb x) + Lb^T (La x)).
+    void add_hessian_times(double scale, const VectorView& x, VectorOut y) const;
     /// out = La^T x + Lb^T y.
     void transpose_times(const Vector3& x, const Vector3& y, LocalVector& out) const;
   };
   static Bilinear bilinear(const AffineMap& a, const AffineMap& b);
+  /// An angle's discrete gradient Gd = J_pi(qm)^T g_pi and its q2-derivative
+  /// J_pi(qm)^T (dg_pi/dpi2) J_pi(q2) + (g_c H_c + g_s H_s) / 2, by parts.
+  struct DiscreteAngle {
+    LocalVector gc_m, gs_m, gc_2, gs_2;  ///< J_pi's rows at qm and at q2
+    Eigen::Vector2d g;                   ///< g_pi
+    Eigen::Matrix2d dg;                  ///< dg_pi/dpi2
+  };
+  DiscreteAngle discrete_angle(const VectorView& q1, const VectorView& q2) const;
 
   JointCoordinateKind kind_;
   Index size_;
   Bilinear c_;  ///< x_M . x_F (angle; JointCoordinateForm) or the displacement itself
   Bilinear s_;  ///< x_M . y_F (angle only)
+  /// c and s share their first map (the same axis of M, as x_M . x_F and
+  /// x_M . y_F): the products apply it once.
+  bool shared_a_ = false;
 };
 
 }  // namespace hamilton

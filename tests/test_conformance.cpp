@@ -155,6 +155,21 @@ void check_constraint(const Constraint& con, const Vector& q0, const Vector& v0,
     };
     EXPECT_LT(relative_error(Hd, numeric_jacobian(Gdmu, q2, n, s.eps)), 10 * s.tol)
         << "the discrete gradient's q2-derivative against differences";
+    if (con.has_discrete_gradient_derivative_times()) {
+      // Its own product with a tangent: the matrix's, and differences of
+      // Gd^T mu along each column.
+      Matrix X(n, 5);
+      for (int j = 0; j < 5; ++j) X.col(j) = random_vector(rng, n);
+      Matrix Y = Matrix::Ones(n, 5);
+      con.add_discrete_gradient_derivative_times(q, q2, 0.0, mu, X, Y);
+      const Matrix expected = Matrix::Ones(n, 5) + Hd * X;
+      EXPECT_LE(max_abs(Y - expected), 1e-12 * (1.0 + max_abs(expected))) << "(dGd^T mu/dq2) X";
+      Matrix numeric(n, 5);
+      for (int j = 0; j < 5; ++j)
+        numeric.col(j) = (Gdmu(q2 + s.eps * X.col(j)) - Gdmu(q2 - s.eps * X.col(j))) / (2 * s.eps);
+      EXPECT_LT(relative_error(Y - Matrix::Ones(n, 5), numeric), 10 * s.tol)
+          << "(dGd^T mu/dq2) X against differences";
+    }
     if (claims.constant_hessian) {
       Matrix H2(n, n);
       con.hessian_contract(q2, 0.7, mu, H2);
@@ -282,17 +297,29 @@ void check_force(const Force& force, const Vector& q0, const Vector& v0, const C
     };
     EXPECT_LT(relative_error(dq, numeric_jacobian(Q_of_q, q, n, s.eps)), s.tol) << "dQ/dq";
     EXPECT_LT(relative_error(dv, numeric_jacobian(Q_of_v, v, n, s.eps)), s.tol) << "dQ/dv";
-    // Its product with a tangent, where it provides one: the matrices' own.
-    Matrix X(n, 5);
-    for (int j = 0; j < 5; ++j) X.col(j) = random_vector(rng, n);
-    const double a = -0.37, b = 1.9;
-    Matrix Y = Matrix::Ones(n, 5);
-    if (force.add_jacobians_times(q, v, t, a, b, X, Y)) {
+    // Its product with a tangent, where it provides its own: the matrices',
+    // differences of Q along each column, and with Q from one evaluation.
+    if (force.has_jacobians_times()) {
+      Matrix X(n, 5);
+      for (int j = 0; j < 5; ++j) X.col(j) = random_vector(rng, n);
+      const double a = -0.37, b = 1.9;
+      Matrix Y = Matrix::Ones(n, 5);
+      force.add_jacobians_times(q, v, t, a, b, X, Y);
       const Matrix expected = Matrix::Ones(n, 5) + (a * dq + b * dv) * X;
       EXPECT_LE(max_abs(Y - expected), 1e-12 * (1.0 + max_abs(expected)))
           << "(a dQ/dq + b dQ/dv) X";
-    } else {
-      EXPECT_EQ(max_abs(Y - Matrix::Ones(n, 5)), 0.0) << "Y untouched where not provided";
+      Matrix numeric(n, 5);
+      for (int j = 0; j < 5; ++j)
+        numeric.col(j) = (a * (Q_of_q(q + s.eps * X.col(j)) - Q_of_q(q - s.eps * X.col(j))) +
+                          b * (Q_of_v(v + s.eps * X.col(j)) - Q_of_v(v - s.eps * X.col(j)))) /
+                         (2 * s.eps);
+      EXPECT_LT(relative_error(Y - Matrix::Ones(n, 5), numeric), s.tol)
+          << "(a dQ/dq + b dQ/dv) X against differences";
+      Vector Q(n);
+      Matrix Y2 = Matrix::Ones(n, 5);
+      force.evaluate_with_jacobians_times(q, v, t, Q, a, b, X, Y2);
+      EXPECT_LE(max_abs(Q - Q_of_q(q)), 1e-15 * (1.0 + max_abs(Q))) << "Q with the product";
+      EXPECT_LE(max_abs(Y2 - Y), 1e-15 * (1.0 + max_abs(Y))) << "the product with Q";
     }
   }
 }

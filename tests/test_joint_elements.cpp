@@ -170,6 +170,14 @@ TEST(ScalarJointCoordinate, DerivativesDiscreteGradientAndAgreementWithTheJoint)
               EXPECT_LT(relative_error(D, numeric_jacobian(dg, q2, c.n, 1e-7)),
                         step > 0.1 ? 1e-6 : 1e-4)
                   << label << " step " << step;
+              // The same times a tangent without the matrix.
+              Matrix X(c.n, 3), Y = Matrix::Ones(c.n, 3);
+              for (int j = 0; j < 3; ++j) X.col(j) = random_vector(rng, c.n);
+              theta.add_discrete_gradient_derivative_times(q1, q2, -0.8, X, Y);
+              const Matrix expected = Matrix::Ones(c.n, 3) - 0.8 * D * X;
+              EXPECT_LE((Y - expected).cwiseAbs().maxCoeff(),
+                        1e-12 * (1.0 + expected.cwiseAbs().maxCoeff()))
+                  << label << " step " << step << ": times X";
             }
           }
         }
@@ -288,7 +296,8 @@ TEST(JointElements, DamperJacobiansAndPower) {
         for (int j = 0; j < 4; ++j) X.col(j) = random_vector(rng, c.n);
         const double a = 0.6, b = -2.3, e = 1e-6;
         Matrix Y = Matrix::Zero(c.n, 4);
-        ASSERT_TRUE(damper.add_jacobians_times(q, v, 0.0, a, b, X, Y));
+        ASSERT_TRUE(damper.has_jacobians_times());
+        damper.add_jacobians_times(q, v, 0.0, a, b, X, Y);
         Matrix numeric(c.n, 4);
         for (int j = 0; j < 4; ++j) {
           Vector Qp(c.n), Qm(c.n), Vp(c.n), Vm(c.n);
@@ -385,6 +394,18 @@ TEST(JointElements, CouplerDerivativesAndDiscreteGradient) {
         };
         coupler.discrete_gradient_derivative(q1, q2, 0.0, mu, H);
         EXPECT_LT(relative_error(H, numeric_jacobian(Gd_mu, q2, nn, 1e-7)), 1e-6) << label;
+        // Its product with a tangent without the matrix: against it, and
+        // against differences of Gd^T mu along each column.
+        ASSERT_TRUE(coupler.has_discrete_gradient_derivative_times());
+        Matrix X(nn, 3), Y = Matrix::Zero(nn, 3), numeric(nn, 3);
+        for (int j = 0; j < 3; ++j) {
+          X.col(j) = random_vector(rng, nn);
+          numeric.col(j) = (Gd_mu(q2 + 1e-7 * X.col(j)) - Gd_mu(q2 - 1e-7 * X.col(j))) / 2e-7;
+        }
+        coupler.add_discrete_gradient_derivative_times(q1, q2, 0.0, mu, X, Y);
+        EXPECT_LE((Y - H * X).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + Y.cwiseAbs().maxCoeff()))
+            << label << ": against H X";
+        EXPECT_LT(relative_error(Y, numeric), 1e-6) << label << ": against differences";
         EXPECT_EQ(coupler.is_quadratic(), !ScalarJointCoordinate(*jf, 0).is_angle() &&
                                               !ScalarJointCoordinate(*jl, 0).is_angle());
       }

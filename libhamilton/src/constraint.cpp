@@ -34,6 +34,14 @@ void Constraint::discrete_gradient_derivative(const VectorView& q1, const Vector
   H *= 0.5;
 }
 
+void Constraint::add_discrete_gradient_derivative_times(const VectorView& q1, const VectorView& q2,
+                                                        double t, const VectorView& mu,
+                                                        const MatrixView& X, MatrixOut Y) const {
+  Matrix H(local_size(), local_size());
+  discrete_gradient_derivative(q1, q2, t, mu, H);
+  Y.noalias() += H * X;
+}
+
 void Constraint::time_derivative(const VectorView&, double, VectorOut g_t) const { g_t.setZero(); }
 
 void Constraint::acceleration_bias(const VectorView& q, const VectorView& v, double t,

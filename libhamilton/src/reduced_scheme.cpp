@@ -587,12 +587,18 @@ class ReducedScheme::Problem final : public NewtonProblem {
       auto qml = a_.head(kl), vml = b_.head(kl), Q = c_.head(kl);
       gather(*f, qm_, qml);
       gather(*f, vm_, vml);
-      f->evaluate(qml, vml, tm, Q);
-      scatter(f->dofs(), Q, -c);
       // d Q(qm, vm)/d q2 = dQ/dq / 2 + dQ/dv / h, times -(h^2/2): by the
-      // force's product with the tangent where it has one (dense path).
-      if (jac && !tree_ && add_force_product(*f, qml, vml, tm, -0.5 * c, -c / h)) continue;
-      if (jac) {
+      // force's product with the tangent where it has one (dense path),
+      // from the same evaluation as Q.
+      const bool product = jac && !tree_ && f->has_jacobians_times();
+      if (product)
+        add_tangent_product(*f, [&](const MatrixView& X, MatrixOut Y) {
+          f->evaluate_with_jacobians_times(qml, vml, tm, Q, -0.5 * c, -c / h, X, Y);
+        });
+      else
+        f->evaluate(qml, vml, tm, Q);
+      scatter(f->dofs(), Q, -c);
+      if (jac && !product) {
         auto dQq = H_.topLeftCorner(kl, kl), dQv = H2_.topLeftCorner(kl, kl);
         f->jacobians(qml, vml, tm, dQq, dQv);
         dQq = -0.5 * c * dQq - (c / h) * dQv;  // d Q(qm, vm)/d q2, times -(h^2/2)
@@ -654,10 +660,16 @@ class ReducedScheme::Problem final : public NewtonProblem {
         for (int j = 0; j < kl; ++j) s += std::abs(G(i, j) * q2l[j]);
         S[yr] = s;
       }
-      if (jac) {
+      if (jac && !tree_ && con.has_discrete_gradient_derivative_times()) {
+        add_tangent_product(con, [&](const MatrixView& X, MatrixOut Y) {
+          con.add_discrete_gradient_derivative_times(q1l, q2l, tm, mu, X, Y);
+        });
+      } else if (jac) {
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, mu, H);
         add_hessian(constraint_cp_, std::size_t(ci), con, H, 1.0);
+      }
+      if (jac) {
         if (tree_) {
           cut_border(constraint_cp_[std::size_t(ci)], row0, r, Gd, G);
           continue;
@@ -1056,33 +1068,40 @@ class ReducedScheme::Problem final : public NewtonProblem {
     }
   }
 
-  // KT[dofs] += (a dQ/dq + b dQ/dv) T2[dofs] by Force::add_jacobians_times,
-  // over the columns the force's bodies reach; false where the force does
-  // not provide it.
-  bool add_force_product(const Force& f, const VectorView& q, const VectorView& v, double t,
-                         double a, double b) {
-    const int kl = f.local_size();
+  // KT[dofs] += D T2[dofs] for a component's local derivative D that
+  // `times(X, Y)` applies (Y += D X) without forming it (a force's
+  // Force::add_jacobians_times, a cut row's
+  // Constraint::add_discrete_gradient_derivative_times), over the columns
+  // its bodies reach: on T2's and KT's own rows where its coordinates are
+  // one run (a damper's or a joint's neighbouring links), else on its rows
+  // gathered body by body.
+  template <class Times>
+  void add_tangent_product(const Element& el, Times&& times) {
+    const int kl = el.local_size();
     Index cols = 0;
-    for (const Body* body : f.bodies())
+    for (const Body* body : el.bodies())
       cols = std::max(cols, Index(reach_[std::size_t(body->offset())]));
+    const auto& dofs = el.dofs();
+    bool run = true;
+    for (int j = 1; j < kl && run; ++j) run = dofs[std::size_t(j)] == dofs[0] + j;
+    if (run) return times(T2_.block(dofs[0], 0, kl, cols), KT_.block(dofs[0], 0, kl, cols));
     auto X = X_.topLeftCorner(kl, cols);
     auto Y = Y_.topLeftCorner(kl, cols);
     // (an element's coordinates are its bodies' in turn: a block per body)
     Index at = 0;
-    for (const Body* body : f.bodies()) {
+    for (const Body* body : el.bodies()) {
       const Index nb = body->coordinate_count();
       X.middleRows(at, nb) = T2_.block(body->offset(), 0, nb, cols);
       at += nb;
     }
     Y.setZero();
-    if (!f.add_jacobians_times(q, v, t, a, b, X, Y)) return false;
+    times(X, Y);
     at = 0;
-    for (const Body* body : f.bodies()) {
+    for (const Body* body : el.bodies()) {
       const Index nb = body->coordinate_count();
       KT_.block(body->offset(), 0, nb, cols) += Y.middleRows(at, nb);
       at += nb;
     }
-    return true;
   }
 
   const System& sys_;
@@ -1103,7 +1122,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   Vector q2_, qm_, vm_, dq_, RD_, SD_, base_, dq_base_, dD_;
   Vector hv_;  // h v1, the step's
   Matrix Wm_, W2_, Tm_, T2_, KT_;
-  Matrix X_, Y_;  // a force's rows of T2 and of its product (add_force_product)
+  Matrix X_, Y_;  // a component's rows of T2 and of its product (add_tangent_product)
   Vector lambda_E_;
   std::vector<int> eliminated_first_;  // first entry in mu_E_ of each eliminated constraint
   std::vector<int> joint_of_node_, internal_of_node_;  // their indices into Plan::eliminated()

@@ -58,6 +58,15 @@ class Constraint : public Element {
   /// d/dq2 of Gd(q1, q2)^T mu (local_size() square).
   virtual void discrete_gradient_derivative(const VectorView& q1, const VectorView& q2, double t,
                                             const VectorView& mu, MatrixOut H) const;
+  /// Whether add_discrete_gradient_derivative_times() is its own product,
+  /// without the local_size() square (a coupler's): the reduced step's
+  /// dense path asks first, as for Force::has_jacobians_times().
+  virtual bool has_discrete_gradient_derivative_times() const { return false; }
+  /// Y += (d/dq2 of Gd(q1, q2)^T mu) X for X of local_size() rows; by default
+  /// from discrete_gradient_derivative() (allocated).
+  virtual void add_discrete_gradient_derivative_times(const VectorView& q1, const VectorView& q2,
+                                                      double t, const VectorView& mu,
+                                                      const MatrixView& X, MatrixOut Y) const;
   /// True when hessian_contract() does not depend on q or t (every row at most
   /// quadratic with constant coefficients) and discrete_gradient_derivative()
   /// is the default, half of it: the scheme then forms each row's Hessian once

@@ -20,17 +20,28 @@ class Force : public Element {
   /// dQ/dq and dQ/dv, local_size() square each.
   virtual void jacobians(const VectorView& q, const VectorView& v, double t, MatrixOut dQ_dq,
                          MatrixOut dQ_dv) const = 0;
-  /// Y += (a dQ/dq + b dQ/dv) X for X of local_size() rows, without forming
-  /// the two matrices: the reduced step's dense path needs the Jacobians
-  /// only times its tangent, and a force whose Jacobians are rank-one terms
-  /// and bilinear maps (a joint damper) forms that product from its
-  /// gradients in a fraction of the square matrices' work. Returns false
-  /// where a force does not provide it (the default, Y untouched): the
-  /// caller forms jacobians() then.
-  virtual bool add_jacobians_times(const VectorView& q, const VectorView& v, double t, double a,
+  /// Whether add_jacobians_times() is its own product, without the two
+  /// square matrices (a joint damper's, whose Jacobians are rank-one terms
+  /// and bilinear maps): the reduced step's dense path, which needs the
+  /// Jacobians only times its tangent, asks first and forms jacobians()
+  /// for a force without it.
+  virtual bool has_jacobians_times() const { return false; }
+  /// Y += (a dQ/dq + b dQ/dv) X for X of local_size() rows. By default from
+  /// jacobians() (two local_size() squares, allocated): the step calls it
+  /// only where has_jacobians_times().
+  virtual void add_jacobians_times(const VectorView& q, const VectorView& v, double t, double a,
                                    double b, const MatrixView& X, MatrixOut Y) const {
-    (void)q, (void)v, (void)t, (void)a, (void)b, (void)X, (void)Y;
-    return false;
+    Matrix dQ_dq(local_size(), local_size()), dQ_dv(local_size(), local_size());
+    jacobians(q, v, t, dQ_dq, dQ_dv);
+    Y.noalias() += (a * dQ_dq + b * dQ_dv) * X;
+  }
+  /// evaluate() and add_jacobians_times() at one (q, v, t), for a force
+  /// whose two share their work (a joint damper's coordinate expansion).
+  virtual void evaluate_with_jacobians_times(const VectorView& q, const VectorView& v, double t,
+                                             VectorOut Q, double a, double b, const MatrixView& X,
+                                             MatrixOut Y) const {
+    evaluate(q, v, t, Q);
+    add_jacobians_times(q, v, t, a, b, X, Y);
   }
 
   /// Its work over a step as the step equations apply it (J; docs/theory.md,
