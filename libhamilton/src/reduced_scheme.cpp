@@ -590,11 +590,14 @@ class ReducedScheme::Problem final : public NewtonProblem {
       // d Q(qm, vm)/d q2 = dQ/dq / 2 + dQ/dv / h, times -(h^2/2): by the
       // force's product with the tangent where it has one (dense path),
       // from the same evaluation as Q.
-      const bool product = jac && !tree_ && f->has_jacobians_times();
-      if (product)
-        add_tangent_product(*f, [&](const MatrixView& X, MatrixOut Y) {
-          f->evaluate_with_jacobians_times(qml, vml, tm, Q, -0.5 * c, -c / h, X, Y);
-        });
+      const bool product = jac && f->has_jacobians_times();
+      auto times = [&](const MatrixView& X, MatrixOut Y) {
+        f->evaluate_with_jacobians_times(qml, vml, tm, Q, -0.5 * c, -c / h, X, Y);
+      };
+      if (product && tree_)
+        add_coupling_product(force_cp_[fi], kl, times);
+      else if (product)
+        add_tangent_product(*f, times);
       else
         f->evaluate(qml, vml, tm, Q);
       scatter(f->dofs(), Q, -c);
@@ -928,6 +931,10 @@ class ReducedScheme::Problem final : public NewtonProblem {
     magnitude_.assign(nodes.size(), Vector6::Zero());
     proj_.resize(k_);
     HB_.resize(H_.rows(), 6);
+    std::size_t most_runs = 1;
+    for (const Coupling& cp : force_cp_) most_runs = std::max(most_runs, cp.segs.size());
+    XB_.resize(H_.rows(), 6 * Index(most_runs));
+    YB_.resize(H_.rows(), 6 * Index(most_runs));
     fact_->set_maps(maps_m_, maps_2_);
   }
 
@@ -962,6 +969,39 @@ class ReducedScheme::Problem final : public NewtonProblem {
         cp.dest[sa * ns + sb]->noalias() +=
             scale * (Bm_[std::size_t(a.node)].middleRows(a.local, a.len).transpose() *
                      HB.middleRows(a.start, a.len));
+      }
+    }
+  }
+
+  // D += Bm^T (A B2), run by run, for a component's local derivative A that
+  // `times(X, Y)` applies (Y += A X) without forming it (add_tangent_product
+  // along the tree): X holds each run's rows of B2 in six columns of its own.
+  template <class Times>
+  void add_coupling_product(const Coupling& cp, Index kl, Times&& times) {
+    const Index ns = Index(cp.segs.size());
+    auto X = XB_.topLeftCorner(kl, 6 * ns);
+    auto Y = YB_.topLeftCorner(kl, 6 * ns);
+    X.setZero();
+    Y.setZero();
+    for (Index sb = 0; sb < ns; ++sb) {
+      const Segment& b = cp.segs[std::size_t(sb)];
+      X.block(b.start, 6 * sb, b.len, 6) = B2_[std::size_t(b.node)].middleRows(b.local, b.len);
+    }
+    times(X, Y);
+    using Twist12 = Eigen::Map<const Eigen::Matrix<double, 12, 6>>;
+    using Block12 = Eigen::Map<const Eigen::Matrix<double, 12, 6>, 0, Eigen::OuterStride<>>;
+    for (Index sa = 0; sa < ns; ++sa) {
+      const Segment& a = cp.segs[std::size_t(sa)];
+      for (Index sb = 0; sb < ns; ++sb) {
+        Matrix6& dest = *cp.dest[std::size_t(sa * ns + sb)];
+        if (a.len == 12) {  // a rigid body: fixed sizes
+          const Block12 Yab(Y.data() + 6 * sb * Y.outerStride() + a.start,
+                            Eigen::OuterStride<>(Y.outerStride()));
+          dest += Twist12(Bm_[std::size_t(a.node)].data()).transpose().lazyProduct(Yab);
+        } else {
+          dest.noalias() += Bm_[std::size_t(a.node)].middleRows(a.local, a.len).transpose() *
+                            Y.block(a.start, 6 * sb, a.len, 6);
+        }
       }
     }
   }
@@ -1148,6 +1188,7 @@ class ReducedScheme::Problem final : public NewtonProblem {
   std::vector<Vector6> magnitude_;  // the term sizes' wrenches
   Vector proj_;
   Matrix HB_;
+  Matrix XB_, YB_;  // a force's runs of B2 and their product (add_coupling_product)
 };
 
 bool reduced_runs_along_tree(const System& system, const ReducedOptions& options) {
