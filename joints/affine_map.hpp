@@ -99,9 +99,9 @@ struct AffineMap {
   AffineMap operator+(const AffineMap& other) const { return {L + other.L, c + other.c}; }
 
  private:
-  // (out of line: the blocks' loop above stays small enough for GCC to
-  // inline times() into its callers, the frames' and joint coordinates'
-  // products, which a call per product cost 10% of the Panda's step)
+  // (out of line, so that times() stays small enough for GCC to inline
+  // into the frames' and joint coordinates' products: a call per product
+  // was 10% of the Panda's step)
   [[gnu::noinline]] Vector3 dense_times(const VectorView& x) const {
     if (L.cols() == 24) return fixed<24>(x);
     if (L.cols() == 12) return fixed<12>(x);
