@@ -216,8 +216,14 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
       }
       // The step just taken, shrinking the residual as the last did, already
       // left it at one eps (64 times below where a polish may start): the
-      // polish would move y by round-off.
-      const bool settled = options.skip_settled_polish && it > 0 && res * contraction <= eps64 / 64;
+      // polish would move y by round-off. Not after the first step on a
+      // carried factorization (made at another state): that step shrinks the
+      // predictor's error, not the residual near the solution at the
+      // matrix's rate (the bowl's reduced order-4 sub-steps: 5e-5, then
+      // 9e-3, whose leftover of 10 eps did 1e-14 J of work a step).
+      const bool rate_known = it > (carried ? 1 : 0);
+      const bool settled =
+          options.skip_settled_polish && rate_known && res * contraction <= eps64 / 64;
       // The polish is a linear solve too: it stays within max_iterations.
       if (options.polish && !settled && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.

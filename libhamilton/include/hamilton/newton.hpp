@@ -36,7 +36,8 @@ struct NewtonOptions {
   bool polish = true;                 ///< one extra step after convergence
   /// No polish where the converged step, shrinking the residual by the
   /// ratio the step before it did, leaves it at one eps (the polish would
-  /// move y by round-off): one residual evaluation and solve fewer.
+  /// move y by round-off): one residual evaluation and solve fewer. The
+  /// first step on a carried factorization does not measure that ratio.
   bool skip_settled_polish = false;
   /// Once converged, chord steps (in place of the single polish) until the
   /// residual the last one leaves, predicted by its contraction, is at most
