@@ -191,11 +191,20 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
       result.status = NewtonStatus::NonFinite;
       return result;
     }
+    // The first step on a carried factorization (made at another state)
+    // shrinks the predictor's error, not the residual near the solution at
+    // the matrix's rate: the bowl's reduced order-4 sub-steps measured 2e-5
+    // to 5e-5 for it against 1e-2 to 2e-2 for the next, whose leftover, one
+    // to ten eps of systematic sign, did 3e-15 to 2e-14 J of work a step
+    // (docs/accuracy-cost.md). The step from there is not yet the polish.
+    // (With one unknown a chord step's contraction is the matrix's rate,
+    // |1 - J / J_carried|, from any start.)
+    const bool rate_unknown = carried && it == 1 && y.size() > 1;
+    const double known_contraction = it > 0 && !rate_unknown ? contraction : 1.0;
     // Every row at its own round-off: this step was the polish (a larger
     // residual at the largest row's round-off still gets the polish below).
-    if (res <= eps64) {
-      if (options.polish_to_floor && y.allFinite())
-        polish_to_floor(res, it > 0 ? contraction : 1.0);
+    if (res <= eps64 && !rate_unknown) {
+      if (options.polish_to_floor && y.allFinite()) polish_to_floor(res, known_contraction);
       result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
       return result;
     }
@@ -210,20 +219,14 @@ NewtonResult NewtonSolver::solve(NewtonProblem& problem, JacobianMatrix& J, Vect
     if ((res <= options.residual_tolerance || roundoff) &&
         (inc <= options.increment_tolerance || roundoff) && polish_reaches_roundoff) {
       if (options.polish_to_floor) {
-        if (options.polish) polish_to_floor(res, it > 0 ? contraction : 1.0);
+        if (options.polish) polish_to_floor(res, known_contraction);
         result.status = y.allFinite() ? NewtonStatus::Converged : NewtonStatus::NonFinite;
         return result;
       }
       // The step just taken, shrinking the residual as the last did, already
       // left it at one eps (64 times below where a polish may start): the
-      // polish would move y by round-off. Not after the first step on a
-      // carried factorization (made at another state): that step shrinks the
-      // predictor's error, not the residual near the solution at the
-      // matrix's rate (the bowl's reduced order-4 sub-steps: 5e-5, then
-      // 9e-3, whose leftover of 10 eps did 1e-14 J of work a step).
-      const bool rate_known = it > (carried ? 1 : 0);
-      const bool settled =
-          options.skip_settled_polish && rate_known && res * contraction <= eps64 / 64;
+      // polish would move y by round-off.
+      const bool settled = options.skip_settled_polish && res * known_contraction <= eps64 / 64;
       // The polish is a linear solve too: it stays within max_iterations.
       if (options.polish && !settled && result.iterations < options.max_iterations) {
         // Same factorization (a chord step): cheap, and takes the residual to round-off.

@@ -10,7 +10,9 @@
 // factorization takes the residual to round-off: a residual of systematic
 // sign left at a loose tolerance would accumulate in the energy
 // (docs/theory.md, why energy is exact). An iterate whose every row is at
-// round-off ends the solve with its own step as the polish.
+// round-off ends the solve with its own step as the polish (not the first
+// iterate on a factorization carried from an earlier solve: that step's
+// contraction is not the matrix's rate).
 // With `linear_rate`, a solve whose steps on fresh Jacobians keep shrinking
 // the residual by less than that factor stops early (NewtonStatus::Linear):
 // the matrix, not the iterate, limits the rate, so refreshing it cannot help

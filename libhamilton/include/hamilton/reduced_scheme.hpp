@@ -92,11 +92,9 @@ struct ReducedOptions {
   /// not its parent or child) above which the dense path serves instead.
   int recursive_border_limit = 36;
   /// In a composed step, correct the predictor by its errors at the same
-  /// sub-step of the last composed steps (stage_corrections.hpp). Off by
-  /// default: 3-14% fewer instructions on the four-bar and the UR5, but the
-  /// bowl's reduced order-4 run at dt 0.0025 drifts its energy to 1.4e-13
-  /// with it, against 1.8e-14 without (docs/accuracy-cost.md).
-  bool stage_corrections = false;
+  /// sub-step of the last composed steps (stage_corrections.hpp): 3-18%
+  /// fewer Newton iterations on the composed runs of docs/accuracy-cost.md.
+  bool stage_corrections = true;
 };
 
 /// Why the reduced step does not apply to `system` (empty when it does):
