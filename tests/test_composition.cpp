@@ -260,9 +260,9 @@ TEST(StageCorrections, ExactForErrorsLinearInTimeAndKeyedBySize) {
 // step, the settled polish left out) takes the same steps as the step's own
 // predictor with every polish (to the Newton tolerance) in fewer Newton
 // iterations, energy and constraints exact either way: the bowl on the
-// augmented step, the four-bar and the UR5 on the reduced one, where the
-// corrections are an option (ReducedOptions::stage_corrections; the rows
-// of docs/accuracy-cost.md).
+// augmented step, the four-bar and the UR5 on the reduced one
+// (ReducedOptions::stage_corrections, on by default on both; the rows of
+// docs/accuracy-cost.md).
 TEST(StageCorrections, SameStepsInFewerNewtonIterations) {
   struct Case {
     const char* file;
