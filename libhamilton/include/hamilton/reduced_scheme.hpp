@@ -92,7 +92,7 @@ struct ReducedOptions {
   /// not its parent or child) above which the dense path serves instead.
   int recursive_border_limit = 36;
   /// In a composed step, correct the predictor by its errors at the same
-  /// sub-step of the last composed steps (stage_corrections.hpp): 5-25%
+  /// sub-step of the last composed steps (stage_corrections.hpp): 3-25%
   /// fewer Newton iterations on the double pendulum's, four-bar's and UR5's
   /// composed runs (docs/accuracy-cost.md, the predictors).
   bool stage_corrections = true;
