@@ -10,7 +10,9 @@
 // factorization takes the residual to round-off: a residual of systematic
 // sign left at a loose tolerance would accumulate in the energy
 // (docs/theory.md, why energy is exact). An iterate whose every row is at
-// round-off ends the solve with its own step as the polish.
+// round-off ends the solve with its own step as the polish (not the first
+// iterate on a factorization carried from an earlier solve: that step's
+// contraction is not the matrix's rate).
 // With `linear_rate`, a solve whose steps on fresh Jacobians keep shrinking
 // the residual by less than that factor stops early (NewtonStatus::Linear):
 // the matrix, not the iterate, limits the rate, so refreshing it cannot help
@@ -36,7 +38,8 @@ struct NewtonOptions {
   bool polish = true;                 ///< one extra step after convergence
   /// No polish where the converged step, shrinking the residual by the
   /// ratio the step before it did, leaves it at one eps (the polish would
-  /// move y by round-off): one residual evaluation and solve fewer.
+  /// move y by round-off): one residual evaluation and solve fewer. The
+  /// first step on a carried factorization does not measure that ratio.
   bool skip_settled_polish = false;
   /// Once converged, chord steps (in place of the single polish) until the
   /// residual the last one leaves, predicted by its contraction, is at most
