@@ -1392,7 +1392,7 @@ void ReducedScheme::initialize(const State& s0) {
 
 void ReducedScheme::set_stage(int stage, int stages) {
   if (!problem_) throw std::logic_error("ReducedScheme: call initialize() first");
-  stage_ = options_.stage_corrections ? stage : -1;
+  stage_ = options_.stage_corrections && !polishes_to_floor() ? stage : -1;
   if (stage_ >= 0 && corrections_.stages() != stages) corrections_.reset(stages, problem_->size());
 }
 
@@ -1462,8 +1462,7 @@ StepReport ReducedScheme::advance(double h) {
       same_step_size(h, matrix_h_) && (options_.newton.reuse_jacobian || carrying_);
   if (carried_on_trial) newton.carried_rate = kCarriedRate;
   newton.skip_settled_polish = options_.skip_settled_polish;
-  const bool to_floor = options_.polish_to_floor && k >= options_.floor_polish_minimum;
-  newton.polish_to_floor = to_floor;
+  newton.polish_to_floor = polishes_to_floor();
   newton.floor_fraction = kFloorFraction;
   newton.linear_rate = P.exact_jacobian() ? 0.0 : options_.exact_jacobian_rate;
   NewtonResult nr = newton_.solve(P, *J_, y_, newton);

@@ -94,7 +94,9 @@ struct ReducedOptions {
   /// In a composed step, correct the predictor by its errors at the same
   /// sub-step of the last composed steps (stage_corrections.hpp): 3-25%
   /// fewer Newton iterations on the double pendulum's, four-bar's and UR5's
-  /// composed runs (docs/accuracy-cost.md, the predictors).
+  /// composed runs (docs/accuracy-cost.md, the predictors). Not where Newton
+  /// polishes to the floor (`polish_to_floor` trees): there the 50-rod
+  /// chain's orders 6 and 8 at dt 0.00125 drifted to 3e-12 of E_s with them.
   bool stage_corrections = true;
 };
 
@@ -179,6 +181,11 @@ class ReducedScheme final : public EndpointStep {
   class Problem;
   // The predictor's base configuration and Newton's start for a step of h.
   void predict(double h);
+  // Newton polishes to the residual's floor (ReducedOptions::polish_to_floor).
+  bool polishes_to_floor() const {
+    return options_.polish_to_floor && plan_ &&
+           tree_unknown_count() >= options_.floor_polish_minimum;
+  }
   const System& system_;
   ReducedOptions options_;
   std::unique_ptr<Plan> plan_;
