@@ -11,6 +11,9 @@ void Element::assign_dofs() {
   dofs_.clear();
   for (const Body* b : bodies_)
     for (int i = 0; i < b->coordinate_count(); ++i) dofs_.push_back(b->offset() + i);
+  contiguous_start_ = dofs_.empty() ? -1 : dofs_[0];
+  for (std::size_t k = 0; k < dofs_.size(); ++k)
+    if (dofs_[k] != dofs_[0] + static_cast<int>(k)) contiguous_start_ = -1;
 }
 
 void gather(const Element& e, const VectorView& global, VectorOut local) {

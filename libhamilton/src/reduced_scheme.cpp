@@ -1157,10 +1157,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     Index cols = 0;
     for (const Body* body : el.bodies())
       cols = std::max(cols, Index(reach_[std::size_t(body->offset())]));
-    const auto& dofs = el.dofs();
-    bool run = true;
-    for (int j = 1; j < kl && run; ++j) run = dofs[std::size_t(j)] == dofs[0] + j;
-    if (run) return times(T2_.block(dofs[0], 0, kl, cols), KT_.block(dofs[0], 0, kl, cols));
+    if (const int o = el.contiguous_start(); o >= 0)
+      return times(T2_.block(o, 0, kl, cols), KT_.block(o, 0, kl, cols));
     auto X = X_.topLeftCorner(kl, cols);
     auto Y = Y_.topLeftCorner(kl, cols);
     // (an element's coordinates are its bodies' in turn: a block per body)

@@ -102,7 +102,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
   for (const auto& p : sys_.potentials()) {
     const int k = p->local_size();
     scratch_.reserve_vectors(k);
-    PotentialWork w{p.get(), {}, contiguous_start(*p), p->has_zero_hessian()};
+    PotentialWork w{p.get(), {}, p->has_zero_hessian()};
     // No Hessian storage for a zero Hessian: gravity spans every body, and
     // k x k would be 115 GB for a 10000-link chain.
     if (!p->has_zero_hessian()) {
@@ -116,7 +116,7 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     const int k = f->local_size();
     scratch_.reserve_vectors(k);
     scratch_.reserve_square(k);
-    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs()), contiguous_start(*f)});
+    forces_.push_back({f.get(), make_block_slots(J, f->dofs(), f->dofs())});
   }
   constraints_.clear();
   for (std::size_t c = 0; c < all_.size(); ++c) {
@@ -130,7 +130,6 @@ void StepAssembler::bind(const JacobianMatrix& J) {
     auto rows = y_rows(all_[c].first_row, r);
     const ConstraintPattern& cp = constraint_patterns_[c];
     constraints_.push_back({&con,
-                            contiguous_start(con),
                             r,
                             con.has_constant_hessian(),
                             rows,
@@ -184,17 +183,10 @@ void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
   for (int i = n_; i < size_; ++i) f[i] = mu_floor;  // multipliers of the rows kept
 }
 
-int StepAssembler::contiguous_start(const Element& e) {
-  const std::vector<int>& dofs = e.dofs();
-  for (std::size_t k = 0; k < dofs.size(); ++k)
-    if (dofs[k] != dofs[0] + static_cast<int>(k)) return -1;
-  return dofs.empty() ? -1 : dofs[0];
-}
-
-inline VectorView StepAssembler::local_part(const Element& e, int start, const Vector& global,
+inline VectorView StepAssembler::local_part(const Element& e, const Vector& global,
                                             std::vector<double>& buffer) {
   const int k = e.local_size();
-  if (start >= 0) return global.segment(start, k);
+  if (const int start = e.contiguous_start(); start >= 0) return global.segment(start, k);
   auto local = Scratch::vector(buffer, k);
   gather(e, global, local);
   return local;
@@ -267,8 +259,8 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     // Views made once: each conversion at a call makes a temporary Ref
     // (construction and destruction), which at a particle's few coordinates
     // cost as much as the arithmetic.
-    const VectorView q1l = local_part(*pw.p, pw.start, q1, w.a);
-    const VectorView q2l = local_part(*pw.p, pw.start, q2_, w.b);
+    const VectorView q1l = local_part(*pw.p, q1, w.a);
+    const VectorView q2l = local_part(*pw.p, q2_, w.b);
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
     if (values && !pw.zero_hessian) {
@@ -281,8 +273,8 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   for (const auto& fw : forces_) {
     const int k = fw.f->local_size();
     auto Q = w.vector(w.c, k);
-    const VectorView qml = local_part(*fw.f, fw.start, qm_, w.a);
-    const VectorView vml = local_part(*fw.f, fw.start, vm_, w.b);
+    const VectorView qml = local_part(*fw.f, qm_, w.a);
+    const VectorView vml = local_part(*fw.f, vm_, w.b);
     fw.f->evaluate(qml, vml, tm, Q);
     scatter_add(fw.f->dofs(), Q, -c, R, S);
     if (values) {
@@ -308,8 +300,8 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
       mus[i] = yr >= 0 ? y[yr] : 0.0;
     }
     // Once, as the potentials' views.
-    const VectorView q1l = local_part(con, cw.start, q1, w.a);
-    const VectorView q2l = local_part(con, cw.start, q2_, w.b);
+    const VectorView q1l = local_part(con, q1, w.a);
+    const VectorView q2l = local_part(con, q2_, w.b);
     const VectorView mu(mus);
     con.discrete_gradient(q1l, q2l, tm, Gd);
     const auto& dofs = con.dofs();

@@ -96,23 +96,18 @@ class StepAssembler final : public NewtonProblem {
       hamilton::prefetch(mass);
     }
   };
-  // A component's first global coordinate where its dofs() are contiguous
-  // (a single body's: its local vectors are views of the global ones, no
-  // copy), else -1 (gathered).
-  static int contiguous_start(const Element& e);
-  // Its local part of a global vector: a view, or gathered into `buffer`.
-  static VectorView local_part(const Element& e, int start, const Vector& global,
-                               std::vector<double>& buffer);
+  // A component's local part of a global vector: a view where its dofs()
+  // are one run (Element::contiguous_start(); a single body's, no copy),
+  // else gathered into `buffer`.
+  static VectorView local_part(const Element& e, const Vector& global, std::vector<double>& buffer);
   struct PotentialWork {
     const Potential* p;
     BlockSlots slots;
-    int start;          // contiguous_start()
     bool zero_hessian;  // p->has_zero_hessian(), asked once
   };
   struct ForceWork {
     const Force* f;
     BlockSlots slots;
-    int start;
   };
   // The local vectors and blocks of one component's evaluation, shared by
   // every component in turn and sized for the largest: they stay in L1. One
@@ -172,7 +167,6 @@ class StepAssembler final : public NewtonProblem {
 
   struct ConstraintWork {
     const Constraint* c;
-    int start;                // contiguous_start()
     int rows;                 // c->rows(), asked once (as below: no virtual call per evaluation)
     bool constant;            // c->has_constant_hessian()
     std::vector<int> y_rows;  // position in y of each row, -1 if dropped

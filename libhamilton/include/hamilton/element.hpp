@@ -37,6 +37,10 @@ class Element {
   const std::vector<int>& dofs() const { return dofs_; }
   /// Number of local coordinates: the sum of the bodies' coordinate counts.
   int local_size() const { return static_cast<int>(dofs_.size()); }
+  /// The first global coordinate where dofs() are one run (a single body's,
+  /// or neighbours'), so that its local vectors can be views of the global
+  /// ones; -1 where they are not (valid after System::finalize()).
+  int contiguous_start() const { return contiguous_start_; }
   /// Fills dofs() from the bodies' offsets; called by System::finalize().
   void assign_dofs();
 
@@ -44,6 +48,7 @@ class Element {
   std::string name_;
   std::vector<const Body*> bodies_;
   std::vector<int> dofs_;
+  int contiguous_start_ = -1;
 };
 
 }  // namespace hamilton
