@@ -14,7 +14,7 @@ schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 endpoint-reduced endpoin
 colours = '#9400d3 #cc79a7 #882255 #332288 #c77dff #f4a6cf #c06080 #7f73c9'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:4 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i), a * (x / h0) with lines dt 2 lw 2 lc 'gray40' title 'order 1 (through endpoint)', a * (x / h0)**2 with lines dt 3 lw 2 lc 'black' title 'order 2'
 set ylabel 'max |dE| (relative energy change)'
-a = 2.781329e-13; h0 = 1.250000e-03
+a = 1.709359e-13; h0 = 1.250000e-03
 schemes = 'endpoint endpoint-o4 endpoint-o6 endpoint-o8 endpoint-reduced endpoint-o4-reduced endpoint-o6-reduced endpoint-o8-reduced'
 colours = '#9400d3 #cc79a7 #882255 #332288 #c77dff #f4a6cf #c06080 #7f73c9'
 plot for [i=1:words(schemes)] 'dt_sweeps.dat' index (i-1) using 1:5 with linespoints pt 7 lc rgb word(colours, i) title word(schemes, i), a * (x / h0) with lines dt 2 lw 2 lc 'gray40' title 'order 1 (through endpoint-o6)', a * (x / h0)**2 with lines dt 3 lw 2 lc 'black' title 'order 2'
