@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
-# Reproduces docs/accuracy-cost.md: the study of the five models, written to
-# (the reference is the order-4 endpoint step extrapolated: its --reference-dt
-# sits where its error is far below the runs', above its round-off floor)
-# docs/accuracy-cost/<model>/. Run from the repo root after building
-# (cmake --build build). All six take about 30 minutes on the 2-core
-# machine at load ~12 (bowl 2 min ... 50-rod chain 15 min, 2026-12-18).
-# The largest step sets the sample interval the errors are measured at
-# (and CVODE/IDA's output interval): bowl 0.1 s, double pendulum and
-# four-bar 0.04 s, UR5 0.02 s, so that the higher orders run their
-# cheapest steps;
-# pass model names (bowl S2 S3 S3_50 S4 ur5) to run only some.
+# Reproduces the studies of docs/accuracy-cost.md, six models, each written
+# to docs/accuracy-cost/<model>/ (study.csv, study_summary.txt, the plots).
+# Run from the repo root after building (cmake --build build). All six took
+# 21 minutes in one process at load 5-11 on the 2-core machine (bowl 8 s ...
+# 50-rod chain 12 min, 2026-12-25). The reference is the order-4 endpoint
+# step extrapolated: its --reference-dt sits where its error is far below
+# the runs', above its round-off floor. The largest step sets the sample
+# interval the errors are measured at (and CVODE/IDA's output interval):
+# bowl 0.1 s, double pendulum and four-bar 0.04 s, UR5 0.02 s, so that the
+# higher orders run their cheapest steps.
+# Pass model names (bowl S2 S3 S3_50 S4 ur5) to run only some.
 set -euo pipefail
 sim=${MULTIBODY_SIM:-build/apps/multibody-sim/multibody-sim}
 out=docs/accuracy-cost
