@@ -33,7 +33,7 @@ namespace {
 // Unoptimised builds (the Debug + ASan job, about 80 times slower) run the
 // same code paths over fewer steps.
 #ifdef NDEBUG
-constexpr long kLongRun = 10000;  // the 10^4 steps
+constexpr long kLongRun = 10000;  // 10^4 steps
 constexpr int kShortRun = 20;
 #else
 constexpr long kLongRun = 300;

@@ -25,7 +25,7 @@ namespace hamilton::hard {
 inline constexpr bool kSanitized = HAMILTON_TEST_UNDER_ASAN;
 
 // HAMILTON_STABILITY_FULL=1 (the `stability-full` CTest label) runs every
-// case at the full length.
+// case at its full length.
 inline bool full_length() {
   const char* v = std::getenv("HAMILTON_STABILITY_FULL");
   return v && std::string(v) == "1";

@@ -1,8 +1,8 @@
 // The hard cases of docs/stability.md, one test each, at their CI length
-// (HAMILTON_STABILITY_FULL=1: the issue's full length; under the sanitizers
+// (HAMILTON_STABILITY_FULL=1: the full length; under the sanitizers
 // a twentieth). Every expectation is independent of the code under test:
 // conservation laws, an analytic step map, the same problem in other units.
-// Numbers the issue asks to report, not assert, are printed as
+// Numbers that are reported, not asserted, are printed as
 // "[stability] ..." lines.
 
 #include <gtest/gtest.h>
