@@ -153,6 +153,16 @@ void StepAssembler::bind(const JacobianMatrix& J) {
       constraints_.back().constant_hessian =
           constant_hessian_terms(con, constraints_.back().H_slots);
   }
+  for (PotentialWork& pw : potentials_) make_view(*pw.p, q2_, pw.views.q2);
+  for (ConstraintWork& cw : constraints_) make_view(*cw.c, q2_, cw.views.q2);
+  q1_views_of_ = nullptr;  // made by the next set_step()
+}
+
+void StepAssembler::make_view(const Element& e, const Vector& global,
+                              std::optional<VectorView>& view) {
+  view.reset();
+  if (const int start = e.contiguous_start(); start >= 0)
+    view.emplace(global.segment(start, e.local_size()));
 }
 
 void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector& v1) {
@@ -160,6 +170,11 @@ void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector
   h_ = h;
   q1_ = &q1;
   v1_ = &v1;
+  if (q1.data() != q1_views_of_) {
+    for (PotentialWork& pw : potentials_) make_view(*pw.p, q1, pw.views.q1);
+    for (ConstraintWork& cw : constraints_) make_view(*cw.c, q1, cw.views.q1);
+    q1_views_of_ = q1.data();
+  }
 }
 
 void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
@@ -211,13 +226,17 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   const double tm = t1_ + 0.5 * h;
   const double t2 = t1_ + h;
   const auto dq = y.head(n_);
-  q2_ = q1 + dq;
+  {  // plain loops: at a particle's few unknowns Eigen's set-up and memset cost more
+    const double *q1p = q1.data(), *yp = y.data();
+    double* q2p = q2_.data();
+    for (int i = 0; i < n_; ++i) q2p[i] = q1p[i] + yp[i];
+    double *Rp = R.data(), *Sp = S.data();
+    for (int i = 0; i < size_; ++i) Rp[i] = Sp[i] = 0.0;
+  }
   if (!forces_.empty()) {  // only forces are evaluated at the midpoint state
     qm_ = q1 + 0.5 * dq;
     vm_ = dq / h;
   }
-  R.setZero();
-  S.setZero();
   double* values = J ? J->values() : nullptr;
 
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -259,8 +278,11 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     // Views made once: each conversion at a call makes a temporary Ref
     // (construction and destruction), which at a particle's few coordinates
     // cost as much as the arithmetic.
-    const VectorView q1l = local_part(*pw.p, q1, w.a);
-    const VectorView q2l = local_part(*pw.p, q2_, w.b);
+    std::optional<VectorView> gathered1, gathered2;
+    const VectorView& q1l =
+        pw.views.q1 ? *pw.views.q1 : gathered1.emplace(local_part(*pw.p, q1, w.a));
+    const VectorView& q2l =
+        pw.views.q2 ? *pw.views.q2 : gathered2.emplace(local_part(*pw.p, q2_, w.b));
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
     if (values && !pw.zero_hessian) {
@@ -300,8 +322,11 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
       mus[i] = yr >= 0 ? y[yr] : 0.0;
     }
     // Once, as the potentials' views.
-    const VectorView q1l = local_part(con, q1, w.a);
-    const VectorView q2l = local_part(con, q2_, w.b);
+    std::optional<VectorView> gathered1, gathered2;
+    const VectorView& q1l =
+        cw.views.q1 ? *cw.views.q1 : gathered1.emplace(local_part(con, q1, w.a));
+    const VectorView& q2l =
+        cw.views.q2 ? *cw.views.q2 : gathered2.emplace(local_part(con, q2_, w.b));
     const VectorView mu(mus);
     con.discrete_gradient(q1l, q2l, tm, Gd);
     const auto& dofs = con.dofs();

@@ -20,6 +20,7 @@
 // solves, with the increment floor of these unknowns). Nothing after bind()
 // allocates.
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -100,10 +101,18 @@ class StepAssembler final : public NewtonProblem {
   // are one run (Element::contiguous_start(); a single body's, no copy),
   // else gathered into `buffer`.
   static VectorView local_part(const Element& e, const Vector& global, std::vector<double>& buffer);
+  // A contiguous component's views of q1 and q2, made once (q2_: at bind();
+  // q1: when the step's q1 moves) instead of per evaluation, where each
+  // view's construction and destruction cost as much as a particle's
+  // arithmetic; empty for gathered components.
+  struct LocalViews {
+    std::optional<VectorView> q1, q2;
+  };
   struct PotentialWork {
     const Potential* p;
     BlockSlots slots;
     bool zero_hessian;  // p->has_zero_hessian(), asked once
+    LocalViews views{};
   };
   struct ForceWork {
     const Force* f;
@@ -177,7 +186,8 @@ class StepAssembler final : public NewtonProblem {
     std::vector<int> diagonal_slots;     // unilateral: each row's (mu, mu) entry
     double friction = 0.0;               // Coulomb's mu: rows [gap, t_1, t_2]
     int friction_slots[2] = {-1, -1};    // (t_k, gap) entries of the sliding law
-    void prefetch() const {              // what evaluate() reads of it
+    LocalViews views{};
+    void prefetch() const {  // what evaluate() reads of it
       hamilton::prefetch(y_rows);
       hamilton::prefetch(c->dofs());
       hamilton::prefetch(GdT_slots.entries);
@@ -195,6 +205,9 @@ class StepAssembler final : public NewtonProblem {
   double t1_ = 0.0, h_ = 0.0;
   const Vector* q1_ = nullptr;
   const Vector* v1_ = nullptr;
+  const double* q1_views_of_ = nullptr;  // the q1 data the components' q1 views show
+  // The view of `global` for a contiguous element (else nothing).
+  static void make_view(const Element& e, const Vector& global, std::optional<VectorView>& view);
   Vector q2_, qm_, vm_;
   std::vector<BodyWork> bodies_;
   std::vector<PotentialWork> potentials_;
