@@ -20,11 +20,16 @@ void StageCorrections::correct(int stage, double t, double h, Vector& y) {
   pending_ = stage;
   pending_t_ = t;
   pending_h_ = h;
-  guess_ = y;
+  // Plain loops: at a particle's few unknowns Eigen's set-up costs more.
+  double* yp = y.data();
+  double* guess = guess_.data();
+  const Index n = y.size();
+  for (Index i = 0; i < n; ++i) guess[i] = yp[i];
   const Stage& s = stages_[std::size_t(stage)];
   if (s.count == 0 || !same_step_size(s.h, h)) return;
+  const double* e0 = s.error[0].data();
   if (s.count == 1) {
-    y += s.error[0];
+    for (Index i = 0; i < n; ++i) yp[i] += e0[i];
     return;
   }
   // Linear in time through the last two composed steps' errors, within a
@@ -33,7 +38,8 @@ void StageCorrections::correct(int stage, double t, double h, Vector& y) {
   const double reach = t - s.time[0];
   const double w =
       std::abs(spacing) > 0.0 && std::abs(reach) <= 2.0 * std::abs(spacing) ? reach / spacing : 0.0;
-  y += (1.0 + w) * s.error[0] - w * s.error[1];
+  const double* e1 = s.error[1].data();
+  for (Index i = 0; i < n; ++i) yp[i] += (1.0 + w) * e0[i] - w * e1[i];
 }
 
 void StageCorrections::accept(const Vector& solution) {
@@ -42,7 +48,9 @@ void StageCorrections::accept(const Vector& solution) {
   if (!same_step_size(s.h, pending_h_))
     s.count = 0;  // a new size: the old errors belong to another step
   s.error[1].swap(s.error[0]);
-  s.error[0] = solution - guess_;
+  const double *x = solution.data(), *g = guess_.data();
+  double* e = s.error[0].data();
+  for (Index i = 0; i < solution.size(); ++i) e[i] = x[i] - g[i];
   s.time[1] = s.time[0];
   s.time[0] = pending_t_;
   s.h = pending_h_;
