@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "small_dense_lu.hpp"
 #include "unknown_blocks.hpp"
 
 namespace hamilton {
@@ -218,6 +219,25 @@ inline void StepAssembler::scatter_add(const std::vector<int>& dofs,
   }
 }
 
+namespace {
+
+// out = a + b over n entries (N > 0: n == N, known at compile time).
+template <int N>
+void add_into(int n, const double* __restrict a, const double* __restrict b,
+              double* __restrict out) {
+  if constexpr (N > 0) n = N;
+  for (int i = 0; i < n; ++i) out[i] = a[i] + b[i];
+}
+
+// a = b = 0 over n entries (N as above).
+template <int N>
+void zero_both(int n, double* __restrict a, double* __restrict b) {
+  if constexpr (N > 0) n = N;
+  for (int i = 0; i < n; ++i) a[i] = b[i] = 0.0;
+}
+
+}  // namespace
+
 void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) {
   const Vector& q1 = *q1_;
   const Vector& v1 = *v1_;
@@ -226,13 +246,10 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   const double tm = t1_ + 0.5 * h;
   const double t2 = t1_ + h;
   const auto dq = y.head(n_);
-  {  // plain loops: at a particle's few unknowns Eigen's set-up and memset cost more
-    const double *q1p = q1.data(), *yp = y.data();
-    double* q2p = q2_.data();
-    for (int i = 0; i < n_; ++i) q2p[i] = q1p[i] + yp[i];
-    double *Rp = R.data(), *Sp = S.data();
-    for (int i = 0; i < size_; ++i) Rp[i] = Sp[i] = 0.0;
-  }
+  // Unrolled at a particle's few unknowns, where Eigen's set-up, a loop's
+  // alias checks and memset cost more than the arithmetic.
+  with_unrolled_size(n_, [&](auto N) { add_into<N>(n_, q1.data(), y.data(), q2_.data()); });
+  with_unrolled_size(size_, [&](auto N) { zero_both<N>(size_, R.data(), S.data()); });
   if (!forces_.empty()) {  // only forces are evaluated at the midpoint state
     qm_ = q1 + 0.5 * dq;
     vm_ = dq / h;
