@@ -326,6 +326,39 @@ TEST(StageCorrections, SameStepsInFewerNewtonIterations) {
   }
 }
 
+// The step equations read the step's own q1 wherever it lives: the
+// assembler keeps views of a particle's coordinates between evaluations, and
+// they must follow a new state (step_equations() from states held elsewhere,
+// in turn). The bowl's rows in closed form, with f = a x^2 + b y^2 - z
+// (a = b = 0.5, models/bowl.yaml) and the surface's sign s = +-1 read off
+// the constraint row s f(q2): (h^2/2) times the force balance,
+// m (dq - h v1) + (h^2/2) m g e_z + mu s grad f(qm), qm = q1 + dq/2.
+TEST(StepEquations, FollowTheStateTheyAreGiven) {
+  const Model m = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");
+  HamiltonScheme scheme(m.system, {});
+  scheme.initialize(m.initial.state);
+  const double h = 0.02, mass = 1.0, g = 9.806555, a = 0.5;
+  State s1 = m.initial.state, s2 = m.initial.state;
+  s2.q << -0.3, 0.8, 0.5 * (0.09 + 0.64);
+  s2.v << 0.4, -0.1, 0.2;
+  Vector y(4);
+  y << 0.01, -0.02, 0.005, 0.003;
+  for (const State* s : {&s1, &s2, &s1, &s2}) {
+    Vector R;
+    scheme.step_equations(*s, h, y, R, nullptr);
+    const Vector q2 = s->q + y.head(3), qm = s->q + 0.5 * y.head(3);
+    const double f2 = a * q2[0] * q2[0] + a * q2[1] * q2[1] - q2[2];
+    const double sign = R[3] / f2;
+    EXPECT_NEAR(std::abs(sign), 1.0, 1e-12);
+    const double grad[3] = {2 * a * qm[0], 2 * a * qm[1], -1.0};
+    for (int i = 0; i < 3; ++i) {
+      const double expected = mass * (y[i] - h * s->v[i]) +
+                              (i == 2 ? 0.5 * h * h * mass * g : 0.0) + y[3] * sign * grad[i];
+      EXPECT_NEAR(R[i], expected, 1e-15) << "row " << i;
+    }
+  }
+}
+
 TEST(BackwardStep, RefusedForSchemesWithoutASymmetricStep) {
   Model m = load_model(HAMILTON_MODELS_DIR "/bowl.yaml");
   SimulationOptions o = Simulation::options_of(m);
