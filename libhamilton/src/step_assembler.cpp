@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "small_dense_lu.hpp"
 #include "unknown_blocks.hpp"
 
 namespace hamilton {
@@ -153,6 +154,16 @@ void StepAssembler::bind(const JacobianMatrix& J) {
       constraints_.back().constant_hessian =
           constant_hessian_terms(con, constraints_.back().H_slots);
   }
+  for (PotentialWork& pw : potentials_) make_view(*pw.p, q2_, pw.views.q2);
+  for (ConstraintWork& cw : constraints_) make_view(*cw.c, q2_, cw.views.q2);
+  q1_views_of_ = nullptr;  // made by the next set_step()
+}
+
+void StepAssembler::make_view(const Element& e, const Vector& global,
+                              std::optional<VectorView>& view) {
+  view.reset();
+  if (const int start = e.contiguous_start(); start >= 0)
+    view.emplace(global.segment(start, e.local_size()));
 }
 
 void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector& v1) {
@@ -160,6 +171,11 @@ void StepAssembler::set_step(double t1, double h, const Vector& q1, const Vector
   h_ = h;
   q1_ = &q1;
   v1_ = &v1;
+  if (q1.data() != q1_views_of_) {
+    for (PotentialWork& pw : potentials_) make_view(*pw.p, q1, pw.views.q1);
+    for (ConstraintWork& cw : constraints_) make_view(*cw.c, q1, cw.views.q1);
+    q1_views_of_ = q1.data();
+  }
 }
 
 void StepAssembler::increment_floor(const Vector& y, Vector& floor) {
@@ -203,6 +219,25 @@ inline void StepAssembler::scatter_add(const std::vector<int>& dofs,
   }
 }
 
+namespace {
+
+// out = a + b over n entries (N > 0: n == N, known at compile time).
+template <int N>
+void add_into(int n, const double* __restrict a, const double* __restrict b,
+              double* __restrict out) {
+  if constexpr (N > 0) n = N;
+  for (int i = 0; i < n; ++i) out[i] = a[i] + b[i];
+}
+
+// a = b = 0 over n entries (N as above).
+template <int N>
+void zero_both(int n, double* __restrict a, double* __restrict b) {
+  if constexpr (N > 0) n = N;
+  for (int i = 0; i < n; ++i) a[i] = b[i] = 0.0;
+}
+
+}  // namespace
+
 void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatrix* J) {
   const Vector& q1 = *q1_;
   const Vector& v1 = *v1_;
@@ -211,13 +246,14 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
   const double tm = t1_ + 0.5 * h;
   const double t2 = t1_ + h;
   const auto dq = y.head(n_);
-  q2_ = q1 + dq;
+  // Unrolled at a particle's few unknowns, where Eigen's set-up, a loop's
+  // alias checks and memset cost more than the arithmetic.
+  with_unrolled_size(n_, [&](auto N) { add_into<N>(n_, q1.data(), y.data(), q2_.data()); });
+  with_unrolled_size(size_, [&](auto N) { zero_both<N>(size_, R.data(), S.data()); });
   if (!forces_.empty()) {  // only forces are evaluated at the midpoint state
     qm_ = q1 + 0.5 * dq;
     vm_ = dq / h;
   }
-  R.setZero();
-  S.setZero();
   double* values = J ? J->values() : nullptr;
 
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -259,8 +295,11 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
     // Views made once: each conversion at a call makes a temporary Ref
     // (construction and destruction), which at a particle's few coordinates
     // cost as much as the arithmetic.
-    const VectorView q1l = local_part(*pw.p, q1, w.a);
-    const VectorView q2l = local_part(*pw.p, q2_, w.b);
+    std::optional<VectorView> gathered1, gathered2;
+    const VectorView& q1l =
+        pw.views.q1 ? *pw.views.q1 : gathered1.emplace(local_part(*pw.p, q1, w.a));
+    const VectorView& q2l =
+        pw.views.q2 ? *pw.views.q2 : gathered2.emplace(local_part(*pw.p, q2_, w.b));
     pw.p->discrete_gradient(q1l, q2l, dV);
     scatter_add(pw.p->dofs(), dV, c, R, S);
     if (values && !pw.zero_hessian) {
@@ -300,8 +339,11 @@ void StepAssembler::evaluate(const Vector& y, Vector& R, Vector& S, JacobianMatr
       mus[i] = yr >= 0 ? y[yr] : 0.0;
     }
     // Once, as the potentials' views.
-    const VectorView q1l = local_part(con, q1, w.a);
-    const VectorView q2l = local_part(con, q2_, w.b);
+    std::optional<VectorView> gathered1, gathered2;
+    const VectorView& q1l =
+        cw.views.q1 ? *cw.views.q1 : gathered1.emplace(local_part(con, q1, w.a));
+    const VectorView& q2l =
+        cw.views.q2 ? *cw.views.q2 : gathered2.emplace(local_part(con, q2_, w.b));
     const VectorView mu(mus);
     con.discrete_gradient(q1l, q2l, tm, Gd);
     const auto& dofs = con.dofs();
