@@ -50,19 +50,6 @@ void add_block_product(const HessianBlock12& H, const In& X, Index cols, double 
   }
 }
 
-// A(row0 : row0 + rows, c0 : c1) = 0, a rigid body's 12 rows or a twist's 6
-// in fixed sizes (a run-time block's setZero() is a memset call per column).
-void zero_columns(Matrix& A, Index row0, Index rows, Index c0, Index c1) {
-  for (Index j = c0; j < c1; ++j) {
-    if (rows == 12)
-      A.col(j).segment<12>(row0).setZero();
-    else if (rows == 6)
-      A.col(j).segment<6>(row0).setZero();
-    else
-      A.col(j).segment(row0, rows).setZero();
-  }
-}
-
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
 // its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
 // null space of its discrete gradient, and joins rigid bodies (twist 6) or
@@ -116,7 +103,7 @@ class ReducedScheme::Plan {
     int wrow;          // its twist's first row
   };
 
-  explicit Plan(const System& system) {
+  explicit Plan(const System& system) : coordinates_(system.coordinate_count()) {
     const auto& bodies = system.bodies();
     std::unordered_map<const Body*, int> body_index;
     for (std::size_t i = 0; i < bodies.size(); ++i) body_index[bodies[i].get()] = int(i);
@@ -360,18 +347,25 @@ class ReducedScheme::Plan {
     nd.mb->null_space_block(q.segment(nd.offset, nd.coords), B.leftCols(nd.twist));
   }
 
+  // W and T for tangent(), sized and zero: the columns a node cannot reach
+  // stay zero at every q, so tangent() writes only the others.
+  void tangent_storage(Matrix& W, Matrix& T) const {
+    W.setZero(twist_rows_, k_);
+    T.setZero(coordinates_, k_);
+  }
+
   // W (twist rows x k): every body's twist from the increments' rates; T
   // (n x k) = blockdiag(T_body(q)) W: the null-space matrix at q (at the
-  // midpoint of q1, q2: that of the discrete gradient, as maps()).
+  // midpoint of q1, q2: that of the discrete gradient, as maps()). W and T
+  // from tangent_storage(), or as a previous tangent() left them: only the
+  // columns each node reaches are written.
   void tangent(const Vector& q, Matrix& W, Matrix& T, const Vector* q1 = nullptr,
                const Vector* q2 = nullptr) const {
     maps(q, scratch_, q1, q2);
-    const Index k = W.cols();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const Node& nd = nodes_[i];
       const Index r = nd.wrow;
       const Index cols = nd.first + nd.count;  // the columns it can depend on
-      // (only the columns it cannot depend on zeroed: the rest is written below)
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
         const Matrix3& X = scratch_.X[i];
@@ -382,16 +376,14 @@ class ReducedScheme::Plan {
           W.col(j).segment<3>(r) = W.col(j).segment<3>(pr) + X * w;
           W.col(j).segment<3>(r + 3) = w;
         }
-        zero_columns(W, r, nd.twist, cols, k);
         W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       } else {
-        zero_columns(W, r, nd.twist, 0, k);
+        // (a root's columns before its own are zero: tangent_storage())
         W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
       // (by the body's own product: a rigid body's block is mostly zeros)
       auto Tb = T.block(nd.offset, 0, nd.coords, cols);
       nd.mb->null_space_times(q.segment(nd.offset, nd.coords), W.block(r, 0, nd.twist, cols), Tb);
-      zero_columns(T, nd.offset, nd.coords, cols, k);
     }
   }
 
@@ -402,6 +394,7 @@ class ReducedScheme::Plan {
 
   std::vector<int> node_of_body_;
   std::vector<int> cut_, eliminated_, eliminated_rows_;
+  int coordinates_;
   int k_ = 0, twist_rows_ = 0;
   // Workspace (the maps are const, their scratch is not: one scheme, one thread).
   mutable std::vector<Matrix3> dQ_;
@@ -471,10 +464,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     if (tree_) {
       set_up_tree();
     } else {
-      Wm_.resize(plan.twist_rows(), k_);
-      W2_.resize(plan.twist_rows(), k_);
-      Tm_.resize(n_, k_);
-      T2_.resize(n_, k_);
+      plan.tangent_storage(Wm_, Tm_);
+      plan.tangent_storage(W2_, T2_);
       KT_.resize(n_, k_);
       X_.resize(max_local, k_);
       Y_.resize(max_local, k_);
@@ -1278,16 +1269,16 @@ const std::vector<int>& ReducedScheme::eliminated_rows() const {
 
 void ReducedScheme::null_space_matrix(const Vector& q, Matrix& P) const {
   if (!plan_) throw std::logic_error("ReducedScheme: call initialize() first");
-  Matrix W(plan_->twist_rows(), plan_->unknowns());
-  P.resize(system_.coordinate_count(), plan_->unknowns());
+  Matrix W;
+  plan_->tangent_storage(W, P);
   plan_->tangent(q, W, P);
 }
 
 void ReducedScheme::discrete_null_space_matrix(const Vector& q1, const Vector& q2,
                                                Matrix& P) const {
   if (!plan_) throw std::logic_error("ReducedScheme: call initialize() first");
-  Matrix W(plan_->twist_rows(), plan_->unknowns());
-  P.resize(system_.coordinate_count(), plan_->unknowns());
+  Matrix W;
+  plan_->tangent_storage(W, P);
   plan_->tangent(0.5 * (q1 + q2), W, P, &q1, &q2);
 }
 
@@ -1323,8 +1314,9 @@ void ReducedScheme::initialize(const State& s0) {
     for (int r : all_cut)
       if (!dropped[std::size_t(r)]) kept.push_back(r);
   } else if (!all_cut.empty()) {
-    Matrix G(system_.constraint_count(), n), W(plan_->twist_rows(), k), T(n, k);
+    Matrix G(system_.constraint_count(), n), W, T;
     system_.constraint_jacobian(s0.q, s0.t, G);
+    plan_->tangent_storage(W, T);
     plan_->tangent(s0.q, W, T);
     Matrix C(k, Index(all_cut.size()));  // columns: the cut rows on the tangent space
     for (std::size_t i = 0; i < all_cut.size(); ++i)
@@ -1366,8 +1358,7 @@ void ReducedScheme::initialize(const State& s0) {
   rhs_ = Vector::Zero(n);
   u_ = Vector::Zero(k);
   if (!tree_) {
-    work_W_.resize(plan_->twist_rows(), k);
-    work_T_.resize(n, k);
+    plan_->tangent_storage(work_W_, work_T_);
     N_.resize(k, k);
   }
   state_ = s0;
