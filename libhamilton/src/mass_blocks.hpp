@@ -58,13 +58,14 @@ class MassBlocks {
     times_by<1>(X, Y);
   }
 
-  /// Y += M X, rows and columns at `offset` of the system's coordinates.
+  /// Y += M X over X's first `cols` columns, rows and columns at `offset`
+  /// of the system's coordinates (column by column in fixed sizes: Eigen's
+  /// run-time 3-row blocks of a wide matrix cost several times their
+  /// arithmetic).
   template <class In, class Out>
-  void add_times(Index offset, const In& X, Out&& Y) const {
-    for (const Row& r : rows_)
-      for (std::size_t x = r.first; x < r.last; ++x)
-        Y.middleRows(offset + r.row, size_) +=
-            entries_[x].value * X.middleRows(offset + entries_[x].column, size_);
+  void add_times(Index offset, const In& X, Index cols, Out&& Y) const {
+    if (size_ == 3) return add_times_by<3>(offset, X, cols, Y);
+    add_times_by<1>(offset, X, cols, Y);
   }
 
  private:
@@ -92,6 +93,15 @@ class MassBlocks {
       R.template segment<B>(r.row) = rr;
       S.template segment<B>(r.row) = ss;
     }
+  }
+
+  template <int B, class In, class Out>
+  void add_times_by(Index offset, const In& X, Index cols, Out& Y) const {
+    for (Index j = 0; j < cols; ++j)
+      for (const Row& r : rows_)
+        for (std::size_t x = r.first; x < r.last; ++x)
+          Y.col(j).template segment<B>(offset + r.row) +=
+              entries_[x].value * X.col(j).template segment<B>(offset + entries_[x].column);
   }
 
   template <int B, class In, class Out>

@@ -581,8 +581,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
         } else {
           fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
         }
-      } else if (jac) {  // K T2's mass part, over M's non-zero blocks
-        M.add_times(o, T2_, KT_);
+      } else if (jac) {  // K T2's mass part, over M's non-zero blocks and the
+        // columns the body reaches (T2's others are zero on its rows)
+        M.add_times(o, T2_, reach_[std::size_t(o)], KT_);
       }
     }
     for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
