@@ -716,22 +716,51 @@ class ReducedScheme::Problem final : public NewtonProblem {
       if (jac) coupling_border();
       return;
     }
-    // The reduced momentum rows and their term sizes.
-    // (a robot's few increments: coefficient-based, as below)
-    if (k_ <= kCoefficientProductLimit)
-      for (Index j = 0; j < k_; ++j) R[j] = Tm_.col(j).dot(RD_);
-    else
-      R.head(k_).noalias() = Tm_.transpose() * RD_;
+    // The reduced momentum rows and their term sizes; Newton's matrix Tm^T K T2.
+    // (a robot's few increments: node by node over the columns each reaches,
+    // Tm's other entries being zero (tangent_storage()); Eigen's GEMM packs
+    // its operands, which costs more than the products; a long chain's: GEMM)
+    if (k_ <= kCoefficientProductLimit) return project_by_nodes(R, S, values);
+    R.head(k_).noalias() = Tm_.transpose() * RD_;
     // (vectorized column sums)
     for (Index j = 0; j < k_; ++j) S[j] = Tm_.col(j).cwiseAbs().dot(SD_);
-    if (jac) {
-      Eigen::Map<Matrix> Jd(values, size_, size_);
-      // (a robot's few increments: coefficient-based; Eigen's GEMM packs its
-      // operands, which costs more than the products; a long chain's: GEMM)
-      if (k_ <= kCoefficientProductLimit)
-        Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose().lazyProduct(KT_);
-      else
-        Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose() * KT_;
+    if (jac)
+      Eigen::Map<Matrix>(values, size_, size_).topLeftCorner(k_, k_).noalias() =
+          Tm_.transpose() * KT_;
+  }
+
+  // R = Tm^T R_D, S = |Tm|^T S_D and (with `values`) Newton's top-left block
+  // Tm^T KT, over each node's rows and the columns it reaches.
+  void project_by_nodes(Vector& R, Vector& S, double* values) {
+    R.head(k_).setZero();
+    S.head(k_).setZero();
+    for (const auto& nd : plan_.nodes()) {
+      const Index o = nd.offset, nc = nd.coords, r = nd.first + nd.count;
+      if (nc == 12) {  // a rigid body: fixed sizes
+        const auto rd = RD_.segment<12>(o), sd = SD_.segment<12>(o);
+        for (Index i = 0; i < r; ++i) {
+          const auto t = Tm_.col(i).segment<12>(o);
+          R[i] += t.dot(rd);
+          S[i] += t.cwiseAbs().dot(sd);
+        }
+      } else {
+        R.head(r).noalias() += Tm_.block(o, 0, nc, r).transpose() * RD_.segment(o, nc);
+        S.head(r).noalias() += Tm_.block(o, 0, nc, r).cwiseAbs().transpose() * SD_.segment(o, nc);
+      }
+    }
+    if (!values) return;
+    auto J = Eigen::Map<Matrix>(values, size_, size_).topLeftCorner(k_, k_);
+    J.setZero();
+    for (const auto& nd : plan_.nodes()) {
+      const Index o = nd.offset, nc = nd.coords, r = nd.first + nd.count;
+      if (nc == 12) {
+        for (Index j = 0; j < k_; ++j) {
+          const auto kt = KT_.col(j).segment<12>(o);
+          for (Index i = 0; i < r; ++i) J(i, j) += Tm_.col(i).segment<12>(o).dot(kt);
+        }
+      } else {
+        J.topRows(r).noalias() += Tm_.block(o, 0, nc, r).transpose() * KT_.middleRows(o, nc);
+      }
     }
   }
 
