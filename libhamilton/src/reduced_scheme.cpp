@@ -50,6 +50,15 @@ void add_block_product(const HessianBlock12& H, const In& X, Index cols, double 
   }
 }
 
+// An element's local coordinates of x: a view of x's own run where they are
+// one (no copy), else gathered into buf.
+VectorView local_coordinates(const Element& e, const Vector& x, Vector& buf) {
+  const Index kl = e.local_size();
+  if (const int o = e.contiguous_start(); o >= 0) return x.segment(o, kl);
+  gather(e, x, buf.head(kl));
+  return buf.head(kl);
+}
+
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
 // its discrete gradient is G(qm), which P(qm) annihilates) or supplies the
 // null space of its discrete gradient, and joins rigid bodies (twist 6) or
@@ -297,16 +306,13 @@ class ReducedScheme::Plan {
         continue;
       }
       const Constraint& joint = *nd.joint;
-      const int kl = joint.local_size();
-      auto ql = ql_.head(kl);
-      gather(joint, q, ql);
+      const VectorView ql = local_coordinates(joint, q, ql_);
       auto S = S_.leftCols(nd.count);
       auto Unu = Unu_.leftCols(nd.count);
       Matrix3 Uw;
       if (nd.discrete && q1) {
-        auto q1l = ql2_.head(kl), q2l = ql3_.head(kl);
-        gather(joint, *q1, q1l);
-        gather(joint, *q2, q2l);
+        const VectorView q1l = local_coordinates(joint, *q1, ql2_);
+        const VectorView q2l = local_coordinates(joint, *q2, ql3_);
         nd.tj->discrete_relative_twist(q1l, q2l, S, Uw, Unu);
       } else {
         nd.tj->relative_twist(ql, S, Uw, Unu);
@@ -589,9 +595,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
       const auto& p = sys_.potentials()[pi];
       const int kl = p->local_size();
-      auto q1l = a_.head(kl), q2l = b_.head(kl), dV = c_.head(kl);
-      gather(*p, q1, q1l);
-      gather(*p, q2_, q2l);
+      const VectorView q1l = local_coordinates(*p, q1, a_), q2l = local_coordinates(*p, q2_, b_);
+      auto dV = c_.head(kl);
       p->discrete_gradient(q1l, q2l, dV);
       scatter(p->dofs(), dV, c);
       if (jac && !p->has_zero_hessian()) {
@@ -604,9 +609,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (std::size_t fi = 0; fi < sys_.forces().size(); ++fi) {
       const auto& f = sys_.forces()[fi];
       const int kl = f->local_size();
-      auto qml = a_.head(kl), vml = b_.head(kl), Q = c_.head(kl);
-      gather(*f, qm_, qml);
-      gather(*f, vm_, vml);
+      const VectorView qml = local_coordinates(*f, qm_, a_), vml = local_coordinates(*f, vm_, b_);
+      auto Q = c_.head(kl);
       // d Q(qm, vm)/d q2 = dQ/dq / 2 + dQ/dv / h, times -(h^2/2): by the
       // force's product with the tangent where it has one (dense path),
       // from the same evaluation as Q.
@@ -636,9 +640,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
       for (std::size_t e = 0; e < plan_.eliminated().size(); ++e) {
         const Constraint& con = *sys_.constraints()[std::size_t(plan_.eliminated()[e])];
         const int kl = con.local_size(), r = con.rows();
-        auto q1l = a_.head(kl), q2l = b_.head(kl);
-        gather(con, q1, q1l);
-        gather(con, q2_, q2l);
+        const VectorView q1l = local_coordinates(con, q1, a_),
+                         q2l = local_coordinates(con, q2_, b_);
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, lambda_E_.segment(eliminated_first_[e], r),
                                          H);
@@ -651,11 +654,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
       const Constraint& con = *sys_.constraints()[std::size_t(ci)];
       const int kl = con.local_size(), r = con.rows();
       const int row0 = sys_.row_offset(std::size_t(ci));
-      auto q1l = a_.head(kl), q2l = b_.head(kl);
+      const VectorView q1l = local_coordinates(con, q1, a_), q2l = local_coordinates(con, q2_, b_);
       auto mu = mu_.head(r), g = g_.head(r);
       auto Gd = Gd_.topLeftCorner(r, kl), G = G_.topLeftCorner(r, kl);
-      gather(con, q1, q1l);
-      gather(con, q2_, q2l);
       for (int i = 0; i < r; ++i) {
         const int yr = y_of_row(row0 + i);
         mu[i] = yr >= 0 ? y[yr] : 0.0;
