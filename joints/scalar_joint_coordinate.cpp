@@ -154,11 +154,20 @@ ScalarJointCoordinate::Expansion ScalarJointCoordinate::expand(const VectorView&
 ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Expansion::hessian_times(
     const VectorView& v) const {
   // theta = f(c(q), s(q)): H v = J_pi^T (d2f) (J_pi v) + f_c H_c v + f_s H_s v.
-  LocalVector out = f_c_ * of_->c_.hessian_times(v);
-  if (!of_->is_angle()) return out;
+  const Bilinear& c = of_->c_;
+  if (!of_->is_angle()) return f_c_ * c.hessian_times(v);
   const double cv = gc_.dot(v), sv = gs_.dot(v);
-  out += (h_cc_ * cv + h_cs_ * sv) * gc_ + (h_cs_ * cv + h_ss_ * sv) * gs_;
-  out += f_s_ * of_->s_.hessian_times(v);
+  LocalVector out = (h_cc_ * cv + h_cs_ * sv) * gc_ + (h_cs_ * cv + h_ss_ * sv) * gs_;
+  const Bilinear& s = of_->s_;
+  if (of_->shared_a_) {  // La^T (f_c Lbc v + f_s Lbs v) + (f_c Lbc^T + f_s Lbs^T) La v
+    const Vector3 av = c.a.rate(v);
+    c.a.add_transpose_times(f_c_ * c.b.rate(v) + f_s_ * s.b.rate(v), out);
+    c.b.add_transpose_times(f_c_ * av, out);
+    s.b.add_transpose_times(f_s_ * av, out);
+  } else {
+    c.add_hessian_times(f_c_, v, out);
+    s.add_hessian_times(f_s_, v, out);
+  }
   return out;
 }
 
