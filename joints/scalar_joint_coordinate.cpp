@@ -48,6 +48,23 @@ Matrix2 atan2_hessian(const Vector2& p) {
   return H / r4;
 }
 
+// y += sc H_c x + ss H_s x for an angle's invariants c and s (Bilinear:
+// a . b), the axis map they share (x_M's, shared_a) applied once:
+// La^T (sc Lbc x + ss Lbs x) + (sc Lbc^T + ss Lbs^T) La x.
+template <class Bilinear, class In, class Out>
+void add_invariant_hessians_times(const Bilinear& c, const Bilinear& s, bool shared_a, double sc,
+                                  double ss, const In& x, Out&& y) {
+  if (shared_a) {
+    const Vector3 ax = c.a.rate(x);
+    c.a.add_transpose_times(sc * c.b.rate(x) + ss * s.b.rate(x), y);
+    c.b.add_transpose_times(sc * ax, y);
+    s.b.add_transpose_times(ss * ax, y);
+  } else {
+    c.add_hessian_times(sc, x, y);
+    s.add_hessian_times(ss, x, y);
+  }
+}
+
 }  // namespace
 
 ScalarJointCoordinate::Bilinear ScalarJointCoordinate::bilinear(const AffineMap& a,
@@ -159,15 +176,7 @@ ScalarJointCoordinate::LocalVector ScalarJointCoordinate::Expansion::hessian_tim
   const double cv = gc_.dot(v), sv = gs_.dot(v);
   LocalVector out = (h_cc_ * cv + h_cs_ * sv) * gc_ + (h_cs_ * cv + h_ss_ * sv) * gs_;
   const Bilinear& s = of_->s_;
-  if (of_->shared_a_) {  // La^T (f_c Lbc v + f_s Lbs v) + (f_c Lbc^T + f_s Lbs^T) La v
-    const Vector3 av = c.a.rate(v);
-    c.a.add_transpose_times(f_c_ * c.b.rate(v) + f_s_ * s.b.rate(v), out);
-    c.b.add_transpose_times(f_c_ * av, out);
-    s.b.add_transpose_times(f_s_ * av, out);
-  } else {
-    c.add_hessian_times(f_c_, v, out);
-    s.add_hessian_times(f_s_, v, out);
-  }
+  add_invariant_hessians_times(c, s, of_->shared_a_, f_c_, f_s_, v, out);
   return out;
 }
 
@@ -211,15 +220,7 @@ void ScalarJointCoordinate::Expansion::add_outer_and_hessian_times(const LocalVe
     const auto x = X.col(j);
     auto y = Y.col(j);
     y += u_c.dot(x) * gc_ + u_s.dot(x) * gs_;
-    if (of_->shared_a_) {  // La^T (sc Lbc x + ss Lbs x) + (sc Lbc^T + ss Lbs^T) La x
-      const Vector3 ax = c.a.rate(x);
-      c.a.add_transpose_times(sc * c.b.rate(x) + ss * s.b.rate(x), y);
-      c.b.add_transpose_times(sc * ax, y);
-      s.b.add_transpose_times(ss * ax, y);
-    } else {
-      c.add_hessian_times(sc, x, y);
-      s.add_hessian_times(ss, x, y);
-    }
+    add_invariant_hessians_times(c, s, of_->shared_a_, sc, ss, x, y);
   }
 }
 
