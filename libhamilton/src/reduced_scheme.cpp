@@ -50,17 +50,13 @@ void add_block_product(const HessianBlock12& H, const In& X, Index cols, double 
   }
 }
 
-// A(row0 : row0 + rows, c0 : c1) = 0, a rigid body's 12 rows or a twist's 6
-// in fixed sizes (a run-time block's setZero() is a memset call per column).
-void zero_columns(Matrix& A, Index row0, Index rows, Index c0, Index c1) {
-  for (Index j = c0; j < c1; ++j) {
-    if (rows == 12)
-      A.col(j).segment<12>(row0).setZero();
-    else if (rows == 6)
-      A.col(j).segment<6>(row0).setZero();
-    else
-      A.col(j).segment(row0, rows).setZero();
-  }
+// An element's local coordinates of x: a view of x's own run where they are
+// one (no copy), else gathered into buf.
+VectorView local_coordinates(const Element& e, const Vector& x, Vector& buf) {
+  const Index kl = e.local_size();
+  if (const int o = e.contiguous_start(); o >= 0) return x.segment(o, kl);
+  gather(e, x, buf.head(kl));
+  return buf.head(kl);
 }
 
 // A joint can be a tree edge when it supplies the piece, is quadratic (so
@@ -116,7 +112,7 @@ class ReducedScheme::Plan {
     int wrow;          // its twist's first row
   };
 
-  explicit Plan(const System& system) {
+  explicit Plan(const System& system) : coordinates_(system.coordinate_count()) {
     const auto& bodies = system.bodies();
     std::unordered_map<const Body*, int> body_index;
     for (std::size_t i = 0; i < bodies.size(); ++i) body_index[bodies[i].get()] = int(i);
@@ -310,16 +306,13 @@ class ReducedScheme::Plan {
         continue;
       }
       const Constraint& joint = *nd.joint;
-      const int kl = joint.local_size();
-      auto ql = ql_.head(kl);
-      gather(joint, q, ql);
+      const VectorView ql = local_coordinates(joint, q, ql_);
       auto S = S_.leftCols(nd.count);
       auto Unu = Unu_.leftCols(nd.count);
       Matrix3 Uw;
       if (nd.discrete && q1) {
-        auto q1l = ql2_.head(kl), q2l = ql3_.head(kl);
-        gather(joint, *q1, q1l);
-        gather(joint, *q2, q2l);
+        const VectorView q1l = local_coordinates(joint, *q1, ql2_);
+        const VectorView q2l = local_coordinates(joint, *q2, ql3_);
         nd.tj->discrete_relative_twist(q1l, q2l, S, Uw, Unu);
       } else {
         nd.tj->relative_twist(ql, S, Uw, Unu);
@@ -360,18 +353,25 @@ class ReducedScheme::Plan {
     nd.mb->null_space_block(q.segment(nd.offset, nd.coords), B.leftCols(nd.twist));
   }
 
+  // W and T for tangent(), sized and zero: the columns a node cannot reach
+  // stay zero at every q, so tangent() writes only the others.
+  void tangent_storage(Matrix& W, Matrix& T) const {
+    W.setZero(twist_rows_, k_);
+    T.setZero(coordinates_, k_);
+  }
+
   // W (twist rows x k): every body's twist from the increments' rates; T
   // (n x k) = blockdiag(T_body(q)) W: the null-space matrix at q (at the
-  // midpoint of q1, q2: that of the discrete gradient, as maps()).
+  // midpoint of q1, q2: that of the discrete gradient, as maps()). W and T
+  // from tangent_storage(), or as a previous tangent() left them: only the
+  // columns each node reaches are written.
   void tangent(const Vector& q, Matrix& W, Matrix& T, const Vector* q1 = nullptr,
                const Vector* q2 = nullptr) const {
     maps(q, scratch_, q1, q2);
-    const Index k = W.cols();
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const Node& nd = nodes_[i];
       const Index r = nd.wrow;
       const Index cols = nd.first + nd.count;  // the columns it can depend on
-      // (only the columns it cannot depend on zeroed: the rest is written below)
       if (nd.parent >= 0) {
         const Index pr = nodes_[std::size_t(nd.parent)].wrow;
         const Matrix3& X = scratch_.X[i];
@@ -382,16 +382,14 @@ class ReducedScheme::Plan {
           W.col(j).segment<3>(r) = W.col(j).segment<3>(pr) + X * w;
           W.col(j).segment<3>(r + 3) = w;
         }
-        zero_columns(W, r, nd.twist, cols, k);
         W.block(r, nd.first, nd.twist, nd.count) += scratch_.Psi[i].topRows(nd.twist);
       } else {
-        zero_columns(W, r, nd.twist, 0, k);
+        // (a root's columns before its own are zero: tangent_storage())
         W.block(r, nd.first, nd.twist, nd.count) = scratch_.Psi[i].topRows(nd.twist);
       }
       // (by the body's own product: a rigid body's block is mostly zeros)
       auto Tb = T.block(nd.offset, 0, nd.coords, cols);
       nd.mb->null_space_times(q.segment(nd.offset, nd.coords), W.block(r, 0, nd.twist, cols), Tb);
-      zero_columns(T, nd.offset, nd.coords, cols, k);
     }
   }
 
@@ -402,6 +400,7 @@ class ReducedScheme::Plan {
 
   std::vector<int> node_of_body_;
   std::vector<int> cut_, eliminated_, eliminated_rows_;
+  int coordinates_;
   int k_ = 0, twist_rows_ = 0;
   // Workspace (the maps are const, their scratch is not: one scheme, one thread).
   mutable std::vector<Matrix3> dQ_;
@@ -471,10 +470,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     if (tree_) {
       set_up_tree();
     } else {
-      Wm_.resize(plan.twist_rows(), k_);
-      W2_.resize(plan.twist_rows(), k_);
-      Tm_.resize(n_, k_);
-      T2_.resize(n_, k_);
+      plan.tangent_storage(Wm_, Tm_);
+      plan.tangent_storage(W2_, T2_);
       KT_.resize(n_, k_);
       X_.resize(max_local, k_);
       Y_.resize(max_local, k_);
@@ -590,16 +587,16 @@ class ReducedScheme::Problem final : public NewtonProblem {
         } else {
           fact_->diagonal(int(nd)).noalias() += Bm_[nd].transpose() * MB_;
         }
-      } else if (jac) {  // K T2's mass part, over M's non-zero blocks
-        M.add_times(o, T2_, KT_);
+      } else if (jac) {  // K T2's mass part, over M's non-zero blocks and the
+        // columns the body reaches (T2's others are zero on its rows)
+        M.add_times(o, T2_, reach_[std::size_t(o)], KT_);
       }
     }
     for (std::size_t pi = 0; pi < sys_.potentials().size(); ++pi) {
       const auto& p = sys_.potentials()[pi];
       const int kl = p->local_size();
-      auto q1l = a_.head(kl), q2l = b_.head(kl), dV = c_.head(kl);
-      gather(*p, q1, q1l);
-      gather(*p, q2_, q2l);
+      const VectorView q1l = local_coordinates(*p, q1, a_), q2l = local_coordinates(*p, q2_, b_);
+      auto dV = c_.head(kl);
       p->discrete_gradient(q1l, q2l, dV);
       scatter(p->dofs(), dV, c);
       if (jac && !p->has_zero_hessian()) {
@@ -612,9 +609,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
     for (std::size_t fi = 0; fi < sys_.forces().size(); ++fi) {
       const auto& f = sys_.forces()[fi];
       const int kl = f->local_size();
-      auto qml = a_.head(kl), vml = b_.head(kl), Q = c_.head(kl);
-      gather(*f, qm_, qml);
-      gather(*f, vm_, vml);
+      const VectorView qml = local_coordinates(*f, qm_, a_), vml = local_coordinates(*f, vm_, b_);
+      auto Q = c_.head(kl);
       // d Q(qm, vm)/d q2 = dQ/dq / 2 + dQ/dv / h, times -(h^2/2): by the
       // force's product with the tangent where it has one (dense path),
       // from the same evaluation as Q.
@@ -644,9 +640,8 @@ class ReducedScheme::Problem final : public NewtonProblem {
       for (std::size_t e = 0; e < plan_.eliminated().size(); ++e) {
         const Constraint& con = *sys_.constraints()[std::size_t(plan_.eliminated()[e])];
         const int kl = con.local_size(), r = con.rows();
-        auto q1l = a_.head(kl), q2l = b_.head(kl);
-        gather(con, q1, q1l);
-        gather(con, q2_, q2l);
+        const VectorView q1l = local_coordinates(con, q1, a_),
+                         q2l = local_coordinates(con, q2_, b_);
         auto H = H_.topLeftCorner(kl, kl);
         con.discrete_gradient_derivative(q1l, q2l, tm, lambda_E_.segment(eliminated_first_[e], r),
                                          H);
@@ -659,11 +654,9 @@ class ReducedScheme::Problem final : public NewtonProblem {
       const Constraint& con = *sys_.constraints()[std::size_t(ci)];
       const int kl = con.local_size(), r = con.rows();
       const int row0 = sys_.row_offset(std::size_t(ci));
-      auto q1l = a_.head(kl), q2l = b_.head(kl);
+      const VectorView q1l = local_coordinates(con, q1, a_), q2l = local_coordinates(con, q2_, b_);
       auto mu = mu_.head(r), g = g_.head(r);
       auto Gd = Gd_.topLeftCorner(r, kl), G = G_.topLeftCorner(r, kl);
-      gather(con, q1, q1l);
-      gather(con, q2_, q2l);
       for (int i = 0; i < r; ++i) {
         const int yr = y_of_row(row0 + i);
         mu[i] = yr >= 0 ? y[yr] : 0.0;
@@ -724,22 +717,51 @@ class ReducedScheme::Problem final : public NewtonProblem {
       if (jac) coupling_border();
       return;
     }
-    // The reduced momentum rows and their term sizes.
-    // (a robot's few increments: coefficient-based, as below)
-    if (k_ <= kCoefficientProductLimit)
-      for (Index j = 0; j < k_; ++j) R[j] = Tm_.col(j).dot(RD_);
-    else
-      R.head(k_).noalias() = Tm_.transpose() * RD_;
+    // The reduced momentum rows and their term sizes; Newton's matrix Tm^T K T2.
+    // (a robot's few increments: node by node over the columns each reaches,
+    // Tm's other entries being zero (tangent_storage()); Eigen's GEMM packs
+    // its operands, which costs more than the products; a long chain's: GEMM)
+    if (k_ <= kCoefficientProductLimit) return project_by_nodes(R, S, values);
+    R.head(k_).noalias() = Tm_.transpose() * RD_;
     // (vectorized column sums)
     for (Index j = 0; j < k_; ++j) S[j] = Tm_.col(j).cwiseAbs().dot(SD_);
-    if (jac) {
-      Eigen::Map<Matrix> Jd(values, size_, size_);
-      // (a robot's few increments: coefficient-based; Eigen's GEMM packs its
-      // operands, which costs more than the products; a long chain's: GEMM)
-      if (k_ <= kCoefficientProductLimit)
-        Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose().lazyProduct(KT_);
-      else
-        Jd.topLeftCorner(k_, k_).noalias() = Tm_.transpose() * KT_;
+    if (jac)
+      Eigen::Map<Matrix>(values, size_, size_).topLeftCorner(k_, k_).noalias() =
+          Tm_.transpose() * KT_;
+  }
+
+  // R = Tm^T R_D, S = |Tm|^T S_D and (with `values`) Newton's top-left block
+  // Tm^T KT, over each node's rows and the columns it reaches.
+  void project_by_nodes(Vector& R, Vector& S, double* values) {
+    R.head(k_).setZero();
+    S.head(k_).setZero();
+    for (const auto& nd : plan_.nodes()) {
+      const Index o = nd.offset, nc = nd.coords, r = nd.first + nd.count;
+      if (nc == 12) {  // a rigid body: fixed sizes
+        const auto rd = RD_.segment<12>(o), sd = SD_.segment<12>(o);
+        for (Index i = 0; i < r; ++i) {
+          const auto t = Tm_.col(i).segment<12>(o);
+          R[i] += t.dot(rd);
+          S[i] += t.cwiseAbs().dot(sd);
+        }
+      } else {
+        R.head(r).noalias() += Tm_.block(o, 0, nc, r).transpose() * RD_.segment(o, nc);
+        S.head(r).noalias() += Tm_.block(o, 0, nc, r).cwiseAbs().transpose() * SD_.segment(o, nc);
+      }
+    }
+    if (!values) return;
+    auto J = Eigen::Map<Matrix>(values, size_, size_).topLeftCorner(k_, k_);
+    J.setZero();
+    for (const auto& nd : plan_.nodes()) {
+      const Index o = nd.offset, nc = nd.coords, r = nd.first + nd.count;
+      if (nc == 12) {
+        for (Index j = 0; j < k_; ++j) {
+          const auto kt = KT_.col(j).segment<12>(o);
+          for (Index i = 0; i < r; ++i) J(i, j) += Tm_.col(i).segment<12>(o).dot(kt);
+        }
+      } else {
+        J.topRows(r).noalias() += Tm_.block(o, 0, nc, r).transpose() * KT_.middleRows(o, nc);
+      }
     }
   }
 
@@ -1278,16 +1300,16 @@ const std::vector<int>& ReducedScheme::eliminated_rows() const {
 
 void ReducedScheme::null_space_matrix(const Vector& q, Matrix& P) const {
   if (!plan_) throw std::logic_error("ReducedScheme: call initialize() first");
-  Matrix W(plan_->twist_rows(), plan_->unknowns());
-  P.resize(system_.coordinate_count(), plan_->unknowns());
+  Matrix W;
+  plan_->tangent_storage(W, P);
   plan_->tangent(q, W, P);
 }
 
 void ReducedScheme::discrete_null_space_matrix(const Vector& q1, const Vector& q2,
                                                Matrix& P) const {
   if (!plan_) throw std::logic_error("ReducedScheme: call initialize() first");
-  Matrix W(plan_->twist_rows(), plan_->unknowns());
-  P.resize(system_.coordinate_count(), plan_->unknowns());
+  Matrix W;
+  plan_->tangent_storage(W, P);
   plan_->tangent(0.5 * (q1 + q2), W, P, &q1, &q2);
 }
 
@@ -1323,8 +1345,9 @@ void ReducedScheme::initialize(const State& s0) {
     for (int r : all_cut)
       if (!dropped[std::size_t(r)]) kept.push_back(r);
   } else if (!all_cut.empty()) {
-    Matrix G(system_.constraint_count(), n), W(plan_->twist_rows(), k), T(n, k);
+    Matrix G(system_.constraint_count(), n), W, T;
     system_.constraint_jacobian(s0.q, s0.t, G);
+    plan_->tangent_storage(W, T);
     plan_->tangent(s0.q, W, T);
     Matrix C(k, Index(all_cut.size()));  // columns: the cut rows on the tangent space
     for (std::size_t i = 0; i < all_cut.size(); ++i)
@@ -1366,8 +1389,7 @@ void ReducedScheme::initialize(const State& s0) {
   rhs_ = Vector::Zero(n);
   u_ = Vector::Zero(k);
   if (!tree_) {
-    work_W_.resize(plan_->twist_rows(), k);
-    work_T_.resize(n, k);
+    plan_->tangent_storage(work_W_, work_T_);
     N_.resize(k, k);
   }
   state_ = s0;
