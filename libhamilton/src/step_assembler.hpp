@@ -40,6 +40,10 @@ class StepAssembler final : public NewtonProblem {
   /// row, no unknown, no equation). `system` must outlive the assembler.
   StepAssembler(const System& system, ConstraintPlacement placement,
                 const std::vector<bool>& active);
+  // Not copyable: bind() and set_step() keep views into its own q2 (a copy's
+  // would point at the original's).
+  StepAssembler(const StepAssembler&) = delete;
+  StepAssembler& operator=(const StepAssembler&) = delete;
 
   /// Unknowns: n coordinates' dq, then one mu per active row.
   int size() const { return size_; }
